@@ -1,0 +1,81 @@
+"""Pneumatic supply dynamics shared by every robot: first-order response, flow limit, hysteresis.
+
+A chamber's gauge pressure p follows its command u as dp/dt = clip((u - p)/tau, -r, r): a
+first-order lag with time constant tau (valve and line) whose rate is capped at r (the supply's
+flow limit). Hysteresis is a play operator of half-width h*u_max on the pressure the structure
+sees, the usual rate-independent model of elastomer loading/unloading loops.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from softjump import validation
+
+
+@dataclasses.dataclass(frozen=True)
+class SupplyParams:
+    """Dynamics of one pressure line.
+
+    Attributes:
+      time_constant_s: first-order time constant of the line (s); 0 means ideal (p = u).
+      max_rate_pa_per_s: flow limit as a pressure rate (Pa/s); inf means none.
+      hysteresis_pa: half-width of the play operator (Pa); 0 switches hysteresis off.
+    """
+
+    time_constant_s: float = 0.0
+    max_rate_pa_per_s: float = math.inf
+    hysteresis_pa: float = 0.0
+
+    def __post_init__(self) -> None:
+        validation.non_negative("time_constant_s", self.time_constant_s, "s")
+        if not self.max_rate_pa_per_s > 0.0:
+            raise validation.InputError(
+                f"max_rate_pa_per_s must be > 0 Pa/s, got {self.max_rate_pa_per_s!r}"
+            )
+        validation.non_negative("hysteresis_pa", self.hysteresis_pa, "Pa")
+
+
+def time_constant_for_response(response_time_s: float, settle_fraction: float = 0.95) -> float:
+    """Time constant of a first-order lag that reaches `settle_fraction` in `response_time_s`."""
+    return response_time_s / -math.log(1.0 - settle_fraction)
+
+
+class PneumaticSupply:
+    """Pressures of n chambers driven by commands through `SupplyParams` (vectorised)."""
+
+    def __init__(self, params: SupplyParams, n_chambers: int = 1):
+        self.params = params
+        self.pressure_pa = np.zeros(n_chambers)
+        self.felt_pressure_pa = np.zeros(n_chambers)
+
+    def reset(self, pressure_pa: float | np.ndarray = 0.0) -> None:
+        self.pressure_pa[:] = pressure_pa
+        self.felt_pressure_pa[:] = pressure_pa
+
+    def step(self, command_pa: np.ndarray | float, dt_s: float) -> np.ndarray:
+        """Advance by dt_s toward `command_pa`; return the pressure the structure feels (Pa)."""
+        command = np.broadcast_to(np.asarray(command_pa, dtype=float), self.pressure_pa.shape)
+        if np.any(~np.isfinite(command)) or np.any(command < 0.0):
+            raise validation.InputError(f"pressure commands must be finite and >= 0 Pa, got {command!r}")
+        p = self.params
+        if p.time_constant_s == 0.0:
+            rate = (command - self.pressure_pa) / dt_s
+        else:
+            # Exact first-order step, then the flow cap on the resulting rate.
+            target = command + (self.pressure_pa - command) * math.exp(-dt_s / p.time_constant_s)
+            rate = (target - self.pressure_pa) / dt_s
+        rate = np.clip(rate, -p.max_rate_pa_per_s, p.max_rate_pa_per_s)
+        self.pressure_pa = self.pressure_pa + rate * dt_s
+        self.felt_pressure_pa = play_operator(self.felt_pressure_pa, self.pressure_pa, p.hysteresis_pa)
+        return self.felt_pressure_pa
+
+
+def play_operator(previous: np.ndarray, value: np.ndarray, half_width: float) -> np.ndarray:
+    """Backlash (play) hysteresis: the output moves only once `value` leaves a band around it."""
+    if half_width == 0.0:
+        return np.array(value, dtype=float)
+    return np.clip(previous, value - half_width, value + half_width)

@@ -1,0 +1,71 @@
+"""Unit conversion at the user's edge: kPa, mm, mL, mJ and degrees outside, SI and radians inside.
+
+This is the only module that knows the display units. CLI flags are converted here on the way
+in, and result keys (named with their SI unit suffix, e.g. `apex_height_m`) on the way out.
+"""
+
+from __future__ import annotations
+
+import math
+
+PA_PER_KPA = 1.0e3
+M_PER_MM = 1.0e-3
+M3_PER_ML = 1.0e-6
+J_PER_MJ = 1.0e-3
+
+
+def kpa_to_pa(pressure_kpa: float) -> float:
+    return float(pressure_kpa) * PA_PER_KPA
+
+
+def pa_to_kpa(pressure_pa: float) -> float:
+    return float(pressure_pa) / PA_PER_KPA
+
+
+def mm_to_m(length_mm: float) -> float:
+    return float(length_mm) * M_PER_MM
+
+
+def m_to_mm(length_m: float) -> float:
+    return float(length_m) / M_PER_MM
+
+
+def deg_to_rad(angle_deg: float) -> float:
+    return math.radians(float(angle_deg))
+
+
+def rad_to_deg(angle_rad: float) -> float:
+    return math.degrees(float(angle_rad))
+
+
+def ml_to_m3(volume_ml: float) -> float:
+    return float(volume_ml) * M3_PER_ML
+
+
+# SI key suffix -> (display unit, factor to multiply the SI value by). Longest suffix wins.
+_DISPLAY = {
+    "_pa": ("kPa", 1.0e-3),
+    "_m": ("mm", 1.0e3),
+    "_m_per_s": ("mm/s", 1.0e3),
+    "_m3": ("mL", 1.0e6),
+    "_j": ("mJ", 1.0e3),
+    "_j_per_kg": ("J/kg", 1.0),
+    "_rad": ("deg", 180.0 / math.pi),
+    "_rad_per_s": ("deg/s", 180.0 / math.pi),
+    "_s": ("ms", 1.0e3),
+    "_kg": ("g", 1.0e3),
+    "_n": ("N", 1.0),
+    "_nm": ("N·mm", 1.0e3),
+    "_n_per_m": ("N/mm", 1.0e-3),
+    "_hz": ("Hz", 1.0),
+    "_w": ("W", 1.0),
+}
+
+
+def display(key: str, value: float) -> tuple[str, float, str]:
+    """(label, value, unit) for a human table, from an SI-suffixed key and its SI value."""
+    for suffix in sorted(_DISPLAY, key=len, reverse=True):
+        if key.endswith(suffix):
+            unit, factor = _DISPLAY[suffix]
+            return key[: -len(suffix)], float(value) * factor, unit
+    return key, value, ""
