@@ -4,7 +4,7 @@ Format (`format_version` 1):
   format: "softjump-calibration"
   format_version: 1
   robot, name: which file this is
-  source: "seed" (values read off a seed paper) or "fem" (computed by softjump.fem)
+  source: "seed" (read off a seed paper), "analytic" (a closed-form model) or "fem" (softjump.fem)
   generator: the module that wrote it; solver_version: that module's version string
   inputs: the parameters it came from; inputs_sha256: hash of (inputs, solver_version)
   values: {key_with_si_unit: number}; curves: {name: {column: [numbers]}} (optional)
@@ -24,7 +24,7 @@ from softjump import jsonio, paths
 
 FORMAT = "softjump-calibration"
 FORMAT_VERSION = 1
-SOURCES = ("seed", "fem")
+SOURCES = ("seed", "analytic", "fem")
 
 
 class CalibrationError(ValueError):
