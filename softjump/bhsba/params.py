@@ -1,0 +1,176 @@
+"""Physical parameters of the BH-SBA spine (and its SBA / H-SBA counterparts): one source of truth.
+
+Seed: `../shared/seeds/002_ff9d69c7e7fbcbc5.txt` ("seed 002", the supplement). Its Tables S1 and
+S2 did not survive the text extraction; Table S1 values are those quoted in issue 5, Table S2's
+timing is replaced by a stated ASSUMPTION (`tasks/bhsba.py`). The soft bending actuator's
+mechanics (EI, EA, mass, pressure torque) are not here: they come from
+`models/bhsba/calibration/sba.json` (closed form now, FEM later) through `SbaActuator.load`.
+`models/bhsba/README.md` lists every value with unit and source.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+
+import numpy as np
+
+from softjump import calibration, pneumatics, validation
+
+VARIANTS = ("sba", "h-sba", "bh-sba")
+REQUIRED = (
+    "bending_stiffness_n_m2",
+    "axial_stiffness_n",
+    "length_m",
+    "section_width_m",
+    "section_thickness_m",
+    "mass_per_length_kg_per_m",
+    "channel_volume_m3",
+    "max_pressure_pa",
+)
+
+
+@dataclasses.dataclass(frozen=True)
+class SbaActuator:
+    """One soft bending actuator as the calibration file describes it (SI)."""
+
+    bending_stiffness_n_m2: float  # EI, homogenised
+    axial_stiffness_n: float  # EA, homogenised (S-2's stretching term)
+    length_m: float  # calibrated length L_cal
+    section_width_m: float
+    section_thickness_m: float
+    mass_per_length_kg_per_m: float
+    channel_volume_m3: float  # one face's channel over L_cal
+    max_pressure_pa: float
+    pressure_grid_pa: tuple[float, ...]
+    torque_grid_nm: tuple[float, ...]  # blocked torque of one face (pressure-independent of angle)
+
+    @classmethod
+    def load(cls) -> SbaActuator:
+        return _load_actuator()
+
+    def pressure_torque_nm(self, pressure_pa: float | np.ndarray) -> np.ndarray:
+        """Blocked torque of one pressurised face (N m), interpolated in the calibrated curve."""
+        return np.interp(pressure_pa, self.pressure_grid_pa, self.torque_grid_nm)
+
+    def max_torque_nm(self) -> float:
+        return float(self.pressure_torque_nm(self.max_pressure_pa))
+
+
+@functools.lru_cache(maxsize=1)
+def _load_actuator() -> SbaActuator:
+    cal = calibration.load("bhsba", "sba", required=REQUIRED)
+    curve = cal.curves.get("blocked_torque")
+    if not curve or "pressure_pa" not in curve or "torque_nm" not in curve:
+        raise calibration.CalibrationError(f"{cal.path}: curve 'blocked_torque' missing")
+    pressure = np.asarray(curve["pressure_pa"])
+    if np.any(np.diff(pressure) <= 0.0) or pressure[0] != 0.0:
+        raise calibration.CalibrationError(
+            f"{cal.path}: blocked_torque pressures must rise from 0 Pa, got {pressure.tolist()!r}"
+        )
+    return SbaActuator(
+        **{key: cal.value(key) for key in REQUIRED},
+        pressure_grid_pa=tuple(curve["pressure_pa"]),
+        torque_grid_nm=tuple(curve["torque_nm"]),
+    )
+
+
+@dataclasses.dataclass(frozen=True)
+class BhsbaParams:
+    """The spine, its spring and stops, the actuators' damping, supply and numerics."""
+
+    variant: str = "bh-sba"  # "sba": actuators alone; "h-sba": on the spine; "bh-sba": + spring
+    # Geometry, seed 002 Table S1 (issue 5) and S-8 text.
+    length_m: float = 70.0e-3  # L, spine = actuator length
+    anchor_distance_m: float = 23.33e-3  # L_1, S-8 text (Table S1: 23.3 mm)
+    spring_stiffness_n_per_m: float = 1.29e3  # k, Table S1, Fig. S4/S5 captions
+    stop_angle_rad: float = math.radians(60.0)  # theta_s, Table S1, S-8 text
+    pretension_m: float = 6.0e-3  # Delta x_I, Fig. S6 caption (6 mm); a user input
+    n_actuators: int = 2  # seed 002 S-2 (factor 2), Fig. S1A: two pneumatic actuators
+    # Masses and damping, ASSUMPTIONS.
+    spine_mass_kg: float = 4.0e-3  # ASSUMPTION: two PLA links, pin, spring (Fig. S1C)
+    loss_factor: float = 0.2  # ASSUMPTION: tan(delta) of Ecoflex near 3 Hz (Kelvin-Voigt)
+    loss_reference_hz: float = 3.2  # seed 002 Movie S1/S4 actuation frequency, for tan(delta)
+    stop_timeconst_s: float = 2.0e-3  # ASSUMPTION: MuJoCo limit solref, critically damped stop
+    # Pneumatic supply: first-order line with a flow limit.
+    supply_time_constant_s: float = 5.0e-3  # ASSUMPTION: solenoid valve and line lag
+    supply_flow_m3_per_s: float = 3.0e-3 / 60.0  # seed 002 Fig. S7 caption: ~3 L/min
+    dead_volume_m3: float = 1.5e-6  # ASSUMPTION: tubing and fittings per line
+    atmospheric_pressure_pa: float = 101.325e3  # standard atmosphere
+    # Numerics.
+    timestep_s: float = 1.0e-4  # halving it changes the swing time < 1 % (tests)
+
+    def __post_init__(self) -> None:
+        if self.variant not in VARIANTS:
+            raise validation.InputError(f"unknown variant {self.variant!r}; known: {VARIANTS}")
+        validation.positive("length_m", self.length_m, "m")
+        validation.positive("anchor_distance_m", self.anchor_distance_m, "m")
+        validation.non_negative("spring_stiffness_n_per_m", self.spring_stiffness_n_per_m, "N/m")
+        validation.in_range("stop_angle_rad", self.stop_angle_rad, 1e-3, math.pi - 1e-3, "rad")
+        validation.finite("pretension_m", self.pretension_m, "m")
+        if self.has_spring and not 0.0 <= self.pretension_m < self.anchor_distance_m:
+            raise validation.InputError(
+                f"pretension must be in [0, L_1 = {self.anchor_distance_m * 1e3:g} mm) so the "
+                f"spring's rest length L_1 - pretension stays positive, got "
+                f"{self.pretension_m * 1e3:g} mm"
+            )
+
+    @property
+    def has_spine(self) -> bool:
+        return self.variant != "sba"
+
+    @property
+    def has_spring(self) -> bool:
+        return self.variant == "bh-sba"
+
+    @property
+    def actuator(self) -> SbaActuator:
+        return SbaActuator.load()
+
+    @property
+    def bending_stiffness_n_m2(self) -> float:
+        return self.actuator.bending_stiffness_n_m2
+
+    @property
+    def actuator_volume_m3(self) -> float:
+        """Homogenised solid volume of one actuator, b h L (S-2's V)."""
+        a = self.actuator
+        return a.section_width_m * a.section_thickness_m * self.length_m
+
+    @property
+    def actuator_mass_kg(self) -> float:
+        return self.actuator.mass_per_length_kg_per_m * self.length_m
+
+    @property
+    def retardation_time_s(self) -> float:
+        """Kelvin-Voigt retardation time tan(delta) / omega_ref (s)."""
+        return self.loss_factor / (2.0 * math.pi * self.loss_reference_hz)
+
+    def supply(self) -> pneumatics.SupplyParams:
+        """One line feeding the same face of all actuators: flow limit as a pressure rate."""
+        a = self.actuator
+        volume = self.n_actuators * a.channel_volume_m3 * self.length_m / a.length_m
+        rate = self.atmospheric_pressure_pa * self.supply_flow_m3_per_s / (
+            volume + self.dead_volume_m3
+        )
+        return pneumatics.SupplyParams(
+            time_constant_s=self.supply_time_constant_s, max_rate_pa_per_s=rate
+        )
+
+    def scaled(self, length_m: float) -> BhsbaParams:
+        """The same design at another length, L_1 / L kept (used for the 45 mm swimmer)."""
+        ratio = length_m / self.length_m
+        return dataclasses.replace(
+            self, length_m=length_m, anchor_distance_m=self.anchor_distance_m * ratio
+        )
+
+
+def gripper_params(pretension_m: float = 8.0e-3) -> BhsbaParams:
+    """A gripper finger: seed 002 Movie S9 (k = 9.7 N/mm, stop angle 85 deg)."""
+    return BhsbaParams(
+        variant="bh-sba",
+        spring_stiffness_n_per_m=9.7e3,  # seed 002 Movie S9
+        stop_angle_rad=math.radians(85.0),  # seed 002 Movie S9
+        pretension_m=pretension_m,  # ASSUMPTION: 8 mm (the seed's value is withheld)
+    )

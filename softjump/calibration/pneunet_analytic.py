@@ -1,0 +1,241 @@
+"""The four-chamber PneuNet unit's Yeoh moment balance (seed 001 §3.1-3.2), and its calibration file.
+
+This module is the one source of truth for the actuator's cross-section and material
+(`PneuNetSection`): the calibration layer needs them to write `models/fourchamber/calibration/
+unit.json`, and nothing below the robot may import `softjump.fourchamber`. The robot's
+`ActuatorParams` takes its defaults from `DEFAULT_SECTION`; a FEM generator (in this layer,
+calling `softjump.fem`) takes the same object as its input.
+
+Derivation (seed 001 §3, equations lost; our reading of the text, see models/fourchamber/README.md):
+- One PneuNet unit of pitch l (the seed's "unit thickness", 6.5 mm) bends by a central angle
+  theta_u about a neutral axis through the section centroid (the cruciform constraint layer,
+  rigid for the driving moment). A wall fibre at distance d from that axis, on the pressurised
+  side, is stretched along the actuator axis by lambda = 1 + d theta_u / l (Eq. 5: elongation
+  along the centreline taken as the axial elongation).
+- Yeoh, incompressible, no strain across the width (plane strain: lambda_2 = 1, lambda_3 =
+  1/lambda): W = C10 (I1-3) + C20 (I1-3)^2 with I1 - 3 = lambda^2 + lambda^-2 - 2, nominal stress
+  s = dW/dlambda = 2 (lambda - lambda^-3) [C10 + 2 C20 (I1-3)] (Eqs. 1-2).
+- Driving moment: the gauge pressure on the chamber's front and rear faces, p * integral(d dA)
+  over the pressurised chamber faces.
+- Resisting moment: integral(s(lambda(d)) d dA) over the walls of the inflated chamber(s) on
+  the tension side (d > 0): the outer ("top") wall, the outer side wall and the halves of the
+  cruciform arms that bound the chamber. The non-inflated chambers are neglected (seed
+  assumption 1; §2.2 FEM: their stress is ~10x lower).
+  The front/back (end) walls of a unit lie across the axis: a section cut through the chamber
+  carries no axial stress in them, and their plate-bending resistance is below 1e-4 of the wall
+  term for this geometry, so their moment is taken as zero (our reading; k absorbs the rest).
+- Balance: p * S = k * M_res(theta_u), k = 0.6 (seed 001 §4.2), solved for theta_u; the
+  actuator's angle is theta_t = n theta_u with n = 7 (seed 001 §3, assumption 4).
+Dual-chamber (two adjacent chambers at one pressure, phi = 0, +-90, 180 deg) and single-chamber
+(phi = +-45, +-135 deg) cases are the same integral over different active chambers.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+from scipy import optimize
+
+from softjump.calibration import files
+
+GENERATOR = "softjump.calibration.pneunet_analytic"
+SOLVER_VERSION = "pneunet-yeoh-moment-v1"
+
+# Keys every `fourchamber/unit` calibration carries (the FEM one too).
+REQUIRED = ("influence_k", "bend_angle_single_100kpa_rad", "bend_angle_dual_100kpa_rad")
+CURVE_COLUMNS = ("pressure_pa", "unit_angle_rad", "blocked_moment_nm")
+
+_STRIPS = 24  # strips per wall across the bending direction (quadrature of the section integral)
+
+
+@dataclasses.dataclass(frozen=True)
+class PneuNetSection:
+    """Cross-section, pitch and material of one unit of the four-chamber actuator (SI).
+
+    The section is a square of side `outer_width_m`, split by a cruciform constraint layer of
+    thickness `constraint_thickness_m` into four square chambers, each closed on its two outer
+    sides by walls of thickness `wall_thickness_m`. Along the axis a unit of pitch
+    `unit_length_m` is a chamber of length `chamber_length_m` between two end walls of
+    `end_wall_thickness_m`, then a gap (the PneuNet inter-chamber gap) of `gap_m`.
+    """
+
+    unit_length_m: float = 6.5e-3  # l, seed 001 §3.1 (after Eq. 5)
+    n_units: int = 7  # n effective units, seed 001 §3 assumption (4)
+    c10_pa: float = 0.16e6  # Yeoh C10, seed 001 §2.2
+    c20_pa: float = 0.02e6  # Yeoh C20, seed 001 §2.2
+    influence_k: float = 0.6  # seed 001 §4.2 (dual-chamber least squares), reused for single
+    # ASSUMPTION (Table 2 lost): a 16 mm square section, typical of PneuNet fingers; a 1 mm
+    # cruciform (seed 001 §4.1 casts the constraint layer in 1 mm cavities).
+    outer_width_m: float = 16.0e-3  # ASSUMPTION
+    constraint_thickness_m: float = 1.0e-3  # seed 001 §4.1 (1 mm boss / cavity)
+    # ASSUMPTION: outer wall thickness. With this section the balance at k = 0.6 gives 63.3 deg
+    # (two chambers) and 52.1 deg (one chamber) at 100 kPa, within 5% of the seed's FEM points
+    # 66 / 50 deg (§2.2). The model's single/dual ratio is 0.82-0.85 for any square section
+    # (the FEM's is 0.76), so no wall thickness meets both exactly; see README "Geometry".
+    wall_thickness_m: float = 1.5e-3  # ASSUMPTION
+    end_wall_thickness_m: float = 1.0e-3  # ASSUMPTION (front/back walls of a unit)
+    gap_m: float = 1.5e-3  # ASSUMPTION: inter-chamber gap along the axis (PneuNet gap)
+    max_pressure_pa: float = 100.0e3  # seed 001 §2.2/§4.2: tests and FEM up to 100 kPa
+
+    @property
+    def chamber_width_m(self) -> float:
+        """Inner side of one (square) chamber."""
+        return 0.5 * (self.outer_width_m - self.constraint_thickness_m) - self.wall_thickness_m
+
+    @property
+    def chamber_length_m(self) -> float:
+        """Inner length of a chamber along the axis."""
+        return self.unit_length_m - self.gap_m - 2.0 * self.end_wall_thickness_m
+
+    def check(self) -> None:
+        if self.chamber_width_m <= 0.0 or self.chamber_length_m <= 0.0:
+            raise files.CalibrationError(
+                f"section leaves no chamber: width {self.chamber_width_m!r} m, length "
+                f"{self.chamber_length_m!r} m"
+            )
+
+
+DEFAULT_SECTION = PneuNetSection()
+
+# Chamber i (1..4) sits in the section quadrant at angle 225 + 90 (i - 1) deg, so inflating it
+# bends the tip the opposite way, phi_i = 45 + 90 (i - 1) deg (seed 001 §2.2: chamber 1 alone
+# bends at 45 deg, chambers 1 and 2 at 90 deg).
+_QUADRANT_SIGNS = ((-1, -1), (1, -1), (1, 1), (-1, 1))
+
+
+def yeoh_nominal_stress_pa(stretch: np.ndarray, c10_pa: float, c20_pa: float) -> np.ndarray:
+    """Nominal (first Piola) stress of plane-strain incompressible Yeoh rubber (seed Eqs. 1-2)."""
+    lam = np.asarray(stretch, dtype=float)
+    i1_minus_3 = lam**2 + lam**-2 - 2.0
+    return 2.0 * (lam - lam**-3) * (c10_pa + 2.0 * c20_pa * i1_minus_3)
+
+
+def _rectangles(section: PneuNetSection, chamber: int) -> tuple[list, list]:
+    """(chamber face, resisting walls) of chamber 1..4 as (x0, x1, y0, y1) rectangles, m."""
+    sx, sy = _QUADRANT_SIGNS[chamber - 1]
+    h = 0.5 * section.constraint_thickness_m
+    half = 0.5 * section.outer_width_m
+    inner = half - section.wall_thickness_m
+
+    def box(a0, a1, b0, b1):
+        xs = sorted((sx * a0, sx * a1))
+        ys = sorted((sy * b0, sy * b1))
+        return (xs[0], xs[1], ys[0], ys[1])
+
+    face = [box(h, inner, h, inner)]
+    walls = [
+        box(0.0, half, inner, half),  # outer wall parallel to x (with the corner)
+        box(inner, half, 0.0, inner),  # outer wall parallel to y
+        box(0.0, h, h, inner),  # half of the cruciform arm along y
+        box(h, inner, 0.0, h),  # half of the cruciform arm along x
+        box(0.0, h, 0.0, h),  # quarter of the cruciform centre
+    ]
+    return face, walls
+
+
+def _first_moment(rects: list, direction: np.ndarray, weight=None) -> float:
+    """integral over rects of w(d) d dA, d = distance along `direction` (tension side only)."""
+    total = 0.0
+    for x0, x1, y0, y1 in rects:
+        # Midpoint rule on a grid of strips; fine enough for walls 1-2 mm thick.
+        xs = x0 + (np.arange(_STRIPS) + 0.5) * (x1 - x0) / _STRIPS
+        ys = y0 + (np.arange(_STRIPS) + 0.5) * (y1 - y0) / _STRIPS
+        gx, gy = np.meshgrid(xs, ys)
+        d = direction[0] * gx + direction[1] * gy
+        d = np.where(d > 0.0, d, 0.0)
+        w = 1.0 if weight is None else weight(d)
+        total += float(np.sum(w * d)) * (x1 - x0) * (y1 - y0) / _STRIPS**2
+    return total
+
+
+def _active(mode: str) -> tuple[tuple[int, ...], np.ndarray]:
+    """Active chambers and the unit vector toward them (tension side) for 'single' / 'dual'."""
+    if mode == "single":
+        chambers = (1,)
+    elif mode == "dual":
+        chambers = (1, 2)
+    else:
+        raise ValueError(f"mode must be 'single' or 'dual', got {mode!r}")
+    centre = np.sum([_QUADRANT_SIGNS[c - 1] for c in chambers], axis=0).astype(float)
+    return chambers, centre / np.linalg.norm(centre)
+
+
+def driving_moment_per_pa(section: PneuNetSection, mode: str) -> float:
+    """S in M_p = p S: first moment of the pressurised chamber faces about the neutral axis, m^3."""
+    chambers, u = _active(mode)
+    return sum(_first_moment(_rectangles(section, c)[0], u) for c in chambers)
+
+
+def resisting_moment_nm(section: PneuNetSection, mode: str, unit_angle_rad: float) -> float:
+    """Yeoh wall moment of one unit bent by `unit_angle_rad` (before the influence coefficient).
+
+    Only the walls of the inflated chamber(s) resist: seed 001 §3 assumption (1) neglects the
+    reaction of the non-inflated chambers, which the inter-chamber gaps decouple (§2.2: their
+    stress is an order of magnitude below the active chambers').
+    """
+    chambers, u = _active(mode)
+
+    def stress(d):
+        lam = 1.0 + d * unit_angle_rad / section.unit_length_m
+        return yeoh_nominal_stress_pa(lam, section.c10_pa, section.c20_pa)
+
+    return sum(_first_moment(_rectangles(section, c)[1], u, stress) for c in chambers)
+
+
+def unit_angle_rad(section: PneuNetSection, mode: str, pressure_pa: float) -> float:
+    """theta_u solving p S = k M_res(theta_u) (seed Eqs. 11 and 18)."""
+    if pressure_pa <= 0.0:
+        return 0.0
+    target = pressure_pa * driving_moment_per_pa(section, mode)
+
+    def residual(theta):
+        return section.influence_k * resisting_moment_nm(section, mode, theta) - target
+
+    return float(optimize.brentq(residual, 0.0, 2.0, xtol=1e-12))
+
+
+def curve(section: PneuNetSection, mode: str, n_points: int = 21) -> dict[str, list[float]]:
+    """Pressure-angle-moment table from 0 to max pressure: columns `CURVE_COLUMNS`."""
+    pressures = np.linspace(0.0, section.max_pressure_pa, n_points)
+    s = driving_moment_per_pa(section, mode)
+    return {
+        "pressure_pa": pressures.tolist(),
+        "unit_angle_rad": [unit_angle_rad(section, mode, p) for p in pressures],
+        "blocked_moment_nm": (pressures * s).tolist(),
+    }
+
+
+def values(section: PneuNetSection = DEFAULT_SECTION) -> dict[str, float]:
+    """Scalar calibration values: k and the actuator angles theta_t = n theta_u at 100 kPa."""
+    p = 100.0e3  # the seed's reference pressure, §2.2
+    return {
+        "influence_k": section.influence_k,
+        "n_units": float(section.n_units),
+        "bend_angle_single_100kpa_rad": section.n_units * unit_angle_rad(section, "single", p),
+        "bend_angle_dual_100kpa_rad": section.n_units * unit_angle_rad(section, "dual", p),
+        "driving_moment_single_m3": driving_moment_per_pa(section, "single"),
+        "driving_moment_dual_m3": driving_moment_per_pa(section, "dual"),
+        "max_pressure_pa": section.max_pressure_pa,
+    }
+
+
+def write(section: PneuNetSection = DEFAULT_SECTION, path=None) -> files.Calibration:
+    """Write `models/fourchamber/calibration/unit.json` from the moment balance."""
+    section.check()
+    return files.write(
+        "fourchamber",
+        "unit",
+        source="analytic",
+        generator=GENERATOR,
+        solver_version=SOLVER_VERSION,
+        inputs=dataclasses.asdict(section),
+        values=values(section),
+        curves={"single_chamber": curve(section, "single"), "dual_chamber": curve(section, "dual")},
+        notes=__doc__.strip(),
+        path=path,
+    )
+
+
+if __name__ == "__main__":
+    print(write().path)

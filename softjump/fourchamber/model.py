@@ -1,0 +1,278 @@
+"""MjSpec builder of the four-chamber finger: a chain of n units with two bending hinges each.
+
+Mechanics (seed 001 §3 assumption 4: every unit bends by the same central angle):
+- A unit is a rigid segment with two orthogonal hinges at its centre (`bend_x_i`, `bend_y_i`),
+  a piecewise-constant-curvature discretisation of the bent actuator; a linear hinge spring of
+  stiffness K per unit. The chamber pressures enter as one bending moment per unit, applied to
+  every unit through two fixed tendons (`bend_x`, `bend_y`, coefficient 1 on each unit's hinge)
+  driven by motors whose control is that moment in N m.
+- `chamber_controls(pressures_pa, mechanics)` maps (p1..p4) to the two motor controls through
+  the seed's superposition (`analytic.bend_from_pressures`, on the calibrated unit curves):
+  tau = K theta_u along the bending axis, so a free, weightless finger settles exactly at the
+  model's (phi, theta_t) (up to the two-hinge composition, second order in theta_u).
+- K is the dual-chamber secant at maximum pressure, K = p_max S_dual / theta_u,dual(p_max): the
+  held-straight (blocked) moment at p_max is then the balance's p_max S_dual (seed §3.1).
+
+The finger grows along its base frame's +z; phi is measured in that frame's x-y plane from +x
+(chamber 1 alone bends toward +x+y, chambers 1 and 2 toward +y).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import mujoco
+import numpy as np
+
+from softjump import calibration as calibration_files
+from softjump.calibration import pneunet_analytic
+from softjump.fourchamber import analytic
+from softjump.fourchamber.params import DEFAULT, ActuatorParams
+
+ROBOT = "fourchamber"
+ROBOT_FILE = "finger.xml"
+# ASSUMPTION (numerical): hinge armature that puts one unit's mode at this frequency, far above the
+# pneumatic bandwidth (1/195 ms) but slow enough for a 1 ms step; the real unit mode is ~500 Hz.
+_UNIT_MODE_HZ = 60.0
+# ASSUMPTION: silicone-on-object friction (sliding, torsional, rolling), typical of cured
+# silicone on glass/plastic; models/fourchamber/README.md.
+FINGER_FRICTION = (1.0, 0.005, 0.0001)
+# ASSUMPTION: compliant fingertip (seed 001 §5.1): contact time constant and impedance giving a
+# few mm of indentation under grasp loads; the unit bodies use MuJoCo's default (stiff) contact.
+TIP_SOLREF = (0.01, 1.0)
+TIP_SOLIMP = (0.7, 0.95, 0.004, 0.5, 2.0)
+TIMESTEP_S = 0.001
+# Collision bits: a finger's geoms never touch each other (the real body is one continuous part),
+# but touch the floor and props (contype 1, conaffinity 1 by default).
+FINGER_CONTYPE = 2
+FINGER_CONAFFINITY = 1
+
+
+@dataclasses.dataclass(frozen=True)
+class FingerMechanics:
+    """What the MuJoCo finger needs from the calibration: curves and the unit hinge stiffness."""
+
+    curves: analytic.UnitCurves
+    stiffness_nm_per_rad: float
+    max_moment_nm: float
+    source: str
+
+    @classmethod
+    def load(cls, params: ActuatorParams = DEFAULT, calibration=None) -> FingerMechanics:
+        """From a `fourchamber/unit` calibration (default: the committed file)."""
+        cal = calibration or calibration_files.load(
+            ROBOT, "unit", required=pneunet_analytic.REQUIRED
+        )
+        curves = analytic.UnitCurves.from_calibration(cal, params.n_units)
+        dual = cal.curves["dual_chamber"]
+        blocked = float(np.interp(params.max_pressure_pa, dual["pressure_pa"], dual["blocked_moment_nm"]))
+        theta_u = float(np.interp(params.max_pressure_pa, dual["pressure_pa"], dual["unit_angle_rad"]))
+        stiffness = blocked / theta_u
+        return cls(
+            curves=curves,
+            stiffness_nm_per_rad=stiffness,
+            max_moment_nm=stiffness * curves.max_angle_rad("dual") / params.n_units,
+            source=cal.source,
+        )
+
+
+@dataclasses.dataclass(frozen=True)
+class FingerHandles:
+    """Names of one finger's MuJoCo elements (all prefixed)."""
+
+    prefix: str
+    base_body: str
+    unit_bodies: tuple[str, ...]
+    tip_body: str
+    joints_x: tuple[str, ...]
+    joints_y: tuple[str, ...]
+    tendons: tuple[str, str]
+    actuators: tuple[str, str]
+    tip_site: str
+    tip_geom: str
+
+    @property
+    def joints(self) -> tuple[str, ...]:
+        return tuple(j for pair in zip(self.joints_x, self.joints_y, strict=True) for j in pair)
+
+
+def chamber_controls(
+    pressures_pa, mechanics: FingerMechanics, params: ActuatorParams = DEFAULT
+) -> np.ndarray:
+    """Motor controls (tau_x, tau_y) in N m per unit for chamber pressures (p1..p4) in Pa.
+
+    A bend by theta_u toward phi is a rotation about (-sin phi, cos phi, 0): the x hinge takes
+    -K theta_u sin phi, the y hinge K theta_u cos phi.
+    """
+    bend = analytic.bend_from_pressures(pressures_pa, params, mechanics.curves)
+    moment = mechanics.stiffness_nm_per_rad * bend.angle_rad / params.n_units
+    return np.array([-moment * math.sin(bend.direction_rad), moment * math.cos(bend.direction_rad)])
+
+
+def _r(x: float) -> float:
+    """4 significant digits (house MJCF style)."""
+    return float(f"{x:.4g}")
+
+
+def _rv(v) -> list[float]:
+    return [_r(x) for x in v]
+
+
+def add_finger(
+    parent_body: mujoco.MjsBody,
+    params: ActuatorParams = DEFAULT,
+    prefix: str = "finger_",
+    calibration=None,
+    pos=(0.0, 0.0, 0.0),
+    quat=(1.0, 0.0, 0.0, 0.0),
+    mechanics: FingerMechanics | None = None,
+) -> FingerHandles:
+    """Add one finger under `parent_body` (its base at `pos`/`quat`, growing along +z)."""
+    mech = mechanics or FingerMechanics.load(params, calibration)
+    half_w = 0.5 * params.outer_width_m
+    l_u = params.unit_length_m
+    solid = l_u - params.gap_m
+    unit_mass = params.unit_mass_kg()
+    stiffness = mech.stiffness_nm_per_rad
+    armature = stiffness / (2.0 * math.pi * _UNIT_MODE_HZ) ** 2
+    tip_mass = params.density_kg_m3 * params.outer_width_m**2 * params.tip_length_m * 0.6
+
+    base = parent_body.add_body(name=f"{prefix}base", pos=_rv(pos), quat=_rv(quat))
+    base.add_geom(
+        name=f"{prefix}connector",
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=_rv([half_w, half_w, 0.5 * params.connector_length_m]),
+        pos=[0, 0, _r(0.5 * params.connector_length_m)],
+        material=f"{ROBOT}_silicone_dark",
+        contype=FINGER_CONTYPE,
+        conaffinity=FINGER_CONAFFINITY,
+        mass=_r(params.density_kg_m3 * params.outer_width_m**2 * params.connector_length_m),
+    )
+    names_x, names_y, bodies = [], [], []
+    body = base
+    for i in range(params.n_units):
+        z = params.connector_length_m + 0.5 * l_u if i == 0 else l_u
+        body = body.add_body(name=f"{prefix}unit_{i}", pos=[0, 0, _r(z)])
+        bodies.append(body.name)
+        # Distal inertia about this hinge (point masses at unit centres, plus the tip).
+        arms = [(j - i) * l_u for j in range(i, params.n_units)]
+        distal = sum(unit_mass * a * a for a in arms)
+        distal += tip_mass * ((params.n_units - i - 0.5) * l_u + 0.5 * params.tip_length_m) ** 2
+        damping = 2.0 * params.damping_ratio * math.sqrt(stiffness * (distal + armature))
+        for axis, names in (((1, 0, 0), names_x), ((0, 1, 0), names_y)):
+            joint = body.add_joint(
+                name=f"{prefix}bend_{'xy'[axis.index(1)]}_{i}",
+                type=mujoco.mjtJoint.mjJNT_HINGE,
+                axis=list(axis),
+                range=[-0.5, 0.5],
+            )
+            joint.stiffness = [_r(stiffness), 0.0, 0.0]
+            joint.damping = [_r(damping), 0.0, 0.0]
+            joint.armature = _r(armature)
+            names.append(joint.name)
+        body.add_geom(
+            name=f"{prefix}unit_geom_{i}",
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            size=_rv([half_w, half_w, 0.5 * solid]),
+            material=f"{ROBOT}_silicone",
+            mass=_r(unit_mass),
+            friction=list(FINGER_FRICTION),
+            contype=FINGER_CONTYPE,
+            conaffinity=FINGER_CONAFFINITY,
+        )
+    tip = body.add_body(name=f"{prefix}tip", pos=[0, 0, _r(0.5 * l_u)])
+    tip.add_site(name=f"{prefix}tip_site", pos=[0, 0, 0], size=[_r(0.2 * half_w), 0, 0])
+    tip_geom = tip.add_geom(
+        name=f"{prefix}tip_pad",
+        type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+        size=[_r(0.9 * half_w), _r(0.5 * params.tip_length_m), 0],
+        pos=[0, 0, _r(0.5 * params.tip_length_m)],
+        material=f"{ROBOT}_tip",
+        mass=_r(tip_mass),
+        friction=list(FINGER_FRICTION),
+        contype=FINGER_CONTYPE,
+        conaffinity=FINGER_CONAFFINITY,
+        solref=list(TIP_SOLREF),
+        solimp=list(TIP_SOLIMP),
+        condim=4,
+    )
+    return FingerHandles(
+        prefix=prefix,
+        base_body=base.name,
+        unit_bodies=tuple(bodies),
+        tip_body=tip.name,
+        joints_x=tuple(names_x),
+        joints_y=tuple(names_y),
+        tendons=(f"{prefix}bend_x", f"{prefix}bend_y"),
+        actuators=(f"{prefix}bend_x", f"{prefix}bend_y"),
+        tip_site=f"{prefix}tip_site",
+        tip_geom=tip_geom.name,
+    )
+
+
+def add_finger_actuation(
+    spec: mujoco.MjSpec, handles: FingerHandles, mechanics: FingerMechanics
+) -> None:
+    """The two fixed tendons and motors of a finger (spec-level elements, added after bodies)."""
+    limit = _r(1.05 * mechanics.max_moment_nm)
+    for tendon_name, joints in zip(handles.tendons, (handles.joints_x, handles.joints_y), strict=True):
+        tendon = spec.add_tendon(name=tendon_name)
+        for joint in joints:
+            tendon.wrap_joint(joint, 1.0)
+        actuator = spec.add_actuator(name=tendon_name, target=tendon_name)
+        actuator.trntype = mujoco.mjtTrn.mjTRN_TENDON
+        actuator.set_to_motor()
+        actuator.ctrlrange = [-limit, limit]
+        actuator.ctrllimited = 1
+
+
+def new_spec(model_name: str) -> mujoco.MjSpec:
+    """An empty spec with the house compiler and options (radians, SI, implicitfast)."""
+    spec = mujoco.MjSpec()
+    spec.modelname = model_name
+    spec.compiler.degree = False
+    spec.compiler.autolimits = True
+    spec.option.timestep = TIMESTEP_S
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    for name, rgba in (
+        ("silicone", (0.85, 0.85, 0.8, 1)),
+        ("silicone_dark", (0.55, 0.6, 0.65, 1)),
+        ("tip", (0.9, 0.45, 0.2, 1)),
+    ):
+        spec.add_material(name=f"{ROBOT}_{name}", rgba=list(rgba))
+    return spec
+
+
+def finger_spec(params: ActuatorParams = DEFAULT, calibration=None) -> tuple:
+    """One finger hanging from a fixed mount (base frame x = world x, finger along world -z)."""
+    mech = FingerMechanics.load(params, calibration)
+    spec = new_spec("fourchamber finger")
+    mount = spec.worldbody.add_body(name="mount", pos=[0, 0, _r(params.total_length_m + 0.03)])
+    mount.add_geom(
+        name="mount_plate",
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=[0.015, 0.015, 0.003],
+        pos=[0, 0, 0.003],
+        material=f"{ROBOT}_silicone_dark",
+        contype=0,
+        conaffinity=0,
+    )
+    handles = add_finger(mount, params, "finger_", quat=(0.0, 1.0, 0.0, 0.0), mechanics=mech)
+    add_finger_actuation(spec, handles, mech)
+    spec.worldbody.add_camera(name="front", pos=[0, -0.25, 0.04], xyaxes=[1, 0, 0, 0, 0, 1])
+    cam = spec.worldbody.add_camera(name="track", pos=[0.15, -0.15, 0.08])
+    cam.mode = mujoco.mjtCamLight.mjCAMLIGHT_TARGETBODYCOM
+    cam.targetbody = handles.tip_body
+    spec.add_key(name="home", qpos=[0.0] * (2 * params.n_units))
+    return spec, handles, mech
+
+
+def bend_of(model: mujoco.MjModel, data: mujoco.MjData, handles: FingerHandles) -> analytic.Bend:
+    """The finger's (phi, theta_t) in simulation: the tip frame's axis in the base frame."""
+    base = data.xmat[model.body(handles.base_body).id].reshape(3, 3)
+    tip = data.site_xmat[model.site(handles.tip_site).id].reshape(3, 3)
+    axis = base.T @ tip[:, 2]
+    angle = math.acos(max(-1.0, min(1.0, axis[2])))
+    direction = math.atan2(axis[1], axis[0]) if angle > 1e-9 else 0.0
+    return analytic.Bend(direction_rad=direction, angle_rad=angle)

@@ -1,0 +1,103 @@
+"""The seed's energy model of the snap (seed 000 §2.2 and §3.2, Eqs. 1-5).
+
+U_t = U_s + U_a, U_a = c p_i V_1 (Eq. 4): c = 0.12 under a preset pressure p_i, 0.07 under
+quasi-static inflation where p_i = p_c. The kinematic model stores U_t in a torsional spring that
+holds all of it at theta_1 and none at theta_2: k_s = 2 U_t / (theta_1 - theta_2)^2 (Eq. 5).
+The shell's p_c, V_1, U_s, theta_1, theta_2 come from the calibration file, seed or FEM alike.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Literal
+
+from softjump import calibration, validation
+from softjump.jumper.params import JumperParams
+
+Mode = Literal["quasi_static", "preset"]
+MODES: tuple[str, ...] = ("quasi_static", "preset")
+REQUIRED_KEYS = (
+    "snap_pressure_pa",
+    "snap_volume_change_m3",
+    "post_snap_volume_change_m3",
+    "snap_energy_j",
+    "theta_1_rad",
+    "theta_2_rad",
+)
+
+
+@dataclasses.dataclass(frozen=True)
+class EnergyBudget:
+    """Energies of one snap (J) and the pressure that set them (Pa)."""
+
+    mode: str
+    pressure_pa: float
+    snap_energy_j: float  # U_s, released elastic energy
+    ejection_energy_j: float  # U_a, air ejection
+    total_energy_j: float  # U_t
+
+
+@dataclasses.dataclass(frozen=True)
+class SnapModel:
+    snap_pressure_pa: float  # p_c
+    snap_volume_change_m3: float  # V_1
+    post_snap_volume_change_m3: float
+    snap_energy_j: float  # U_s
+    theta_1_rad: float
+    theta_2_rad: float
+    source: str = "seed"
+
+    @classmethod
+    def load(cls, path=None) -> "SnapModel":
+        """From `models/jumper/calibration/shell.json` (or `path`)."""
+        cal = calibration.load("jumper", "shell", required=REQUIRED_KEYS, path=path)
+        values = {key: cal.value(key) for key in REQUIRED_KEYS}
+        if not values["theta_2_rad"] > values["theta_1_rad"]:
+            raise calibration.CalibrationError(
+                f"{cal.path}: theta_2_rad ({values['theta_2_rad']}) must exceed theta_1_rad "
+                f"({values['theta_1_rad']})"
+            )
+        for key in ("snap_pressure_pa", "snap_volume_change_m3", "snap_energy_j"):
+            if values[key] <= 0.0:
+                raise calibration.CalibrationError(f"{cal.path}: {key} must be > 0, got {values[key]}")
+        return cls(**values, source=cal.source)
+
+    def energy(self, mode: str, pressure_pa: float | None, p: JumperParams) -> EnergyBudget:
+        """The energy budget of a snap under `mode` (Eq. 4); preset needs p_c <= p_i <= p_max."""
+        if mode not in MODES:
+            raise validation.InputError(f"unknown inflation mode {mode!r}; known: {list(MODES)}")
+        if mode == "quasi_static":
+            p_i, c = self.snap_pressure_pa, p.ejection_coefficient_quasi_static
+        else:
+            if pressure_pa is None:
+                raise validation.InputError("a preset inflation needs a pressure")
+            p_i = validation.pressure_pa(pressure_pa, p.max_pressure_pa, "preset pressure")
+            if p_i < self.snap_pressure_pa:
+                raise BelowSnapPressure(p_i, self.snap_pressure_pa)
+            c = p.ejection_coefficient_preset
+        u_a = c * p_i * self.snap_volume_change_m3
+        return EnergyBudget(mode, p_i, self.snap_energy_j, u_a, self.snap_energy_j + u_a)
+
+    def quasi_static_energy_j(self, p: JumperParams) -> float:
+        return self.energy("quasi_static", None, p).total_energy_j
+
+    def spring_stiffness_nm_per_rad(self, total_energy_j: float) -> float:
+        """k_s = 2 U_t / (theta_1 - theta_2)^2 (Eq. 5)."""
+        return 2.0 * total_energy_j / (self.theta_1_rad - self.theta_2_rad) ** 2
+
+    def syringe_time_to_snap_s(self, p: JumperParams) -> float:
+        """Time the 0.1 mL/s syringe takes to reach p_c, with air compression (Eq. 3)."""
+        compressed_m3 = self.snap_pressure_pa / p.atmospheric_pressure_pa * p.system_volume_m3
+        return (self.snap_volume_change_m3 + compressed_m3) / p.syringe_rate_m3_per_s
+
+
+class BelowSnapPressure(validation.InputError):
+    """A preset pressure under p_c: the shell never snaps."""
+
+    def __init__(self, pressure_pa: float, snap_pressure_pa: float):
+        self.pressure_pa = pressure_pa
+        self.snap_pressure_pa = snap_pressure_pa
+        super().__init__(
+            f"preset pressure {pressure_pa:g} Pa is below the snapping pressure p_c = "
+            f"{snap_pressure_pa:g} Pa: the shell never snaps and the robot does not jump"
+        )

@@ -1,0 +1,209 @@
+"""Choose the inflation that lands the jumper on a pillar top or gets it out of the bottle.
+
+Seed 000 §3.3: search the kinematic model for a jump whose centroid C passes through
+(l_p + r_o, h_p + r_o), then inflate at that pressure. Quasi-static inflation is the cheaper
+option (a syringe, no regulator), so it is tried first; otherwise the lowest preset pressure
+whose trajectory passes the target. Every answer is verified by simulating the jump in the
+scene with the obstacle, to rest.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from softjump import validation
+from softjump.jumper.analytic import SnapModel
+from softjump.jumper.bottle import Bottle
+from softjump.jumper.model import Pillar
+from softjump.jumper.params import JumperParams
+from softjump.jumper.simulate import JumpResult, simulate_jump
+
+_GRID_STEP_PA = 5.0e3  # coarse pressure scan (Pa)
+_BISECTION_STEPS = 7  # brings the bracket to ~40 Pa
+_VERIFY_STEP_PA = 1.0e3  # nudge upward when the verified landing fails (Pa)
+_VERIFY_TRIES = 6
+_MIN_DISTANCE_M, _MAX_DISTANCE_M = 0.0, 0.5
+_MIN_HEIGHT_M, _MAX_HEIGHT_M = 0.005, 0.5
+_NECK_MARGIN_M = 0.002  # clearance kept between the robot and the neck (m)
+
+
+@dataclasses.dataclass(frozen=True)
+class Design:
+    """A designed inflation and its verification."""
+
+    target: str
+    mode: str
+    pressure_pa: float
+    verified: bool
+    jump: JumpResult
+    start_x_m: float = 0.0
+
+    def summary(self) -> dict:
+        rest = self.jump.rest_point_m
+        return {
+            "target": self.target,
+            "mode": self.mode,
+            "pressure_pa": self.pressure_pa,
+            "start_x_m": self.start_x_m,
+            "verified": self.verified,
+            "landing_x_m": float(self.jump.landing_point_m[0]),
+            "landing_z_m": float(self.jump.landing_point_m[2]),
+            "rest_x_m": None if rest is None else float(rest[0]),
+            "rest_z_m": None if rest is None else float(rest[2]),
+            "launch_angle_rad": self.jump.launch_angle_rad,
+            "apex_height_m": self.jump.apex_height_m,
+        }
+
+
+def _height_at(result: JumpResult, x_m: float, ascending: bool | None = None) -> float:
+    """Height of C when its flight passes x_m (-inf if it never gets there)."""
+    _, c = result.flight()
+    x, z = c[:, 0], c[:, 2]
+    if not result.jumped or x.max() < x_m:
+        return -np.inf
+    apex = int(np.argmax(z))
+    xs, zs = (x[: apex + 1], z[: apex + 1]) if ascending else (x, z)
+    if ascending is False:
+        xs, zs = x[apex:], z[apex:]
+    if xs.size < 2 or xs.max() < x_m or xs.min() > x_m:
+        return -np.inf
+    order = np.argsort(xs)
+    return float(np.interp(x_m, xs[order], zs[order]))
+
+
+def on_pillar_top(result: JumpResult, pillar: Pillar, p: JumperParams) -> bool:
+    """At rest with C above the top face, within its extent."""
+    rest = result.rest_point_m
+    if rest is None:
+        return False
+    above = rest[2] > pillar.height_m + 0.25 * p.tube_height_m
+    within = pillar.distance_m <= rest[0] <= pillar.distance_m + pillar.width_m
+    return bool(above and within)
+
+
+def design_pillar(
+    distance_m: float,
+    height_m: float,
+    *,
+    params: JumperParams = JumperParams(),
+    snap: SnapModel | None = None,
+) -> Design:
+    """The cheapest inflation that lands the jumper on the pillar (l_p, h_p); InputError if none."""
+    validation.in_range("pillar distance", distance_m, _MIN_DISTANCE_M, _MAX_DISTANCE_M, "m")
+    validation.in_range("pillar height", height_m, _MIN_HEIGHT_M, _MAX_HEIGHT_M, "m")
+    snap = snap or SnapModel.load()
+    pillar = Pillar(distance_m, height_m)
+    x_t, z_t = pillar.target_point_m
+
+    def verify(mode: str, pressure_pa: float | None) -> JumpResult:
+        return simulate_jump(pressure_pa, mode=mode, params=params, snap=snap, pillar=pillar, until="rest")
+
+    quasi = verify("quasi_static", None)
+    if on_pillar_top(quasi, pillar, params):
+        return Design("pillar", "quasi_static", snap.snap_pressure_pa, True, quasi)
+
+    def miss(pressure_pa: float) -> float:
+        flat = simulate_jump(pressure_pa, params=params, snap=snap)
+        return _height_at(flat, x_t) - z_t
+
+    grid = np.arange(snap.snap_pressure_pa, params.max_pressure_pa + 1.0, _GRID_STEP_PA)
+    grid[-1] = min(grid[-1], params.max_pressure_pa)
+    low = high = None
+    previous = None
+    for pressure in grid:
+        if miss(pressure) >= 0.0:
+            low, high = previous, pressure
+            break
+        previous = pressure
+    if high is None:
+        raise validation.InputError(
+            f"pillar at distance {distance_m:g} m, height {height_m:g} m is out of reach: no "
+            f"pressure up to {params.max_pressure_pa:g} Pa lifts C through ({x_t:.4g}, {z_t:.4g}) m"
+        )
+    if low is not None:
+        for _ in range(_BISECTION_STEPS):
+            mid = 0.5 * (low + high)
+            low, high = (mid, high) if miss(mid) < 0.0 else (low, mid)
+    for k in range(_VERIFY_TRIES):
+        pressure = min(high + k * _VERIFY_STEP_PA, params.max_pressure_pa)
+        result = verify("preset", pressure)
+        if on_pillar_top(result, pillar, params):
+            return Design("pillar", "preset", pressure, True, result)
+    raise validation.InputError(
+        f"pillar at distance {distance_m:g} m, height {height_m:g} m: the jump through the target "
+        f"at {high:.0f} Pa does not come to rest on the {pillar.width_m:g} m top in simulation "
+        f"(it rests at {result.rest_point_m}); no pressure in the supported range lands there"
+    )
+
+
+def escape_start_x(result: JumpResult, bottle: Bottle, p: JumperParams) -> float | None:
+    """Start offset from the bottle axis that threads the neck, or None if this jump cannot."""
+    if not result.jumped:
+        return None
+    clearance = p.tube_outer_radius_m + _NECK_MARGIN_M
+    if result.apex_height_m < bottle.depth_m + clearance:
+        return None
+    _, c = result.flight()
+    apex = int(np.argmax(c[:, 2]))
+    rise = c[: apex + 1]
+    x_rel = rise[:, 0] - result.start_point_m[0]
+    band = (rise[:, 2] >= bottle.neck_bottom_m) & (rise[:, 2] <= bottle.depth_m + clearance)
+    if not band.any():
+        return None
+    x_lo, x_hi = x_rel[band].min(), x_rel[band].max()
+    half_gap = bottle.neck_radius_m - clearance
+    if x_hi - x_lo > 2.0 * half_gap:
+        return None  # drifts sideways too much to pass the neck
+    start = -0.5 * (x_lo + x_hi)
+    if abs(start) > bottle.body_radius_m - clearance:
+        return None  # would have to start outside the bottle's floor
+    # The shoulder leans in: check the rise through it stays inside the cone.
+    for r_z in zip(x_rel + start, rise[:, 2]):
+        x, z = r_z
+        if bottle.shoulder_bottom_m <= z <= bottle.neck_bottom_m:
+            frac = (z - bottle.shoulder_bottom_m) / bottle.shoulder_height_m
+            radius = bottle.body_radius_m + frac * (bottle.neck_radius_m - bottle.body_radius_m)
+            if abs(x) > radius - clearance:
+                return None
+    return float(start)
+
+
+def escaped(result: JumpResult, bottle: Bottle, p: JumperParams) -> bool:
+    """At rest outside the bottle wall."""
+    rest = result.rest_point_m
+    if rest is None:
+        return False
+    outside = bottle.body_radius_m + bottle.wall_thickness_m + p.tube_outer_radius_m
+    return bool(np.hypot(rest[0], rest[1]) > outside and rest[2] < 0.05)
+
+
+def design_bottle(
+    bottle: Bottle = Bottle(),
+    *,
+    params: JumperParams = JumperParams(),
+    snap: SnapModel | None = None,
+) -> Design:
+    """The cheapest inflation (and start spot on the floor) that jumps out through the neck."""
+    snap = snap or SnapModel.load()
+    candidates = [("quasi_static", None)] + [
+        ("preset", float(p))
+        for p in np.arange(snap.snap_pressure_pa, params.max_pressure_pa + 1.0, _GRID_STEP_PA)
+    ]
+    for mode, pressure in candidates:
+        flat = simulate_jump(pressure, mode=mode, params=params, snap=snap)
+        start = escape_start_x(flat, bottle, params)
+        if start is None:
+            continue
+        result = simulate_jump(
+            pressure, mode=mode, params=params, snap=snap, bottle=bottle, start_x_m=start,
+            until="rest",
+        )
+        if escaped(result, bottle, params):
+            used = snap.snap_pressure_pa if pressure is None else pressure
+            return Design("bottle", mode, used, True, result, start_x_m=start)
+    raise validation.InputError(
+        f"no inflation up to {params.max_pressure_pa:g} Pa gets the jumper out of the bottle "
+        f"(depth {bottle.depth_m:g} m, opening {bottle.opening_diameter_m:g} m)"
+    )

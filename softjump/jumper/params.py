@@ -1,0 +1,73 @@
+"""Physical parameters of the T-incision directional jumper: one frozen dataclass, one source of truth.
+
+Seed: `../shared/seeds/000_1f52223c87bac0ff.txt` (cited as "seed 000 §x"), parameter reading in
+`../shared/seeds/README.md`. Values marked ASSUMPTION are ours; `models/jumper/README.md`
+lists them all with units. The shell's snapping mechanics (p_c, V_1, U_s, theta_1, theta_2) are
+not here: they come from `models/jumper/calibration/shell.json` (seed values or FEM).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+
+@dataclasses.dataclass(frozen=True)
+class JumperParams:
+    # Geometry, seed 000 §2.2 (reading in seeds README).
+    tube_thickness_m: float = 1.0e-3  # t_o
+    tube_inner_radius_m: float = 10.6e-3  # r_o
+    tube_height_m: float = 9.3e-3  # h_o
+    cap_thickness_m: float = 1.5e-3  # t
+    shell_radius_m: float = 10.0e-3  # r_i
+    shell_polar_angle_rad: float = math.radians(60.0)  # theta
+    shell_thickness_m: float = 1.0e-3  # t_i
+    film_thickness_m: float = 0.5e-3  # t_f
+    incision_l1_m: float = 4.0e-3  # l_1
+    incision_l2_m: float = 4.0e-3  # l_2
+    # Materials, seed 000 §2.1: incompressible neo-Hookean.
+    shell_shear_modulus_pa: float = 2.0e6  # tube and shell (NE 9370)
+    cap_shear_modulus_pa: float = 0.5e6  # cap (NE 9340)
+    density_kg_m3: float = 1.1e3  # ASSUMPTION: silicone rubber, not given by the seed
+    # Energy model, seed 000 §3.2, Eq. 4: U_a = c p_i V_1.
+    ejection_coefficient_preset: float = 0.12
+    ejection_coefficient_quasi_static: float = 0.07
+    # Torsional damping c_s, seed 000 §3.2 prints "0.3 kg/s", not a torsional unit. ASSUMPTION
+    # (our reading): 0.3 in Adams' MMKS units, N mm s/rad, = 3.0e-4 N m s/rad.
+    bar_damping_nms_per_rad: float = 0.3e-3
+    # Inflation, seed 000 §3.1: syringe pump at 0.1 mL/s; Eq. 3 for air compressibility.
+    syringe_rate_m3_per_s: float = 0.1e-6
+    system_volume_m3: float = 10.0e-6  # ASSUMPTION: syringe + tubing + actuator, Eq. 3's V_system
+    atmospheric_pressure_pa: float = 101.325e3  # p_0, standard atmosphere
+    pulse_time_constant_s: float = 5.0e-3  # ASSUMPTION: pulse system (seed Fig. S5) line lag
+    max_pressure_pa: float = 120.0e3  # ASSUMPTION: pulse-system regulator range (seed §3.2 used 30-50)
+    # Contact, ASSUMPTIONS: silicone on a rigid floor/pillar/glass.
+    friction: float = 0.8  # sliding friction coefficient
+    contact_timeconst_s: float = 2.0e-4  # MuJoCo solref time constant (stiff, mm-scale impacts)
+    contact_dampratio: float = 1.0  # MuJoCo solref damping ratio
+    # Numerics.
+    timestep_s: float = 2.0e-5  # halving it changes apex and range < 2% (tests/test_jumper_*.py)
+
+    @property
+    def tube_outer_radius_m(self) -> float:
+        return self.tube_inner_radius_m + self.tube_thickness_m
+
+    @property
+    def bar_length_m(self) -> float:
+        """Active bar length r_i - l_1 (seed 000 §3.2)."""
+        return self.shell_radius_m - self.incision_l1_m
+
+    @property
+    def shell_base_radius_m(self) -> float:
+        """Radius of the shell's rim circle, r_i sin(theta)."""
+        return self.shell_radius_m * math.sin(self.shell_polar_angle_rad)
+
+    @property
+    def shell_rise_m(self) -> float:
+        """Height of the inverted shell's pole above its rim, r_i (1 - cos theta)."""
+        return self.shell_radius_m * (1.0 - math.cos(self.shell_polar_angle_rad))
+
+    @property
+    def centroid_height_m(self) -> float:
+        """Height of the tube centroid C above the tube's bottom rim."""
+        return 0.5 * self.tube_height_m

@@ -1,0 +1,211 @@
+"""One jump in MuJoCo: settle, snap (latch release with U_t), push-off, flight, landing, rest."""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+
+import mujoco
+import numpy as np
+
+from softjump.jumper import bottle as bottle_lib
+from softjump.jumper import model as model_lib
+from softjump.jumper.analytic import EnergyBudget, SnapModel
+from softjump.jumper.params import JumperParams
+
+_SETTLE_S = 0.01  # latched settling on the ground before the snap (s)
+_AIRBORNE_MIN_S = 0.003  # a contact-free interval at least this long counts as flight (s)
+_REST_SPEED_M_PER_S = 0.005  # below this for _REST_HOLD_S the robot is at rest
+_REST_HOLD_S = 0.05
+_SAMPLE_S = 1.0e-4  # resolution of contact and trajectory sampling (s)
+
+
+@dataclasses.dataclass(frozen=True)
+class JumpResult:
+    """Everything one jump produced. Positions are of the tube centroid C unless named `com`."""
+
+    energy: EnergyBudget
+    time_s: np.ndarray  # from the snap
+    centroid_m: np.ndarray  # (N, 3)
+    in_contact: np.ndarray  # (N,) bool
+    jumped: bool
+    start_point_m: np.ndarray
+    takeoff_time_s: float  # snap to take-off
+    landing_time_s: float
+    tilt_before_takeoff_rad: float  # frame axis from vertical at take-off, + leaning toward +x
+    launch_angle_rad: float  # COM velocity at take-off, from the ground
+    takeoff_speed_m_per_s: float
+    kinetic_energy_takeoff_j: float
+    apex_height_m: float  # highest C above the floor (z = 0)
+    landing_point_m: np.ndarray  # C at first touch-down after the flight
+    landing_range_m: float  # horizontal distance of C from start to touch-down
+    rest_point_m: np.ndarray | None  # C when at rest (simulate(..., until="rest"))
+    timestep_s: float
+
+    def flight(self) -> tuple[np.ndarray, np.ndarray]:
+        """(time_s, centroid_m) restricted to the flight, take-off to touch-down."""
+        mask = (self.time_s >= self.takeoff_time_s) & (self.time_s <= self.landing_time_s)
+        return self.time_s[mask], self.centroid_m[mask]
+
+    def summary(self) -> dict:
+        """The scalar results with SI-suffixed keys (for --json and tables)."""
+        return {
+            "mode": self.energy.mode,
+            "pressure_pa": self.energy.pressure_pa,
+            "jumped": self.jumped,
+            "tilt_before_takeoff_rad": self.tilt_before_takeoff_rad,
+            "snap_to_takeoff_s": self.takeoff_time_s,
+            "launch_angle_rad": self.launch_angle_rad,
+            "takeoff_speed_m_per_s": self.takeoff_speed_m_per_s,
+            "apex_height_m": self.apex_height_m,
+            "landing_range_m": self.landing_range_m,
+            "landing_x_m": float(self.landing_point_m[0]),
+            "landing_z_m": float(self.landing_point_m[2]),
+            "energy": {
+                "snap_energy_j": self.energy.snap_energy_j,
+                "ejection_energy_j": self.energy.ejection_energy_j,
+                "total_energy_j": self.energy.total_energy_j,
+                "kinetic_energy_takeoff_j": self.kinetic_energy_takeoff_j,
+            },
+        }
+
+
+@functools.lru_cache(maxsize=16)
+def _compiled(scene_xml: str, params: JumperParams) -> mujoco.MjModel:
+    files = model_lib.assets()
+    files[model_lib.ROBOT_FILE] = model_lib.robot_xml(params).encode()
+    model = mujoco.MjModel.from_xml_string(scene_xml, files)
+    model.opt.enableflags |= mujoco.mjtEnableBit.mjENBL_ENERGY
+    return model
+
+
+def scene_model(
+    params: JumperParams = JumperParams(),
+    pillar: model_lib.Pillar | None = None,
+    bottle: bottle_lib.Bottle | None = None,
+) -> mujoco.MjModel:
+    """A compiled scene: flat floor, or with a pillar, or with the bottle (a fresh copy)."""
+    if pillar is not None and bottle is not None:
+        raise ValueError("a scene has a pillar or a bottle, not both")
+    if pillar is not None:
+        xml = model_lib.pillar_scene_xml(pillar)
+    elif bottle is not None:
+        xml = model_lib.bottle_scene_xml()
+    else:
+        xml = model_lib.scene_xml()
+    return _compiled(xml, params).__copy__()
+
+
+def simulate_jump(
+    pressure_pa: float | None = None,
+    *,
+    mode: str = "preset",
+    params: JumperParams = JumperParams(),
+    snap: SnapModel | None = None,
+    pillar: model_lib.Pillar | None = None,
+    bottle: bottle_lib.Bottle | None = None,
+    start_x_m: float = 0.0,
+    timestep_s: float | None = None,
+    until: str = "landing",
+    max_time_s: float = 1.5,
+) -> JumpResult:
+    """Simulate one jump under a preset pressure (Pa) or quasi-static inflation.
+
+    Raises BelowSnapPressure (an InputError) when a preset pressure is under p_c.
+    """
+    if until not in ("landing", "rest"):
+        raise ValueError(f"until must be 'landing' or 'rest', got {until!r}")
+    snap = snap or SnapModel.load()
+    budget = snap.energy(mode, pressure_pa, params)
+    model = scene_model(params, pillar, bottle)
+    model.opt.timestep = timestep_s or params.timestep_s
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
+    data.qpos[0] = start_x_m
+    model_lib.reset_latch(model, data)
+    dt = model.opt.timestep
+    chunk = max(1, round(_SAMPLE_S / dt))
+    mujoco.mj_step(model, data, nstep=max(1, round(_SETTLE_S / dt)))
+    data.qvel[:] = 0.0
+    mujoco.mj_forward(model, data)
+
+    frame_id = model.body("frame").id
+    site_id = model.site("centroid").id
+    start = data.site_xpos[site_id].copy()
+    model_lib.release_latch(model, data, budget.total_energy_j, snap)
+    t0 = data.time
+
+    times, points, contacts, com_vel, kinetic, tilts = [], [], [], [], [], []
+    takeoff_index = landing_index = None
+    rest_point = None
+    still_since = None
+    while data.time - t0 < max_time_s:
+        mujoco.mj_step(model, data, nstep=chunk)
+        mujoco.mj_subtreeVel(model, data)
+        times.append(data.time - t0)
+        points.append(data.site_xpos[site_id].copy())
+        contacts.append(data.ncon > 0)
+        com_vel.append(data.subtree_linvel[frame_id].copy())
+        kinetic.append(float(data.energy[1]))
+        axis = data.xmat[frame_id].reshape(3, 3)[:, 2]
+        tilts.append(math.atan2(axis[0], axis[2]))
+        i = len(times) - 1
+        if takeoff_index is None:
+            takeoff_index = _takeoff(contacts, times)
+        elif landing_index is None and contacts[-1]:
+            landing_index = i
+            if until == "landing":
+                break
+        if landing_index is not None and until == "rest":
+            speed = float(np.linalg.norm(data.qvel[:3]))
+            if speed < _REST_SPEED_M_PER_S:
+                still_since = data.time if still_since is None else still_since
+                if data.time - still_since >= _REST_HOLD_S:
+                    rest_point = points[-1]
+                    break
+            else:
+                still_since = None
+        if takeoff_index is None and data.time - t0 > 0.2:
+            break  # no flight within 0.2 s of the snap: it did not jump
+
+    time = np.array(times)
+    centroid = np.array(points)
+    jumped = takeoff_index is not None and landing_index is not None
+    if takeoff_index is None:
+        takeoff_index = landing_index = len(times) - 1
+    elif landing_index is None:
+        landing_index = len(times) - 1
+    v = com_vel[takeoff_index]
+    flight = centroid[takeoff_index : landing_index + 1]
+    return JumpResult(
+        energy=budget,
+        time_s=time,
+        centroid_m=centroid,
+        in_contact=np.array(contacts),
+        jumped=jumped,
+        start_point_m=start,
+        takeoff_time_s=float(time[takeoff_index]),
+        landing_time_s=float(time[landing_index]),
+        tilt_before_takeoff_rad=float(tilts[takeoff_index]),
+        launch_angle_rad=float(math.atan2(v[2], v[0])),
+        takeoff_speed_m_per_s=float(np.linalg.norm(v)),
+        kinetic_energy_takeoff_j=kinetic[takeoff_index],
+        apex_height_m=float(flight[:, 2].max()),
+        landing_point_m=centroid[landing_index],
+        landing_range_m=float(centroid[landing_index, 0] - start[0]),
+        rest_point_m=rest_point,
+        timestep_s=dt,
+    )
+
+
+def _takeoff(contacts: list[bool], times: list[float]) -> int | None:
+    """Index where the first contact-free run of at least _AIRBORNE_MIN_S began, if any yet."""
+    if contacts[-1]:
+        return None
+    j = len(contacts) - 1
+    while j > 0 and not contacts[j - 1]:
+        j -= 1
+    if times[-1] - times[j] >= _AIRBORNE_MIN_S:
+        return j
+    return None

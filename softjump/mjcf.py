@@ -1,0 +1,31 @@
+"""Small MJCF helpers shared by the robots' generators."""
+
+from __future__ import annotations
+
+import math
+import re
+
+_NUMBER = re.compile(r"(?<![\w.])-?\d+\.\d+(?:e[-+]?\d+)?(?![\w.])|(?<![\w.])-?\d+e[-+]?\d+(?![\w.])")
+_ATTRIBUTE = re.compile(r'(\w+)="([^"]*)"')
+
+
+def significant(x: float, digits: int = 4) -> float:
+    """`x` rounded to `digits` significant digits."""
+    if x == 0.0 or not math.isfinite(x):
+        return float(x)
+    return float(f"{x:.{digits}g}")
+
+
+def tidy_xml(text: str, digits: int = 4) -> str:
+    """Round every decimal number inside attribute values to `digits` significant digits.
+
+    `MjSpec.to_xml()` writes derived values (quaternions from axes, normalised) with six digits;
+    the house style asks for at most four.
+    """
+
+    def attribute(match: re.Match) -> str:
+        name, value = match.group(1), match.group(2)
+        value = _NUMBER.sub(lambda m: f"{float(m.group(0)):.{digits}g}", value)
+        return f'{name}="{value}"'
+
+    return _ATTRIBUTE.sub(attribute, text)

@@ -1,0 +1,326 @@
+"""Headless mp4 of one task episode, filmed by a camera that follows the robot.
+
+Works for any domain of `softjump.suite`: it plays the domain's scripted policy
+(`POLICIES[task](env)` in `tasks/<domain>.py`, else a neutral action) and samples frames at a
+fixed rate of *simulated* time. The episode loop here is shared with `softjump.replay`.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+import os
+from collections.abc import Callable, Iterator
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import softjump  # noqa: F401  (sets MUJOCO_GL=egl without a display, before mujoco loads)
+from softjump import jsonio, suite
+from softjump.validation import InputError, in_range
+
+# Camera and episode defaults (presentation, not physics).
+_DEFAULT_DURATION_S = 5.0  # s, used when the task has no finite time limit
+_MAX_DURATION_S = 600.0  # s, longest episode a video or recording may cover
+_MAX_FPS = 240.0  # Hz
+_MAX_IMAGE_SIDE = 4096  # px
+_FREE_CAMERA_DISTANCE_PER_SIZE = 20.0  # camera distance / robot bounding radius
+_FREE_CAMERA_MIN_DISTANCE_M = 0.1  # m
+_FREE_CAMERA_AZIMUTH_DEG = 90.0  # deg: looks along +y, so motion in x runs across the image
+_FREE_CAMERA_ELEVATION_DEG = -15.0  # deg
+
+Policy = Callable[[Any], np.ndarray]
+FrameCallback = Callable[[Any, Any, float], None]
+
+
+# --------------------------------------------------------------------------- episodes
+def check_duration_s(duration_s: float | None) -> float | None:
+    """None, or a duration in s within (0, _MAX_DURATION_S]; InputError otherwise."""
+    if duration_s is None:
+        return None
+    value = in_range("duration", duration_s, 0.0, _MAX_DURATION_S, "s")
+    if value <= 0.0:
+        raise InputError(f"duration must be > 0 s, got {duration_s!r}")
+    return value
+
+
+def check_fps(fps: float) -> float:
+    """A frame rate in Hz within (0, _MAX_FPS]; InputError otherwise."""
+    value = in_range("fps", fps, 0.0, _MAX_FPS, "Hz")
+    if value <= 0.0:
+        raise InputError(f"fps must be > 0 Hz, got {fps!r}")
+    return value
+
+
+def check_seed(seed: int) -> int:
+    """A non-negative integer seed; InputError otherwise."""
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise InputError(f"seed must be an integer >= 0, got {seed!r}")
+    return int(seed)
+
+
+def check_suffix(path: str | os.PathLike, suffix: str, what: str) -> Path:
+    """`path` as a Path if it ends in `suffix` (case-insensitive); InputError otherwise."""
+    target = Path(path)
+    if target.suffix.lower() != suffix:
+        raise InputError(f"{what} must be a {suffix} file, got {str(path)!r}")
+    return target
+
+
+def load_env(domain: str, task: str, seed: int):
+    """The suite environment for (domain, task), seeded; unknown names raise InputError."""
+    return suite.load(domain, task, task_kwargs={"random": check_seed(seed)})
+
+
+def neutral_action(action_spec) -> np.ndarray:
+    """Zero action, clipped into the spec's bounds when it has them."""
+    action = np.zeros(action_spec.shape, dtype=action_spec.dtype)
+    if hasattr(action_spec, "minimum"):
+        action = np.clip(action, action_spec.minimum, action_spec.maximum).astype(action_spec.dtype)
+    return action
+
+
+def scripted_policy(domain: str, task: str, env) -> Policy:
+    """The domain's `POLICIES[task](env)`, or a policy returning the neutral action."""
+    module = suite._DOMAINS.get(domain)
+    factories = getattr(module, "POLICIES", {}) if module is not None else {}
+    if task in factories:
+        return factories[task](env)
+    action = neutral_action(env.action_spec())
+    return lambda time_step: action
+
+
+def episode_duration_s(env, duration_s: float | None) -> float:
+    """Seconds of simulated time to cover: the request, capped by the task's time limit."""
+    limit_s = float(env._time_limit) if hasattr(env, "_time_limit") else math.inf
+    if duration_s is None:
+        duration_s = limit_s if math.isfinite(limit_s) else _DEFAULT_DURATION_S
+    return min(float(duration_s), limit_s, _MAX_DURATION_S)
+
+
+def frame_count(duration_s: float, fps: float) -> int:
+    """Frames at t = k/fps, k = 0..n-1, for a clip of `duration_s` (at least one)."""
+    return max(1, round(duration_s * fps))
+
+
+def robot_body(model) -> int:
+    """Id of the robot: the first child of the world whose subtree has degrees of freedom."""
+    for body in range(1, model.nbody):
+        if model.body_parentid[body] != 0:
+            continue
+        subtree = np.flatnonzero(model.body_rootid == body)
+        if model.body_dofnum[subtree].sum() > 0 or model.body_mocapid[body] >= 0:
+            return body
+    return 1 if model.nbody > 1 else 0
+
+
+def run_episode(
+    env,
+    policy: Policy,
+    duration_s: float,
+    fps: float,
+    on_frame: FrameCallback,
+) -> dict[str, Any]:
+    """Reset `env`, step it with `policy` and call `on_frame(physics, time_step, t_s)`.
+
+    Frame k shows the state of the first control step at or after t = k/fps of simulated
+    time (within half a physics step); `t_s` is that state's own time since the reset, so
+    it lags k/fps by less than one control step. Stops after the last frame or when the
+    episode ends, whichever comes first.
+    """
+    n_frames = frame_count(duration_s, fps)
+    time_step = env.reset()
+    physics = env.physics
+    start_s = physics.time()
+    tolerance_s = 0.5 * physics.model.opt.timestep
+    body = robot_body(physics.model)
+    start_m = physics.data.xpos[body].copy()
+    frames = 0
+    episode_return = 0.0
+    ended = False
+    while True:
+        elapsed_s = physics.time() - start_s
+        while frames < n_frames and frames / fps <= elapsed_s + tolerance_s:
+            on_frame(physics, time_step, elapsed_s)
+            frames += 1
+        if frames >= n_frames:
+            break
+        if time_step.last():
+            ended = True
+            break
+        time_step = env.step(policy(time_step))
+        episode_return += float(time_step.reward or 0.0)
+    end_m = physics.data.xpos[body].copy()
+    return {
+        "frames": frames,
+        "duration_s": frames / fps,
+        "frame_rate_hz": float(fps),
+        "sim_time_s": physics.time() - start_s,
+        "episode_ended": ended,
+        "episode_return": episode_return,
+        "robot_body": physics.model.body(body).name or f"body_{body}",
+        "robot_start_m": start_m,
+        "robot_end_m": end_m,
+        "robot_displacement_m": float(np.linalg.norm(end_m - start_m)),
+    }
+
+
+# --------------------------------------------------------------------------- rendering
+def _camera(model, data, camera: str):
+    """An MjvCamera: the model's `tracking` camera, a named one, or a free tracking camera."""
+    import mujoco
+
+    cam = mujoco.MjvCamera()
+    if camera != "tracking":
+        cam_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera)
+        if cam_id < 0:
+            names = [model.camera(i).name for i in range(model.ncam)]
+            raise InputError(f"unknown camera {camera!r}; the model has {names} and 'tracking'")
+        cam.type = mujoco.mjtCamera.mjCAMERA_FIXED
+        cam.fixedcamid = cam_id
+        return cam
+    cam_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, "tracking")
+    if cam_id >= 0:
+        cam.type = mujoco.mjtCamera.mjCAMERA_FIXED
+        cam.fixedcamid = cam_id
+        return cam
+    body = robot_body(model)
+    subtree = model.body_rootid == body
+    geoms = np.flatnonzero(subtree[model.geom_bodyid])
+    size_m = 0.0
+    for geom in geoms:
+        offset = np.linalg.norm(data.geom_xpos[geom] - data.subtree_com[body])
+        size_m = max(size_m, offset + model.geom_rbound[geom])
+    cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
+    cam.trackbodyid = body
+    cam.distance = max(_FREE_CAMERA_DISTANCE_PER_SIZE * size_m, _FREE_CAMERA_MIN_DISTANCE_M)
+    cam.azimuth = _FREE_CAMERA_AZIMUTH_DEG
+    cam.elevation = _FREE_CAMERA_ELEVATION_DEG
+    return cam
+
+
+@contextlib.contextmanager
+def _renderer(model, width: int, height: int) -> Iterator[Any]:
+    """A mujoco.Renderer without MSAA (and room for the frame size); the model is restored."""
+    import mujoco
+    from mujoco.rendering.classic import gl_context
+
+    saved = (model.vis.quality.offsamples, model.vis.global_.offwidth, model.vis.global_.offheight)
+    model.vis.quality.offsamples = 0
+    model.vis.global_.offwidth = max(width, saved[1])
+    model.vis.global_.offheight = max(height, saved[2])
+    # mujoco picked its GL backend at import; if that happened before softjump set MUJOCO_GL
+    # and there is no display, fall back to EGL for this renderer.
+    headless = not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+    swap = headless and getattr(gl_context, "_MUJOCO_GL", "egl") not in ("egl", "osmesa")
+    original = getattr(gl_context, "GLContext", None)
+    renderer = None
+    try:
+        if swap:
+            from mujoco.egl import GLContext as EglContext
+
+            gl_context.GLContext = EglContext
+        renderer = mujoco.Renderer(model, height=height, width=width)
+    finally:
+        if swap:
+            gl_context.GLContext = original
+        (
+            model.vis.quality.offsamples,
+            model.vis.global_.offwidth,
+            model.vis.global_.offheight,
+        ) = saved
+    try:
+        yield renderer
+    finally:
+        renderer.close()
+
+
+def _check_image_side(name: str, value: int) -> int:
+    """An even frame side in px (libx264 with yuv420p needs even sizes); InputError otherwise."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise InputError(f"{name} must be an integer number of pixels, got {value!r}")
+    if not 16 <= value <= _MAX_IMAGE_SIDE or value % 2:
+        raise InputError(
+            f"{name} must be an even number in [16, {_MAX_IMAGE_SIDE}] px, got {value!r}"
+        )
+    return int(value)
+
+
+def record_video(
+    domain: str,
+    task: str,
+    out_path: str | os.PathLike,
+    *,
+    seed: int = 0,
+    duration_s: float | None = None,
+    width: int = 640,
+    height: int = 480,
+    fps: float = 30,
+    camera: str = "tracking",
+) -> dict[str, Any]:
+    """Render one scripted episode of `domain`/`task` headless and write it as an mp4.
+
+    Args:
+        domain, task: a pair of `softjump.suite.ALL_TASKS`.
+        out_path: the .mp4 to write (atomically: no partial file on error or Ctrl-C).
+        seed: episode seed (the task's `random`).
+        duration_s: simulated seconds to film (s); None: the task's time limit.
+        width, height: frame size (px, even).
+        fps: frames per second of simulated time (Hz); the video plays at this rate.
+        camera: "tracking" (the model's `tracking` camera, else a free camera following the
+            robot) or the name of a camera of the model.
+
+    Returns:
+        frames, duration_s, path, frame size, the robot's displacement and episode figures.
+    """
+    import imageio
+    import mujoco
+
+    target = check_suffix(out_path, ".mp4", "video output")
+    duration_s = check_duration_s(duration_s)
+    fps = check_fps(fps)
+    width = _check_image_side("width", width)
+    height = _check_image_side("height", height)
+    env = load_env(domain, task, seed)
+    policy = scripted_policy(domain, task, env)
+    clip_s = episode_duration_s(env, duration_s)
+
+    with contextlib.ExitStack() as stack:
+        tmp = stack.enter_context(jsonio.atomic_path(target))
+        writer = imageio.get_writer(
+            tmp,
+            format="FFMPEG",
+            mode="I",
+            fps=fps,
+            codec="libx264",
+            pixelformat="yuv420p",
+            macro_block_size=2,
+            ffmpeg_log_level="error",
+        )
+        # imageio's own __exit__ skips close() on an exception, leaving ffmpeg to write the
+        # temporary after atomic_path removed it: close it on every exit, before that removal.
+        stack.callback(writer.close)
+        view = {}
+
+        def on_frame(physics, time_step, t_s):
+            model, data = physics.model.ptr, physics.data.ptr
+            if "renderer" not in view:  # after the reset: a task may rebuild its model there
+                view["camera"] = _camera(model, data, camera)
+                view["renderer"] = stack.enter_context(_renderer(model, width, height))
+            renderer = view["renderer"]
+            renderer.update_scene(data, view["camera"])
+            renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+            writer.append_data(renderer.render())
+
+        result = run_episode(env, policy, clip_s, fps, on_frame)
+    return {
+        "path": str(target),
+        "domain": domain,
+        "task": task,
+        "seed": seed,
+        "width_px": width,
+        "height_px": height,
+        "camera": camera,
+        **result,
+    }
