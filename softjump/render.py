@@ -23,7 +23,8 @@ from softjump.validation import InputError, in_range
 # Camera and episode defaults (presentation, not physics).
 _DEFAULT_DURATION_S = 5.0  # s, used when the task has no finite time limit
 _MAX_DURATION_S = 600.0  # s, longest episode a video or recording may cover
-_MAX_FPS = 240.0  # Hz
+_MAX_FPS = 240.0  # Hz, video
+MAX_SAMPLE_RATE_HZ = 10_000.0  # Hz, recordings (columns are cheap; 10x a 1 ms control step)
 _MAX_IMAGE_SIDE = 4096  # px
 _FREE_CAMERA_DISTANCE_PER_SIZE = 20.0  # camera distance / robot bounding radius
 _FREE_CAMERA_MIN_DISTANCE_M = 0.1  # m
@@ -45,9 +46,9 @@ def check_duration_s(duration_s: float | None) -> float | None:
     return value
 
 
-def check_fps(fps: float) -> float:
-    """A frame rate in Hz within (0, _MAX_FPS]; InputError otherwise."""
-    value = in_range("fps", fps, 0.0, _MAX_FPS, "Hz")
+def check_fps(fps: float, max_hz: float = _MAX_FPS) -> float:
+    """A frame rate in Hz within (0, max_hz]; InputError otherwise."""
+    value = in_range("fps", fps, 0.0, max_hz, "Hz")
     if value <= 0.0:
         raise InputError(f"fps must be > 0 Hz, got {fps!r}")
     return value
@@ -136,6 +137,7 @@ def run_episode(
     tolerance_s = 0.5 * physics.model.opt.timestep
     body = robot_body(physics.model)
     start_m = physics.data.xpos[body].copy()
+    trajectory_m = []
     frames = 0
     episode_return = 0.0
     ended = False
@@ -143,6 +145,7 @@ def run_episode(
         elapsed_s = physics.time() - start_s
         while frames < n_frames and frames / fps <= elapsed_s + tolerance_s:
             on_frame(physics, time_step, elapsed_s)
+            trajectory_m.append(physics.data.xpos[body].copy())
             frames += 1
         if frames >= n_frames:
             break
@@ -163,6 +166,7 @@ def run_episode(
         "robot_start_m": start_m,
         "robot_end_m": end_m,
         "robot_displacement_m": float(np.linalg.norm(end_m - start_m)),
+        "robot_trajectory_m": np.array(trajectory_m),  # (frames, 3): body origin per frame
     }
 
 

@@ -6,8 +6,9 @@ Layout of a recording (timelines `sim_time`, a duration in s, and `frame`, a seq
   once, as static data).
 - `world/<body>/<geom>`: a static mesh in the body frame (MuJoCo mesh data, or the primitive
   tessellated with trimesh) with its static body-frame transform.
-- `channels/reward`, `channels/observation/<key>[/<i>]`, `channels/physics/<name>`: scalars
-  (the last from `Physics.scalar_channels()` when the domain defines it).
+- `channels/reward`, `channels/action/<actuator>`, `channels/observation/<key>[/<i>]`,
+  `channels/physics/<name>`: scalars (the last from `Physics.scalar_channels()` when the
+  domain defines it).
 """
 
 from __future__ import annotations
@@ -164,8 +165,14 @@ def record_rerun(
 
     target = render.check_suffix(out_path, ".rrd", "recording output")
     duration_s = render.check_duration_s(duration_s)
-    fps = render.check_fps(fps)
+    fps = render.check_fps(fps, render.MAX_SAMPLE_RATE_HZ)
     env = render.load_env(domain, task, seed)
+    control_hz = 1.0 / env.control_timestep()
+    if fps > control_hz * (1 + 1e-9):
+        raise InputError(
+            f"fps must be <= {control_hz:g} Hz (the task's control rate: no new state between "
+            f"control steps), got {fps!r}"
+        )
     policy = render.scripted_policy(domain, task, env)
     clip_s = render.episode_duration_s(env, duration_s)
 
@@ -183,6 +190,9 @@ def record_rerun(
         values = _observation_scalars(time_step.observation)
         if time_step.reward is not None:
             values["reward"] = float(time_step.reward)
+        for actuator in range(physics.model.nu):  # the action applied to reach this state
+            name = physics.model.id2name(actuator, "actuator") or str(actuator)
+            values[f"action/{name}"] = float(data.ctrl[actuator])
         if hasattr(physics, "scalar_channels"):
             for key, value in physics.scalar_channels().items():
                 values[f"physics/{key}"] = float(value)

@@ -196,3 +196,85 @@ def test_package_selects_egl_without_a_display():
         [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
     ).stdout
     assert out.strip() == "osmesa"
+
+
+# --------------------------------------------------------------------------- the real domain
+JUMPER_DURATION_S = 0.4  # s: snap, flight and landing on the pillar (control step 2 ms)
+JUMPER_W, JUMPER_H = 320, 240  # px
+
+
+def _project(model, data, camera: str, point_m, width: int, height: int) -> np.ndarray:
+    """Pixel (column, row) of a world point in a camera (pinhole, MuJoCo's fovy)."""
+    cam = model.camera(camera).id
+    offset = data.cam_xmat[cam].reshape(3, 3).T @ (np.asarray(point_m) - data.cam_xpos[cam])
+    focal_px = 0.5 * height / np.tan(0.5 * np.radians(model.cam_fovy[cam]))
+    depth = -offset[2]  # MuJoCo cameras look along their -z axis
+    return np.array(
+        [width / 2 + focal_px * offset[0] / depth, height / 2 - focal_px * offset[1] / depth]
+    )
+
+
+def _window(frame: np.ndarray, centre, half: int = 5) -> np.ndarray:
+    col, row = np.round(centre).astype(int)
+    return frame[row - half : row + half + 1, col - half : col + half + 1].astype(float)
+
+
+@pytest.fixture(scope="module")
+def jumper_start():
+    """The `jumper pillar` episode of seed 0 after its reset (pillar drawn, cameras placed)."""
+    env = suite.load("jumper", "pillar", task_kwargs={"random": 0})
+    env.reset()
+    return env
+
+
+def test_jumper_pillar_side_video_shows_the_robot_where_the_physics_puts_it(tmp_path, jumper_start):
+    """Through the scene's fixed `side` camera the robot is drawn at its projected position."""
+    out = tmp_path / "pillar_side.mp4"
+    result = render.record_video(
+        "jumper",
+        "pillar",
+        out,
+        duration_s=JUMPER_DURATION_S,
+        width=JUMPER_W,
+        height=JUMPER_H,
+        camera="side",
+    )
+    frames = _frames(out)
+    assert result["frames"] == len(frames) == round(JUMPER_DURATION_S * FPS)
+    physics = jumper_start.physics
+    pixels = np.array(
+        [
+            _project(physics.model.ptr, physics.data.ptr, "side", p, JUMPER_W, JUMPER_H)
+            for p in result["robot_trajectory_m"]
+        ]
+    )
+    assert np.ptp(pixels[:, 0]) > 50  # the jump crosses a sixth of the image
+    for k, frame in enumerate(frames):
+        # Compare with the frame whose robot is farthest away: what is at the projected spot
+        # now must differ from the background seen there then.
+        ref = int(np.argmax(np.linalg.norm(pixels - pixels[k], axis=1)))
+        change = np.abs(_window(frame, pixels[k]) - _window(frames[ref], pixels[k])).mean()
+        assert change > 30.0, (k, change)
+    # It jumped at least the pillar's distance (seed 000 §3.3 task: land on the top).
+    assert result["robot_end_m"][0] > jumper_start.task.pillar.distance_m
+
+
+def test_jumper_pillar_tracking_video_keeps_the_robot_centred(tmp_path):
+    """Default camera (the model's `tracking`, trackcom): the robot stays mid-image in flight."""
+    out = tmp_path / "pillar.mp4"
+    result = render.record_video(
+        "jumper", "pillar", out, duration_s=JUMPER_DURATION_S, width=JUMPER_W, height=JUMPER_H
+    )
+    frames = _frames(out)
+    assert result["frames"] == len(frames) == round(JUMPER_DURATION_S * FPS)
+    centre = np.array([JUMPER_H / 2, JUMPER_W / 2])
+    for frame in frames:
+        bright = frame.min(axis=2) > 150  # the pale silicone body against a dark scene
+        box = np.zeros_like(bright)
+        box[JUMPER_H // 4 : 3 * JUMPER_H // 4, JUMPER_W // 4 : 3 * JUMPER_W // 4] = True
+        robot = np.argwhere(bright & box)
+        assert len(robot) > 50
+        assert np.all(np.abs(np.median(robot, axis=0) - centre) < 0.05 * centre * 2)
+    change = np.abs(frames[-1].astype(float) - frames[0].astype(float)).mean()
+    assert change > 3.0  # the world moves behind the followed robot
+    assert result["robot_displacement_m"] > 0.05

@@ -61,6 +61,7 @@ def test_frames_and_channels_are_in_the_file(recorded):
     assert data["poses"]["world/ball"]["frame"].tolist() == list(range(n_frames))
     expected = {
         "channels/reward",
+        "channels/action/push",
         "channels/observation/position/0",
         "channels/observation/position/1",
         "channels/observation/time",
@@ -101,6 +102,8 @@ def test_logged_motion_follows_the_closed_form(recorded):
     assert_allclose(height, z_m, atol=1e-6)
     push = data["channels"]["channels/physics/push_force_n"]["value"]
     assert_allclose(push[1:], MEDIA.PUSH_FORCE_N, rtol=1e-6)  # the scripted policy's force
+    action = data["channels"]["channels/action/push"]["value"]
+    assert action[0] == 0.0 and np.all(action[1:] == MEDIA.PUSH_FORCE_N)
 
 
 def test_geometry_round_trip_matches_mujoco_world_poses(recorded):

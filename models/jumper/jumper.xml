@@ -1,7 +1,7 @@
 <mujoco model="jumper">
   <compiler angle="radian"/>
 
-  <option timestep="2e-05" integrator="implicitfast" cone="elliptic"/>
+  <option timestep="1e-05" integrator="implicitfast" cone="elliptic"/>
 
   <size nkey="1"/>
 
@@ -15,10 +15,10 @@
         <geom group="3"/>
       </default>
       <default class="bar_hinge">
-        <joint range="1.311 2.383" damping="0.0003"/>
+        <joint range="1.311 2.383" armature="5e-09" damping="0.0003"/>
       </default>
       <default class="supply_pressure">
-        <general ctrlrange="0 120000"/>
+        <general ctrlrange="0 150000"/>
       </default>
     </default>
   </default>
@@ -50,7 +50,7 @@
   </worldbody>
 
   <equality>
-    <joint name="latch" joint1="bar_hinge" polycoef="1.361 0 0 0 0" solref="0.0004"/>
+    <joint name="latch" joint1="bar_hinge" polycoef="1.361 0 0 0 0" solref="0.0002"/>
   </equality>
 
   <actuator>

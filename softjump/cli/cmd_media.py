@@ -18,6 +18,11 @@ def register(subparsers) -> None:
     video.add_argument("--width", type=int, default=640, help="frame width in px (even)")
     video.add_argument("--height", type=int, default=480, help="frame height in px (even)")
     video.add_argument("--fps", type=float, default=30.0, help="frames per simulated second")
+    video.add_argument(
+        "--camera",
+        default="tracking",
+        help="'tracking' (follows the robot, default) or a camera name of the model",
+    )
     output.add_json_flag(video)
     video.set_defaults(func=_video)
 
@@ -48,43 +53,32 @@ def _episode_arguments(parser: argparse.ArgumentParser, suffix: str) -> None:
     )
 
 
-def _summary(result: dict[str, Any]) -> dict[str, Any]:
-    """The JSON/table view of a media result: scalars and short lists, SI-suffixed."""
-    return {k: v for k, v in result.items() if k not in ("robot_start_m", "robot_end_m")} | {
-        "robot_start_m": [float(x) for x in result["robot_start_m"]],
-        "robot_end_m": [float(x) for x in result["robot_end_m"]],
-    }
-
-
 def _video(args: argparse.Namespace) -> dict[str, Any]:
     from softjump import render
 
-    return _summary(
-        render.record_video(
-            args.domain,
-            args.task,
-            args.out,
-            seed=args.seed,
-            duration_s=args.duration,
-            width=args.width,
-            height=args.height,
-            fps=args.fps,
-        )
+    return render.record_video(
+        args.domain,
+        args.task,
+        args.out,
+        seed=args.seed,
+        duration_s=args.duration,
+        width=args.width,
+        height=args.height,
+        fps=args.fps,
+        camera=args.camera,
     )
 
 
 def _record(args: argparse.Namespace) -> dict[str, Any]:
     from softjump import replay
 
-    return _summary(
-        replay.record_rerun(
-            args.domain,
-            args.task,
-            args.out,
-            seed=args.seed,
-            duration_s=args.duration,
-            fps=args.fps,
-        )
+    return replay.record_rerun(
+        args.domain,
+        args.task,
+        args.out,
+        seed=args.seed,
+        duration_s=args.duration,
+        fps=args.fps,
     )
 
 

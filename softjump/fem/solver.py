@@ -99,10 +99,17 @@ class Solver:
             K = K[self.free][:, self.free]
         return R, K, V, g[self.free]
 
-    def newton(self, u, p, constraint, what: str) -> tuple[np.ndarray, float, float, int]:
-        """Solve R = 0, N = 0 from (u, p); `constraint(uf, p, V, gf)` -> (N, dN/du_f, dN/dp)."""
+    def newton(
+        self, u, p, constraint, what: str, line_search: bool = True
+    ) -> tuple[np.ndarray, float, float, int]:
+        """Solve R = 0, N = 0 from (u, p); `constraint(uf, p, V, gf)` -> (N, dN/du_f, dN/dp).
+
+        With `line_search` False (arc-length corrector, started from a close predictor) only
+        steps that invert an element are cut back.
+        """
         u = u.copy()
         f = self.free
+        history = []
         for it in range(1, self.max_iterations + 1):
             try:
                 R, K, V, g = self._residual(u, p, True)
@@ -122,19 +129,23 @@ class Solver:
             if not np.all(np.isfinite(dx)):
                 raise ConvergenceError(f"{what}: non-finite Newton step at iteration {it}")
             du, dp = dx[:-1], dx[-1]
-            u, p, R, N = self._line_search(u, p, du, dp, R, constraint, what, it)
+            u, p, R, N = self._line_search(u, p, du, dp, R, constraint, what, it, line_search)
             self.iterations += 1
+            history.append((np.linalg.norm(R) / self.R_ref, self._last_alpha))
+            if it > 4 and history[-1][0] > 1e3 * history[0][0] and not line_search:
+                break  # diverging: let the caller cut the step
             step = self._last_alpha * np.linalg.norm(du) / self._rms
             res = np.linalg.norm(R) / self.R_ref
             stalled = step < 1e-10 and res < 1e3 * self.rtol  # round-off floor of stiff rubber
             if (res <= self.rtol and step < 1e-5 or stalled) and abs(N) < 1e-8:
                 return u, p, self.model.volume(u) if self.model._cavity_edges is not None else 0.0, it
+        self.last_history = history
         raise ConvergenceError(
             f"{what}: Newton did not converge in {self.max_iterations} iterations "
             f"(residual {np.linalg.norm(R) / self.R_ref:.2e} of reference, p = {p:.6g} Pa)"
         )
 
-    def _line_search(self, u, p, du, dp, R0, constraint, what, it):
+    def _line_search(self, u, p, du, dp, R0, constraint, what, it, search=True):
         """Crisfield's energy line search: accept alpha where du . R(u + alpha du) is small.
 
         A residual-norm search would stall: the linearised step violates near-incompressibility
@@ -158,7 +169,7 @@ class Solver:
             st = float(du @ Rt)
             if best is None or abs(st) < abs(best[0]):
                 best = (st, alpha, ut, pt, Rt, Nt)
-            if s0 >= 0 or abs(st) <= 0.8 * abs(s0) or st * s0 > 0 and alpha == 1.0:
+            if not search or s0 >= 0 or abs(st) <= 0.8 * abs(s0) or st * s0 > 0 and alpha == 1.0:
                 break
             # Secant on s(alpha) between the last point of the same sign as s0 and this one.
             new = alpha - st * (alpha - lo) / (st - s_lo)
@@ -218,10 +229,12 @@ class Solver:
         f = self.free
         step = 0
         it0 = self.iterations
+        ds_ok = ds
         while not stop(path):
             step += 1
             if step > max_steps:
                 raise ConvergenceError(f"continuation: no end after {max_steps} steps (p = {p:.6g} Pa)")
+            jumps = [2.0 * ds_ok, 4.0 * ds_ok, 8.0 * ds_ok]
             while True:
                 y0 = self._y(u, p)
                 yp = y0 + ds * t
@@ -235,18 +248,26 @@ class Solver:
 
                 try:
                     un, pn, Vn, its = self.newton(
-                        up, pp, c, f"arc-length step {step} from p = {p:.6g} Pa, V = {V:.6g} m^3"
+                        up, pp, c, f"arc-length step {step} from p = {p:.6g} Pa, V = {V:.6g} m^3",
+                        line_search=False,
                     )
                 except ConvergenceError as err:
                     ds *= 0.5
-                    if ds < ds_min:
-                        raise ConvergenceError(f"{err}; step size fell below {ds_min:.3g}") from None
+                    if ds < ds_min and jumps:
+                        # Tiny steps keep landing on a (bifurcation) point where the bordered
+                        # system is singular; a longer step along the secant steps over it.
+                        ds = jumps.pop(0)
+                    elif ds < ds_min:
+                        failure = ConvergenceError(f"{err}; step size fell below {ds_min:.3g}")
+                        failure.path = path
+                        raise failure from None
                     continue
                 break
             yn = self._y(un, pn)
             tn = yn - y0
             t = tn / np.linalg.norm(tn)
             u, p, V = un, pn, Vn
+            ds_ok = ds
             path.points.append(Point(p, V, u.copy(), its))
             ds = float(np.clip(ds * np.sqrt(target_iterations / max(its, 1)), ds_min, ds_max))
         path.newton_iterations = self.iterations - it0

@@ -26,6 +26,7 @@ import mujoco
 import numpy as np
 
 from softjump import calibration as calibration_files
+from softjump import mjcf, paths
 from softjump.calibration import pneunet_analytic
 from softjump.fourchamber import analytic
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
@@ -66,8 +67,12 @@ class FingerMechanics:
         )
         curves = analytic.UnitCurves.from_calibration(cal, params.n_units)
         dual = cal.curves["dual_chamber"]
-        blocked = float(np.interp(params.max_pressure_pa, dual["pressure_pa"], dual["blocked_moment_nm"]))
-        theta_u = float(np.interp(params.max_pressure_pa, dual["pressure_pa"], dual["unit_angle_rad"]))
+        blocked = float(
+            np.interp(params.max_pressure_pa, dual["pressure_pa"], dual["blocked_moment_nm"])
+        )
+        theta_u = float(
+            np.interp(params.max_pressure_pa, dual["pressure_pa"], dual["unit_angle_rad"])
+        )
         stiffness = blocked / theta_u
         return cls(
             curves=curves,
@@ -102,12 +107,47 @@ def chamber_controls(
 ) -> np.ndarray:
     """Motor controls (tau_x, tau_y) in N m per unit for chamber pressures (p1..p4) in Pa.
 
-    A bend by theta_u toward phi is a rotation about (-sin phi, cos phi, 0): the x hinge takes
-    -K theta_u sin phi, the y hinge K theta_u cos phi.
+    tau = K (a, b), where (a, b) are the hinge angles whose n-fold chain puts the tip axis at the
+    model's (phi, theta_t) (`hinge_angles_for_bend`): a weightless free finger settles there.
     """
     bend = analytic.bend_from_pressures(pressures_pa, params, mechanics.curves)
-    moment = mechanics.stiffness_nm_per_rad * bend.angle_rad / params.n_units
-    return np.array([-moment * math.sin(bend.direction_rad), moment * math.cos(bend.direction_rad)])
+    return mechanics.stiffness_nm_per_rad * hinge_angles_for_bend(bend, params.n_units)
+
+
+def tip_axis(hinge_angles_rad, n_units: int) -> np.ndarray:
+    """Tip axis in the base frame of n units each turned by R_x(a) R_y(b) (MuJoCo joint order)."""
+    a, b = hinge_angles_rad
+    ca, sa, cb, sb = math.cos(a), math.sin(a), math.cos(b), math.sin(b)
+    rx = np.array([[1, 0, 0], [0, ca, -sa], [0, sa, ca]])
+    ry = np.array([[cb, 0, sb], [0, 1, 0], [-sb, 0, cb]])
+    return np.linalg.matrix_power(rx @ ry, n_units)[:, 2]
+
+
+def hinge_angles_for_bend(bend: analytic.Bend, n_units: int) -> np.ndarray:
+    """Per-unit hinge angles (a, b) whose chain bends the tip axis to (phi, theta_t).
+
+    A bend toward phi is a rotation about (-sin phi, cos phi, 0); split evenly over n units that
+    is (a, b) = theta_u (-sin phi, cos phi) to first order. Two hinges in series add a small
+    twist (second order in theta_u), so a few Newton steps correct (a, b) on the tip axis.
+    """
+    phi, theta = bend.direction_rad, bend.angle_rad
+    target = np.array([math.sin(theta) * math.cos(phi), math.sin(theta) * math.sin(phi)])
+    q = theta / n_units * np.array([-math.sin(phi), math.cos(phi)])
+    if theta == 0.0:
+        return q
+    for _ in range(6):
+        residual = tip_axis(q, n_units)[:2] - target
+        if np.max(np.abs(residual)) < 1e-12:
+            break
+        eps = 1e-7
+        jac = np.column_stack(
+            [
+                (tip_axis(q + eps * e, n_units)[:2] - tip_axis(q, n_units)[:2]) / eps
+                for e in np.eye(2)
+            ]
+        )
+        q = q - np.linalg.solve(jac, residual)
+    return q
 
 
 def _r(x: float) -> float:
@@ -216,7 +256,9 @@ def add_finger_actuation(
 ) -> None:
     """The two fixed tendons and motors of a finger (spec-level elements, added after bodies)."""
     limit = _r(1.05 * mechanics.max_moment_nm)
-    for tendon_name, joints in zip(handles.tendons, (handles.joints_x, handles.joints_y), strict=True):
+    for tendon_name, joints in zip(
+        handles.tendons, (handles.joints_x, handles.joints_y), strict=True
+    ):
         tendon = spec.add_tendon(name=tendon_name)
         for joint in joints:
             tendon.wrap_joint(joint, 1.0)
@@ -276,3 +318,41 @@ def bend_of(model: mujoco.MjModel, data: mujoco.MjData, handles: FingerHandles) 
     angle = math.acos(max(-1.0, min(1.0, axis[2])))
     direction = math.atan2(axis[1], axis[0]) if angle > 1e-9 else 0.0
     return analytic.Bend(direction_rad=direction, angle_rad=angle)
+
+
+def robot_xml(params: ActuatorParams = DEFAULT) -> str:
+    """`models/fourchamber/finger.xml`: one finger on a fixed mount."""
+    spec, _, _ = finger_spec(params)
+    return mjcf.tidy_xml(spec.to_xml())
+
+
+def scene_xml() -> str:
+    """`models/fourchamber/scene.xml`: the finger with light, floor and the shared visuals."""
+    return """<mujoco model="fourchamber finger scene">
+  <include file="finger.xml"/>
+  <include file="../common/visual.xml"/>
+  <include file="../common/skybox.xml"/>
+  <include file="../common/materials.xml"/>
+
+  <statistic center="0 0 0.05" extent="0.15"/>
+
+  <worldbody>
+    <light name="top" pos="0 0 0.6" dir="0 0 -1" directional="true"/>
+    <geom name="floor" type="plane" size="0.3 0.3 0.01" material="grid"/>
+  </worldbody>
+</mujoco>
+"""
+
+
+def generated_files() -> dict[str, str]:
+    """Every generated file of `models/fourchamber/` (the crawler's files come from crawler.py)."""
+    return {ROBOT_FILE: robot_xml(), "scene.xml": scene_xml()}
+
+
+def assets() -> dict[str, bytes]:
+    """Files a scene XML string needs when compiled from memory (dm_control style)."""
+    root = paths.robot_dir(ROBOT)
+    files = {p.name: p.read_bytes() for p in root.glob("*.xml")}
+    for name in ("visual.xml", "skybox.xml", "materials.xml"):
+        files[f"../common/{name}"] = (paths.models_dir() / "common" / name).read_bytes()
+    return files

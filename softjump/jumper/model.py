@@ -70,7 +70,7 @@ def robot_spec(p: JumperParams = JumperParams(), snap: SnapModel | None = None) 
     bar_class = spec.add_default("bar_hinge", main)
     bar_class.joint.range = _rv([snap.theta_1_rad - 0.05, snap.theta_2_rad + 0.55])
     bar_class.joint.damping = [_r(p.bar_damping_nms_per_rad), 0, 0]
-    bar_class.joint.armature = 0.0
+    bar_class.joint.armature = _r(p.bar_armature_kg_m2)
     pressure_class = spec.add_default("supply_pressure", main)
     pressure_class.actuator.ctrlrange = [0.0, _r(p.max_pressure_pa)]
 
@@ -261,8 +261,8 @@ def generated_files() -> dict[str, str]:
     return {
         ROBOT_FILE: robot_xml(),
         "scene.xml": scene_xml(),
-        "pillar_scene.xml": pillar_scene_xml(),
-        "bottle_scene.xml": bottle_scene_xml(),
+        "scene_pillar.xml": pillar_scene_xml(),
+        "scene_bottle.xml": bottle_scene_xml(),
         bottle.VISUAL_MESH: bottle.visual_mesh_obj(bottle.Bottle()),
     }
 
@@ -285,10 +285,20 @@ def compile_scene(xml: str) -> mujoco.MjModel:
     return mujoco.MjModel.from_xml_string(xml, assets())
 
 
-def release_latch(model: mujoco.MjModel, data: mujoco.MjData, total_energy_j: float, snap: SnapModel) -> None:
-    """The shell snaps: load the hinge spring with U_t (Eq. 5) and free the bar."""
-    joint = model.joint("bar_hinge").id
-    model.jnt_stiffness[joint] = snap.spring_stiffness_nm_per_rad(total_energy_j)
+def release_latch(
+    model: mujoco.MjModel, data: mujoco.MjData, total_energy_j: float, snap: SnapModel
+) -> None:
+    """The shell snaps: load the hinge spring with U_t (Eq. 5) and free the bar.
+
+    The stiffness uses the bar's actual latched angle and the model's spring reference, so the
+    spring holds exactly U_t whatever rounding the MJCF applied to theta_1 and theta_2.
+    """
+    joint = model.joint("bar_hinge")
+    theta = float(data.qpos[joint.qposadr[0]])
+    theta_2 = float(model.qpos_spring[joint.qposadr[0]])
+    if abs(theta - theta_2) < 1e-3:
+        theta = snap.theta_1_rad
+    model.jnt_stiffness[joint.id] = 2.0 * total_energy_j / (theta - theta_2) ** 2
     data.eq_active[model.equality("latch").id] = 0
 
 

@@ -35,18 +35,23 @@ class JumperParams:
     # Torsional damping c_s, seed 000 §3.2 prints "0.3 kg/s", not a torsional unit. ASSUMPTION
     # (our reading): 0.3 in Adams' MMKS units, N mm s/rad, = 3.0e-4 N m s/rad.
     bar_damping_nms_per_rad: float = 0.3e-3
+    # NUMERICAL ASSUMPTION: the bar's own inertia about the hinge (~2.1e-9 kg m^2) over c_s is a
+    # 7 us time, below any affordable step; the motion is damping-dominated, so an armature of
+    # 5e-9 kg m^2 lifts it to ~24 us and moves apex and range by ~5% from the no-armature limit
+    # (dt = 1e-6), while making the jump converge in dt (models/jumper/README.md).
+    bar_armature_kg_m2: float = 5.0e-9
     # Inflation, seed 000 §3.1: syringe pump at 0.1 mL/s; Eq. 3 for air compressibility.
     syringe_rate_m3_per_s: float = 0.1e-6
     system_volume_m3: float = 10.0e-6  # ASSUMPTION: syringe + tubing + actuator, Eq. 3's V_system
     atmospheric_pressure_pa: float = 101.325e3  # p_0, standard atmosphere
     pulse_time_constant_s: float = 5.0e-3  # ASSUMPTION: pulse system (seed Fig. S5) line lag
-    max_pressure_pa: float = 120.0e3  # ASSUMPTION: pulse-system regulator range (seed §3.2 used 30-50)
+    max_pressure_pa: float = 150.0e3  # ASSUMPTION: pulse-system regulator range (seed §3.2 used 30-50)
     # Contact, ASSUMPTIONS: silicone on a rigid floor/pillar/glass.
     friction: float = 0.8  # sliding friction coefficient
     contact_timeconst_s: float = 2.0e-4  # MuJoCo solref time constant (stiff, mm-scale impacts)
     contact_dampratio: float = 1.0  # MuJoCo solref damping ratio
     # Numerics.
-    timestep_s: float = 2.0e-5  # halving it changes apex and range < 2% (tests/test_jumper_*.py)
+    timestep_s: float = 1.0e-5  # halving it changes apex and range < 2% (tests/test_jumper_physics.py)
 
     @property
     def tube_outer_radius_m(self) -> float:

@@ -1,0 +1,92 @@
+"""`softjump jump`, `softjump design pillar|bottle` and `softjump demo`: the directional jumper."""
+
+from __future__ import annotations
+
+import argparse
+
+from softjump import units
+from softjump.cli.output import add_json_flag
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    jump = subparsers.add_parser("jump", help="one jump of the directional jumper on flat ground")
+    how = jump.add_mutually_exclusive_group(required=True)
+    how.add_argument("--pressure", type=float, metavar="KPA", help="preset pressure (kPa)")
+    how.add_argument(
+        "--quasi-static", action="store_true", help="slow syringe inflation (0.1 mL/s) to p_c"
+    )
+    jump.add_argument("--trajectory", action="store_true", help="include C's trajectory in --json")
+    add_json_flag(jump)
+    jump.set_defaults(func=_jump)
+
+    design = subparsers.add_parser("design", help="inflation that reaches a target")
+    targets = design.add_subparsers(dest="target", metavar="TARGET", required=True)
+    pillar = targets.add_parser("pillar", help="land on a pillar top")
+    pillar.add_argument("--distance", type=float, required=True, metavar="MM", help="l_p (mm)")
+    pillar.add_argument("--height", type=float, required=True, metavar="MM", help="h_p (mm)")
+    add_json_flag(pillar)
+    pillar.set_defaults(func=_design_pillar)
+    bottle = targets.add_parser("bottle", help="jump out of the 130 mm bottle")
+    add_json_flag(bottle)
+    bottle.set_defaults(func=_design_bottle)
+
+    demo = subparsers.add_parser(
+        "demo", help="design the jump onto the 130 mm pillar and film it (mp4)"
+    )
+    demo.add_argument("--out", default="pillar.mp4", help="video file to write (.mp4)")
+    add_json_flag(demo)
+    demo.set_defaults(func=_demo)
+
+
+def _jump(args: argparse.Namespace) -> dict:
+    from softjump.jumper import SnapModel, simulate_jump
+
+    snap = SnapModel.load()
+    if args.quasi_static:
+        result = simulate_jump(mode="quasi_static", snap=snap)
+    else:
+        result = simulate_jump(units.kpa_to_pa(args.pressure), mode="preset", snap=snap)
+    summary = result.summary()
+    summary["calibration_source"] = snap.source
+    if args.quasi_static:
+        summary["inflation_time_s"] = snap.syringe_time_to_snap_s(result_params())
+    if args.trajectory:
+        summary["trajectory"] = {"time_s": result.time_s, "centroid_m": result.centroid_m}
+    return summary
+
+
+def result_params():
+    from softjump.jumper import JumperParams
+
+    return JumperParams()
+
+
+def _design_pillar(args: argparse.Namespace) -> dict:
+    from softjump.jumper import design_pillar
+
+    design = design_pillar(units.mm_to_m(args.distance), units.mm_to_m(args.height))
+    return design.summary()
+
+
+def _design_bottle(args: argparse.Namespace) -> dict:
+    from softjump.jumper import design_bottle
+
+    return design_bottle().summary()
+
+
+def _demo(args: argparse.Namespace) -> dict:
+    from softjump import render
+    from softjump.jumper import design_pillar
+    from softjump.jumper.model import DEFAULT_PILLAR
+
+    design = design_pillar(DEFAULT_PILLAR.distance_m, DEFAULT_PILLAR.height_m)
+    video = render.record_video(
+        "jumper",
+        "pillar",
+        args.out,
+        task_kwargs={
+            "distance_m": DEFAULT_PILLAR.distance_m,
+            "height_m": DEFAULT_PILLAR.height_m,
+        },
+    )
+    return {"design": design.summary(), "video": video}

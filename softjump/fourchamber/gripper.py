@@ -1,0 +1,321 @@
+"""The three-finger gripper of seed 001 §5.1 and its objects: MjSpec builder and pressure drive.
+
+Three four-chamber actuators hang from a palm at 120 deg, each oriented so that its chambers 1+2
+(phi = 90 deg) bend it toward the palm axis (closing) and chambers 4+1 / 2+3 (phi = 0 / 180 deg)
+bend it tangentially (twisting, seed Fig. 18). The palm rides on a vertical slide driven by a
+position servo (the arm). Objects (seed §5.1: bulb, optical disk, glass, tennis ball) are free
+bodies parked beside the table; a task moves the one drawn for the episode under the palm. A
+screw socket holds a second bulb on a thread joint (hinge + slide coupled by the pitch).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import mujoco
+import numpy as np
+
+from softjump import mjcf, validation
+from softjump.fourchamber import model
+from softjump.fourchamber.params import DEFAULT, ActuatorParams
+from softjump.fourchamber.supply import ChamberSupply
+
+N_FINGERS = 3
+SOCKET_TOP_M = 0.024  # socket rim height over the table (m)
+# The disk's plane sits between finger 0 (on +y) and fingers 1-2, so all three reach it.
+DISK_PLANE_Y_M = 0.011
+FINGER_PREFIXES = tuple(f"finger{i}_" for i in range(N_FINGERS))
+
+
+@dataclasses.dataclass(frozen=True)
+class GraspObject:
+    """A seed object as primitives: `kind` sphere / cylinder / bulb; sizes in m, mass in kg."""
+
+    name: str
+    kind: str
+    radius_m: float
+    height_m: float
+    mass_kg: float
+    friction: float
+    note: str
+
+
+# ASSUMPTION (seed 001 §5.1 names the objects, not their sizes): standard items.
+OBJECTS = {
+    "ball": GraspObject("ball", "sphere", 0.0335, 0.067, 0.058, 0.9,
+                        "ITF tennis ball: 65.4-68.6 mm, 56.0-59.4 g"),
+    "bulb": GraspObject("bulb", "bulb", 0.030, 0.105, 0.030, 0.6,
+                        "A60 E27 incandescent bulb: 60 mm globe, 105 mm long, ~30 g"),
+    "disk": GraspObject("disk", "disk", 0.060, 0.0012, 0.016, 0.5,
+                        "ECMA-130 optical disk: 120 mm, 1.2 mm thick, ~16 g"),
+    "glass": GraspObject("glass", "cylinder", 0.0325, 0.090, 0.100, 0.6,
+                         "small thin-walled drinking glass: 65 mm x 90 mm, 100 g"),
+}  # fmt: skip
+
+
+@dataclasses.dataclass(frozen=True)
+class GripperParams:
+    """Palm, arm and socket of the gripper scene (SI)."""
+
+    # ASSUMPTION (seed Fig. 16 gives no dimensions): finger axes on a 44 mm circle, so the open
+    # fingers (16 mm wide) clear the 67 mm tennis ball by 2.5 mm.
+    finger_circle_radius_m: float = 0.044
+    palm_mass_kg: float = 0.060  # ASSUMPTION: printed flange and screws (seed Fig. 16, parts 1-2)
+    # ASSUMPTION: the arm holding the palm, a stiff position servo (stiffness, damping ratio).
+    arm_stiffness_n_per_m: float = 3000.0
+    arm_damping_ratio: float = 1.0
+    # E27 Edison screw, IEC 60061-1: 7 threads per inch.
+    thread_pitch_m: float = 0.0254 / 7.0
+    seated_depth_m: float = 0.008  # ASSUMPTION: thread engagement from first catch to seated
+    # ASSUMPTION: thread friction torque of a bulb in a sprung socket contact.
+    thread_friction_nm: float = 0.002
+    table_friction: float = 0.8  # ASSUMPTION: table/object
+
+
+DEFAULT_GRIPPER = GripperParams()
+
+
+@dataclasses.dataclass(frozen=True)
+class GripperHandles:
+    fingers: tuple[model.FingerHandles, ...]
+    palm_body: str
+    lift_joint: str
+    lift_actuator: str
+    objects: tuple[str, ...]
+    screw_bulb_body: str
+    screw_hinge: str
+    screw_slide: str
+
+
+def _r(x: float) -> float:
+    return mjcf.significant(x)
+
+
+def palm_height_for(obj: GraspObject, actuator: ActuatorParams = DEFAULT) -> float:
+    """Palm height (m) over the table that puts the finger's mid-length at the object's middle."""
+    if obj.kind == "disk":  # on edge, 120 mm tall: the fingers pinch its upper part
+        return 2.0 * obj.radius_m + 0.006
+    mid = 0.5 * obj.height_m if obj.kind != "bulb" else obj.height_m - obj.radius_m
+    return max(obj.height_m + 0.003, mid + 0.55 * actuator.total_length_m)
+
+
+def screw_palm_height(actuator: ActuatorParams = DEFAULT, params=None) -> float:
+    """Palm height (m) over the bulb standing in its socket at the first thread catch."""
+    params = params or DEFAULT_GRIPPER
+    bulb = OBJECTS["bulb"]
+    base = SOCKET_TOP_M + params.seated_depth_m
+    return base + max(
+        bulb.height_m + 0.003, bulb.height_m - bulb.radius_m + 0.55 * actuator.total_length_m
+    )
+
+
+def gripper_spec(
+    actuator: ActuatorParams = DEFAULT,
+    params: GripperParams = DEFAULT_GRIPPER,
+    mechanics: model.FingerMechanics | None = None,
+    scene: str = "grasp",
+) -> tuple[mujoco.MjSpec, GripperHandles, model.FingerMechanics]:
+    """The gripper over a table: `scene` "grasp" (the four objects, parked) or "screw" (socket).
+
+    In "screw" the bulb stands in its socket under the palm, on the thread joint.
+    """
+    if scene not in ("grasp", "screw"):
+        raise validation.InputError(f"unknown gripper scene {scene!r}; known: grasp, screw")
+    mech = mechanics or model.FingerMechanics.load(actuator)
+    spec = model.new_spec("fourchamber gripper")
+    spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+    for name, rgba in (
+        ("table", (0.3, 0.35, 0.4, 1)),
+        ("prop", (0.8, 0.75, 0.3, 1)),
+        ("glass", (0.6, 0.8, 0.9, 0.5)),
+        ("metal", (0.7, 0.7, 0.72, 1)),
+    ):
+        spec.add_material(name=f"{model.ROBOT}_{name}", rgba=list(rgba))
+    world = spec.worldbody
+    world.add_geom(
+        name="table", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0.5, 0.5, 0.01],
+        material=f"{model.ROBOT}_table", friction=[params.table_friction, 0.005, 0.0001],
+    )  # fmt: skip
+    world.add_light(
+        name="top", pos=[0, 0, 1.0], dir=[0, 0, -1], type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL
+    )
+
+    # Palm on the arm's vertical slide; the servo target is set by the task.
+    home_z = (
+        palm_height_for(OBJECTS["ball"], actuator)
+        if scene == "grasp"
+        else screw_palm_height(actuator, params)
+    )
+    palm = world.add_body(name="palm", pos=[0, 0, _r(home_z)])
+    lift = palm.add_joint(name="palm_lift", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1],
+                          range=[-0.05, 0.15])  # fmt: skip
+    finger_mass = 3 * (actuator.n_units * actuator.unit_mass_kg() + 0.003)
+    moving = params.palm_mass_kg + finger_mass
+    arm_damping = 2 * params.arm_damping_ratio * math.sqrt(params.arm_stiffness_n_per_m * moving)
+    lift.damping = [_r(arm_damping), 0, 0]
+    palm.add_geom(
+        name="palm_plate", type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        size=[_r(params.finger_circle_radius_m + 0.012), 0.004, 0], pos=[0, 0, 0.004],
+        mass=params.palm_mass_kg, material=f"{model.ROBOT}_silicone_dark",
+        contype=model.FINGER_CONTYPE, conaffinity=model.FINGER_CONAFFINITY,
+    )  # fmt: skip
+    fingers = []
+    for i, prefix in enumerate(FINGER_PREFIXES):
+        alpha = math.pi / 2 + 2 * math.pi * i / N_FINGERS  # finger 0 on +y
+        pos = params.finger_circle_radius_m * np.array([math.cos(alpha), math.sin(alpha), 0.0])
+        # Base frame: z down (finger hangs), y toward the palm axis (phi = 90 deg closes).
+        inward = -np.array([math.cos(alpha), math.sin(alpha), 0.0])
+        z = np.array([0.0, 0.0, -1.0])
+        x = np.cross(inward, z)
+        quat = np.zeros(4)
+        mujoco.mju_mat2Quat(quat, np.column_stack([x, inward, z]).ravel())
+        fingers.append(
+            model.add_finger(
+                palm, actuator, prefix, pos=tuple(pos), quat=tuple(quat), mechanics=mech
+            )
+        )
+    for handles in fingers:
+        model.add_finger_actuation(spec, handles, mech)
+    servo = spec.add_actuator(name="palm_lift", target="palm_lift")
+    servo.trntype = mujoco.mjtTrn.mjTRN_JOINT
+    servo.set_to_position(kp=params.arm_stiffness_n_per_m)
+    servo.ctrlrange = [-0.05, 0.15]
+
+    names = []
+    if scene == "grasp":
+        for k, obj in enumerate(OBJECTS.values()):
+            body = world.add_body(
+                name=obj.name, pos=[0.3, _r(-0.3 + 0.2 * k), _r(0.5 * obj.height_m)]
+            )
+            body.add_freejoint(name=f"{obj.name}_free")
+            _add_object_geoms(body, obj, obj.name)
+            names.append(obj.name)
+        # A cradle (two low blocks) keeps the optical disk on edge until the fingers hold it.
+        cradle = world.add_body(name="cradle", pos=[0.0, 0.6, 0.0], mocap=True)
+        for sign in (-1, 1):
+            cradle.add_geom(
+                name=f"cradle_{'ab'[sign > 0]}", type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=[0.02, 0.003, 0.004], pos=[0, _r(sign * 0.0036), 0.004],
+                material=f"{model.ROBOT}_prop",
+            )  # fmt: skip
+    else:
+        _add_socket(spec, world, params)
+    world.add_camera(name="side", pos=[0, -0.35, 0.12], xyaxes=[1, 0, 0, 0, 0.3, 1])
+    cam = world.add_camera(name="track", pos=[0.18, -0.18, 0.2])
+    cam.mode = mujoco.mjtCamLight.mjCAMLIGHT_TARGETBODYCOM
+    cam.targetbody = "palm"
+    handles = GripperHandles(
+        fingers=tuple(fingers), palm_body="palm", lift_joint="palm_lift", lift_actuator="palm_lift",
+        objects=tuple(names), screw_bulb_body="screw_bulb", screw_hinge="screw_turn",
+        screw_slide="screw_advance",
+    )  # fmt: skip
+    return spec, handles, mech
+
+
+def _add_socket(spec: mujoco.MjSpec, world, params: GripperParams) -> None:
+    """An E27 socket at the origin with the bulb on its thread: hinge + slide, coupled."""
+    bulb = OBJECTS["bulb"]
+    socket = world.add_body(name="socket", pos=[0.0, 0.0, 0.0])
+    socket.add_geom(name="socket_cup", type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                    size=[0.02, 0.012, 0], pos=[0, 0, 0.012], material=f"{model.ROBOT}_metal",
+                    contype=0, conaffinity=0)  # fmt: skip
+    screw = socket.add_body(name="screw_bulb", pos=[0, 0, _r(SOCKET_TOP_M + params.seated_depth_m)])
+    hinge = screw.add_joint(name="screw_turn", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
+    hinge.frictionloss = _r(params.thread_friction_nm)
+    hinge.damping = [1e-5, 0, 0]
+    screw.add_joint(name="screw_advance", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1],
+                            range=[_r(-params.seated_depth_m), 0.002])  # fmt: skip
+    _add_object_geoms(screw, bulb, "screw_bulb", base_at_origin=True)
+    eq = spec.add_equality(name="thread", type=mujoco.mjtEq.mjEQ_JOINT)
+    eq.name1, eq.name2 = "screw_advance", "screw_turn"
+    # advance = (pitch / 2 pi) * turn: right-hand thread, a turn about -z (clockwise from above)
+    # drives the bulb down.
+    eq.data = np.array([0, _r(params.thread_pitch_m / (2 * math.pi)), 0, 0, 0] + [0.0] * 7)
+    eq.objtype = mujoco.mjtObj.mjOBJ_JOINT
+
+
+def _add_object_geoms(body, obj: GraspObject, prefix: str, base_at_origin: bool = False) -> None:
+    friction = [obj.friction, 0.005, 0.0001]
+    common = {"friction": friction, "condim": 4, "material": f"{model.ROBOT}_prop"}
+    if obj.kind == "sphere":
+        body.add_geom(name=f"{prefix}_geom", type=mujoco.mjtGeom.mjGEOM_SPHERE,
+                      size=[obj.radius_m, 0, 0], mass=obj.mass_kg, **common)  # fmt: skip
+    elif obj.kind == "cylinder":
+        body.add_geom(name=f"{prefix}_geom", type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                      size=[obj.radius_m, 0.5 * obj.height_m, 0], mass=obj.mass_kg,
+                      **{**common, "material": f"{model.ROBOT}_glass"})  # fmt: skip
+    elif obj.kind == "disk":
+        body.add_geom(name=f"{prefix}_geom", type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                      size=[obj.radius_m, 0.5 * obj.height_m, 0], mass=obj.mass_kg,
+                      quat=[math.sqrt(0.5), math.sqrt(0.5), 0, 0], **common)  # fmt: skip
+    elif obj.kind == "bulb":
+        # E27 cap (27 mm, 25 mm long) under a glass globe; origin at the body's centre or base.
+        base_z = 0.0 if base_at_origin else -0.5 * obj.height_m
+        cap_half = 0.0125
+        globe_z = obj.height_m - obj.radius_m
+        body.add_geom(name=f"{prefix}_cap", type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                      size=[0.0135, cap_half, 0], pos=[0, 0, _r(base_z + cap_half)],
+                      mass=_r(0.3 * obj.mass_kg), friction=friction, material=f"{model.ROBOT}_metal")  # fmt: skip
+        body.add_geom(name=f"{prefix}_globe", type=mujoco.mjtGeom.mjGEOM_SPHERE,
+                      size=[obj.radius_m, 0, 0], pos=[0, 0, _r(base_z + globe_z)],
+                      mass=_r(0.7 * obj.mass_kg), **{**common, "material": f"{model.ROBOT}_glass"})  # fmt: skip
+    else:
+        raise ValueError(f"unknown object kind {obj.kind!r}")
+
+
+def object_named(name: str) -> GraspObject:
+    """The seed object `name`; InputError listing the known ones."""
+    if name not in OBJECTS:
+        raise validation.InputError(f"unknown object {name!r}; known objects: {sorted(OBJECTS)}")
+    return OBJECTS[name]
+
+
+class GripperDrive:
+    """Maps 12 chamber pressure commands (3 fingers x 4, Pa) to the finger motors each step."""
+
+    def __init__(
+        self,
+        mjmodel: mujoco.MjModel,
+        handles: GripperHandles,
+        mechanics: model.FingerMechanics,
+        actuator: ActuatorParams = DEFAULT,
+        dynamics: bool = True,
+        hysteresis: bool = True,
+    ):
+        self.actuator = actuator
+        self.mechanics = mechanics
+        self.supplies = [ChamberSupply(actuator, dynamics, hysteresis) for _ in handles.fingers]
+        self._ids = [
+            [mjmodel.actuator(name).id for name in finger.actuators] for finger in handles.fingers
+        ]
+
+    def reset(self) -> None:
+        for s in self.supplies:
+            s.reset(0.0)
+
+    def felt_pressures_pa(self) -> np.ndarray:
+        return np.concatenate([s.felt_pressure_pa for s in self.supplies])
+
+    def apply(self, data: mujoco.MjData, command_pa, dt_s: float) -> np.ndarray:
+        """Advance the lines by dt_s toward `command_pa` (12,) and set the finger controls."""
+        command = np.asarray(command_pa, dtype=float).reshape(N_FINGERS, 4)
+        for supply, ids, cmd in zip(self.supplies, self._ids, command, strict=True):
+            felt = supply.step(cmd, dt_s)
+            data.ctrl[ids] = model.chamber_controls(felt, self.mechanics, self.actuator)
+        return self.felt_pressures_pa()
+
+
+def place_object(mjmodel: mujoco.MjModel, data: mujoco.MjData, name: str) -> None:
+    """Move object `name` under the palm, on the table (others stay parked); the disk on edge."""
+    obj = object_named(name)
+    joint = mjmodel.joint(f"{name}_free")
+    adr = joint.qposadr[0]
+    y = 0.0
+    if obj.kind == "disk":  # on edge in the cradle's slot, its plane y = DISK_PLANE_Y_M
+        y = DISK_PLANE_Y_M
+        data.mocap_pos[mjmodel.body("cradle").mocapid[0]] = [0.0, y, 0.0]
+    z = 0.5 * obj.height_m if obj.kind != "disk" else obj.radius_m
+    data.qpos[adr : adr + 3] = [0.0, y, z]
+    data.qpos[adr + 3 : adr + 7] = [1.0, 0.0, 0.0, 0.0]
+    data.qvel[joint.dofadr[0] : joint.dofadr[0] + 6] = 0.0

@@ -1,0 +1,251 @@
+"""Directional jumper domain: jump onto a pillar top, or out of a deep bottle (seed 000)."""
+
+from __future__ import annotations
+
+import collections
+
+import numpy as np
+import mujoco as mujoco_lib
+from dm_control import mujoco
+from dm_control.rl import control
+from dm_control.suite import base
+from dm_control.utils import containers, rewards
+
+from softjump.jumper import JumperParams, SnapModel, design_pillar
+from softjump.jumper import bottle as bottle_lib
+from softjump.jumper import model as model_lib
+from softjump.jumper.design import escape_start_x
+from softjump.jumper.simulate import simulate_jump
+
+SUITE = containers.TaggedTasks()
+
+_CONTROL_TIMESTEP = 0.002  # s
+_TIME_LIMIT = 1.5  # s
+_PILLAR_DISTANCE_RANGE = (0.04, 0.09)  # m, includes the seed's 50, 70, 80 mm (seed 000 §3.3)
+_PILLAR_HEIGHT_RANGE = (0.04, 0.14)  # m, includes the seed's 50, 90, 130 mm
+_BOTTLE_START_RANGE = (-0.046, -0.040)  # m from the bottle axis, on the floor
+_REST_SPEED = 0.01  # m/s: at rest below this
+_REST_MARGIN = 0.1  # m/s
+
+
+def get_model_and_assets(scene: str = "pillar") -> tuple[str, dict[str, bytes]]:
+    """The scene XML string and the assets it includes."""
+    xml = {
+        "pillar": model_lib.pillar_scene_xml,
+        "bottle": model_lib.bottle_scene_xml,
+    }[scene]()
+    return xml, model_lib.assets()
+
+
+@SUITE.add("benchmarking")
+def pillar(
+    time_limit=_TIME_LIMIT, random=None, environment_kwargs=None, distance_m=None, height_m=None
+):
+    """Jump onto the top of a pillar drawn per episode (or fixed by distance_m, height_m, in m)."""
+    physics = Physics.from_xml_string(*get_model_and_assets("pillar"))
+    fixed = None
+    if distance_m is not None or height_m is not None:
+        fixed = model_lib.Pillar(
+            float(distance_m if distance_m is not None else model_lib.DEFAULT_PILLAR.distance_m),
+            float(height_m if height_m is not None else model_lib.DEFAULT_PILLAR.height_m),
+        )
+    task = Jumper(target="pillar", random=random, fixed_pillar=fixed)
+    environment_kwargs = environment_kwargs or {}
+    return control.Environment(
+        physics, task, time_limit=time_limit, control_timestep=_CONTROL_TIMESTEP,
+        **environment_kwargs,
+    )
+
+
+@SUITE.add("benchmarking")
+def bottle_escape(time_limit=_TIME_LIMIT, random=None, environment_kwargs=None):
+    """Start on the floor of the 130 mm bottle; come to rest outside it."""
+    physics = Physics.from_xml_string(*get_model_and_assets("bottle"))
+    task = Jumper(target="bottle", random=random)
+    environment_kwargs = environment_kwargs or {}
+    return control.Environment(
+        physics, task, time_limit=time_limit, control_timestep=_CONTROL_TIMESTEP,
+        **environment_kwargs,
+    )
+
+
+class Physics(mujoco.Physics):
+    """Physics of the jumper with named quantities."""
+
+    def chamber_pressure(self) -> float:
+        """Gauge pressure in the actuator's cavity (Pa): the supply actuator's activation."""
+        return float(self.data.act[0])
+
+    def centroid_position(self) -> np.ndarray:
+        """Position of the tube centroid C (m)."""
+        return self.named.data.site_xpos["centroid"].copy()
+
+    def centroid_velocity(self) -> np.ndarray:
+        """Linear velocity of the frame (m/s)."""
+        return self.data.qvel[:3].copy()
+
+    def bar_angle(self) -> float:
+        """Angle between the active bar and the frame (rad)."""
+        return float(self.named.data.qpos["bar_hinge"][0])
+
+    def tilt(self) -> float:
+        """Tilt of the tube axis from vertical, + toward the jump (rad)."""
+        axis = self.named.data.xmat["frame"].reshape(3, 3)[:, 2]
+        return float(np.arctan2(axis[0], axis[2]))
+
+    def spring_energy(self) -> float:
+        """Energy in the bar's torsional spring (J)."""
+        return model_lib.spring_energy_j(self.model.ptr, self.data.ptr)
+
+    def kinetic_energy(self) -> float:
+        """Kinetic energy of the robot (J)."""
+        return float(0.5 * self.data.qvel @ self._mass_times(self.data.qvel))
+
+    def _mass_times(self, v: np.ndarray) -> np.ndarray:
+        out = np.zeros_like(v)
+        mujoco_lib.mj_mulM(self.model.ptr, self.data.ptr, out, v)
+        return out
+
+    def scalar_channels(self) -> dict[str, float]:
+        """Channels for replays, SI-suffixed."""
+        return {
+            "chamber_pressure_pa": self.chamber_pressure(),
+            "bar_angle_rad": self.bar_angle(),
+            "tilt_rad": self.tilt(),
+            "spring_energy_j": self.spring_energy(),
+            "kinetic_energy_j": self.kinetic_energy(),
+        }
+
+
+class Jumper(base.Task):
+    """Snap when the chamber reaches p_c; reward coming to rest at the target."""
+
+    def __init__(
+        self,
+        target: str,
+        random=None,
+        params: JumperParams = JumperParams(),
+        fixed_pillar: model_lib.Pillar | None = None,
+    ):
+        if target not in ("pillar", "bottle"):
+            raise ValueError(f"target must be 'pillar' or 'bottle', got {target!r}")
+        self._target = target
+        self._params = params
+        self._snap = SnapModel.load()
+        self._fixed_pillar = fixed_pillar
+        self.pillar = fixed_pillar or model_lib.DEFAULT_PILLAR
+        self.bottle = bottle_lib.Bottle()
+        self.snapped = False
+        super().__init__(random=random)
+
+    def initialize_episode(self, physics):
+        model_lib.reset_latch(physics.model.ptr, physics.data.ptr)
+        physics.reset(keyframe_id=0)
+        self.snapped = False
+        if self._target == "pillar":
+            self.pillar = self._fixed_pillar or model_lib.Pillar(
+                float(self.random.uniform(*_PILLAR_DISTANCE_RANGE)),
+                float(self.random.uniform(*_PILLAR_HEIGHT_RANGE)),
+            )
+            _place_pillar(physics, self.pillar)
+        else:
+            physics.named.data.qpos["root"][0] = self.random.uniform(*_BOTTLE_START_RANGE)
+        super().initialize_episode(physics)
+
+    def after_step(self, physics):
+        if not self.snapped and physics.chamber_pressure() >= self._snap.snap_pressure_pa:
+            supply_pa = max(float(physics.data.ctrl[0]), self._snap.snap_pressure_pa)
+            budget = self._snap.energy("preset", supply_pa, self._params)
+            model_lib.release_latch(physics.model.ptr, physics.data.ptr, budget.total_energy_j, self._snap)
+            self.snapped = True
+
+    def get_observation(self, physics):
+        obs = collections.OrderedDict()
+        obs["centroid_position"] = physics.centroid_position()
+        obs["centroid_velocity"] = physics.centroid_velocity()
+        obs["tilt"] = np.array([physics.tilt()])
+        obs["bar_angle"] = np.array([physics.bar_angle()])
+        obs["chamber_pressure"] = np.array([physics.chamber_pressure()])
+        obs["snapped"] = np.array([float(self.snapped)])
+        if self._target == "pillar":
+            obs["pillar"] = np.array([self.pillar.distance_m, self.pillar.height_m])
+        obs.update({f"reward_{k}": np.array([v]) for k, v in self.reward_terms(physics).items()})
+        return obs
+
+    def reward_terms(self, physics) -> dict[str, float]:
+        c = physics.centroid_position()
+        speed = float(np.linalg.norm(physics.centroid_velocity()))
+        at_rest = rewards.tolerance(speed, bounds=(0.0, _REST_SPEED), margin=_REST_MARGIN)
+        if self._target == "pillar":
+            p = self.pillar
+            over_top = rewards.tolerance(
+                c[0], bounds=(p.distance_m, p.distance_m + p.width_m), margin=0.02
+            )
+            rest_z = p.height_m + self._params.centroid_height_m
+            on_surface = rewards.tolerance(c[2] - rest_z, bounds=(-0.003, 0.003), margin=0.02)
+            return {"on_target": float(over_top * on_surface), "at_rest": float(at_rest)}
+        outside_r = self.bottle.body_radius_m + self.bottle.wall_thickness_m
+        outside_r += self._params.tube_outer_radius_m
+        outside = rewards.tolerance(
+            float(np.hypot(c[0], c[1])), bounds=(outside_r, np.inf), margin=0.03
+        )
+        return {"on_target": float(outside), "at_rest": float(at_rest)}
+
+    def get_reward(self, physics):
+        terms = self.reward_terms(physics)
+        return terms["on_target"] * terms["at_rest"]
+
+
+def _place_pillar(physics, pillar: model_lib.Pillar) -> None:
+    """Resize and move the pillar geom in place (size, position and bounding volumes)."""
+    model = physics.model
+    gid = model.name2id("pillar", "geom")
+    half = np.array([0.5 * pillar.width_m, 0.5 * pillar.width_m, 0.5 * pillar.height_m])
+    model.geom_size[gid] = half
+    model.geom_pos[gid] = [pillar.distance_m + half[0], 0.0, half[2]]
+    model.geom_rbound[gid] = float(np.linalg.norm(half))
+    model.geom_aabb[gid] = np.r_[np.zeros(3), half]
+    physics.forward()
+
+
+def _pillar_policy(env):
+    """Command the designed pressure for the episode's pillar (seed 000 §3.3 strategy)."""
+    state = {}
+
+    def policy(time_step):
+        task = env.task
+        key = (task.pillar.distance_m, task.pillar.height_m)
+        if state.get("key") != key:
+            state["key"] = key
+            state["pressure"] = design_pillar(*key).pressure_pa
+        return np.array([state["pressure"]])
+
+    return policy
+
+
+def _bottle_policy(env):
+    """The lowest pressure whose jump threads the neck from the episode's start spot."""
+    state = {}
+
+    def policy(time_step):
+        start = float(env.physics.named.data.qpos["root"][0])
+        if state.get("start") != start and not env.task.snapped:
+            state["start"] = start
+            state["pressure"] = _bottle_pressure(env.task, start)
+        return np.array([state["pressure"]])
+
+    return policy
+
+
+def _bottle_pressure(task: Jumper, start_x_m: float) -> float:
+    params = JumperParams()
+    grid = np.arange(task._snap.snap_pressure_pa, params.max_pressure_pa + 1.0, 2.0e3)
+    best, best_error = params.max_pressure_pa, np.inf
+    for pressure in grid:
+        needed = escape_start_x(simulate_jump(float(pressure)), task.bottle, params)
+        if needed is not None and abs(needed - start_x_m) < best_error:
+            best, best_error = float(pressure), abs(needed - start_x_m)
+    return best
+
+
+POLICIES = {"pillar": _pillar_policy, "bottle_escape": _bottle_policy}

@@ -1,0 +1,99 @@
+"""The MuJoCo finger against the model (seed 001 §3) and the seed's FEM points (§2.2)."""
+
+import json
+import math
+
+import mujoco
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from softjump import calibration, paths
+from softjump.calibration import pneunet_analytic
+from softjump.fourchamber import analytic, model
+from softjump.fourchamber.params import ActuatorParams
+
+KPA = 1.0e3
+P = ActuatorParams()
+
+
+@pytest.fixture(scope="module")
+def finger():
+    spec, handles, mech = model.finger_spec(P)
+    m = spec.compile()
+    return m, mujoco.MjData(m), handles, mech
+
+
+def settle(finger, pressures_pa, gravity=False, seconds=1.5):
+    m, d, handles, mech = finger
+    m.opt.gravity[:] = (0, 0, -9.81) if gravity else (0, 0, 0)
+    mujoco.mj_resetData(m, d)
+    d.ctrl[:] = model.chamber_controls(pressures_pa, mech, P)
+    for _ in range(int(seconds / m.opt.timestep)):
+        mujoco.mj_step(m, d)
+    return model.bend_of(m, d, handles)
+
+
+@pytest.mark.parametrize(
+    "pressures_kpa",
+    [(100, 0, 0, 0), (100, 100, 0, 0), (100, 60, 0, 20), (0, 0, 60, 80), (0, 30, 90, 0), (20, 0, 0, 0)],
+)
+def test_free_finger_reproduces_model(finger, pressures_kpa):
+    """Weightless (seed assumption 2), settled: phi within 0.05 deg, theta_t within 0.2 %."""
+    p = np.array(pressures_kpa) * KPA
+    sim = settle(finger, p)
+    ref = analytic.bend_from_pressures(p, P)
+    assert_allclose(sim.angle_rad, ref.angle_rad, rtol=2e-3)
+    assert abs(math.degrees(math.remainder(sim.direction_rad - ref.direction_rad, 2 * math.pi))) < 0.05
+
+
+def test_fem_points_in_simulation(finger):
+    """Seed 001 §2.2: 50 deg (chamber 1, phi 45 deg) and 66 deg (1+2, phi 90 deg) within 5 %."""
+    single = settle(finger, [100 * KPA, 0, 0, 0])
+    dual = settle(finger, [100 * KPA, 100 * KPA, 0, 0])
+    assert_allclose(math.degrees(single.angle_rad), 50.0, rtol=0.05)
+    assert_allclose(math.degrees(dual.angle_rad), 66.0, rtol=0.05)
+    assert_allclose(math.degrees(single.direction_rad), 45.0, atol=0.1)
+    assert_allclose(math.degrees(dual.direction_rad), 90.0, atol=0.1)
+
+
+def test_weight_sags_a_hanging_finger_a_little(finger):
+    """With gravity a hanging finger bends less (its weight pulls it back to vertical)."""
+    free = settle(finger, [100 * KPA, 100 * KPA, 0, 0])
+    heavy = settle(finger, [100 * KPA, 100 * KPA, 0, 0], gravity=True)
+    assert 0.0 < free.angle_rad - heavy.angle_rad < 0.05 * free.angle_rad
+
+
+def test_blocked_moment_is_the_balance_at_max_pressure(finger):
+    """Held straight at p_max with two chambers, each unit's hinge carries p_max S_dual."""
+    m, d, handles, mech = finger
+    tau = model.chamber_controls([P.max_pressure_pa, P.max_pressure_pa, 0, 0], mech, P)
+    s_dual = pneunet_analytic.driving_moment_per_pa(P.section(), "dual")
+    assert_allclose(np.hypot(*tau), P.max_pressure_pa * s_dual, rtol=2e-3)
+
+
+def test_calibration_file_is_current():
+    """The committed unit.json is what the generator writes from DEFAULT_SECTION."""
+    cal = calibration.load("fourchamber", "unit", required=pneunet_analytic.REQUIRED)
+    assert cal.source == "analytic"
+    assert cal.inputs == json.loads(json.dumps(pneunet_analytic.dataclasses.asdict(P.section())))
+    for key, value in pneunet_analytic.values(P.section()).items():
+        assert_allclose(cal.value(key), value, rtol=1e-9)
+    for name in ("single_chamber", "dual_chamber"):
+        assert set(cal.curves[name]) == set(pneunet_analytic.CURVE_COLUMNS)
+
+
+def test_generated_files_are_current():
+    for relative, text in model.generated_files().items():
+        assert (paths.robot_dir("fourchamber") / relative).read_text() == text, relative
+
+
+def test_scene_compiles_and_steps_under_random_control():
+    m = mujoco.MjModel.from_xml_path(str(paths.model_file("fourchamber", "scene.xml")))
+    d = mujoco.MjData(m)
+    rng = np.random.default_rng(0)
+    lo, hi = m.actuator_ctrlrange.T
+    for _ in range(500):
+        d.ctrl[:] = rng.uniform(lo, hi)
+        mujoco.mj_step(m, d)
+    assert np.all(np.isfinite(d.qpos)) and d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number == 0
