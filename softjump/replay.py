@@ -162,6 +162,7 @@ def record_rerun(
         frames, duration_s, path, the channel names and counts of bodies and meshes.
     """
     import rerun as rr
+    import trimesh
 
     target = render.check_suffix(out_path, ".rrd", "recording output")
     duration_s = render.check_duration_s(duration_s)
@@ -218,6 +219,7 @@ def record_rerun(
             if mesh is None:
                 continue
             vertices, triangles = mesh
+            normals = trimesh.Trimesh(vertices, triangles, process=False).vertex_normals
             body_path = _name(model, "body", model.geom_bodyid[geom])
             path = f"world/{body_path}/{_name(model, 'geom', geom)}"
             recording.log(
@@ -229,6 +231,7 @@ def record_rerun(
                 rr.Mesh3D(
                     vertex_positions=vertices,
                     triangle_indices=triangles,
+                    vertex_normals=np.asarray(normals, dtype=np.float32),
                     albedo_factor=_geom_rgba(model, geom),
                 ),
                 static=True,

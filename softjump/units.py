@@ -58,6 +58,7 @@ _DISPLAY = {
     "_nm": ("N·mm", 1.0e3),
     "_n_per_m": ("N/mm", 1.0e-3),
     "_hz": ("Hz", 1.0),
+    "_bl_per_s": ("BL/s", 1.0),  # body lengths per second (bhsba crawler, swimmer)
     "_w": ("W", 1.0),
 }
 

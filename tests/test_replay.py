@@ -240,3 +240,48 @@ def test_cli_record_json_and_replay(media, tmp_path, monkeypatch, capsys):
     assert main(["replay", str(tmp_path / "missing.rrd")]) == 2
     assert main(["replay", str(tmp_path)]) == 2
     assert len(launched) == 1
+
+
+# --------------------------------------------------------------------------- the real domain
+def test_jumper_pillar_recording_has_frames_channels_and_bounded_energy(tmp_path):
+    """`jumper pillar` at the control rate (500 Hz) through the snap and take-off.
+
+    Energy check (seed 000 §3.2): all of U_t = U_s + c p_i V_1 sits in the latched spring and
+    nothing else feeds the robot, so kinetic + spring energy never exceeds U_t (damping and
+    contact only take energy out; the rise in height only converts it).
+    """
+    from softjump.jumper import JumperParams, SnapModel
+
+    path = tmp_path / "pillar.rrd"
+    result = replay.record_rerun("jumper", "pillar", path, duration_s=0.1, fps=500)
+    data = replay.read_rerun(path)
+    n_frames = 50
+    assert result["frames"] == data["frames"] == n_frames
+    for body in ("world/frame", "world/active_bar"):
+        assert data["poses"][body]["frame"].tolist() == list(range(n_frames))
+    assert_allclose(
+        data["poses"]["world/frame"]["translation_m"], result["robot_trajectory_m"], atol=1e-6
+    )
+    assert {"world/frame/tube", "world/active_bar/part_b", "world/world/pillar"} <= set(
+        data["meshes"]
+    )
+    channels = data["channels"]
+    for name in (
+        "reward",
+        "action/supply_pressure",
+        "physics/chamber_pressure_pa",
+        "physics/bar_angle_rad",
+        "physics/spring_energy_j",
+        "physics/kinetic_energy_j",
+    ):
+        assert len(channels[f"channels/{name}"]["value"]) >= n_frames - 1, name
+    supply_pa = channels["channels/action/supply_pressure"]["value"][-1]
+    snap = SnapModel.load()
+    budget_j = snap.energy("preset", max(supply_pa, snap.snap_pressure_pa), JumperParams())
+    total_j = budget_j.total_energy_j
+    kinetic_j = channels["channels/physics/kinetic_energy_j"]["value"]
+    spring_j = channels["channels/physics/spring_energy_j"]["value"]
+    assert np.all(kinetic_j + spring_j <= total_j * (1 + 1e-3))
+    assert kinetic_j.max() > 0.01 * total_j  # it did launch
+    bar_rad = channels["channels/physics/bar_angle_rad"]["value"]
+    assert np.ptp(bar_rad) > 0.1  # the bar swung from theta_1 toward theta_2

@@ -18,7 +18,7 @@ import numpy as np
 
 from softjump import pneumatics, validation
 from softjump.bhsba import analytic, model
-from softjump.bhsba.params import BhsbaParams
+from softjump.bhsba.params import BhsbaParams, gripper_params
 
 SWING_TARGET_RAD = math.radians(60.0)  # seed 002 Movie S2: every variant swings -60 -> 60 deg
 _HOLD_S = 0.4  # s: settle under the first face's pressure before the switch
@@ -263,7 +263,7 @@ class CrawlResult:
     frequency_hz: float
     slope_rad: float
     speed_m_per_s: float  # mean forward speed along the (tilted) floor, after the first period
-    speed_body_lengths_per_s: float
+    speed_bl_per_s: float
     body_length_m: float
     lift_off_fraction: float  # share of time with no foot on the floor
     duration_s: float
@@ -318,7 +318,7 @@ def crawl(
         frequency_hz=frequency_hz,
         slope_rad=slope_rad,
         speed_m_per_s=speed,
-        speed_body_lengths_per_s=speed / p.length_m,
+        speed_bl_per_s=speed / p.length_m,
         body_length_m=p.length_m,
         lift_off_fraction=airborne / max(n - t0_index, 1),
         duration_s=duration_s,
@@ -335,7 +335,7 @@ class SwimResult:
     pressure_pa: float
     frequency_hz: float
     speed_m_per_s: float  # mean speed along the initial heading (head first), after 1 period
-    speed_body_lengths_per_s: float
+    speed_bl_per_s: float
     body_length_m: float
     tail_amplitude_rad: float  # half the peak-to-peak spine angle
     duration_s: float
@@ -380,8 +380,41 @@ def swim(
         pressure_pa=pressure_pa,
         frequency_hz=frequency_hz,
         speed_m_per_s=speed,
-        speed_body_lengths_per_s=speed / model.SWIMMER_LENGTH_M,
+        speed_bl_per_s=speed / model.SWIMMER_LENGTH_M,
         body_length_m=model.SWIMMER_LENGTH_M,
         tail_amplitude_rad=0.5 * (max(angles) - min(angles)),
         duration_s=duration_s,
     )
+
+
+def payload(stretch_m: float, pretension_m: float = 8.0e-3) -> dict[str, float]:
+    """Largest payload the motor-stretched BH-SBA gripper holds (seed 002 S-11, Movie S9).
+
+    Two fingers squeeze the object with the S-11 blocking force each; friction (ASSUMPTION
+    mu = model.GRIPPER_FRICTION) holds m g <= 2 mu f_b. S-10 with the soft actuators' torque
+    at the stop is given beside it (S-11 neglects them, valid for the stiff spring).
+    """
+    validation.in_range("stretch", stretch_m, 0.0, 20.0e-3, "m")
+    p = gripper_params(pretension_m)
+    analytic.require_bistable(p)
+    if analytic.rest_angle_rad(p) < p.stop_angle_rad:
+        raise validation.InputError(
+            f"pretension {pretension_m * 1e3:g} mm leaves the gripper's rest state at "
+            f"{math.degrees(analytic.rest_angle_rad(p)):.3g} deg, short of its stop "
+            f"{math.degrees(p.stop_angle_rad):g} deg: S-11 needs the finger on its stop"
+        )
+    force = float(analytic.gripper_blocking_force_n(p, stretch_m))
+    stretched = dataclasses.replace(p, pretension_m=p.pretension_m + stretch_m)
+    full = float(analytic.blocking_force_n(stretched, p.stop_angle_rad))
+    mu = model.GRIPPER_FRICTION
+    return {
+        "stretch_m": stretch_m,
+        "pretension_m": pretension_m,
+        "spring_stiffness_n_per_m": p.spring_stiffness_n_per_m,
+        "stop_angle_rad": p.stop_angle_rad,
+        "rest_extension_m": analytic.rest_extension_m(p),
+        "blocking_force_n": force,
+        "blocking_force_with_actuators_n": full,
+        "friction_coefficient": mu,
+        "payload_kg": 2.0 * mu * force / 9.81,
+    }

@@ -23,6 +23,7 @@ from softjump.fourchamber.supply import ChamberSupply
 
 N_FINGERS = 3
 SOCKET_TOP_M = 0.024  # socket rim height over the table (m)
+_THREAD_TIMECONST_S = 0.002  # constraint time constant of the thread coupling (2 timesteps)
 # The disk's plane sits between finger 0 (on +y) and fingers 1-2, so all three reach it.
 DISK_PLANE_Y_M = 0.011
 FINGER_PREFIXES = tuple(f"finger{i}_" for i in range(N_FINGERS))
@@ -233,6 +234,7 @@ def _add_socket(spec: mujoco.MjSpec, world, params: GripperParams) -> None:
     # drives the bulb down.
     eq.data = np.array([0, _r(params.thread_pitch_m / (2 * math.pi)), 0, 0, 0] + [0.0] * 7)
     eq.objtype = mujoco.mjtObj.mjOBJ_JOINT
+    eq.solref = [_THREAD_TIMECONST_S, 1.0]  # a stiff thread: sags < 0.1 mm under the bulb
 
 
 def _add_object_geoms(body, obj: GraspObject, prefix: str, base_at_origin: bool = False) -> None:

@@ -1,0 +1,128 @@
+"""`softjump bhsba swing|crawl|swim|payload`: the BH-SBA spine, its crawler, swimmer and gripper."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from softjump import units, validation
+from softjump.bhsba import analytic, simulate
+from softjump.bhsba.params import VARIANTS, BhsbaParams
+from softjump.cli import output
+
+
+def register(subparsers) -> None:
+    """Add `softjump bhsba` and its subcommands."""
+    parser = subparsers.add_parser("bhsba", help="bistable spine actuator (seed 002)")
+    sub = parser.add_subparsers(dest="bhsba_command", metavar="SUBCOMMAND", required=True)
+
+    swing = sub.add_parser("swing", help="swing from -theta to +theta (seed Movie S2)")
+    _common(swing, pressure_kpa=20.0)
+    swing.add_argument(
+        "--start", choices=("rest", "held"), default=None,
+        help="rest: bistable rest state, other face vented (BH-SBA default); held: other face "
+        "pressurised until the switch (SBA, H-SBA)",
+    )
+    swing.set_defaults(func=_swing)
+
+    crawl = sub.add_parser("crawl", help="crawler speed on a (tilted) floor (seed Movie S4, S7)")
+    _common(crawl, pressure_kpa=20.0)
+    crawl.add_argument("--frequency", type=float, default=3.2, metavar="HZ", help="gait, Hz")
+    crawl.add_argument("--slope", type=float, default=0.0, metavar="DEG", help="floor tilt, deg")
+    crawl.add_argument("--duration", type=float, default=2.5, metavar="S", help="simulated s")
+    crawl.set_defaults(func=_crawl)
+
+    swim = sub.add_parser("swim", help="fish-like swimmer in water (seed Movie S8)")
+    _common(swim, pressure_kpa=160.0)
+    swim.add_argument(
+        "--frequency", type=float, default=simulate.SWIM_FREQUENCY_HZ, metavar="HZ",
+        help="tail beat, Hz (ASSUMPTION: the seed's is lost)",
+    )
+    swim.add_argument("--duration", type=float, default=3.0, metavar="S", help="simulated s")
+    swim.set_defaults(func=_swim)
+
+    payload = sub.add_parser("payload", help="largest payload of the motor-stretched gripper (S-11)")
+    payload.add_argument(
+        "--stretch", type=float, required=True, metavar="MM", help="spring pulled by the motor, mm"
+    )
+    payload.add_argument(
+        "--pretension", type=float, default=8.0, metavar="MM",
+        help="gripper spring pretension Delta x_I, mm (ASSUMPTION: 8)",
+    )
+    output.add_json_flag(payload)
+    payload.set_defaults(func=_payload)
+
+
+def _common(parser: argparse.ArgumentParser, pressure_kpa: float) -> None:
+    parser.add_argument("--variant", choices=VARIANTS, default="bh-sba", help="actuator variant")
+    parser.add_argument(
+        "--pretension", type=float, default=6.0, metavar="MM", help="spring Delta x_I, mm"
+    )
+    parser.add_argument(
+        "--pressure", type=float, default=pressure_kpa, metavar="KPA", help="supply, kPa"
+    )
+    output.add_json_flag(parser)
+
+
+def _params(args) -> BhsbaParams:
+    pretension_m = units.mm_to_m(validation.finite("pretension", args.pretension, "mm"))
+    return BhsbaParams(variant=args.variant, pretension_m=pretension_m)
+
+
+def _pressure_pa(args, p: BhsbaParams) -> float:
+    pressure_pa = units.kpa_to_pa(validation.finite("pressure", args.pressure, "kPa"))
+    return simulate.check_pressure(pressure_pa, p)
+
+
+def _analytic(p: BhsbaParams) -> dict[str, Any]:
+    if not p.has_spring:
+        return {}
+    analytic.require_bistable(p)
+    return {
+        "equilibrium_angle_rad": analytic.equilibrium_angle_rad(p),
+        "rest_angle_rad": analytic.rest_angle_rad(p),
+        "energy_barrier_j": analytic.energy_barrier_j(p),
+        "critical_pretension_m": analytic.critical_pretension_m(p),
+        "quasi_static_snap_pressure_pa": analytic.snap_pressure_pa(p),
+        "saves_energy_s6": analytic.saves_energy(p),
+    }
+
+
+def _swing(args) -> dict[str, Any]:
+    p = _params(args)
+    pressure_pa = _pressure_pa(args, p)
+    analytic_part = _analytic(p)
+    result = simulate.swing(params=p, pressure_pa=pressure_pa, start=args.start)
+    out = result.summary()
+    out["angle_swept_rad"] = result.end_angle_rad - result.start_angle_rad
+    out["analytic"] = analytic_part
+    return out
+
+
+def _crawl(args) -> dict[str, Any]:
+    p = _params(args)
+    pressure_pa = _pressure_pa(args, p)
+    slope_rad = units.deg_to_rad(validation.finite("slope", args.slope, "deg"))
+    result = simulate.crawl(
+        params=p, pressure_pa=pressure_pa, frequency_hz=args.frequency, slope_rad=slope_rad,
+        duration_s=args.duration,
+    )
+    out = dict(result.__dict__)
+    out["climbs"] = result.speed_m_per_s > 0.0
+    return out
+
+
+def _swim(args) -> dict[str, Any]:
+    p = _params(args)
+    pressure_pa = _pressure_pa(args, p)
+    result = simulate.swim(
+        variant=p.variant, pretension_m=p.pretension_m, pressure_pa=pressure_pa,
+        frequency_hz=args.frequency, duration_s=args.duration,
+    )
+    return dict(result.__dict__)
+
+
+def _payload(args) -> dict[str, Any]:
+    stretch_m = units.mm_to_m(validation.finite("stretch", args.stretch, "mm"))
+    pretension_m = units.mm_to_m(validation.finite("pretension", args.pretension, "mm"))
+    return simulate.payload(stretch_m, pretension_m)
