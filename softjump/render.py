@@ -69,9 +69,13 @@ def check_suffix(path: str | os.PathLike, suffix: str, what: str) -> Path:
     return target
 
 
-def load_env(domain: str, task: str, seed: int):
-    """The suite environment for (domain, task), seeded; unknown names raise InputError."""
-    return suite.load(domain, task, task_kwargs={"random": check_seed(seed)})
+def load_env(domain: str, task: str, seed: int, task_kwargs: dict[str, Any] | None = None):
+    """The suite environment for (domain, task), seeded; unknown names raise InputError.
+
+    `task_kwargs` go to the task's factory (e.g. a fixed pillar); `seed` is its `random`.
+    """
+    kwargs = {"random": check_seed(seed), **(task_kwargs or {})}
+    return suite.load(domain, task, task_kwargs=kwargs)
 
 
 def neutral_action(action_spec) -> np.ndarray:
@@ -84,8 +88,7 @@ def neutral_action(action_spec) -> np.ndarray:
 
 def scripted_policy(domain: str, task: str, env) -> Policy:
     """The domain's `POLICIES[task](env)`, or a policy returning the neutral action."""
-    module = suite._DOMAINS.get(domain)
-    factories = getattr(module, "POLICIES", {}) if module is not None else {}
+    factories = suite.policies(domain)
     if task in factories:
         return factories[task](env)
     action = neutral_action(env.action_spec())
@@ -94,7 +97,8 @@ def scripted_policy(domain: str, task: str, env) -> Policy:
 
 def episode_duration_s(env, duration_s: float | None) -> float:
     """Seconds of simulated time to cover: the request, capped by the task's time limit."""
-    limit_s = float(env._time_limit) if hasattr(env, "_time_limit") else math.inf
+    # dm_control keeps the limit only as a step count (no public accessor).
+    limit_s = float(getattr(env, "_step_limit", math.inf)) * env.control_timestep()
     if duration_s is None:
         duration_s = limit_s if math.isfinite(limit_s) else _DEFAULT_DURATION_S
     return min(float(duration_s), limit_s, _MAX_DURATION_S)
@@ -171,20 +175,31 @@ def run_episode(
 
 
 # --------------------------------------------------------------------------- rendering
+def _named_camera(model, camera: str) -> int:
+    """Id of the model's camera `camera`; InputError naming the choices if there is none."""
+    import mujoco
+
+    cam_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera)
+    if cam_id < 0:
+        names = [model.camera(i).name for i in range(model.ncam)]
+        raise InputError(f"unknown camera {camera!r}; the model has {names} and 'tracking'")
+    return cam_id
+
+
 def _camera(model, data, camera: str):
     """An MjvCamera: the model's `tracking` camera, a named one, or a free tracking camera."""
     import mujoco
 
     cam = mujoco.MjvCamera()
     if camera != "tracking":
-        cam_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera)
-        if cam_id < 0:
-            names = [model.camera(i).name for i in range(model.ncam)]
-            raise InputError(f"unknown camera {camera!r}; the model has {names} and 'tracking'")
         cam.type = mujoco.mjtCamera.mjCAMERA_FIXED
-        cam.fixedcamid = cam_id
+        cam.fixedcamid = _named_camera(model, camera)
         return cam
     cam_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, "tracking")
+    if cam_id < 0:  # else the model's first camera that follows a body (e.g. named `track`)
+        fixed = int(mujoco.mjtCamLight.mjCAMLIGHT_FIXED)
+        following = [i for i in range(model.ncam) if model.cam_mode[i] != fixed]
+        cam_id = following[0] if following else -1
     if cam_id >= 0:
         cam.type = mujoco.mjtCamera.mjCAMERA_FIXED
         cam.fixedcamid = cam_id
@@ -262,6 +277,7 @@ def record_video(
     height: int = 480,
     fps: float = 30,
     camera: str = "tracking",
+    task_kwargs: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """Render one scripted episode of `domain`/`task` headless and write it as an mp4.
 
@@ -272,11 +288,13 @@ def record_video(
         duration_s: simulated seconds to film (s); None: the task's time limit.
         width, height: frame size (px, even).
         fps: frames per second of simulated time (Hz); the video plays at this rate.
-        camera: "tracking" (the model's `tracking` camera, else a free camera following the
-            robot) or the name of a camera of the model.
+        camera: "tracking" (the model's camera named `tracking`, else its first camera that
+            follows a body, else a free camera tracking the robot) or a camera name.
+        task_kwargs: extra keyword arguments of the task's factory.
 
     Returns:
-        frames, duration_s, path, frame size, the robot's displacement and episode figures.
+        frames, duration_s, path, frame size, episode figures and the robot body's position
+        in each frame (`robot_trajectory_m`, frames x 3).
     """
     import imageio
     import mujoco
@@ -286,7 +304,9 @@ def record_video(
     fps = check_fps(fps)
     width = _check_image_side("width", width)
     height = _check_image_side("height", height)
-    env = load_env(domain, task, seed)
+    env = load_env(domain, task, seed, task_kwargs)
+    if camera != "tracking":
+        _named_camera(env.physics.model.ptr, camera)  # fail before any file is opened
     policy = scripted_policy(domain, task, env)
     clip_s = episode_duration_s(env, duration_s)
 

@@ -140,6 +140,71 @@ def _observation_scalars(observation) -> dict[str, float]:
     return scalars
 
 
+def _log_recording(recording, model, geoms, times, xpos, xquat, channels) -> tuple[int, int]:
+    """Log the static geometry, the body poses and the channels; (meshes, moving bodies)."""
+    import rerun as rr
+    import trimesh
+
+    recording.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+    meshes = 0
+    for geom in geoms:
+        mesh = geom_mesh(model, geom)
+        if mesh is None:
+            continue
+        vertices, triangles = mesh
+        normals = trimesh.Trimesh(vertices, triangles, process=False).vertex_normals
+        body_path = _name(model, "body", model.geom_bodyid[geom])
+        path = f"world/{body_path}/{_name(model, 'geom', geom)}"
+        recording.log(
+            path,
+            rr.Transform3D(
+                translation=model.geom_pos[geom],
+                quaternion=rr.Quaternion(xyzw=wxyz_to_xyzw(model.geom_quat[geom])),
+            ),
+            rr.Mesh3D(
+                vertex_positions=vertices,
+                triangle_indices=triangles,
+                vertex_normals=np.asarray(normals, dtype=np.float32),
+                albedo_factor=_geom_rgba(model, geom),
+            ),
+            static=True,
+        )
+        meshes += 1
+    indexes = [
+        rr.TimeColumn(_TIMELINE, duration=times),
+        rr.TimeColumn(_FRAME_TIMELINE, sequence=np.arange(times.size)),
+    ]
+    moving = 0
+    for body in range(model.nbody):
+        path = f"world/{_name(model, 'body', body)}"
+        if model.body_weldid[body] == 0 and model.body_mocapid[body] < 0:
+            recording.log(
+                path,
+                rr.Transform3D(
+                    translation=xpos[0, body],
+                    quaternion=rr.Quaternion(xyzw=wxyz_to_xyzw(xquat[0, body])),
+                ),
+                static=True,
+            )
+            continue
+        recording.send_columns(
+            path,
+            indexes=indexes,
+            columns=rr.Transform3D.columns(
+                translation=xpos[:, body], quaternion=wxyz_to_xyzw(xquat[:, body])
+            ),
+        )
+        moving += 1
+    for key, samples in channels.items():
+        t, value = np.asarray(samples).T
+        recording.send_columns(
+            f"channels/{key}",
+            indexes=[rr.TimeColumn(_TIMELINE, duration=t)],
+            columns=rr.Scalars.columns(scalars=value),
+        )
+    return meshes, moving
+
+
 def record_rerun(
     domain: str,
     task: str,
@@ -148,6 +213,7 @@ def record_rerun(
     seed: int = 0,
     duration_s: float | None = None,
     fps: float = 60,
+    task_kwargs: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """Run one scripted episode of `domain`/`task` and write a rerun .rrd of it.
 
@@ -156,18 +222,19 @@ def record_rerun(
         out_path: the .rrd to write (atomically: no partial file on error or Ctrl-C).
         seed: episode seed (the task's `random`).
         duration_s: simulated seconds to record (s); None: the task's time limit.
-        fps: samples per second of simulated time (Hz) for poses and channels.
+        fps: samples per second of simulated time (Hz) for poses and channels, at most the
+            task's control rate.
+        task_kwargs: extra keyword arguments of the task's factory.
 
     Returns:
         frames, duration_s, path, the channel names and counts of bodies and meshes.
     """
     import rerun as rr
-    import trimesh
 
     target = render.check_suffix(out_path, ".rrd", "recording output")
     duration_s = render.check_duration_s(duration_s)
     fps = render.check_fps(fps, render.MAX_SAMPLE_RATE_HZ)
-    env = render.load_env(domain, task, seed)
+    env = render.load_env(domain, task, seed, task_kwargs)
     control_hz = 1.0 / env.control_timestep()
     if fps > control_hz * (1 + 1e-9):
         raise InputError(
@@ -208,69 +275,14 @@ def record_rerun(
     geoms = _drawn_geoms(model)
 
     with jsonio.atomic_path(target) as tmp:
-        recording = rr.RecordingStream(
-            _APPLICATION_ID, recording_id=f"{domain}-{task}-seed{seed}", send_properties=False
-        )
+        recording = rr.RecordingStream(_APPLICATION_ID)
         recording.save(tmp)
-        recording.log("world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-        meshes = 0
-        for geom in geoms:
-            mesh = geom_mesh(model, geom)
-            if mesh is None:
-                continue
-            vertices, triangles = mesh
-            normals = trimesh.Trimesh(vertices, triangles, process=False).vertex_normals
-            body_path = _name(model, "body", model.geom_bodyid[geom])
-            path = f"world/{body_path}/{_name(model, 'geom', geom)}"
-            recording.log(
-                path,
-                rr.Transform3D(
-                    translation=model.geom_pos[geom],
-                    quaternion=rr.Quaternion(xyzw=wxyz_to_xyzw(model.geom_quat[geom])),
-                ),
-                rr.Mesh3D(
-                    vertex_positions=vertices,
-                    triangle_indices=triangles,
-                    vertex_normals=np.asarray(normals, dtype=np.float32),
-                    albedo_factor=_geom_rgba(model, geom),
-                ),
-                static=True,
-            )
-            meshes += 1
-        indexes = [
-            rr.TimeColumn(_TIMELINE, duration=times),
-            rr.TimeColumn(_FRAME_TIMELINE, sequence=np.arange(times.size)),
-        ]
-        moving = 0
-        for body in range(model.nbody):
-            path = f"world/{_name(model, 'body', body)}"
-            if model.body_weldid[body] == 0 and model.body_mocapid[body] < 0:
-                recording.log(
-                    path,
-                    rr.Transform3D(
-                        translation=xpos[0, body],
-                        quaternion=rr.Quaternion(xyzw=wxyz_to_xyzw(xquat[0, body])),
-                    ),
-                    static=True,
-                )
-                continue
-            recording.send_columns(
-                path,
-                indexes=indexes,
-                columns=rr.Transform3D.columns(
-                    translation=xpos[:, body], quaternion=wxyz_to_xyzw(xquat[:, body])
-                ),
-            )
-            moving += 1
-        for key, samples in channels.items():
-            t, value = np.asarray(samples).T
-            recording.send_columns(
-                f"channels/{key}",
-                indexes=[rr.TimeColumn(_TIMELINE, duration=t)],
-                columns=rr.Scalars.columns(scalars=value),
-            )
-        recording.flush()
-        recording.disconnect()
+        try:  # disconnect (flush and close the file) before atomic_path renames or removes it
+            recording.send_recording_name(f"{domain} {task} seed {seed}")
+            meshes, moving = _log_recording(recording, model, geoms, times, xpos, xquat, channels)
+            recording.flush()
+        finally:
+            recording.disconnect()
     return {
         "path": str(target),
         "domain": domain,
@@ -341,7 +353,8 @@ def read_rerun(path: str | os.PathLike) -> dict[str, Any]:
                 entity, {"time_s": [], "frame": [], "translation_m": [], "quaternion_xyzw": []}
             )
             entry["time_s"].extend(_seconds(columns[_TIMELINE]))
-            entry["frame"].extend(columns[_FRAME_TIMELINE].to_pylist())
+            frame = columns.get(_FRAME_TIMELINE)  # absent in files not written here: -1
+            entry["frame"].extend(frame.to_pylist() if frame else [-1] * batch.num_rows)
             entry["translation_m"].extend(r[0] for r in _rows(columns["Transform3D:translation"]))
             entry["quaternion_xyzw"].extend(r[0] for r in _rows(columns["Transform3D:quaternion"]))
         if "Scalars:scalars" in columns and _TIMELINE in columns:

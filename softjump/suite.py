@@ -70,6 +70,18 @@ def domains() -> tuple[str, ...]:
     return tuple(sorted(_DOMAINS))
 
 
+def domain_module(domain_name: str) -> types.ModuleType:
+    """The task module of a domain (its SUITE, Physics, POLICIES); InputError if unknown."""
+    if domain_name not in _DOMAINS:
+        raise InputError(f"unknown domain {domain_name!r}; known domains: {list(domains())}")
+    return _DOMAINS[domain_name]
+
+
+def policies(domain_name: str) -> dict:
+    """The domain's scripted policies, `{task: factory(env) -> policy(time_step) -> action}`."""
+    return dict(getattr(domain_module(domain_name), "POLICIES", {}))
+
+
 def load(
     domain_name: str,
     task_name: str,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import collections
+import functools
 
 import numpy as np
 import mujoco as mujoco_lib
@@ -208,6 +209,11 @@ def _place_pillar(physics, pillar: model_lib.Pillar) -> None:
     physics.forward()
 
 
+@functools.lru_cache(maxsize=64)
+def _designed_pressure(distance_m: float, height_m: float) -> float:
+    return design_pillar(distance_m, height_m).pressure_pa
+
+
 def _pillar_policy(env):
     """Command the designed pressure for the episode's pillar (seed 000 §3.3 strategy)."""
     state = {}
@@ -217,35 +223,42 @@ def _pillar_policy(env):
         key = (task.pillar.distance_m, task.pillar.height_m)
         if state.get("key") != key:
             state["key"] = key
-            state["pressure"] = design_pillar(*key).pressure_pa
+            state["pressure"] = _designed_pressure(*key)
         return np.array([state["pressure"]])
 
     return policy
 
 
 def _bottle_policy(env):
-    """The lowest pressure whose jump threads the neck from the episode's start spot."""
+    """The pressure whose jump threads the neck from the episode's start spot."""
     state = {}
 
     def policy(time_step):
         start = float(env.physics.named.data.qpos["root"][0])
-        if state.get("start") != start and not env.task.snapped:
+        if not env.task.snapped and state.get("start") != start:
             state["start"] = start
-            state["pressure"] = _bottle_pressure(env.task, start)
-        return np.array([state["pressure"]])
+            pressures, starts = _escape_table()
+            state["pressure"] = float(np.interp(start, starts[::-1], pressures[::-1]))
+        return np.array([state.get("pressure", 0.0)])
 
     return policy
 
 
-def _bottle_pressure(task: Jumper, start_x_m: float) -> float:
-    params = JumperParams()
-    grid = np.arange(task._snap.snap_pressure_pa, params.max_pressure_pa + 1.0, 2.0e3)
-    best, best_error = params.max_pressure_pa, np.inf
-    for pressure in grid:
-        needed = escape_start_x(simulate_jump(float(pressure)), task.bottle, params)
-        if needed is not None and abs(needed - start_x_m) < best_error:
-            best, best_error = float(pressure), abs(needed - start_x_m)
-    return best
+@functools.lru_cache(maxsize=1)
+def _escape_table() -> tuple[np.ndarray, np.ndarray]:
+    """(pressure_pa, start_x_m) for the preset pressures whose flat jump can thread the neck."""
+    params, bottle = JumperParams(), bottle_lib.Bottle()
+    snap = SnapModel.load()
+    rows = []
+    for pressure in np.arange(snap.snap_pressure_pa, params.max_pressure_pa + 1.0, 5.0e3):
+        start = escape_start_x(simulate_jump(float(pressure), snap=snap), bottle, params)
+        if start is not None:
+            rows.append((float(pressure), start))
+    if not rows:
+        return np.array([params.max_pressure_pa]), np.array([0.0])
+    table = np.array(rows)
+    order = np.argsort(table[:, 1])[::-1]  # start offsets descending for np.interp on reversed
+    return table[order, 0], table[order, 1]
 
 
 POLICIES = {"pillar": _pillar_policy, "bottle_escape": _bottle_policy}

@@ -198,6 +198,27 @@ def test_package_selects_egl_without_a_display():
     assert out.strip() == "osmesa"
 
 
+def test_renders_headless_when_mujoco_was_imported_before_softjump():
+    """mujoco chose its GL backend (glfw) before softjump could set MUJOCO_GL: EGL is used."""
+    env = {
+        k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "MUJOCO_GL")
+    }
+    code = (
+        "import mujoco\n"
+        "from softjump import render\n"
+        "m = mujoco.MjModel.from_xml_string("
+        '\'<mujoco><worldbody><light pos="0 0 1"/><geom size=".1"/></worldbody></mujoco>\')\n'
+        "d = mujoco.MjData(m); mujoco.mj_forward(m, d)\n"
+        "with render._renderer(m, 64, 48) as r:\n"
+        "    r.update_scene(d); print(r.render().max())\n"
+    )
+    run = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=False
+    )
+    assert run.returncode == 0, run.stderr
+    assert int(run.stdout) > 0  # the lit sphere is drawn
+
+
 # --------------------------------------------------------------------------- the real domain
 JUMPER_DURATION_S = 0.4  # s: snap, flight and landing on the pillar (control step 2 ms)
 JUMPER_W, JUMPER_H = 320, 240  # px
@@ -278,3 +299,48 @@ def test_jumper_pillar_tracking_video_keeps_the_robot_centred(tmp_path):
     change = np.abs(frames[-1].astype(float) - frames[0].astype(float)).mean()
     assert change > 3.0  # the world moves behind the followed robot
     assert result["robot_displacement_m"] > 0.05
+
+
+def test_duration_defaults_to_the_time_limit_set_through_task_kwargs(media, tmp_path):
+    out = tmp_path / "short.mp4"
+    result = render.record_video(
+        "media", "push", out, width=32, height=32, task_kwargs={"time_limit": 0.2}
+    )
+    assert result["frames"] == len(_frames(out)) == round(0.2 * FPS)
+    with pytest.raises(InputError, match="wind_speed"):
+        render.record_video("media", "push", tmp_path / "b.mp4", task_kwargs={"wind_speed": 1})
+    assert list(tmp_path.iterdir()) == [out]
+
+
+@pytest.mark.parametrize(
+    ("cameras", "expected"),
+    [
+        (
+            '<camera name="tracking" mode="trackcom"/><camera name="follow" mode="track"/>',
+            "tracking",
+        ),
+        (
+            '<camera name="fixed_view"/><camera name="follow" mode="targetbodycom" target="robot"/>',
+            "follow",
+        ),
+        ("", None),  # no camera: a free camera tracking the robot body
+    ],
+)
+def test_tracking_camera_choice(cameras, expected):
+    import mujoco
+
+    xml = f"""<mujoco><worldbody><geom name="floor" type="plane" size="1 1 .1"/>
+      <body name="prop" pos="1 0 0"><geom size=".1"/></body>
+      <body name="robot" pos="0 0 .2"><freejoint/><geom size=".05"/>{cameras}</body>
+    </worldbody></mujoco>"""
+    model = mujoco.MjModel.from_xml_string(xml)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    cam = render._camera(model, data, "tracking")
+    if expected is None:
+        assert cam.type == mujoco.mjtCamera.mjCAMERA_TRACKING
+        assert cam.trackbodyid == model.body("robot").id  # the first world child that moves
+        assert cam.distance == pytest.approx(max(20 * 0.05, 0.1))  # 20 robot radii
+    else:
+        assert cam.type == mujoco.mjtCamera.mjCAMERA_FIXED
+        assert model.camera(cam.fixedcamid).name == expected

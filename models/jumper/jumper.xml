@@ -38,7 +38,7 @@
       <geom name="cap" class="visual" size="0.0116 0.00075" pos="0 0 0.0054" type="cylinder" mass="0" material="jumper_cap"/>
       <geom name="part_f" class="visual" size="0.00866 0.00866 0.005" pos="0 0 -0.00465" type="ellipsoid" mass="0" material="jumper_cap"/>
       <site name="centroid" size="0.001" group="4"/>
-      <camera name="tracking" quat="0.793 0.6092 0 0" pos="0 -0.45 0.12" mode="trackcom"/>
+      <camera name="tracking" quat="0.793 0.6092 0 0" pos="0 -0.3 0.08" mode="trackcom"/>
       <body name="active_bar" pos="-0.00866 0 -0.00415" quat="0.9945 0 0.1045 0">
         <inertial pos="0 0 0.003" mass="0.0001727" diaginertia="5.181e-10 5.181e-10 2.159e-11"/>
         <joint name="bar_hinge" class="bar_hinge" springref="1.833" axis="0 1 0"/>

@@ -31,7 +31,7 @@ _SELF_CONTACT_RAD = math.pi - 0.2  # SBA: the two halves touch beyond this bend
 # Crawler, ASSUMPTIONS (the seed's legs, Fig. 4 of the main paper, are not in the supplement).
 CRAWLER_MASS_KG = 45.0e-3  # seed 002 Movie S4: 45 g
 CRAWLER_WIDTH_M = 60.0e-3  # seed 002 Movie S4: 6 cm wide (feet at the outer edge)
-LEG_LENGTH_M = 20.0e-3  # ASSUMPTION: feet reach the floor in both rest states
+LEG_LENGTH_M = 25.0e-3  # ASSUMPTION: feet below the belly in both rest states
 LEG_RAKE_RAD = math.radians(20.0)  # ASSUMPTION: legs raked backward
 FOOT_FRICTION = 0.5  # ASSUMPTION: PLA / rubber foot on a bench
 # Swimmer, seed 002 Movie S8: ~150 mm, 51 g, actuator 45 mm long, 0.25 mm plastic fin.
@@ -44,8 +44,10 @@ FIN_DENSITY_KG_M3 = 1.38e3  # ASSUMPTION: PET film
 WATER_DENSITY_KG_M3 = 1.0e3  # water at 20 C
 WATER_VISCOSITY_PA_S = 1.0e-3  # water at 20 C
 # Gripper, ASSUMPTIONS on the rig (seed 002 Movie S9 gives k, stop angle and 90 kPa).
-GRIPPER_FINGER_GAP_M = 50.0e-3  # palm width between the finger roots
+GRIPPER_FINGER_GAP_M = 80.0e-3  # ASSUMPTION: palm width between the finger roots
 GRIPPER_FRICTION = 0.8  # ASSUMPTION: silicone finger on the object
+GRIPPER_LIFT_RANGE_M = 0.1  # ASSUMPTION: stroke of the lifting stage
+GRIPPER_LIFT_KP_N_PER_M = 500.0  # ASSUMPTION: stiff position servo of the stage
 
 ROBOT_FILES = {
     "swing": "swing_rig.xml",
@@ -105,7 +107,9 @@ def _assets() -> str:
 """
 
 
-def _link_geoms(p: BhsbaParams, prefix: str, sign: float, bend_axis: str, mass: bool) -> str:
+def _link_geoms(
+    p: BhsbaParams, prefix: str, sign: float, bend_axis: str, mass: bool, collide: bool = False
+) -> str:
     """Spine bar and actuator halves of one link, from the joint toward sign * x.
 
     `bend_axis` "z": actuators stacked along z (bending in the x-y plane); "y": side by side
@@ -135,6 +139,11 @@ def _link_geoms(p: BhsbaParams, prefix: str, sign: float, bend_axis: str, mass: 
             f'      <geom name="{prefix}_actuator_{i}" class="visual" type="box" size="{size}" '
             f'pos="{pos}" material="bhsba_actuator" mass="{_r(m_act)}"/>'
         )
+        if collide:
+            lines.append(
+                f'      <geom name="{prefix}_actuator_{i}_collision" class="collision" type="box" '
+                f'size="{size}" pos="{pos}"/>'
+            )
     return "\n".join(lines) + "\n"
 
 
@@ -248,12 +257,12 @@ def crawler_xml(p: BhsbaParams | None = None) -> str:
         + f"""  <worldbody>
     <body name="rear_link" pos="0 0 {_r(height)}" quat="{quat_rear}" childclass="bhsba">
       <freejoint name="root"/>
-{_link_geoms(p, "rear", -1.0, "y", mass=True)}{legs["rear"]}{_anchor_sites(p, -1.0, "anchor_rear")}\
+{_link_geoms(p, "rear", -1.0, "y", mass=True, collide=True)}{legs["rear"]}{_anchor_sites(p, -1.0, "anchor_rear")}\
       <site name="centroid" size="0.001" group="4"/>
       <camera name="tracking" mode="trackcom" pos="0.05 -0.35 0.12" xyaxes="1 0 0 0 0.33 1"/>
       <body name="front_link">
         <joint name="spine_hinge" class="spine_hinge"/>
-{_link_geoms(p, "front", 1.0, "y", mass=True)}{legs["front"]}{_anchor_sites(p, 1.0, "anchor_front")}\
+{_link_geoms(p, "front", 1.0, "y", mass=True, collide=True)}{legs["front"]}{_anchor_sites(p, 1.0, "anchor_front")}\
       </body>
     </body>
   </worldbody>
@@ -283,6 +292,7 @@ def swimmer_params(p: BhsbaParams | None = None) -> BhsbaParams:
 
 def swimmer_xml(p: BhsbaParams | None = None) -> str:
     """Fish-like swimmer: head, the BH-SBA as the tail joint, a stiff fin; MuJoCo fluid model."""
+    p = p or BhsbaParams()
     sp = swimmer_params(p)
     fin_len = SWIMMER_LENGTH_M - sp.length_m - 60.0e-3
     head_len = 60.0e-3  # ASSUMPTION: head 60 mm, so head + actuator + fin = 150 mm
@@ -358,7 +368,7 @@ def gripper_xml(p: BhsbaParams | None = None, obj: GraspObject = GraspObject()) 
         # Finger frame: x down the finger (toward -z world), hinge axis so +theta closes.
         x0 = sign * 0.5 * GRIPPER_FINGER_GAP_M
         quat = _v(math.sqrt(0.5), 0, math.sqrt(0.5), 0)  # x -> -z
-        axis = "0 -1 0" if sign > 0 else "0 1 0"
+        axis = "0 1 0" if sign > 0 else "0 -1 0"
         fingers.append(
             f"""      <body name="{name}_root" pos="{_r(x0)} 0 {_r(-0.5 * p.length_m)}" quat="{quat}">
 {_link_geoms(p, f"{name}_base", -1.0, "y", mass=True)}{_anchor_sites(p, -1.0, f"anchor_{name}_base")}\
@@ -384,18 +394,18 @@ def gripper_xml(p: BhsbaParams | None = None, obj: GraspObject = GraspObject()) 
             )
         tendons += "  </tendon>\n"
     theta0 = _home_angle(p)
-    palm_z = p.length_m + obj.radius_m + 0.02
+    palm_z = p.length_m + 0.3 * obj.radius_m  # fingertips below the object's equator
     return (
         _header("bhsba gripper", p)
         + _defaults(p, "0 1 0", friction=GRIPPER_FRICTION).replace(
             "    </default>\n  </default>",
-            '      <default class="lift">\n        <position kp="50" ctrlrange="0 0.1"/>\n'
+            f'      <default class="lift">\n        <position kp="{_r(GRIPPER_LIFT_KP_N_PER_M)}" ctrlrange="0 {_r(GRIPPER_LIFT_RANGE_M)}"/>\n'
             "      </default>\n    </default>\n  </default>",
         )
         + _assets()
         + f"""  <worldbody>
     <body name="palm" pos="0 0 {_r(palm_z)}" childclass="bhsba">
-      <joint name="lift" type="slide" axis="0 0 1" damping="5"/>
+      <joint name="lift" type="slide" axis="0 0 1" damping="20"/>
       <geom name="palm_plate" type="box" size="{_v(0.5 * GRIPPER_FINGER_GAP_M + 0.01, 0.02, 0.004)}"
             mass="0.05" material="bhsba_spine"/>
       <camera name="tracking" mode="trackcom" pos="0 -0.35 0" xyaxes="1 0 0 0 0 1"/>

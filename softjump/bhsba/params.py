@@ -166,11 +166,14 @@ class BhsbaParams:
         )
 
 
-def gripper_params(pretension_m: float = 8.0e-3) -> BhsbaParams:
+GRIPPER_PRETENSION_M = 2.0e-3  # ASSUMPTION: pneumatic mode, low enough for 90 kPa to snap it
+
+
+def gripper_params(pretension_m: float = GRIPPER_PRETENSION_M) -> BhsbaParams:
     """A gripper finger: seed 002 Movie S9 (k = 9.7 N/mm, stop angle 85 deg)."""
     return BhsbaParams(
         variant="bh-sba",
         spring_stiffness_n_per_m=9.7e3,  # seed 002 Movie S9
         stop_angle_rad=math.radians(85.0),  # seed 002 Movie S9
-        pretension_m=pretension_m,  # ASSUMPTION: 8 mm (the seed's value is withheld)
+        pretension_m=pretension_m,  # the seed's value is withheld
     )

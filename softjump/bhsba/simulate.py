@@ -18,7 +18,7 @@ import numpy as np
 
 from softjump import pneumatics, validation
 from softjump.bhsba import analytic, model
-from softjump.bhsba.params import BhsbaParams, gripper_params
+from softjump.bhsba.params import GRIPPER_PRETENSION_M, BhsbaParams, gripper_params
 
 SWING_TARGET_RAD = math.radians(60.0)  # seed 002 Movie S2: every variant swings -60 -> 60 deg
 _HOLD_S = 0.4  # s: settle under the first face's pressure before the switch
@@ -60,8 +60,12 @@ class SpineDriver:
     """Elastic, damping and pressure torques of every spine joint of a compiled rig.
 
     Each joint has two faces: face "pos" bends toward +theta, face "neg" toward -theta. Pressure
-    commands are ordered (joint0_pos, joint0_neg, joint1_pos, ...).
+    commands are ordered (joint0_pos, joint0_neg, joint1_pos, ...). The supply is advanced every
+    `SUPPLY_INTERVAL_S` (an exact first-order step, then the flow cap), the elastic torque
+    every physics step.
     """
+
+    SUPPLY_INTERVAL_S = 1.0e-3  # s: resolves the 37 ms flow-limited 20 kPa ramp to 0.6 kPa
 
     def __init__(self, m: mujoco.MjModel, joints: dict[str, BhsbaParams], motors: dict[str, str]):
         self.params = list(joints.values())
@@ -77,14 +81,18 @@ class SpineDriver:
             (np.asarray(p.actuator.pressure_grid_pa), p.n_actuators * np.asarray(
                 p.actuator.torque_grid_nm)) for p in self.params
         ]
+        self._bend = [0.0] * len(self.params)
+        self._until_supply_s = 0.0
 
     def reset(self, pressure_pa: np.ndarray | float = 0.0) -> None:
         self.supply.reset(pressure_pa)
+        self._until_supply_s = 0.0
+        self._update_bend()
 
     def pressures_pa(self) -> np.ndarray:
         return self.supply.felt_pressure_pa.copy()
 
-    def step_supply(self, command_pa: np.ndarray, dt_s: float) -> np.ndarray:
+    def check_command(self, command_pa: np.ndarray) -> np.ndarray:
         command = np.asarray(command_pa, dtype=float)
         if np.any(~np.isfinite(command)) or np.any(command < 0.0) or np.any(
             command > self.max_pressure_pa
@@ -92,7 +100,7 @@ class SpineDriver:
             raise validation.InputError(
                 f"pressure commands must be in [0, {self.max_pressure_pa:g}] Pa, got {command!r}"
             )
-        return self.supply.step(command, dt_s)
+        return command
 
     def elastic_torque_nm(self, i: int, theta: float, omega: float) -> float:
         """Actuator elasticity plus Kelvin-Voigt damping at joint i (N m, resisting)."""
@@ -103,21 +111,30 @@ class SpineDriver:
 
     def bend_torque_nm(self, i: int) -> float:
         """Pressure torque at joint i from the two faces' felt pressures (N m)."""
-        grid, torque = self.pressure_torque[i]
-        p_pos, p_neg = self.supply.felt_pressure_pa[2 * i : 2 * i + 2]
-        return float(np.interp(p_pos, grid, torque) - np.interp(p_neg, grid, torque))
+        return self._bend[i]
+
+    def _update_bend(self) -> None:
+        felt = self.supply.felt_pressure_pa
+        for i, (grid, torque) in enumerate(self.pressure_torque):
+            p_pos, p_neg = felt[2 * i], felt[2 * i + 1]
+            self._bend[i] = float(np.interp(p_pos, grid, torque) - np.interp(p_neg, grid, torque))
 
     def apply(self, d: mujoco.MjData) -> None:
         """Write the pressure torque to the bend motors and the elastic torque to qfrc_applied."""
         for i, (dof, adr, ctrl) in enumerate(zip(self.dof, self.qpos, self.ctrl, strict=True)):
-            d.ctrl[ctrl] = self.bend_torque_nm(i)
+            d.ctrl[ctrl] = self._bend[i]
             d.qfrc_applied[dof] = -self.elastic_torque_nm(i, float(d.qpos[adr]), float(d.qvel[dof]))
 
     def step(self, m: mujoco.MjModel, d: mujoco.MjData, command_pa: np.ndarray, n: int = 1) -> None:
-        """n physics steps under constant pressure commands (supply stepped every step)."""
-        command = np.asarray(command_pa, dtype=float)
+        """n physics steps under constant pressure commands."""
+        command = self.check_command(command_pa)
+        dt = m.opt.timestep
         for _ in range(n):
-            self.step_supply(command, m.opt.timestep)
+            if self._until_supply_s <= 0.5 * dt:
+                self.supply.step(command, self.SUPPLY_INTERVAL_S)
+                self._update_bend()
+                self._until_supply_s += self.SUPPLY_INTERVAL_S
+            self._until_supply_s -= dt
             self.apply(d)
             mujoco.mj_step(m, d)
 
@@ -161,6 +178,7 @@ def swing(
     params: BhsbaParams | None = None,
     target_rad: float = SWING_TARGET_RAD,
     start: str | None = None,
+    instantaneous: bool = False,
 ) -> SwingResult:
     """The seed's swing (Movie S2): held at -theta by one face at `pressure_pa`, then switched.
 
@@ -169,12 +187,15 @@ def swing(
     face for _HOLD_S before the switch, so the bistable spine sits at its own rest state
     -theta_rest; `start="held"` (SBA and H-SBA, which hold no angle without pressure) keeps the
     negative face at the pressure until the switch. At t = 0 the positive face's command rises
-    to the pressure. For the spine variants the target is the stop theta_s.
+    to the pressure. For the spine variants the target is the stop theta_s. `instantaneous`
+    replaces the flow-limited supply by a pressure step (the seed's FEM, Fig. S7 / Table S4).
     """
     p = params or BhsbaParams(variant=variant, pretension_m=pretension_m)
     check_pressure(pressure_pa, p)
     if p.has_spring:
         analytic.require_bistable(p)
+    if instantaneous:
+        p = dataclasses.replace(p, supply_time_constant_s=0.0, supply_flow_m3_per_s=math.inf)
     target = min(target_rad, p.stop_angle_rad) if p.has_spine else target_rad
     m = model.compile_model("swing", p)
     d = mujoco.MjData(m)
@@ -199,11 +220,9 @@ def swing(
     t_cross = t_end = None
     last = n
     for k in range(n):
-        driver.step_supply(command, dt)
-        driver.apply(d)
         omega0 = float(d.qvel[0])
+        driver.step(m, d, command)
         torque = float(d.ctrl[0])
-        mujoco.mj_step(m, d)
         work += torque * 0.5 * (omega0 + float(d.qvel[0])) * dt
         time_s[k] = (k + 1) * dt
         angle[k] = d.qpos[0]
@@ -387,7 +406,7 @@ def swim(
     )
 
 
-def payload(stretch_m: float, pretension_m: float = 8.0e-3) -> dict[str, float]:
+def payload(stretch_m: float, pretension_m: float = GRIPPER_PRETENSION_M) -> dict[str, float]:
     """Largest payload the motor-stretched BH-SBA gripper holds (seed 002 S-11, Movie S9).
 
     Two fingers squeeze the object with the S-11 blocking force each; friction (ASSUMPTION
@@ -397,11 +416,11 @@ def payload(stretch_m: float, pretension_m: float = 8.0e-3) -> dict[str, float]:
     validation.in_range("stretch", stretch_m, 0.0, 20.0e-3, "m")
     p = gripper_params(pretension_m)
     analytic.require_bistable(p)
-    if analytic.rest_angle_rad(p) < p.stop_angle_rad:
+    minimum = -analytic.rest_extension_m(p)
+    if stretch_m <= minimum:
         raise validation.InputError(
-            f"pretension {pretension_m * 1e3:g} mm leaves the gripper's rest state at "
-            f"{math.degrees(analytic.rest_angle_rad(p)):.3g} deg, short of its stop "
-            f"{math.degrees(p.stop_angle_rad):g} deg: S-11 needs the finger on its stop"
+            f"stretch {stretch_m * 1e3:g} mm leaves the spring slack at the stop (pretension "
+            f"{pretension_m * 1e3:g} mm): S-11 needs stretch > {minimum * 1e3:.3g} mm"
         )
     force = float(analytic.gripper_blocking_force_n(p, stretch_m))
     stretched = dataclasses.replace(p, pretension_m=p.pretension_m + stretch_m)
@@ -416,5 +435,6 @@ def payload(stretch_m: float, pretension_m: float = 8.0e-3) -> dict[str, float]:
         "blocking_force_n": force,
         "blocking_force_with_actuators_n": full,
         "friction_coefficient": mu,
+        "minimum_stretch_m": minimum,
         "payload_kg": 2.0 * mu * force / 9.81,
     }

@@ -7,7 +7,7 @@ from typing import Any
 
 from softjump import units, validation
 from softjump.bhsba import analytic, simulate
-from softjump.bhsba.params import VARIANTS, BhsbaParams
+from softjump.bhsba.params import GRIPPER_PRETENSION_M, VARIANTS, BhsbaParams
 from softjump.cli import output
 
 
@@ -22,6 +22,10 @@ def register(subparsers) -> None:
         "--start", choices=("rest", "held"), default=None,
         help="rest: bistable rest state, other face vented (BH-SBA default); held: other face "
         "pressurised until the switch (SBA, H-SBA)",
+    )
+    swing.add_argument(
+        "--instantaneous", action="store_true",
+        help="pressure step instead of the flow-limited supply (the seed's FEM, Table S4)",
     )
     swing.set_defaults(func=_swing)
 
@@ -46,8 +50,8 @@ def register(subparsers) -> None:
         "--stretch", type=float, required=True, metavar="MM", help="spring pulled by the motor, mm"
     )
     payload.add_argument(
-        "--pretension", type=float, default=8.0, metavar="MM",
-        help="gripper spring pretension Delta x_I, mm (ASSUMPTION: 8)",
+        "--pretension", type=float, default=GRIPPER_PRETENSION_M * 1e3, metavar="MM",
+        help="gripper spring pretension Delta x_I before the motor pulls, mm (ASSUMPTION: 2)",
     )
     output.add_json_flag(payload)
     payload.set_defaults(func=_payload)
@@ -70,8 +74,9 @@ def _params(args) -> BhsbaParams:
 
 
 def _pressure_pa(args, p: BhsbaParams) -> float:
-    pressure_pa = units.kpa_to_pa(validation.finite("pressure", args.pressure, "kPa"))
-    return simulate.check_pressure(pressure_pa, p)
+    max_kpa = units.pa_to_kpa(p.actuator.max_pressure_pa)
+    pressure_kpa = validation.in_range("pressure", args.pressure, 0.0, max_kpa, "kPa")
+    return simulate.check_pressure(units.kpa_to_pa(pressure_kpa), p)
 
 
 def _analytic(p: BhsbaParams) -> dict[str, Any]:
@@ -92,7 +97,9 @@ def _swing(args) -> dict[str, Any]:
     p = _params(args)
     pressure_pa = _pressure_pa(args, p)
     analytic_part = _analytic(p)
-    result = simulate.swing(params=p, pressure_pa=pressure_pa, start=args.start)
+    result = simulate.swing(
+        params=p, pressure_pa=pressure_pa, start=args.start, instantaneous=args.instantaneous
+    )
     out = result.summary()
     out["angle_swept_rad"] = result.end_angle_rad - result.start_angle_rad
     out["analytic"] = analytic_part

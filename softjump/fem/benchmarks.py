@@ -100,15 +100,13 @@ def inflate(model: Model, inner_node: int, inner_m: float, stretches: list[float
     """Volume-controlled inflation to given inner stretches; returns [(stretch_fem, p_pa)]."""
     model.set_cavity(model.mesh.chain("-inner"))
     solver = Solver(model, inner_m, pressure_scale_pa)
-    u = np.zeros(model.n_dof)
-    p = 0.0
+    state = solver.initial()
     out = []
-    V0 = solver.V0
     dim = 3 if model.kind == "axisymmetric" else 2
     for lam in stretches:
-        u, p, V, _ = solver.at_volume(u, p, V0 * lam**dim, f"inflation to stretch {lam:g}")
-        x = model.mesh.nodes[inner_node] + u.reshape(-1, 2)[inner_node]
-        out.append((float(np.hypot(*x) / inner_m), float(p)))
+        state = solver.at_volume(state, solver.V0 * lam**dim, f"inflation to stretch {lam:g}")
+        x = model.mesh.nodes[inner_node] + state.u.reshape(-1, 2)[inner_node]
+        out.append((float(np.hypot(*x) / inner_m), float(state.pressure_pa)))
     return out
 
 
@@ -127,33 +125,31 @@ def sphere_buckling_pressure(
     m.set_cavity(m.mesh.chain("outer"))  # fluid outside: the outer face walked clockwise
     p_cl = classical_buckling_pressure(young_pa, poisson, thickness_m, radius_m)
     solver = Solver(m, thickness_m, p_cl)
-    u = np.zeros(m.n_dof)
+    state = solver.initial()
 
     def lowest(p):
-        nonlocal u
-        u, _, _, _ = solver.at_pressure(u, p, f"external pressure {p:.6g} Pa")
-        _, K, _, _ = solver._residual(u, p, True)
+        nonlocal state
+        state = solver.at_pressure(state, p, f"external pressure {p:.6g} Pa")
+        _, K, _, _ = solver._residual(state.u, state.pe, p, True)
         vals = spla.eigsh(K.tocsc(), k=3, sigma=0.0, which="LM", return_eigenvectors=False)
         return float(np.min(vals))
 
     # March up in 5 % steps until K has a negative eigenvalue, then bisect the bracket.
-    lo, hi = 0.0, None
+    lo, hi, below = 0.0, None, state
     for f in np.arange(0.70, 1.60, 0.05):
         if lowest(f * p_cl) < 0:
             hi = f * p_cl
             break
-        lo = f * p_cl
+        lo, below = f * p_cl, state
     if hi is None:
         raise ConvergenceError(f"no buckling of the sphere below {1.6 * p_cl:.6g} Pa")
-    u = np.zeros(m.n_dof)
-    solver.at_pressure(u, lo)
     for _ in range(7):
         mid = 0.5 * (lo + hi)
-        u_lo = u.copy()
+        state = below
         if lowest(mid) < 0:
-            hi, u = mid, u_lo
+            hi = mid
         else:
-            lo = mid
+            lo, below = mid, state
     return 0.5 * (lo + hi)
 
 

@@ -231,8 +231,21 @@ class Model:
         vol = self._w * 0.5 * self._kappa[:, None] * (theta_q - 1) ** 2
         return float(np.sum(self._w * w) + np.sum(vol))
 
-    def internal(self, u: np.ndarray, tangent: bool = True):
-        """Internal force vector (N) and, if asked, the tangent stiffness (CSR, N/m)."""
+    def pressure_from(self, u: np.ndarray) -> np.ndarray:
+        """Element pressures consistent with u, kappa (theta_e - 1); 0 where not mixed."""
+        return np.where(self._mixed, self._kappa * (self.element_jacobian(u) - 1.0), 0.0)
+
+    def internal(self, u: np.ndarray, tangent: bool = True, pe: np.ndarray | None = None):
+        """Internal force (N) and tangent stiffness (CSR, N/m) of the mixed u-p element.
+
+        `pe` are the independent element pressures of the mixed elements (default: their
+        consistent value kappa (theta_e - 1)). The returned force is the condensed residual
+        f(u, pe) + sum_e kappa r_e b_e, with r_e = theta_e - 1 - pe/kappa the element's volume
+        constraint residual and b_e = d(int J dV)/du; after a Newton step du the pressures
+        update as pe += kappa (b_e . du_e / V_e + r_e) (`pressure_update`). Keeping pe as an
+        unknown stops the kappa-amplified second-order volume error of a linearised step from
+        entering the residual, which keeps Newton's convergence radius independent of kappa.
+        """
         f5 = self._kinematics(u)
         E, Q = f5.shape[:2]
         F = np.zeros((E, Q, 3, 3))
@@ -254,11 +267,16 @@ class Model:
         fit5 = FiT[..., _I, _J]
         di1b = a[..., None] * (2.0 * f5 - (2.0 / 3.0) * i1[..., None] * fit5)  # dI1b/dF
         theta = np.sum(self._w * jac, axis=1) / self._vol
-        theta_q = np.where(self._mixed[:, None], theta[:, None], jac)
-        press = self._kappa[:, None] * (theta_q - 1.0)  # U'(theta): per element where mixed
+        if pe is None:
+            pe = self._kappa * (theta - 1.0)
+        press = np.where(self._mixed[:, None], pe[:, None], self._kappa[:, None] * (jac - 1.0))
+        rp = np.where(self._mixed, theta - 1.0 - pe / self._kappa, 0.0)
         cof5 = jac[..., None] * fit5
         P5 = w1[..., None] * di1b + press[..., None] * cof5
         fe = np.einsum("eq,eqcd,eqc->ed", self._w, self._B, P5)
+        bvec = np.einsum("eq,eqcd,eqc->ed", self._w, self._B, cof5)
+        fe += (self._kappa * rp)[:, None] * bvec
+        self._last_b, self._last_rp = bvec, rp
         fint = np.zeros(self.n_dof)
         np.add.at(fint, self._edofs.ravel(), fe.ravel())
         if not tangent:
@@ -278,12 +296,16 @@ class Model:
         pointwise = (~self._mixed[:, None] * self._kappa[:, None]) * jac**2
         A += pointwise[..., None, None] * outer
         BA = np.einsum("eq,eqcd,eqcf->edf", self._w, self._B, np.einsum("eqcg,eqgf->eqcf", A, self._B))
-        bvec = np.einsum("eq,eqcd,eqc->ed", self._w, self._B, cof5)
         kv = np.where(self._mixed, self._kappa / self._vol, 0.0)
         BA += kv[:, None, None] * bvec[:, :, None] * bvec[:, None, :]
         data = np.bincount(self._coo_to_csr, weights=BA.ravel(), minlength=len(self._csr_rows))
         K = sp.csr_matrix((data, self._csr_cols, self._indptr), shape=(self.n_dof, self.n_dof))
         return fint, K
+
+    def pressure_update(self, pe: np.ndarray, du: np.ndarray) -> np.ndarray:
+        """New element pressures after a step du from the state of the last `internal` call."""
+        dtheta = np.einsum("ed,ed->e", self._last_b, du[self._edofs]) / self._vol
+        return np.where(self._mixed, pe + self._kappa * (dtheta + self._last_rp), 0.0)
 
     # ---- post-processing --------------------------------------------------------------
     def element_jacobian(self, u: np.ndarray) -> np.ndarray:

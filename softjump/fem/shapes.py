@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import time
 
 import numpy as np
 
@@ -143,3 +144,89 @@ def bar_angle_rad(jm: JumperModel, u: np.ndarray) -> float:
     x = jm.model.mesh.nodes + u.reshape(-1, 2)
     bar = x[jm.pole_node] - x[jm.hinge_node]
     return float(math.atan2(-bar[0], bar[1]) if bar[0] < 0 else math.pi - math.atan2(bar[0], bar[1]))
+
+
+@dataclasses.dataclass
+class SnapResult:
+    """The jumper body's snap under pressure control, read off its p-V equilibrium path."""
+
+    snap_pressure_pa: float  # first pressure maximum p_c
+    snap_volume_change_m3: float  # V_1 - V_0 at that limit point
+    post_snap_volume_change_m3: float  # V_2 - V_0, stable state at p_c after the snap
+    # U_s = int (p_c - p) dV from the limit point to the post-snap state along the path,
+    # evaluated exactly as p_c (V_2 - V_1) - (E_2 - E_1) (E: stored energy; int p dV = dE on an
+    # equilibrium path), and by trapezoids on the traced path as a check.
+    snap_energy_j: float
+    snap_energy_trapezoid_j: float
+    theta_1_rad: float  # bar angle at the limit point
+    theta_2_rad: float  # bar angle in the post-snap state
+    volume_limit_pressure_pa: float | None  # first volume maximum (snap under volume control)
+    volume_limit_volume_change_m3: float | None
+    initial_volume_m3: float
+    pressure_pa: np.ndarray  # the path
+    volume_change_m3: np.ndarray
+    bar_angle_rad: np.ndarray
+    u_limit: np.ndarray
+    u_post: np.ndarray
+    n_dof: int
+    n_steps: int
+    newton_iterations: int
+    wall_time_s: float
+
+
+def jumper_snap(jm: JumperModel, ds: float = 0.1, ds_max: float = 0.4) -> SnapResult:
+    """Trace the p-V path by Riks from the unloaded state through the snap and back to p_c."""
+    from softjump.fem import analysis
+    from softjump.fem.solver import Solver
+
+    t0 = time.perf_counter()
+    m = jm.model
+    # Arc-length scaling (numerics only): 1.5 mu (t/R)^2, about the snap pressure's order.
+    p_scale = 1.5 * 2.0 * m._c10.max() * (jm.body.shell_thickness_m / jm.body.shell_radius_m) ** 2
+    solver = Solver(m, jm.body.shell_thickness_m, p_scale)
+    v0 = solver.V0
+
+    def stop(path):
+        p = path.pressure_pa
+        peaks = [i for i in range(1, len(p) - 1) if p[i] >= p[i - 1] and p[i] > p[i + 1]]
+        return bool(peaks and p[-1] > 1.3 * p[peaks[0]] and p[-1] > p[-2])
+
+    path = solver.continuation(ds, stop, ds_max=ds_max, max_steps=600)
+    limit = analysis.first_pressure_maximum(path)
+    post = analysis.post_snap_state(path, limit)
+    # Resolve the limit point with short steps from the point before it.
+    i = limit.index
+    gap = float(np.linalg.norm(solver._y(path.points[i + 1]) - solver._y(path.points[i - 1])))
+    fine = solver.continuation(
+        gap / 16, lambda q: len(q.points) > 2 and q.points[-1].pressure_pa < q.points[-2].pressure_pa,
+        ds_max=gap / 16, max_steps=64, start=path.points[i - 1],
+    )
+    limit = analysis.first_pressure_maximum(fine)
+    # Polish the post-snap state at exactly p_c (it lies on a stable, rising branch).
+    j = int(np.argmin(np.abs(path.volume_m3 - post.volume_m3)))
+    guess = dataclasses.replace(path.points[j], u=post.u)
+    state2 = solver.at_pressure(guess, limit.pressure_pa, "post-snap state at p_c")
+    e1, e2 = m.energy(limit.u), m.energy(state2.u)
+    u_pot = limit.pressure_pa * (state2.volume_m3 - limit.volume_m3) - (e2 - e1)
+    vlim = analysis.first_volume_maximum(path, 1)
+    return SnapResult(
+        snap_pressure_pa=limit.pressure_pa,
+        snap_volume_change_m3=limit.volume_m3 - v0,
+        post_snap_volume_change_m3=state2.volume_m3 - v0,
+        snap_energy_j=float(u_pot),
+        snap_energy_trapezoid_j=post.energy_j,
+        theta_1_rad=bar_angle_rad(jm, limit.u),
+        theta_2_rad=bar_angle_rad(jm, state2.u),
+        volume_limit_pressure_pa=None if vlim is None else vlim.pressure_pa,
+        volume_limit_volume_change_m3=None if vlim is None else vlim.volume_m3 - v0,
+        initial_volume_m3=v0,
+        pressure_pa=path.pressure_pa,
+        volume_change_m3=path.volume_m3 - v0,
+        bar_angle_rad=np.array([bar_angle_rad(jm, q.u) for q in path.points]),
+        u_limit=limit.u,
+        u_post=state2.u,
+        n_dof=len(solver.free),
+        n_steps=len(path.points) - 1 + len(fine.points) - 1,
+        newton_iterations=solver.iterations,
+        wall_time_s=time.perf_counter() - t0,
+    )

@@ -1,16 +1,19 @@
 """Newton with line search, and continuation along an equilibrium path in (u, p).
 
 Every solve is a bordered Newton iteration on [R(u, p) = f_int(u) - p dV/du = 0, N(u, p) = 0]
-where N picks the control: prescribed pressure, prescribed cavity volume, or the Riks
-(pseudo-arc-length) constraint t . (y - y0) = ds in scaled variables y = (u/L, p/P), which
-passes pressure and volume limit points alike. The augmented system is solved with SuperLU,
-which stays regular at a limit point where K alone is singular.
+where N picks the control: prescribed pressure, prescribed cavity volume, a prescribed nodal
+displacement, or the Riks (pseudo-arc-length) constraint t . (y - y0) = ds in scaled
+variables y = (u/L, p/P), which passes pressure and volume limit points alike. The augmented
+system is solved with SuperLU, which stays regular at a limit point where K alone is
+singular. The element pressures of the mixed elements are carried as unknowns (see
+`Model.internal`).
 """
 
 from __future__ import annotations
 
 import dataclasses
 import time
+from collections.abc import Callable
 
 import numpy as np
 import scipy.sparse as sp
@@ -23,22 +26,25 @@ from softjump.validation import InputError
 class ConvergenceError(InputError):
     """Newton or the continuation failed; the message names the step, pressure and volume."""
 
+    path: Path | None = None
+
 
 @dataclasses.dataclass
-class Point:
-    """One converged equilibrium state."""
+class State:
+    """One converged equilibrium state: displacements u (m), element pressures pe (Pa)."""
 
     pressure_pa: float
     volume_m3: float
     u: np.ndarray
-    iterations: int
+    pe: np.ndarray
+    iterations: int = 0
 
 
 @dataclasses.dataclass
 class Path:
     """An equilibrium path: pressure, cavity volume and displacements per converged step."""
 
-    points: list[Point]
+    points: list[State]
     newton_iterations: int = 0
     wall_time_s: float = 0.0
     factorizations: int = 0
@@ -56,8 +62,15 @@ class Path:
         return np.array([p.u.reshape(-1, 2)[node] for p in self.points])
 
 
+Constraint = Callable[[np.ndarray, float, float, np.ndarray], tuple[float, np.ndarray, float]]
+
+
 class Solver:
-    """Equilibrium solves on one model with fixed dofs held at zero displacement."""
+    """Equilibrium solves on one model; fixed dofs stay at zero displacement.
+
+    length_scale_m and pressure_scale_pa scale the arc-length and the convergence test
+    (residual <= rtol * pressure_scale * |dV/du|).
+    """
 
     def __init__(
         self,
@@ -75,20 +88,25 @@ class Solver:
         self.max_iterations = max_iterations
         self.iterations = 0
         self.factorizations = 0
-        has_cavity = model._cavity_edges is not None
+        self.has_cavity = model._cavity_edges is not None
         u0 = np.zeros(model.n_dof)
-        self.V0 = model.volume(u0) if has_cavity else 0.0
-        if has_cavity:
-            _, g, _ = model.volume(u0, derivatives=True)
+        if self.has_cavity:
+            self.V0, g, _ = model.volume(u0, derivatives=True)
             self.R_ref = self.P * np.linalg.norm(g[self.free])
         else:
+            self.V0 = 0.0
             self.R_ref = self.P * self.L * self.L
         self._rms = self.L * np.sqrt(len(self.free))
+        self.last_history: list[tuple[float, float]] = []
+
+    def initial(self) -> State:
+        n = len(self.model.mesh.elements)
+        return State(0.0, self.V0, np.zeros(self.model.n_dof), np.zeros(n))
 
     # ---- residual -----------------------------------------------------------------------
-    def _residual(self, u, p, tangent):
-        fint, K = self.model.internal(u, tangent)
-        if self.model._cavity_edges is not None:
+    def _residual(self, u, pe, p, tangent):
+        fint, K = self.model.internal(u, tangent, pe)
+        if self.has_cavity:
             V, g, H = self.model.volume(u, derivatives=True)
         else:
             V, g, H = 0.0, np.zeros(self.model.n_dof), None
@@ -99,22 +117,23 @@ class Solver:
             K = K[self.free][:, self.free]
         return R, K, V, g[self.free]
 
-    def newton(
-        self, u, p, constraint, what: str, line_search: bool = True
-    ) -> tuple[np.ndarray, float, float, int]:
-        """Solve R = 0, N = 0 from (u, p); `constraint(uf, p, V, gf)` -> (N, dN/du_f, dN/dp).
+    def newton(self, state: State, constraint: Constraint, what: str, line_search: bool = True) -> State:
+        """Solve R = 0, N = 0 from `state`; `constraint(uf, p, V, gf)` -> (N, dN/du_f, dN/dp).
 
-        With `line_search` False (arc-length corrector, started from a close predictor) only
-        steps that invert an element are cut back.
+        With line_search (Crisfield's energy line search) the step is cut where the work
+        du . R(u + alpha du) changes sign; without it (the arc-length corrector, which starts
+        from a close predictor) only steps that invert an element are cut back.
         """
-        u = u.copy()
+        u, pe, p = state.u.copy(), state.pe.copy(), state.pressure_pa
         f = self.free
         history = []
+        res = np.inf
         for it in range(1, self.max_iterations + 1):
             try:
-                R, K, V, g = self._residual(u, p, True)
+                R, K, V, g = self._residual(u, pe, p, True)
             except _Inverted:
-                raise ConvergenceError(f"{what}: elements inverted at the start of Newton") from None
+                raise ConvergenceError(f"{what}: elements inverted at Newton iteration {it}") from None
+            rp = self.model._last_rp.copy()
             N, Nu, Np = constraint(u[f], p, V, g)
             aug = sp.bmat(
                 [[K, sp.csr_matrix(-g[:, None])], [sp.csr_matrix(Nu[None, :]), sp.csr_matrix([[Np]])]],
@@ -128,129 +147,147 @@ class Solver:
             self.factorizations += 1
             if not np.all(np.isfinite(dx)):
                 raise ConvergenceError(f"{what}: non-finite Newton step at iteration {it}")
-            du, dp = dx[:-1], dx[-1]
-            u, p, R, N = self._line_search(u, p, du, dp, R, constraint, what, it, line_search)
+            du = np.zeros_like(u)
+            du[f] = dx[:-1]
+            dp = dx[-1]
+            dpe = self.model.pressure_update(pe, du) - pe
+            u, pe, p, R, N, alpha = self._line_search(
+                u, pe, p, du, dpe, dp, R, constraint, what, it, line_search
+            )
             self.iterations += 1
-            history.append((np.linalg.norm(R) / self.R_ref, self._last_alpha))
-            if it > 4 and history[-1][0] > 1e3 * history[0][0] and not line_search:
-                break  # diverging: let the caller cut the step
-            step = self._last_alpha * np.linalg.norm(du) / self._rms
             res = np.linalg.norm(R) / self.R_ref
+            history.append((res, alpha))
+            step = alpha * np.linalg.norm(du) / self._rms
+            vol_res = float(np.max(np.abs(rp))) if rp.size else 0.0
             stalled = step < 1e-10 and res < 1e3 * self.rtol  # round-off floor of stiff rubber
-            if (res <= self.rtol and step < 1e-5 or stalled) and abs(N) < 1e-8:
-                return u, p, self.model.volume(u) if self.model._cavity_edges is not None else 0.0, it
+            if (res <= self.rtol and step < 1e-5 or stalled) and abs(N) < 1e-8 and vol_res < 1e-6:
+                self.last_history = history
+                V = self.model.volume(u) if self.has_cavity else 0.0
+                pe_c = self.model.pressure_from(u)
+                return State(float(p), float(V), u, np.where(self.model._mixed, pe, pe_c), it)
+            if it > 4 and res > 1e3 * history[0][0] and not line_search:
+                break  # diverging: let the caller cut the step
         self.last_history = history
         raise ConvergenceError(
-            f"{what}: Newton did not converge in {self.max_iterations} iterations "
-            f"(residual {np.linalg.norm(R) / self.R_ref:.2e} of reference, p = {p:.6g} Pa)"
+            f"{what}: Newton did not converge in {len(history)} iterations "
+            f"(residual {res:.2e} of reference, p = {p:.6g} Pa)"
         )
 
-    def _line_search(self, u, p, du, dp, R0, constraint, what, it, search=True):
-        """Crisfield's energy line search: accept alpha where du . R(u + alpha du) is small.
-
-        A residual-norm search would stall: the linearised step violates near-incompressibility
-        at second order and the residual norm rises at alpha = 1 although Newton converges.
-        Steps that invert an element are halved.
-        """
+    def _line_search(self, u, pe, p, du, dpe, dp, R0, constraint, what, it, search=True):
         f = self.free
-        s0 = float(du @ R0)
-        alpha, lo, s_lo = 1.0, 0.0, s0
-        best = None
+        s0 = float(du[f] @ R0)
+        alpha, best = 1.0, None
         for _ in range(12):
-            ut = u.copy()
-            ut[f] += alpha * du
-            pt = p + alpha * dp
+            ut, pet, pt = u + alpha * du, pe + alpha * dpe, p + alpha * dp
             try:
-                Rt, _, Vt, gt = self._residual(ut, pt, False)
+                Rt, _, Vt, gt = self._residual(ut, pet, pt, False)
             except _Inverted:
                 alpha *= 0.5
                 continue
             Nt = constraint(ut[f], pt, Vt, gt)[0]
-            st = float(du @ Rt)
+            st = float(du[f] @ Rt)
             if best is None or abs(st) < abs(best[0]):
-                best = (st, alpha, ut, pt, Rt, Nt)
-            if not search or s0 >= 0 or abs(st) <= 0.8 * abs(s0) or st * s0 > 0 and alpha == 1.0:
+                best = (st, ut, pet, pt, Rt, Nt, alpha)
+            if not search or s0 >= 0 or abs(st) <= 0.8 * abs(s0) or (st * s0 > 0 and alpha == 1.0):
                 break
-            # Secant on s(alpha) between the last point of the same sign as s0 and this one.
-            new = alpha - st * (alpha - lo) / (st - s_lo)
-            alpha = float(np.clip(new, 0.1 * alpha, 0.9 * alpha))
+            alpha = float(np.clip(alpha * s0 / (s0 - st), 0.1 * alpha, 0.9 * alpha))
         if best is None:
             raise ConvergenceError(f"{what}: every trial step inverts elements (iteration {it})")
-        _, self._last_alpha, u, p, R, N = best
-        return u, p, R, N
+        return best[1:]
 
     # ---- controls ---------------------------------------------------------------------
-    def at_pressure(self, u, p_target, what="pressure step"):
+    def at_pressure(self, state: State, p_target: float, what: str = "pressure step") -> State:
+        """Equilibrium at prescribed pressure p_target (Pa), starting from `state`."""
+
         def c(uf, p, V, g):
             return p - p_target, np.zeros_like(uf), 1.0
 
-        return self.newton(u, p_target, c, what)
+        start = dataclasses.replace(state, pressure_pa=float(p_target))
+        return self.newton(start, c, what)
 
-    def at_volume(self, u, p, v_target, what="volume step"):
-        def c(uf, pp, V, g):
-            return (V - v_target) / self.V_scale, g / self.V_scale, 0.0
+    def at_volume(self, state: State, v_target: float, what: str = "volume step") -> State:
+        """Equilibrium at prescribed cavity volume v_target (m^3), pressure unknown."""
+        scale = max(abs(self.V0), 1e-30)
 
-        return self.newton(u, p, c, what)
+        def c(uf, p, V, g):
+            return (V - v_target) / scale, g / scale, 0.0
 
-    @property
-    def V_scale(self) -> float:
-        return max(abs(self.V0), 1e-30) if self.V0 else 1.0
+        return self.newton(state, c, what)
 
-    def _y(self, u, p):
-        return np.concatenate([u[self.free] / self._rms, [p / self.P]])
+    def at_displacement(self, state: State, dof: int, value_m: float, what: str = "") -> State:
+        """Equilibrium with one free dof held at value_m (m), pressure unknown."""
+        k = int(np.searchsorted(self.free, dof))
+        if k >= len(self.free) or self.free[k] != dof:
+            raise InputError(f"dof {dof} is fixed; cannot control it")
 
-    def tangent0(self, u, p):
-        """Unit tangent in scaled variables along increasing pressure at (u, p)."""
-        R, K, V, g = self._residual(u, p, True)
+        def c(uf, p, V, g):
+            e = np.zeros_like(uf)
+            e[k] = 1.0 / self.L
+            return (uf[k] - value_m) / self.L, e, 0.0
+
+        return self.newton(state, c, what or f"displacement control at {value_m:.6g} m")
+
+    def _y(self, s: State) -> np.ndarray:
+        return np.concatenate([s.u[self.free] / self._rms, [s.pressure_pa / self.P]])
+
+    def tangent0(self, s: State, sign: float = 1.0) -> np.ndarray:
+        """Unit tangent in scaled variables along increasing (sign=1) pressure at `s`."""
+        _, K, _, g = self._residual(s.u, s.pe, s.pressure_pa, True)
         b = spla.splu(K.tocsc()).solve(g)
         self.factorizations += 1
-        t = np.concatenate([b * self.P / self._rms, [1.0]])
+        t = sign * np.concatenate([b * self.P / self._rms, [1.0]])
         return t / np.linalg.norm(t)
 
     def continuation(
         self,
         ds: float,
-        stop,
+        stop: Callable[[Path], bool],
         max_steps: int = 400,
         ds_max: float | None = None,
         ds_min: float | None = None,
         target_iterations: int = 5,
-        u0: np.ndarray | None = None,
+        start: State | None = None,
+        direction: float = 1.0,
     ) -> Path:
-        """Riks path from (u0, p = 0) until `stop(path)` is true; ds in scaled units."""
+        """Riks path from `start` (default: unloaded) until `stop(path)`; ds in scaled units.
+
+        `direction` +1 starts toward increasing pressure, -1 toward decreasing.
+        """
         t_start = time.perf_counter()
         ds_max = ds_max or 8 * ds
         ds_min = ds_min or ds / 256
-        u = np.zeros(self.model.n_dof) if u0 is None else u0.copy()
-        p = 0.0
-        V = self.model.volume(u) if self.model._cavity_edges is not None else 0.0
-        path = Path([Point(p, V, u.copy(), 0)])
-        t = self.tangent0(u, p)
+        cur = start or self.initial()
+        path = Path([cur])
+        t = self.tangent0(cur, direction)
+        dpe = np.zeros_like(cur.pe)  # pressure secant per unit ds (predictor)
         f = self.free
-        step = 0
-        it0 = self.iterations
-        ds_ok = ds
+        step, it0, ds_ok = 0, self.iterations, ds
         while not stop(path):
             step += 1
             if step > max_steps:
-                raise ConvergenceError(f"continuation: no end after {max_steps} steps (p = {p:.6g} Pa)")
+                err = ConvergenceError(
+                    f"continuation: no end after {max_steps} steps (p = {cur.pressure_pa:.6g} Pa)"
+                )
+                err.path = path
+                raise err
             jumps = [2.0 * ds_ok, 4.0 * ds_ok, 8.0 * ds_ok]
+            y0 = self._y(cur)
             while True:
-                y0 = self._y(u, p)
                 yp = y0 + ds * t
-                up = u.copy()
+                up = cur.u.copy()
                 up[f] = yp[:-1] * self._rms
-                pp = yp[-1] * self.P
+                guess = State(yp[-1] * self.P, cur.volume_m3, up, cur.pe + ds * dpe)
 
                 def c(uf, pr, Vv, g, y0=y0, t=t, ds=ds):
                     y = np.concatenate([uf / self._rms, [pr / self.P]])
                     return float(t @ (y - y0) - ds), t[:-1] / self._rms, t[-1] / self.P
 
+                what = (
+                    f"arc-length step {step} from p = {cur.pressure_pa:.6g} Pa, "
+                    f"V = {cur.volume_m3:.6g} m^3"
+                )
                 try:
-                    un, pn, Vn, its = self.newton(
-                        up, pp, c, f"arc-length step {step} from p = {p:.6g} Pa, V = {V:.6g} m^3",
-                        line_search=False,
-                    )
+                    new = self.newton(guess, c, what, line_search=False)
                 except ConvergenceError as err:
                     ds *= 0.5
                     if ds < ds_min and jumps:
@@ -263,13 +300,14 @@ class Solver:
                         raise failure from None
                     continue
                 break
-            yn = self._y(un, pn)
-            tn = yn - y0
-            t = tn / np.linalg.norm(tn)
-            u, p, V = un, pn, Vn
+            dy = self._y(new) - y0
+            dist = float(np.linalg.norm(dy))
+            t = dy / dist
+            dpe = (new.pe - cur.pe) / dist
+            cur = new
             ds_ok = ds
-            path.points.append(Point(p, V, u.copy(), its))
-            ds = float(np.clip(ds * np.sqrt(target_iterations / max(its, 1)), ds_min, ds_max))
+            path.points.append(cur)
+            ds = float(np.clip(ds * np.sqrt(target_iterations / max(cur.iterations, 1)), ds_min, ds_max))
         path.newton_iterations = self.iterations - it0
         path.wall_time_s = time.perf_counter() - t_start
         path.factorizations = self.factorizations

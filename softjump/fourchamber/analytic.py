@@ -142,7 +142,12 @@ def check_pressures(pressures_pa, max_pressure_pa: float) -> np.ndarray:
 
 def decompose(pressures_pa, params: ActuatorParams = DEFAULT) -> list[Component]:
     """The superposition terms of (p1..p4), by the greedy peel of the module docstring."""
-    residual = check_pressures(pressures_pa, params.max_pressure_pa).copy()
+    return _peel(check_pressures(pressures_pa, params.max_pressure_pa))
+
+
+def _peel(pressures_pa: np.ndarray) -> list[Component]:
+    """`decompose` of pressures already checked (finite, >= 0)."""
+    residual = np.array(pressures_pa, dtype=float)
     terms: list[Component] = []
     while True:
         i = int(np.argmax(residual))
@@ -164,9 +169,14 @@ def bend_from_pressures(
     pressures_pa, params: ActuatorParams = DEFAULT, curves: UnitCurves | None = None
 ) -> Bend:
     """Bending direction and angle of the actuator under chamber pressures (p1..p4) in Pa."""
-    curves = curves or analytic_curves(params)
+    checked = check_pressures(pressures_pa, params.max_pressure_pa)
+    return bend_of_checked(checked, curves or analytic_curves(params))
+
+
+def bend_of_checked(pressures_pa: np.ndarray, curves: UnitCurves) -> Bend:
+    """`bend_from_pressures` for pressures already checked (the per-step path of the drives)."""
     total = np.zeros(2)
-    for term in decompose(pressures_pa, params):
+    for term in _peel(pressures_pa):
         mode = "single" if len(term.chambers) == 1 else "dual"
         angle = curves.angle_rad(mode, term.pressure_pa)
         total += angle * np.array([math.cos(term.direction_rad), math.sin(term.direction_rad)])

@@ -92,17 +92,28 @@ class CrawlerParams:
     switch_fraction: float = 0.1
     # ASSUMPTION: the arch pressure; the seed's actuator is characterised up to 100 kPa (§4.2).
     arch_pressure_pa: float = 100.0e3
-    # ASSUMPTION: steering share s of the side pair (module docstring).
-    steer_fraction: float = 0.5
-    # Numerics: the finger's time step; pneumatic state updated every control step.
-    timestep_s: float = model.TIMESTEP_S
+    # Steering share s of the side pair (module docstring). 1: the seed's step 6 literally,
+    # only chambers 1 and 4 (or 2 and 3) in step 2. A gait choice, not a physical constant.
+    steer_fraction: float = 1.0
+    # Numerics: 0.5 ms (half the finger's step): the adhesive cup contacts with impratio 10 go
+    # unstable at 1 ms; 0.25 ms changes step length and turn per cycle by < 2 %.
+    timestep_s: float = 0.0005
     control_timestep_s: float = 0.005
 
     def __post_init__(self) -> None:
         for name in (
-            "hub_length_m", "hub_mass_kg", "cup_outer_radius_m", "cup_inner_radius_m",
-            "cup_thickness_m", "neck_length_m", "cup_mass_kg", "max_vacuum_pa", "cycle_s",
-            "timestep_s", "control_timestep_s", "cup_contact_timeconst_s",
+            "hub_length_m",
+            "hub_mass_kg",
+            "cup_outer_radius_m",
+            "cup_inner_radius_m",
+            "cup_thickness_m",
+            "neck_length_m",
+            "cup_mass_kg",
+            "max_vacuum_pa",
+            "cycle_s",
+            "timestep_s",
+            "control_timestep_s",
+            "cup_contact_timeconst_s",
         ):
             validation.positive(name, getattr(self, name))
         validation.in_range("switch_fraction", self.switch_fraction, 0.0, 0.25)
@@ -168,25 +179,37 @@ def crawler_spec(
     hub = spec.worldbody.add_body(name="hub", pos=[0.0, 0.0, _r(params.ride_height_m)])
     hub.add_freejoint(name="root")
     hub.add_geom(
-        name="hub", type=mujoco.mjtGeom.mjGEOM_BOX,
-        size=_rv([0.5 * params.hub_length_m, half_w, half_w]), mass=_r(params.hub_mass_kg),
+        name="hub",
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=_rv([0.5 * params.hub_length_m, half_w, half_w]),
+        mass=_r(params.hub_mass_kg),
         material="crawler_hub",
     )
     hub.add_site(name="centroid", size=[0.002, 0, 0], group=4)
     hub.add_camera(
-        name="tracking", mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
-        pos=[0.0, -0.35, 0.15], xyaxes=[1, 0, 0, 0, 0.394, 0.919], fovy=45,
+        name="tracking",
+        mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
+        pos=[0.0, -0.35, 0.15],
+        xyaxes=[1, 0, 0, 0, 0.394, 0.919],
+        fovy=45,
     )
     hub.add_camera(
-        name="top", mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM, pos=[0.0, 0.0, 0.45],
-        xyaxes=[1, 0, 0, 0, 1, 0], fovy=45,
+        name="top",
+        mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
+        pos=[0.0, 0.0, 0.45],
+        xyaxes=[1, 0, 0, 0, 1, 0],
+        fovy=45,
     )
     handles = {}
     for side, sign in (("front", 1.0), ("rear", -1.0)):
         axes = _BASE_AXES[side]
         h = model.add_finger(
-            hub, actuator, prefix=f"{side}_", pos=(sign * 0.5 * params.hub_length_m, 0.0, 0.0),
-            quat=tuple(_mat_quat(axes)), mechanics=mech,
+            hub,
+            actuator,
+            prefix=f"{side}_",
+            pos=(sign * 0.5 * params.hub_length_m, 0.0, 0.0),
+            quat=tuple(_mat_quat(axes)),
+            mechanics=mech,
         )
         handles[side] = h
         tip = _find_body(spec, h.tip_body)
@@ -196,7 +219,9 @@ def crawler_spec(
         model.add_finger_actuation(spec, handles[side], mech)
     for side in SIDES:
         act = spec.add_actuator(
-            name=f"{side}_suction", trntype=mujoco.mjtTrn.mjTRN_BODY, target=f"{side}_cup",
+            name=f"{side}_suction",
+            trntype=mujoco.mjtTrn.mjTRN_BODY,
+            target=f"{side}_cup",
         )
         act.set_to_adhesion(gain=_r(params.suction_area_m2))
         act.ctrlrange = [0.0, _r(params.max_vacuum_pa)]
@@ -208,7 +233,9 @@ def crawler_spec(
         ("framepos_rear_cup", mujoco.mjtSensor.mjSENS_FRAMEPOS, "rear_cup_center", "site"),
     ):
         spec.add_sensor(
-            name=name, type=kind, objname=obj,
+            name=name,
+            type=kind,
+            objname=obj,
             objtype={"site": mujoco.mjtObj.mjOBJ_SITE}[objtype],
         )
     home = spec.add_key(name="home")
@@ -225,7 +252,10 @@ def _find_body(spec: mujoco.MjSpec, name: str) -> mujoco.MjsBody:
 
 
 def _add_cup(
-    tip: mujoco.MjsBody, side: str, base_axes: np.ndarray, actuator: ActuatorParams,
+    tip: mujoco.MjsBody,
+    side: str,
+    base_axes: np.ndarray,
+    actuator: ActuatorParams,
     params: CrawlerParams,
 ) -> None:
     """A sucker under the end of the tip cap: a rigid stem, then the cup on its bellows.
@@ -236,13 +266,18 @@ def _add_cup(
     """
     neck_radius = 0.25 * params.cup_inner_radius_m
     tip.add_geom(
-        name=f"{side}_stem", type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+        name=f"{side}_stem",
+        type=mujoco.mjtGeom.mjGEOM_CAPSULE,
         fromto=_rv([0, 0, actuator.tip_length_m, 0, params.neck_length_m, actuator.tip_length_m]),
-        size=[_r(neck_radius), 0, 0], mass=_r(0.25 * params.cup_mass_kg),
-        contype=_ROBOT_CONTYPE, conaffinity=_ROBOT_CONAFFINITY, material="crawler_cup",
+        size=[_r(neck_radius), 0, 0],
+        mass=_r(0.25 * params.cup_mass_kg),
+        contype=_ROBOT_CONTYPE,
+        conaffinity=_ROBOT_CONAFFINITY,
+        material="crawler_cup",
     )
     cup = tip.add_body(
-        name=f"{side}_cup", pos=_rv([0.0, params.neck_length_m, actuator.tip_length_m]),
+        name=f"{side}_cup",
+        pos=_rv([0.0, params.neck_length_m, actuator.tip_length_m]),
         quat=_mat_quat(base_axes.T),
     )
     for axis, dof, stiffness in (
@@ -250,23 +285,32 @@ def _add_cup(
         ((1, 0, 0), "roll", params.neck_roll_stiffness_nm_per_rad),
     ):
         joint = cup.add_joint(
-            name=f"{side}_neck_{dof}", type=mujoco.mjtJoint.mjJNT_HINGE, axis=list(axis),
+            name=f"{side}_neck_{dof}",
+            type=mujoco.mjtJoint.mjJNT_HINGE,
+            axis=list(axis),
             range=[-1.6, 1.6],
         )
         joint.stiffness = [_r(stiffness), 0.0, 0.0]
         joint.damping = [_r(params.neck_damping_nm_s_per_rad), 0.0, 0.0]
     cup.add_geom(
-        name=f"{side}_cup_pad", type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        name=f"{side}_cup_pad",
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
         size=[_r(params.cup_outer_radius_m), _r(0.5 * params.cup_thickness_m), 0],
-        pos=[0, 0, _r(-0.5 * params.cup_thickness_m)], mass=_r(0.75 * params.cup_mass_kg),
+        pos=[0, 0, _r(-0.5 * params.cup_thickness_m)],
+        mass=_r(0.75 * params.cup_mass_kg),
         friction=[_r(params.friction), 0.005, 0.0001],
         solref=[_r(params.cup_contact_timeconst_s), 1.0],
-        contype=_ROBOT_CONTYPE, conaffinity=_ROBOT_CONAFFINITY,
+        contype=_ROBOT_CONTYPE,
+        conaffinity=_ROBOT_CONAFFINITY,
         # Adhesion acts on contacts inside the margin; the gap keeps them from pushing there.
-        margin=0.001, gap=0.001, material="crawler_cup",
+        margin=0.001,
+        gap=0.001,
+        material="crawler_cup",
     )
     cup.add_site(
-        name=f"{side}_cup_center", pos=[0, 0, _r(-params.cup_thickness_m)], size=[0.001, 0, 0],
+        name=f"{side}_cup_center",
+        pos=[0, 0, _r(-params.cup_thickness_m)],
+        size=[0.001, 0, 0],
         group=4,
     )
 
@@ -359,7 +403,8 @@ class CrawlerDrive:
         )
         tau_vac = (
             pneumatics.time_constant_for_response(params.vacuum_response_time_s)
-            if dynamics else 0.0
+            if dynamics
+            else 0.0
         )
         self.vacuum = pneumatics.PneumaticSupply(pneumatics.SupplyParams(tau_vac), 2)
         self._bend_ids = {
@@ -379,8 +424,10 @@ class CrawlerDrive:
                 f"crawler action needs {len(ACTION_NAMES)} values {ACTION_NAMES}, got {action!r}"
             )
         for name, value in zip(ACTION_NAMES, values, strict=True):
-            limit = self.actuator.max_pressure_pa if name.startswith("line") else (
-                self.params.max_vacuum_pa
+            limit = (
+                self.actuator.max_pressure_pa
+                if name.startswith("line")
+                else (self.params.max_vacuum_pa)
             )
             validation.pressure_pa(value, limit, name=name)
         return values
@@ -453,7 +500,8 @@ class Gait:
         inflated = step in (2, 3)
         lines = (
             line_pressures_pa(self.arch_pressure_pa, self.steer, self.steer_fraction)
-            if inflated else np.zeros(LINES)
+            if inflated
+            else np.zeros(LINES)
         )
         front_anchored = step in (1, 2)
         vacuum = [self.vacuum_pa, 0.0] if front_anchored else [0.0, self.vacuum_pa]
@@ -481,9 +529,13 @@ class GaitResult:
     predicted_step_length_m: float  # closed form, `arch_step_length_m` (forward gait)
     predicted_bend_rad: float  # analytic dual-chamber bend at the felt arch pressure
 
+    def _steady(self, values: tuple[float, ...]) -> float:
+        """Mean over the cycles after the first (which starts from the unbent home pose)."""
+        return float(np.mean(values[1:] if len(values) > 1 else values))
+
     @property
     def mean_step_length_m(self) -> float:
-        return float(np.mean(self.step_length_m))
+        return self._steady(self.step_length_m)
 
     @property
     def speed_m_per_s(self) -> float:
@@ -491,7 +543,7 @@ class GaitResult:
 
     @property
     def mean_heading_change_rad(self) -> float:
-        return float(np.mean(self.heading_change_rad))
+        return self._steady(self.heading_change_rad)
 
     def to_dict(self) -> dict:
         """SI-suffixed summary for the CLI's JSON."""
@@ -524,9 +576,10 @@ def arch_step_length_m(
     then n hinges a pitch l apart, each turned by theta_t / n (seed 001 §3 assumption 4), then
     half a unit and the tip cap e, then the stem s (perpendicular, downward) to the cup pivot.
     The horizontal reach of one side is x(theta) = c + l/2 + l sum_{k=1}^{n-1} cos(k theta/n)
-    + (l/2 + e) cos(theta) - s sin(theta); the step is 2 [x(0) - x(theta)].
+    + (l/2 + e) cos(theta) - s sin(theta); the step is 2 [x(0) - x(theta)]. theta > 0 bends
+    the tips toward the floor; a sagging body (theta < 0) is allowed.
     """
-    theta = validation.non_negative("bend angle", bend_rad, "rad")
+    theta = validation.finite("bend angle", bend_rad, "rad")
     stem_m = params.neck_length_m
     n, pitch = actuator.n_units, actuator.unit_length_m
     unit = theta / n
@@ -574,8 +627,10 @@ def run_gait(
     hysteresis: bool = True,
 ) -> GaitResult:
     """Simulate the seed's gait for `cycles` cycles on a flat floor and measure it."""
-    if isinstance(cycles, bool) or not isinstance(cycles, (int, np.integer)) or not (
-        1 <= cycles <= 1000
+    if (
+        isinstance(cycles, bool)
+        or not isinstance(cycles, (int, np.integer))
+        or not (1 <= cycles <= 1000)
     ):
         raise validation.InputError(f"cycles must be an integer in [1, 1000], got {cycles!r}")
     gait = Gait(

@@ -17,7 +17,7 @@ import mujoco
 import numpy as np
 
 from softjump import mjcf, validation
-from softjump.fourchamber import model
+from softjump.fourchamber import analytic, model
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 from softjump.fourchamber.supply import ChamberSupply
 
@@ -68,7 +68,7 @@ class GripperParams:
     arm_damping_ratio: float = 1.0
     # E27 Edison screw, IEC 60061-1: 7 threads per inch.
     thread_pitch_m: float = 0.0254 / 7.0
-    seated_depth_m: float = 0.008  # ASSUMPTION: thread engagement from first catch to seated
+    seated_depth_m: float = 0.004  # ASSUMPTION: travel from the start pose to seated (~1.1 turns)
     # ASSUMPTION: thread friction torque of a bulb in a sprung socket contact.
     thread_friction_nm: float = 0.002
     table_friction: float = 0.8  # ASSUMPTION: table/object
@@ -206,6 +206,8 @@ def gripper_spec(
     cam = world.add_camera(name="track", pos=[0.18, -0.18, 0.2])
     cam.mode = mujoco.mjtCamLight.mjCAMLIGHT_TARGETBODYCOM
     cam.targetbody = "palm"
+    # home: everything at its body position (fingers straight, objects parked, bulb at first catch).
+    spec.add_key(name="home", qpos=[_r(q) for q in spec.compile().qpos0])
     handles = GripperHandles(
         fingers=tuple(fingers), palm_body="palm", lift_joint="palm_lift", lift_actuator="palm_lift",
         objects=tuple(names), screw_bulb_body="screw_bulb", screw_hinge="screw_turn",
@@ -222,17 +224,24 @@ def _add_socket(spec: mujoco.MjSpec, world, params: GripperParams) -> None:
                     size=[0.02, 0.012, 0], pos=[0, 0, 0.012], material=f"{model.ROBOT}_metal",
                     contype=0, conaffinity=0)  # fmt: skip
     screw = socket.add_body(name="screw_bulb", pos=[0, 0, _r(SOCKET_TOP_M + params.seated_depth_m)])
-    hinge = screw.add_joint(name="screw_turn", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
+    # Seated: the turn stops at the depth's angle (a limit on the hinge, where finger torques act).
+    seated_turn = params.seated_depth_m * 2 * math.pi / params.thread_pitch_m
+    hinge = screw.add_joint(
+        name="screw_turn", type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1],
+        range=[_r(-seated_turn), 0.5],
+    )  # fmt: skip
+    hinge.solref_limit = [_THREAD_TIMECONST_S, 1.0]
     hinge.frictionloss = _r(params.thread_friction_nm)
     hinge.damping = [1e-5, 0, 0]
     screw.add_joint(name="screw_advance", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1],
                             range=[_r(-params.seated_depth_m), 0.002])  # fmt: skip
     _add_object_geoms(screw, bulb, "screw_bulb", base_at_origin=True)
     eq = spec.add_equality(name="thread", type=mujoco.mjtEq.mjEQ_JOINT)
-    eq.name1, eq.name2 = "screw_advance", "screw_turn"
-    # advance = (pitch / 2 pi) * turn: right-hand thread, a turn about -z (clockwise from above)
-    # drives the bulb down.
-    eq.data = np.array([0, _r(params.thread_pitch_m / (2 * math.pi)), 0, 0, 0] + [0.0] * 7)
+    eq.name1, eq.name2 = "screw_turn", "screw_advance"
+    # turn = (2 pi / pitch) * advance: right-hand thread, a turn about -z (clockwise from above)
+    # drives the bulb down. (Written this way round the soft constraint is well scaled; with
+    # advance = (pitch / 2 pi) turn MuJoCo's regularisation lets the bulb slide through it.)
+    eq.data = np.array([0, _r(2 * math.pi / params.thread_pitch_m), 0, 0, 0] + [0.0] * 7)
     eq.objtype = mujoco.mjtObj.mjOBJ_JOINT
     eq.solref = [_THREAD_TIMECONST_S, 1.0]  # a stiff thread: sags < 0.1 mm under the bulb
 
@@ -291,10 +300,12 @@ class GripperDrive:
         self._ids = [
             [mjmodel.actuator(name).id for name in finger.actuators] for finger in handles.fingers
         ]
+        self._last = [np.full(4, np.nan) for _ in self.supplies]
 
     def reset(self) -> None:
         for s in self.supplies:
             s.reset(0.0)
+        self._last = [np.full(4, np.nan) for _ in self.supplies]
 
     def felt_pressures_pa(self) -> np.ndarray:
         return np.concatenate([s.felt_pressure_pa for s in self.supplies])
@@ -302,9 +313,11 @@ class GripperDrive:
     def apply(self, data: mujoco.MjData, command_pa, dt_s: float) -> np.ndarray:
         """Advance the lines by dt_s toward `command_pa` (12,) and set the finger controls."""
         command = np.asarray(command_pa, dtype=float).reshape(N_FINGERS, 4)
-        for supply, ids, cmd in zip(self.supplies, self._ids, command, strict=True):
+        for k, (supply, ids, cmd) in enumerate(zip(self.supplies, self._ids, command, strict=True)):
             felt = supply.step(cmd, dt_s)
-            data.ctrl[ids] = model.chamber_controls(felt, self.mechanics, self.actuator)
+            if not np.array_equal(felt, self._last[k]):  # settled lines: controls unchanged
+                data.ctrl[ids] = model.chamber_controls_checked(felt, self.mechanics, self.actuator)
+                self._last[k] = felt
         return self.felt_pressures_pa()
 
 
@@ -321,3 +334,178 @@ def place_object(mjmodel: mujoco.MjModel, data: mujoco.MjData, name: str) -> Non
     data.qpos[adr : adr + 3] = [0.0, y, z]
     data.qpos[adr + 3 : adr + 7] = [1.0, 0.0, 0.0, 0.0]
     data.qvel[joint.dofadr[0] : joint.dofadr[0] + 6] = 0.0
+
+
+def finger_frame_direction_rad(finger: int, world_direction_xy) -> float:
+    """Bending direction phi in finger `finger`'s base frame of a horizontal world direction."""
+    alpha = math.pi / 2 + 2 * math.pi * finger / N_FINGERS
+    inward = -np.array([math.cos(alpha), math.sin(alpha)])
+    x_axis = np.array([math.sin(alpha), -math.cos(alpha)])
+    v = np.asarray(world_direction_xy, dtype=float)
+    return math.atan2(float(v @ inward), float(v @ x_axis))
+
+
+def grasp_pressures(obj: GraspObject, pressure_pa: float, actuator: ActuatorParams = DEFAULT):
+    """Closing pressures (12,) with no chamber above `pressure_pa`: chambers 1+2 (inward) for
+    round objects; for the disk, each finger bends toward the disk's plane (omnidirectional)."""
+    p = validation.pressure_pa(pressure_pa, actuator.max_pressure_pa, "grasp pressure")
+    if obj.kind != "disk":
+        return np.tile([p, p, 0.0, 0.0], N_FINGERS)
+    limited = dataclasses.replace(actuator, max_pressure_pa=max(p, 1.0))
+    out = []
+    for i in range(N_FINGERS):
+        alpha = math.pi / 2 + 2 * math.pi * i / N_FINGERS
+        below = DEFAULT_GRIPPER.finger_circle_radius_m * math.sin(alpha) < DISK_PLANE_Y_M
+        toward = np.array([0.0, 1.0 if below else -1.0])
+        phi = finger_frame_direction_rad(i, toward)
+        theta = analytic.reachable_angle_rad(phi, limited) if p > 0 else 0.0
+        out.append(analytic.pressures_for_bend(phi, theta, limited) if p > 0 else np.zeros(4))
+    return np.concatenate(out)
+
+
+@dataclasses.dataclass(frozen=True)
+class GraspResult:
+    object_name: str
+    mass_kg: float
+    pressure_pa: float
+    held: bool
+    lift_m: float
+    slip_m: float
+
+
+# Grasp protocol (ASSUMPTION: a slow pick): close for 1.0 s, lift 50 mm at 0.1 m/s, hold 2.0 s.
+CLOSE_S = 1.0
+LIFT_M = 0.05
+LIFT_SPEED_M_PER_S = 0.1
+HOLD_S = 2.0
+SLIP_TOLERANCE_M = 0.005  # held: the object moved < 5 mm relative to the palm during the hold
+CONTROL_DT_S = 0.01
+
+
+def lift_target_m(t_s: float) -> float:
+    """Arm (palm) lift command of the grasp protocol at time t_s, m."""
+    return min(LIFT_M, max(0.0, t_s - CLOSE_S) * LIFT_SPEED_M_PER_S)
+
+
+def run_grasp(
+    name: str,
+    pressure_pa: float,
+    mass_kg: float | None = None,
+    actuator: ActuatorParams = DEFAULT,
+    params: GripperParams = DEFAULT_GRIPPER,
+    compiled=None,
+) -> GraspResult:
+    """Close on object `name` at `pressure_pa`, lift it 50 mm, hold it 2 s: held or slipped?"""
+    obj = object_named(name)
+    mass = obj.mass_kg if mass_kg is None else validation.positive("object mass", mass_kg, "kg")
+    spec, handles, mech = compiled or gripper_spec(actuator, params)
+    mjmodel = spec.compile() if isinstance(spec, mujoco.MjSpec) else spec
+    body = mjmodel.body(name).id
+    # Scale the object's mass and inertia together (same shape, denser material).
+    scale = mass / mjmodel.body_mass[body]  # relative to the current value (models are reused)
+    mjmodel.body_mass[body] *= scale
+    mjmodel.body_inertia[body] *= scale
+    data = mujoco.MjData(mjmodel)
+    drive = GripperDrive(mjmodel, handles, mech, actuator)
+    place_object(mjmodel, data, name)
+    offset = palm_height_for(obj, actuator) - palm_height_for(OBJECTS["ball"], actuator)
+    lift = mjmodel.joint(handles.lift_joint).qposadr[0]
+    servo = mjmodel.actuator(handles.lift_actuator).id
+    data.qpos[lift] = offset
+    command = grasp_pressures(obj, pressure_pa, actuator)
+    n_sub = max(1, round(CONTROL_DT_S / mjmodel.opt.timestep))
+    total = CLOSE_S + LIFT_M / LIFT_SPEED_M_PER_S + HOLD_S
+    palm = mjmodel.body(handles.palm_body).id
+    rel_start = None
+    for k in range(round(total / CONTROL_DT_S)):
+        t = k * CONTROL_DT_S
+        data.ctrl[servo] = offset + lift_target_m(t)
+        drive.apply(data, command, CONTROL_DT_S)
+        mujoco.mj_step(mjmodel, data, n_sub)
+        if rel_start is None and t >= total - HOLD_S:
+            rel_start = data.xpos[body] - data.xpos[palm]
+    rel_end = data.xpos[body] - data.xpos[palm]
+    slip = float(np.linalg.norm(rel_end - rel_start))
+    height = float(
+        data.xpos[body][2] - (0.5 * obj.height_m if obj.kind != "disk" else obj.radius_m)
+    )
+    return GraspResult(
+        name,
+        mass,
+        float(pressure_pa),
+        bool(slip < SLIP_TOLERANCE_M and height > 0.5 * LIFT_M),
+        height,
+        slip,
+    )
+
+
+def payload_kg(
+    name: str,
+    pressure_pa: float,
+    actuator: ActuatorParams = DEFAULT,
+    params: GripperParams = DEFAULT_GRIPPER,
+    tolerance_kg: float = 0.002,
+    max_mass_kg: float = 2.0,
+) -> tuple[float, list[GraspResult]]:
+    """Largest mass of object `name` held through the protocol at `pressure_pa` (bisection)."""
+    object_named(name)
+    compiled = gripper_spec(actuator, params)
+    model_ = compiled[0].compile()
+    trials = []
+
+    def holds(m):
+        result = run_grasp(
+            name, pressure_pa, m, actuator, params, (model_, compiled[1], compiled[2])
+        )
+        trials.append(result)
+        return result.held
+
+    low, high = 0.0, 0.05
+    while holds(high):
+        low, high = high, 2.0 * high
+        if high > max_mass_kg:
+            return low, trials
+    while high - low > tolerance_kg:
+        mid = 0.5 * (low + high)
+        low, high = (mid, high) if holds(mid) else (low, mid)
+    return low, trials
+
+
+@dataclasses.dataclass(frozen=True)
+class ScrewGait:
+    """The scripted screwing gait (seed 001 Fig. 18): a cycle of four chamber-pressure phases.
+
+    Every finger, in its own frame: grip (bend toward the bulb), twist (add a tangential bend
+    that drags the globe clockwise seen from above: the right-hand thread screws in), release
+    (bend back to almost straight, keeping the twist), return (untwist while open). The thread
+    friction holds the bulb while the fingers return. ASSUMPTION: angles and phase length
+    (0.25 s, a little above the 195 ms pressure response of seed §4.3).
+    """
+
+    grip_angle_rad: float = math.radians(40.0)
+    twist_angle_rad: float = math.radians(40.0)
+    open_angle_rad: float = math.radians(8.0)
+    phase_s: float = 0.25
+
+    def bend(self, t_s: float) -> tuple[float, float]:
+        """(inward, tangential) bend components of every finger at time t_s, rad."""
+        phase = int(t_s // self.phase_s) % 4
+        inward = self.grip_angle_rad if phase in (0, 1) else self.open_angle_rad
+        tangential = self.twist_angle_rad if phase in (1, 2) else 0.0
+        return inward, tangential
+
+    def pressures_pa(self, t_s: float, actuator: ActuatorParams = DEFAULT) -> np.ndarray:
+        """Chamber pressures (12,) at time t_s (at most max pressure per chamber)."""
+        inward, tangential = self.bend(t_s)
+        phi = math.atan2(inward, tangential)  # +y of a finger frame is inward, +x clockwise
+        theta = min(math.hypot(inward, tangential), analytic.reachable_angle_rad(phi, actuator))
+        return np.tile(analytic.pressures_for_bend(phi, theta, actuator), N_FINGERS)
+
+    def cycle_s(self) -> float:
+        return 4.0 * self.phase_s
+
+
+def scene_xml(scene: str, actuator: ActuatorParams = DEFAULT) -> str:
+    """The whole gripper scene XML ("grasp" or "screw"), generated from `gripper_spec`."""
+    spec, _, _ = gripper_spec(actuator, scene=scene)
+    return mjcf.tidy_xml(spec.to_xml())

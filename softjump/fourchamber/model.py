@@ -114,6 +114,14 @@ def chamber_controls(
     return mechanics.stiffness_nm_per_rad * hinge_angles_for_bend(bend, params.n_units)
 
 
+def chamber_controls_checked(
+    pressures_pa: np.ndarray, mechanics: FingerMechanics, params: ActuatorParams = DEFAULT
+) -> np.ndarray:
+    """`chamber_controls` for pressures already checked (a supply's output), per control step."""
+    bend = analytic.bend_of_checked(pressures_pa, mechanics.curves)
+    return mechanics.stiffness_nm_per_rad * hinge_angles_for_bend(bend, params.n_units)
+
+
 def tip_axis(hinge_angles_rad, n_units: int) -> np.ndarray:
     """Tip axis in the base frame of n units each turned by R_x(a) R_y(b) (MuJoCo joint order)."""
     a, b = hinge_angles_rad
@@ -137,7 +145,7 @@ def hinge_angles_for_bend(bend: analytic.Bend, n_units: int) -> np.ndarray:
         return q
     for _ in range(6):
         residual = tip_axis(q, n_units)[:2] - target
-        if np.max(np.abs(residual)) < 1e-12:
+        if np.max(np.abs(residual)) < 1e-10:
             break
         eps = 1e-7
         jac = np.column_stack(
@@ -347,6 +355,25 @@ def scene_xml() -> str:
 def generated_files() -> dict[str, str]:
     """Every generated file of `models/fourchamber/` (the crawler's files come from crawler.py)."""
     return {ROBOT_FILE: robot_xml(), "scene.xml": scene_xml()}
+
+
+def gripper_generated_files() -> dict[str, str]:
+    """The gripper scenes (softjump.fourchamber.gripper), whole and self-contained."""
+    from softjump.fourchamber import gripper
+
+    return {
+        "gripper_scene.xml": gripper.scene_xml("grasp"),
+        "screw_scene.xml": gripper.scene_xml("screw"),
+    }
+
+
+def crawler_generated_files() -> dict[str, str]:
+    """The crawler's files, from softjump.fourchamber.crawler (its engineer's module)."""
+    try:
+        from softjump.fourchamber import crawler
+    except ImportError:
+        return {}
+    return crawler.crawler_generated_files() if hasattr(crawler, "crawler_generated_files") else {}
 
 
 def assets() -> dict[str, bytes]:

@@ -41,7 +41,7 @@ class ChamberSupply:
     def half_widths_pa(self, pressure_pa: np.ndarray) -> np.ndarray:
         """Play half-width of each chamber for the current line pressures (Pa)."""
         dual_share = np.zeros(4)
-        for term in analytic.decompose(np.minimum(pressure_pa, self.params.max_pressure_pa)):
+        for term in analytic._peel(np.clip(pressure_pa, 0.0, self.params.max_pressure_pa)):
             if len(term.chambers) == 2:
                 for c in term.chambers:
                     dual_share[c - 1] += term.pressure_pa
@@ -57,11 +57,7 @@ class ChamberSupply:
             self.felt_pressure_pa = np.array(line)
             return self.felt_pressure_pa.copy()
         widths = self.half_widths_pa(line)
-        felt = np.array(
-            [
-                pneumatics.play_operator(self.felt_pressure_pa[i : i + 1], line[i : i + 1], w)[0]
-                for i, w in enumerate(widths)
-            ]
-        )
+        # pneumatics.play_operator with a half-width per chamber (the same clip, vectorised).
+        felt = np.clip(self.felt_pressure_pa, line - widths, line + widths)
         self.felt_pressure_pa = np.clip(felt, 0.0, None)
         return self.felt_pressure_pa.copy()

@@ -118,7 +118,7 @@ def robot_spec(p: JumperParams = JumperParams(), snap: SnapModel | None = None) 
     frame.add_site(name="centroid", size=[0.001, 0, 0], group=4)
     frame.add_camera(
         name="tracking", mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
-        pos=[0.0, -0.45, 0.12], quat=_quat_x(1.31), fovy=45,
+        pos=[0.0, -0.3, 0.08], quat=_quat_x(1.31), fovy=45,
     )
 
     # ASSUMPTION (models/jumper/README.md): theta is measured from a frame line tilted so that

@@ -1,0 +1,46 @@
+"""Render the README picture: the designed jump onto the seed's 130 mm pillar, side view.
+
+Writes docs/jumper_pillar.png: frames of the `jumper/pillar` episode (pillar at 80 mm, 130 mm)
+at fixed simulated times, through the scene's `side` camera, side by side.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import imageio.v2 as imageio  # noqa: E402
+import mujoco  # noqa: E402
+import numpy as np  # noqa: E402
+
+from softjump import jsonio, suite  # noqa: E402
+
+_TIMES_S = (0.0, 0.06, 0.12, 0.18, 0.3, 0.6)  # s after the start of the episode
+OUT = Path(__file__).resolve().parents[1] / "docs" / "jumper_pillar.png"
+
+
+def main() -> int:
+    env = suite.load("jumper", "pillar", task_kwargs={"distance_m": 0.08, "height_m": 0.13})
+    policy = suite.policies("jumper")["pillar"](env)
+    time_step = env.reset()
+    renderer = mujoco.Renderer(env.physics.model.ptr, height=360, width=300)
+    camera = env.physics.model.name2id("side", "camera")
+    frames, pending = [], list(_TIMES_S)
+    while pending and not time_step.last():
+        if env.physics.data.time >= pending[0]:
+            renderer.update_scene(env.physics.data.ptr, camera=camera)
+            frames.append(renderer.render())
+            pending.pop(0)
+        time_step = env.step(policy(time_step))
+    strip = np.concatenate(frames, axis=1)
+    with jsonio.atomic_path(OUT) as tmp:
+        imageio.imwrite(tmp, strip, format="png")
+    print(OUT)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

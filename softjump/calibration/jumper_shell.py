@@ -1,0 +1,135 @@
+"""The jumper shell's calibration from softjump.fem: the axisymmetric body under internal pressure.
+
+Geometry (seed 000 section 2.2, reading in ../shared/seeds/README.md "Jumper") and materials
+(seed 000 section 2.1) are the inputs; `compute(refinement)` traces the p-V path by Riks and
+returns the values `softjump.calibration.jumper_seed.REQUIRED` names, plus the path. The T
+incision is left out (seed 000 section 3.1: the curves with and without it are similar, Fig.
+S4). Modelling choices (ASSUMPTIONS): r_i is the shell's mid-surface radius; the film is the
+flat annulus z in [0, t_f] from the shell's rim face to the tube's foot, of the shell's
+material; bar angles are measured between the rim -> pole chord and the tube axis.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any
+
+import numpy as np
+
+from softjump.calibration import files
+from softjump.calibration.jumper_seed import REQUIRED
+from softjump.fem import SOLVER_VERSION, material, shapes
+from softjump.fem.material import DEFAULT_BULK_RATIO
+
+GENERATOR = "softjump.calibration.jumper_shell"
+SHIPPED_REFINEMENT = 3  # mesh of the shipped file (scripts/bench_fem.py times it)
+CHECK_REFINEMENT = 2  # coarse mesh of `softjump calibrate --check`
+
+BODY = shapes.JumperBody(
+    tube_thickness_m=1.0e-3,  # t_o, seed 000 §2.2
+    tube_inner_radius_m=10.6e-3,  # r_o, seed 000 §2.2
+    tube_height_m=9.3e-3,  # h_o, seed 000 §2.2
+    cap_thickness_m=1.5e-3,  # t, seed 000 §2.2
+    shell_radius_m=10.0e-3,  # r_i, seed 000 §2.2 (ASSUMPTION: mid-surface radius)
+    shell_polar_angle_rad=math.radians(60.0),  # theta, seed 000 §2.2
+    shell_thickness_m=1.0e-3,  # t_i, seed 000 §2.2
+    film_thickness_m=0.5e-3,  # t_f, seed 000 §2.2
+)
+SHELL_SHEAR_MODULUS_PA = 2.0e6  # shell, tube (and film: ASSUMPTION), seed 000 §2.1 (NE 9370)
+CAP_SHEAR_MODULUS_PA = 0.5e6  # top cap, seed 000 §2.1 (NE 9340)
+
+# Seed values for comparison only (never used to tune): seed 000 §3.1, §3.2.
+SEED = {
+    "snap_pressure_pa": 28.0e3,
+    "snap_volume_change_m3": 1.7e-6,
+    "post_snap_volume_change_m3": 2.4e-6,
+    "theta_1_rad": math.radians(78.0),
+    "theta_2_rad": math.radians(105.0),
+}
+
+
+def inputs(refinement: int) -> dict[str, Any]:
+    """Everything the result depends on (recorded in the file and hashed)."""
+    return {
+        "body": dataclasses.asdict(BODY),
+        "shell_shear_modulus_pa": SHELL_SHEAR_MODULUS_PA,
+        "cap_shear_modulus_pa": CAP_SHEAR_MODULUS_PA,
+        "material_model": "nearly incompressible neo-Hookean",
+        "bulk_ratio": DEFAULT_BULK_RATIO,
+        "element": "Q9/P0 mixed u-p, axisymmetric",
+        "mesh_refinement": int(refinement),
+    }
+
+
+def model(refinement: int) -> shapes.JumperModel:
+    return shapes.jumper_model(
+        BODY,
+        material.neo_hookean(SHELL_SHEAR_MODULUS_PA),
+        material.neo_hookean(CAP_SHEAR_MODULUS_PA),
+        refinement=refinement,
+    )
+
+
+@dataclasses.dataclass
+class Result:
+    values: dict[str, float]
+    curves: dict[str, dict[str, list[float]]]
+    snap: shapes.SnapResult
+    jumper_model: shapes.JumperModel
+
+
+def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
+    """Run the FEM and collect the calibration values (SI)."""
+    jm = model(refinement)
+    snap = shapes.jumper_snap(jm)
+    values = {
+        "snap_pressure_pa": snap.snap_pressure_pa,
+        "snap_volume_change_m3": snap.snap_volume_change_m3,
+        "post_snap_volume_change_m3": snap.post_snap_volume_change_m3,
+        "snap_energy_j": snap.snap_energy_j,
+        "theta_1_rad": snap.theta_1_rad,
+        "theta_2_rad": snap.theta_2_rad,
+        "snap_energy_trapezoid_j": snap.snap_energy_trapezoid_j,
+        "initial_cavity_volume_m3": snap.initial_volume_m3,
+    }
+    if snap.volume_limit_pressure_pa is not None:
+        values["volume_limit_pressure_pa"] = snap.volume_limit_pressure_pa
+        values["volume_limit_volume_change_m3"] = snap.volume_limit_volume_change_m3
+    missing = [k for k in REQUIRED if not np.isfinite(values.get(k, np.nan))]
+    if missing:
+        raise files.CalibrationError(f"jumper FEM result incomplete: {missing}")
+    curves = {
+        "pv": {
+            "pressure_pa": snap.pressure_pa.tolist(),
+            "volume_change_m3": snap.volume_change_m3.tolist(),
+            "bar_angle_rad": snap.bar_angle_rad.tolist(),
+        }
+    }
+    return Result(values, curves, snap, jm)
+
+
+NOTES = (
+    __doc__.strip()
+    + "\n\nsnap_pressure_pa is the first pressure maximum of the path (the snap under pressure"
+    " control); volume_limit_* is the first volume maximum after it (the snap under volume"
+    " control). snap_energy_j = p_c (V_2 - V_1) - (E_2 - E_1), the area between the path and"
+    " p = p_c; snap_energy_trapezoid_j is the same area by trapezoids on the traced path."
+)
+
+
+def write(result: Result | None = None, refinement: int = SHIPPED_REFINEMENT, path=None) -> files.Calibration:
+    """Compute (unless given) and atomically write models/jumper/calibration/shell.json."""
+    result = result or compute(refinement)
+    return files.write(
+        "jumper",
+        "shell",
+        source="fem",
+        generator=GENERATOR,
+        solver_version=SOLVER_VERSION,
+        inputs=inputs(refinement),
+        values=result.values,
+        curves=result.curves,
+        notes=NOTES,
+        path=path,
+    )

@@ -1,0 +1,113 @@
+"""`softjump finger bend|pressures` and `softjump gripper payload`: the four-chamber actuator (seed 001)."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from softjump import units, validation
+from softjump.cli import output
+from softjump.fourchamber import analytic, gripper, simulate
+from softjump.fourchamber.params import DEFAULT
+
+
+def register(subparsers) -> None:
+    """Add `softjump finger` and `softjump gripper`."""
+    finger = subparsers.add_parser(
+        "finger", help="four-chamber omnidirectional actuator (seed 001)"
+    )
+    sub = finger.add_subparsers(dest="finger_command", metavar="SUBCOMMAND", required=True)
+    bend = sub.add_parser("bend", help="bending direction and angle for four chamber pressures")
+    bend.add_argument(
+        "--pressures", type=float, nargs=4, required=True, metavar="KPA",
+        help="gauge pressures of chambers 1-4, kPa",
+    )  # fmt: skip
+    bend.add_argument("--no-sim", action="store_true", help="model only, skip the simulation")
+    output.add_json_flag(bend)
+    bend.set_defaults(func=_bend)
+    pressures = sub.add_parser("pressures", help="chamber pressures for a direction and angle")
+    pressures.add_argument("--direction", type=float, required=True, metavar="DEG", help="phi, deg")
+    pressures.add_argument("--angle", type=float, required=True, metavar="DEG", help="theta_t, deg")
+    output.add_json_flag(pressures)
+    pressures.set_defaults(func=_pressures)
+
+    grip = subparsers.add_parser("gripper", help="three-finger gripper (seed 001 §5.1)")
+    gsub = grip.add_subparsers(dest="gripper_command", metavar="SUBCOMMAND", required=True)
+    payload = gsub.add_parser("payload", help="largest mass held 2 s without slipping (simulated)")
+    payload.add_argument("--pressure", type=float, default=100.0, metavar="KPA", help="supply, kPa")
+    payload.add_argument(
+        "--object", required=True, metavar="NAME", help=f"one of {sorted(gripper.OBJECTS)}"
+    )
+    output.add_json_flag(payload)
+    payload.set_defaults(func=_payload)
+
+
+def _pressures_pa(values_kpa) -> list[float]:
+    max_kpa = units.pa_to_kpa(DEFAULT.max_pressure_pa)
+    return [
+        units.kpa_to_pa(validation.in_range(f"pressure of chamber {i + 1}", v, 0.0, max_kpa, "kPa"))
+        for i, v in enumerate(values_kpa)
+    ]
+
+
+def _bend(args) -> dict[str, Any]:
+    p = _pressures_pa(args.pressures)
+    ref = analytic.bend_from_pressures(p)
+    result: dict[str, Any] = {
+        "pressures_pa": p,
+        "model": {"direction_rad": ref.direction_rad, "angle_rad": ref.angle_rad},
+        "terms": [
+            {
+                "chambers": list(t.chambers),
+                "pressure_pa": t.pressure_pa,
+                "direction_rad": t.direction_rad,
+            }
+            for t in analytic.decompose(p)
+        ],
+    }
+    if not args.no_sim:
+        free = simulate.settled_bend(p)
+        hanging = simulate.settled_bend(p, gravity=True)
+        result["simulation"] = {"direction_rad": free.direction_rad, "angle_rad": free.angle_rad}
+        result["simulation_hanging"] = {
+            "direction_rad": hanging.direction_rad, "angle_rad": hanging.angle_rad,
+        }  # fmt: skip
+        result["angle_error_rel"] = (
+            (free.angle_rad - ref.angle_rad) / ref.angle_rad if ref.angle_rad else 0.0
+        )
+    return result
+
+
+def _pressures(args) -> dict[str, Any]:
+    phi = units.deg_to_rad(validation.finite("direction", args.direction, "deg"))
+    theta = units.deg_to_rad(validation.non_negative("angle", args.angle, "deg"))
+    pressures = analytic.pressures_for_bend(phi, theta)
+    back = analytic.bend_from_pressures(pressures)
+    return {
+        "direction_rad": math.remainder(phi, 2 * math.pi),
+        "angle_rad": theta,
+        "pressures_pa": pressures.tolist(),
+        "reachable_angle_rad": analytic.reachable_angle_rad(phi),
+        "check": {"direction_rad": back.direction_rad, "angle_rad": back.angle_rad},
+    }
+
+
+def _payload(args) -> dict[str, Any]:
+    obj = gripper.object_named(args.object)
+    max_kpa = units.pa_to_kpa(DEFAULT.max_pressure_pa)
+    pressure_pa = units.kpa_to_pa(
+        validation.in_range("pressure", args.pressure, 0.0, max_kpa, "kPa")
+    )
+    mass, trials = gripper.payload_kg(obj.name, pressure_pa)
+    own = gripper.run_grasp(obj.name, pressure_pa)
+    return {
+        "object": obj.name,
+        "pressure_pa": pressure_pa,
+        "payload_kg": mass,
+        "object_mass_kg": obj.mass_kg,
+        "holds_own_mass": own.held,
+        "hold_s": gripper.HOLD_S,
+        "lift_m": gripper.LIFT_M,
+        "slip_tolerance_m": gripper.SLIP_TOLERANCE_M,
+        "trials": [{"mass_kg": t.mass_kg, "held": t.held, "slip_m": t.slip_m} for t in trials],
+    }

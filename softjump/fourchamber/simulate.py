@@ -1,0 +1,96 @@
+"""Simulations of one free finger: settled bend under pressures, step response, hysteresis loop."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import mujoco
+import numpy as np
+
+from softjump.fourchamber import analytic, model
+from softjump.fourchamber.params import DEFAULT, ActuatorParams
+from softjump.fourchamber.supply import ChamberSupply
+
+CONTROL_DT_S = 0.005  # s: pneumatic update period (the line's time constant is 65 ms)
+
+
+@dataclasses.dataclass
+class Finger:
+    """A compiled hanging finger (models/fourchamber/finger.xml's spec) with its handles."""
+
+    params: ActuatorParams = DEFAULT
+    calibration: object = None
+
+    def __post_init__(self) -> None:
+        spec, self.handles, self.mechanics = model.finger_spec(self.params, self.calibration)
+        self.model = spec.compile()
+        self.data = mujoco.MjData(self.model)
+
+    def run(
+        self,
+        command_pa,
+        seconds: float,
+        gravity: bool = False,
+        supply: ChamberSupply | None = None,
+        reset: bool = True,
+    ) -> analytic.Bend:
+        """Drive the chambers with `command_pa` for `seconds`; the bend at the end.
+
+        Without `supply` the pressures act at once (static check); with one they follow it.
+        """
+        m, d = self.model, self.data
+        m.opt.gravity[:] = (0.0, 0.0, -9.81) if gravity else (0.0, 0.0, 0.0)
+        if reset:
+            mujoco.mj_resetData(m, d)
+        n_sub = max(1, round(CONTROL_DT_S / m.opt.timestep))
+        felt = analytic.check_pressures(command_pa, self.params.max_pressure_pa)
+        for _ in range(max(1, round(seconds / CONTROL_DT_S))):
+            if supply is not None:
+                felt = supply.step(command_pa, CONTROL_DT_S)
+            d.ctrl[:] = model.chamber_controls(felt, self.mechanics, self.params)
+            mujoco.mj_step(m, d, n_sub)
+        return model.bend_of(m, d, self.handles)
+
+
+def settled_bend(
+    pressures_pa, params: ActuatorParams = DEFAULT, gravity: bool = False, seconds: float = 1.5
+) -> analytic.Bend:
+    """The free finger's bend after settling under constant pressures (weightless by default,
+    seed §3 assumption 2; with gravity it hangs from its mount)."""
+    return Finger(params).run(pressures_pa, seconds, gravity=gravity)
+
+
+def hysteresis_loop(
+    mode: str, params: ActuatorParams = DEFAULT, step_pa: float = 20.0e3, dwell_s: float = 0.5
+) -> dict[str, np.ndarray]:
+    """Seed §4.3 protocol in simulation: 0 -> 100 -> 0 kPa in 20 kPa steps every 0.5 s.
+
+    Returns pressures and the simulated bend angles on inflation and deflation, and the loop
+    width (deflation - inflation) / max angle at each pressure.
+    """
+    finger = Finger(params)
+    supply = ChamberSupply(params)
+    levels = np.arange(0.0, params.max_pressure_pa + 1.0, step_pa)
+    chambers = [1, 1, 0, 0] if mode == "dual" else [1, 0, 0, 0]
+    angles = []
+    sequence = list(levels) + list(levels[-2::-1])
+    for i, level in enumerate(sequence):
+        bend = finger.run(np.array(chambers) * level, dwell_s, supply=supply, reset=i == 0)
+        angles.append(bend.angle_rad)
+    up = np.array(angles[: len(levels)])
+    down = np.array(angles[len(levels) - 1 :][::-1])
+    return {
+        "pressure_pa": levels,
+        "inflation_angle_rad": up,
+        "deflation_angle_rad": down,
+        "width": (down - up) / up.max(),
+    }
+
+
+def response_time_s(pressure_pa: float, params: ActuatorParams = DEFAULT, fraction: float = 0.95):
+    """Time for a chamber line to reach `fraction` of a step to `pressure_pa` (seed §4.3)."""
+    supply = ChamberSupply(params, hysteresis=False)
+    dt, t = 1.0e-4, 0.0
+    while supply.step([pressure_pa, 0, 0, 0], dt)[0] < fraction * pressure_pa:
+        t += dt
+    return t + dt

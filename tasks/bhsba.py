@@ -1,0 +1,234 @@
+"""BH-SBA bistable spine domain: swing, crawl (per variant), swim and grasp (seed 002)."""
+
+from __future__ import annotations
+
+import collections
+import math
+
+import mujoco as mujoco_lib
+import numpy as np
+from dm_control import mujoco
+from dm_control.rl import control
+from dm_control.suite import base
+from dm_control.utils import containers, rewards
+from dm_env import specs
+
+from softjump.bhsba import model as model_lib
+from softjump.bhsba import simulate
+from softjump.bhsba.params import GRIPPER_PRETENSION_M, BhsbaParams, gripper_params
+
+SUITE = containers.TaggedTasks()
+
+_CONTROL_TIMESTEP = 0.002  # s
+_CRAWL_TIME_LIMIT = 4.0  # s
+_SWIM_TIME_LIMIT = 4.0  # s
+_GRASP_TIME_LIMIT = 2.0  # s
+_SWING_TIME_LIMIT = 1.5  # s
+_SWING_TOLERANCE = 0.05  # rad: within this of a stop counts as arrived
+_CRAWL_SPEED = 0.1  # m/s: full reward at or above (seed Movie S4 speeds are 37-174 mm/s)
+_SWIM_SPEED = 0.1  # m/s
+_LIFT_HEIGHT = 0.03  # m: object raised this far counts as held
+# POLICIES: Table S2's timing is lost; ASSUMPTION: 50 % alternation of the two faces.
+CRAWL_PRESSURE_PA = 20.0e3  # seed 002 Movie S4
+CRAWL_FREQUENCY_HZ = 3.2  # seed 002 Movie S4
+SWING_PRESSURE_PA = 20.0e3  # seed 002 Movie S1
+SWING_FREQUENCY_HZ = 3.2  # seed 002 Movie S1
+GRASP_PRESSURE_PA = 90.0e3  # seed 002 Movie S9
+GRASP_CLOSE_S = 0.4  # ASSUMPTION: close for 0.4 s, then lift
+GRASP_LIFT_M = 0.05  # ASSUMPTION: lift stroke
+
+
+def get_model_and_assets(kind: str, p: BhsbaParams | None = None, slope_rad: float = 0.0):
+    """The scene XML string and the files it includes."""
+    assets = dict(model_lib._common_assets())
+    assets[model_lib.ROBOT_FILES[kind]] = model_lib.robot_xml(kind, p).encode()
+    return model_lib.scene_xml(kind, slope_rad), assets
+
+
+def _env(physics, task, time_limit, environment_kwargs):
+    return control.Environment(
+        physics, task, time_limit=time_limit, control_timestep=_CONTROL_TIMESTEP,
+        **(environment_kwargs or {}),
+    )
+
+
+@SUITE.add("easy")
+def swing(
+    time_limit=_SWING_TIME_LIMIT, random=None, environment_kwargs=None, variant="bh-sba",
+    pretension_m=6.0e-3,
+):
+    """Swing the spine from stop to stop (Movie S1): reward for sitting on either stop."""
+    p = BhsbaParams(variant=variant, pretension_m=pretension_m)
+    physics = Physics.from_xml_string(*get_model_and_assets("swing", p))
+    physics.configure({"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    task = Bhsba("swing", random=random, stop_rad=p.stop_angle_rad)
+    return _env(physics, task, time_limit, environment_kwargs)
+
+
+@SUITE.add("benchmarking")
+def crawl(
+    time_limit=_CRAWL_TIME_LIMIT, random=None, environment_kwargs=None, variant="bh-sba",
+    pretension_m=6.0e-3, slope_rad=0.0,
+):
+    """Crawl forward (+x) on a floor tilted by slope_rad; `variant` sba, h-sba or bh-sba."""
+    p = BhsbaParams(variant=variant, pretension_m=pretension_m)
+    physics = Physics.from_xml_string(*get_model_and_assets("crawler", p, slope_rad))
+    physics.configure({"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    return _env(physics, Bhsba("crawl", random=random), time_limit, environment_kwargs)
+
+
+@SUITE.add("benchmarking")
+def swim(
+    time_limit=_SWIM_TIME_LIMIT, random=None, environment_kwargs=None, variant="bh-sba",
+    pretension_m=6.0e-3,
+):
+    """Swim head first (-x) in still water (MuJoCo ellipsoid fluid model)."""
+    p = BhsbaParams(variant=variant, pretension_m=pretension_m)
+    physics = Physics.from_xml_string(*get_model_and_assets("swimmer", p))
+    physics.configure({"spine_hinge": model_lib.swimmer_params(p)}, {"spine_hinge": "spine_bend"})
+    return _env(physics, Bhsba("swim", random=random), time_limit, environment_kwargs)
+
+
+@SUITE.add()
+def grasp(
+    time_limit=_GRASP_TIME_LIMIT, random=None, environment_kwargs=None,
+    pretension_m=GRIPPER_PRETENSION_M,
+):
+    """Close two BH-SBA fingers on an egg-sized ball pneumatically and lift it."""
+    p = gripper_params(pretension_m)
+    physics = Physics.from_xml_string(*get_model_and_assets("gripper", p))
+    physics.configure(
+        {"left_hinge": p, "right_hinge": p}, {"left_hinge": "left_bend", "right_hinge": "right_bend"}
+    )
+    return _env(physics, Bhsba("grasp", random=random), time_limit, environment_kwargs)
+
+
+class Physics(mujoco.Physics):
+    """MuJoCo physics whose step adds the actuators' elastic and pressure torques."""
+
+    def configure(self, joints: dict[str, BhsbaParams], motors: dict[str, str]) -> None:
+        self._joints, self._motors = joints, motors
+        self._driver = simulate.SpineDriver(self.model.ptr, joints, motors)
+        self._command = np.zeros(2 * len(joints))
+
+    def set_command(self, command_pa: np.ndarray) -> None:
+        self._command = np.asarray(command_pa, dtype=float)
+
+    def reset_supply(self) -> None:
+        self._driver.reset(0.0)
+        self._command = np.zeros_like(self._command)
+
+    def step(self, nstep: int = 1) -> None:
+        m, d = self.model.ptr, self.data.ptr
+        self._driver.step(m, d, self._command, nstep)
+
+    def channel_pressures(self) -> np.ndarray:
+        """Felt pressures of every face (Pa)."""
+        return self._driver.pressures_pa()
+
+    def spine_angles(self) -> np.ndarray:
+        """Spine joint angles (rad)."""
+        return np.array([self.named.data.qpos[name][0] for name in self._joints])
+
+    def centroid_velocity(self) -> np.ndarray:
+        """Velocity of the body's centroid site (m/s)."""
+        return self.named.data.sensordata["framelinvel_centroid"].copy()
+
+    def object_height(self) -> float:
+        """Height of the grasped object's centre (m)."""
+        return float(self.named.data.xpos["object"][2])
+
+    def scalar_channels(self) -> dict[str, float]:
+        out = {f"pressure_{i}_pa": float(v) for i, v in enumerate(self.channel_pressures())}
+        out.update({f"angle_{i}_rad": float(v) for i, v in enumerate(self.spine_angles())})
+        return out
+
+
+class Bhsba(base.Task):
+    """One task class; `kind` selects swing, crawl, swim or grasp."""
+
+    def __init__(self, kind: str, random=None, stop_rad: float = math.pi / 3):
+        self._kind = kind
+        self._stop_rad = stop_rad
+        super().__init__(random=random)
+
+    def initialize_episode(self, physics):
+        mujoco_lib.mj_resetDataKeyframe(physics.model.ptr, physics.data.ptr, 0)
+        mujoco_lib.mj_forward(physics.model.ptr, physics.data.ptr)
+        physics.reset_supply()
+        self._start = self._position(physics)
+        super().initialize_episode(physics)
+
+    def _position(self, physics) -> np.ndarray:
+        if self._kind == "grasp":
+            return np.array([physics.object_height()])
+        return np.zeros(3)
+
+    def action_spec(self, physics):
+        n = len(physics.channel_pressures())
+        high = physics._driver.max_pressure_pa
+        grasping = self._kind == "grasp"
+        low_extra, high_extra = ([0.0], [model_lib.GRIPPER_LIFT_RANGE_M]) if grasping else ([], [])
+        return specs.BoundedArray(
+            (n + len(low_extra),), np.float64, [0.0] * n + low_extra, [high] * n + high_extra,
+            name="pressure_pa" if self._kind != "grasp" else "pressure_pa_then_lift_m",
+        )
+
+    def before_step(self, action, physics):
+        action = np.asarray(action, dtype=float)
+        n = len(physics.channel_pressures())
+        physics.set_command(action[:n])
+        if self._kind == "grasp":
+            physics.named.data.ctrl["lift"] = action[n]
+
+    def get_observation(self, physics):
+        obs = collections.OrderedDict()
+        obs["spine_angles"] = physics.spine_angles()
+        obs["pressures"] = physics.channel_pressures()
+        if self._kind == "grasp":
+            obs["object_height"] = np.array([physics.object_height()])
+        elif self._kind == "swing":
+            obs["angular_velocity"] = np.array([physics.named.data.qvel["spine_hinge"][0]])
+        else:
+            obs["velocity"] = physics.centroid_velocity()
+        return obs
+
+    def get_reward(self, physics):
+        if self._kind == "grasp":
+            lift = physics.object_height() - self._start[0]
+            return rewards.tolerance(lift, (_LIFT_HEIGHT, math.inf), margin=_LIFT_HEIGHT)
+        if self._kind == "swing":
+            off_stop = self._stop_rad - abs(float(physics.spine_angles()[0]))
+            return rewards.tolerance(off_stop, (-math.inf, _SWING_TOLERANCE), margin=0.5)
+        v = physics.centroid_velocity()
+        if self._kind == "crawl":
+            return rewards.tolerance(v[0], (_CRAWL_SPEED, math.inf), margin=_CRAWL_SPEED)
+        return rewards.tolerance(-v[0], (_SWIM_SPEED, math.inf), margin=_SWIM_SPEED)
+
+
+def _alternating(pressure_pa: float, frequency_hz: float):
+    def factory(env):
+        def policy(time_step):
+            return simulate.alternating_command(env.physics.data.time, pressure_pa, frequency_hz)
+
+        return policy
+
+    return factory
+
+
+def _grasp_policy(env):
+    def policy(time_step):
+        t = env.physics.data.time
+        close = [GRASP_PRESSURE_PA, 0.0]  # held: the pressure adds to the spring's grip
+        lift = GRASP_LIFT_M if t >= GRASP_CLOSE_S else 0.0
+        return np.array(close + close + [lift])
+
+    return policy
+
+
+POLICIES = {
+    "swing": _alternating(SWING_PRESSURE_PA, SWING_FREQUENCY_HZ),
+    "crawl": _alternating(CRAWL_PRESSURE_PA, CRAWL_FREQUENCY_HZ),
+    "swim": _alternating(simulate.SWIM_PRESSURE_PA, simulate.SWIM_FREQUENCY_HZ),
+    "grasp": _grasp_policy,
+}

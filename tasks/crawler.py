@@ -1,0 +1,241 @@
+"""Inchworm crawler domain: crawl forward, or reach a target heading and distance (seed 001 §5.2)."""
+
+from __future__ import annotations
+
+import collections
+import math
+
+import numpy as np
+from dm_control import mujoco
+from dm_control.rl import control
+from dm_control.suite import base
+from dm_control.utils import containers, rewards
+from dm_env import specs
+
+from softjump.fourchamber import crawler as crawler_lib
+from softjump.fourchamber.params import DEFAULT as _ACTUATOR
+
+SUITE = containers.TaggedTasks()
+
+_PARAMS = crawler_lib.DEFAULT_CRAWLER
+_CONTROL_TIMESTEP = _PARAMS.control_timestep_s  # s
+_CRAWL_TIME_LIMIT = 10.0  # s, ten gait cycles
+_CRAWL_TO_TIME_LIMIT = 25.0  # s
+# Forward speed for full reward: the analytic model's step per cycle at the gait's arch pressure
+# (crawler.predicted_step_length_m), i.e. the unloaded actuator's ideal; m/s.
+_CRAWL_SPEED = crawler_lib.predicted_step_length_m(_PARAMS.arch_pressure_pa)[0] / _PARAMS.cycle_s
+_TARGET_HEADING_RANGE = (-math.pi / 3.0, math.pi / 3.0)  # rad from the start heading
+_TARGET_DISTANCE_RANGE = (0.08, 0.20)  # m from the start position
+_TARGET_RADIUS = 0.02  # m: inside it the position term is 1
+_TARGET_MARGIN = 0.10  # m
+_HEADING_TOLERANCE = math.radians(15.0)  # rad
+_HEADING_MARGIN = math.radians(45.0)  # rad
+# Scripted crawl_to policy (a controller, not physics).
+_AIM_DEADBAND = math.radians(10.0)  # rad: forward cycles inside it
+_STEER_FRACTION = 0.9  # side-pair share of its steering cycles (turns ~11-20 deg each)
+_AIM_AT_HEADING = 0.05  # m: nearer than this, aim at the target heading, not the bearing
+_TARGET_MARKER = (
+    '    <site name="target" type="cylinder" size="0.02 0.0005" pos="0.1 0 0.0005" '
+    'material="target"/>\n'
+)
+
+
+def get_model_and_assets(target: bool = False) -> tuple[str, dict[str, bytes]]:
+    """The scene XML string (with a target marker for `crawl_to`) and the assets it includes."""
+    extra = _TARGET_MARKER if target else ""
+    return crawler_lib.scene_xml(_PARAMS, extra), crawler_lib.assets(_PARAMS)
+
+
+@SUITE.add("benchmarking")
+def crawl(time_limit=_CRAWL_TIME_LIMIT, random=None, environment_kwargs=None):
+    """Crawl forward (+x) as fast as the gait allows."""
+    physics = Physics.from_xml_string(*get_model_and_assets())
+    task = Crawler(target=False, random=random)
+    return control.Environment(
+        physics, task, time_limit=time_limit, control_timestep=_CONTROL_TIMESTEP,
+        **(environment_kwargs or {}),
+    )
+
+
+@SUITE.add("benchmarking")
+def crawl_to(time_limit=_CRAWL_TO_TIME_LIMIT, random=None, environment_kwargs=None):
+    """Reach a point at a heading and distance drawn per episode, facing along that heading."""
+    physics = Physics.from_xml_string(*get_model_and_assets(target=True))
+    task = Crawler(target=True, random=random)
+    return control.Environment(
+        physics, task, time_limit=time_limit, control_timestep=_CONTROL_TIMESTEP,
+        **(environment_kwargs or {}),
+    )
+
+
+class Physics(mujoco.Physics):
+    """Physics of the crawler with named quantities; `drive` holds the pneumatic state."""
+
+    drive: crawler_lib.CrawlerDrive | None = None
+
+    def hub_position(self) -> np.ndarray:
+        """Position of the central joint (m)."""
+        return self.named.data.site_xpos["centroid"].copy()
+
+    def hub_velocity(self) -> np.ndarray:
+        """Linear velocity of the central joint (m/s)."""
+        return self.data.qvel[:3].copy()
+
+    def heading(self) -> float:
+        """Yaw of the central joint's forward axis (rad, + = left of +x)."""
+        return crawler_lib.hub_heading_rad(self.data.ptr, self.model.name2id("hub", "body"))
+
+    def cup_heights(self) -> np.ndarray:
+        """Heights of the front and rear cup faces above the floor (m)."""
+        return np.array(
+            [self.named.data.site_xpos[f"{side}_cup_center"][2] for side in crawler_lib.SIDES]
+        )
+
+    def line_pressures(self) -> np.ndarray:
+        """Pressures the chambers feel on lines 1-4 (Pa)."""
+        return self.drive.lines.felt_pressure_pa.copy() if self.drive else np.zeros(4)
+
+    def vacuums(self) -> np.ndarray:
+        """Front and rear cup vacuum (Pa)."""
+        return self.drive.vacuum.felt_pressure_pa.copy() if self.drive else np.zeros(2)
+
+    def bend_angles(self) -> np.ndarray:
+        """Every unit hinge angle of both actuators (rad)."""
+        names = [f"{s}_bend_{a}_{i}" for s in crawler_lib.SIDES for a in "xy" for i in range(7)]
+        return np.array([self.named.data.qpos[n][0] for n in names])
+
+    def scalar_channels(self) -> dict[str, float]:
+        """Channels for replays, SI-suffixed."""
+        channels = {f"line_{i + 1}_pressure_pa": p for i, p in enumerate(self.line_pressures())}
+        channels.update(
+            {f"{s}_vacuum_pa": v for s, v in zip(crawler_lib.SIDES, self.vacuums(), strict=True)}
+        )
+        channels["heading_rad"] = self.heading()
+        channels["hub_height_m"] = float(self.hub_position()[2])
+        return channels
+
+
+class Crawler(base.Task):
+    """Actions: line pressures 1-4 and the two cup vacuums (Pa), through the pneumatics."""
+
+    def __init__(self, target: bool, random=None, dynamics: bool = True, hysteresis: bool = True):
+        self._target = target
+        self._dynamics, self._hysteresis = dynamics, hysteresis
+        self.target_heading = 0.0
+        self.target_distance = float(np.mean(_TARGET_DISTANCE_RANGE))
+        super().__init__(random=random)
+
+    @property
+    def target_point(self) -> np.ndarray:
+        return self.target_distance * np.array(
+            [math.cos(self.target_heading), math.sin(self.target_heading)]
+        )
+
+    def action_spec(self, physics):
+        maximum = [_ACTUATOR.max_pressure_pa] * crawler_lib.LINES + [_PARAMS.max_vacuum_pa] * 2
+        return specs.BoundedArray(
+            shape=(len(maximum),), dtype=float, minimum=np.zeros(len(maximum)),
+            maximum=np.array(maximum), name="\t".join(crawler_lib.ACTION_NAMES),
+        )
+
+    def initialize_episode(self, physics):
+        physics.reset(keyframe_id=0)
+        physics.drive = crawler_lib.CrawlerDrive(
+            physics.model.ptr, _PARAMS, _ACTUATOR, dynamics=self._dynamics,
+            hysteresis=self._hysteresis,
+        )
+        if self._target:
+            self.target_heading = float(self.random.uniform(*_TARGET_HEADING_RANGE))
+            self.target_distance = float(self.random.uniform(*_TARGET_DISTANCE_RANGE))
+            sid = physics.model.name2id("target", "site")
+            physics.model.site_pos[sid][:2] = self.target_point
+        super().initialize_episode(physics)
+
+    def before_step(self, action, physics):
+        physics.drive.step(action, _CONTROL_TIMESTEP, physics.data.ptr)
+
+    def get_observation(self, physics):
+        obs = collections.OrderedDict()
+        heading = physics.heading()
+        obs["hub_position"] = physics.hub_position()
+        obs["heading"] = np.array([math.cos(heading), math.sin(heading)])
+        obs["hub_velocity"] = physics.hub_velocity()
+        obs["bend_angles"] = physics.bend_angles()
+        obs["cup_heights"] = physics.cup_heights()
+        obs["line_pressures"] = physics.line_pressures()
+        obs["vacuums"] = physics.vacuums()
+        if self._target:
+            offset = self.target_point - physics.hub_position()[:2]
+            cos, sin = math.cos(heading), math.sin(heading)
+            obs["target_in_hub_frame"] = np.array(
+                [cos * offset[0] + sin * offset[1], -sin * offset[0] + cos * offset[1]]
+            )
+            obs["heading_error"] = np.array([_wrap(self.target_heading - heading)])
+        obs.update({f"reward_{k}": np.array([v]) for k, v in self.reward_terms(physics).items()})
+        return obs
+
+    def reward_terms(self, physics) -> dict[str, float]:
+        if not self._target:
+            forward = float(physics.hub_velocity()[0])
+            speed = rewards.tolerance(
+                forward, bounds=(_CRAWL_SPEED, math.inf), margin=_CRAWL_SPEED, sigmoid="linear",
+                value_at_margin=0.0,
+            )
+            return {"speed": float(speed)}
+        distance = float(np.linalg.norm(self.target_point - physics.hub_position()[:2]))
+        near = rewards.tolerance(distance, bounds=(0.0, _TARGET_RADIUS), margin=_TARGET_MARGIN)
+        error = abs(_wrap(self.target_heading - physics.heading()))
+        facing = rewards.tolerance(error, bounds=(0.0, _HEADING_TOLERANCE), margin=_HEADING_MARGIN)
+        return {"near_target": float(near), "facing": float(facing)}
+
+    def get_reward(self, physics):
+        return float(np.prod(list(self.reward_terms(physics).values())))
+
+
+def _wrap(angle_rad: float) -> float:
+    return math.remainder(angle_rad, 2.0 * math.pi)
+
+
+def _crawl_policy(env):
+    """The seed's gait (steps 1-5) at the default arch pressure."""
+    gait = crawler_lib.Gait(params=_PARAMS)
+    return lambda time_step: gait.action(env.physics.data.time)
+
+
+def _crawl_to_policy(env):
+    """Per cycle: a steering cycle while the robot points off the target by more than
+    _AIM_DEADBAND, else a forward cycle; inside the target radius, hold with both cups on.
+    Far away it aims at the bearing to the target, near it at the target heading."""
+    gaits = {
+        side: crawler_lib.Gait(params=_PARAMS, steer=side, steer_fraction=_STEER_FRACTION)
+        for side in crawler_lib.STEER_CHOICES
+    }
+    gaits[None] = crawler_lib.Gait(params=_PARAMS)
+    hold = np.array([0.0] * crawler_lib.LINES + [_PARAMS.max_vacuum_pa] * 2)
+    state = {"cycle": -1, "mode": None}
+
+    def policy(time_step):
+        t = env.physics.data.time
+        cycle = int(math.floor(t / _PARAMS.cycle_s + 1e-9))
+        if cycle != state["cycle"]:
+            state["cycle"] = cycle
+            state["mode"] = _choose(env.task, env.physics)
+        return hold if state["mode"] == "hold" else gaits[state["mode"]].action(t)
+
+    return policy
+
+
+def _choose(task: Crawler, physics: Physics):
+    """The next cycle of the crawl_to policy: None (forward), 'left', 'right' or 'hold'."""
+    offset = task.target_point - physics.hub_position()[:2]
+    distance = float(np.linalg.norm(offset))
+    if distance < _TARGET_RADIUS:
+        return "hold"
+    aim = math.atan2(offset[1], offset[0]) if distance > _AIM_AT_HEADING else task.target_heading
+    error = _wrap(aim - physics.heading())
+    if abs(error) <= _AIM_DEADBAND:
+        return None
+    return "left" if error > 0 else "right"
+
+
+POLICIES = {"crawl": _crawl_policy, "crawl_to": _crawl_to_policy}

@@ -1,0 +1,219 @@
+"""Three-finger four-chamber gripper domain: grasp a seed object, screw a bulb in (seed 001 §5.1)."""
+
+from __future__ import annotations
+
+import mujoco as mujoco_lib
+import numpy as np
+from dm_control import mujoco
+from dm_control.rl import control
+from dm_control.suite import base
+from dm_control.utils import containers, rewards
+from dm_env import specs
+
+from softjump import paths
+from softjump.fourchamber import gripper as gripper_lib
+from softjump.fourchamber.params import DEFAULT
+
+SUITE = containers.TaggedTasks()
+
+_CONTROL_TIMESTEP = gripper_lib.CONTROL_DT_S  # s (10 physics steps of 1 ms)
+_GRASP_TIME_LIMIT = 5.0  # s: close 1 s, lift 0.5 s, hold
+_SCREW_TIME_LIMIT = 30.0  # s: ~20 twist cycles of ~1 s (pneumatic response 195 ms, seed §4.3)
+_LIFT_HEIGHT = gripper_lib.LIFT_M  # m: object raised this far (with the palm) counts as held
+_SEATED_DEPTH = gripper_lib.DEFAULT_GRIPPER.seated_depth_m  # m: bulb travel to seated
+_GRASP_PRESSURE = 100.0e3  # Pa: the seed's supply pressure (§5.1)
+_SCENES = {"grasp": "gripper_scene.xml", "screw": "screw_scene.xml"}
+
+
+def get_model_and_assets(scene: str):
+    """The scene XML string (generated whole by softjump.fourchamber.gripper) and no assets."""
+    return paths.model_file("fourchamber", _SCENES[scene]).read_text(), {}
+
+
+def _env(physics, task, time_limit, environment_kwargs):
+    return control.Environment(
+        physics, task, time_limit=time_limit, control_timestep=_CONTROL_TIMESTEP,
+        **(environment_kwargs or {}),
+    )  # fmt: skip
+
+
+@SUITE.add("benchmarking")
+def grasp(time_limit=_GRASP_TIME_LIMIT, random=None, environment_kwargs=None, objects=None):
+    """Close on the object drawn for the episode (bulb, disk, glass, ball), lift and hold it."""
+    names = tuple(objects or gripper_lib.OBJECTS)
+    for name in names:
+        gripper_lib.object_named(name)
+    physics = Physics.from_xml_string(*get_model_and_assets("grasp"))
+    physics.configure(scene="grasp")
+    return _env(physics, Gripper("grasp", names, random=random), time_limit, environment_kwargs)
+
+
+@SUITE.add("benchmarking")
+def screw_bulb(time_limit=_SCREW_TIME_LIMIT, random=None, environment_kwargs=None):
+    """Turn the bulb into its E27 socket (thread pitch 3.63 mm); reward for seated depth."""
+    physics = Physics.from_xml_string(*get_model_and_assets("screw"))
+    physics.configure(scene="screw")
+    return _env(physics, Gripper("screw", (), random=random), time_limit, environment_kwargs)
+
+
+class Physics(mujoco.Physics):
+    """Gripper physics whose step runs the chamber lines (195 ms, hysteresis) into the fingers."""
+
+    def configure(self, scene: str) -> None:
+        _, handles, mech = gripper_lib.gripper_spec(scene=scene)
+        self._handles, self._scene = handles, scene
+        self._drive = gripper_lib.GripperDrive(self.model.ptr, handles, mech)
+        self._command = np.zeros(4 * gripper_lib.N_FINGERS)
+        self._lift = self.model.ptr.actuator(handles.lift_actuator).id
+        self.lift_offset_m = 0.0
+        self.object_name = ""
+
+    def set_command(self, command_pa: np.ndarray) -> None:
+        self._command = np.asarray(command_pa, dtype=float)
+
+    def reset_supply(self) -> None:
+        self._drive.reset()
+        self._command = np.zeros_like(self._command)
+
+    def step(self, nstep: int = 1) -> None:
+        m, d = self.model.ptr, self.data.ptr
+        if self._scene == "grasp":
+            d.ctrl[self._lift] = self.lift_offset_m + gripper_lib.lift_target_m(d.time)
+        self._drive.apply(d, self._command, nstep * m.opt.timestep)
+        mujoco_lib.mj_step(m, d, nstep)
+
+    def chamber_pressures(self) -> np.ndarray:
+        """Felt chamber pressures of the three fingers (12, Pa)."""
+        return self._drive.felt_pressures_pa()
+
+    def finger_angles(self) -> np.ndarray:
+        """Hinge angles of every finger unit (rad)."""
+        return np.array(
+            [self.named.data.qpos[j][0] for f in self._handles.fingers for j in f.joints]
+        )
+
+    def finger_velocities(self) -> np.ndarray:
+        """Hinge angular velocities (rad/s)."""
+        return np.array(
+            [self.named.data.qvel[j][0] for f in self._handles.fingers for j in f.joints]
+        )
+
+    def object_to_palm(self) -> np.ndarray:
+        """Drawn object's position relative to the palm (m); zeros before an episode."""
+        if not self.object_name:
+            return np.zeros(3)
+        d = self.named.data
+        return (d.xpos[self.object_name] - d.xpos[self._handles.palm_body]).copy()
+
+    def object_lift(self) -> float:
+        """Height the drawn object has risen above its resting height on the table (m)."""
+        if not self.object_name:
+            return 0.0
+        obj = gripper_lib.OBJECTS[self.object_name]
+        rest = 0.5 * obj.height_m if obj.kind != "disk" else obj.radius_m
+        return float(self.named.data.xpos[self.object_name][2] - rest)
+
+    def bulb_turn(self) -> float:
+        """Bulb rotation about the socket axis (rad, negative = screwing in)."""
+        return float(self.named.data.qpos[self._handles.screw_hinge][0])
+
+    def seated_depth(self) -> float:
+        """How far the bulb has advanced into the socket along the thread (m)."""
+        return float(-self.named.data.qpos[self._handles.screw_slide][0])
+
+    def scalar_channels(self) -> dict[str, float]:
+        out = {f"pressure_{i}_pa": float(p) for i, p in enumerate(self.chamber_pressures())}
+        if self._scene == "grasp":
+            out["object_lift_m"] = self.object_lift()
+        else:
+            out["bulb_turn_rad"] = self.bulb_turn()
+            out["seated_depth_m"] = self.seated_depth()
+        return out
+
+
+class Gripper(base.Task):
+    """One task class; `kind` "grasp" (object drawn from `objects`) or "screw"."""
+
+    def __init__(self, kind: str, objects: tuple[str, ...], random=None):
+        self._kind, self._objects = kind, objects
+        self.object_name = ""
+        super().__init__(random=random)
+
+    def initialize_episode(self, physics):
+        m, d = physics.model.ptr, physics.data.ptr
+        mujoco_lib.mj_resetDataKeyframe(m, d, m.key("home").id)
+        physics.reset_supply()
+        if self._kind == "grasp":
+            self.object_name = str(self.random.choice(self._objects))
+            physics.object_name = self.object_name
+            gripper_lib.place_object(m, d, self.object_name)
+            obj = gripper_lib.OBJECTS[self.object_name]
+            offset = gripper_lib.palm_height_for(obj) - gripper_lib.palm_height_for(
+                gripper_lib.OBJECTS["ball"]
+            )
+            physics.lift_offset_m = offset
+            d.qpos[m.joint("palm_lift").qposadr[0]] = offset
+            d.ctrl[m.actuator("palm_lift").id] = offset
+        mujoco_lib.mj_forward(m, d)
+        super().initialize_episode(physics)
+
+    def action_spec(self, physics):
+        n = 4 * gripper_lib.N_FINGERS
+        return specs.BoundedArray(
+            (n,), np.float64, np.zeros(n), np.full(n, DEFAULT.max_pressure_pa), name="chamber_pa"
+        )
+
+    def before_step(self, action, physics):
+        physics.set_command(np.clip(action, 0.0, DEFAULT.max_pressure_pa))
+
+    def get_observation(self, physics):
+        obs = {
+            "finger_angles": physics.finger_angles(),
+            "finger_velocities": physics.finger_velocities(),
+            "chamber_pressures": physics.chamber_pressures() / DEFAULT.max_pressure_pa,
+        }
+        if self._kind == "grasp":
+            obs["object_to_palm"] = physics.object_to_palm()
+            obs["lift_reward"] = np.array([self._lift_term(physics)])
+        else:
+            obs["bulb"] = np.array([physics.bulb_turn(), physics.seated_depth()])
+            obs["depth_reward"] = np.array([self._depth_term(physics)])
+        return obs
+
+    def _lift_term(self, physics) -> float:
+        return float(rewards.tolerance(
+            physics.object_lift(), bounds=(0.8 * _LIFT_HEIGHT, np.inf), margin=0.8 * _LIFT_HEIGHT,
+            sigmoid="linear",
+        ))  # fmt: skip
+
+    def _depth_term(self, physics) -> float:
+        return float(rewards.tolerance(
+            physics.seated_depth(), bounds=(_SEATED_DEPTH, np.inf), margin=_SEATED_DEPTH,
+            sigmoid="linear",
+        ))  # fmt: skip
+
+    def get_reward(self, physics):
+        return self._lift_term(physics) if self._kind == "grasp" else self._depth_term(physics)
+
+
+def _grasp_policy(env):
+    """Close every finger at 100 kPa on the drawn object (disk: toward its plane)."""
+
+    def policy(time_step):
+        obj = gripper_lib.OBJECTS[env.task.object_name]
+        return gripper_lib.grasp_pressures(obj, _GRASP_PRESSURE)
+
+    return policy
+
+
+def _screw_policy(env):
+    """The scripted twist gait (seed Fig. 18): grip, twist, release, return."""
+    gait = gripper_lib.ScrewGait()
+
+    def policy(time_step):
+        return gait.pressures_pa(env.physics.data.time)
+
+    return policy
+
+
+POLICIES = {"grasp": _grasp_policy, "screw_bulb": _screw_policy}

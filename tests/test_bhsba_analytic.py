@@ -1,0 +1,147 @@
+"""The BH-SBA energy model against the seed's statements (seed 002 S-2 ... S-11) and closed forms."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from softjump import calibration, validation
+from softjump.bhsba import analytic, simulate
+from softjump.bhsba.params import BhsbaParams, gripper_params
+from softjump.calibration import sba_analytic
+
+DEG = math.pi / 180.0
+
+
+def _p(dx_mm: float, **kw) -> BhsbaParams:
+    return BhsbaParams(pretension_m=dx_mm * 1e-3, **kw)
+
+
+@pytest.mark.parametrize("theta_deg", [15.0, 30.0, 45.0])
+def test_blocking_force_is_linear_in_pretension(theta_deg):
+    """Seed S-4 text: at a fixed angle f_b is linear in Delta x_I, slope k L_1 sin(t/2)/(L cos t)."""
+    theta = theta_deg * DEG
+    dx = np.array([4.0, 5.5, 7.0, 8.5])
+    force = np.array([float(analytic.blocking_force_n(_p(x), theta)) for x in dx])
+    slope = np.diff(force) / np.diff(dx * 1e-3)
+    p = _p(6.0)
+    closed = p.spring_stiffness_n_per_m * p.anchor_distance_m * math.sin(theta / 2) / (
+        p.length_m * math.cos(theta)
+    )
+    np.testing.assert_allclose(slope, closed, rtol=1e-9)
+
+
+@pytest.mark.parametrize("dx_mm", [3.1, 5.0, 6.0, 7.0, 8.0])
+def test_blocking_force_peaks_strictly_between_zero_and_stop(dx_mm):
+    """Seed S-4 text, Fig. S4C: the maximum static force is at neither 0 nor theta_s."""
+    p = _p(dx_mm)
+    theta = np.linspace(0.0, p.stop_angle_rad, 3001)
+    force = analytic.blocking_force_n(p, theta)
+    i = int(np.argmax(force))
+    assert 0.1 * p.stop_angle_rad < theta[i] < 0.9 * p.stop_angle_rad
+    assert force[i] > force[0] + 1e-3 and force[i] > force[-1] + 1e-3
+
+
+def test_indentation_force_s8_max_at_rest_zero_at_planar():
+    """S-8 with L = 70 mm, L_1 = 23.33 mm, theta_s = 60 deg, Delta x_I = 5 mm (Fig. S5B)."""
+    p = _p(5.0)
+    assert p.length_m == 70e-3 and p.anchor_distance_m == 23.33e-3
+    planar = 0.5 * p.length_m * math.sin(p.stop_angle_rad)  # ~30 mm, Fig. S5A's snap point
+    assert planar == pytest.approx(30.3e-3, abs=0.1e-3)
+    delta = np.linspace(0.0, planar, 501)
+    force = analytic.indentation_force_n(p, delta)
+    assert np.argmax(force) == 0
+    assert np.all(np.diff(force) < 0.0)
+    assert force[-1] == pytest.approx(0.0, abs=1e-9)
+    dx2 = p.pretension_m - p.anchor_distance_m * (1 - math.cos(p.stop_angle_rad / 2))
+    closed = (
+        p.spring_stiffness_n_per_m * dx2 * p.anchor_distance_m * math.sin(p.stop_angle_rad / 2)
+    ) / (p.length_m * math.cos(p.stop_angle_rad))
+    assert force[0] == pytest.approx(closed, rel=1e-12)
+
+
+@pytest.mark.parametrize("dx_mm", [2.0, 5.0, 6.0, 8.4])
+def test_equilibrium_angle_is_a_minimum_of_u_total(dx_mm):
+    """S-3: dU/dtheta = 0 at theta_eq, a minimum; S-4 equals U(0) - U(theta_rest) directly."""
+    p = _p(dx_mm)
+    t = analytic.equilibrium_angle_rad(p)
+    assert abs(float(analytic.joint_torque_nm(p, t))) < 1e-10
+    h = 1e-4
+    assert analytic.total_energy_j(p, t) < analytic.total_energy_j(p, t - h)
+    assert analytic.total_energy_j(p, t) < analytic.total_energy_j(p, t + h)
+    rest = analytic.rest_angle_rad(p)
+    direct = float(analytic.total_energy_j(p, 0.0) - analytic.total_energy_j(p, rest))
+    assert analytic.energy_barrier_j(p) == pytest.approx(direct, rel=1e-9)
+    assert analytic.energy_barrier_j(p) > 0.0
+
+
+def test_fig_s7_pretensions_rest_on_the_stop():
+    """Fig. S7 / Movie S3 pick 7.2, 8 and 8.4 mm with the 60 deg lock: theta_eq >= theta_s there."""
+    for dx in (7.2, 8.0, 8.4):
+        assert analytic.rest_angle_rad(_p(dx)) == pytest.approx(60.0 * DEG)
+    assert analytic.rest_angle_rad(_p(6.0)) < 60.0 * DEG
+
+
+def test_critical_pretension_separates_mono_from_bistable():
+    """Delta x_crit = 4 n EI / (k L_1 L): U''(0) changes sign there."""
+    p = _p(6.0)
+    crit = analytic.critical_pretension_m(p)
+    h = 1e-3
+    for factor, sign in ((0.9, 1.0), (1.1, -1.0)):
+        q = dataclasses.replace(p, pretension_m=crit * factor)
+        curvature = (
+            analytic.total_energy_j(q, h) - 2 * analytic.total_energy_j(q, 0.0)
+            + analytic.total_energy_j(q, -h)
+        ) / h**2
+        assert math.copysign(1.0, float(curvature)) == sign
+    with pytest.raises(validation.InputError, match="no bistability"):
+        analytic.require_bistable(dataclasses.replace(p, pretension_m=0.9 * crit))
+
+
+def test_s11_is_s10_without_the_actuators():
+    """S-11 equals S-10's spring term at the stop with extension Delta x_II + Delta x."""
+    p = gripper_params()
+    for stretch in (5e-3, 8e-3):
+        q = dataclasses.replace(p, pretension_m=p.pretension_m + stretch)
+        spring_only = -float(analytic.spring_torque_nm(q, p.stop_angle_rad)) / (
+            0.5 * p.length_m * math.cos(p.stop_angle_rad)
+        )
+        assert float(analytic.gripper_blocking_force_n(p, stretch)) == pytest.approx(
+            spring_only, rel=1e-12
+        )
+    out = simulate.payload(8e-3)
+    assert out["payload_kg"] == pytest.approx(
+        2 * out["friction_coefficient"] * out["blocking_force_n"] / 9.81, rel=1e-12
+    )
+    with pytest.raises(validation.InputError, match="slack"):
+        simulate.payload(1e-3)
+
+
+def test_calibration_closed_form_and_file():
+    """EI = E b h^3/12; theta_free = A_c e L p / EI; sba.json holds exactly these values."""
+    inputs = sba_analytic.INPUTS
+    ei = 35e3 * 0.020 * 0.014**3 / 12
+    assert sba_analytic.bending_stiffness_n_m2() == pytest.approx(ei, rel=1e-12)
+    torque = 6e-3 * 16e-3 * 3.5e-3 * 20e3
+    assert float(sba_analytic.free_angle_rad(20e3)) == pytest.approx(
+        torque * inputs["length_m"] / ei, rel=1e-12
+    )
+    cal = calibration.load("bhsba", "sba", required=sba_analytic.REQUIRED)
+    assert cal.source == "analytic"
+    for key, value in sba_analytic.values().items():
+        assert cal.value(key) == pytest.approx(value, rel=1e-12), key
+    assert set(sba_analytic.CURVES) <= set(cal.curves)
+
+
+def test_bad_inputs_say_why():
+    with pytest.raises(validation.InputError, match="rest length"):
+        _p(30.0)
+    with pytest.raises(validation.InputError, match="variant"):
+        BhsbaParams(variant="spine")
+    with pytest.raises(validation.InputError, match="-1000"):
+        simulate.check_pressure(-1000.0, _p(6.0))
+    with pytest.raises(validation.InputError, match="nan"):
+        simulate.check_pressure(float("nan"), _p(6.0))

@@ -1,0 +1,169 @@
+"""The BH-SBA in MuJoCo against its energy model (seed 002 S-2, S-3, S-4) and the seed's swings."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from softjump import cli
+from softjump.bhsba import analytic, model, simulate
+from softjump.bhsba.params import BhsbaParams
+
+DEG = math.pi / 180.0
+# MJCF numbers carry 4 significant digits (house style): L_1/2 = 11.665 mm is written 11.67 mm.
+_ROUNDING_M = 2e-5
+
+
+def test_spring_tendon_is_the_seed_spring():
+    """The tendon length is L_1 cos(theta/2), so its extension is S-2's term."""
+    p = BhsbaParams()
+    m = model.compile_model("swing", p)
+    d = mujoco.MjData(m)
+    for theta in np.linspace(-p.stop_angle_rad, p.stop_angle_rad, 7):
+        d.qpos[0] = theta
+        mujoco.mj_forward(m, d)
+        assert d.ten_length[0] == pytest.approx(
+            p.anchor_distance_m * math.cos(theta / 2), abs=_ROUNDING_M
+        )
+    assert m.tendon_lengthspring[0, 0] == pytest.approx(p.anchor_distance_m - p.pretension_m)
+    assert m.tendon_stiffness[0] == pytest.approx(p.spring_stiffness_n_per_m)
+
+
+@pytest.mark.parametrize("dx_mm", [3.1, 5.0])
+def test_simulated_rest_angle_matches_s3(dx_mm):
+    """Released near the planar state, the rig comes to rest at S-3's theta_eq (< theta_s)."""
+    p = BhsbaParams(pretension_m=dx_mm * 1e-3)
+    theta = simulate.settle(p, 0.02, duration_s=1.0)
+    assert theta == pytest.approx(analytic.equilibrium_angle_rad(p), abs=0.2 * DEG)
+
+
+def test_snap_pressure_matches_the_barrier_of_the_energy_model():
+    """A pressure 5 % under the quasi-static snap pressure (max dU/dtheta on the climb) does not
+    snap the spine; 10 % over does (the flow-limited supply loads it nearly quasi-statically)."""
+    p = BhsbaParams()
+    snap = analytic.snap_pressure_pa(p)
+    assert not simulate.swing(params=p, pressure_pa=0.95 * snap).snapped
+    above = simulate.swing(params=p, pressure_pa=1.10 * snap)
+    assert above.snapped and above.reached_target
+    # The pressure's work covers at least the barrier it had to climb (S-5, E_input > Delta E).
+    assert above.energy_input_j > analytic.energy_barrier_j(p)
+
+
+def test_stops_hold_without_bounce():
+    """Delta x_I = 8 mm rests on the 60 deg stop (theta_eq 63.6 deg); it lands and stays."""
+    p = BhsbaParams(pretension_m=8e-3)
+    m = model.compile_model("swing", p)
+    d = mujoco.MjData(m)
+    d.qpos[0] = 0.02
+    driver = simulate.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    angles = []
+    for _ in range(round(0.6 / m.opt.timestep)):
+        driver.step(m, d, np.zeros(2))
+        angles.append(d.qpos[0])
+    angles = np.array(angles)
+    arrived = int(np.argmax(angles >= p.stop_angle_rad - 0.5 * DEG))
+    assert arrived > 0
+    after = angles[arrived:]
+    assert after.min() > p.stop_angle_rad - 0.5 * DEG  # no rebound off the stop
+    assert after.max() < p.stop_angle_rad + 2.0 * DEG  # soft-stop penetration on impact
+    assert after[-1] == pytest.approx(p.stop_angle_rad, abs=0.1 * DEG)  # the stop holds
+
+
+def test_swing_time_converges_in_timestep():
+    p = BhsbaParams()
+    coarse = simulate.swing(params=p, pressure_pa=30e3)
+    fine = simulate.swing(params=dataclasses.replace(p, timestep_s=5e-5), pressure_pa=30e3)
+    assert fine.swing_time_s == pytest.approx(coarse.swing_time_s, rel=0.01)
+
+
+# Seed 002 Movie S2: BH-SBA 0.13 s at 20 kPa, SBA 0.16 s at 38 kPa, H-SBA 0.27 s at 80 kPa.
+# Tolerance +-30 %. The analytic calibration misses them (README "Validation"): the BH-SBA
+# needs 22 kPa to snap, the supply's fill time dominates the others. Strict xfail: a better
+# calibration (FEM) that reaches the seed will flag these for promotion to plain tests.
+_SEED_SWINGS = [("bh-sba", 20e3, 0.13), ("sba", 38e3, 0.16), ("h-sba", 80e3, 0.27)]
+
+
+@pytest.mark.xfail(strict=True, reason="analytic SBA map: see models/bhsba/README.md")
+@pytest.mark.parametrize("variant, pressure_pa, seed_s", _SEED_SWINGS)
+def test_seed_swing_times(variant, pressure_pa, seed_s):
+    result = simulate.swing(variant=variant, pretension_m=6e-3, pressure_pa=pressure_pa)
+    assert result.swing_time_s is not None
+    assert result.swing_time_s == pytest.approx(seed_s, rel=0.3)
+
+
+@pytest.mark.xfail(strict=True, reason="BH-SBA does not snap at 20 kPa with the analytic map")
+def test_bh_sba_is_the_fastest_swing():
+    times = {
+        v: simulate.swing(variant=v, pretension_m=6e-3, pressure_pa=s).swing_time_s
+        for v, s, _ in _SEED_SWINGS
+    }
+    assert times["bh-sba"] is not None and times["bh-sba"] < min(times["sba"], times["h-sba"])
+
+
+def test_snapping_crawler_lifts_off():
+    """Movie S5: the snapping BH-SBA crawler lifts its legs off; one that cannot snap does not."""
+    snapping = simulate.crawl("bh-sba", 6e-3, 30e3, 3.2, duration_s=1.5)
+    stuck = simulate.crawl("bh-sba", 6e-3, 15e3, 3.2, duration_s=1.5)
+    assert snapping.lift_off_fraction > 0.05
+    assert stuck.lift_off_fraction < 0.02
+
+
+def test_cli_swing_json_and_errors(capsys):
+    argv = ["bhsba", "swing", "--variant", "bh-sba", "--pretension", "6", "--pressure", "30"]
+    assert cli.main([*argv, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["snapped"] and out["time_before_snap_s"] > 0 and out["time_after_snap_s"] > 0
+    assert out["analytic"]["rest_angle_rad"] == pytest.approx(54.76 * DEG, abs=0.01 * DEG)
+    assert cli.main(["bhsba", "swing", "--pretension", "0.4", "--json"]) == 2
+    assert "no bistability" in capsys.readouterr().err
+    assert cli.main(["bhsba", "crawl", "--pressure", "-3", "--json"]) == 2
+    assert "-3" in capsys.readouterr().err
+    assert cli.main(["bhsba", "payload", "--stretch", "6", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["payload_kg"] > 0
+
+
+def test_undamped_snap_conserves_energy():
+    """No damping, pressure step: kinetic energy = pressure work - (U(theta) - U(theta_0)) (S-2)."""
+    p = dataclasses.replace(BhsbaParams(), loss_factor=0.0, supply_time_constant_s=0.0,
+                            supply_flow_m3_per_s=math.inf)
+    pressure = 40e3
+    m = model.compile_model("swing", p)
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, 0)
+    theta0 = float(d.qpos[0])
+    driver = simulate.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    while d.qpos[0] < p.stop_angle_rad - 2 * DEG:
+        driver.step(m, d, np.array([pressure, 0.0]))
+    theta = float(d.qpos[0])
+    inertia = np.zeros((1, 1))
+    mujoco.mj_fullM(m, inertia, d.qM if hasattr(d, "qM") else d.qLD)
+    kinetic = 0.5 * inertia[0, 0] * float(d.qvel[0]) ** 2
+    torque = p.n_actuators * float(p.actuator.pressure_torque_nm(pressure))
+    work = torque * (theta - theta0)
+    du = float(analytic.total_energy_j(p, theta) - analytic.total_energy_j(p, theta0))
+    assert kinetic == pytest.approx(work - du, rel=0.02)
+
+
+def test_pneumatic_grasp_lifts_the_egg_only_when_pressurised():
+    """Movie S9: at 90 kPa the fingers snap closed and hold a 57 g egg-sized ball while lifting."""
+    import sys
+
+    from softjump import suite
+
+    env = suite.load("bhsba", "grasp")
+    policy = sys.modules["softjump.tasks.bhsba"].POLICIES["grasp"](env)
+    time_step = env.reset()
+    start = env.physics.object_height()
+    while not time_step.last():
+        time_step = env.step(policy(time_step))
+    assert np.all(env.physics.spine_angles() > 0.0)  # snapped past the planar state
+    assert env.physics.object_height() - start > 0.03
+    env.reset()
+    for _ in range(600):
+        time_step = env.step(np.array([0.0, 0.0, 0.0, 0.0, 0.05]))
+    assert abs(env.physics.object_height() - start) < 0.005

@@ -1,0 +1,48 @@
+"""`softjump jump` and `softjump design` at the user's edge: JSON in SI, errors exit 2."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+
+from softjump.cli import main
+
+
+def _json(capsys, argv):
+    assert main(argv) == 0
+    return json.loads(capsys.readouterr().out)
+
+
+def test_jump_json_is_si(capsys):
+    out = _json(capsys, ["jump", "--pressure", "40", "--json"])
+    assert out["pressure_pa"] == pytest.approx(40e3)
+    assert out["jumped"] is True
+    assert 0.0 < out["launch_angle_rad"] < math.pi / 2
+    assert out["energy"]["total_energy_j"] == pytest.approx(
+        out["energy"]["snap_energy_j"] + out["energy"]["ejection_energy_j"]
+    )
+
+
+def test_quasi_static_reports_the_syringe_time(capsys):
+    out = _json(capsys, ["jump", "--quasi-static", "--json"])
+    assert out["mode"] == "quasi_static"
+    # Eq. 3: (V_1 + p_c/p_0 V_system) / 0.1 mL/s with the seed calibration and V_system = 10 mL.
+    assert out["inflation_time_s"] == pytest.approx((1.7 + 28 / 101.325 * 10) / 0.1, rel=1e-3)
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["jump", "--pressure", "-5"], ">= 0"),
+        (["jump", "--pressure", "nan"], "finite"),
+        (["jump", "--pressure", "1e6"], "supported"),
+        (["jump", "--pressure", "20"], "never snaps"),
+        (["design", "pillar", "--distance", "80", "--height", "900"], "pillar height"),
+        (["design", "pillar", "--distance", "80", "--height", "450"], "out of reach"),
+    ],
+)
+def test_bad_input_exits_2_naming_the_value(capsys, argv, message):
+    assert main(argv) == 2
+    assert message in capsys.readouterr().err

@@ -1,0 +1,59 @@
+"""The jumper's dm_control tasks: the snap happens at p_c, scripted policies solve both tasks."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from softjump import suite
+from softjump.jumper import SnapModel
+
+_POLICIES = suite.policies("jumper")
+
+
+def _run(env, policy):
+    time_step = env.reset()
+    while not time_step.last():
+        time_step = env.step(policy(time_step))
+    return time_step
+
+
+def test_supply_below_snap_pressure_never_snaps():
+    snap = SnapModel.load()
+    env = suite.load("jumper", "pillar", task_kwargs={"random": 0, "time_limit": 0.3})
+    last = _run(env, lambda ts: np.array([0.9 * snap.snap_pressure_pa]))
+    assert not env.task.snapped
+    np.testing.assert_allclose(last.observation["bar_angle"][0], snap.theta_1_rad, atol=2e-3)
+    # The chamber settles at the supply pressure (first-order line, 5 ms time constant).
+    np.testing.assert_allclose(last.observation["chamber_pressure"][0], 0.9 * snap.snap_pressure_pa, rtol=1e-3)
+
+
+def test_snap_fires_when_the_chamber_reaches_p_c():
+    snap = SnapModel.load()
+    env = suite.load("jumper", "pillar", task_kwargs={"random": 0, "time_limit": 0.05})
+    time_step = env.reset()
+    while not env.task.snapped:
+        before = env.physics.chamber_pressure()
+        time_step = env.step(np.array([60e3]))
+    assert before < snap.snap_pressure_pa <= env.physics.chamber_pressure()
+    for _ in range(5):
+        time_step = env.step(np.array([60e3]))
+    assert time_step.observation["bar_angle"][0] > snap.theta_1_rad + 0.1
+
+
+@pytest.mark.slow
+def test_scripted_pillar_policy_comes_to_rest_on_the_seed_pillar():
+    env = suite.load(
+        "jumper", "pillar", task_kwargs={"random": 0, "distance_m": 0.07, "height_m": 0.09}
+    )
+    last = _run(env, _POLICIES["pillar"](env))
+    assert last.reward > 0.95
+    assert last.observation["centroid_position"][2] > 0.09
+
+
+@pytest.mark.slow
+def test_scripted_bottle_policy_gets_out():
+    env = suite.load("jumper", "bottle_escape", task_kwargs={"random": 1})
+    last = _run(env, _POLICIES["bottle_escape"](env))
+    assert last.reward > 0.95
+    assert np.hypot(*last.observation["centroid_position"][:2]) > 0.06
