@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import collections
+import functools
 import math
 
 import numpy as np
@@ -13,6 +14,7 @@ from dm_control.utils import containers, rewards
 from dm_env import specs
 
 from softjump.fourchamber import crawler as crawler_lib
+from softjump.fourchamber import crawler_gait as gait_lib
 from softjump.fourchamber.params import DEFAULT as _ACTUATOR
 
 SUITE = containers.TaggedTasks()
@@ -21,9 +23,6 @@ _PARAMS = crawler_lib.DEFAULT_CRAWLER
 _CONTROL_TIMESTEP = _PARAMS.control_timestep_s  # s
 _CRAWL_TIME_LIMIT = 10.0  # s, ten gait cycles
 _CRAWL_TO_TIME_LIMIT = 25.0  # s
-# Forward speed for full reward: the analytic model's step per cycle at the gait's arch pressure
-# (crawler.predicted_step_length_m), i.e. the unloaded actuator's ideal; m/s.
-_CRAWL_SPEED = crawler_lib.predicted_step_length_m(_PARAMS.arch_pressure_pa)[0] / _PARAMS.cycle_s
 _TARGET_HEADING_RANGE = (-math.pi / 3.0, math.pi / 3.0)  # rad from the start heading
 _TARGET_DISTANCE_RANGE = (0.08, 0.20)  # m from the start position
 _TARGET_RADIUS = 0.02  # m: inside it the position term is 1
@@ -52,7 +51,10 @@ def crawl(time_limit=_CRAWL_TIME_LIMIT, random=None, environment_kwargs=None):
     physics = Physics.from_xml_string(*get_model_and_assets())
     task = Crawler(target=False, random=random)
     return control.Environment(
-        physics, task, time_limit=time_limit, control_timestep=_CONTROL_TIMESTEP,
+        physics,
+        task,
+        time_limit=time_limit,
+        control_timestep=_CONTROL_TIMESTEP,
         **(environment_kwargs or {}),
     )
 
@@ -63,7 +65,10 @@ def crawl_to(time_limit=_CRAWL_TO_TIME_LIMIT, random=None, environment_kwargs=No
     physics = Physics.from_xml_string(*get_model_and_assets(target=True))
     task = Crawler(target=True, random=random)
     return control.Environment(
-        physics, task, time_limit=time_limit, control_timestep=_CONTROL_TIMESTEP,
+        physics,
+        task,
+        time_limit=time_limit,
+        control_timestep=_CONTROL_TIMESTEP,
         **(environment_kwargs or {}),
     )
 
@@ -71,7 +76,7 @@ def crawl_to(time_limit=_CRAWL_TO_TIME_LIMIT, random=None, environment_kwargs=No
 class Physics(mujoco.Physics):
     """Physics of the crawler with named quantities; `drive` holds the pneumatic state."""
 
-    drive: crawler_lib.CrawlerDrive | None = None
+    drive: gait_lib.CrawlerDrive | None = None
 
     def hub_position(self) -> np.ndarray:
         """Position of the central joint (m)."""
@@ -83,7 +88,7 @@ class Physics(mujoco.Physics):
 
     def heading(self) -> float:
         """Yaw of the central joint's forward axis (rad, + = left of +x)."""
-        return crawler_lib.hub_heading_rad(self.data.ptr, self.model.name2id("hub", "body"))
+        return gait_lib.hub_heading_rad(self.data.ptr, self.model.name2id("hub", "body"))
 
     def cup_heights(self) -> np.ndarray:
         """Heights of the front and rear cup faces above the floor (m)."""
@@ -101,7 +106,12 @@ class Physics(mujoco.Physics):
 
     def bend_angles(self) -> np.ndarray:
         """Every unit hinge angle of both actuators (rad)."""
-        names = [f"{s}_bend_{a}_{i}" for s in crawler_lib.SIDES for a in "xy" for i in range(7)]
+        names = [
+            f"{s}_bend_{a}_{i}"
+            for s in crawler_lib.SIDES
+            for a in "xy"
+            for i in range(_ACTUATOR.n_units)
+        ]
         return np.array([self.named.data.qpos[n][0] for n in names])
 
     def scalar_channels(self) -> dict[str, float]:
@@ -134,14 +144,20 @@ class Crawler(base.Task):
     def action_spec(self, physics):
         maximum = [_ACTUATOR.max_pressure_pa] * crawler_lib.LINES + [_PARAMS.max_vacuum_pa] * 2
         return specs.BoundedArray(
-            shape=(len(maximum),), dtype=float, minimum=np.zeros(len(maximum)),
-            maximum=np.array(maximum), name="\t".join(crawler_lib.ACTION_NAMES),
+            shape=(len(maximum),),
+            dtype=float,
+            minimum=np.zeros(len(maximum)),
+            maximum=np.array(maximum),
+            name="\t".join(crawler_lib.ACTION_NAMES),
         )
 
     def initialize_episode(self, physics):
         physics.reset(keyframe_id=0)
-        physics.drive = crawler_lib.CrawlerDrive(
-            physics.model.ptr, _PARAMS, _ACTUATOR, dynamics=self._dynamics,
+        physics.drive = gait_lib.CrawlerDrive(
+            physics.model.ptr,
+            _PARAMS,
+            _ACTUATOR,
+            dynamics=self._dynamics,
             hysteresis=self._hysteresis,
         )
         if self._target:
@@ -178,7 +194,10 @@ class Crawler(base.Task):
         if not self._target:
             forward = float(physics.hub_velocity()[0])
             speed = rewards.tolerance(
-                forward, bounds=(_CRAWL_SPEED, math.inf), margin=_CRAWL_SPEED, sigmoid="linear",
+                forward,
+                bounds=(_crawl_speed(), math.inf),
+                margin=_crawl_speed(),
+                sigmoid="linear",
                 value_at_margin=0.0,
             )
             return {"speed": float(speed)}
@@ -192,13 +211,20 @@ class Crawler(base.Task):
         return float(np.prod(list(self.reward_terms(physics).values())))
 
 
+@functools.lru_cache(maxsize=1)
+def _crawl_speed() -> float:
+    """Forward speed for full `crawl` reward (m/s): the analytic model's step per cycle at the
+    gait's arch pressure (crawler_gait.predicted_step_length_m), the unloaded actuator's ideal."""
+    return gait_lib.predicted_step_length_m(_PARAMS.arch_pressure_pa)[0] / _PARAMS.cycle_s
+
+
 def _wrap(angle_rad: float) -> float:
     return math.remainder(angle_rad, 2.0 * math.pi)
 
 
 def _crawl_policy(env):
     """The seed's gait (steps 1-5) at the default arch pressure."""
-    gait = crawler_lib.Gait(params=_PARAMS)
+    gait = gait_lib.Gait(params=_PARAMS)
     return lambda time_step: gait.action(env.physics.data.time)
 
 
@@ -207,16 +233,16 @@ def _crawl_to_policy(env):
     _AIM_DEADBAND, else a forward cycle; inside the target radius, hold with both cups on.
     Far away it aims at the bearing to the target, near it at the target heading."""
     gaits = {
-        side: crawler_lib.Gait(params=_PARAMS, steer=side, steer_fraction=_STEER_FRACTION)
+        side: gait_lib.Gait(params=_PARAMS, steer=side, steer_fraction=_STEER_FRACTION)
         for side in crawler_lib.STEER_CHOICES
     }
-    gaits[None] = crawler_lib.Gait(params=_PARAMS)
+    gaits[None] = gait_lib.Gait(params=_PARAMS)
     hold = np.array([0.0] * crawler_lib.LINES + [_PARAMS.max_vacuum_pa] * 2)
     state = {"cycle": -1, "mode": None}
 
     def policy(time_step):
         t = env.physics.data.time
-        cycle = int(math.floor(t / _PARAMS.cycle_s + 1e-9))
+        cycle = math.floor(t / _PARAMS.cycle_s + 1e-9)
         if cycle != state["cycle"]:
             state["cycle"] = cycle
             state["mode"] = _choose(env.task, env.physics)

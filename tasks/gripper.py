@@ -38,33 +38,49 @@ def _env(physics, task, time_limit, environment_kwargs):
 
 
 @SUITE.add("benchmarking")
-def grasp(time_limit=_GRASP_TIME_LIMIT, random=None, environment_kwargs=None, objects=None):
-    """Close on the object drawn for the episode (bulb, disk, glass, ball), lift and hold it."""
+def grasp(
+    time_limit=_GRASP_TIME_LIMIT, random=None, environment_kwargs=None, objects=None,
+    dynamics=True, hysteresis=True,
+):  # fmt: skip
+    """Close on the object drawn for the episode (bulb, disk, glass, ball), lift and hold it.
+
+    The arm lifts the palm on a fixed schedule (close 1 s, lift 50 mm, hold); the actions are
+    the 12 chamber pressures. `dynamics` / `hysteresis` switch the pneumatics parts off.
+    """
     names = tuple(objects or gripper_lib.OBJECTS)
     for name in names:
         gripper_lib.object_named(name)
     physics = Physics.from_xml_string(*get_model_and_assets("grasp"))
-    physics.configure(scene="grasp")
+    physics.configure(scene="grasp", dynamics=dynamics, hysteresis=hysteresis)
     return _env(physics, Gripper("grasp", names, random=random), time_limit, environment_kwargs)
 
 
 @SUITE.add("benchmarking")
-def screw_bulb(time_limit=_SCREW_TIME_LIMIT, random=None, environment_kwargs=None):
+def screw_bulb(
+    time_limit=_SCREW_TIME_LIMIT, random=None, environment_kwargs=None, dynamics=True,
+    hysteresis=True,
+):  # fmt: skip
     """Turn the bulb into its E27 socket (thread pitch 3.63 mm); reward for seated depth."""
     physics = Physics.from_xml_string(*get_model_and_assets("screw"))
-    physics.configure(scene="screw")
+    physics.configure(scene="screw", dynamics=dynamics, hysteresis=hysteresis)
     return _env(physics, Gripper("screw", (), random=random), time_limit, environment_kwargs)
 
 
 class Physics(mujoco.Physics):
     """Gripper physics whose step runs the chamber lines (195 ms, hysteresis) into the fingers."""
 
-    def configure(self, scene: str) -> None:
+    def configure(self, scene: str, dynamics: bool = True, hysteresis: bool = True) -> None:
         _, handles, mech = gripper_lib.gripper_spec(scene=scene)
         self._handles, self._scene = handles, scene
-        self._drive = gripper_lib.GripperDrive(self.model.ptr, handles, mech)
+        self._drive = gripper_lib.GripperDrive(
+            self.model.ptr, handles, mech, dynamics=dynamics, hysteresis=hysteresis
+        )
         self._command = np.zeros(4 * gripper_lib.N_FINGERS)
-        self._lift = self.model.ptr.actuator(handles.lift_actuator).id
+        m = self.model.ptr
+        self._lift = m.actuator(handles.lift_actuator).id
+        joints = [m.joint(j) for f in handles.fingers for j in f.joints]
+        self._finger_qpos = np.array([j.qposadr[0] for j in joints])
+        self._finger_dof = np.array([j.dofadr[0] for j in joints])
         self.lift_offset_m = 0.0
         self.object_name = ""
 

@@ -109,8 +109,9 @@ def test_snapping_crawler_lifts_off():
     """Movie S5: the snapping BH-SBA crawler lifts its legs off; one that cannot snap does not."""
     snapping = simulate.crawl("bh-sba", 6e-3, 30e3, 3.2, duration_s=1.5)
     stuck = simulate.crawl("bh-sba", 6e-3, 15e3, 3.2, duration_s=1.5)
-    assert snapping.lift_off_fraction > 0.05
-    assert stuck.lift_off_fraction < 0.02
+    assert snapping.lift_off_fraction > 0.1
+    assert stuck.lift_off_fraction < 0.05
+    assert snapping.lift_off_fraction > 3.0 * stuck.lift_off_fraction
 
 
 def test_cli_swing_json_and_errors(capsys):
@@ -141,12 +142,12 @@ def test_undamped_snap_conserves_energy():
         driver.step(m, d, np.array([pressure, 0.0]))
     theta = float(d.qpos[0])
     inertia = np.zeros((1, 1))
-    mujoco.mj_fullM(m, inertia, d.qM if hasattr(d, "qM") else d.qLD)
+    mujoco.mj_fullM(m, d, inertia)
     kinetic = 0.5 * inertia[0, 0] * float(d.qvel[0]) ** 2
     torque = p.n_actuators * float(p.actuator.pressure_torque_nm(pressure))
     work = torque * (theta - theta0)
     du = float(analytic.total_energy_j(p, theta) - analytic.total_energy_j(p, theta0))
-    assert kinetic == pytest.approx(work - du, rel=0.02)
+    assert kinetic == pytest.approx(work - du, rel=0.01)
 
 
 def test_pneumatic_grasp_lifts_the_egg_only_when_pressurised():
@@ -167,3 +168,39 @@ def test_pneumatic_grasp_lifts_the_egg_only_when_pressurised():
     for _ in range(600):
         time_step = env.step(np.array([0.0, 0.0, 0.0, 0.0, 0.05]))
     assert abs(env.physics.object_height() - start) < 0.005
+
+
+def test_fore_aft_symmetric_crawler_goes_nowhere():
+    """With unraked legs the crawler is fore-aft symmetric: by symmetry its mean speed is 0."""
+    result = simulate.crawl("bh-sba", 6e-3, 30e3, 3.2, duration_s=1.5, leg_rake_rad=0.0)
+    assert result.lift_off_fraction > 0.05  # it does snap and hop
+    assert abs(result.speed_m_per_s) < 1e-3
+
+
+def test_fin_plate_chain_matches_the_cantilever():
+    """The fin's lumped hinges reproduce a cantilever's tip deflection F L^3 / (3 EI) to 4 %."""
+    length = model.fin_length_m(model.swimmer_params())
+    stiff = model.fin_hinge_stiffnesses_nm_per_rad(length)
+    seg = length / len(stiff)
+    force = 1e-3  # N at the tip, small-angle
+    tip = sum(force * (length - i * seg) ** 2 / k for i, k in enumerate(stiff))
+    beam = force * length**3 / (3.0 * model.fin_bending_stiffness_n_m2())
+    assert tip == pytest.approx(beam, rel=0.04)
+
+
+def test_flexible_fin_swims_head_first(monkeypatch):
+    """Movie S8's 0.25 mm film fin, flexible (E t^3/12), swims head first by reactive thrust
+    (> 0.3 BL/s); the same fin made 100x stiffer (a rigid plate) loses it (< 0.3x the speed)."""
+    flexible = simulate.swim("bh-sba", duration_s=2.0)
+    assert flexible.speed_m_per_s > 0.3 * model.SWIMMER_LENGTH_M
+    monkeypatch.setattr(model, "FIN_MODULUS_PA", 100.0 * model.FIN_MODULUS_PA)
+    rigid = simulate.swim("bh-sba", duration_s=2.0)
+    assert rigid.speed_m_per_s < 0.3 * flexible.speed_m_per_s
+
+
+def test_swim_speed_converges_in_fin_segments(monkeypatch):
+    """Doubling the fin's plates (4 -> 8) changes the swimming speed by < 5 %."""
+    coarse = simulate.swim("bh-sba", duration_s=2.0).speed_m_per_s
+    monkeypatch.setattr(model, "FIN_SEGMENTS", 2 * model.FIN_SEGMENTS)
+    fine = simulate.swim("bh-sba", duration_s=2.0).speed_m_per_s
+    assert fine == pytest.approx(coarse, rel=0.05)

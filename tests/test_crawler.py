@@ -14,32 +14,16 @@ import pytest
 
 from softjump import suite
 from softjump.cli import main as cli_main
-from softjump.fourchamber import analytic, crawler, model
+from softjump.fourchamber import analytic, crawler, crawler_gait
 from softjump.fourchamber.params import DEFAULT as ACTUATOR
 from softjump.validation import InputError
 
 PARAMS = crawler.DEFAULT_CRAWLER
 
 
-def _run_with_gravity(gravity_m_per_s2: float, cycles: int, **kwargs) -> crawler.GaitResult:
-    """run_gait on a scene whose gravity is scaled (the body's weight is the gait's load)."""
-    original = crawler.compile_scene
-
-    def scaled(params=PARAMS, extra=""):
-        m = original(params, extra)
-        m.opt.gravity[:] = [0.0, 0.0, -gravity_m_per_s2]
-        return m
-
-    crawler.compile_scene = scaled
-    try:
-        return crawler.run_gait(cycles, **kwargs)
-    finally:
-        crawler.compile_scene = original
-
-
 def test_gait_follows_the_seed_sequence():
     """Steps 1-4 of seed §5.2: which cup holds, which chambers are inflated."""
-    gait = crawler.Gait()
+    gait = crawler_gait.Gait()
     p, vac = PARAMS.arch_pressure_pa, PARAMS.max_vacuum_pa
     expected = {
         0.05: ([0, 0, 0, 0], [vac, 0]),  # (1) vent rear, vacuum front
@@ -51,14 +35,14 @@ def test_gait_follows_the_seed_sequence():
     for time_s, (lines, cups) in expected.items():
         np.testing.assert_allclose(gait.action(time_s), lines + cups)
     # (6) steering: chambers 1 and 4 turn left, 2 and 3 right.
-    np.testing.assert_allclose(crawler.line_pressures_pa(p, "left", 1.0), [p, 0, 0, p])
-    np.testing.assert_allclose(crawler.line_pressures_pa(p, "right", 1.0), [0, p, p, 0])
+    np.testing.assert_allclose(crawler_gait.line_pressures_pa(p, "left", 1.0), [p, 0, 0, p])
+    np.testing.assert_allclose(crawler_gait.line_pressures_pa(p, "right", 1.0), [0, p, p, 0])
 
 
 def test_lines_bend_both_actuators_the_same_way_in_the_robot_frame():
     """Lines 1+2 bend both tips down (arch); lines 1+4 bend both tips to the robot's right."""
     m = crawler.compile_scene()
-    drive = crawler.CrawlerDrive(m, dynamics=False, hysteresis=False)
+    drive = crawler_gait.CrawlerDrive(m, dynamics=False, hysteresis=False)
     d = mujoco.MjData(m)
     for lines, direction in (([1e5, 1e5, 0, 0], [0, 0, -1]), ([1e5, 0, 0, 1e5], [0, -1, 0])):
         drive.lines.reset(0.0)
@@ -94,8 +78,29 @@ def test_cup_pull_off_force_is_vacuum_times_area():
 
 def test_step_length_equals_the_analytic_arch_when_the_body_is_light():
     """With the weight cut tenfold the gait's step is the closed form of the analytic bend, 5 %."""
-    result = _run_with_gravity(0.981, cycles=3)
+    result = crawler_gait.run_gait(3, gravity_scale=0.1)
     np.testing.assert_allclose(result.mean_step_length_m, result.predicted_step_length_m, rtol=0.05)
+
+
+def test_full_weight_step_matches_the_loaded_quasi_static_arch():
+    """At 1 g the sliding cup's friction (mu W/2 at the floor, below the hinges) and the weight
+    unbend the arch: the gait's step is the quasi-static chain's under those loads, within 7 %
+    (measured 3 % at 100 kPa, 6 % at 60 kPa; the chain ignores the cups' dynamics)."""
+    for pressure_pa in (60.0e3, 100.0e3):
+        result = crawler_gait.run_gait(3, arch_pressure_pa=pressure_pa)
+        assert result.mean_step_length_m < 0.85 * result.predicted_step_length_m
+        np.testing.assert_allclose(
+            result.mean_step_length_m, result.loaded_step_length_m, rtol=0.07
+        )
+
+
+def test_quasi_static_chain_reduces_to_the_closed_form_without_load():
+    m = crawler.compile_scene()
+    for bend in (0.3, 1.0):
+        chain = 2.0 * (
+            crawler_gait.loaded_reach_m(0.0, m, 0.0) - crawler_gait.loaded_reach_m(bend, m, 0.0)
+        )
+        np.testing.assert_allclose(chain, crawler_gait.arch_step_length_m(bend), rtol=1e-9)
 
 
 def test_full_weight_step_is_the_closed_form_of_the_simulated_bend():
@@ -104,19 +109,11 @@ def test_full_weight_step_is_the_closed_form_of_the_simulated_bend():
     m = crawler.compile_scene()
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, m.key("home").id)
-    drive = crawler.CrawlerDrive(m)
-    gait = crawler.Gait()
+    drive = crawler_gait.CrawlerDrive(m)
+    gait = crawler_gait.Gait()
     dt = PARAMS.control_timestep_s
     n_sub = round(dt / m.opt.timestep)
     bends = {"arched": [], "straight": []}
-    handles = {
-        side: model.FingerHandles(
-            prefix=f"{side}_", base_body=f"{side}_base", unit_bodies=(), tip_body=f"{side}_tip",
-            joints_x=(), joints_y=(), tendons=("", ""), actuators=("", ""),
-            tip_site=f"{side}_tip_site", tip_geom="",
-        )
-        for side in crawler.SIDES
-    }
     hub = m.body("hub").id
     xs = []
     per_cycle = round(PARAMS.cycle_s / dt)
@@ -127,47 +124,57 @@ def test_full_weight_step_is_the_closed_form_of_the_simulated_bend():
         if phase in (per_cycle // 2, 0):
             key = "arched" if phase else "straight"
             for side in crawler.SIDES:
-                bend = model.bend_of(m, d, handles[side])
+                bend = crawler.actuator_bend(m, d, side)
                 # Signed: + toward the floor (direction +90 deg in the base frame).
                 bends[key].append(bend.angle_rad * math.sin(bend.direction_rad))
             if key == "straight":
                 xs.append(d.xpos[hub][0])
     step_sim = float(np.mean(np.diff(xs)))
     arched, straight = np.mean(bends["arched"]), np.mean(bends["straight"])
-    closed_form = crawler.arch_step_length_m(arched) - crawler.arch_step_length_m(straight)
+    closed_form = crawler_gait.arch_step_length_m(arched) - crawler_gait.arch_step_length_m(
+        straight
+    )
     np.testing.assert_allclose(step_sim, closed_form, rtol=0.05)
-    predicted, _ = crawler.predicted_step_length_m(PARAMS.arch_pressure_pa)
+    predicted, _ = crawler_gait.predicted_step_length_m(PARAMS.arch_pressure_pa)
     assert 0.5 * predicted < step_sim < predicted
 
 
 def test_crawler_moves_forward_without_turning():
-    result = crawler.run_gait(4)
+    result = crawler_gait.run_gait(4)
     assert result.mean_step_length_m > 0.01  # m per cycle, ~1/3 of the analytic 37 mm
     assert result.speed_m_per_s == pytest.approx(result.mean_step_length_m / PARAMS.cycle_s)
     assert abs(math.degrees(result.mean_heading_change_rad)) < 0.5
 
 
+def test_without_suction_the_inchworm_gets_nowhere():
+    """Vented cups slide alike (symmetric body, equal friction): the arch pulls both feet in and
+    the extension pushes both out, so the net step is ~0; suction is what rectifies it."""
+    result = crawler_gait.run_gait(2, vacuum_pa=0.0)
+    assert abs(result.mean_step_length_m) < 1.0e-3
+
+
 def test_crawler_turns_left_and_right_symmetrically():
     """Chambers 1+4 turn left (+), 2+3 right (-); mirror images within 5 %; each cycle turns
     less than the rigid-anchor bound 2 theta_t (cups that never slip, a fully straightened body)."""
-    left = crawler.run_gait(3, steer="left")
-    right = crawler.run_gait(3, steer="right")
+    left = crawler_gait.run_gait(3, steer="left")
+    right = crawler_gait.run_gait(3, steer="right")
     assert math.degrees(left.mean_heading_change_rad) > 5.0
     np.testing.assert_allclose(
         -right.mean_heading_change_rad, left.mean_heading_change_rad, rtol=0.05
     )
     side_bend = analytic.bend_from_pressures([1e5, 0, 0, 1e5], ACTUATOR).angle_rad
-    assert left.mean_heading_change_rad < 2.0 * side_bend
+    assert left.heading_bound_rad == pytest.approx(2.0 * side_bend)
+    assert max(left.heading_change_rad) < 2.0 * side_bend
 
 
 def test_bad_input_is_named():
     with pytest.raises(InputError, match="'up'"):
-        crawler.Gait(steer="up")
+        crawler_gait.Gait(steer="up")
     with pytest.raises(InputError, match="-1"):
-        crawler.Gait(arch_pressure_pa=-1.0)
+        crawler_gait.Gait(arch_pressure_pa=-1.0)
     with pytest.raises(InputError, match="cycles"):
-        crawler.run_gait(0)
-    drive = crawler.CrawlerDrive(crawler.compile_scene())
+        crawler_gait.run_gait(0)
+    drive = crawler_gait.CrawlerDrive(crawler.compile_scene())
     d = mujoco.MjData(crawler.compile_scene())
     with pytest.raises(InputError, match="nan"):
         drive.step([np.nan, 0, 0, 0, 0, 0], 0.01, d)

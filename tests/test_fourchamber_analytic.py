@@ -100,7 +100,8 @@ def test_inverse_then_forward_gives_the_bend(direction_deg):
 
 
 @pytest.mark.parametrize(
-    "pressures_kpa", [(100, 60, 0, 0), (0, 40, 90, 0), (20, 0, 0, 100), (75, 0, 0, 0), (0, 0, 55, 55)]
+    "pressures_kpa",
+    [(100, 60, 0, 0), (0, 40, 90, 0), (20, 0, 0, 100), (75, 0, 0, 0), (0, 0, 55, 55)],
 )
 def test_forward_then_inverse_gives_the_pressures(pressures_kpa):
     """Pressures with at most two adjacent chambers inflated come back exactly."""
@@ -127,3 +128,20 @@ def test_bad_input_names_the_value():
         analytic.pressures_for_bend(math.pi / 2, math.radians(80))
     with pytest.raises(InputError):
         analytic.pressures_for_bend(0.0, -0.1)
+
+
+def test_fig6_cases_bend_between_45_and_90_deg():
+    """Seed 001 §2.2, Fig. 6: P1 = 100, P4 = 0, (P2, P3) = (60, 40) ... (90, 10) kPa bend
+    continuously between phi = 45 and 90 deg; more P2 turns the bend toward 90 deg."""
+    phis = []
+    for p2 in (60, 70, 80, 90):
+        bend = analytic.bend_from_pressures(np.array([100, p2, 100 - p2, 0]) * KPA)
+        phis.append(math.degrees(bend.direction_rad))
+    assert all(45.0 < phi < 90.0 for phi in phis)
+    assert np.all(np.diff(phis) > 0)
+
+
+def test_mirror_symmetric_pressures_bend_symmetrically():
+    """(p, p, p, 0) is symmetric about chamber 2's direction (135 deg): so is its bend."""
+    bend = analytic.bend_from_pressures([80 * KPA, 80 * KPA, 80 * KPA, 0])
+    assert_allclose(math.degrees(bend.direction_rad), 135.0, atol=1e-9)

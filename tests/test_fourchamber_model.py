@@ -36,15 +36,24 @@ def settle(finger, pressures_pa, gravity=False, seconds=1.5):
 
 @pytest.mark.parametrize(
     "pressures_kpa",
-    [(100, 0, 0, 0), (100, 100, 0, 0), (100, 60, 0, 20), (0, 0, 60, 80), (0, 30, 90, 0), (20, 0, 0, 0)],
+    [
+        (100, 0, 0, 0),
+        (100, 100, 0, 0),
+        (100, 60, 0, 20),
+        (0, 0, 60, 80),
+        (0, 30, 90, 0),
+        (20, 0, 0, 0),
+    ],
 )
 def test_free_finger_reproduces_model(finger, pressures_kpa):
     """Weightless (seed assumption 2), settled: phi within 0.05 deg, theta_t within 0.2 %."""
     p = np.array(pressures_kpa) * KPA
     sim = settle(finger, p)
-    ref = analytic.bend_from_pressures(p, P)
+    ref = analytic.bend_from_pressures(p, P, finger[3].curves)  # the model on the finger's curves
     assert_allclose(sim.angle_rad, ref.angle_rad, rtol=2e-3)
-    assert abs(math.degrees(math.remainder(sim.direction_rad - ref.direction_rad, 2 * math.pi))) < 0.05
+    assert (
+        abs(math.degrees(math.remainder(sim.direction_rad - ref.direction_rad, 2 * math.pi))) < 0.05
+    )
 
 
 def test_fem_points_in_simulation(finger):
@@ -66,21 +75,23 @@ def test_weight_sags_a_hanging_finger_a_little(finger):
 
 def test_blocked_moment_is_the_balance_at_max_pressure(finger):
     """Held straight at p_max with two chambers, each unit's hinge carries p_max S_dual."""
-    m, d, handles, mech = finger
+    mech = finger[3]
     tau = model.chamber_controls([P.max_pressure_pa, P.max_pressure_pa, 0, 0], mech, P)
     s_dual = pneunet_analytic.driving_moment_per_pa(P.section(), "dual")
     assert_allclose(np.hypot(*tau), P.max_pressure_pa * s_dual, rtol=2e-3)
 
 
 def test_calibration_file_is_current():
-    """The committed unit.json is what the generator writes from DEFAULT_SECTION."""
+    """The committed unit.json has the required form; if analytic, it is what the generator
+    writes from DEFAULT_SECTION (a FEM file from `softjump calibrate` replaces it)."""
     cal = calibration.load("fourchamber", "unit", required=pneunet_analytic.REQUIRED)
-    assert cal.source == "analytic"
-    assert cal.inputs == json.loads(json.dumps(pneunet_analytic.dataclasses.asdict(P.section())))
-    for key, value in pneunet_analytic.values(P.section()).items():
-        assert_allclose(cal.value(key), value, rtol=1e-9)
     for name in ("single_chamber", "dual_chamber"):
-        assert set(cal.curves[name]) == set(pneunet_analytic.CURVE_COLUMNS)
+        assert set(cal.curves[name]) >= set(pneunet_analytic.CURVE_COLUMNS)
+    if cal.source == "analytic":
+        expected = json.loads(json.dumps(pneunet_analytic.dataclasses.asdict(P.section())))
+        assert cal.inputs == expected
+        for key, value in pneunet_analytic.values(P.section()).items():
+            assert_allclose(cal.value(key), value, rtol=1e-9)
 
 
 def test_generated_files_are_current():
@@ -97,3 +108,37 @@ def test_scene_compiles_and_steps_under_random_control():
         d.ctrl[:] = rng.uniform(lo, hi)
         mujoco.mj_step(m, d)
     assert np.all(np.isfinite(d.qpos)) and d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number == 0
+
+
+def _calibration_with(tmp_path, scale, source="fem"):
+    """A unit calibration in the FEM file's form whose angles are `scale` x the analytic ones."""
+    section = P.section()
+    curves = {}
+    for name, mode in (("single_chamber", "single"), ("dual_chamber", "dual")):
+        c = pneunet_analytic.curve(section, mode, 11)
+        c["unit_angle_rad"] = [scale(p) * a for p, a in zip(c["pressure_pa"], c["unit_angle_rad"])]
+        curves[name] = c
+    values = dict(pneunet_analytic.values(section))
+    return calibration.write(
+        "fourchamber", "unit", source=source, generator="test", solver_version="test",
+        inputs={"scale": "test"}, values=values, curves=curves, path=tmp_path / "unit.json",
+    )  # fmt: skip
+
+
+def test_finger_follows_whatever_calibration_it_loads(tmp_path):
+    """A FEM file in the same form replaces the analytic one: the finger bends by its curves."""
+    cal = _calibration_with(tmp_path, lambda p: 0.8)
+    mech = model.FingerMechanics.load(P, cal)
+    assert mech.source == "fem"
+    spec, handles, mech = model.finger_spec(P, cal)
+    m = spec.compile()
+    fem_finger = (m, mujoco.MjData(m), handles, mech)
+    sim = settle(fem_finger, [100 * KPA, 100 * KPA, 0, 0])
+    expected = 0.8 * P.n_units * pneunet_analytic.unit_angle_rad(P.section(), "dual", 100 * KPA)
+    assert_allclose(sim.angle_rad, expected, rtol=3e-3)
+
+
+def test_non_monotonic_calibration_is_rejected(tmp_path):
+    cal = _calibration_with(tmp_path, lambda p: 1.0 if p < 50e3 else 0.2)
+    with pytest.raises(calibration.CalibrationError, match="rise strictly"):
+        model.FingerMechanics.load(P, cal)

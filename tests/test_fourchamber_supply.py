@@ -37,3 +37,25 @@ def test_switches_off():
 def test_bad_command_raises():
     with pytest.raises(InputError, match="chamber 2"):
         ChamberSupply().step([0, -1.0, 0, 0], 0.01)
+
+
+def test_bend_follows_the_pressure_response():
+    """With the 195 ms line the finger's bend lags the command like the pressure does; with the
+    line switched off only the (fast) mechanics remain."""
+    p = [100e3, 100e3, 0, 0]
+
+    def time_to_90_percent(make_supply):
+        final = simulate.Finger().run(p, 1.5, supply=make_supply()).angle_rad
+        finger, supply = simulate.Finger(), make_supply()
+        t, dt = 0.0, 0.005
+        bend = finger.run(p, dt, supply=supply)
+        while bend.angle_rad < 0.9 * final:
+            t += dt
+            bend = finger.run(p, dt, supply=supply, reset=False)
+        return t + dt
+
+    slow = time_to_90_percent(lambda: ChamberSupply(hysteresis=False))
+    fast = time_to_90_percent(lambda: None)
+    # 90 % of a first-order line with tau = 195 ms / ln 20 is 150 ms; the mechanics add a little.
+    assert 0.14 < slow < 0.22
+    assert fast < 0.06

@@ -32,7 +32,7 @@ def test_grip_needs_pressure():
 def test_thread_couples_turn_and_advance():
     """Driven by the scripted gait, the bulb advances one pitch (3.63 mm, E27) per turn."""
     env = suite.load("gripper", "screw_bulb", task_kwargs={"random": 0, "time_limit": 6.0})
-    policy = suite._DOMAINS["gripper"].POLICIES["screw_bulb"](env)
+    policy = suite.domain_module("gripper").POLICIES["screw_bulb"](env)
     ts = env.reset()
     while not ts.last():
         ts = env.step(policy(ts))
@@ -42,16 +42,17 @@ def test_thread_couples_turn_and_advance():
     assert_allclose(depth, -turn / (2 * math.pi) * pitch, rtol=0.01)
 
 
-@pytest.mark.slow
 def test_scripted_gait_seats_the_bulb():
     """The scripted policy (seed Fig. 18's twist gait) seats the bulb within the time limit."""
     env = suite.load("gripper", "screw_bulb", task_kwargs={"random": 0})
-    policy = suite._DOMAINS["gripper"].POLICIES["screw_bulb"](env)
+    policy = suite.domain_module("gripper").POLICIES["screw_bulb"](env)
     ts = env.reset()
     while not ts.last():
         ts = env.step(policy(ts))
     assert ts.reward > 0.99
-    assert env.physics.seated_depth() == pytest.approx(gripper.DEFAULT_GRIPPER.seated_depth_m, abs=2e-4)
+    assert env.physics.seated_depth() == pytest.approx(
+        gripper.DEFAULT_GRIPPER.seated_depth_m, abs=2e-4
+    )
 
 
 def test_grasp_task_contract():
@@ -77,7 +78,7 @@ def test_grasp_task_contract():
 
 def test_grasp_policy_lifts_the_ball():
     env = suite.load("gripper", "grasp", task_kwargs={"random": 0, "objects": ("ball",)})
-    policy = suite._DOMAINS["gripper"].POLICIES["grasp"](env)
+    policy = suite.domain_module("gripper").POLICIES["grasp"](env)
     ts = env.reset()
     while not ts.last():
         ts = env.step(policy(ts))
@@ -103,3 +104,10 @@ def test_unknown_object():
         gripper.run_grasp("teapot", 100 * KPA)
     with pytest.raises(InputError, match="teapot"):
         suite.load("gripper", "grasp", task_kwargs={"objects": ("teapot",)})
+
+
+def test_payload_grows_with_pressure():
+    """The grip comes from the chamber pressure: the ball payload at 70 kPa is below 100 kPa's."""
+    low, _ = gripper.payload_kg("ball", 70 * KPA, tolerance_kg=0.004)
+    high, _ = gripper.payload_kg("ball", 100 * KPA, tolerance_kg=0.004)
+    assert 0.0 < low < high

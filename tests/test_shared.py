@@ -107,3 +107,12 @@ def test_atomic_path_leaves_nothing_on_error(tmp_path):
 
 def test_json_output_is_strict():
     assert json.loads(jsonio.dumps({"a": np.float64(1.5), "b": np.arange(2)})) == {"a": 1.5, "b": [0, 1]}
+
+
+def test_atomic_output_gets_the_usual_file_mode(tmp_path):
+    import os
+
+    target = jsonio.write_text_atomic(tmp_path / "out.txt", "x")
+    mask = os.umask(0)
+    os.umask(mask)
+    assert target.stat().st_mode & 0o777 == 0o666 & ~mask

@@ -24,13 +24,15 @@
     <material name="bhsba_spring" rgba=".8 .2 .2 1"/>
   </asset>
   <worldbody>
-    <body name="rear_link" pos="0 0 0.02884" quat="0.9716 0 0.2367 0" childclass="bhsba">
+    <body name="rear_link" pos="0 0 0.03354" quat="0.9716 0 0.2367 0" childclass="bhsba">
       <freejoint name="root"/>
       <geom name="rear_spine" class="visual" type="box" size="0.0175 0.003 0.003" pos="-0.0175 0 0" material="bhsba_spine" mass="0.002"/>
       <geom name="rear_actuator_0" class="visual" type="box" size="0.0175 0.01 0.007" pos="-0.0175 -0.014 0" material="bhsba_actuator" mass="0.0098"/>
+      <geom name="rear_actuator_0_collision" class="collision" type="box" size="0.0175 0.01 0.007" pos="-0.0175 -0.014 0"/>
       <geom name="rear_actuator_1" class="visual" type="box" size="0.0175 0.01 0.007" pos="-0.0175 0.014 0" material="bhsba_actuator" mass="0.0098"/>
-      <geom name="rear_leg_left" type="capsule" size="0.002" fromto="-0.035 0.028 0 -0.04184 0.028 -0.01879" mass="0.00045" material="bhsba_spine"/>
-      <geom name="rear_leg_right" type="capsule" size="0.002" fromto="-0.035 -0.028 0 -0.04184 -0.028 -0.01879" mass="0.00045" material="bhsba_spine"/>
+      <geom name="rear_actuator_1_collision" class="collision" type="box" size="0.0175 0.01 0.007" pos="-0.0175 0.014 0"/>
+      <geom name="rear_leg_left" type="capsule" size="0.002" fromto="-0.035 0.028 0 -0.04355 0.028 -0.02349" mass="0.00045" material="bhsba_spine"/>
+      <geom name="rear_leg_right" type="capsule" size="0.002" fromto="-0.035 -0.028 0 -0.04355 -0.028 -0.02349" mass="0.00045" material="bhsba_spine"/>
       <geom name="rear_bar" class="visual" type="capsule" size="0.002" fromto="-0.035 -0.028 0 -0.035 0.028 0" material="bhsba_spine"/>
       <site name="anchor_rear" pos="-0.01167 0 0" size="0.001" group="4"/>
       <site name="centroid" size="0.001" group="4"/>
@@ -39,9 +41,11 @@
         <joint name="spine_hinge" class="spine_hinge"/>
       <geom name="front_spine" class="visual" type="box" size="0.0175 0.003 0.003" pos="0.0175 0 0" material="bhsba_spine" mass="0.002"/>
       <geom name="front_actuator_0" class="visual" type="box" size="0.0175 0.01 0.007" pos="0.0175 -0.014 0" material="bhsba_actuator" mass="0.0098"/>
+      <geom name="front_actuator_0_collision" class="collision" type="box" size="0.0175 0.01 0.007" pos="0.0175 -0.014 0"/>
       <geom name="front_actuator_1" class="visual" type="box" size="0.0175 0.01 0.007" pos="0.0175 0.014 0" material="bhsba_actuator" mass="0.0098"/>
-      <geom name="front_leg_left" type="capsule" size="0.002" fromto="0.035 0.028 0 0.02816 0.028 -0.01879" mass="0.00045" material="bhsba_spine"/>
-      <geom name="front_leg_right" type="capsule" size="0.002" fromto="0.035 -0.028 0 0.02816 -0.028 -0.01879" mass="0.00045" material="bhsba_spine"/>
+      <geom name="front_actuator_1_collision" class="collision" type="box" size="0.0175 0.01 0.007" pos="0.0175 0.014 0"/>
+      <geom name="front_leg_left" type="capsule" size="0.002" fromto="0.035 0.028 0 0.02645 0.028 -0.02349" mass="0.00045" material="bhsba_spine"/>
+      <geom name="front_leg_right" type="capsule" size="0.002" fromto="0.035 -0.028 0 0.02645 -0.028 -0.02349" mass="0.00045" material="bhsba_spine"/>
       <geom name="front_bar" class="visual" type="capsule" size="0.002" fromto="0.035 -0.028 0 0.035 0.028 0" material="bhsba_spine"/>
       <site name="anchor_front" pos="0.01167 0 0" size="0.001" group="4"/>
       </body>
@@ -63,6 +67,6 @@
     <jointpos name="jointpos_spine_hinge" joint="spine_hinge"/>
   </sensor>
   <keyframe>
-    <key name="home" qpos="0 0 0.02884 0.9716 0 0.2367 0 -0.9558"/>
+    <key name="home" qpos="0 0 0.03354 0.9716 0 0.2367 0 -0.9558"/>
   </keyframe>
 </mujoco>

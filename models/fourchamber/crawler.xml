@@ -55,8 +55,8 @@
                         <geom name="front_stem" size="0.00125 0.004" pos="0 0.004 0.006" quat="0.7071 0.7071 0 0" type="capsule" contype="2" mass="0.0005" material="crawler_cup"/>
                         <site name="front_tip_site" size="0.0016"/>
                         <body name="front_cup" pos="0 0.008 0.006" quat="0.5 0.5 -0.5 0.5">
-                          <joint name="front_neck_pitch" stiffness="0.0001" range="-1.6 1.6" damping="0.0002" axis="0 1 0"/>
-                          <joint name="front_neck_roll" stiffness="0.02" range="-1.6 1.6" damping="0.0002" axis="1 0 0"/>
+                          <joint name="front_bellows_pitch" stiffness="0.0001" range="-1.6 1.6" damping="0.0002" axis="0 1 0"/>
+                          <joint name="front_bellows_roll" stiffness="0.02" range="-1.6 1.6" damping="0.0002" axis="1 0 0"/>
                           <geom name="front_cup_pad" size="0.0075 0.002" pos="0 0 -0.002" type="cylinder" contype="2" solref="0.002" margin="0.001" gap="0.001" mass="0.0015" material="crawler_cup"/>
                           <site name="front_cup_center" size="0.001" pos="0 0 -0.004" group="4"/>
                         </body>
@@ -104,8 +104,8 @@
                         <geom name="rear_stem" size="0.00125 0.004" pos="0 0.004 0.006" quat="0.7071 0.7071 0 0" type="capsule" contype="2" mass="0.0005" material="crawler_cup"/>
                         <site name="rear_tip_site" size="0.0016"/>
                         <body name="rear_cup" pos="0 0.008 0.006" quat="-0.5 -0.5 -0.5 0.5">
-                          <joint name="rear_neck_pitch" stiffness="0.0001" range="-1.6 1.6" damping="0.0002" axis="0 1 0"/>
-                          <joint name="rear_neck_roll" stiffness="0.02" range="-1.6 1.6" damping="0.0002" axis="1 0 0"/>
+                          <joint name="rear_bellows_pitch" stiffness="0.0001" range="-1.6 1.6" damping="0.0002" axis="0 1 0"/>
+                          <joint name="rear_bellows_roll" stiffness="0.02" range="-1.6 1.6" damping="0.0002" axis="1 0 0"/>
                           <geom name="rear_cup_pad" size="0.0075 0.002" pos="0 0 -0.002" type="cylinder" contype="2" solref="0.002" margin="0.001" gap="0.001" mass="0.0015" material="crawler_cup"/>
                           <site name="rear_cup_center" size="0.001" pos="0 0 -0.004" group="4"/>
                         </body>

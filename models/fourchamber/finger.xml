@@ -13,7 +13,7 @@
 
   <worldbody>
     <camera name="front" quat="0.7071 0.7071 0 0" pos="0 -0.25 0.04"/>
-    <camera name="track" target="finger_tip" pos="0.15 -0.15 0.08" mode="targetbodycom"/>
+    <camera name="tracking" target="finger_tip" pos="0.15 -0.15 0.08" mode="targetbodycom"/>
     <body name="mount" pos="0 0 0.088">
       <geom name="mount_plate" size="0.015 0.015 0.003" pos="0 0 0.003" type="box" contype="0" conaffinity="0" material="fourchamber_silicone_dark"/>
       <body name="finger_base" quat="0 1 0 0">
@@ -83,8 +83,8 @@
   </tendon>
 
   <actuator>
-    <general name="finger_bend_x" tendon="finger_bend_x" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
-    <general name="finger_bend_y" tendon="finger_bend_y" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
+    <general name="finger_bend_x" tendon="finger_bend_x" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
+    <general name="finger_bend_y" tendon="finger_bend_y" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
   </actuator>
 
   <keyframe>

@@ -18,10 +18,10 @@
   <worldbody>
     <geom name="table" size="0.5 0.5 0.01" type="plane" friction="0.8" material="fourchamber_table"/>
     <camera name="side" quat="0.8023 0.5969 0 0" pos="0 -0.35 0.12"/>
-    <camera name="track" target="palm" pos="0.18 -0.18 0.2" mode="targetbodycom"/>
+    <camera name="tracking" target="palm" pos="0.18 -0.18 0.2" mode="targetbodycom"/>
     <light name="top" pos="0 0 1" type="directional"/>
     <body name="palm" pos="0 0 0.07">
-      <joint name="palm_lift" type="slide" range="-0.05 0.15" damping="32.7"/>
+      <joint name="palm_lift" type="slide" range="-0.05 0.15" damping="32.57"/>
       <geom name="palm_plate" size="0.056 0.004" pos="0 0 0.004" type="cylinder" contype="2" mass="0.06" material="fourchamber_silicone_dark"/>
       <body name="finger0_base" pos="0 0.044 0" quat="0 1 0 0">
         <geom name="finger0_connector" size="0.008 0.008 0.00325" pos="0 0 0.00325" type="box" contype="2" mass="0.00178" material="fourchamber_silicone_dark"/>
@@ -231,12 +231,12 @@
   </tendon>
 
   <actuator>
-    <general name="finger0_bend_x" tendon="finger0_bend_x" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
-    <general name="finger0_bend_y" tendon="finger0_bend_y" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
-    <general name="finger1_bend_x" tendon="finger1_bend_x" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
-    <general name="finger1_bend_y" tendon="finger1_bend_y" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
-    <general name="finger2_bend_x" tendon="finger2_bend_x" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
-    <general name="finger2_bend_y" tendon="finger2_bend_y" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
+    <general name="finger0_bend_x" tendon="finger0_bend_x" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
+    <general name="finger0_bend_y" tendon="finger0_bend_y" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
+    <general name="finger1_bend_x" tendon="finger1_bend_x" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
+    <general name="finger1_bend_y" tendon="finger1_bend_y" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
+    <general name="finger2_bend_x" tendon="finger2_bend_x" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
+    <general name="finger2_bend_y" tendon="finger2_bend_y" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
     <general name="palm_lift" joint="palm_lift" ctrlrange="-0.05 0.15" input="pos" biastype="affine" gainprm="3000" biasprm="0 -3000"/>
   </actuator>
 

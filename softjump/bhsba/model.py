@@ -33,7 +33,17 @@ CRAWLER_MASS_KG = 45.0e-3  # seed 002 Movie S4: 45 g
 CRAWLER_WIDTH_M = 60.0e-3  # seed 002 Movie S4: 6 cm wide (feet at the outer edge)
 LEG_LENGTH_M = 25.0e-3  # ASSUMPTION: feet below the belly in both rest states
 LEG_RAKE_RAD = math.radians(20.0)  # ASSUMPTION: legs raked backward
-FOOT_FRICTION = 0.5  # ASSUMPTION: PLA / rubber foot on a bench
+FOOT_FRICTION = 0.5  # ASSUMPTION: PLA / rubber foot on a bench (rigid feet; belly)
+# Ratchet (pawl) feet, ASSUMPTIONS: a stated mechanism standing in for the seed's legs.
+TOE_LENGTH_M = 6.0e-3  # pawl toe, hinge to tip
+TOE_ANGLE_RAD = math.radians(20.0)  # raked back from the leg; < atan(TOE_FRICTION): self-locks
+TOE_RADIUS_M = 1.0e-3
+TOE_MASS_KG = 0.3e-3
+TOE_FRICTION = 0.8  # ASSUMPTION: silicone rubber toe tip on a bench
+HEEL_FRICTION = 0.2  # ASSUMPTION: smooth PLA heel (leg tip) on a bench; also the floor's value
+TOE_FOLD_RAD = 1.2  # rad: the toe folds back until the heel takes the load (~60 deg)
+TOE_PRELOAD_RAD = 0.5  # rad: spring wound this far past the stop (sets k from the preload)
+TOE_DAMPING = 1.0e-6  # N m s / rad, ASSUMPTION: light hinge damping (numerics)
 # Swimmer, seed 002 Movie S8: ~150 mm, 51 g, actuator 45 mm long, 0.25 mm plastic fin.
 SWIMMER_LENGTH_M = 150.0e-3
 SWIMMER_MASS_KG = 51.0e-3
@@ -41,6 +51,11 @@ SWIMMER_ACTUATOR_M = 45.0e-3
 FIN_THICKNESS_M = 0.25e-3
 FIN_HEIGHT_M = 40.0e-3  # ASSUMPTION: caudal fin height (span)
 FIN_DENSITY_KG_M3 = 1.38e3  # ASSUMPTION: PET film
+FIN_MODULUS_PA = 3.0e9  # ASSUMPTION: PET film, E ~ 2.8-4 GPa (Mylar datasheets); "stiff plastic"
+FIN_SEGMENTS = 4  # pseudo-rigid-body chain: tip deflection within 4 % of F l^3 / (3 EI)
+FIN_LOSS_FACTOR = 0.01  # ASSUMPTION: tan(delta) of PET at a few Hz (hinge damping)
+_SWIMMER_HEAD_M = 60.0e-3  # ASSUMPTION: head 60 mm, so head + actuator + fin = 150 mm
+_SWIM_REFERENCE_HZ = 2.0  # tail-beat frequency for the fin's loss factor (simulate.SWIM_FREQUENCY_HZ)
 WATER_DENSITY_KG_M3 = 1.0e3  # water at 20 C
 WATER_VISCOSITY_PA_S = 1.0e-3  # water at 20 C
 # Gripper, ASSUMPTIONS on the rig (seed 002 Movie S9 gives k, stop angle and 90 kPa).
@@ -224,29 +239,78 @@ def _crawler_leg_mass_kg(p: BhsbaParams) -> float:
     return max(CRAWLER_MASS_KG - p.n_actuators * p.actuator_mass_kg - spine, 1.0e-3) / 4.0
 
 
-def crawler_xml(p: BhsbaParams | None = None) -> str:
-    """The crawler: the actuator as the body, bending in the sagittal plane, four legs."""
+def toe_preload_nm(p: BhsbaParams) -> float:
+    """Spring torque holding a ratchet toe on its stop: twice the static weight's folding torque.
+
+    Each toe carries a quarter of the weight N = m g / 4 at its tip, a = s sin(alpha) behind the
+    hinge, which folds it with N a; the preload 2 N a keeps it standing at rest, and it folds
+    when dragged forward once mu N s cos(alpha) + N a > 2 N a, i.e. under friction alone
+    (mu s cos(alpha) = 4.5 mm > a = 2.1 mm at N = m g / 4).
+    """
+    del p
+    weight = CRAWLER_MASS_KG * 9.81 / 4.0
+    return 2.0 * weight * TOE_LENGTH_M * math.sin(TOE_ANGLE_RAD)
+
+
+def _ratchet_foot(p: BhsbaParams, name: str, pos: str) -> str:
+    """A pawl foot: toe hinged at the leg tip, raked back, stop at 0, folds back when dragged."""
+    s, alpha = TOE_LENGTH_M, TOE_ANGLE_RAD
+    k = toe_preload_nm(p) / TOE_PRELOAD_RAD
+    return (
+        f'      <body name="{name}_foot" pos="{pos}">\n'
+        f'        <joint name="{name}_toe" type="hinge" axis="0 1 0" range="0 {_r(TOE_FOLD_RAD)}" '
+        f'stiffness="{_r(k)}" springref="{_r(-TOE_PRELOAD_RAD)}" damping="{_r(TOE_DAMPING)}" '
+        f'solreflimit="0.002 1"/>\n'
+        f'        <geom name="{name}_toe" type="capsule" size="{_r(TOE_RADIUS_M)}" '
+        f'fromto="0 0 0 {_v(-s * math.sin(alpha), 0, -s * math.cos(alpha))}" '
+        f'mass="{_r(TOE_MASS_KG)}" friction="{_r(TOE_FRICTION)} 0.005 0.0001" '
+        f'material="bhsba_spring"/>\n'
+        f"      </body>\n"
+    )
+
+
+def crawler_xml(
+    p: BhsbaParams | None = None, leg_rake_rad: float | None = None, feet: str = "ratchet"
+) -> str:
+    """The crawler: the actuator as the body, bending in the sagittal plane, four legs.
+
+    `feet="ratchet"` (default): legs normal to the links, each ending in a pawl toe (see
+    `_ratchet_foot`): pushed backward the toe jams on its stop (self-locking, alpha < atan mu),
+    dragged forward it folds and the leg slides on its smooth heel; the direction of travel
+    comes from that mechanism. `feet="rigid"`: rigid legs raked back by `leg_rake_rad`, one
+    friction everywhere (by fore-aft symmetry unraked rigid legs cannot travel).
+    """
     p = p or BhsbaParams()
-    leg_m = _crawler_leg_mass_kg(p)
+    if feet not in ("ratchet", "rigid"):
+        raise ValueError(f"feet must be 'ratchet' or 'rigid', got {feet!r}")
+    if leg_rake_rad is None:
+        leg_rake_rad = 0.0 if feet == "ratchet" else LEG_RAKE_RAD
+    leg_m = _crawler_leg_mass_kg(p) - (TOE_MASS_KG if feet == "ratchet" else 0.0)
+    heel = f' friction="{_r(HEEL_FRICTION)} 0.005 0.0001"' if feet == "ratchet" else ""
     half_w = 0.5 * CRAWLER_WIDTH_M - 2.0e-3
     legs = {}
     for link, sign in (("rear", -1.0), ("front", 1.0)):
         x = sign * 0.5 * p.length_m
-        tip_x = x - LEG_LENGTH_M * math.sin(LEG_RAKE_RAD)
-        tip_z = -LEG_LENGTH_M * math.cos(LEG_RAKE_RAD)
+        tip_x = x - LEG_LENGTH_M * math.sin(leg_rake_rad)
+        tip_z = -LEG_LENGTH_M * math.cos(leg_rake_rad)
         lines = []
         for side, y in (("left", half_w), ("right", -half_w)):
             lines.append(
                 f'      <geom name="{link}_leg_{side}" type="capsule" size="0.002" '
                 f'fromto="{_v(x, y, 0, tip_x, y, tip_z)}" mass="{_r(leg_m)}" '
-                f'material="bhsba_spine"/>'
+                f'material="bhsba_spine"{heel}/>'
             )
+            if feet == "ratchet":
+                lines.append(_ratchet_foot(p, f"{link}_{side}", _v(tip_x, y, tip_z)).rstrip())
         lines.append(
             f'      <geom name="{link}_bar" class="visual" type="capsule" size="0.002" '
             f'fromto="{_v(x, -half_w, 0, x, half_w, 0)}" material="bhsba_spine"/>'
         )
         legs[link] = "\n".join(lines) + "\n"
-    z0 = LEG_LENGTH_M * math.cos(LEG_RAKE_RAD) + 0.002
+    z0 = LEG_LENGTH_M * math.cos(leg_rake_rad) + 0.002
+    if feet == "ratchet":
+        z0 += TOE_LENGTH_M * math.cos(TOE_ANGLE_RAD) + TOE_RADIUS_M - 0.002
+    toes = " 0 0 0 0" if feet == "ratchet" else ""
     theta0 = _home_angle(p)
     quat_rear = _v(math.cos(-theta0 / 4), 0, math.sin(-theta0 / 4), 0)
     height = z0 + 0.5 * 0.5 * p.length_m * abs(math.sin(theta0 / 2))
@@ -278,7 +342,7 @@ def crawler_xml(p: BhsbaParams | None = None) -> str:
   </sensor>
 """
         + f"""  <keyframe>
-    <key name="home" qpos="0 0 {_r(height)} {quat_rear} {_r(theta0)}"/>
+    <key name="home" qpos="0 0 {_r(height)} {quat_rear}{toes[:4]} {_r(theta0)}{toes[4:]}"/>
   </keyframe>
 </mujoco>
 """
@@ -290,12 +354,58 @@ def swimmer_params(p: BhsbaParams | None = None) -> BhsbaParams:
     return (p or BhsbaParams()).scaled(SWIMMER_ACTUATOR_M)
 
 
+def fin_bending_stiffness_n_m2() -> float:
+    """Flexural rigidity of the fin film across its height: E H t^3 / 12 (N m^2)."""
+    return FIN_MODULUS_PA * FIN_HEIGHT_M * FIN_THICKNESS_M**3 / 12.0
+
+
+def fin_hinge_stiffnesses_nm_per_rad(fin_length_m: float) -> list[float]:
+    """Torsional stiffness of each hinge of the fin's plate chain (N m / rad).
+
+    The film, a cantilever of flexural rigidity EI, is cut into n equal plates of length l;
+    each plate's compliance l / EI is lumped at hinges: the root hinge carries the first half
+    plate (2 EI / l), each interior hinge one plate (EI / l). Tip deflection under a tip load:
+    F l^3 (n^2 / 2 + sum_{j<n} j^2) / EI, within 4 % of the beam's F L^3 / (3 EI) for n = 4.
+    """
+    ei = fin_bending_stiffness_n_m2()
+    seg = fin_length_m / FIN_SEGMENTS
+    return [2.0 * ei / seg] + [ei / seg] * (FIN_SEGMENTS - 1)
+
+
+def fin_length_m(sp: BhsbaParams) -> float:
+    """Fin chord: 150 mm overall less the 45 mm actuator and the 60 mm head (ASSUMPTION)."""
+    return SWIMMER_LENGTH_M - sp.length_m - _SWIMMER_HEAD_M
+
+
+def _fin_chain(sp: BhsbaParams, fluid: str) -> str:
+    """The fin as hinged PET plates (passive, flexible), rooted at the tail link's end."""
+    length = fin_length_m(sp)
+    seg = length / FIN_SEGMENTS
+    mass = FIN_DENSITY_KG_M3 * seg * FIN_HEIGHT_M * FIN_THICKNESS_M
+    size = _v(0.5 * seg, 0.5 * FIN_THICKNESS_M, 0.5 * FIN_HEIGHT_M)
+    # Kelvin-Voigt hinge damping c = k tan(delta) / omega at the tail-beat frequency.
+    omega = 2.0 * math.pi * _SWIM_REFERENCE_HZ
+    out, close = "", ""
+    for i, k in enumerate(fin_hinge_stiffnesses_nm_per_rad(length)):
+        pos = 0.5 * sp.length_m if i == 0 else seg
+        indent = "        " + "  " * i
+        out += (
+            f'{indent}<body name="fin_{i}" pos="{_r(pos)} 0 0">\n'
+            f'{indent}  <joint name="fin_hinge_{i}" type="hinge" axis="0 0 1" '
+            f'stiffness="{_r(k)}" damping="{_r(k * FIN_LOSS_FACTOR / omega)}"/>\n'
+            f'{indent}  <geom name="fin_{i}" type="box" size="{size}" pos="{_r(0.5 * seg)} 0 0" '
+            f'mass="{_r(mass)}" contype="0" conaffinity="0" rgba=".9 .9 .95 .6" {fluid}/>\n'
+        )
+        close = f"{indent}</body>\n" + close
+    return out + close
+
+
 def swimmer_xml(p: BhsbaParams | None = None) -> str:
     """Fish-like swimmer: head, the BH-SBA as the tail joint, a stiff fin; MuJoCo fluid model."""
     p = p or BhsbaParams()
     sp = swimmer_params(p)
-    fin_len = SWIMMER_LENGTH_M - sp.length_m - 60.0e-3
-    head_len = 60.0e-3  # ASSUMPTION: head 60 mm, so head + actuator + fin = 150 mm
+    fin_len = fin_length_m(sp)
+    head_len = _SWIMMER_HEAD_M
     fin_mass = FIN_DENSITY_KG_M3 * fin_len * FIN_HEIGHT_M * FIN_THICKNESS_M
     spine = sp.spine_mass_kg if sp.has_spine else 0.0
     head_mass = SWIMMER_MASS_KG - sp.n_actuators * sp.actuator_mass_kg - spine - fin_mass
@@ -327,10 +437,7 @@ def swimmer_xml(p: BhsbaParams | None = None) -> str:
       <body name="tail_link">
         <joint name="spine_hinge" class="spine_hinge"/>
 {geoms["tail"]}{_anchor_sites(sp, 1.0, "anchor_tail")}\
-        <geom name="fin" type="box" size="{_v(0.5 * fin_len, 0.5 * FIN_THICKNESS_M, 0.5 * FIN_HEIGHT_M)}"
-              pos="{_r(0.5 * sp.length_m + 0.5 * fin_len)} 0 0" mass="{_r(fin_mass)}"
-              contype="0" conaffinity="0" rgba=".9 .9 .95 .6" {fluid}/>
-      </body>
+{_fin_chain(sp, fluid)}      </body>
     </body>
   </worldbody>
 """
@@ -443,9 +550,12 @@ def scene_xml(kind: str, slope_rad: float = 0.0) -> str:
     floor = ""
     if kind in ("crawler", "gripper"):
         quat = _v(math.cos(slope_rad / 2), 0, -math.sin(slope_rad / 2), 0)
+        # MuJoCo takes the larger friction of a pair: the crawler's floor is as smooth as the
+        # heels, so each foot part brings its own coefficient.
+        mu = HEEL_FRICTION if kind == "crawler" else FOOT_FRICTION
         floor = (
             f'    <geom name="floor" type="plane" size="2 2 0.05" material="grid" quat="{quat}"\n'
-            f'          friction="{_r(FOOT_FRICTION)} 0.005 0.0001" solref="0.002 1"/>\n'
+            f'          friction="{_r(mu)} 0.005 0.0001" solref="0.002 1"/>\n'
         )
     return f"""<mujoco model="bhsba {kind} scene">
   <include file="{robot}"/>
@@ -470,11 +580,9 @@ _BUILDERS = {
 }
 
 
-def robot_xml(kind: str, p: BhsbaParams | None = None) -> str:
-    builder = _BUILDERS[kind]
-    if p is None:
-        return builder()
-    return builder(p)
+def robot_xml(kind: str, p: BhsbaParams | None = None, **design) -> str:
+    """The rig's MJCF text; `design` passes builder options (e.g. leg_rake_rad)."""
+    return _BUILDERS[kind](p, **design)
 
 
 @functools.lru_cache(maxsize=1)
@@ -484,11 +592,11 @@ def _common_assets() -> dict[str, bytes]:
 
 
 def compile_model(
-    kind: str, p: BhsbaParams | None = None, slope_rad: float = 0.0
+    kind: str, p: BhsbaParams | None = None, slope_rad: float = 0.0, **design
 ) -> mujoco.MjModel:
     """Compile a scene from memory (the generated text, not the committed files)."""
     assets = dict(_common_assets())
-    assets[ROBOT_FILES[kind]] = robot_xml(kind, p).encode()
+    assets[ROBOT_FILES[kind]] = robot_xml(kind, p, **design).encode()
     return mujoco.MjModel.from_xml_string(scene_xml(kind, slope_rad), assets)
 
 

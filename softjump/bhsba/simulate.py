@@ -296,6 +296,8 @@ def crawl(
     slope_rad: float = 0.0,
     duration_s: float = 2.5,
     params: BhsbaParams | None = None,
+    leg_rake_rad: float | None = None,
+    feet: str = "ratchet",
 ) -> CrawlResult:
     """Run the crawler on a floor tilted by `slope_rad` (uphill along +x) under the gait."""
     p = params or BhsbaParams(variant=variant, pretension_m=pretension_m)
@@ -305,7 +307,7 @@ def crawl(
     validation.in_range("duration", duration_s, 0.5, 30.0, "s")
     if p.has_spring:
         analytic.require_bistable(p)
-    m = model.compile_model("crawler", p, slope_rad)
+    m = model.compile_model("crawler", p, slope_rad, leg_rake_rad=leg_rake_rad, feet=feet)
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, 0)
     driver = SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})

@@ -115,7 +115,7 @@ def _crawl(args) -> dict[str, Any]:
         duration_s=args.duration,
     )
     out = dict(result.__dict__)
-    out["climbs"] = result.speed_m_per_s > 0.0
+    out["climbs"] = (result.speed_m_per_s > 0.0) if slope_rad > 0.0 else None
     return out
 
 

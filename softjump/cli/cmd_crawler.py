@@ -16,15 +16,23 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     gait.add_argument("--cycles", type=int, default=10, help="gait cycles of ~1 s (default 10)")
     gait.add_argument(
-        "--steer", choices=("left", "right"), default=None,
+        "--steer",
+        choices=("left", "right"),
+        default=None,
         help="steering cycles: inflate chambers 1+4 (left) or 2+3 (right) in step 2",
     )
     gait.add_argument(
-        "--pressure", type=float, default=None, metavar="KPA",
+        "--pressure",
+        type=float,
+        default=None,
+        metavar="KPA",
         help="chamber pressure of step 2 (kPa, default 100)",
     )
     gait.add_argument(
-        "--steer-fraction", type=float, default=None, metavar="S",
+        "--steer-fraction",
+        type=float,
+        default=None,
+        metavar="S",
         help="share of the side pair when steering, 0-1 (default 1: side pair only)",
     )
     gait.add_argument("--no-hysteresis", action="store_true", help="switch chamber hysteresis off")
@@ -36,10 +44,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _gait(args: argparse.Namespace) -> dict:
-    from softjump.fourchamber import crawler
+    from softjump.fourchamber import crawler_gait
 
     pressure = None if args.pressure is None else units.kpa_to_pa(args.pressure)
-    result = crawler.run_gait(
+    result = crawler_gait.run_gait(
         cycles=args.cycles,
         steer=args.steer,
         arch_pressure_pa=pressure,

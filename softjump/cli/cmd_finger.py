@@ -7,7 +7,7 @@ from typing import Any
 
 from softjump import units, validation
 from softjump.cli import output
-from softjump.fourchamber import analytic, gripper, simulate
+from softjump.fourchamber import analytic, gripper, model, simulate
 from softjump.fourchamber.params import DEFAULT
 
 
@@ -52,9 +52,11 @@ def _pressures_pa(values_kpa) -> list[float]:
 
 def _bend(args) -> dict[str, Any]:
     p = _pressures_pa(args.pressures)
-    ref = analytic.bend_from_pressures(p)
+    mech = model.FingerMechanics.load(DEFAULT)
+    ref = analytic.bend_from_pressures(p, DEFAULT, mech.curves)
     result: dict[str, Any] = {
         "pressures_pa": p,
+        "curves_source": mech.source,
         "model": {"direction_rad": ref.direction_rad, "angle_rad": ref.angle_rad},
         "terms": [
             {
@@ -65,6 +67,11 @@ def _bend(args) -> dict[str, Any]:
             for t in analytic.decompose(p)
         ],
     }
+    if mech.source != "analytic":  # the unit curves came from the FEM: show the balance too
+        balance = analytic.bend_from_pressures(p)
+        result["moment_balance"] = {
+            "direction_rad": balance.direction_rad, "angle_rad": balance.angle_rad,
+        }  # fmt: skip
     if not args.no_sim:
         free = simulate.settled_bend(p)
         hanging = simulate.settled_bend(p, gravity=True)
@@ -81,13 +88,15 @@ def _bend(args) -> dict[str, Any]:
 def _pressures(args) -> dict[str, Any]:
     phi = units.deg_to_rad(validation.finite("direction", args.direction, "deg"))
     theta = units.deg_to_rad(validation.non_negative("angle", args.angle, "deg"))
-    pressures = analytic.pressures_for_bend(phi, theta)
-    back = analytic.bend_from_pressures(pressures)
+    curves = model.FingerMechanics.load(DEFAULT).curves
+    pressures = analytic.pressures_for_bend(phi, theta, DEFAULT, curves)
+    back = analytic.bend_from_pressures(pressures, DEFAULT, curves)
     return {
         "direction_rad": math.remainder(phi, 2 * math.pi),
         "angle_rad": theta,
         "pressures_pa": pressures.tolist(),
-        "reachable_angle_rad": analytic.reachable_angle_rad(phi),
+        **{f"chamber_{i + 1}_pressure_pa": float(p) for i, p in enumerate(pressures)},
+        "reachable_angle_rad": analytic.reachable_angle_rad(phi, DEFAULT, curves),
         "check": {"direction_rad": back.direction_rad, "angle_rad": back.angle_rad},
     }
 

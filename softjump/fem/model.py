@@ -151,9 +151,13 @@ class Model:
         """u_r = 0 on the symmetry axis (axisymmetric)."""
         self.fix(self.nodes_where(lambda x, y: np.abs(x) < tol), (0,))
 
-    def set_cavity(self, chain: np.ndarray) -> None:
-        """Pressurised boundary: a node chain with the fluid on its left (counter-clockwise)."""
-        self._cavity_edges = self.mesh.edges(np.asarray(chain))
+    def set_cavity(self, chain) -> None:
+        """Pressurised boundary: node chain(s) with the fluid on their left (counter-clockwise).
+
+        Several chains (a list) are several chambers at one pressure; V is their total volume.
+        """
+        chains = chain if isinstance(chain, list) else [chain]
+        self._cavity_edges = np.concatenate([self.mesh.edges(np.asarray(c)) for c in chains])
         k = self.mesh.order
         g, w = np.polynomial.legendre.leggauss(k + 1)
         self._en, self._edn = _lagrange_1d(k, g)
@@ -275,10 +279,12 @@ class Model:
         P5 = w1[..., None] * di1b + press[..., None] * cof5
         fe = np.einsum("eq,eqcd,eqc->ed", self._w, self._B, P5)
         bvec = np.einsum("eq,eqcd,eqc->ed", self._w, self._B, cof5)
-        fe += (self._kappa * rp)[:, None] * bvec
+        fc = (self._kappa * rp)[:, None] * bvec
         self._last_b, self._last_rp = bvec, rp
         fint = np.zeros(self.n_dof)
-        np.add.at(fint, self._edofs.ravel(), fe.ravel())
+        np.add.at(fint, self._edofs.ravel(), (fe + fc).ravel())
+        self._last_constraint_force = np.zeros(self.n_dof)
+        np.add.at(self._last_constraint_force, self._edofs.ravel(), fc.ravel())
         if not tangent:
             return fint, None
         # Crossed term T[a, b] = FiT[i_a, l_b] FiT[k_b, j_a].

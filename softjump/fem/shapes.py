@@ -230,3 +230,105 @@ def jumper_snap(jm: JumperModel, ds: float = 0.1, ds_max: float = 0.4) -> SnapRe
         newton_iterations=solver.iterations,
         wall_time_s=time.perf_counter() - t0,
     )
+
+
+@dataclasses.dataclass
+class PatternedBeam:
+    """Plane-strain longitudinal section of a chambered beam (x along the beam, y across)."""
+
+    model: Model
+    base_nodes: np.ndarray  # x = 0 face
+    tip_nodes: np.ndarray  # x = length face (of the solid rows listed in tip_rows)
+    length_m: float
+    neutral_y_m: float  # y of the reference axis for moments and rotations
+
+
+def patterned_beam(
+    columns_m: list[float],
+    rows_m: list[float],
+    cells: list[str],
+    mat: material.Material,
+    elements_per_mm: float,
+    neutral_y_m: float = 0.0,
+    tip_rows: tuple[int, ...] | None = None,
+) -> PatternedBeam:
+    """Beam made of a grid of cells; `cells[j][i]` is row j (bottom up), column i (base out):
+
+    's' solid, 'c' pressurised chamber, 'v' void (an unpressurised chamber or a gap).
+    The base face (x = 0) is clamped; chambers 'c' form the cavity. Rows start at y = 0.
+    """
+    nrow, ncol = len(rows_m), len(columns_m)
+    if len(cells) != nrow or any(len(r) != ncol for r in cells):
+        raise InputError(f"cells must be {nrow} rows of {ncol} characters")
+    xs = np.concatenate([[0.0], np.cumsum(columns_m)])
+    ys = np.concatenate([[0.0], np.cumsum(rows_m)])
+
+    def count(size):
+        return max(1, int(round(size * 1e3 * elements_per_mm)))
+
+    b = mesh.MeshBuilder(2)
+    for j in range(nrow):
+        for i in range(ncol):
+            if cells[j][i] != "s":
+                continue
+            b.block(
+                "solid",
+                mesh.bilinear((xs[i], ys[j]), (xs[i + 1], ys[j]), (xs[i + 1], ys[j + 1]), (xs[i], ys[j + 1])),
+                count(columns_m[i]), count(rows_m[j]),
+                sides={"t1": f"top_{i}_{j}", "t0": f"bottom_{i}_{j}", "s0": f"left_{i}_{j}",
+                       "s1": f"right_{i}_{j}"},
+            )
+    msh = b.build()
+    chains = []
+    for j in range(nrow):
+        for i in range(ncol):
+            if cells[j][i] != "c":
+                continue
+            need = [(i, j - 1), (i + 1, j), (i, j + 1), (i - 1, j)]
+            if any(not (0 <= a < ncol and 0 <= c < nrow) or cells[c][a] != "s" for a, c in need):
+                raise InputError(f"chamber cell (column {i}, row {j}) must be enclosed by solid cells")
+            chains.append(
+                msh.chain(f"top_{i}_{j - 1}", f"left_{i + 1}_{j}", f"-bottom_{i}_{j + 1}", f"-right_{i - 1}_{j}")
+            )
+    model = Model(msh, mat, "plane_strain")
+    x = msh.nodes[:, 0]
+    length = float(xs[-1])
+    base = np.nonzero(np.abs(x) < 1e-12)[0]
+    model.fix(base)
+    tip = np.nonzero(np.abs(x - length) < 1e-9 * length)[0]
+    if tip_rows is not None:
+        y = msh.nodes[tip, 1]
+        keep = np.zeros(len(tip), dtype=bool)
+        for r in tip_rows:
+            keep |= (y >= ys[r] - 1e-12) & (y <= ys[r + 1] + 1e-12)
+        tip = tip[keep]
+    if chains:
+        model.set_cavity(chains)
+    return PatternedBeam(model, base, tip, length, neutral_y_m)
+
+
+def tip_rotation_rad(beam: PatternedBeam, u: np.ndarray) -> float:
+    """Rotation of the tip face from vertical (rad), continuous through +-180 deg.
+
+    Measured on the chord from the face's lowest to its highest node (reference y); positive
+    counter-clockwise (the beam bends toward +y).
+    """
+    y0 = beam.model.mesh.nodes[beam.tip_nodes, 1]
+    lo, hi = beam.tip_nodes[np.argmin(y0)], beam.tip_nodes[np.argmax(y0)]
+    x = beam.model.mesh.nodes + u.reshape(-1, 2)
+    d = x[hi] - x[lo]
+    return float(math.atan2(-d[0], d[1]))
+
+
+def blocked_moment(beam: PatternedBeam, solver, state) -> float:
+    """Moment (N m per unit depth) the tip support applies to hold the face's x displacement.
+
+    About the reference axis y = neutral_y_m; sign as tip_rotation_rad.
+    """
+    m = beam.model
+    fint, _ = m.internal(state.u, False, state.pe)
+    _, g, _ = m.volume(state.u, True)
+    r = (fint - state.pressure_pa * g).reshape(-1, 2)  # = reaction on fixed dofs
+    y = m.mesh.nodes[beam.tip_nodes, 1] + state.u.reshape(-1, 2)[beam.tip_nodes, 1]
+    # The support pushes with -r; its moment about (x_tip, y_n) is -sum(x-force * (y - y_n)) * -1.
+    return float(np.sum(r[beam.tip_nodes, 0] * (y - beam.neutral_y_m)))

@@ -120,9 +120,9 @@ class Solver:
     def newton(self, state: State, constraint: Constraint, what: str, line_search: bool = True) -> State:
         """Solve R = 0, N = 0 from `state`; `constraint(uf, p, V, gf)` -> (N, dN/du_f, dN/dp).
 
-        With line_search (Crisfield's energy line search) the step is cut where the work
-        du . R(u + alpha du) changes sign; without it (the arc-length corrector, which starts
-        from a close predictor) only steps that invert an element are cut back.
+        With line_search the step is halved while it blows up the equilibrium residual; without
+        it (the arc-length corrector, which starts from a close predictor) only steps that
+        invert an element are cut back.
         """
         u, pe, p = state.u.copy(), state.pe.copy(), state.pressure_pa
         f = self.free
@@ -174,26 +174,30 @@ class Solver:
         )
 
     def _line_search(self, u, pe, p, du, dpe, dp, R0, constraint, what, it, search=True):
+        """Safeguarded Newton step: alpha = 1 unless the step inverts an element or (with
+        `search`) blows the equilibrium residual up; then alpha is halved (up to 10 times).
+
+        The test uses the uncondensed force residual (element pressures as unknowns): the
+        condensed one carries kappa times the second-order volume error of a linear step and
+        would reject good Newton steps in nearly incompressible rubber.
+        """
         f = self.free
-        s0 = float(du[f] @ R0)
-        alpha, best = 1.0, None
-        for _ in range(12):
+        r0 = np.linalg.norm(R0 - self.model._last_constraint_force[f]) if search else np.inf
+        alpha = 1.0
+        for _ in range(11):
             ut, pet, pt = u + alpha * du, pe + alpha * dpe, p + alpha * dp
             try:
                 Rt, _, Vt, gt = self._residual(ut, pet, pt, False)
             except _Inverted:
                 alpha *= 0.5
                 continue
+            ru = np.linalg.norm(Rt - self.model._last_constraint_force[f])
+            if not np.isfinite(ru) or (search and ru > 100.0 * max(r0, self.R_ref)):
+                alpha *= 0.5
+                continue
             Nt = constraint(ut[f], pt, Vt, gt)[0]
-            st = float(du[f] @ Rt)
-            if best is None or abs(st) < abs(best[0]):
-                best = (st, ut, pet, pt, Rt, Nt, alpha)
-            if not search or s0 >= 0 or abs(st) <= 0.8 * abs(s0) or (st * s0 > 0 and alpha == 1.0):
-                break
-            alpha = float(np.clip(alpha * s0 / (s0 - st), 0.1 * alpha, 0.9 * alpha))
-        if best is None:
-            raise ConvergenceError(f"{what}: every trial step inverts elements (iteration {it})")
-        return best[1:]
+            return ut, pet, pt, Rt, Nt, alpha
+        raise ConvergenceError(f"{what}: no acceptable Newton step at iteration {it}")
 
     # ---- controls ---------------------------------------------------------------------
     def at_pressure(self, state: State, p_target: float, what: str = "pressure step") -> State:
@@ -204,6 +208,30 @@ class Solver:
 
         start = dataclasses.replace(state, pressure_pa=float(p_target))
         return self.newton(start, c, what)
+
+    def pressure_states(self, pressures, start: State | None = None, what: str = "") -> list[State]:
+        """Equilibria at the given increasing pressures (Pa): each increment is halved until
+        Newton converges; the predictor extrapolates the last two states."""
+        cur, prev, out = start or self.initial(), None, []
+        for target in map(float, pressures):
+            while abs(cur.pressure_pa - target) > 1e-9 * max(1.0, abs(target)):
+                trial = target
+                while True:
+                    guess = cur
+                    if prev is not None and cur.pressure_pa != prev.pressure_pa:
+                        r = (trial - cur.pressure_pa) / (cur.pressure_pa - prev.pressure_pa)
+                        guess = State(trial, cur.volume_m3, cur.u + r * (cur.u - prev.u),
+                                      cur.pe + r * (cur.pe - prev.pe))
+                    try:
+                        new = self.at_pressure(guess, trial, f"{what} at {trial:.6g} Pa")
+                        break
+                    except ConvergenceError:
+                        if abs(trial - cur.pressure_pa) < 1e-3 * max(abs(target), self.P):
+                            raise
+                        trial = cur.pressure_pa + 0.5 * (trial - cur.pressure_pa)
+                prev, cur = cur, new
+            out.append(cur)
+        return out
 
     def at_volume(self, state: State, v_target: float, what: str = "volume step") -> State:
         """Equilibrium at prescribed cavity volume v_target (m^3), pressure unknown."""

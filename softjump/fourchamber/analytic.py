@@ -2,13 +2,16 @@
 
 Seed 001 §3.3 (Eq. 20, lost): the bend of the actuator under any (p1, p2, p3, p4) is the vector
 sum of dual-chamber and single-chamber bends. Each term is a vector of length theta_t (the
-actuator's central angle, n units) pointing in its bending direction phi. The decomposition is
-the greedy peel that reproduces the seed's worked example, (100, 60, 0, 20) kPa = chambers 1+2
-at 60 kPa + chambers 4+1 at 20 kPa + chamber 1 at 20 kPa: take the highest residual chamber,
-pair it with each neighbour (the higher first) at the lower of the two residuals, and leave the
-rest as a single-chamber term; repeat. Equal pressures in opposite chambers cancel (pure
-elongation, no bend). The inverse (one step, seed §3): a direction lies between one dual and one
-single direction; split the bend vector onto those two, invert each curve.
+actuator's central angle, n units) pointing in its bending direction phi. The decomposition
+peels adjacent pairs: take the pair of neighbouring chambers with the smallest non-zero common
+pressure, make it a dual term at that pressure, subtract, repeat; what remains are single
+terms. It reproduces the seed's worked example, (100, 60, 0, 20) kPa = chambers 4+1 at 20 kPa
++ chambers 1+2 at 60 kPa + chamber 1 at 20 kPa, and puts the seed's Fig. 6 cases (P1 = 100,
+P4 = 0, P2 = 60-90, P3 = 40-10 kPa) between 45 and 90 deg as its FEM shows. Equal pressures
+in opposite chambers alone cancel (pure elongation, no bend); where pairs tie, the tie orders
+are averaged (mirror-symmetric pressures bend mirror-symmetrically). The inverse (one step, seed §3):
+a direction lies between one dual and one single direction; split the bend vector onto those
+two, invert each curve.
 
 Bending direction phi (seed Fig. 7): the direction the tip moves, in the base section plane;
 chamber i alone bends at 45 + 90 (i - 1) deg, chambers i and i+1 at 90 i deg (chambers 1 and 2:
@@ -24,7 +27,7 @@ import math
 import numpy as np
 
 from softjump import validation
-from softjump.calibration import pneunet_analytic
+from softjump.calibration import CalibrationError, pneunet_analytic
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 
 N_CHAMBERS = 4
@@ -76,6 +79,14 @@ class UnitCurves:
         dual = calibration.curves["dual_chamber"]
         p_single = np.asarray(single["pressure_pa"])
         p_dual = np.asarray(dual["pressure_pa"])
+        for name, table in (("single_chamber", single), ("dual_chamber", dual)):
+            if np.any(np.diff(table["pressure_pa"]) <= 0) or np.any(
+                np.diff(table["unit_angle_rad"]) <= 0
+            ):
+                raise CalibrationError(
+                    f"{calibration.path or calibration.name}: curve {name!r} must rise strictly "
+                    f"with pressure (angles {table['unit_angle_rad']!r})"
+                )
         grid = np.union1d(p_single, p_dual)
         return cls(
             pressure_pa=tuple(grid),
@@ -132,6 +143,8 @@ def check_pressures(pressures_pa, max_pressure_pa: float) -> np.ndarray:
     values = np.asarray(pressures_pa, dtype=float).ravel() if _is_numeric(pressures_pa) else None
     if values is None or values.shape != (N_CHAMBERS,):
         raise validation.InputError(f"need 4 chamber pressures (Pa), got {pressures_pa!r}")
+    if np.all(np.isfinite(values)) and values.min() >= 0.0 and values.max() <= max_pressure_pa:
+        return values.copy()
     return np.array(
         [
             validation.pressure_pa(p, max_pressure_pa, name=f"pressure of chamber {i + 1}")
@@ -146,23 +159,29 @@ def decompose(pressures_pa, params: ActuatorParams = DEFAULT) -> list[Component]
 
 
 def _peel(pressures_pa: np.ndarray) -> list[Component]:
-    """`decompose` of pressures already checked (finite, >= 0)."""
-    residual = np.array(pressures_pa, dtype=float)
-    terms: list[Component] = []
-    while True:
-        i = int(np.argmax(residual))
-        if residual[i] <= 0.0:
-            return terms
-        neighbours = sorted(((i + 1) % 4, (i - 1) % 4), key=lambda j: (-residual[j], j))
-        for j in neighbours:
-            shared = min(residual[i], residual[j])
-            if shared > 0.0:
-                terms.append(Component((i + 1, j + 1), float(shared)))
-                residual[i] -= shared
-                residual[j] -= shared
-        if residual[i] > 0.0:
-            terms.append(Component((i + 1,), float(residual[i])))
-            residual[i] = 0.0
+    """`decompose` of pressures already checked (finite, >= 0); ties: the lowest chamber first."""
+    return _peel_branches(np.array(pressures_pa, dtype=float), first_only=True)[0]
+
+
+def _peel_branches(residual: np.ndarray, first_only: bool = False) -> list[list[Component]]:
+    """Every decomposition the peel can give when pairs tie (one list per tie order)."""
+    shared = np.minimum(residual, np.roll(residual, -1))
+    live = np.flatnonzero(shared > 0.0)
+    if live.size == 0:
+        return [
+            [Component((int(i) + 1,), float(residual[i])) for i in np.flatnonzero(residual > 0)]
+        ]
+    weakest = shared[live].min()
+    ties = [int(i) for i in live if shared[i] <= weakest * (1.0 + 1e-12)]
+    branches = []
+    for i in ties[:1] if first_only else ties:
+        j = (i + 1) % 4
+        rest = residual.copy()
+        rest[[i, j]] -= weakest
+        rest[rest < 1e-9 * weakest] = 0.0
+        for tail in _peel_branches(rest, first_only):
+            branches.append([Component((i + 1, j + 1), float(weakest)), *tail])
+    return branches
 
 
 def bend_from_pressures(
@@ -174,12 +193,19 @@ def bend_from_pressures(
 
 
 def bend_of_checked(pressures_pa: np.ndarray, curves: UnitCurves) -> Bend:
-    """`bend_from_pressures` for pressures already checked (the per-step path of the drives)."""
+    """`bend_from_pressures` for pressures already checked (the per-step path of the drives).
+
+    Where adjacent pairs tie (e.g. (p, p, p, 0)) the tie orders are averaged, so mirror-symmetric
+    pressures give a mirror-symmetric bend.
+    """
+    branches = _peel_branches(np.array(pressures_pa, dtype=float))
     total = np.zeros(2)
-    for term in _peel(pressures_pa):
-        mode = "single" if len(term.chambers) == 1 else "dual"
-        angle = curves.angle_rad(mode, term.pressure_pa)
-        total += angle * np.array([math.cos(term.direction_rad), math.sin(term.direction_rad)])
+    for terms in branches:
+        for term in terms:
+            mode = "single" if len(term.chambers) == 1 else "dual"
+            angle = curves.angle_rad(mode, term.pressure_pa)
+            total += angle * np.array([math.cos(term.direction_rad), math.sin(term.direction_rad)])
+    total /= len(branches)
     angle = float(np.hypot(*total))
     direction = float(math.atan2(total[1], total[0])) if angle > 1e-12 else 0.0
     return Bend(direction_rad=_wrap(direction), angle_rad=angle)

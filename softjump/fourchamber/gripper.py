@@ -151,8 +151,7 @@ def gripper_spec(
     palm = world.add_body(name="palm", pos=[0, 0, _r(home_z)])
     lift = palm.add_joint(name="palm_lift", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1],
                           range=[-0.05, 0.15])  # fmt: skip
-    finger_mass = 3 * (actuator.n_units * actuator.unit_mass_kg() + 0.003)
-    moving = params.palm_mass_kg + finger_mass
+    moving = params.palm_mass_kg + N_FINGERS * model.finger_mass_kg(actuator)
     arm_damping = 2 * params.arm_damping_ratio * math.sqrt(params.arm_stiffness_n_per_m * moving)
     lift.damping = [_r(arm_damping), 0, 0]
     palm.add_geom(
@@ -203,7 +202,7 @@ def gripper_spec(
     else:
         _add_socket(spec, world, params)
     world.add_camera(name="side", pos=[0, -0.35, 0.12], xyaxes=[1, 0, 0, 0, 0.3, 1])
-    cam = world.add_camera(name="track", pos=[0.18, -0.18, 0.2])
+    cam = world.add_camera(name="tracking", pos=[0.18, -0.18, 0.2])
     cam.mode = mujoco.mjtCamLight.mjCAMLIGHT_TARGETBODYCOM
     cam.targetbody = "palm"
     # home: everything at its body position (fingers straight, objects parked, bulb at first catch).
@@ -283,7 +282,7 @@ def object_named(name: str) -> GraspObject:
 
 
 class GripperDrive:
-    """Maps 12 chamber pressure commands (3 fingers x 4, Pa) to the finger motors each step."""
+    """Maps 12 chamber pressure commands (3 fingers x 4, Pa) to the fingers each control step."""
 
     def __init__(
         self,
@@ -293,19 +292,21 @@ class GripperDrive:
         actuator: ActuatorParams = DEFAULT,
         dynamics: bool = True,
         hysteresis: bool = True,
+        variable_stiffness: bool = True,
     ):
         self.actuator = actuator
         self.mechanics = mechanics
+        self.mjmodel = mjmodel
         self.supplies = [ChamberSupply(actuator, dynamics, hysteresis) for _ in handles.fingers]
-        self._ids = [
-            [mjmodel.actuator(name).id for name in finger.actuators] for finger in handles.fingers
+        self.fingers = [
+            model.FingerDrive(mjmodel, finger, mechanics, actuator, variable_stiffness)
+            for finger in handles.fingers
         ]
-        self._last = [np.full(4, np.nan) for _ in self.supplies]
 
     def reset(self) -> None:
-        for s in self.supplies:
-            s.reset(0.0)
-        self._last = [np.full(4, np.nan) for _ in self.supplies]
+        for supply, finger in zip(self.supplies, self.fingers, strict=True):
+            supply.reset(0.0)
+            finger.reset()
 
     def felt_pressures_pa(self) -> np.ndarray:
         return np.concatenate([s.felt_pressure_pa for s in self.supplies])
@@ -313,11 +314,8 @@ class GripperDrive:
     def apply(self, data: mujoco.MjData, command_pa, dt_s: float) -> np.ndarray:
         """Advance the lines by dt_s toward `command_pa` (12,) and set the finger controls."""
         command = np.asarray(command_pa, dtype=float).reshape(N_FINGERS, 4)
-        for k, (supply, ids, cmd) in enumerate(zip(self.supplies, self._ids, command, strict=True)):
-            felt = supply.step(cmd, dt_s)
-            if not np.array_equal(felt, self._last[k]):  # settled lines: controls unchanged
-                data.ctrl[ids] = model.chamber_controls_checked(felt, self.mechanics, self.actuator)
-                self._last[k] = felt
+        for supply, finger, cmd in zip(self.supplies, self.fingers, command, strict=True):
+            finger.apply(self.mjmodel, data, supply.step(cmd, dt_s))
         return self.felt_pressures_pa()
 
 

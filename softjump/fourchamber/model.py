@@ -8,8 +8,9 @@ Mechanics (seed 001 §3 assumption 4: every unit bends by the same central angle
   driven by motors whose control is that moment in N m.
 - `chamber_controls(pressures_pa, mechanics)` maps (p1..p4) to the two motor controls through
   the seed's superposition (`analytic.bend_from_pressures`, on the calibrated unit curves):
-  tau = K theta_u along the bending axis, so a free, weightless finger settles exactly at the
-  model's (phi, theta_t) (up to the two-hinge composition, second order in theta_u).
+  tau = K (a, b) with (a, b) the hinge angles whose 7-fold chain puts the tip axis at the
+  model's (phi, theta_t) (`hinge_angles_for_bend` corrects the two-hinge twist, second order in
+  theta_u), so a free, weightless finger settles exactly there.
 - K is the dual-chamber secant at maximum pressure, K = p_max S_dual / theta_u,dual(p_max): the
   held-straight (blocked) moment at p_max is then the balance's p_max S_dual (seed §3.1).
 
@@ -58,6 +59,23 @@ class FingerMechanics:
     stiffness_nm_per_rad: float
     max_moment_nm: float
     source: str
+    # Secant stiffness tables K(p) = blocked moment / unit angle per mode (N m/rad), on
+    # `curves.pressure_pa`; used by `FingerDrive` (pressure-dependent hinge stiffness).
+    secant_single_nm_per_rad: tuple[float, ...] = ()
+    secant_dual_nm_per_rad: tuple[float, ...] = ()
+
+    def secant_stiffness_nm_per_rad(self, pressures_pa: np.ndarray) -> float:
+        """Hinge stiffness for chamber pressures: each superposition term's secant K(p) =
+        p S / theta_u(p), weighted by the term's bend; the dual limit at zero pressure."""
+        grid = self.curves.pressure_pa
+        total_k, total_w = 0.0, 0.0
+        for term in analytic._peel(pressures_pa):
+            dual = len(term.chambers) == 2
+            table = self.secant_dual_nm_per_rad if dual else self.secant_single_nm_per_rad
+            weight = self.curves.angle_rad("dual" if dual else "single", term.pressure_pa)
+            total_k += weight * float(np.interp(term.pressure_pa, grid, table))
+            total_w += weight
+        return total_k / total_w if total_w > 0.0 else self.secant_dual_nm_per_rad[0]
 
     @classmethod
     def load(cls, params: ActuatorParams = DEFAULT, calibration=None) -> FingerMechanics:
@@ -74,11 +92,24 @@ class FingerMechanics:
             np.interp(params.max_pressure_pa, dual["pressure_pa"], dual["unit_angle_rad"])
         )
         stiffness = blocked / theta_u
+        secants = []
+        for name in ("single_chamber", "dual_chamber"):
+            table = cal.curves[name]
+            p = np.asarray(table["pressure_pa"])
+            ratio = np.divide(
+                np.asarray(table["blocked_moment_nm"]), np.asarray(table["unit_angle_rad"]),
+                out=np.full(p.shape, np.nan), where=p > 0,
+            )  # fmt: skip
+            ratio[~np.isfinite(ratio)] = ratio[np.isfinite(ratio)][0]  # p = 0: first point's
+            secants.append(tuple(np.interp(curves.pressure_pa, p, ratio)))
+        max_secant = max(max(secants[0]), max(secants[1]))
         return cls(
             curves=curves,
             stiffness_nm_per_rad=stiffness,
-            max_moment_nm=stiffness * curves.max_angle_rad("dual") / params.n_units,
+            max_moment_nm=max_secant * curves.max_angle_rad("dual") / params.n_units,
             source=cal.source,
+            secant_single_nm_per_rad=secants[0],
+            secant_dual_nm_per_rad=secants[1],
         )
 
 
@@ -122,13 +153,63 @@ def chamber_controls_checked(
     return mechanics.stiffness_nm_per_rad * hinge_angles_for_bend(bend, params.n_units)
 
 
+class FingerDrive:
+    """Writes one finger's pressures into MuJoCo: motor controls and the hinge stiffness.
+
+    With `variable_stiffness` the hinge springs take the secant K(p) = p S / theta_u(p) of the
+    current pressures (`FingerMechanics.secant_stiffness_nm_per_rad`) and the motors K (a, b):
+    the free bend is the model's as before, and the held-straight moment is the balance's p S
+    at every pressure and in both modes (a fixed K gives it only at 100 kPa, two chambers).
+    Without it this is `chamber_controls` with the MJCF's fixed K.
+    """
+
+    def __init__(
+        self,
+        mjmodel: mujoco.MjModel,
+        handles: FingerHandles,
+        mechanics: FingerMechanics,
+        params: ActuatorParams = DEFAULT,
+        variable_stiffness: bool = True,
+    ):
+        self.mechanics, self.params = mechanics, params
+        self.variable_stiffness = variable_stiffness
+        self._actuators = [mjmodel.actuator(name).id for name in handles.actuators]
+        self._joints = np.array([mjmodel.joint(j).id for j in handles.joints])
+        self._last = np.full(4, np.nan)
+
+    def reset(self) -> None:
+        self._last = np.full(4, np.nan)
+
+    def apply(self, mjmodel: mujoco.MjModel, data: mujoco.MjData, pressures_pa: np.ndarray) -> None:
+        """Set this finger's controls (and stiffness) for checked chamber pressures (Pa)."""
+        if np.array_equal(pressures_pa, self._last):  # settled lines: nothing changes
+            return
+        self._last = np.array(pressures_pa, dtype=float)
+        bend = analytic.bend_of_checked(self._last, self.mechanics.curves)
+        q = hinge_angles_for_bend(bend, self.params.n_units)
+        k = self.mechanics.stiffness_nm_per_rad
+        if self.variable_stiffness:
+            k = self.mechanics.secant_stiffness_nm_per_rad(self._last)
+            mjmodel.jnt_stiffness[self._joints] = k
+        data.ctrl[self._actuators] = k * q
+
+
 def tip_axis(hinge_angles_rad, n_units: int) -> np.ndarray:
-    """Tip axis in the base frame of n units each turned by R_x(a) R_y(b) (MuJoCo joint order)."""
-    a, b = hinge_angles_rad
-    ca, sa, cb, sb = math.cos(a), math.sin(a), math.cos(b), math.sin(b)
-    rx = np.array([[1, 0, 0], [0, ca, -sa], [0, sa, ca]])
-    ry = np.array([[cb, 0, sb], [0, 1, 0], [-sb, 0, cb]])
-    return np.linalg.matrix_power(rx @ ry, n_units)[:, 2]
+    """Tip axis in the base frame of n units each turned by R_x(a) R_y(b) (MuJoCo joint order).
+
+    One unit is the quaternion q = q_x(a) q_y(b); n units are q^n, the same axis turned n times.
+    """
+    a, b = float(hinge_angles_rad[0]), float(hinge_angles_rad[1])
+    ca, sa, cb, sb = math.cos(a / 2), math.sin(a / 2), math.cos(b / 2), math.sin(b / 2)
+    w, x, y, z = ca * cb, sa * cb, ca * sb, sa * sb  # q_x(a) * q_y(b)
+    norm_v = math.sqrt(x * x + y * y + z * z)
+    if norm_v < 1e-15:
+        return np.array([0.0, 0.0, 1.0])
+    half = n_units * math.atan2(norm_v, w)
+    s = math.sin(half) / norm_v
+    w, x, y, z = math.cos(half), x * s, y * s, z * s
+    # Third column of the rotation matrix of (w, x, y, z).
+    return np.array([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
 
 
 def hinge_angles_for_bend(bend: analytic.Bend, n_units: int) -> np.ndarray:
@@ -143,6 +224,20 @@ def hinge_angles_for_bend(bend: analytic.Bend, n_units: int) -> np.ndarray:
     q = theta / n_units * np.array([-math.sin(phi), math.cos(phi)])
     if theta == 0.0:
         return q
+    # Newton on the tip axis' (x, y); the Jacobian is refreshed once, then reused (chord method).
+    jac = None
+    for _ in range(8):
+        axis = tip_axis(q, n_units)[:2]
+        residual = axis - target
+        if np.max(np.abs(residual)) < 1e-10:
+            break
+        if jac is None:
+            eps = 1e-7
+            jac = np.column_stack(
+                [(tip_axis(q + eps * e, n_units)[:2] - axis) / eps for e in np.eye(2)]
+            )
+        q = q - np.linalg.solve(jac, residual)
+    return q
     for _ in range(6):
         residual = tip_axis(q, n_units)[:2] - target
         if np.max(np.abs(residual)) < 1e-10:
@@ -167,6 +262,17 @@ def _rv(v) -> list[float]:
     return [_r(x) for x in v]
 
 
+def _tip_mass_kg(params: ActuatorParams) -> float:
+    """Silicone tip pad: a rounded cap filling ~60 % of its bounding box (ASSUMPTION)."""
+    return params.density_kg_m3 * params.outer_width_m**2 * params.tip_length_m * 0.6
+
+
+def finger_mass_kg(params: ActuatorParams = DEFAULT) -> float:
+    """Connector + n units + tip pad, kg."""
+    connector = params.density_kg_m3 * params.outer_width_m**2 * params.connector_length_m
+    return connector + params.n_units * params.unit_mass_kg() + _tip_mass_kg(params)
+
+
 def add_finger(
     parent_body: mujoco.MjsBody,
     params: ActuatorParams = DEFAULT,
@@ -184,7 +290,7 @@ def add_finger(
     unit_mass = params.unit_mass_kg()
     stiffness = mech.stiffness_nm_per_rad
     armature = stiffness / (2.0 * math.pi * _UNIT_MODE_HZ) ** 2
-    tip_mass = params.density_kg_m3 * params.outer_width_m**2 * params.tip_length_m * 0.6
+    tip_mass = _tip_mass_kg(params)
 
     base = parent_body.add_body(name=f"{prefix}base", pos=_rv(pos), quat=_rv(quat))
     base.add_geom(
@@ -195,7 +301,9 @@ def add_finger(
         material=f"{ROBOT}_silicone_dark",
         contype=FINGER_CONTYPE,
         conaffinity=FINGER_CONAFFINITY,
-        mass=_r(params.density_kg_m3 * params.outer_width_m**2 * params.connector_length_m),
+        mass=_r(
+            params.density_kg_m3 * params.outer_width_m**2 * params.connector_length_m
+        ),  # solid
     )
     names_x, names_y, bodies = [], [], []
     body = base
@@ -311,7 +419,7 @@ def finger_spec(params: ActuatorParams = DEFAULT, calibration=None) -> tuple:
     handles = add_finger(mount, params, "finger_", quat=(0.0, 1.0, 0.0, 0.0), mechanics=mech)
     add_finger_actuation(spec, handles, mech)
     spec.worldbody.add_camera(name="front", pos=[0, -0.25, 0.04], xyaxes=[1, 0, 0, 0, 0, 1])
-    cam = spec.worldbody.add_camera(name="track", pos=[0.15, -0.15, 0.08])
+    cam = spec.worldbody.add_camera(name="tracking", pos=[0.15, -0.15, 0.08])
     cam.mode = mujoco.mjtCamLight.mjCAMLIGHT_TARGETBODYCOM
     cam.targetbody = handles.tip_body
     spec.add_key(name="home", qpos=[0.0] * (2 * params.n_units))

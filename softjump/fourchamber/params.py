@@ -88,7 +88,11 @@ class ActuatorParams:
         return self.density_kg_m3 * solid
 
     def supply(self, hysteresis: bool = True, dynamics: bool = True) -> pneumatics.SupplyParams:
-        """Line dynamics (response 195 ms) without hysteresis; hysteresis is applied per mode."""
+        """The line's dynamics (95 % in 195 ms, or ideal); its `hysteresis_pa` is always 0.
+
+        Hysteresis depends on the chamber mode (3 % / 5 %), so `supply.ChamberSupply` applies it
+        after the line (`hysteresis_half_width_pa`); `hysteresis` is accepted for symmetry.
+        """
         tau = pneumatics.time_constant_for_response(self.response_time_s) if dynamics else 0.0
         return pneumatics.SupplyParams(time_constant_s=tau)
 

@@ -25,6 +25,7 @@ class Finger:
         spec, self.handles, self.mechanics = model.finger_spec(self.params, self.calibration)
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
+        self.drive = model.FingerDrive(self.model, self.handles, self.mechanics, self.params)
 
     def run(
         self,
@@ -42,12 +43,13 @@ class Finger:
         m.opt.gravity[:] = (0.0, 0.0, -9.81) if gravity else (0.0, 0.0, 0.0)
         if reset:
             mujoco.mj_resetData(m, d)
+            self.drive.reset()
         n_sub = max(1, round(CONTROL_DT_S / m.opt.timestep))
         felt = analytic.check_pressures(command_pa, self.params.max_pressure_pa)
         for _ in range(max(1, round(seconds / CONTROL_DT_S))):
             if supply is not None:
                 felt = supply.step(command_pa, CONTROL_DT_S)
-            d.ctrl[:] = model.chamber_controls(felt, self.mechanics, self.params)
+            self.drive.apply(m, d, felt)
             mujoco.mj_step(m, d, n_sub)
         return model.bend_of(m, d, self.handles)
 

@@ -1,0 +1,86 @@
+"""Steps per second of the four-chamber crawler through softjump and through raw `mujoco.mj_step`.
+
+Same compiled model, same run, the same gait trajectory: `softjump` is `crawler_gait.run_gait`'s
+loop (`CrawlerDrive` every control step of 10 ms, then `mj_step(nstep=20)`); `raw` replays the
+controls it recorded through a bare `mj_step` loop (no pneumatics, no superposition); and
+`dm_control` is the `crawl` task's `env.step` with the scripted gait. Ratios are the figures to compare between machines (../shared/NOTES.md).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+import mujoco
+
+from softjump import jsonio, suite
+from softjump.fourchamber import crawler, crawler_gait
+
+
+def _rate(fn, steps: int) -> float:
+    start = time.perf_counter()
+    fn(steps)
+    return steps / (time.perf_counter() - start)
+
+
+def bench(steps: int) -> dict[str, float]:
+    params = crawler.DEFAULT_CRAWLER
+    m = crawler.compile_scene(params)
+    d = mujoco.MjData(m)
+    n_sub = round(params.control_timestep_s / m.opt.timestep)
+    dt = params.control_timestep_s
+    gait = crawler_gait.Gait(params=params)
+    controls = []
+
+    def through(n):
+        drive = crawler_gait.CrawlerDrive(m, params)
+        for k in range(n // n_sub):
+            drive.step(gait.action(k * dt), dt, d)
+            controls.append(d.ctrl.copy())
+            mujoco.mj_step(m, d, nstep=n_sub)
+
+    def raw(n):
+        for k in range(n // n_sub):
+            d.ctrl[:] = controls[k]
+            for _ in range(n_sub):
+                mujoco.mj_step(m, d)
+
+    mujoco.mj_resetDataKeyframe(m, d, m.key("home").id)
+    soft_sps = _rate(through, steps)
+    mujoco.mj_resetDataKeyframe(m, d, m.key("home").id)
+    raw_sps = _rate(raw, steps)
+    return {
+        "nv": m.nv,
+        "timestep_s": m.opt.timestep,
+        "raw_steps_per_s": raw_sps,
+        "softjump_steps_per_s": soft_sps,
+        "softjump_over_raw": soft_sps / raw_sps,
+    }
+
+
+def bench_task(steps: int) -> float:
+    env = suite.load("crawler", "crawl")
+    env.reset()
+    gait = crawler_gait.Gait()
+    n_control = max(steps // env._n_sub_steps, 1)
+    start = time.perf_counter()
+    for _ in range(n_control):
+        env.step(gait.action(env.physics.data.time))
+    return n_control * env._n_sub_steps / (time.perf_counter() - start)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--steps", type=int, default=20000, help="physics steps per measurement")
+    args = parser.parse_args(argv)
+    out = bench(args.steps)
+    task_sps = bench_task(args.steps)
+    out["dm_control_task_steps_per_s"] = task_sps
+    out["dm_control_over_raw"] = task_sps / out["raw_steps_per_s"]
+    print(jsonio.dumps(out, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,161 @@
+"""Draw the calibration plots the README shows (docs/calibration/*.png).
+
+    .venv/bin/python scripts/plot_calibration.py [--refinement N] [--out docs/calibration]
+
+- jumper_pv.png: the jumper shell's p-V path (FEM), limit point, post-snap state, the snap
+  energy U_s shaded, the seed's p_c and volumes beside ours.
+- jumper_shapes.png: the deformed body before the snap (limit point) and after it.
+- jumper_angle.png: bar angle against cavity volume with the seed's theta_1, theta_2.
+- actuator_angles.png: pressure-angle curves of the shipped four-chamber and SBA calibration
+  files (whatever their source) against the seed values.
+Needs matplotlib (not a runtime dependency of softjump).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+import numpy as np
+
+from softjump import calibration
+from softjump.calibration import jumper_shell
+
+
+def _plt():
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ModuleNotFoundError:  # pragma: no cover
+        raise SystemExit("plot_calibration.py needs matplotlib: pip install matplotlib") from None
+    return plt
+
+
+def jumper(result: jumper_shell.Result, out: Path) -> list[Path]:
+    plt = _plt()
+    v = result.values
+    s = result.snap
+    seed = jumper_shell.SEED
+    p_kpa, dv_ml = s.pressure_pa / 1e3, s.volume_change_m3 * 1e6
+    pc, v1, v2 = v["snap_pressure_pa"] / 1e3, v["snap_volume_change_m3"] * 1e6, v["post_snap_volume_change_m3"] * 1e6
+    files = []
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    ax.plot(dv_ml, p_kpa, "-", color="tab:red", lw=1.5, label="FEM equilibrium path (softjump.fem)")
+    # Shade the area between the path and p = p_c from the limit point to the post-snap state.
+    i0 = int(np.argmin(np.abs(dv_ml - v1) + np.abs(p_kpa - pc)))
+    j = i0 + 1
+    while j < len(p_kpa) and not (p_kpa[j] >= pc and p_kpa[j - 1] < pc and dv_ml[j] > v1 + 0.05):
+        j += 1
+    poly_v = np.concatenate([[v1], dv_ml[i0 + 1 : j], [v2]])
+    poly_p = np.concatenate([[pc], p_kpa[i0 + 1 : j], [pc]])
+    ax.fill(poly_v, poly_p, color="tab:orange", alpha=0.35,
+            label=f"U_s = {v['snap_energy_j'] * 1e3:.2f} mJ (FEM)")
+    ax.axhline(pc, color="tab:red", ls=":", lw=1)
+    ax.plot([v1], [pc], "s", color="k", label=f"limit point: {pc:.1f} kPa, {v1:.2f} mL")
+    ax.plot([v2], [pc], "o", color="k", mfc="w", label=f"post-snap state: {v2:.2f} mL")
+    ax.plot([seed["snap_volume_change_m3"] * 1e6], [seed["snap_pressure_pa"] / 1e3], "*", ms=12,
+            color="tab:blue", label="seed 000 §3.1: 28 kPa at 1.7 mL")
+    ax.plot([seed["post_snap_volume_change_m3"] * 1e6], [22.0], "o", color="tab:blue",
+            label="seed: drop to 22 kPa, 2.4 mL")
+    ax.set_xlabel("cavity volume change ΔV (mL)")
+    ax.set_ylabel("pressure p (kPa)")
+    ax.set_xlim(0, max(3.0, v2 + 0.6))
+    ax.set_ylim(min(-6.0, p_kpa.min() - 1), max(35.0, 1.25 * pc))
+    ax.set_title("Jumper shell under internal pressure (axisymmetric FEM, no incision)")
+    ax.legend(fontsize=7, loc="upper left")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    files.append(out / "jumper_pv.png")
+    fig.savefig(files[-1], dpi=120)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    m = result.jumper_model.model
+    for u, color, label in ((np.zeros(m.n_dof), "0.6", "undeformed"),
+                            (s.u_limit, "tab:red", f"limit point ({pc:.1f} kPa)"),
+                            (s.u_post, "tab:blue", f"after the snap ({pc:.1f} kPa)")):
+        x = (m.mesh.nodes + u.reshape(-1, 2)) * 1e3
+        for k, loop in enumerate(m.mesh.outline()):
+            for sign in (1, -1):
+                ax.plot(sign * x[loop, 0], x[loop, 1], "-", color=color, lw=0.8,
+                        label=label if k == 0 and sign == 1 else None)
+    ax.set_aspect("equal")
+    ax.set_xlabel("r (mm)")
+    ax.set_ylabel("z (mm)")
+    ax.set_title(f"Deformed body; bar angle θ1 = {math.degrees(v['theta_1_rad']):.0f}°, "
+                 f"θ2 = {math.degrees(v['theta_2_rad']):.0f}° (seed 78°, 105°)")
+    ax.legend(fontsize=7, loc="upper right")
+    fig.tight_layout()
+    files.append(out / "jumper_shapes.png")
+    fig.savefig(files[-1], dpi=120)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(dv_ml, np.degrees(s.bar_angle_rad), "-", color="tab:red", label="FEM bar angle")
+    ax.plot([v1, v2], np.degrees([v["theta_1_rad"], v["theta_2_rad"]]), "ks", label="FEM θ1, θ2")
+    ax.plot([seed["snap_volume_change_m3"] * 1e6, seed["post_snap_volume_change_m3"] * 1e6],
+            np.degrees([seed["theta_1_rad"], seed["theta_2_rad"]]), "*", ms=12, color="tab:blue",
+            label="seed 000 §3.2: 78°, 105°")
+    ax.set_xlabel("cavity volume change ΔV (mL)")
+    ax.set_ylabel("bar angle (deg)")
+    ax.set_xlim(0, max(3.0, v2 + 0.6))
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    files.append(out / "jumper_angle.png")
+    fig.savefig(files[-1], dpi=120)
+    plt.close(fig)
+    return files
+
+
+def actuators(out: Path) -> list[Path]:
+    plt = _plt()
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    try:
+        unit = calibration.load("fourchamber", "unit")
+        n = unit.value("n_units") if "n_units" in unit.values else 7
+        for key, label in (("single_chamber", "one chamber"), ("dual_chamber", "two chambers")):
+            c = unit.curves[key]
+            axes[0].plot(np.array(c["pressure_pa"]) / 1e3, n * np.degrees(c["unit_angle_rad"]),
+                         label=f"{label} ({unit.source})")
+        axes[0].plot([100, 100], [50, 66], "*", ms=12, color="k", label="seed 001 §2.2 FEM: 50°, 66°")
+        axes[0].set_title(f"Four-chamber actuator, n = {n:.0f} units")
+    except calibration.CalibrationError as err:
+        axes[0].set_title(f"four-chamber: {err}")
+    try:
+        sba = calibration.load("bhsba", "sba")
+        c = sba.curves["free_bending"]
+        axes[1].plot(np.array(c["pressure_pa"]) / 1e3, np.degrees(c["angle_rad"]),
+                     label=f"free bending ({sba.source})")
+        axes[1].set_title("BH-SBA bending actuator (seed 002)")
+    except calibration.CalibrationError as err:
+        axes[1].set_title(f"SBA: {err}")
+    for ax in axes:
+        ax.set_xlabel("pressure (kPa)")
+        ax.set_ylabel("bending angle (deg)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = out / "actuator_angles.png"
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return [path]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--refinement", type=int, default=jumper_shell.SHIPPED_REFINEMENT)
+    parser.add_argument("--out", default=str(Path(__file__).resolve().parent.parent / "docs" / "calibration"))
+    args = parser.parse_args()
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    written = jumper(jumper_shell.compute(args.refinement), out) + actuators(out)
+    for path in written:
+        print(path)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,121 @@
+"""`softjump fem cap|jumper` (FEM benchmarks and the jumper shell) and `softjump calibrate`."""
+
+from __future__ import annotations
+
+import argparse
+import math
+
+from softjump import units
+from softjump.cli.output import add_json_flag
+from softjump.validation import InputError, positive
+
+
+def register(subparsers: argparse._SubParsersAction) -> None:
+    fem = subparsers.add_parser("fem", help="finite-element benchmarks and shells (softjump.fem)")
+    jobs = fem.add_subparsers(dest="job", metavar="JOB", required=True)
+
+    cap = jobs.add_parser("cap", help="snap-through of a clamped spherical cap (benchmark)")
+    cap.add_argument("--radius", type=float, required=True, metavar="MM", help="mid-surface R (mm)")
+    cap.add_argument("--thickness", type=float, required=True, metavar="MM", help="T (mm)")
+    cap.add_argument("--half-angle", type=float, required=True, metavar="DEG", help="alpha (deg)")
+    cap.add_argument("--young", type=float, required=True, metavar="KPA", help="E (kPa)")
+    cap.add_argument("--poisson", type=float, required=True, metavar="NU", help="nu")
+    cap.add_argument("--elements", type=int, default=40, help="elements along the meridian")
+    add_json_flag(cap)
+    cap.set_defaults(func=_cap)
+
+    jumper = jobs.add_parser("jumper", help="p-V path and snap of the jumper shell (seed 000)")
+    jumper.add_argument("--refinement", type=int, default=None, help="mesh level (default: shipped)")
+    jumper.add_argument("--curve", action="store_true", help="include the p-V path in --json")
+    add_json_flag(jumper)
+    jumper.set_defaults(func=_jumper)
+
+    calibrate = subparsers.add_parser(
+        "calibrate", help="recompute the FEM calibration files next to the models"
+    )
+    calibrate.add_argument(
+        "--check", action="store_true", help="recompute on coarse meshes; fail if files are stale"
+    )
+    calibrate.add_argument(
+        "--robot", action="append", default=[], help="only this robot (repeatable)"
+    )
+    add_json_flag(calibrate)
+    calibrate.set_defaults(func=_calibrate)
+
+
+def _cap(args: argparse.Namespace) -> dict:
+    from softjump.fem import benchmarks
+
+    radius = units.mm_to_m(positive("radius", args.radius, "mm"))
+    thickness = units.mm_to_m(positive("thickness", args.thickness, "mm"))
+    if thickness >= radius:
+        raise InputError(
+            f"thickness must be < radius, got --thickness {args.thickness!r} mm >= --radius "
+            f"{args.radius!r} mm"
+        )
+    if not 0.0 < args.half_angle <= 90.0:
+        raise InputError(f"--half-angle must be in (0, 90] deg, got {args.half_angle!r}")
+    if args.elements < 4:
+        raise InputError(f"--elements must be >= 4, got {args.elements!r}")
+    young = units.kpa_to_pa(positive("Young's modulus", args.young, "kPa"))
+    r = benchmarks.clamped_cap(
+        radius, thickness, units.deg_to_rad(args.half_angle), young, args.poisson,
+        n_arc=args.elements,
+    )
+    return {
+        "snap_pressure_pa": r.snap_pressure_pa,
+        "p_cl_pa": r.p_cl_pa,
+        "snap_to_classical_ratio": None if r.snap_pressure_pa is None else r.snap_pressure_pa / r.p_cl_pa,
+        "cap_lambda": r.lambda_geometric,
+        "apex_deflection_at_snap_m": r.apex_deflection_at_snap_m,
+        "has_limit_point": r.snap_pressure_pa is not None,
+        "n_dof": r.n_dof,
+        "newton_iterations": r.newton_iterations,
+    }
+
+
+def _jumper(args: argparse.Namespace) -> dict:
+    from softjump.calibration import jumper_shell
+
+    level = jumper_shell.SHIPPED_REFINEMENT if args.refinement is None else args.refinement
+    if level < 1 or level > 6:
+        raise InputError(f"--refinement must be in [1, 6], got {args.refinement!r}")
+    result = jumper_shell.compute(level)
+    s = result.snap
+    out = {k: v for k, v in result.values.items()}
+    out.update(
+        {
+            "seed_snap_pressure_pa": jumper_shell.SEED["snap_pressure_pa"],
+            "seed_snap_volume_change_m3": jumper_shell.SEED["snap_volume_change_m3"],
+            "seed_post_snap_volume_change_m3": jumper_shell.SEED["post_snap_volume_change_m3"],
+            "seed_theta_1_rad": jumper_shell.SEED["theta_1_rad"],
+            "seed_theta_2_rad": jumper_shell.SEED["theta_2_rad"],
+            "n_dof": s.n_dof,
+            "n_steps": s.n_steps,
+            "newton_iterations": s.newton_iterations,
+            "wall_time_s": s.wall_time_s,
+            "mesh_refinement": level,
+        }
+    )
+    if args.curve:
+        out["pv"] = result.curves["pv"]
+    return out
+
+
+def _calibrate(args: argparse.Namespace) -> dict:
+    from softjump.calibration import run
+
+    robots = tuple(args.robot)
+    known = {robot for _, robot, _ in run.CALIBRATIONS}
+    bad = [r for r in robots if r not in known]
+    if bad:
+        raise InputError(f"unknown robot {bad[0]!r} for calibrate; known: {sorted(known)}")
+    if args.check:
+        report = run.check(robots)
+    else:
+        report = run.calibrate(robots)
+    return _flatten(report)
+
+
+def _flatten(report: dict) -> dict:
+    return {k: (v if not isinstance(v, float) or math.isfinite(v) else None) for k, v in report.items()}
