@@ -12,11 +12,11 @@ from pathlib import Path
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
-import imageio.v2 as imageio  # noqa: E402
-import mujoco  # noqa: E402
-import numpy as np  # noqa: E402
+import imageio.v2 as imageio
+import mujoco
+import numpy as np
 
-from softjump import jsonio, suite  # noqa: E402
+from softjump import jsonio, suite
 
 _TIMES_S = (0.0, 0.06, 0.12, 0.18, 0.3, 0.6)  # s after the start of the episode
 OUT = Path(__file__).resolve().parents[1] / "docs" / "jumper_pillar.png"

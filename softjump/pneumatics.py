@@ -60,7 +60,9 @@ class PneumaticSupply:
         """Advance by dt_s toward `command_pa`; return the pressure the structure feels (Pa)."""
         command = np.broadcast_to(np.asarray(command_pa, dtype=float), self.pressure_pa.shape)
         if np.any(~np.isfinite(command)) or np.any(command < 0.0):
-            raise validation.InputError(f"pressure commands must be finite and >= 0 Pa, got {command!r}")
+            raise validation.InputError(
+                f"pressure commands must be finite and >= 0 Pa, got {command!r}"
+            )
         p = self.params
         if p.time_constant_s == 0.0:
             rate = (command - self.pressure_pa) / dt_s
@@ -70,7 +72,9 @@ class PneumaticSupply:
             rate = (target - self.pressure_pa) / dt_s
         rate = np.clip(rate, -p.max_rate_pa_per_s, p.max_rate_pa_per_s)
         self.pressure_pa = self.pressure_pa + rate * dt_s
-        self.felt_pressure_pa = play_operator(self.felt_pressure_pa, self.pressure_pa, p.hysteresis_pa)
+        self.felt_pressure_pa = play_operator(
+            self.felt_pressure_pa, self.pressure_pa, p.hysteresis_pa
+        )
         return self.felt_pressure_pa
 
 

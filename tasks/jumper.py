@@ -5,8 +5,8 @@ from __future__ import annotations
 import collections
 import functools
 
-import numpy as np
 import mujoco as mujoco_lib
+import numpy as np
 from dm_control import mujoco
 from dm_control.rl import control
 from dm_control.suite import base
@@ -16,6 +16,7 @@ from softjump.jumper import JumperParams, SnapModel, design_pillar
 from softjump.jumper import bottle as bottle_lib
 from softjump.jumper import model as model_lib
 from softjump.jumper.design import escape_start_x
+from softjump.jumper.params import DEFAULT_PARAMS
 from softjump.jumper.simulate import simulate_jump
 
 SUITE = containers.TaggedTasks()
@@ -53,7 +54,10 @@ def pillar(
     task = Jumper(target="pillar", random=random, fixed_pillar=fixed)
     environment_kwargs = environment_kwargs or {}
     return control.Environment(
-        physics, task, time_limit=time_limit, control_timestep=_CONTROL_TIMESTEP,
+        physics,
+        task,
+        time_limit=time_limit,
+        control_timestep=_CONTROL_TIMESTEP,
         **environment_kwargs,
     )
 
@@ -65,7 +69,10 @@ def bottle_escape(time_limit=_TIME_LIMIT, random=None, environment_kwargs=None):
     task = Jumper(target="bottle", random=random)
     environment_kwargs = environment_kwargs or {}
     return control.Environment(
-        physics, task, time_limit=time_limit, control_timestep=_CONTROL_TIMESTEP,
+        physics,
+        task,
+        time_limit=time_limit,
+        control_timestep=_CONTROL_TIMESTEP,
         **environment_kwargs,
     )
 
@@ -125,7 +132,7 @@ class Jumper(base.Task):
         self,
         target: str,
         random=None,
-        params: JumperParams = JumperParams(),
+        params: JumperParams = DEFAULT_PARAMS,
         fixed_pillar: model_lib.Pillar | None = None,
     ):
         if target not in ("pillar", "bottle"):
@@ -157,7 +164,9 @@ class Jumper(base.Task):
         if not self.snapped and physics.chamber_pressure() >= self._snap.snap_pressure_pa:
             supply_pa = max(float(physics.data.ctrl[0]), self._snap.snap_pressure_pa)
             budget = self._snap.energy("preset", supply_pa, self._params)
-            model_lib.release_latch(physics.model.ptr, physics.data.ptr, budget.total_energy_j, self._snap)
+            model_lib.release_latch(
+                physics.model.ptr, physics.data.ptr, budget.total_energy_j, self._snap
+            )
             self.snapped = True
 
     def get_observation(self, physics):

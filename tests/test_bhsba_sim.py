@@ -204,3 +204,17 @@ def test_swim_speed_converges_in_fin_segments(monkeypatch):
     monkeypatch.setattr(model, "FIN_SEGMENTS", 2 * model.FIN_SEGMENTS)
     fine = simulate.swim("bh-sba", duration_s=2.0).speed_m_per_s
     assert fine == pytest.approx(coarse, rel=0.05)
+
+
+# Seed 002 Movie S4 at 20 kPa, 3.2 Hz: 174.4 (BH-SBA) > 83.3 (SBA) > 37.1 mm/s (H-SBA).
+# Measured with the analytic SBA map and raked rigid legs: 2.7 / 178 / -22 mm/s (the BH-SBA
+# cannot snap in the crawler at 20 kPa: the quasi-static snap alone needs 22.2 kPa, and the
+# body's weight adds to the climb from the sagging rest state). Strict xfail, README.
+@pytest.mark.xfail(strict=True, reason="BH-SBA crawler 2.7 mm/s, SBA 178, H-SBA -22 (seed 174/83/37)")
+def test_crawler_speed_order_matches_the_seed():
+    speed = {
+        v: simulate.crawl(v, 6e-3, 20e3, 3.2, duration_s=2.0).speed_m_per_s
+        for v in ("bh-sba", "sba", "h-sba")
+    }
+    assert speed["bh-sba"] > speed["sba"] > speed["h-sba"] > 0.0
+    assert speed["bh-sba"] == pytest.approx(174.4e-3, rel=0.3)

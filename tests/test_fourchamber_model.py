@@ -142,3 +142,25 @@ def test_non_monotonic_calibration_is_rejected(tmp_path):
     cal = _calibration_with(tmp_path, lambda p: 1.0 if p < 50e3 else 0.2)
     with pytest.raises(calibration.CalibrationError, match="rise strictly"):
         model.FingerMechanics.load(P, cal)
+
+
+@pytest.mark.parametrize("mode", ["single", "dual"])
+@pytest.mark.parametrize("pressure_kpa", [20, 60, 100])
+def test_held_straight_moment_is_p_times_s(mode, pressure_kpa):
+    """With the pressure-dependent secant stiffness, the moment a unit exerts when held straight
+    (the motor torque at q = 0) is the balance's driving moment p S (seed §3.1-3.2)."""
+    spec, handles, mech = model.finger_spec(P)
+    m = spec.compile()  # its own model: FingerDrive writes the hinge stiffness
+    d = mujoco.MjData(m)
+    drive = model.FingerDrive(m, handles, mech, P)
+    p = pressure_kpa * KPA
+    pressures = np.array([p, p, 0, 0] if mode == "dual" else [p, 0, 0, 0])
+    drive.apply(m, d, pressures)
+    torque = np.hypot(*d.ctrl[[m.actuator(a).id for a in handles.actuators]])
+    s = pneunet_analytic.driving_moment_per_pa(P.section(), mode)
+    assert_allclose(torque, p * s, rtol=5e-3)
+    # ... and the free bend is still the model's: stiffness and torque move together.
+    k = m.jnt_stiffness[m.joint(handles.joints_x[0]).id]
+    assert_allclose(
+        torque / k, analytic.analytic_curves(P).angle_rad(mode, p) / P.n_units, rtol=5e-3
+    )

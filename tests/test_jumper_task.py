@@ -25,7 +25,9 @@ def test_supply_below_snap_pressure_never_snaps():
     assert not env.task.snapped
     np.testing.assert_allclose(last.observation["bar_angle"][0], snap.theta_1_rad, atol=2e-3)
     # The chamber settles at the supply pressure (first-order line, 5 ms time constant).
-    np.testing.assert_allclose(last.observation["chamber_pressure"][0], 0.9 * snap.snap_pressure_pa, rtol=1e-3)
+    np.testing.assert_allclose(
+        last.observation["chamber_pressure"][0], 0.9 * snap.snap_pressure_pa, rtol=1e-3
+    )
 
 
 def test_snap_fires_when_the_chamber_reaches_p_c():

@@ -27,7 +27,9 @@ def test_scene_compiles_and_steps_without_warnings(scene):
         data.ctrl[:] = rng.uniform(low, high)
         mujoco.mj_step(model, data)
     assert np.all(np.isfinite(data.qpos))
-    warnings = {mujoco.mjtWarning(i).name: int(w.number) for i, w in enumerate(data.warning) if w.number}
+    warnings = {
+        mujoco.mjtWarning(i).name: int(w.number) for i, w in enumerate(data.warning) if w.number
+    }
     assert not warnings, warnings
 
 

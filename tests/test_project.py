@@ -10,7 +10,7 @@ REPO = Path(__file__).resolve().parents[1]
 
 def _readme_commands() -> list[str]:
     text = (REPO / "README.md").read_text()
-    block = re.search(r"```\n(.*?)```", text, re.S)
+    block = re.search(r"```\n(.*?)```", text, re.DOTALL)
     assert block, "README must open with a code block of the two set-up commands"
     return [line for line in block.group(1).splitlines() if line.strip()]
 

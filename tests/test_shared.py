@@ -52,8 +52,14 @@ def test_supply_rejects_negative_and_nan_commands():
 
 def _write(tmp_path, **values):
     return calibration.write(
-        "jumper", "shell", source="seed", generator="test", solver_version="t1",
-        inputs={"a": 1}, values=values or {"x_pa": 1.0}, path=tmp_path / "cal.json",
+        "jumper",
+        "shell",
+        source="seed",
+        generator="test",
+        solver_version="t1",
+        inputs={"a": 1},
+        values=values or {"x_pa": 1.0},
+        path=tmp_path / "cal.json",
     )
 
 
@@ -98,15 +104,17 @@ def test_failed_write_keeps_the_old_file(tmp_path):
 
 def test_atomic_path_leaves_nothing_on_error(tmp_path):
     target = tmp_path / "out.txt"
-    with pytest.raises(RuntimeError):
-        with jsonio.atomic_path(target) as tmp:
-            tmp.write_text("half")
-            raise RuntimeError("boom")
+    with pytest.raises(RuntimeError), jsonio.atomic_path(target) as tmp:
+        tmp.write_text("half")
+        raise RuntimeError("boom")
     assert list(tmp_path.iterdir()) == []
 
 
 def test_json_output_is_strict():
-    assert json.loads(jsonio.dumps({"a": np.float64(1.5), "b": np.arange(2)})) == {"a": 1.5, "b": [0, 1]}
+    assert json.loads(jsonio.dumps({"a": np.float64(1.5), "b": np.arange(2)})) == {
+        "a": 1.5,
+        "b": [0, 1],
+    }
 
 
 def test_atomic_output_gets_the_usual_file_mode(tmp_path):

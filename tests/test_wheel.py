@@ -26,15 +26,34 @@ print(json.dumps({{"tasks": [list(t) for t in suite.ALL_TASKS]}}))
 def test_wheel_installs_and_loads_every_task_outside_the_repo(tmp_path):
     dist = tmp_path / "dist"
     subprocess.run(
-        [sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q",
-         "-w", str(dist), str(REPO)],
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "wheel",
+            "--no-deps",
+            "--no-build-isolation",
+            "-q",
+            "-w",
+            str(dist),
+            str(REPO),
+        ],
         check=True,
     )
     wheel = next(dist.glob("softjump-*.whl"))
     target = tmp_path / "site"
     subprocess.run(
-        [sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--target", str(target),
-         str(wheel)],
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "install",
+            "--no-deps",
+            "-q",
+            "--target",
+            str(target),
+            str(wheel),
+        ],
         check=True,
     )
     assert (target / "softjump" / "models" / "jumper" / "jumper.xml").is_file()
@@ -44,6 +63,10 @@ def test_wheel_installs_and_loads_every_task_outside_the_repo(tmp_path):
     env = dict(os.environ, PYTHONPATH=str(target), MUJOCO_GL="egl")
     out = subprocess.run(
         [sys.executable, "-c", _CHECK.format(target=str(target))],
-        cwd=workdir, env=env, check=True, capture_output=True, text=True,
+        cwd=workdir,
+        env=env,
+        check=True,
+        capture_output=True,
+        text=True,
     )
     assert '"jumper", "pillar"' in out.stdout

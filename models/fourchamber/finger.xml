@@ -83,8 +83,8 @@
   </tendon>
 
   <actuator>
-    <general name="finger_bend_x" tendon="finger_bend_x" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
-    <general name="finger_bend_y" tendon="finger_bend_y" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
+    <general name="finger_bend_x" tendon="finger_bend_x" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
+    <general name="finger_bend_y" tendon="finger_bend_y" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
   </actuator>
 
   <keyframe>

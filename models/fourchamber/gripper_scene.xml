@@ -231,12 +231,12 @@
   </tendon>
 
   <actuator>
-    <general name="finger0_bend_x" tendon="finger0_bend_x" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
-    <general name="finger0_bend_y" tendon="finger0_bend_y" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
-    <general name="finger1_bend_x" tendon="finger1_bend_x" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
-    <general name="finger1_bend_y" tendon="finger1_bend_y" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
-    <general name="finger2_bend_x" tendon="finger2_bend_x" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
-    <general name="finger2_bend_y" tendon="finger2_bend_y" ctrlrange="-0.03163 0.03163" ctrllimited="true"/>
+    <general name="finger0_bend_x" tendon="finger0_bend_x" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
+    <general name="finger0_bend_y" tendon="finger0_bend_y" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
+    <general name="finger1_bend_x" tendon="finger1_bend_x" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
+    <general name="finger1_bend_y" tendon="finger1_bend_y" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
+    <general name="finger2_bend_x" tendon="finger2_bend_x" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
+    <general name="finger2_bend_y" tendon="finger2_bend_y" ctrlrange="-0.02646 0.02646" ctrllimited="true"/>
     <general name="palm_lift" joint="palm_lift" ctrlrange="-0.05 0.15" input="pos" biastype="affine" gainprm="3000" biasprm="0 -3000"/>
   </actuator>
 

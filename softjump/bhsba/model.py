@@ -42,7 +42,7 @@ TOE_MASS_KG = 0.3e-3
 TOE_FRICTION = 0.8  # ASSUMPTION: silicone rubber toe tip on a bench
 HEEL_FRICTION = 0.2  # ASSUMPTION: smooth PLA heel (leg tip) on a bench; also the floor's value
 TOE_FOLD_RAD = 1.2  # rad: the toe folds back until the heel takes the load (~60 deg)
-TOE_PRELOAD_RAD = 0.5  # rad: spring wound this far past the stop (sets k from the preload)
+TOE_PRELOAD_RAD = 3.0  # rad: spring wound this far past the stop: nearly constant torque
 TOE_DAMPING = 1.0e-6  # N m s / rad, ASSUMPTION: light hinge damping (numerics)
 # Swimmer, seed 002 Movie S8: ~150 mm, 51 g, actuator 45 mm long, 0.25 mm plastic fin.
 SWIMMER_LENGTH_M = 150.0e-3
@@ -270,15 +270,16 @@ def _ratchet_foot(p: BhsbaParams, name: str, pos: str) -> str:
 
 
 def crawler_xml(
-    p: BhsbaParams | None = None, leg_rake_rad: float | None = None, feet: str = "ratchet"
+    p: BhsbaParams | None = None, leg_rake_rad: float | None = None, feet: str = "rigid"
 ) -> str:
     """The crawler: the actuator as the body, bending in the sagittal plane, four legs.
 
-    `feet="ratchet"` (default): legs normal to the links, each ending in a pawl toe (see
-    `_ratchet_foot`): pushed backward the toe jams on its stop (self-locking, alpha < atan mu),
-    dragged forward it folds and the leg slides on its smooth heel; the direction of travel
-    comes from that mechanism. `feet="rigid"`: rigid legs raked back by `leg_rake_rad`, one
-    friction everywhere (by fore-aft symmetry unraked rigid legs cannot travel).
+    `feet="rigid"` (default): rigid legs raked back by `leg_rake_rad` (tips behind the hips;
+    rake 20 deg < atan(0.5) = 26.6 deg, so a leg pushed back jams and one dragged forward
+    slides), one friction everywhere; by fore-aft symmetry unraked rigid legs cannot travel.
+    `feet="ratchet"` (evaluated, not adopted: README): legs normal to the links, each ending in
+    a pawl toe (`_ratchet_foot`) that jams on its stop when pushed back (alpha < atan mu) and
+    folds onto a smooth heel when dragged forward.
     """
     p = p or BhsbaParams()
     if feet not in ("ratchet", "rigid"):

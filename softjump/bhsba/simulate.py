@@ -297,7 +297,7 @@ def crawl(
     duration_s: float = 2.5,
     params: BhsbaParams | None = None,
     leg_rake_rad: float | None = None,
-    feet: str = "ratchet",
+    feet: str = "rigid",
 ) -> CrawlResult:
     """Run the crawler on a floor tilted by `slope_rad` (uphill along +x) under the gait."""
     p = params or BhsbaParams(variant=variant, pretension_m=pretension_m)

@@ -92,7 +92,11 @@ def _from_dict(raw: Any, file: Path, required: tuple[str, ...]) -> Calibration:
     if not isinstance(values, dict) or not values:
         raise CalibrationError(f"{file}: 'values' missing or empty")
     for key, number in values.items():
-        if isinstance(number, bool) or not isinstance(number, (int, float)) or not math.isfinite(number):
+        if (
+            isinstance(number, bool)
+            or not isinstance(number, (int, float))
+            or not math.isfinite(number)
+        ):
             raise CalibrationError(f"{file}: value {key!r} = {number!r} is not a finite number")
     missing = [key for key in required if key not in values]
     if missing:
@@ -114,7 +118,9 @@ def _from_dict(raw: Any, file: Path, required: tuple[str, ...]) -> Calibration:
         inputs=inputs,
         inputs_sha256=raw["inputs_sha256"],
         values={k: float(v) for k, v in values.items()},
-        curves={k: {c: [float(x) for x in v] for c, v in cols.items()} for k, cols in curves.items()},
+        curves={
+            k: {c: [float(x) for x in v] for c, v in cols.items()} for k, cols in curves.items()
+        },
         notes=str(raw.get("notes", "")),
         path=file,
     )

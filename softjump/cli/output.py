@@ -22,7 +22,7 @@ def table(result: dict[str, Any], prefix: str = "") -> list[str]:
         if isinstance(value, dict):
             rows.append(f"{prefix}{key}:")
             rows.extend(table(value, prefix + "  "))
-        elif isinstance(value, bool) or isinstance(value, str):
+        elif isinstance(value, (bool, str)):
             rows.append(f"{prefix}{key:<34} {value}")
         elif isinstance(value, (int, float)):
             label, shown, unit = units.display(key, value)

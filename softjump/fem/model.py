@@ -52,8 +52,17 @@ class Model:
     """A meshed body with materials per region, fixed dofs and an optional pressurised cavity."""
 
     def __init__(
-        self, mesh: Mesh, materials: dict[str, Material] | Material, kind: str = "axisymmetric"
+        self,
+        mesh: Mesh,
+        materials: dict[str, Material] | Material,
+        kind: str = "axisymmetric",
+        depth_m: np.ndarray | None = None,
+        plane_stress: np.ndarray | None = None,
     ):
+        """`depth_m` (plane strain only): out-of-plane depth per element, so forces and energies
+        are totals rather than per unit depth; default 1 (per unit depth). `plane_stress`: a
+        mask of elements that are thin plates in the plane (sigma_33 = 0), exactly
+        incompressible (F33 = 1 / det F_2D, no pressure unknown, no bulk term)."""
         if kind not in KINDS:
             raise InputError(f"model kind must be one of {KINDS}, got {kind!r}")
         self.mesh, self.kind = mesh, kind
@@ -76,6 +85,15 @@ class Model:
         self.n_dof = 2 * mesh.n_nodes
         self._fixed = np.zeros(self.n_dof, dtype=bool)
         self._cavity_edges: np.ndarray | None = None
+        if depth_m is not None and kind != "plane_strain":
+            raise InputError("element depths apply to plane-strain models only")
+        self._depth = None if depth_m is None else np.asarray(depth_m, dtype=float)
+        n_el = len(mesh.elements)
+        self._pstress = np.zeros(n_el, bool) if plane_stress is None else np.asarray(plane_stress, bool)
+        if self._pstress.any() and kind != "plane_strain":
+            raise InputError("plane-stress elements need a plane (plane_strain kind) model")
+        self._kappa = np.where(self._pstress, 0.0, self._kappa)
+        self._mixed = self._mixed & ~self._pstress
         self._setup_elements()
 
     # ---- setup -------------------------------------------------------------------------
@@ -112,6 +130,8 @@ class Model:
             weight = 2.0 * np.pi * R * det * wq
         else:
             weight = det * wq
+            if self._depth is not None:
+                weight = weight * self._depth[:, None]
         # B maps element dofs (a, component) -> F components (F11, F12, F21, F22, F33).
         B = np.zeros((E, Q, 5, A, 2))
         B[:, :, 0, :, 0] = dNdX[..., 0]  # du_x/dX
@@ -151,13 +171,15 @@ class Model:
         """u_r = 0 on the symmetry axis (axisymmetric)."""
         self.fix(self.nodes_where(lambda x, y: np.abs(x) < tol), (0,))
 
-    def set_cavity(self, chain) -> None:
+    def set_cavity(self, chain, depth_m: float | None = None) -> None:
         """Pressurised boundary: node chain(s) with the fluid on their left (counter-clockwise).
 
         Several chains (a list) are several chambers at one pressure; V is their total volume.
+        `depth_m` (plane strain): the chambers' out-of-plane depth (default: per unit depth).
         """
         chains = chain if isinstance(chain, list) else [chain]
         self._cavity_edges = np.concatenate([self.mesh.edges(np.asarray(c)) for c in chains])
+        self._cavity_depth = 1.0 if depth_m is None else float(depth_m)
         k = self.mesh.order
         g, w = np.polynomial.legendre.leggauss(k + 1)
         self._en, self._edn = _lagrange_1d(k, g)
@@ -182,7 +204,7 @@ class Model:
         if self.kind == "axisymmetric":
             vol = np.pi * np.einsum("eq,eq,q->", r**2, dz, w)
         else:
-            vol = np.einsum("eq,eq,q->", r, dz, w)
+            vol = self._cavity_depth * np.einsum("eq,eq,q->", r, dz, w)
         if not derivatives:
             return vol
         ne, nen = self._cavity_edges.shape
@@ -194,9 +216,10 @@ class Model:
             hess_e[:, :, 0, :, 0] = 2 * np.pi * np.einsum("qa,qb,eq,q->eab", N, N, dz, w)
             hrz = 2 * np.pi * np.einsum("eq,qa,qb,q->eab", r, N, dN, w)
         else:
-            grad_e[..., 0] = np.einsum("qa,eq,q->ea", N, dz, w)
-            grad_e[..., 1] = np.einsum("eq,qa,q->ea", r, dN, w)
-            hrz = np.broadcast_to(np.einsum("qa,qb,q->ab", N, dN, w), (ne, nen, nen))
+            c = self._cavity_depth
+            grad_e[..., 0] = c * np.einsum("qa,eq,q->ea", N, dz, w)
+            grad_e[..., 1] = c * np.einsum("eq,qa,q->ea", r, dN, w)
+            hrz = np.broadcast_to(c * np.einsum("qa,qb,q->ab", N, dN, w), (ne, nen, nen))
         hess_e[:, :, 0, :, 1] = hrz
         hess_e[:, :, 1, :, 0] = np.swapaxes(hrz, 1, 2)
         d = self._cav_dofs
@@ -219,6 +242,11 @@ class Model:
         f5[..., 0] += 1.0
         f5[..., 3] += 1.0
         f5[..., 4] += 1.0
+        if self._pstress.any():
+            ps = self._pstress
+            det2 = f5[ps, :, 0] * f5[ps, :, 3] - f5[ps, :, 1] * f5[ps, :, 2]
+            with np.errstate(divide="ignore"):
+                f5[ps, :, 4] = np.where(det2 > 0, 1.0 / det2, 0.0)  # 0: inverted
         return f5
 
     def energy(self, u: np.ndarray) -> float:
@@ -228,7 +256,7 @@ class Model:
         jac = det2 * f5[..., 4]
         if np.any(jac <= 0):
             return np.inf
-        i1b = np.sum(f5**2, axis=-1) * jac ** (-2.0 / 3.0)
+        i1b = np.sum(f5**2, axis=-1) * jac ** (-2.0 / 3.0)  # plane stress: jac = 1 exactly
         w, _, _ = iso_derivatives(i1b, self._c10[:, None], self._c20[:, None], self._c30[:, None])
         theta = np.sum(self._w * jac, axis=1) / self._vol
         theta_q = np.where(self._mixed[:, None], theta[:, None], jac)
@@ -274,9 +302,21 @@ class Model:
         if pe is None:
             pe = self._kappa * (theta - 1.0)
         press = np.where(self._mixed[:, None], pe[:, None], self._kappa[:, None] * (jac - 1.0))
-        rp = np.where(self._mixed, theta - 1.0 - pe / self._kappa, 0.0)
+        safe_kappa = np.where(self._mixed, self._kappa, 1.0)
+        rp = np.where(self._mixed, theta - 1.0 - pe / safe_kappa, 0.0)
         cof5 = jac[..., None] * fit5
         P5 = w1[..., None] * di1b + press[..., None] * cof5
+        ps = self._pstress
+        if ps.any():
+            # I1 = F2:F2 + d^-2, J = 1: dI1/dF2 = 2 F2 - 2 d^-2 F2^-T.
+            d = det2[ps]
+            f4, fit4 = f5[ps][..., :4], fit5[ps][..., :4]
+            di1 = 2.0 * f4 - 2.0 * d[..., None] ** -2 * fit4
+            _, p1, p11 = iso_derivatives(
+                np.sum(f4**2, -1) + d**-2, self._c10[ps, None], self._c20[ps, None], self._c30[ps, None]
+            )
+            P5[ps] = 0.0
+            P5[ps, :, :4] = p1[..., None] * di1
         fe = np.einsum("eq,eqcd,eqc->ed", self._w, self._B, P5)
         bvec = np.einsum("eq,eqcd,eqc->ed", self._w, self._B, cof5)
         fc = (self._kappa * rp)[:, None] * bvec
@@ -301,6 +341,14 @@ class Model:
         A += (press * jac)[..., None, None] * (outer - cross)
         pointwise = (~self._mixed[:, None] * self._kappa[:, None]) * jac**2
         A += pointwise[..., None, None] * outer
+        if ps.any():
+            # d2I1/dF2 dF2 = 2 II + 4 d^-2 F2^-T (x) F2^-T + 2 d^-2 (crossed F2^-T F2^-T).
+            d2 = d[..., None, None] ** -2
+            o4 = fit4[..., :, None] * fit4[..., None, :]
+            c4 = cross[ps][..., :4, :4]
+            dd = 2.0 * np.eye(4) + 4.0 * d2 * o4 + 2.0 * d2 * c4
+            A[ps] = 0.0
+            A[ps, :, :4, :4] = p11[..., None, None] * di1[..., :, None] * di1[..., None, :] + p1[..., None, None] * dd
         BA = np.einsum("eq,eqcd,eqcf->edf", self._w, self._B, np.einsum("eqcg,eqgf->eqcf", A, self._B))
         kv = np.where(self._mixed, self._kappa / self._vol, 0.0)
         BA += kv[:, None, None] * bvec[:, :, None] * bvec[:, None, :]

@@ -102,11 +102,12 @@ class FingerMechanics:
             )  # fmt: skip
             ratio[~np.isfinite(ratio)] = ratio[np.isfinite(ratio)][0]  # p = 0: first point's
             secants.append(tuple(np.interp(curves.pressure_pa, p, ratio)))
-        max_secant = max(max(secants[0]), max(secants[1]))
         return cls(
             curves=curves,
             stiffness_nm_per_rad=stiffness,
-            max_moment_nm=max_secant * curves.max_angle_rad("dual") / params.n_units,
+            # The largest unit moment, p_max S_dual (with the secant K it is also the held-straight
+            # moment at p_max, the largest of any pressures).
+            max_moment_nm=stiffness * curves.max_angle_rad("dual") / params.n_units,
             source=cal.source,
             secant_single_nm_per_rad=secants[0],
             secant_dual_nm_per_rad=secants[1],

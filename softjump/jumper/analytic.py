@@ -48,7 +48,7 @@ class SnapModel:
     source: str = "seed"
 
     @classmethod
-    def load(cls, path=None) -> "SnapModel":
+    def load(cls, path=None) -> SnapModel:
         """From `models/jumper/calibration/shell.json` (or `path`)."""
         cal = calibration.load("jumper", "shell", required=REQUIRED_KEYS, path=path)
         values = {key: cal.value(key) for key in REQUIRED_KEYS}
@@ -59,7 +59,9 @@ class SnapModel:
             )
         for key in ("snap_pressure_pa", "snap_volume_change_m3", "snap_energy_j"):
             if values[key] <= 0.0:
-                raise calibration.CalibrationError(f"{cal.path}: {key} must be > 0, got {values[key]}")
+                raise calibration.CalibrationError(
+                    f"{cal.path}: {key} must be > 0, got {values[key]}"
+                )
         return cls(**values, source=cal.source)
 
     def energy(self, mode: str, pressure_pa: float | None, p: JumperParams) -> EnergyBudget:

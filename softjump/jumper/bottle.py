@@ -12,6 +12,7 @@ profile segment (body, shoulder, neck) and the mesh is for display only.
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 
 import numpy as np
@@ -87,7 +88,7 @@ def collision_boxes(bottle: Bottle) -> list[dict[str, list[float]]]:
     boxes = []
     profile = bottle.inner_profile()
     t = bottle.wall_thickness_m
-    for (r0, z0), (r1, z1) in zip(profile[:-1], profile[1:]):
+    for (r0, z0), (r1, z1) in itertools.pairwise(profile):
         length = math.hypot(r1 - r0, z1 - z0)
         tilt = math.atan2(r0 - r1, z1 - z0)  # inward lean of the segment from vertical
         r_mid, z_mid = 0.5 * (r0 + r1), 0.5 * (z0 + z1)
@@ -127,8 +128,10 @@ def asset_xml() -> str:
 def worldbody_xml(bottle: Bottle) -> str:
     lines = [
         '    <body name="bottle">',
-        '      <geom name="bottle_glass" type="mesh" mesh="bottle" material="glass" '
-        'contype="0" conaffinity="0" group="2"/>',
+        (
+            '      <geom name="bottle_glass" type="mesh" mesh="bottle" material="glass" '
+            'contype="0" conaffinity="0" group="2"/>'
+        ),
     ]
     for i, box in enumerate(collision_boxes(bottle)):
         pos = " ".join(_g(v) for v in box["pos"])

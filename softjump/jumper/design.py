@@ -17,7 +17,7 @@ from softjump import validation
 from softjump.jumper.analytic import SnapModel
 from softjump.jumper.bottle import Bottle
 from softjump.jumper.model import Pillar
-from softjump.jumper.params import JumperParams
+from softjump.jumper.params import DEFAULT_PARAMS, JumperParams
 from softjump.jumper.simulate import JumpResult, simulate_jump
 
 _GRID_STEP_PA = 5.0e3  # coarse pressure scan (Pa)
@@ -87,7 +87,7 @@ def design_pillar(
     distance_m: float,
     height_m: float,
     *,
-    params: JumperParams = JumperParams(),
+    params: JumperParams = DEFAULT_PARAMS,
     snap: SnapModel | None = None,
 ) -> Design:
     """The cheapest inflation that lands the jumper on the pillar (l_p, h_p); InputError if none."""
@@ -98,7 +98,9 @@ def design_pillar(
     x_t, z_t = pillar.target_point_m
 
     def verify(mode: str, pressure_pa: float | None) -> JumpResult:
-        return simulate_jump(pressure_pa, mode=mode, params=params, snap=snap, pillar=pillar, until="rest")
+        return simulate_jump(
+            pressure_pa, mode=mode, params=params, snap=snap, pillar=pillar, until="rest"
+        )
 
     quasi = verify("quasi_static", None)
     if on_pillar_top(quasi, pillar, params):
@@ -180,12 +182,13 @@ def escaped(result: JumpResult, bottle: Bottle, p: JumperParams) -> bool:
 
 
 def design_bottle(
-    bottle: Bottle = Bottle(),
+    bottle: Bottle | None = None,
     *,
-    params: JumperParams = JumperParams(),
+    params: JumperParams = DEFAULT_PARAMS,
     snap: SnapModel | None = None,
 ) -> Design:
     """The cheapest inflation (and start spot on the floor) that jumps out through the neck."""
+    bottle = bottle or Bottle()
     snap = snap or SnapModel.load()
     candidates = [("quasi_static", None)] + [
         ("preset", float(p))
@@ -197,7 +200,12 @@ def design_bottle(
         if start is None:
             continue
         result = simulate_jump(
-            pressure, mode=mode, params=params, snap=snap, bottle=bottle, start_x_m=start,
+            pressure,
+            mode=mode,
+            params=params,
+            snap=snap,
+            bottle=bottle,
+            start_x_m=start,
             until="rest",
         )
         if escaped(result, bottle, params):

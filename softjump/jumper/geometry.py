@@ -88,11 +88,15 @@ def half_shell_properties(p: JumperParams) -> MassProperties:
     dz = np.diff(z)
     r_mid = 0.5 * (r[1:] + r[:-1])
     area_r = abs(np.sum(0.5 * r_mid**2 * dz))  # integral r dr dz = contour of r^2/2 dz
-    area_r2 = abs(np.sum((r[1:] ** 3 + r[1:] ** 2 * r[:-1] + r[1:] * r[:-1] ** 2 + r[:-1] ** 3) / 12.0 * dz))
+    area_r2 = abs(
+        np.sum((r[1:] ** 3 + r[1:] ** 2 * r[:-1] + r[1:] * r[:-1] ** 2 + r[:-1] ** 3) / 12.0 * dz)
+    )
     mass = 0.5 * full.volume * p.density_kg_m3
     offset = np.array([2.0 * area_r2 / (math.pi * area_r), 0.0, 0.0])
     about_full_com = 0.5 * full.moment_inertia * p.density_kg_m3
-    inertia = about_full_com - mass * (np.dot(offset, offset) * np.eye(3) - np.outer(offset, offset))
+    inertia = about_full_com - mass * (
+        np.dot(offset, offset) * np.eye(3) - np.outer(offset, offset)
+    )
     return MassProperties(float(mass), full.center_mass + offset, inertia)
 
 

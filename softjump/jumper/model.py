@@ -20,7 +20,7 @@ import numpy as np
 from softjump import mjcf
 from softjump.jumper import geometry
 from softjump.jumper.analytic import SnapModel
-from softjump.jumper.params import JumperParams
+from softjump.jumper.params import DEFAULT_PARAMS, JumperParams
 
 ROBOT_FILE = "jumper.xml"
 
@@ -44,7 +44,7 @@ def _quat_x(angle_rad: float) -> list[float]:
     return _rv([math.cos(angle_rad / 2), math.sin(angle_rad / 2), 0.0, 0.0])
 
 
-def robot_spec(p: JumperParams = JumperParams(), snap: SnapModel | None = None) -> mujoco.MjSpec:
+def robot_spec(p: JumperParams = DEFAULT_PARAMS, snap: SnapModel | None = None) -> mujoco.MjSpec:
     """The robot alone: frame, active bar, latch, supply-pressure input, sensors, cameras."""
     snap = snap or SnapModel.load()
     spec = mujoco.MjSpec()
@@ -98,34 +98,50 @@ def robot_spec(p: JumperParams = JumperParams(), snap: SnapModel | None = None) 
     frame.iquat = _rv(quat)
     body_half = 0.5 * (p.tube_height_m + p.cap_thickness_m)
     frame.add_geom(
-        name="frame_collision", default=collision, type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-        size=[_r(r_out), _r(body_half), 0], pos=[0, 0, _r(body_half - half_h)],
+        name="frame_collision",
+        default=collision,
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        size=[_r(r_out), _r(body_half), 0],
+        pos=[0, 0, _r(body_half - half_h)],
     )
     frame.add_geom(
-        name="tube", default=visual, type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-        size=[_r(r_out), _r(half_h), 0], material="jumper_silicone",
+        name="tube",
+        default=visual,
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        size=[_r(r_out), _r(half_h), 0],
+        material="jumper_silicone",
     )
     frame.add_geom(
-        name="cap", default=visual, type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+        name="cap",
+        default=visual,
+        type=mujoco.mjtGeom.mjGEOM_CYLINDER,
         size=[_r(r_out), _r(0.5 * p.cap_thickness_m), 0],
-        pos=[0, 0, _r(half_h + 0.5 * p.cap_thickness_m)], material="jumper_cap",
+        pos=[0, 0, _r(half_h + 0.5 * p.cap_thickness_m)],
+        material="jumper_cap",
     )
     frame.add_geom(
-        name="part_f", default=visual, type=mujoco.mjtGeom.mjGEOM_ELLIPSOID,
+        name="part_f",
+        default=visual,
+        type=mujoco.mjtGeom.mjGEOM_ELLIPSOID,
         size=_rv([p.shell_base_radius_m, p.shell_base_radius_m, p.shell_rise_m]),
-        pos=[0, 0, _r(-half_h)], material="jumper_cap",
+        pos=[0, 0, _r(-half_h)],
+        material="jumper_cap",
     )
     frame.add_site(name="centroid", size=[0.001, 0, 0], group=4)
     frame.add_camera(
-        name="tracking", mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
-        pos=[0.0, -0.3, 0.08], quat=_quat_x(1.31), fovy=45,
+        name="tracking",
+        mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
+        pos=[0.0, -0.3, 0.08],
+        quat=_quat_x(1.31),
+        fovy=45,
     )
 
     # ASSUMPTION (models/jumper/README.md): theta is measured from a frame line tilted so that
     # the bar lies on the bottom plane at theta_1; the whole stroke theta_1 -> theta_2 then
     # pushes the ground ("stress-free after the impact", seed 000 §3.2).
     bar = frame.add_body(
-        name="active_bar", pos=_rv(geometry.bar_hinge_position_m(p)),
+        name="active_bar",
+        pos=_rv(geometry.bar_hinge_position_m(p)),
         quat=_quat_y(geometry.bar_reference_angle_rad(snap.theta_1_rad)),
     )
     bar.explicitinertial = True
@@ -135,30 +151,42 @@ def robot_spec(p: JumperParams = JumperParams(), snap: SnapModel | None = None) 
     i_axial = 0.5 * bar.mass * (0.5 * p.shell_thickness_m) ** 2
     bar.inertia = _rv([i_bar, i_bar, i_axial])
     bar.add_joint(
-        name="bar_hinge", default=bar_class, type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 1, 0],
+        name="bar_hinge",
+        default=bar_class,
+        type=mujoco.mjtJoint.mjJNT_HINGE,
+        axis=[0, 1, 0],
         stiffness=[0.0, 0.0, 0.0],  # loaded with U_t by release_latch() when the shell snaps
         springref=_r(snap.theta_2_rad),
     )
     bar.add_geom(
-        name="bar_collision", default=collision, type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+        name="bar_collision",
+        default=collision,
+        type=mujoco.mjtGeom.mjGEOM_CAPSULE,
         size=[_r(0.5 * p.shell_thickness_m), _r(0.5 * p.bar_length_m), 0],
         pos=[0, 0, _r(0.5 * p.bar_length_m)],
     )
     bar.add_geom(
-        name="part_b", default=visual, type=mujoco.mjtGeom.mjGEOM_BOX,
+        name="part_b",
+        default=visual,
+        type=mujoco.mjtGeom.mjGEOM_BOX,
         size=_rv([0.5 * p.shell_thickness_m, 0.4 * p.shell_base_radius_m, 0.5 * p.bar_length_m]),
-        pos=[0, 0, _r(0.5 * p.bar_length_m)], material="jumper_active",
+        pos=[0, 0, _r(0.5 * p.bar_length_m)],
+        material="jumper_active",
     )
     bar.add_site(name="bar_tip", pos=[0, 0, _r(p.bar_length_m)], size=[0.0005, 0, 0], group=4)
 
     latch = spec.add_equality(
-        name="latch", type=mujoco.mjtEq.mjEQ_JOINT, name1="bar_hinge",
+        name="latch",
+        type=mujoco.mjtEq.mjEQ_JOINT,
+        name1="bar_hinge",
         solref=[_r(20 * p.timestep_s), 1.0],
     )
     latch.data[:5] = [_r(snap.theta_1_rad), 0, 0, 0, 0]
 
     act = spec.add_actuator(
-        name="supply_pressure", default=pressure_class, target="bar_hinge",
+        name="supply_pressure",
+        default=pressure_class,
+        target="bar_hinge",
         trntype=mujoco.mjtTrn.mjTRN_JOINT,
     )
     act.dyntype = mujoco.mjtDyn.mjDYN_FILTEREXACT
@@ -168,16 +196,22 @@ def robot_spec(p: JumperParams = JumperParams(), snap: SnapModel | None = None) 
     act.biastype = mujoco.mjtBias.mjBIAS_NONE
 
     spec.add_sensor(
-        name="framepos_centroid", type=mujoco.mjtSensor.mjSENS_FRAMEPOS,
-        objtype=mujoco.mjtObj.mjOBJ_SITE, objname="centroid",
+        name="framepos_centroid",
+        type=mujoco.mjtSensor.mjSENS_FRAMEPOS,
+        objtype=mujoco.mjtObj.mjOBJ_SITE,
+        objname="centroid",
     )
     spec.add_sensor(
-        name="framelinvel_centroid", type=mujoco.mjtSensor.mjSENS_FRAMELINVEL,
-        objtype=mujoco.mjtObj.mjOBJ_SITE, objname="centroid",
+        name="framelinvel_centroid",
+        type=mujoco.mjtSensor.mjSENS_FRAMELINVEL,
+        objtype=mujoco.mjtObj.mjOBJ_SITE,
+        objname="centroid",
     )
     spec.add_sensor(
-        name="jointpos_bar_hinge", type=mujoco.mjtSensor.mjSENS_JOINTPOS,
-        objtype=mujoco.mjtObj.mjOBJ_JOINT, objname="bar_hinge",
+        name="jointpos_bar_hinge",
+        type=mujoco.mjtSensor.mjSENS_JOINTPOS,
+        objtype=mujoco.mjtObj.mjOBJ_JOINT,
+        objname="bar_hinge",
     )
     home = spec.add_key(name="home")
     home.qpos = [0, 0, _r(half_h), 1, 0, 0, 0, _r(snap.theta_1_rad)]
@@ -250,7 +284,7 @@ def bottle_scene_xml() -> str:
 
 
 @functools.lru_cache(maxsize=4)
-def robot_xml(p: JumperParams = JumperParams()) -> str:
+def robot_xml(p: JumperParams = DEFAULT_PARAMS) -> str:
     return mjcf.tidy_xml(robot_spec(p).to_xml())
 
 

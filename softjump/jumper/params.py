@@ -45,13 +45,17 @@ class JumperParams:
     system_volume_m3: float = 10.0e-6  # ASSUMPTION: syringe + tubing + actuator, Eq. 3's V_system
     atmospheric_pressure_pa: float = 101.325e3  # p_0, standard atmosphere
     pulse_time_constant_s: float = 5.0e-3  # ASSUMPTION: pulse system (seed Fig. S5) line lag
-    max_pressure_pa: float = 150.0e3  # ASSUMPTION: pulse-system regulator range (seed §3.2 used 30-50)
+    max_pressure_pa: float = (
+        150.0e3  # ASSUMPTION: pulse-system regulator range (seed §3.2 used 30-50)
+    )
     # Contact, ASSUMPTIONS: silicone on a rigid floor/pillar/glass.
     friction: float = 0.8  # sliding friction coefficient
     contact_timeconst_s: float = 2.0e-4  # MuJoCo solref time constant (stiff, mm-scale impacts)
     contact_dampratio: float = 1.0  # MuJoCo solref damping ratio
     # Numerics.
-    timestep_s: float = 1.0e-5  # halving it changes apex and range < 2% (tests/test_jumper_physics.py)
+    timestep_s: float = (
+        1.0e-5  # halving it changes apex and range < 2% (tests/test_jumper_physics.py)
+    )
 
     @property
     def tube_outer_radius_m(self) -> float:
@@ -76,3 +80,6 @@ class JumperParams:
     def centroid_height_m(self) -> float:
         """Height of the tube centroid C above the tube's bottom rim."""
         return 0.5 * self.tube_height_m
+
+
+DEFAULT_PARAMS = JumperParams()

@@ -12,7 +12,7 @@ import numpy as np
 from softjump.jumper import bottle as bottle_lib
 from softjump.jumper import model as model_lib
 from softjump.jumper.analytic import EnergyBudget, SnapModel
-from softjump.jumper.params import JumperParams
+from softjump.jumper.params import DEFAULT_PARAMS, JumperParams
 
 _SETTLE_S = 0.01  # latched settling on the ground before the snap (s)
 _AIRBORNE_MIN_S = 0.003  # a contact-free interval at least this long counts as flight (s)
@@ -81,7 +81,7 @@ def _compiled(scene_xml: str, params: JumperParams) -> mujoco.MjModel:
 
 
 def scene_model(
-    params: JumperParams = JumperParams(),
+    params: JumperParams = DEFAULT_PARAMS,
     pillar: model_lib.Pillar | None = None,
     bottle: bottle_lib.Bottle | None = None,
 ) -> mujoco.MjModel:
@@ -101,7 +101,7 @@ def simulate_jump(
     pressure_pa: float | None = None,
     *,
     mode: str = "preset",
-    params: JumperParams = JumperParams(),
+    params: JumperParams = DEFAULT_PARAMS,
     snap: SnapModel | None = None,
     pillar: model_lib.Pillar | None = None,
     bottle: bottle_lib.Bottle | None = None,
