@@ -24,18 +24,20 @@ def run(levels: list[int]) -> dict:
         t0 = time.perf_counter()
         snap = shapes.jumper_snap(jm)
         wall = time.perf_counter() - t0
-        rows.append({
-            "mesh_refinement": level,
-            "shipped": level == jumper_shell.SHIPPED_REFINEMENT,
-            "elements": int(len(jm.model.mesh.elements)),
-            "unknowns": int(snap.n_dof),
-            "path_steps": int(snap.n_steps),
-            "newton_iterations": int(snap.newton_iterations),
-            "wall_time_s": wall,
-            "time_per_iteration_s": wall / max(snap.newton_iterations, 1),
-            "snap_pressure_pa": snap.snap_pressure_pa,
-            "snap_energy_j": snap.snap_energy_j,
-        })
+        rows.append(
+            {
+                "mesh_refinement": level,
+                "shipped": level == jumper_shell.SHIPPED_REFINEMENT,
+                "elements": len(jm.model.mesh.elements),
+                "unknowns": int(snap.n_dof),
+                "path_steps": int(snap.n_steps),
+                "newton_iterations": int(snap.newton_iterations),
+                "wall_time_s": wall,
+                "time_per_iteration_s": wall / max(snap.newton_iterations, 1),
+                "snap_pressure_pa": snap.snap_pressure_pa,
+                "snap_energy_j": snap.snap_energy_j,
+            }
+        )
     slope = None
     if len(rows) >= 2:
         a, b = rows[0], rows[-1]
@@ -54,15 +56,20 @@ def main() -> None:
     if args.json:
         print(jsonio.dumps(result))
         return
-    print(f"{'level':>5} {'unknowns':>8} {'steps':>5} {'newton':>6} {'wall s':>7} {'s/iter':>7} "
-          f"{'p_c kPa':>8} {'U_s mJ':>7}")
+    print(
+        f"{'level':>5} {'unknowns':>8} {'steps':>5} {'newton':>6} {'wall s':>7} {'s/iter':>7} "
+        f"{'p_c kPa':>8} {'U_s mJ':>7}"
+    )
     for r in result["meshes"]:
         mark = "*" if r["shipped"] else " "
-        print(f"{r['mesh_refinement']:>4}{mark} {r['unknowns']:>8} {r['path_steps']:>5} "
-              f"{r['newton_iterations']:>6} {r['wall_time_s']:>7.1f} {r['time_per_iteration_s']:>7.3f} "
-              f"{r['snap_pressure_pa'] / 1e3:>8.2f} {r['snap_energy_j'] * 1e3:>7.3f}")
-    print(f"time per Newton iteration ~ unknowns^{result['time_per_iteration_exponent_in_unknowns']:.2f}"
-          " (* = mesh of the shipped file)")
+        print(
+            f"{r['mesh_refinement']:>4}{mark} {r['unknowns']:>8} {r['path_steps']:>5} "
+            f"{r['newton_iterations']:>6} {r['wall_time_s']:>7.1f} "
+            f"{r['time_per_iteration_s']:>7.3f} "
+            f"{r['snap_pressure_pa'] / 1e3:>8.2f} {r['snap_energy_j'] * 1e3:>7.3f}"
+        )
+    exponent = result["time_per_iteration_exponent_in_unknowns"]
+    print(f"time per Newton iteration ~ unknowns^{exponent:.2f} (* = mesh of the shipped file)")
 
 
 if __name__ == "__main__":

@@ -40,7 +40,11 @@ def jumper(result: jumper_shell.Result, out: Path) -> list[Path]:
     s = result.snap
     seed = jumper_shell.SEED
     p_kpa, dv_ml = s.pressure_pa / 1e3, s.volume_change_m3 * 1e6
-    pc, v1, v2 = v["snap_pressure_pa"] / 1e3, v["snap_volume_change_m3"] * 1e6, v["post_snap_volume_change_m3"] * 1e6
+    pc, v1, v2 = (
+        v["snap_pressure_pa"] / 1e3,
+        v["snap_volume_change_m3"] * 1e6,
+        v["post_snap_volume_change_m3"] * 1e6,
+    )
     files = []
     fig, ax = plt.subplots(figsize=(7, 4.5))
     ax.plot(dv_ml, p_kpa, "-", color="tab:red", lw=1.5, label="FEM equilibrium path (softjump.fem)")
@@ -51,15 +55,31 @@ def jumper(result: jumper_shell.Result, out: Path) -> list[Path]:
         j += 1
     poly_v = np.concatenate([[v1], dv_ml[i0 + 1 : j], [v2]])
     poly_p = np.concatenate([[pc], p_kpa[i0 + 1 : j], [pc]])
-    ax.fill(poly_v, poly_p, color="tab:orange", alpha=0.35,
-            label=f"U_s = {v['snap_energy_j'] * 1e3:.2f} mJ (FEM)")
+    ax.fill(
+        poly_v,
+        poly_p,
+        color="tab:orange",
+        alpha=0.35,
+        label=f"U_s = {v['snap_energy_j'] * 1e3:.2f} mJ (FEM)",
+    )
     ax.axhline(pc, color="tab:red", ls=":", lw=1)
     ax.plot([v1], [pc], "s", color="k", label=f"limit point: {pc:.1f} kPa, {v1:.2f} mL")
     ax.plot([v2], [pc], "o", color="k", mfc="w", label=f"post-snap state: {v2:.2f} mL")
-    ax.plot([seed["snap_volume_change_m3"] * 1e6], [seed["snap_pressure_pa"] / 1e3], "*", ms=12,
-            color="tab:blue", label="seed 000 §3.1: 28 kPa at 1.7 mL")
-    ax.plot([seed["post_snap_volume_change_m3"] * 1e6], [22.0], "o", color="tab:blue",
-            label="seed: drop to 22 kPa, 2.4 mL")
+    ax.plot(
+        [seed["snap_volume_change_m3"] * 1e6],
+        [seed["snap_pressure_pa"] / 1e3],
+        "*",
+        ms=12,
+        color="tab:blue",
+        label="seed 000 §3.1: 28 kPa at 1.7 mL",
+    )
+    ax.plot(
+        [seed["post_snap_volume_change_m3"] * 1e6],
+        [22.0],
+        "o",
+        color="tab:blue",
+        label="seed: drop to 22 kPa, 2.4 mL",
+    )
     ax.set_xlabel("cavity volume change ΔV (mL)")
     ax.set_ylabel("pressure p (kPa)")
     ax.set_xlim(0, max(3.0, v2 + 0.6))
@@ -74,19 +94,29 @@ def jumper(result: jumper_shell.Result, out: Path) -> list[Path]:
 
     fig, ax = plt.subplots(figsize=(7, 4.5))
     m = result.jumper_model.model
-    for u, color, label in ((np.zeros(m.n_dof), "0.6", "undeformed"),
-                            (s.u_limit, "tab:red", f"limit point ({pc:.1f} kPa)"),
-                            (s.u_post, "tab:blue", f"after the snap ({pc:.1f} kPa)")):
+    for u, color, label in (
+        (np.zeros(m.n_dof), "0.6", "undeformed"),
+        (s.u_limit, "tab:red", f"limit point ({pc:.1f} kPa)"),
+        (s.u_post, "tab:blue", f"after the snap ({pc:.1f} kPa)"),
+    ):
         x = (m.mesh.nodes + u.reshape(-1, 2)) * 1e3
         for k, loop in enumerate(m.mesh.outline()):
             for sign in (1, -1):
-                ax.plot(sign * x[loop, 0], x[loop, 1], "-", color=color, lw=0.8,
-                        label=label if k == 0 and sign == 1 else None)
+                ax.plot(
+                    sign * x[loop, 0],
+                    x[loop, 1],
+                    "-",
+                    color=color,
+                    lw=0.8,
+                    label=label if k == 0 and sign == 1 else None,
+                )
     ax.set_aspect("equal")
     ax.set_xlabel("r (mm)")
     ax.set_ylabel("z (mm)")
-    ax.set_title(f"Deformed body; bar angle θ1 = {math.degrees(v['theta_1_rad']):.0f}°, "
-                 f"θ2 = {math.degrees(v['theta_2_rad']):.0f}° (seed 78°, 105°)")
+    ax.set_title(
+        f"Deformed body; bar angle θ1 = {math.degrees(v['theta_1_rad']):.0f}°, "
+        f"θ2 = {math.degrees(v['theta_2_rad']):.0f}° (seed 78°, 105°)"
+    )
     ax.legend(fontsize=7, loc="upper right")
     fig.tight_layout()
     files.append(out / "jumper_shapes.png")
@@ -96,9 +126,14 @@ def jumper(result: jumper_shell.Result, out: Path) -> list[Path]:
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.plot(dv_ml, np.degrees(s.bar_angle_rad), "-", color="tab:red", label="FEM bar angle")
     ax.plot([v1, v2], np.degrees([v["theta_1_rad"], v["theta_2_rad"]]), "ks", label="FEM θ1, θ2")
-    ax.plot([seed["snap_volume_change_m3"] * 1e6, seed["post_snap_volume_change_m3"] * 1e6],
-            np.degrees([seed["theta_1_rad"], seed["theta_2_rad"]]), "*", ms=12, color="tab:blue",
-            label="seed 000 §3.2: 78°, 105°")
+    ax.plot(
+        [seed["snap_volume_change_m3"] * 1e6, seed["post_snap_volume_change_m3"] * 1e6],
+        np.degrees([seed["theta_1_rad"], seed["theta_2_rad"]]),
+        "*",
+        ms=12,
+        color="tab:blue",
+        label="seed 000 §3.2: 78°, 105°",
+    )
     ax.set_xlabel("cavity volume change ΔV (mL)")
     ax.set_ylabel("bar angle (deg)")
     ax.set_xlim(0, max(3.0, v2 + 0.6))
@@ -119,17 +154,25 @@ def actuators(out: Path) -> list[Path]:
         n = unit.value("n_units") if "n_units" in unit.values else 7
         for key, label in (("single_chamber", "one chamber"), ("dual_chamber", "two chambers")):
             c = unit.curves[key]
-            axes[0].plot(np.array(c["pressure_pa"]) / 1e3, n * np.degrees(c["unit_angle_rad"]),
-                         label=f"{label} ({unit.source})")
-        axes[0].plot([100, 100], [50, 66], "*", ms=12, color="k", label="seed 001 §2.2 FEM: 50°, 66°")
+            axes[0].plot(
+                np.array(c["pressure_pa"]) / 1e3,
+                n * np.degrees(c["unit_angle_rad"]),
+                label=f"{label} ({unit.source})",
+            )
+        axes[0].plot(
+            [100, 100], [50, 66], "*", ms=12, color="k", label="seed 001 §2.2 FEM: 50°, 66°"
+        )
         axes[0].set_title(f"Four-chamber actuator, n = {n:.0f} units")
     except calibration.CalibrationError as err:
         axes[0].set_title(f"four-chamber: {err}")
     try:
         sba = calibration.load("bhsba", "sba")
         c = sba.curves["free_bending"]
-        axes[1].plot(np.array(c["pressure_pa"]) / 1e3, np.degrees(c["angle_rad"]),
-                     label=f"free bending ({sba.source})")
+        axes[1].plot(
+            np.array(c["pressure_pa"]) / 1e3,
+            np.degrees(c["angle_rad"]),
+            label=f"free bending ({sba.source})",
+        )
         axes[1].set_title("BH-SBA bending actuator (seed 002)")
     except calibration.CalibrationError as err:
         axes[1].set_title(f"SBA: {err}")
@@ -148,7 +191,9 @@ def actuators(out: Path) -> list[Path]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--refinement", type=int, default=jumper_shell.SHIPPED_REFINEMENT)
-    parser.add_argument("--out", default=str(Path(__file__).resolve().parent.parent / "docs" / "calibration"))
+    parser.add_argument(
+        "--out", default=str(Path(__file__).resolve().parent.parent / "docs" / "calibration")
+    )
     args = parser.parse_args()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

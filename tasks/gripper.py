@@ -84,6 +84,10 @@ class Physics(mujoco.Physics):
         self.lift_offset_m = 0.0
         self.object_name = ""
 
+    @property
+    def handles(self) -> gripper_lib.GripperHandles:
+        return self._handles
+
     def set_command(self, command_pa: np.ndarray) -> None:
         self._command = np.asarray(command_pa, dtype=float)
 
@@ -162,8 +166,10 @@ class Gripper(base.Task):
         if self._kind == "grasp":
             self.object_name = str(self.random.choice(self._objects))
             physics.object_name = self.object_name
-            gripper_lib.place_object(m, d, self.object_name)
             obj = gripper_lib.OBJECTS[self.object_name]
+            # The flange setting for this object (disk: the inner circle), before placing it.
+            gripper_lib.set_finger_circle(m, physics.handles, gripper_lib.finger_circle_for(obj))
+            gripper_lib.place_object(m, d, self.object_name)
             offset = gripper_lib.palm_height_for(obj) - gripper_lib.palm_height_for(
                 gripper_lib.OBJECTS["ball"]
             )
@@ -213,7 +219,9 @@ class Gripper(base.Task):
 
 
 def _grasp_policy(env):
-    """Close every finger at 100 kPa on the drawn object (disk: toward its plane)."""
+    """Close every finger at 100 kPa on the drawn object: chambers 1+2 (inward) on the ball,
+    bulb and glass; on the disk (on edge, fingers on the inner circle) each finger bends toward
+    its plane, off its own chamber axes (the omnidirectional bend)."""
 
     def policy(time_step):
         obj = gripper_lib.OBJECTS[env.task.object_name]

@@ -10,7 +10,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from softjump import cli
+from softjump import cli, validation
 from softjump.bhsba import analytic, model, simulate
 from softjump.bhsba.params import BhsbaParams
 
@@ -82,21 +82,31 @@ def test_swing_time_converges_in_timestep():
 
 
 # Seed 002 Movie S2: BH-SBA 0.13 s at 20 kPa, SBA 0.16 s at 38 kPa, H-SBA 0.27 s at 80 kPa.
-# Tolerance +-30 %. The analytic calibration misses them (README "Validation"): the BH-SBA
-# needs 22 kPa to snap, the supply's fill time dominates the others. Strict xfail: a better
-# calibration (FEM) that reaches the seed will flag these for promotion to plain tests.
+# Tolerance +-30 %. The analytic calibration misses them (README "Swing: what the seed's three
+# pressures imply": no angle-independent pressure map meets all three under S-2). Strict
+# xfails with the measured values: a calibration (FEM) that reaches the seed flags them.
 _SEED_SWINGS = [("bh-sba", 20e3, 0.13), ("sba", 38e3, 0.16), ("h-sba", 80e3, 0.27)]
+_MEASURED = {
+    "bh-sba": "does not snap at 20 kPa (stalls at -40 deg; quasi-static snap needs 22.2 kPa)",
+    "sba": "0.082 s from -169 deg (linear map over-bends; seed 0.16 s)",
+    "h-sba": "0.107 s (over-driven: reaches 60 deg at ~45 kPa; seed 0.27 s)",
+}
 
 
-@pytest.mark.xfail(strict=True, reason="analytic SBA map: see models/bhsba/README.md")
-@pytest.mark.parametrize("variant, pressure_pa, seed_s", _SEED_SWINGS)
+@pytest.mark.parametrize(
+    "variant, pressure_pa, seed_s",
+    [
+        pytest.param(*case, marks=pytest.mark.xfail(strict=True, reason=_MEASURED[case[0]]))
+        for case in _SEED_SWINGS
+    ],
+)
 def test_seed_swing_times(variant, pressure_pa, seed_s):
     result = simulate.swing(variant=variant, pretension_m=6e-3, pressure_pa=pressure_pa)
     assert result.swing_time_s is not None
     assert result.swing_time_s == pytest.approx(seed_s, rel=0.3)
 
 
-@pytest.mark.xfail(strict=True, reason="BH-SBA does not snap at 20 kPa with the analytic map")
+@pytest.mark.xfail(strict=True, reason="BH-SBA does not snap at 20 kPa (SBA 0.082 s, H-SBA 0.107 s)")
 def test_bh_sba_is_the_fastest_swing():
     times = {
         v: simulate.swing(variant=v, pretension_m=6e-3, pressure_pa=s).swing_time_s
@@ -218,3 +228,14 @@ def test_crawler_speed_order_matches_the_seed():
     }
     assert speed["bh-sba"] > speed["sba"] > speed["h-sba"] > 0.0
     assert speed["bh-sba"] == pytest.approx(174.4e-3, rel=0.3)
+
+
+def test_ratchet_feet_option_builds_and_rejects_unknown_feet():
+    """The evaluated ratchet feet (README "Crawler") compile and step; unknown feet are refused."""
+    m = model.compile_model("crawler", BhsbaParams(), feet="ratchet")
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, 0)
+    mujoco.mj_step(m, d, round(0.1 / m.opt.timestep))
+    assert np.all(np.isfinite(d.qpos)) and m.njnt == 6  # root, spine, four toes
+    with pytest.raises(validation.InputError, match="'claws'"):
+        model.crawler_xml(BhsbaParams(), feet="claws")

@@ -44,7 +44,9 @@ def test_snap_inverts_the_shell_and_matches_the_seed_volumes(coarse):
     seed_jump = seed["post_snap_volume_change_m3"] - seed["snap_volume_change_m3"]
     assert jump == pytest.approx(seed_jump, rel=0.15)
     assert v["snap_volume_change_m3"] == pytest.approx(seed["snap_volume_change_m3"], rel=0.25)
-    assert v["post_snap_volume_change_m3"] == pytest.approx(seed["post_snap_volume_change_m3"], rel=0.25)
+    assert v["post_snap_volume_change_m3"] == pytest.approx(
+        seed["post_snap_volume_change_m3"], rel=0.25
+    )
 
 
 def test_snap_pressure_lies_below_the_clamped_shell_bound(coarse):
@@ -52,8 +54,12 @@ def test_snap_pressure_lies_below_the_clamped_shell_bound(coarse):
     # (Budiansky cap, E = 3 mu, nu -> 0.5), and the volume limit comes after the pressure limit.
     b = jumper_shell.BODY
     clamped = benchmarks.clamped_cap(
-        b.shell_radius_m, b.shell_thickness_m, b.shell_polar_angle_rad,
-        3 * jumper_shell.SHELL_SHEAR_MODULUS_PA, 0.49, n_arc=24,
+        b.shell_radius_m,
+        b.shell_thickness_m,
+        b.shell_polar_angle_rad,
+        3 * jumper_shell.SHELL_SHEAR_MODULUS_PA,
+        0.49,
+        n_arc=24,
     )
     v = coarse.values
     assert clamped.snap_pressure_pa is not None
@@ -84,23 +90,85 @@ def test_shipped_fem_file_is_current_and_matches_a_coarse_recompute(coarse):
 
 
 def test_fem_cap_cli_prints_the_limit_pressure(capsys):
-    argv = ["fem", "cap", "--radius", "1000", "--thickness", "10", "--half-angle", "15",
-            "--young", "1000", "--poisson", "0.3", "--elements", "24", "--json"]
+    argv = [
+        "fem",
+        "cap",
+        "--radius",
+        "1000",
+        "--thickness",
+        "10",
+        "--half-angle",
+        "15",
+        "--young",
+        "1000",
+        "--poisson",
+        "0.3",
+        "--elements",
+        "24",
+        "--json",
+    ]
     assert main(argv) == 0
     out = json.loads(capsys.readouterr().out)
-    assert out["p_cl_pa"] == pytest.approx(benchmarks.classical_buckling_pressure(1e6, 0.3, 0.01, 1.0))
+    assert out["p_cl_pa"] == pytest.approx(
+        benchmarks.classical_buckling_pressure(1e6, 0.3, 0.01, 1.0)
+    )
     assert 0.5 < out["snap_pressure_pa"] / out["p_cl_pa"] < 0.8
 
 
 @pytest.mark.parametrize(
     "argv, needle",
     [
-        (["fem", "cap", "--radius", "10", "--thickness", "12", "--half-angle", "15", "--young", "1000",
-          "--poisson", "0.3"], "12"),
-        (["fem", "cap", "--radius", "10", "--thickness", "1", "--half-angle", "120", "--young", "1000",
-          "--poisson", "0.3"], "120"),
-        (["fem", "cap", "--radius", "10", "--thickness", "1", "--half-angle", "15", "--young", "-3",
-          "--poisson", "0.3"], "-3"),
+        (
+            [
+                "fem",
+                "cap",
+                "--radius",
+                "10",
+                "--thickness",
+                "12",
+                "--half-angle",
+                "15",
+                "--young",
+                "1000",
+                "--poisson",
+                "0.3",
+            ],
+            "12",
+        ),
+        (
+            [
+                "fem",
+                "cap",
+                "--radius",
+                "10",
+                "--thickness",
+                "1",
+                "--half-angle",
+                "120",
+                "--young",
+                "1000",
+                "--poisson",
+                "0.3",
+            ],
+            "120",
+        ),
+        (
+            [
+                "fem",
+                "cap",
+                "--radius",
+                "10",
+                "--thickness",
+                "1",
+                "--half-angle",
+                "15",
+                "--young",
+                "-3",
+                "--poisson",
+                "0.3",
+            ],
+            "-3",
+        ),
         (["fem", "jumper", "--refinement", "0"], "0"),
         (["calibrate", "--robot", "walker"], "walker"),
     ],

@@ -41,7 +41,9 @@ def test_tangent_and_volume_derivatives_match_finite_differences(kind):
     _, g, H = m.volume(u, True)
     dg = (m.volume(u + h * d, True)[1] - m.volume(u - h * d, True)[1]) / (2 * h)
     np.testing.assert_allclose(H @ d, dg, rtol=1e-6, atol=1e-9 * np.abs(dg).max())
-    np.testing.assert_allclose(g @ d, (m.volume(u + h * d) - m.volume(u - h * d)) / (2 * h), rtol=1e-7)
+    np.testing.assert_allclose(
+        g @ d, (m.volume(u + h * d) - m.volume(u - h * d)) / (2 * h), rtol=1e-7
+    )
 
 
 def test_cavity_volume_of_the_undeformed_hemisphere_and_quarter_disc():
@@ -86,10 +88,18 @@ def test_patch_test_reproduces_a_homogeneous_finite_deformation(kind, order, inc
     msh = b.build()
     # Shift interior nodes off their mapped positions to distort the elements further.
     x, y = msh.nodes.T
-    on_edge = (np.abs(y - np.interp(x, [0.2, 1.0, 2.0], [0.0, 0.1, 0.0])) < 1e-9) | (x < 0.31) | (x > 1.99)
+    on_edge = (
+        (np.abs(y - np.interp(x, [0.2, 1.0, 2.0], [0.0, 0.1, 0.0])) < 1e-9)
+        | (x < 0.31)
+        | (x > 1.99)
+    )
     on_edge |= np.abs(y - np.interp(x, [0.3, 1.2, 2.1], [1.1, 0.9, 1.0])) < 1e-9
     msh.nodes[~on_edge] += 0.03 * np.sin(7 * msh.nodes[~on_edge])
-    mat = material.yeoh(1.0, 0.1, 0.0) if incompressible else material.compressible_neo_hookean(3.0, 0.3)
+    mat = (
+        material.yeoh(1.0, 0.1, 0.0)
+        if incompressible
+        else material.compressible_neo_hookean(3.0, 0.3)
+    )
     m = Model(msh, mat, kind)
     if kind == "axisymmetric":
         # u_r = a R, u_z = c Z: F = diag(1+a, 1+c, 1+a); isochoric when incompressible.
@@ -126,7 +136,7 @@ def test_mesh_convergence_of_the_thick_sphere():
     for n in (1, 2, 4):
         m = bm.sphere_model(a, b, material.neo_hookean(MU, bulk_ratio=1e5), n, n)
         node = int(m.mesh.chains["inner"][0])
-        (lam, p), = bm.inflate(m, node, a, [2.0], MU)
+        ((lam, p),) = bm.inflate(m, node, a, [2.0], MU)
         errors.append(abs(p / bm.thick_sphere_pressure(MU, a, b, lam) - 1))
     # Observed order of convergence >= 1.5 (error ratio > 2^1.5 per halving of h; Q9/P0
     # gives ~2: 2.2 %, 0.69 %, 0.18 %).
@@ -202,3 +212,70 @@ def test_non_convergence_names_the_step():
     s = Solver(m, 1e-2, MU, max_iterations=2)
     with pytest.raises(ConvergenceError, match="inflation to 5x"):
         s.at_volume(s.initial(), 125 * s.V0, "inflation to 5x")
+
+
+def test_plane_stress_sheet_in_uniaxial_tension_matches_the_closed_form():
+    # Incompressible neo-Hookean sheet: nominal stress mu (lambda - lambda^-2), lateral stretch
+    # lambda^-1/2 (plane stress, sigma_33 = 0).
+    import scipy.sparse.linalg as spla
+
+    b = mesh.MeshBuilder(2)
+    b.block("a", mesh.bilinear((0, 0), (1, 0), (1, 0.5), (0, 0.5)), 4, 2)
+    msh = b.build()
+    m = Model(
+        msh, material.neo_hookean(MU), "plane_strain", plane_stress=np.ones(len(msh.elements), bool)
+    )
+    x, y = msh.nodes.T
+    left, right = np.nonzero(x < 1e-12)[0], np.nonzero(x > 1 - 1e-12)[0]
+    lam = 1.6
+    fixed = np.concatenate([2 * left, 2 * right, [2 * left[0] + 1]])
+    target = np.zeros(len(fixed))
+    target[len(left) : len(left) + len(right)] = lam - 1
+    u = np.zeros(m.n_dof)
+    free = np.setdiff1d(np.arange(m.n_dof), fixed)
+    for step in range(1, 11):
+        u[fixed] = target * step / 10
+        for _ in range(30):
+            f, K = m.internal(u)
+            du = np.zeros(m.n_dof)
+            du[free] = spla.spsolve(K[free][:, free].tocsc(), -f[free])
+            u += du
+            if np.linalg.norm(du) < 1e-12:
+                break
+    f, _ = m.internal(u)
+    np.testing.assert_allclose(f[2 * right].sum(), MU * (lam - lam**-2) * 0.5, rtol=1e-9)
+    top, bottom = np.argmax(y), np.argmin(y)
+    width = 0.5 + u.reshape(-1, 2)[top, 1] - u.reshape(-1, 2)[bottom, 1]
+    np.testing.assert_allclose(width / 0.5, lam**-0.5, rtol=1e-9)
+
+
+def test_plane_strain_beam_bends_as_euler_bernoulli_at_small_pressure():
+    # A plane-strain strip with thin pressurised chambers near its top. Blocked, the moment M
+    # is uniform along it; free, its tip turns by theta = M int dx / (E' I(x)) (plane sections,
+    # E' = 4 mu for incompressible plane strain, I(x) per unit depth of the solid or holed
+    # section about its own centroid), within 4 % (the holes' local fields).
+    from softjump.fem import shapes
+
+    cols = [2e-3] + [1e-3, 1e-3] * 10 + [1e-3]
+    rows = [4.8e-3, 0.1e-3, 0.1e-3]
+    chamber = [0 < i < len(cols) - 1 and i % 2 == 1 for i in range(len(cols))]
+    cells = ["s" * len(cols), "".join("c" if c else "s" for c in chamber), "s" * len(cols)]
+    mat = material.neo_hookean(MU)
+    free = shapes.patterned_beam(cols, rows, cells, mat, 4.0, neutral_y_m=2.5e-3)
+    blocked = shapes.patterned_beam(cols, rows, cells, mat, 4.0, neutral_y_m=2.5e-3)
+    blocked.model.fix(blocked.tip_nodes, (0,))
+    p = 10.0
+    sf = Solver(free.model, 1e-3, MU)
+    sb = Solver(blocked.model, 1e-3, MU)
+    theta = abs(shapes.tip_rotation_rad(free, sf.at_pressure(sf.initial(), p).u))
+    moment = abs(shapes.blocked_moment(blocked, sb, sb.at_pressure(sb.initial(), p)))
+
+    def inertia(parts):  # [(y0, y1)] solid bands -> I about their centroid
+        area = sum(b - a for a, b in parts)
+        yc = sum((b * b - a * a) / 2 for a, b in parts) / area
+        return sum(((b - yc) ** 3 - (a - yc) ** 3) / 3 for a, b in parts)
+
+    h = sum(rows)
+    solid, holed = inertia([(0, h)]), inertia([(0, rows[0]), (rows[0] + rows[1], h)])
+    compliance = sum(w / (holed if c else solid) for w, c in zip(cols, chamber)) / (4 * MU)
+    np.testing.assert_allclose(theta, moment * compliance, rtol=0.04)

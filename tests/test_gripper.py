@@ -1,5 +1,6 @@
 """The three-finger gripper (seed 001 §5.1): holding objects, the bulb on its thread, the tasks."""
 
+import dataclasses
 import math
 
 import mujoco
@@ -8,18 +9,53 @@ import pytest
 from numpy.testing import assert_allclose
 
 from softjump import paths, suite
-from softjump.fourchamber import gripper
+from softjump.fourchamber import analytic, gripper, model
+from softjump.fourchamber.params import DEFAULT as P
 from softjump.validation import InputError
 
 KPA = 1.0e3
 
 
-def test_holds_the_tennis_ball_at_100_kpa():
-    """A 58 g tennis ball is lifted 50 mm and held 2 s at the seed's 100 kPa supply."""
-    result = gripper.run_grasp("ball", 100 * KPA)
-    assert result.held
-    assert result.lift_m == pytest.approx(gripper.LIFT_M, abs=0.005)
-    assert result.slip_m < gripper.SLIP_TOLERANCE_M
+# Each seed object (§5.1: "reliable grasping for all tested items") is lifted 50 mm and held for
+# gripper.HOLD_S (2 s) at 100 kPa, slipping < 5 mm, at its stated mass and at 1.1 times it
+# (so the payload exceeds the object's mass). Grasps: ball and bulb globe enveloped below their
+# equator, the glass squeezed by friction on its wall, the disk on edge pinched by fingers
+# bending toward its plane (flange at the 32 mm circle).
+@pytest.mark.parametrize("name", ["bulb", "disk", "glass", "ball"])
+def test_holds_each_seed_object_at_100_kpa(name):
+    obj = gripper.OBJECTS[name]
+    for factor in (1.0, 1.1):
+        result = gripper.run_grasp(name, 100 * KPA, factor * obj.mass_kg)
+        assert result.held, (factor, result)
+        assert result.slip_m < gripper.SLIP_TOLERANCE_M
+        if factor == 1.0:  # risen with the palm (50 mm), less sag and slip in the lift (< 10 mm)
+            assert result.lift_m == pytest.approx(gripper.LIFT_M, abs=0.01)
+
+
+def test_glass_payload_is_below_the_friction_limit():
+    """The glass hangs on friction alone: the payload is at most mu N / g with N the fingers'
+    total squeeze (finger friction 1.0 governs: MuJoCo takes the larger), and not far below
+    it: the bent fingers unbend a little under the load, so N falls as the load grows."""
+    obj = gripper.OBJECTS["glass"]
+    own = gripper.run_grasp("glass", 100 * KPA)
+    mu = max(model.FINGER_FRICTION[0], obj.friction)
+    limit_kg = mu * own.squeeze_n / 9.81
+    payload, _ = gripper.payload_kg("glass", 100 * KPA, tolerance_kg=0.004)
+    assert obj.mass_kg < payload < limit_kg + 0.004
+    assert payload > 0.5 * limit_kg
+
+
+def test_disk_needs_the_inner_finger_circle():
+    """On edge, every finger is 0.75 R from the disk's best plane: at R = 44 mm (33 mm) a pad
+    reaching 35 mm sideways at 100 kPa barely touches it and the disk stays in its cradle; on
+    the 32 mm circle (24 mm) the fingers press it at part bend and lift it."""
+    reach = analytic.reachable_angle_rad(math.pi / 2, P)  # 63 deg: the pads' sideways reach
+    assert math.degrees(reach) == pytest.approx(63.3, abs=0.5)
+    params = gripper.DEFAULT_GRIPPER
+    outer = dataclasses.replace(params, disk_finger_circle_radius_m=params.finger_circle_radius_m)
+    assert not gripper.run_grasp("disk", 100 * KPA, params=outer).held
+    inner = gripper.run_grasp("disk", 100 * KPA, params=params)
+    assert inner.held and inner.squeeze_n > 0.1
 
 
 def test_grip_needs_pressure():
@@ -32,7 +68,7 @@ def test_grip_needs_pressure():
 def test_thread_couples_turn_and_advance():
     """Driven by the scripted gait, the bulb advances one pitch (3.63 mm, E27) per turn."""
     env = suite.load("gripper", "screw_bulb", task_kwargs={"random": 0, "time_limit": 6.0})
-    policy = suite.domain_module("gripper").POLICIES["screw_bulb"](env)
+    policy = suite.policies("gripper")["screw_bulb"](env)
     ts = env.reset()
     while not ts.last():
         ts = env.step(policy(ts))
@@ -43,12 +79,20 @@ def test_thread_couples_turn_and_advance():
 
 
 def test_scripted_gait_seats_the_bulb():
-    """The scripted policy (seed Fig. 18's twist gait) seats the bulb within the time limit."""
+    """The scripted policy (seed Fig. 18's twist gait) seats the bulb within the time limit
+    (30 s) and it stays seated for the next gait cycle; the run stops one cycle after seating."""
     env = suite.load("gripper", "screw_bulb", task_kwargs={"random": 0})
-    policy = suite.domain_module("gripper").POLICIES["screw_bulb"](env)
+    policy = suite.policies("gripper")["screw_bulb"](env)
+    cycle = gripper.ScrewGait().cycle_s()
     ts = env.reset()
+    seated_at = None
     while not ts.last():
         ts = env.step(policy(ts))
+        if seated_at is None and ts.reward > 0.99:
+            seated_at = env.physics.data.time
+        if seated_at is not None and env.physics.data.time >= seated_at + cycle:
+            break
+    assert seated_at is not None and seated_at < env.physics.data.time <= 30.0
     assert ts.reward > 0.99
     assert env.physics.seated_depth() == pytest.approx(
         gripper.DEFAULT_GRIPPER.seated_depth_m, abs=2e-4
@@ -76,9 +120,11 @@ def test_grasp_task_contract():
     assert_allclose(runs[0][1], runs[1][1])
 
 
-def test_grasp_policy_lifts_the_ball():
-    env = suite.load("gripper", "grasp", task_kwargs={"random": 0, "objects": ("ball",)})
-    policy = suite.domain_module("gripper").POLICIES["grasp"](env)
+@pytest.mark.parametrize("name", ["bulb", "disk", "glass", "ball"])
+def test_grasp_policy_lifts_each_object(name):
+    """The scripted `grasp` policy through the task (flange setting per drawn object)."""
+    env = suite.load("gripper", "grasp", task_kwargs={"random": 0, "objects": (name,)})
+    policy = suite.policies("gripper")["grasp"](env)
     ts = env.reset()
     while not ts.last():
         ts = env.step(policy(ts))

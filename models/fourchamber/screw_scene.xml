@@ -1,7 +1,7 @@
 <mujoco model="fourchamber gripper">
   <compiler angle="radian"/>
 
-  <option timestep="0.001" integrator="implicitfast" cone="elliptic"/>
+  <option timestep="0.001" integrator="implicitfast" cone="elliptic" noslip_iterations="5"/>
 
   <size nkey="1"/>
 

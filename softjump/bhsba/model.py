@@ -20,7 +20,7 @@ import math
 
 import mujoco
 
-from softjump import mjcf, paths
+from softjump import mjcf, paths, validation
 from softjump.bhsba import analytic
 from softjump.bhsba.params import BhsbaParams, gripper_params
 
@@ -283,7 +283,7 @@ def crawler_xml(
     """
     p = p or BhsbaParams()
     if feet not in ("ratchet", "rigid"):
-        raise ValueError(f"feet must be 'ratchet' or 'rigid', got {feet!r}")
+        raise validation.InputError(f"feet must be 'ratchet' or 'rigid', got {feet!r}")
     if leg_rake_rad is None:
         leg_rake_rad = 0.0 if feet == "ratchet" else LEG_RAKE_RAD
     leg_m = _crawler_leg_mass_kg(p) - (TOE_MASS_KG if feet == "ratchet" else 0.0)

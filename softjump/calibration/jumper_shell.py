@@ -118,7 +118,9 @@ NOTES = (
 )
 
 
-def write(result: Result | None = None, refinement: int = SHIPPED_REFINEMENT, path=None) -> files.Calibration:
+def write(
+    result: Result | None = None, refinement: int = SHIPPED_REFINEMENT, path=None
+) -> files.Calibration:
     """Compute (unless given) and atomically write models/jumper/calibration/shell.json."""
     result = result or compute(refinement)
     return files.write(

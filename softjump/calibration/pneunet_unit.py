@@ -1,4 +1,10 @@
-"""The four-chamber PneuNet unit's calibration from softjump.fem (seed 001).
+"""The four-chamber PneuNet unit's calibration from softjump.fem (seed 001): NOT shipped yet.
+
+Not registered in `softjump calibrate` (`calibration/run.py`): on the section of
+`pneunet_analytic.DEFAULT_SECTION` it gives 5.5 deg at 100 kPa (two chambers, 7 units) against
+the seed's FEM 66 deg, because that section's full-height cruciform web in the inter-unit gaps
+dominates the bending (softjump/fem/README.md "Four-chamber unit"). Run it by hand to study
+the section; `write()` would replace `models/fourchamber/calibration/unit.json`.
 
 FEM model ("2.5D" plane strain, our reading of the 3D unit): the longitudinal section of one
 unit in the dual-chamber bending plane (phi = 90 deg). From the bending side up: the outer wall
@@ -54,7 +60,13 @@ def _layout():
     s = SECTION
     W, tc, tw = s.outer_width_m, s.constraint_thickness_m, s.wall_thickness_m
     half_gap = s.gap_m / 2
-    columns = [half_gap, s.end_wall_thickness_m, s.chamber_length_m, s.end_wall_thickness_m, half_gap]
+    columns = [
+        half_gap,
+        s.end_wall_thickness_m,
+        s.chamber_length_m,
+        s.end_wall_thickness_m,
+        half_gap,
+    ]
     rows = [tw, s.chamber_width_m, tc, s.chamber_width_m, tw]
     beside = tc + 2 * tw  # vertical arm and side walls beside the chambers
     depth = [
@@ -73,8 +85,17 @@ def beam(refinement: int) -> shapes.PatternedBeam:
     columns, rows, depth, chambers, cavity_depth, thin = _layout()
     mat = material.yeoh(SECTION.c10_pa, SECTION.c20_pa)
     neutral = rows[0] + rows[1] + rows[2] / 2
-    return shapes.layered_beam(columns, rows, depth, chambers, cavity_depth, mat,
-                               1.0 * refinement, neutral_y_m=neutral, thin=thin)
+    return shapes.layered_beam(
+        columns,
+        rows,
+        depth,
+        chambers,
+        cavity_depth,
+        mat,
+        1.0 * refinement,
+        neutral_y_m=neutral,
+        thin=thin,
+    )
 
 
 @dataclasses.dataclass
@@ -102,7 +123,9 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
     m_res = np.array([pneunet_analytic.resisting_moment_nm(SECTION, "dual", a) for a in angles])
     k = float(np.sum(pressures * s_dual * m_res) / np.sum(m_res**2))
     fitted = dataclasses.replace(SECTION, influence_k=k)
-    single = np.array([pneunet_analytic.unit_angle_rad(fitted, "single", float(p)) for p in pressures])
+    single = np.array(
+        [pneunet_analytic.unit_angle_rad(fitted, "single", float(p)) for p in pressures]
+    )
     efficiency = moments[1:] / (pressures[1:] * s_dual)
     single_moment = pressures * s_single * np.concatenate([[efficiency[0]], efficiency])
     n = SECTION.n_units
@@ -117,15 +140,23 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
         "max_pressure_pa": SECTION.max_pressure_pa,
     }
     curves = {
-        "single_chamber": {"pressure_pa": pressures.tolist(), "unit_angle_rad": single.tolist(),
-                           "blocked_moment_nm": single_moment.tolist()},
-        "dual_chamber": {"pressure_pa": pressures.tolist(), "unit_angle_rad": angles.tolist(),
-                         "blocked_moment_nm": moments.tolist()},
+        "single_chamber": {
+            "pressure_pa": pressures.tolist(),
+            "unit_angle_rad": single.tolist(),
+            "blocked_moment_nm": single_moment.tolist(),
+        },
+        "dual_chamber": {
+            "pressure_pa": pressures.tolist(),
+            "unit_angle_rad": angles.tolist(),
+            "blocked_moment_nm": moments.tolist(),
+        },
     }
     return Result(values, curves)
 
 
-def write(result: Result | None = None, refinement: int = SHIPPED_REFINEMENT, path=None) -> files.Calibration:
+def write(
+    result: Result | None = None, refinement: int = SHIPPED_REFINEMENT, path=None
+) -> files.Calibration:
     result = result or compute(refinement)
     return files.write(
         "fourchamber",

@@ -73,7 +73,9 @@ def calibrate(only: tuple[str, ...] = (), progress: bool = True) -> dict[str, An
     return report
 
 
-def check(only: tuple[str, ...] = (), progress: bool = True, rtol: float = CHECK_RTOL) -> dict[str, Any]:
+def check(
+    only: tuple[str, ...] = (), progress: bool = True, rtol: float = CHECK_RTOL
+) -> dict[str, Any]:
     """Recompute on the coarse meshes; CalibrationError naming every stale file and value."""
     todo = [c for c in _available() if not only or c[1] in only]
     report: dict[str, Any] = {}
@@ -88,7 +90,9 @@ def check(only: tuple[str, ...] = (), progress: bool = True, rtol: float = CHECK
             continue
         entry: dict[str, Any] = {"source": shipped.source}
         if shipped.source != "fem":
-            problems.append(f"{robot}/{name}: shipped file has source {shipped.source!r}, not 'fem'")
+            problems.append(
+                f"{robot}/{name}: shipped file has source {shipped.source!r}, not 'fem'"
+            )
         expected = files.inputs_hash(
             jsonio.to_jsonable(mod.inputs(mod.SHIPPED_REFINEMENT)), mod.SOLVER_VERSION
         )

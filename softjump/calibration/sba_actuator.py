@@ -31,10 +31,20 @@ REQUIRED = sba_analytic.REQUIRED
 SHIPPED_REFINEMENT = 2
 CHECK_REFINEMENT = 1
 YEOH_PA = (0.019e6, 0.0009e6, -4.75e-6 * 1e6)  # seed 002 Table S1, Ecoflex-50, MPa -> Pa
-GEOMETRY = {k: sba_analytic.INPUTS[k] for k in (
-    "length_m", "section_width_m", "section_thickness_m", "channel_gap_m", "channel_depth_m",
-    "chamber_wall_m", "channel_offset_m", "density_kg_per_m3", "max_pressure_pa",
-)}
+GEOMETRY = {
+    k: sba_analytic.INPUTS[k]
+    for k in (
+        "length_m",
+        "section_width_m",
+        "section_thickness_m",
+        "channel_gap_m",
+        "channel_depth_m",
+        "chamber_wall_m",
+        "channel_offset_m",
+        "density_kg_per_m3",
+        "max_pressure_pa",
+    )
+}
 CURVE_POINTS = 11
 SMALL_PRESSURE_PA = 200.0  # linear range for EI
 # The map ends where the chambers have ballooned to this many times their volume (the thin roofs
@@ -63,7 +73,10 @@ def _layout():
     mid = 2 * (e - depth / 2)
     roof = h / 2 - e - depth / 2
     rows = [roof, depth, mid, depth, roof]
-    pattern = lambda inside: "".join(inside if i % 2 else "s" for i in range(len(columns)))  # noqa: E731
+
+    def pattern(inside: str) -> str:
+        return "".join(inside if i % 2 else "s" for i in range(len(columns)))
+
     cells = ["s" * len(columns), pattern("v"), "s" * len(columns), pattern("c"), "s" * len(columns)]
     return columns, rows, cells
 
@@ -132,7 +145,10 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
         "length_m": L,
         "section_width_m": b,
         "section_thickness_m": g["section_thickness_m"],
-        "mass_per_length_kg_per_m": g["density_kg_per_m3"] * _solid_area_fraction() * b * g["section_thickness_m"],
+        "mass_per_length_kg_per_m": g["density_kg_per_m3"]
+        * _solid_area_fraction()
+        * b
+        * g["section_thickness_m"],
         "channel_volume_m3": s.V0 * b,
         "free_angle_at_20kpa_rad": float(np.interp(20.0e3, p_path[: last + 1], ang[: last + 1])),
         "max_pressure_pa": p_top,
@@ -151,7 +167,9 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
 def _solid_area_fraction() -> float:
     columns, rows, cells = _layout()
     total = sum(columns) * sum(rows)
-    solid = sum(c * r for j, r in enumerate(rows) for i, c in enumerate(columns) if cells[j][i] == "s")
+    solid = sum(
+        c * r for j, r in enumerate(rows) for i, c in enumerate(columns) if cells[j][i] == "s"
+    )
     return solid / total
 
 
@@ -172,7 +190,9 @@ def _axial_stiffness(axial: shapes.PatternedBeam, refinement: int) -> float:
     return float(force / strain)
 
 
-def write(result: Result | None = None, refinement: int = SHIPPED_REFINEMENT, path=None) -> files.Calibration:
+def write(
+    result: Result | None = None, refinement: int = SHIPPED_REFINEMENT, path=None
+) -> files.Calibration:
     result = result or compute(refinement)
     return files.write(
         sba_analytic.ROBOT,

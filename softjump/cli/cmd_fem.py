@@ -25,7 +25,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     cap.set_defaults(func=_cap)
 
     jumper = jobs.add_parser("jumper", help="p-V path and snap of the jumper shell (seed 000)")
-    jumper.add_argument("--refinement", type=int, default=None, help="mesh level (default: shipped)")
+    jumper.add_argument(
+        "--refinement", type=int, default=None, help="mesh level (default: shipped)"
+    )
     jumper.add_argument("--curve", action="store_true", help="include the p-V path in --json")
     add_json_flag(jumper)
     jumper.set_defaults(func=_jumper)
@@ -59,13 +61,19 @@ def _cap(args: argparse.Namespace) -> dict:
         raise InputError(f"--elements must be >= 4, got {args.elements!r}")
     young = units.kpa_to_pa(positive("Young's modulus", args.young, "kPa"))
     r = benchmarks.clamped_cap(
-        radius, thickness, units.deg_to_rad(args.half_angle), young, args.poisson,
+        radius,
+        thickness,
+        units.deg_to_rad(args.half_angle),
+        young,
+        args.poisson,
         n_arc=args.elements,
     )
     return {
         "snap_pressure_pa": r.snap_pressure_pa,
         "p_cl_pa": r.p_cl_pa,
-        "snap_to_classical_ratio": None if r.snap_pressure_pa is None else r.snap_pressure_pa / r.p_cl_pa,
+        "snap_to_classical_ratio": None
+        if r.snap_pressure_pa is None
+        else r.snap_pressure_pa / r.p_cl_pa,
         "cap_lambda": r.lambda_geometric,
         "apex_deflection_at_snap_m": r.apex_deflection_at_snap_m,
         "has_limit_point": r.snap_pressure_pa is not None,
@@ -118,4 +126,6 @@ def _calibrate(args: argparse.Namespace) -> dict:
 
 
 def _flatten(report: dict) -> dict:
-    return {k: (v if not isinstance(v, float) or math.isfinite(v) else None) for k, v in report.items()}
+    return {
+        k: (v if not isinstance(v, float) or math.isfinite(v) else None) for k, v in report.items()
+    }

@@ -114,6 +114,7 @@ def _payload(args) -> dict[str, Any]:
         "pressure_pa": pressure_pa,
         "payload_kg": mass,
         "object_mass_kg": obj.mass_kg,
+        "finger_circle_radius_m": gripper.finger_circle_for(obj),
         "holds_own_mass": own.held,
         "hold_s": gripper.HOLD_S,
         "lift_m": gripper.LIFT_M,

@@ -33,9 +33,12 @@ def _refine(path: Path, i: int, key: str, p_scale: float, v_scale: float) -> Lim
     s_star = -c[1] / (2 * c[0]) if c[0] < 0 else ss[1]
     s_star = float(np.clip(s_star, ss[0], ss[2]))
     # Quadratic Lagrange weights at s_star for p, V and u.
-    w = np.array([
-        np.prod([(s_star - ss[m]) / (ss[k] - ss[m]) for m in range(3) if m != k]) for k in range(3)
-    ])
+    w = np.array(
+        [
+            np.prod([(s_star - ss[m]) / (ss[k] - ss[m]) for m in range(3) if m != k])
+            for k in range(3)
+        ]
+    )
     pts = [path.points[j] for j in idx]
     return LimitPoint(
         index=i,

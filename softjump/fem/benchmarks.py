@@ -55,7 +55,9 @@ def thin_sphere_pmax(mu_pa: float, h0_m: float, r0_m: float) -> tuple[float, flo
     return thin_sphere_pressure(mu_pa, h0_m, r0_m, lam), lam
 
 
-def classical_buckling_pressure(young_pa: float, poisson: float, thickness_m: float, radius_m: float) -> float:
+def classical_buckling_pressure(
+    young_pa: float, poisson: float, thickness_m: float, radius_m: float
+) -> float:
     """Zoelly's p_cl = 2 E (t/R)^2 / sqrt(3 (1 - nu^2)) (Pa)."""
     return 2 * young_pa * (thickness_m / radius_m) ** 2 / math.sqrt(3 * (1 - poisson**2))
 
@@ -73,8 +75,13 @@ def sphere_model(
     if not 0 < inner_m < outer_m:
         raise InputError(f"sphere needs 0 < inner < outer radius, got {inner_m!r}, {outer_m!r}")
     b = mesh.MeshBuilder(2)
-    b.block("shell", mesh.polar((0.0, 0.0), inner_m, outer_m, 0.0, math.pi / 2), n_arc, n_thick,
-            sides={"t0": "inner", "t1": "outer"})
+    b.block(
+        "shell",
+        mesh.polar((0.0, 0.0), inner_m, outer_m, 0.0, math.pi / 2),
+        n_arc,
+        n_thick,
+        sides={"t0": "inner", "t1": "outer"},
+    )
     m = Model(b.build(), mat, "axisymmetric")
     m.fix_axis()
     m.fix(m.nodes_where(lambda x, y: np.abs(y) < 1e-12 * outer_m), (1,))
@@ -88,15 +95,22 @@ def cylinder_model(
     if not 0 < inner_m < outer_m:
         raise InputError(f"tube needs 0 < inner < outer radius, got {inner_m!r}, {outer_m!r}")
     b = mesh.MeshBuilder(2)
-    b.block("tube", mesh.polar((0.0, 0.0), inner_m, outer_m, 0.0, math.pi / 2), n_arc, n_thick,
-            sides={"t0": "inner", "t1": "outer"})
+    b.block(
+        "tube",
+        mesh.polar((0.0, 0.0), inner_m, outer_m, 0.0, math.pi / 2),
+        n_arc,
+        n_thick,
+        sides={"t0": "inner", "t1": "outer"},
+    )
     m = Model(b.build(), mat, "plane_strain")
     m.fix(m.nodes_where(lambda x, y: np.abs(x) < 1e-12 * outer_m), (0,))
     m.fix(m.nodes_where(lambda x, y: np.abs(y) < 1e-12 * outer_m), (1,))
     return m
 
 
-def inflate(model: Model, inner_node: int, inner_m: float, stretches: list[float], pressure_scale_pa: float):
+def inflate(
+    model: Model, inner_node: int, inner_m: float, stretches: list[float], pressure_scale_pa: float
+):
     """Volume-controlled inflation to given inner stretches; returns [(stretch_fem, p_pa)]."""
     model.set_cavity(model.mesh.chain("-inner"))
     solver = Solver(model, inner_m, pressure_scale_pa)
@@ -111,7 +125,11 @@ def inflate(model: Model, inner_node: int, inner_m: float, stretches: list[float
 
 
 def sphere_buckling_pressure(
-    young_pa: float, poisson: float, thickness_m: float, radius_m: float, n_arc: int = 60,
+    young_pa: float,
+    poisson: float,
+    thickness_m: float,
+    radius_m: float,
+    n_arc: int = 60,
     n_thick: int = 2,
 ) -> float:
     """External pressure (Pa) at which the hemisphere model's tangent stiffness turns singular.
@@ -166,8 +184,14 @@ class CapResult:
 
 
 def clamped_cap(
-    radius_m: float, thickness_m: float, half_angle_rad: float, young_pa: float, poisson: float,
-    n_arc: int = 40, n_thick: int = 2, max_deflection_ratio: float = 3.0,
+    radius_m: float,
+    thickness_m: float,
+    half_angle_rad: float,
+    young_pa: float,
+    poisson: float,
+    n_arc: int = 40,
+    n_thick: int = 2,
+    max_deflection_ratio: float = 3.0,
 ) -> CapResult:
     """Clamped spherical cap, pressure on its convex side: limit-point pressure by Riks.
 
@@ -178,12 +202,21 @@ def clamped_cap(
     R = positive("cap radius", radius_m, "m")
     T = positive("cap thickness", thickness_m, "m")
     if T >= R:
-        raise InputError(f"cap thickness must be < radius, got thickness {thickness_m!r} m >= radius {radius_m!r} m")
+        raise InputError(
+            f"cap thickness must be < radius, got thickness {thickness_m!r} m >= radius "
+            f"{radius_m!r} m"
+        )
     alpha = in_range("cap half-angle", half_angle_rad, 1e-3, math.pi / 2, "rad")
     mat = material.compressible_neo_hookean(young_pa, poisson)
     b = mesh.MeshBuilder(2)
-    b.block("cap", mesh.polar((0.0, 0.0), R - T / 2, R + T / 2, 0.0, alpha), n_arc, n_thick,
-            sides={"t1": "outer", "s1": "edge"}, s_dist=mesh.grading(0.5))
+    b.block(
+        "cap",
+        mesh.polar((0.0, 0.0), R - T / 2, R + T / 2, 0.0, alpha),
+        n_arc,
+        n_thick,
+        sides={"t1": "outer", "s1": "edge"},
+        s_dist=mesh.grading(0.5),
+    )
     m = Model(b.build(), mat, "axisymmetric")
     m.fix_axis()
     m.fix(m.mesh.chains["edge"])
@@ -196,7 +229,9 @@ def clamped_cap(
     def stop(path):
         ps = path.pressure_pa
         dz = -path.points[-1].u.reshape(-1, 2)[apex, 1]
-        return (len(ps) > 2 and ps[-1] < ps[-2] and ps[-2] >= ps.max()) or dz > max_deflection_ratio * rise
+        return (
+            len(ps) > 2 and ps[-1] < ps[-2] and ps[-2] >= ps.max()
+        ) or dz > max_deflection_ratio * rise
 
     # Small steps: a coarse path can hop over the limit point onto the far branch.
     path = solver.continuation(ds=0.01, stop=stop, ds_max=0.03, max_steps=800)
@@ -209,12 +244,30 @@ def clamped_cap(
         c = np.polyfit(defl[i - 1 : i + 2], ps[i - 1 : i + 2], 2)
         defl_snap = float(-c[1] / (2 * c[0])) if c[0] < 0 else float(defl[i])
         snap = float(np.polyval(c, defl_snap)) if c[0] < 0 else float(ps[i])
-    return CapResult(snap, p_cl, cap_lambda(R, T, alpha, poisson), defl_snap, ps.tolist(),
-                     defl.tolist(), int(m.free.sum()), path.newton_iterations)
+    return CapResult(
+        snap,
+        p_cl,
+        cap_lambda(R, T, alpha, poisson),
+        defl_snap,
+        ps.tolist(),
+        defl.tolist(),
+        int(m.free.sum()),
+        path.newton_iterations,
+    )
 
 
 __all__ = [
-    "CapResult", "ConvergenceError", "classical_buckling_pressure", "clamped_cap", "cap_lambda",
-    "cylinder_model", "inflate", "sphere_buckling_pressure", "sphere_model",
-    "thick_cylinder_pressure", "thick_sphere_pressure", "thin_sphere_pmax", "thin_sphere_pressure",
+    "CapResult",
+    "ConvergenceError",
+    "cap_lambda",
+    "clamped_cap",
+    "classical_buckling_pressure",
+    "cylinder_model",
+    "inflate",
+    "sphere_buckling_pressure",
+    "sphere_model",
+    "thick_cylinder_pressure",
+    "thick_sphere_pressure",
+    "thin_sphere_pmax",
+    "thin_sphere_pressure",
 ]

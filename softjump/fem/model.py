@@ -89,7 +89,9 @@ class Model:
             raise InputError("element depths apply to plane-strain models only")
         self._depth = None if depth_m is None else np.asarray(depth_m, dtype=float)
         n_el = len(mesh.elements)
-        self._pstress = np.zeros(n_el, bool) if plane_stress is None else np.asarray(plane_stress, bool)
+        self._pstress = (
+            np.zeros(n_el, bool) if plane_stress is None else np.asarray(plane_stress, bool)
+        )
         if self._pstress.any() and kind != "plane_strain":
             raise InputError("plane-stress elements need a plane (plane_strain kind) model")
         self._kappa = np.where(self._pstress, 0.0, self._kappa)
@@ -295,7 +297,9 @@ class Model:
         i1 = np.sum(f5**2, axis=-1)
         a = jac ** (-2.0 / 3.0)
         i1b = a * i1
-        _, w1, w11 = iso_derivatives(i1b, self._c10[:, None], self._c20[:, None], self._c30[:, None])
+        _, w1, w11 = iso_derivatives(
+            i1b, self._c10[:, None], self._c20[:, None], self._c30[:, None]
+        )
         fit5 = FiT[..., _I, _J]
         di1b = a[..., None] * (2.0 * f5 - (2.0 / 3.0) * i1[..., None] * fit5)  # dI1b/dF
         theta = np.sum(self._w * jac, axis=1) / self._vol
@@ -313,7 +317,10 @@ class Model:
             f4, fit4 = f5[ps][..., :4], fit5[ps][..., :4]
             di1 = 2.0 * f4 - 2.0 * d[..., None] ** -2 * fit4
             _, p1, p11 = iso_derivatives(
-                np.sum(f4**2, -1) + d**-2, self._c10[ps, None], self._c20[ps, None], self._c30[ps, None]
+                np.sum(f4**2, -1) + d**-2,
+                self._c10[ps, None],
+                self._c20[ps, None],
+                self._c30[ps, None],
             )
             P5[ps] = 0.0
             P5[ps, :, :4] = p1[..., None] * di1
@@ -333,11 +340,15 @@ class Model:
         eye = np.eye(5)
         d2i1b = a[..., None, None] * (
             2.0 * eye
-            - (4.0 / 3.0) * (f5[..., :, None] * fit5[..., None, :] + fit5[..., :, None] * f5[..., None, :])
+            - (4.0 / 3.0)
+            * (f5[..., :, None] * fit5[..., None, :] + fit5[..., :, None] * f5[..., None, :])
             + (4.0 / 9.0) * i1[..., None, None] * outer
             + (2.0 / 3.0) * i1[..., None, None] * cross
         )
-        A = w11[..., None, None] * di1b[..., :, None] * di1b[..., None, :] + w1[..., None, None] * d2i1b
+        A = (
+            w11[..., None, None] * di1b[..., :, None] * di1b[..., None, :]
+            + w1[..., None, None] * d2i1b
+        )
         A += (press * jac)[..., None, None] * (outer - cross)
         pointwise = (~self._mixed[:, None] * self._kappa[:, None]) * jac**2
         A += pointwise[..., None, None] * outer
@@ -348,8 +359,13 @@ class Model:
             c4 = cross[ps][..., :4, :4]
             dd = 2.0 * np.eye(4) + 4.0 * d2 * o4 + 2.0 * d2 * c4
             A[ps] = 0.0
-            A[ps, :, :4, :4] = p11[..., None, None] * di1[..., :, None] * di1[..., None, :] + p1[..., None, None] * dd
-        BA = np.einsum("eq,eqcd,eqcf->edf", self._w, self._B, np.einsum("eqcg,eqgf->eqcf", A, self._B))
+            A[ps, :, :4, :4] = (
+                p11[..., None, None] * di1[..., :, None] * di1[..., None, :]
+                + p1[..., None, None] * dd
+            )
+        BA = np.einsum(
+            "eq,eqcd,eqcf->edf", self._w, self._B, np.einsum("eqcg,eqgf->eqcf", A, self._B)
+        )
         kv = np.where(self._mixed, self._kappa / self._vol, 0.0)
         BA += kv[:, None, None] * bvec[:, :, None] * bvec[:, None, :]
         data = np.bincount(self._coo_to_csr, weights=BA.ravel(), minlength=len(self._csr_rows))
@@ -380,7 +396,9 @@ class Model:
         jac = np.linalg.det(F)
         i1 = np.sum(f5**2, axis=-1)
         a = jac ** (-2.0 / 3.0)
-        _, w1, _ = iso_derivatives(a * i1, self._c10[:, None], self._c20[:, None], self._c30[:, None])
+        _, w1, _ = iso_derivatives(
+            a * i1, self._c10[:, None], self._c20[:, None], self._c30[:, None]
+        )
         b = F @ np.swapaxes(F, -1, -2)
         dev = b - (i1 / 3.0)[..., None, None] * np.eye(3)
         theta_q = np.where(self._mixed[:, None], self.element_jacobian(u)[:, None], jac)

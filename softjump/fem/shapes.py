@@ -24,8 +24,8 @@ class JumperBody:
     Layout (our reading of seed 000 section 2.2, README "Jumper"): the tube wall spans
     r in [r_o, r_o + t_o], z in [0, h_o]; the cap, thickness t, sits on top of it (z in
     [h_o, h_o + t]); the shell's mid-surface is a sphere of radius r_i cut at polar angle theta,
-    bulging upward into the cavity; the film, thickness t_f, is the flat annulus z in [0, t_f]
-    joining the shell's rim face to the tube's foot.
+    bulging upward into the cavity; the film, thickness t_f at the tube, is the annulus
+    z in [0, t_f] joining the shell's rim face to the tube's foot.
     """
 
     tube_thickness_m: float
@@ -91,32 +91,62 @@ def jumper_model(
     R, th, ti = body.shell_radius_m, body.shell_polar_angle_rad, body.shell_thickness_m
     tf, ro, to = body.film_thickness_m, body.tube_inner_radius_m, body.tube_thickness_m
     ho, tc = body.tube_height_m, body.cap_thickness_m
-    # The rim face's inner corner sits at z = 0 and the film's mid-plane... the rim face is the
-    # radial segment at polar angle theta; place the sphere so its outer corner is at z = t_f.
+    # The shell's rim face is the radial segment at polar angle theta; the sphere is placed so
+    # its outer corner is at z = t_f, level with the film's top (with the seed's values its
+    # inner corner is then at z = 0: t_i cos(theta) = t_f).
     zc = tf - (R + ti / 2) * math.cos(th)
     a_in = (R - ti / 2) * np.array([math.sin(th), math.cos(th)]) + [0.0, zc]
     a_out = (R + ti / 2) * np.array([math.sin(th), math.cos(th)]) + [0.0, zc]
     b = mesh.MeshBuilder(2)
-    b.block("shell", mesh.polar((0.0, zc), R - ti / 2, R + ti / 2, 0.0, th), 12 * n, nt,
-            sides={"t1": "shell_outer", "s0": "shell_pole", "s1": "shell_rim"},
-            s_dist=mesh.grading(1 / 3))
-    foot_lo = (a_in[0], a_in[1])
-    b.block("shell", mesh.bilinear(foot_lo, (ro, foot_lo[1]), (ro, tf), tuple(a_out)),
-            2 * n, nt, sides={"t1": "film_top"})
-    b.block("shell", mesh.bilinear((ro, foot_lo[1]), (ro + to, foot_lo[1]), (ro + to, tf), (ro, tf)),
-            nt, nt)
-    nz = max(6 * n, int(round((ho - tf) / to * nt / 1.5)))
-    b.block("shell", mesh.bilinear((ro, tf), (ro + to, tf), (ro + to, ho), (ro, ho)), nt, nz,
-            sides={"s0": "tube_inner"}, t_dist=_both_ends(2.0))
-    ncap_t = max(2, int(round(nt * tc / to / 1.5)))
-    b.block("cap", mesh.bilinear((ro, ho), (ro + to, ho), (ro + to, ho + tc), (ro, ho + tc)), nt, ncap_t)
-    b.block("cap", mesh.bilinear((0.0, ho), (ro, ho), (ro, ho + tc), (0.0, ho + tc)), 8 * n, ncap_t,
-            sides={"t0": "cap_bottom"}, s_dist=mesh.grading(1 / 3))
+    b.block(
+        "shell",
+        mesh.polar((0.0, zc), R - ti / 2, R + ti / 2, 0.0, th),
+        12 * n,
+        nt,
+        sides={"t1": "shell_outer", "s0": "shell_pole", "s1": "shell_rim"},
+        s_dist=mesh.grading(1 / 3),
+    )
+    # Film: from the shell's rim face (its outer corner at z = t_f) to the tube's inner wall,
+    # where it spans z in [0, t_f]; its top face continues the cavity wall.
+    b.block(
+        "shell",
+        mesh.bilinear(tuple(a_in), (ro, 0.0), (ro, tf), tuple(a_out)),
+        2 * n,
+        nt,
+        sides={"t1": "film_top"},
+    )
+    b.block(
+        "shell",
+        mesh.bilinear((ro, 0.0), (ro + to, 0.0), (ro + to, tf), (ro, tf)),
+        nt,
+        nt,
+    )
+    nz = max(6 * n, round((ho - tf) / to * nt / 1.5))
+    b.block(
+        "shell",
+        mesh.bilinear((ro, tf), (ro + to, tf), (ro + to, ho), (ro, ho)),
+        nt,
+        nz,
+        sides={"s0": "tube_inner"},
+        t_dist=_both_ends(2.0),
+    )
+    ncap_t = max(2, round(nt * tc / to / 1.5))
+    b.block(
+        "cap", mesh.bilinear((ro, ho), (ro + to, ho), (ro + to, ho + tc), (ro, ho + tc)), nt, ncap_t
+    )
+    b.block(
+        "cap",
+        mesh.bilinear((0.0, ho), (ro, ho), (ro, ho + tc), (0.0, ho + tc)),
+        8 * n,
+        ncap_t,
+        sides={"t0": "cap_bottom"},
+        s_dist=mesh.grading(1 / 3),
+    )
     msh = b.build()
     model = Model(msh, {"shell": shell, "cap": cap}, "axisymmetric")
     model.fix_axis(1e-12 * ro)
     # One z dof against rigid translation (the pressure load is self-equilibrated).
-    foot = model.nodes_where(lambda x, y: (np.abs(x - ro - to) < 1e-9) & (np.abs(y - foot_lo[1]) < 1e-9))
+    foot = model.nodes_where(lambda x, y: (np.abs(x - ro - to) < 1e-9) & (np.abs(y) < 1e-9))
     model.fix(foot[:1], (1,))
     model.set_cavity(msh.chain("shell_outer", "film_top", "tube_inner", "-cap_bottom"))
     rim = msh.chains["shell_rim"]
@@ -143,7 +173,9 @@ def bar_angle_rad(jm: JumperModel, u: np.ndarray) -> float:
     """
     x = jm.model.mesh.nodes + u.reshape(-1, 2)
     bar = x[jm.pole_node] - x[jm.hinge_node]
-    return float(math.atan2(-bar[0], bar[1]) if bar[0] < 0 else math.pi - math.atan2(bar[0], bar[1]))
+    return float(
+        math.atan2(-bar[0], bar[1]) if bar[0] < 0 else math.pi - math.atan2(bar[0], bar[1])
+    )
 
 
 @dataclasses.dataclass
@@ -177,7 +209,7 @@ class SnapResult:
 def jumper_snap(jm: JumperModel, ds: float = 0.1, ds_max: float = 0.4) -> SnapResult:
     """Trace the p-V path by Riks from the unloaded state through the snap and back to p_c."""
     from softjump.fem import analysis
-    from softjump.fem.solver import Solver
+    from softjump.fem.solver import ConvergenceError, Solver
 
     t0 = time.perf_counter()
     m = jm.model
@@ -191,15 +223,22 @@ def jumper_snap(jm: JumperModel, ds: float = 0.1, ds_max: float = 0.4) -> SnapRe
         peaks = [i for i in range(1, len(p) - 1) if p[i] >= p[i - 1] and p[i] > p[i + 1]]
         return bool(peaks and p[-1] > 1.3 * p[peaks[0]] and p[-1] > p[-2])
 
-    path = solver.continuation(ds, stop, ds_max=ds_max, max_steps=600)
+    try:
+        path = solver.continuation(ds, stop, ds_max=ds_max, max_steps=600)
+    except ConvergenceError:
+        # Fine meshes can stall in the folded part of the path: retry with shorter steps.
+        path = solver.continuation(ds / 2, stop, ds_max=ds_max / 2, max_steps=1200)
     limit = analysis.first_pressure_maximum(path)
     post = analysis.post_snap_state(path, limit)
     # Resolve the limit point with short steps from the point before it.
     i = limit.index
     gap = float(np.linalg.norm(solver._y(path.points[i + 1]) - solver._y(path.points[i - 1])))
     fine = solver.continuation(
-        gap / 16, lambda q: len(q.points) > 2 and q.points[-1].pressure_pa < q.points[-2].pressure_pa,
-        ds_max=gap / 16, max_steps=64, start=path.points[i - 1],
+        gap / 16,
+        lambda q: len(q.points) > 2 and q.points[-1].pressure_pa < q.points[-2].pressure_pa,
+        ds_max=gap / 16,
+        max_steps=64,
+        start=path.points[i - 1],
     )
     limit = analysis.first_pressure_maximum(fine)
     # Polish the post-snap state at exactly p_c (it lies on a stable, rising branch).
@@ -259,8 +298,9 @@ def patterned_beam(
     """
     depth = [[1.0 if ch == "s" else 0.0 for ch in row] for row in cells]
     chambers = [(i, j) for j, row in enumerate(cells) for i, ch in enumerate(row) if ch == "c"]
-    return layered_beam(columns_m, rows_m, depth, chambers, None, mat, elements_per_mm,
-                        neutral_y_m, tip_rows)
+    return layered_beam(
+        columns_m, rows_m, depth, chambers, None, mat, elements_per_mm, neutral_y_m, tip_rows
+    )
 
 
 def layered_beam(
@@ -294,7 +334,7 @@ def layered_beam(
     ys = np.concatenate([[0.0], np.cumsum(rows_m)])
 
     def count(size):
-        return max(1, int(round(size * 1e3 * elements_per_mm)))
+        return max(1, round(size * 1e3 * elements_per_mm))
 
     b = mesh.MeshBuilder(2)
     depths = []
@@ -308,28 +348,47 @@ def layered_beam(
             block_depth[region] = d
             b.block(
                 region,
-                mesh.bilinear((xs[i], ys[j]), (xs[i + 1], ys[j]), (xs[i + 1], ys[j + 1]), (xs[i], ys[j + 1])),
-                count(columns_m[i]), count(rows_m[j]),
-                sides={"t1": f"top_{i}_{j}", "t0": f"bottom_{i}_{j}", "s0": f"left_{i}_{j}",
-                       "s1": f"right_{i}_{j}"},
+                mesh.bilinear(
+                    (xs[i], ys[j]), (xs[i + 1], ys[j]), (xs[i + 1], ys[j + 1]), (xs[i], ys[j + 1])
+                ),
+                count(columns_m[i]),
+                count(rows_m[j]),
+                sides={
+                    "t1": f"top_{i}_{j}",
+                    "t0": f"bottom_{i}_{j}",
+                    "s0": f"left_{i}_{j}",
+                    "s1": f"right_{i}_{j}",
+                },
             )
     msh = b.build()
     depths = np.array([block_depth[msh.region_names[r]] for r in msh.regions])
     chains = []
     for i, j in chambers:
         if chamber_depth_m is not None and depth_m[j][i] > 0:
-            chains.append(msh.chain(f"bottom_{i}_{j}", f"right_{i}_{j}", f"-top_{i}_{j}", f"-left_{i}_{j}"))
+            chains.append(
+                msh.chain(f"bottom_{i}_{j}", f"right_{i}_{j}", f"-top_{i}_{j}", f"-left_{i}_{j}")
+            )
             continue
         need = [(i, j - 1), (i + 1, j), (i, j + 1), (i - 1, j)]
         if any(not (0 <= a < ncol and 0 <= c < nrow) or depth_m[c][a] <= 0 for a, c in need):
             raise InputError(f"chamber cell (column {i}, row {j}) must be enclosed by material")
         chains.append(
-            msh.chain(f"top_{i}_{j - 1}", f"left_{i + 1}_{j}", f"-bottom_{i}_{j + 1}", f"-right_{i - 1}_{j}")
+            msh.chain(
+                f"top_{i}_{j - 1}",
+                f"left_{i + 1}_{j}",
+                f"-bottom_{i}_{j + 1}",
+                f"-right_{i - 1}_{j}",
+            )
         )
     mats = {name: mat for name in msh.region_names}
     pstress = np.array([msh.region_names[r].endswith("_thin") for r in msh.regions])
-    model = Model(msh, mats, "plane_strain", depth_m=None if chamber_depth_m is None else depths,
-                  plane_stress=pstress)
+    model = Model(
+        msh,
+        mats,
+        "plane_strain",
+        depth_m=None if chamber_depth_m is None else depths,
+        plane_stress=pstress,
+    )
     x = msh.nodes[:, 0]
     length = float(xs[-1])
     base = np.nonzero(np.abs(x) < 1e-12)[0]

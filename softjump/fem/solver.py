@@ -117,7 +117,9 @@ class Solver:
             K = K[self.free][:, self.free]
         return R, K, V, g[self.free]
 
-    def newton(self, state: State, constraint: Constraint, what: str, line_search: bool = True) -> State:
+    def newton(
+        self, state: State, constraint: Constraint, what: str, line_search: bool = True
+    ) -> State:
         """Solve R = 0, N = 0 from `state`; `constraint(uf, p, V, gf)` -> (N, dN/du_f, dN/dp).
 
         With line_search the step is halved while it blows up the equilibrium residual; without
@@ -132,18 +134,25 @@ class Solver:
             try:
                 R, K, V, g = self._residual(u, pe, p, True)
             except _Inverted:
-                raise ConvergenceError(f"{what}: elements inverted at Newton iteration {it}") from None
+                raise ConvergenceError(
+                    f"{what}: elements inverted at Newton iteration {it}"
+                ) from None
             rp = self.model._last_rp.copy()
             N, Nu, Np = constraint(u[f], p, V, g)
             aug = sp.bmat(
-                [[K, sp.csr_matrix(-g[:, None])], [sp.csr_matrix(Nu[None, :]), sp.csr_matrix([[Np]])]],
+                [
+                    [K, sp.csr_matrix(-g[:, None])],
+                    [sp.csr_matrix(Nu[None, :]), sp.csr_matrix([[Np]])],
+                ],
                 format="csc",
             )
             rhs = -np.concatenate([R, [N]])
             try:
                 dx = spla.splu(aug, permc_spec="COLAMD").solve(rhs)
             except RuntimeError as err:
-                raise ConvergenceError(f"{what}: singular system at iteration {it} ({err})") from None
+                raise ConvergenceError(
+                    f"{what}: singular system at iteration {it} ({err})"
+                ) from None
             self.factorizations += 1
             if not np.all(np.isfinite(dx)):
                 raise ConvergenceError(f"{what}: non-finite Newton step at iteration {it}")
@@ -220,8 +229,12 @@ class Solver:
                     guess = cur
                     if prev is not None and cur.pressure_pa != prev.pressure_pa:
                         r = (trial - cur.pressure_pa) / (cur.pressure_pa - prev.pressure_pa)
-                        guess = State(trial, cur.volume_m3, cur.u + r * (cur.u - prev.u),
-                                      cur.pe + r * (cur.pe - prev.pe))
+                        guess = State(
+                            trial,
+                            cur.volume_m3,
+                            cur.u + r * (cur.u - prev.u),
+                            cur.pe + r * (cur.pe - prev.pe),
+                        )
                     try:
                         new = self.at_pressure(guess, trial, f"{what} at {trial:.6g} Pa")
                         break
@@ -335,7 +348,9 @@ class Solver:
             cur = new
             ds_ok = ds
             path.points.append(cur)
-            ds = float(np.clip(ds * np.sqrt(target_iterations / max(cur.iterations, 1)), ds_min, ds_max))
+            ds = float(
+                np.clip(ds * np.sqrt(target_iterations / max(cur.iterations, 1)), ds_min, ds_max)
+            )
         path.newton_iterations = self.iterations - it0
         path.wall_time_s = time.perf_counter() - t_start
         path.factorizations = self.factorizations

@@ -4,7 +4,8 @@ Three four-chamber actuators hang from a palm at 120 deg, each oriented so that 
 (phi = 90 deg) bend it toward the palm axis (closing) and chambers 4+1 / 2+3 (phi = 0 / 180 deg)
 bend it tangentially (twisting, seed Fig. 18). The palm rides on a vertical slide driven by a
 position servo (the arm). Objects (seed §5.1: bulb, optical disk, glass, tennis ball) are free
-bodies parked beside the table; a task moves the one drawn for the episode under the palm. A
+bodies parked beside the table; a task moves the one drawn for the episode under the palm and
+sets the flange's finger circle for it (44 mm; 32 mm for the optical disk, held on edge). A
 screw socket holds a second bulb on a thread joint (hinge + slide coupled by the pitch).
 """
 
@@ -24,8 +25,10 @@ from softjump.fourchamber.supply import ChamberSupply
 N_FINGERS = 3
 SOCKET_TOP_M = 0.024  # socket rim height over the table (m)
 _THREAD_TIMECONST_S = 0.002  # constraint time constant of the thread coupling (2 timesteps)
-# The disk's plane sits between finger 0 (on +y) and fingers 1-2, so all three reach it.
-DISK_PLANE_Y_M = 0.011
+# ASSUMPTION (numerical): MuJoCo's noslip post-solver iterations. Its soft friction lets an
+# object held below its friction limit creep (a 30 g glass slid 25 mm in the 2 s hold at 12 % of
+# mu N); static friction does not creep, and 5 iterations stop it (< 0.3 mm in the hold).
+NOSLIP_ITERATIONS = 5
 FINGER_PREFIXES = tuple(f"finger{i}_" for i in range(N_FINGERS))
 
 
@@ -72,6 +75,13 @@ class GripperParams:
     # ASSUMPTION: thread friction torque of a bulb in a sprung socket contact.
     thread_friction_nm: float = 0.002
     table_friction: float = 0.8  # ASSUMPTION: table/object
+    # ASSUMPTION (seed Fig. 16: fingers screwed to a flange; radial slots assumed): the fingers
+    # are set on a 32 mm circle for the optical disk. Pinching a sheet on edge needs fingers on
+    # both sides of its plane; the best plane (y = R/4) leaves every finger 0.75 R from it, and
+    # a finger's pad reaches 35 mm sideways at 100 kPa (63 deg). At R = 44 mm (33 mm away) it
+    # only touches at full bend (2 mN); at 32 mm (24 mm away) they press it at 37-42 deg of bend
+    # (free: 46-60 deg), 0.45 N in all.
+    disk_finger_circle_radius_m: float = 0.032
 
 
 DEFAULT_GRIPPER = GripperParams()
@@ -91,6 +101,30 @@ class GripperHandles:
 
 def _r(x: float) -> float:
     return mjcf.significant(x)
+
+
+def finger_circle_for(obj: GraspObject, params: GripperParams = DEFAULT_GRIPPER) -> float:
+    """Finger circle radius (m) the flange is set to for object `obj` (disk: the inner circle)."""
+    if obj.kind == "disk":
+        return params.disk_finger_circle_radius_m
+    return params.finger_circle_radius_m
+
+
+def disk_plane_y_m(params: GripperParams = DEFAULT_GRIPPER) -> float:
+    """The on-edge disk's plane (world y, m): R/4, equidistant (0.75 R) from all three fingers."""
+    return 0.25 * params.disk_finger_circle_radius_m
+
+
+def finger_base_pos(finger: int, radius_m: float) -> np.ndarray:
+    """Base position of finger `finger` under the palm on a circle of `radius_m` (finger 0 on +y)."""
+    alpha = math.pi / 2 + 2 * math.pi * finger / N_FINGERS
+    return radius_m * np.array([math.cos(alpha), math.sin(alpha), 0.0])
+
+
+def set_finger_circle(mjmodel: mujoco.MjModel, handles: GripperHandles, radius_m: float) -> None:
+    """Move the finger bases onto a circle of `radius_m` (the flange's slot setting), in place."""
+    for i, finger in enumerate(handles.fingers):
+        mjmodel.body_pos[mjmodel.body(finger.base_body).id] = finger_base_pos(i, radius_m)
 
 
 def palm_height_for(obj: GraspObject, actuator: ActuatorParams = DEFAULT) -> float:
@@ -126,6 +160,7 @@ def gripper_spec(
     mech = mechanics or model.FingerMechanics.load(actuator)
     spec = model.new_spec("fourchamber gripper")
     spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+    spec.option.noslip_iterations = NOSLIP_ITERATIONS
     for name, rgba in (
         ("table", (0.3, 0.35, 0.4, 1)),
         ("prop", (0.8, 0.75, 0.3, 1)),
@@ -163,7 +198,7 @@ def gripper_spec(
     fingers = []
     for i, prefix in enumerate(FINGER_PREFIXES):
         alpha = math.pi / 2 + 2 * math.pi * i / N_FINGERS  # finger 0 on +y
-        pos = params.finger_circle_radius_m * np.array([math.cos(alpha), math.sin(alpha), 0.0])
+        pos = finger_base_pos(i, params.finger_circle_radius_m)
         # Base frame: z down (finger hangs), y toward the palm axis (phi = 90 deg closes).
         inward = -np.array([math.cos(alpha), math.sin(alpha), 0.0])
         z = np.array([0.0, 0.0, -1.0])
@@ -319,14 +354,19 @@ class GripperDrive:
         return self.felt_pressures_pa()
 
 
-def place_object(mjmodel: mujoco.MjModel, data: mujoco.MjData, name: str) -> None:
+def place_object(
+    mjmodel: mujoco.MjModel,
+    data: mujoco.MjData,
+    name: str,
+    params: GripperParams = DEFAULT_GRIPPER,
+) -> None:
     """Move object `name` under the palm, on the table (others stay parked); the disk on edge."""
     obj = object_named(name)
     joint = mjmodel.joint(f"{name}_free")
     adr = joint.qposadr[0]
     y = 0.0
-    if obj.kind == "disk":  # on edge in the cradle's slot, its plane y = DISK_PLANE_Y_M
-        y = DISK_PLANE_Y_M
+    if obj.kind == "disk":  # on edge in the cradle's slot, its plane y = R/4
+        y = disk_plane_y_m(params)
         data.mocap_pos[mjmodel.body("cradle").mocapid[0]] = [0.0, y, 0.0]
     z = 0.5 * obj.height_m if obj.kind != "disk" else obj.radius_m
     data.qpos[adr : adr + 3] = [0.0, y, z]
@@ -345,7 +385,8 @@ def finger_frame_direction_rad(finger: int, world_direction_xy) -> float:
 
 def grasp_pressures(obj: GraspObject, pressure_pa: float, actuator: ActuatorParams = DEFAULT):
     """Closing pressures (12,) with no chamber above `pressure_pa`: chambers 1+2 (inward) for
-    round objects; for the disk, each finger bends toward the disk's plane (omnidirectional)."""
+    the ball, bulb and glass; for the disk on edge (plane y = R/4), finger 0 bends toward -y
+    (1+2) and fingers 1-2 toward +y (phi = 30 / 150 deg in their frames: omnidirectional)."""
     p = validation.pressure_pa(pressure_pa, actuator.max_pressure_pa, "grasp pressure")
     if obj.kind != "disk":
         return np.tile([p, p, 0.0, 0.0], N_FINGERS)
@@ -353,7 +394,7 @@ def grasp_pressures(obj: GraspObject, pressure_pa: float, actuator: ActuatorPara
     out = []
     for i in range(N_FINGERS):
         alpha = math.pi / 2 + 2 * math.pi * i / N_FINGERS
-        below = DEFAULT_GRIPPER.finger_circle_radius_m * math.sin(alpha) < DISK_PLANE_Y_M
+        below = math.sin(alpha) < 0.25  # finger base on the -y side of the plane y = R/4
         toward = np.array([0.0, 1.0 if below else -1.0])
         phi = finger_frame_direction_rad(i, toward)
         theta = analytic.reachable_angle_rad(phi, limited) if p > 0 else 0.0
@@ -369,6 +410,23 @@ class GraspResult:
     held: bool
     lift_m: float
     slip_m: float
+    squeeze_n: float = 0.0  # sum of the finger contacts' normal forces at the end of the hold
+
+
+def finger_contact_normal_n(mjmodel: mujoco.MjModel, data: mujoco.MjData, body: int) -> float:
+    """Sum of the normal forces (N) of the finger geoms' contacts on body `body`."""
+    total = 0.0
+    force = np.zeros(6)
+    for i in range(data.ncon):
+        c = data.contact[i]
+        g1, g2 = c.geom1, c.geom2
+        if body not in (mjmodel.geom_bodyid[g1], mjmodel.geom_bodyid[g2]):
+            continue
+        other = g2 if mjmodel.geom_bodyid[g1] == body else g1
+        if mjmodel.geom_contype[other] == model.FINGER_CONTYPE:
+            mujoco.mj_contactForce(mjmodel, data, i, force)
+            total += float(force[0])
+    return total
 
 
 # Grasp protocol (ASSUMPTION: a slow pick): close for 1.0 s, lift 50 mm at 0.1 m/s, hold 2.0 s.
@@ -403,9 +461,10 @@ def run_grasp(
     scale = mass / mjmodel.body_mass[body]  # relative to the current value (models are reused)
     mjmodel.body_mass[body] *= scale
     mjmodel.body_inertia[body] *= scale
+    set_finger_circle(mjmodel, handles, finger_circle_for(obj, params))
     data = mujoco.MjData(mjmodel)
     drive = GripperDrive(mjmodel, handles, mech, actuator)
-    place_object(mjmodel, data, name)
+    place_object(mjmodel, data, name, params)
     offset = palm_height_for(obj, actuator) - palm_height_for(OBJECTS["ball"], actuator)
     lift = mjmodel.joint(handles.lift_joint).qposadr[0]
     servo = mjmodel.actuator(handles.lift_actuator).id
@@ -434,6 +493,7 @@ def run_grasp(
         bool(slip < SLIP_TOLERANCE_M and height > 0.5 * LIFT_M),
         height,
         slip,
+        finger_contact_normal_n(mjmodel, data, body),
     )
 
 
