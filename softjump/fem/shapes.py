@@ -223,11 +223,16 @@ def jumper_snap(jm: JumperModel, ds: float = 0.1, ds_max: float = 0.4) -> SnapRe
         peaks = [i for i in range(1, len(p) - 1) if p[i] >= p[i - 1] and p[i] > p[i + 1]]
         return bool(peaks and p[-1] > 1.3 * p[peaks[0]] and p[-1] > p[-2])
 
-    try:
-        path = solver.continuation(ds, stop, ds_max=ds_max, max_steps=600)
-    except ConvergenceError:
-        # Fine meshes can stall in the folded part of the path: retry with shorter steps.
-        path = solver.continuation(ds / 2, stop, ds_max=ds_max / 2, max_steps=1200)
+    # Fine meshes can stall in the folded part of the path (near-coincident branches): retry
+    # with other step limits; the end states and U_s do not depend on the route.
+    tries = [(ds, ds_max), (ds, ds_max / 2), (0.7 * ds, 0.75 * ds_max), (ds / 2, ds_max / 3)]
+    for k, (ds_k, ds_max_k) in enumerate(tries):
+        try:
+            path = solver.continuation(ds_k, stop, ds_max=ds_max_k, max_steps=1200)
+            break
+        except ConvergenceError:
+            if k == len(tries) - 1:
+                raise
     limit = analysis.first_pressure_maximum(path)
     post = analysis.post_snap_state(path, limit)
     # Resolve the limit point with short steps from the point before it.
