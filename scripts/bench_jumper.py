@@ -1,8 +1,9 @@
 """Speed of the jumper: softjump's paths against raw `mujoco.mj_step` on the same model, same run.
 
-Prints steps per second for (1) a raw Python `mj_step` loop, (2) `simulate_jump` (chunked
-stepping plus trajectory sampling), (3) the dm_control `pillar` task, and the wall time of one
-`design pillar` (80 mm, 130 mm). Ratios, not absolute figures, are what to compare.
+Prints steps per second for (1) one bare `mj_step(nstep=N)` call over the same jump (the
+baseline), (2) a Python loop of single `mj_step` calls, (3) `simulate_jump` (chunked stepping
+plus contact and trajectory sampling every 0.1 ms), (4) the dm_control `pillar` task, and the
+wall time of one `design pillar` (80 mm, 130 mm). Ratios, not absolute figures, compare.
 """
 
 from __future__ import annotations
@@ -12,28 +13,36 @@ import time
 import mujoco
 
 from softjump import suite
-from softjump.jumper import SnapModel, design_pillar, simulate_jump
+from softjump.jumper import JumperParams, SnapModel, design_pillar, simulate_jump
 from softjump.jumper import model as model_lib
 from softjump.jumper.simulate import scene_model
 
 
-def raw_steps_per_s(n_steps: int = 50_000) -> float:
+def raw_steps_per_s(n_steps: int, python_loop: bool) -> float:
+    """The same jump (80 kPa snap, same model and state) stepped by bare mj_step."""
     model = scene_model()
     data = mujoco.MjData(model)
     mujoco.mj_resetDataKeyframe(model, data, 0)
     model_lib.reset_latch(model, data)
-    model_lib.release_latch(model, data, 0.02, SnapModel.load())
+    snap = SnapModel.load()
+    budget = snap.energy("preset", 80e3, JumperParams())
+    model_lib.release_latch(model, data, budget.total_energy_j, snap)
     start = time.perf_counter()
-    for _ in range(n_steps):
-        mujoco.mj_step(model, data)
+    if python_loop:
+        for _ in range(n_steps):
+            mujoco.mj_step(model, data)
+    else:
+        mujoco.mj_step(model, data, nstep=n_steps)
     return n_steps / (time.perf_counter() - start)
 
 
-def simulate_steps_per_s() -> float:
+def simulate_steps_per_s() -> tuple[float, int]:
+    simulate_jump(80e3)  # warm: compile and cache the scene once
     start = time.perf_counter()
     result = simulate_jump(80e3)
     elapsed = time.perf_counter() - start
-    return (result.time_s[-1] / result.timestep_s) / elapsed
+    n_steps = round(result.time_s[-1] / result.timestep_s)
+    return n_steps / elapsed, n_steps
 
 
 def task_steps_per_s(n_control: int = 200) -> float:
@@ -48,13 +57,15 @@ def task_steps_per_s(n_control: int = 200) -> float:
 
 
 def main() -> None:
-    raw = raw_steps_per_s()
-    sim = simulate_steps_per_s()
+    sim, n_steps = simulate_steps_per_s()
+    raw = raw_steps_per_s(n_steps, python_loop=False)
+    loop = raw_steps_per_s(n_steps, python_loop=True)
     task = task_steps_per_s()
     start = time.perf_counter()
     design_pillar(0.08, 0.13)
     design_s = time.perf_counter() - start
-    print(f"raw mj_step loop      {raw:10.0f} steps/s   1.00")
+    print(f"raw mj_step(nstep)    {raw:10.0f} steps/s   1.00")
+    print(f"python mj_step loop   {loop:10.0f} steps/s   {loop / raw:.2f}")
     print(f"simulate_jump         {sim:10.0f} steps/s   {sim / raw:.2f}")
     print(f"dm_control pillar     {task:10.0f} steps/s   {task / raw:.2f}")
     print(f"design pillar 80/130  {design_s:10.2f} s")

@@ -136,23 +136,25 @@ def simulate_jump(
     model_lib.release_latch(model, data, budget.total_energy_j, snap)
     t0 = data.time
 
-    times, points, contacts, com_vel, kinetic, tilts = [], [], [], [], [], []
-    takeoff_index = landing_index = None
+    times, points, contacts, states = [], [], [], []
+    takeoff_index = landing_index = airborne_since = None
     rest_point = None
     still_since = None
     while data.time - t0 < max_time_s:
         mujoco.mj_step(model, data, nstep=chunk)
-        mujoco.mj_subtreeVel(model, data)
         times.append(data.time - t0)
         points.append(data.site_xpos[site_id].copy())
         contacts.append(data.ncon > 0)
-        com_vel.append(data.subtree_linvel[frame_id].copy())
-        kinetic.append(float(data.energy[1]))
-        axis = data.xmat[frame_id].reshape(3, 3)[:, 2]
-        tilts.append(math.atan2(axis[0], axis[2]))
+        states.append((data.qpos.copy(), data.qvel.copy()))
         i = len(times) - 1
         if takeoff_index is None:
-            takeoff_index = _takeoff(contacts, times)
+            # The first contact-free run of at least _AIRBORNE_MIN_S is the flight.
+            if contacts[-1]:
+                airborne_since = None
+            elif airborne_since is None:
+                airborne_since = i
+            elif times[-1] - times[airborne_since] >= _AIRBORNE_MIN_S:
+                takeoff_index = airborne_since
         elif landing_index is None and contacts[-1]:
             landing_index = i
             if until == "landing":
@@ -176,7 +178,7 @@ def simulate_jump(
         takeoff_index = landing_index = len(times) - 1
     elif landing_index is None:
         landing_index = len(times) - 1
-    v = com_vel[takeoff_index]
+    v, kinetic_j, tilt_rad = _takeoff_state(model, frame_id, *states[takeoff_index])
     flight = centroid[takeoff_index : landing_index + 1]
     return JumpResult(
         energy=budget,
@@ -187,10 +189,10 @@ def simulate_jump(
         start_point_m=start,
         takeoff_time_s=float(time[takeoff_index]),
         landing_time_s=float(time[landing_index]),
-        tilt_before_takeoff_rad=float(tilts[takeoff_index]),
+        tilt_before_takeoff_rad=tilt_rad,
         launch_angle_rad=float(math.atan2(v[2], v[0])),
         takeoff_speed_m_per_s=float(np.linalg.norm(v)),
-        kinetic_energy_takeoff_j=kinetic[takeoff_index],
+        kinetic_energy_takeoff_j=kinetic_j,
         apex_height_m=float(flight[:, 2].max()),
         landing_point_m=centroid[landing_index],
         landing_range_m=float(centroid[landing_index, 0] - start[0]),
@@ -199,13 +201,15 @@ def simulate_jump(
     )
 
 
-def _takeoff(contacts: list[bool], times: list[float]) -> int | None:
-    """Index where the first contact-free run of at least _AIRBORNE_MIN_S began, if any yet."""
-    if contacts[-1]:
-        return None
-    j = len(contacts) - 1
-    while j > 0 and not contacts[j - 1]:
-        j -= 1
-    if times[-1] - times[j] >= _AIRBORNE_MIN_S:
-        return j
-    return None
+def _takeoff_state(
+    model: mujoco.MjModel, frame_id: int, qpos: np.ndarray, qvel: np.ndarray
+) -> tuple[np.ndarray, float, float]:
+    """COM velocity (m/s), kinetic energy (J) and tilt (rad) of a recorded state."""
+    data = mujoco.MjData(model)
+    data.qpos[:], data.qvel[:] = qpos, qvel
+    mujoco.mj_forward(model, data)
+    mujoco.mj_subtreeVel(model, data)
+    mujoco.mj_energyVel(model, data)
+    axis = data.xmat[frame_id].reshape(3, 3)[:, 2]
+    tilt = math.atan2(axis[0], axis[2])
+    return data.subtree_linvel[frame_id].copy(), float(data.energy[1]), tilt
