@@ -11,12 +11,8 @@ ROBOTS = ("jumper", "fourchamber", "bhsba")
 
 
 def generated(robot: str) -> dict[str, str]:
-    try:
-        module = importlib.import_module(f"softjump.{robot}.model")
-    except ModuleNotFoundError:
-        return {}
-    if not hasattr(module, "generated_files"):
-        return {}
+    """Path under models/<robot>/ -> text, from `softjump.<robot>.model` (and its hooks)."""
+    module = importlib.import_module(f"softjump.{robot}.model")
     files = dict(module.generated_files())
     for name in dir(module):
         if name.endswith("_generated_files") and callable(getattr(module, name)):
@@ -25,10 +21,11 @@ def generated(robot: str) -> dict[str, str]:
 
 
 def main() -> int:
-    for robot in ROBOTS:
+    robots = sys.argv[1:] or ROBOTS
+    for robot in robots:
         for relative, text in generated(robot).items():
             path = paths.models_dir() / robot / relative
-            jsonio.write_text_atomic(path, text)
+            jsonio.write_text_atomic(path, text, make_parents=True)
             print(path)
     return 0
 

@@ -13,6 +13,17 @@ from typing import Any
 
 import numpy as np
 
+from softjump.validation import InputError
+
+
+def _read_umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+_UMASK = _read_umask()  # read once at import, before any thread could create files
+
 
 def to_jsonable(value: Any) -> Any:
     """Plain Python types for json.dumps (numpy scalars and arrays, tuples, dataclass dicts)."""
@@ -37,10 +48,15 @@ def dumps(value: Any, indent: int | None = None) -> str:
 
 
 @contextlib.contextmanager
-def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
+def atomic_path(path: str | os.PathLike, make_parents: bool = False) -> Iterator[Path]:
     """Yield a temporary path beside `path`; rename it onto `path` only if the block succeeds."""
     target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
+    if target.is_dir():
+        raise InputError(f"output path {str(target)!r} is a directory")
+    if make_parents:
+        target.parent.mkdir(parents=True, exist_ok=True)
+    elif not target.parent.is_dir():
+        raise InputError(f"output folder {str(target.parent)!r} does not exist")
     fd, tmp_name = tempfile.mkstemp(
         prefix=f".{target.stem}.", suffix=f".partial{target.suffix}", dir=target.parent
     )
@@ -48,24 +64,18 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
     tmp = Path(tmp_name)
     try:
         yield tmp
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give the usual file mode
+        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes 0600; give the usual file mode
         os.replace(tmp, target)
     finally:
         if tmp.exists():
             tmp.unlink()
 
 
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-def write_text_atomic(path: str | os.PathLike, text: str) -> Path:
-    with atomic_path(path) as tmp:
+def write_text_atomic(path: str | os.PathLike, text: str, make_parents: bool = False) -> Path:
+    with atomic_path(path, make_parents) as tmp:
         tmp.write_text(text)
     return Path(path)
 
 
-def write_json_atomic(path: str | os.PathLike, value: Any) -> Path:
-    return write_text_atomic(path, dumps(value, indent=2) + "\n")
+def write_json_atomic(path: str | os.PathLike, value: Any, make_parents: bool = False) -> Path:
+    return write_text_atomic(path, dumps(value, indent=2) + "\n", make_parents)

@@ -47,11 +47,8 @@ def check_duration_s(duration_s: float | None) -> float | None:
 
 
 def check_fps(fps: float, max_hz: float = _MAX_FPS) -> float:
-    """A frame rate in Hz within (0, max_hz]; InputError otherwise."""
-    value = in_range("fps", fps, 0.0, max_hz, "Hz")
-    if value <= 0.0:
-        raise InputError(f"fps must be > 0 Hz, got {fps!r}")
-    return value
+    """A frame rate in Hz within [1, max_hz]; InputError otherwise."""
+    return in_range("fps", fps, 1.0, max_hz, "Hz")
 
 
 def check_seed(seed: int) -> int:

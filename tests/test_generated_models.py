@@ -30,3 +30,15 @@ def test_committed_file_matches_generator(robot, relative):
     assert committed == expected, (
         f"models/{robot}/{relative} is stale: run `python scripts/generate_models.py`"
     )
+
+
+@pytest.mark.parametrize("robot", generate_models.ROBOTS)
+def test_every_committed_model_file_has_a_generator(robot):
+    root = paths.models_dir() / robot
+    committed = {
+        str(p.relative_to(root)) for p in root.rglob("*") if p.suffix in (".xml", ".obj", ".stl")
+    }
+    assert committed, f"models/{robot} has no model files"
+    assert committed <= set(generate_models.generated(robot)), committed - set(
+        generate_models.generated(robot)
+    )

@@ -35,11 +35,11 @@ def test_quasi_static_reports_the_syringe_time(capsys):
 @pytest.mark.parametrize(
     "argv, message",
     [
-        (["jump", "--pressure", "-5"], ">= 0"),
+        (["jump", "--pressure", "-5"], "got -5.0"),
         (["jump", "--pressure", "nan"], "finite"),
-        (["jump", "--pressure", "1e6"], "supported"),
-        (["jump", "--pressure", "20"], "never snaps"),
-        (["design", "pillar", "--distance", "80", "--height", "900"], "pillar height"),
+        (["jump", "--pressure", "1e6"], "got 1000000.0"),
+        (["jump", "--pressure", "20"], "20 kPa is below the snapping pressure p_c = 28 kPa"),
+        (["design", "pillar", "--distance", "80", "--height", "900"], "--height"),
         (["design", "pillar", "--distance", "80", "--height", "450"], "out of reach"),
     ],
 )

@@ -319,6 +319,7 @@ def crawl(
     floor = m.geom("floor").id
     n = round(duration_s / dt)
     t0_index = round(1.0 / frequency_hz / dt)
+    _require_cycles(duration_s, frequency_hz)
     x0 = None
     airborne = 0
     for k in range(n):
@@ -386,6 +387,7 @@ def swim(
     heading = np.array([-1.0, 0.0, 0.0])  # the head points along -x
     n = round(duration_s / dt)
     k0 = round(1.0 / frequency_hz / dt)
+    _require_cycles(duration_s, frequency_hz)
     x0 = None
     angles = []
     for k in range(n):
@@ -440,3 +442,12 @@ def payload(stretch_m: float, pretension_m: float = GRIPPER_PRETENSION_M) -> dic
         "minimum_stretch_m": minimum,
         "payload_kg": 2.0 * mu * force / 9.81,
     }
+
+
+def _require_cycles(duration_s: float, frequency_hz: float) -> None:
+    """Speeds are measured after the first gait period: the run must last at least two."""
+    if duration_s < 2.0 / frequency_hz:
+        raise validation.InputError(
+            f"duration must cover at least two gait periods (>= {2.0 / frequency_hz:g} s at "
+            f"{frequency_hz:g} Hz), got {duration_s!r} s"
+        )

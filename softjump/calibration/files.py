@@ -157,5 +157,5 @@ def write(
         "notes": notes,
     }
     calibration = _from_dict(json.loads(jsonio.dumps(raw)), file, ())  # validate before writing
-    jsonio.write_json_atomic(file, raw)
+    jsonio.write_json_atomic(file, raw, make_parents=True)
     return dataclasses.replace(calibration, path=file)

@@ -12,12 +12,12 @@ material; bar angles are measured between the rim -> pole chord and the tube axi
 from __future__ import annotations
 
 import dataclasses
-import math
 from typing import Any
 
 import numpy as np
 
-from softjump.calibration import files
+from softjump.calibration import files, jumper_seed
+from softjump.calibration.jumper_body import BODY, CAP_SHEAR_MODULUS_PA, SHELL_SHEAR_MODULUS_PA
 from softjump.calibration.jumper_seed import REQUIRED
 from softjump.fem import SOLVER_VERSION, material, shapes
 from softjump.fem.material import DEFAULT_BULK_RATIO
@@ -26,27 +26,11 @@ GENERATOR = "softjump.calibration.jumper_shell"
 SHIPPED_REFINEMENT = 3  # mesh of the shipped file (scripts/bench_fem.py times it)
 CHECK_REFINEMENT = 2  # coarse mesh of `softjump calibrate --check`
 
-BODY = shapes.JumperBody(
-    tube_thickness_m=1.0e-3,  # t_o, seed 000 §2.2
-    tube_inner_radius_m=10.6e-3,  # r_o, seed 000 §2.2
-    tube_height_m=9.3e-3,  # h_o, seed 000 §2.2
-    cap_thickness_m=1.5e-3,  # t, seed 000 §2.2
-    shell_radius_m=10.0e-3,  # r_i, seed 000 §2.2 (ASSUMPTION: mid-surface radius)
-    shell_polar_angle_rad=math.radians(60.0),  # theta, seed 000 §2.2
-    shell_thickness_m=1.0e-3,  # t_i, seed 000 §2.2
-    film_thickness_m=0.5e-3,  # t_f, seed 000 §2.2
-)
-SHELL_SHEAR_MODULUS_PA = 2.0e6  # shell, tube (and film: ASSUMPTION), seed 000 §2.1 (NE 9370)
-CAP_SHEAR_MODULUS_PA = 0.5e6  # top cap, seed 000 §2.1 (NE 9340)
-
 # Seed values for comparison only (never used to tune): seed 000 §3.1, §3.2.
-SEED = {
-    "snap_pressure_pa": 28.0e3,
-    "snap_volume_change_m3": 1.7e-6,
-    "post_snap_volume_change_m3": 2.4e-6,
-    "theta_1_rad": math.radians(78.0),
-    "theta_2_rad": math.radians(105.0),
-}
+SEED = {key: value for key, value in jumper_seed.values().items() if key != "snap_energy_j"}
+# The FEM result is written beside the shipped shell.json, which keeps the seed's measured snap
+# until our FEM agrees with it (README, "Calibration"); copy it over to ship the FEM.
+NAME = "shell_fem"
 
 
 def inputs(refinement: int) -> dict[str, Any]:
@@ -121,11 +105,11 @@ NOTES = (
 def write(
     result: Result | None = None, refinement: int = SHIPPED_REFINEMENT, path=None
 ) -> files.Calibration:
-    """Compute (unless given) and atomically write models/jumper/calibration/shell.json."""
+    """Compute (unless given) and atomically write models/jumper/calibration/shell_fem.json."""
     result = result or compute(refinement)
     return files.write(
         "jumper",
-        "shell",
+        NAME,
         source="fem",
         generator=GENERATOR,
         solver_version=SOLVER_VERSION,

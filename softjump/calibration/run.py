@@ -21,7 +21,7 @@ from softjump.validation import InputError
 # module, robot, name. The four-chamber unit has no FEM calibration yet (its cruciform's
 # bending stiffness is 3D; see softjump/fem/README.md), so unit.json stays analytic.
 CALIBRATIONS = (
-    ("softjump.calibration.jumper_shell", "jumper", "shell"),
+    ("softjump.calibration.jumper_shell", "jumper", "shell_fem"),  # shell.json: seed (README)
     ("softjump.calibration.sba_actuator", "bhsba", "sba"),
 )
 CHECK_RTOL = 0.05

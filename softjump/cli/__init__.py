@@ -38,6 +38,9 @@ def main(argv: list[str] | None = None) -> int:
     except (InputError, CalibrationError) as err:
         print(f"softjump {args.command}: error: {err}", file=sys.stderr)
         return 2
+    except OSError as err:  # an output path that cannot be written
+        print(f"softjump {args.command}: error: {err}", file=sys.stderr)
+        return 2
     if result is not None:
         output.emit(result, as_json=getattr(args, "json", False))
     return 0

@@ -7,7 +7,7 @@ import math
 
 from softjump import units
 from softjump.cli.output import add_json_flag
-from softjump.validation import InputError, positive
+from softjump.validation import InputError, in_range
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -48,8 +48,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def _cap(args: argparse.Namespace) -> dict:
     from softjump.fem import benchmarks
 
-    radius = units.mm_to_m(positive("radius", args.radius, "mm"))
-    thickness = units.mm_to_m(positive("thickness", args.thickness, "mm"))
+    # Bounds keep the benchmark in the small-strain shell regime it is for (R/t <= 1e4) and in
+    # sizes a laptop solves: 1 um to 10 m radii, moduli from 1 Pa to 1 TPa.
+    radius = units.mm_to_m(in_range("--radius", args.radius, 1e-3, 1e4, "mm"))
+    thickness = units.mm_to_m(in_range("--thickness", args.thickness, 1e-4, 1e4, "mm"))
     if thickness >= radius:
         raise InputError(
             f"thickness must be < radius, got --thickness {args.thickness!r} mm >= --radius "
@@ -57,9 +59,14 @@ def _cap(args: argparse.Namespace) -> dict:
         )
     if not 0.0 < args.half_angle <= 90.0:
         raise InputError(f"--half-angle must be in (0, 90] deg, got {args.half_angle!r}")
-    if args.elements < 4:
-        raise InputError(f"--elements must be >= 4, got {args.elements!r}")
-    young = units.kpa_to_pa(positive("Young's modulus", args.young, "kPa"))
+    if radius / thickness > 1e4:
+        raise InputError(
+            f"--radius / --thickness must be <= 1e4, got {args.radius!r} / {args.thickness!r}"
+        )
+    if not 4 <= args.elements <= 400:
+        raise InputError(f"--elements must be in [4, 400], got {args.elements!r}")
+    young = units.kpa_to_pa(in_range("--young", args.young, 1e-3, 1e9, "kPa"))
+    in_range("--poisson", args.poisson, -0.99, 0.499, "")
     r = benchmarks.clamped_cap(
         radius,
         thickness,

@@ -86,7 +86,7 @@ def _bend(args) -> dict[str, Any]:
 
 
 def _pressures(args) -> dict[str, Any]:
-    phi = units.deg_to_rad(validation.finite("direction", args.direction, "deg"))
+    phi = units.deg_to_rad(validation.in_range("--direction", args.direction, -360.0, 360.0, "deg"))
     theta = units.deg_to_rad(validation.non_negative("angle", args.angle, "deg"))
     curves = model.FingerMechanics.load(DEFAULT).curves
     pressures = analytic.pressures_for_bend(phi, theta, DEFAULT, curves)

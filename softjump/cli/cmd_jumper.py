@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from softjump import units
+from softjump import units, validation
 from softjump.cli.output import add_json_flag
 
 
@@ -39,32 +39,37 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _jump(args: argparse.Namespace) -> dict:
-    from softjump.jumper import SnapModel, simulate_jump
+    from softjump.jumper import BelowSnapPressure, JumperParams, SnapModel, simulate_jump
 
     snap = SnapModel.load()
     if args.quasi_static:
         result = simulate_jump(mode="quasi_static", snap=snap)
     else:
-        result = simulate_jump(units.kpa_to_pa(args.pressure), mode="preset", snap=snap)
+        max_kpa = units.pa_to_kpa(JumperParams().max_pressure_pa)
+        pressure_kpa = validation.in_range("--pressure", args.pressure, 0.0, max_kpa, "kPa")
+        try:
+            result = simulate_jump(units.kpa_to_pa(pressure_kpa), mode="preset", snap=snap)
+        except BelowSnapPressure as err:
+            raise validation.InputError(
+                f"--pressure {pressure_kpa:g} kPa is below the snapping pressure p_c = "
+                f"{units.pa_to_kpa(err.snap_pressure_pa):g} kPa: the shell never snaps and "
+                "the robot does not jump"
+            ) from None
     summary = result.summary()
     summary["calibration_source"] = snap.source
     if args.quasi_static:
-        summary["inflation_time_s"] = snap.syringe_time_to_snap_s(result_params())
+        summary["inflation_time_s"] = snap.syringe_time_to_snap_s(JumperParams())
     if args.trajectory:
         summary["trajectory"] = {"time_s": result.time_s, "centroid_m": result.centroid_m}
     return summary
 
 
-def result_params():
-    from softjump.jumper import JumperParams
-
-    return JumperParams()
-
-
 def _design_pillar(args: argparse.Namespace) -> dict:
     from softjump.jumper import design_pillar
 
-    design = design_pillar(units.mm_to_m(args.distance), units.mm_to_m(args.height))
+    distance_mm = validation.in_range("--distance", args.distance, 0.0, 500.0, "mm")
+    height_mm = validation.in_range("--height", args.height, 5.0, 500.0, "mm")
+    design = design_pillar(units.mm_to_m(distance_mm), units.mm_to_m(height_mm))
     return design.summary()
 
 

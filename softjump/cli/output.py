@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import collections
 import math
 from typing import Any
 
@@ -16,20 +17,29 @@ def add_json_flag(parser: argparse.ArgumentParser) -> None:
 
 
 def table(result: dict[str, Any], prefix: str = "") -> list[str]:
-    """Rows `label  value unit` for the scalar entries of `result` (nested dicts indented)."""
+    """Rows `label  value unit` for the scalar entries of `result` (nested dicts indented).
+
+    A label is the key without its SI suffix; where two keys would print the same label
+    (`speed_m_per_s`, `speed_bl_per_s`) both keep their full key.
+    """
+    labels = {k: units.display(k, 0.0)[0] for k, v in result.items() if not isinstance(v, dict)}
+    counts = collections.Counter(labels.values())
     rows = []
     for key, value in result.items():
+        label = labels.get(key, key)
+        if counts.get(label, 0) > 1:
+            label = key
         if isinstance(value, dict):
             rows.append(f"{prefix}{key}:")
             rows.extend(table(value, prefix + "  "))
         elif isinstance(value, (bool, str)):
-            rows.append(f"{prefix}{key:<34} {value}")
+            rows.append(f"{prefix}{label:<34} {value}")
         elif isinstance(value, (int, float)):
-            label, shown, unit = units.display(key, value)
+            _, shown, unit = units.display(key, value)
             text = "n/a" if not math.isfinite(shown) else f"{shown:.4g}"
             rows.append(f"{prefix}{label:<34} {text} {unit}".rstrip())
         elif value is None:
-            rows.append(f"{prefix}{key:<34} -")
+            rows.append(f"{prefix}{label:<34} -")
         # Arrays (trajectories) are for --json only.
     return rows
 

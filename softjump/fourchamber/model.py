@@ -477,12 +477,10 @@ def gripper_generated_files() -> dict[str, str]:
 
 
 def crawler_generated_files() -> dict[str, str]:
-    """The crawler's files, from softjump.fourchamber.crawler (its engineer's module)."""
-    try:
-        from softjump.fourchamber import crawler
-    except ImportError:
-        return {}
-    return crawler.crawler_generated_files() if hasattr(crawler, "crawler_generated_files") else {}
+    """The crawler's files, from softjump.fourchamber.crawler (built on this module)."""
+    from softjump.fourchamber import crawler
+
+    return crawler.crawler_generated_files()
 
 
 def assets() -> dict[str, bytes]:

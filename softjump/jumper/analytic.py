@@ -12,18 +12,12 @@ import dataclasses
 from typing import Literal
 
 from softjump import calibration, validation
+from softjump.calibration import jumper_seed
 from softjump.jumper.params import JumperParams
 
 Mode = Literal["quasi_static", "preset"]
 MODES: tuple[str, ...] = ("quasi_static", "preset")
-REQUIRED_KEYS = (
-    "snap_pressure_pa",
-    "snap_volume_change_m3",
-    "post_snap_volume_change_m3",
-    "snap_energy_j",
-    "theta_1_rad",
-    "theta_2_rad",
-)
+REQUIRED_KEYS = jumper_seed.REQUIRED  # every jumper shell calibration has these, seed or FEM
 
 
 @dataclasses.dataclass(frozen=True)

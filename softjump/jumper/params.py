@@ -11,23 +11,30 @@ from __future__ import annotations
 import dataclasses
 import math
 
+from softjump.calibration.jumper_body import (
+    BODY,
+    CAP_SHEAR_MODULUS_PA,
+    INCISION_L1_M,
+    INCISION_L2_M,
+    SHELL_SHEAR_MODULUS_PA,
+)
+
 
 @dataclasses.dataclass(frozen=True)
 class JumperParams:
-    # Geometry, seed 000 §2.2 (reading in seeds README).
-    tube_thickness_m: float = 1.0e-3  # t_o
-    tube_inner_radius_m: float = 10.6e-3  # r_o
-    tube_height_m: float = 9.3e-3  # h_o
-    cap_thickness_m: float = 1.5e-3  # t
-    shell_radius_m: float = 10.0e-3  # r_i
-    shell_polar_angle_rad: float = math.radians(60.0)  # theta
-    shell_thickness_m: float = 1.0e-3  # t_i
-    film_thickness_m: float = 0.5e-3  # t_f
-    incision_l1_m: float = 4.0e-3  # l_1
-    incision_l2_m: float = 4.0e-3  # l_2
-    # Materials, seed 000 §2.1: incompressible neo-Hookean.
-    shell_shear_modulus_pa: float = 2.0e6  # tube and shell (NE 9370)
-    cap_shear_modulus_pa: float = 0.5e6  # cap (NE 9340)
+    # Geometry, seed 000 §2.2, and materials, §2.1: defined once in calibration/jumper_body.py.
+    tube_thickness_m: float = BODY.tube_thickness_m  # t_o
+    tube_inner_radius_m: float = BODY.tube_inner_radius_m  # r_o
+    tube_height_m: float = BODY.tube_height_m  # h_o
+    cap_thickness_m: float = BODY.cap_thickness_m  # t
+    shell_radius_m: float = BODY.shell_radius_m  # r_i
+    shell_polar_angle_rad: float = BODY.shell_polar_angle_rad  # theta
+    shell_thickness_m: float = BODY.shell_thickness_m  # t_i
+    film_thickness_m: float = BODY.film_thickness_m  # t_f
+    incision_l1_m: float = INCISION_L1_M  # l_1
+    incision_l2_m: float = INCISION_L2_M  # l_2
+    shell_shear_modulus_pa: float = SHELL_SHEAR_MODULUS_PA  # tube and shell (NE 9370)
+    cap_shear_modulus_pa: float = CAP_SHEAR_MODULUS_PA  # cap (NE 9340)
     density_kg_m3: float = 1.1e3  # ASSUMPTION: silicone rubber, not given by the seed
     # Energy model, seed 000 §3.2, Eq. 4: U_a = c p_i V_1.
     ejection_coefficient_preset: float = 0.12
