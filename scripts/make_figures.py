@@ -8,18 +8,17 @@ from __future__ import annotations
 
 import os
 import sys
-from pathlib import Path
 
-os.environ.setdefault("MUJOCO_GL", "egl")
+os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco is imported: headless rendering
 
 import imageio.v2 as imageio
 import mujoco
 import numpy as np
 
-from softjump import jsonio, suite
+from softjump import jsonio, paths, suite
 
 _TIMES_S = (0.0, 0.06, 0.12, 0.18, 0.3, 0.6)  # s after the start of the episode
-OUT = Path(__file__).resolve().parents[1] / "docs" / "jumper_pillar.png"
+OUT = paths.models_dir().parent / "docs" / "jumper_pillar.png"  # run from a source checkout
 
 
 def main() -> int:

@@ -19,9 +19,14 @@ from pathlib import Path
 
 import numpy as np
 
-from softjump import calibration
+from softjump import calibration, jsonio, paths
 from softjump.calibration import jumper_shell
 
+
+def _save(fig, path) -> None:
+    """Write a figure atomically (no half-written PNG on failure)."""
+    with jsonio.atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=120, format="png")
 
 def _plt():
     try:
@@ -89,7 +94,7 @@ def jumper(result: jumper_shell.Result, out: Path) -> list[Path]:
     ax.grid(alpha=0.3)
     fig.tight_layout()
     files.append(out / "jumper_pv.png")
-    fig.savefig(files[-1], dpi=120)
+    _save(fig, files[-1])
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(7, 4.5))
@@ -120,7 +125,7 @@ def jumper(result: jumper_shell.Result, out: Path) -> list[Path]:
     ax.legend(fontsize=7, loc="upper right")
     fig.tight_layout()
     files.append(out / "jumper_shapes.png")
-    fig.savefig(files[-1], dpi=120)
+    _save(fig, files[-1])
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(7, 4))
@@ -141,7 +146,7 @@ def jumper(result: jumper_shell.Result, out: Path) -> list[Path]:
     ax.grid(alpha=0.3)
     fig.tight_layout()
     files.append(out / "jumper_angle.png")
-    fig.savefig(files[-1], dpi=120)
+    _save(fig, files[-1])
     plt.close(fig)
     return files
 
@@ -183,7 +188,7 @@ def actuators(out: Path) -> list[Path]:
         ax.legend(fontsize=8)
     fig.tight_layout()
     path = out / "actuator_angles.png"
-    fig.savefig(path, dpi=120)
+    _save(fig, path)
     plt.close(fig)
     return [path]
 
@@ -192,7 +197,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--refinement", type=int, default=jumper_shell.SHIPPED_REFINEMENT)
     parser.add_argument(
-        "--out", default=str(Path(__file__).resolve().parent.parent / "docs" / "calibration")
+        "--out", default=str(paths.models_dir().parent / "docs" / "calibration")
     )
     args = parser.parse_args()
     out = Path(args.out)

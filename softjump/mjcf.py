@@ -18,6 +18,19 @@ def significant(x: float, digits: int = 4) -> float:
     return float(f"{x:.{digits}g}")
 
 
+def significant_all(values, digits: int = 4) -> list[float]:
+    """Each of `values` rounded to `digits` significant digits."""
+    return [significant(float(v), digits) for v in values]
+
+
+def common_assets() -> dict[str, bytes]:
+    """`../common/*.xml` keyed as scenes include them, for compiling scene strings from memory."""
+    from softjump import paths
+
+    common = paths.models_dir() / "common"
+    return {f"../common/{p.name}": p.read_bytes() for p in sorted(common.glob("*.xml"))}
+
+
 def tidy_xml(text: str, digits: int = 4) -> str:
     """Round every decimal number inside attribute values to `digits` significant digits.
 

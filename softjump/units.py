@@ -34,14 +34,6 @@ def deg_to_rad(angle_deg: float) -> float:
     return math.radians(float(angle_deg))
 
 
-def rad_to_deg(angle_rad: float) -> float:
-    return math.degrees(float(angle_rad))
-
-
-def ml_to_m3(volume_ml: float) -> float:
-    return float(volume_ml) * M3_PER_ML
-
-
 # SI key suffix -> (display unit, factor to multiply the SI value by). Longest suffix wins.
 _DISPLAY = {
     "_pa": ("kPa", 1.0e-3),

@@ -28,6 +28,9 @@ _PILLAR_HEIGHT_RANGE = (0.04, 0.14)  # m, includes the seed's 50, 90, 130 mm
 _BOTTLE_START_RANGE = (-0.046, -0.040)  # m from the bottle axis, on the floor
 _REST_SPEED = 0.01  # m/s: at rest below this
 _REST_MARGIN = 0.1  # m/s
+_TOP_MARGIN = 0.02  # m: reward falls off over this distance beyond the pillar's top face
+_SURFACE_BAND = 0.003  # m: C within this of its upright rest height on the top counts fully
+_OUTSIDE_MARGIN = 0.03  # m: reward falls off over this distance inside the bottle's outline
 
 
 def get_model_and_assets(scene: str = "pillar") -> tuple[str, dict[str, bytes]]:
@@ -189,15 +192,17 @@ class Jumper(base.Task):
         if self._target == "pillar":
             p = self.pillar
             over_top = rewards.tolerance(
-                c[0], bounds=(p.distance_m, p.distance_m + p.width_m), margin=0.02
+                c[0], bounds=(p.distance_m, p.distance_m + p.width_m), margin=_TOP_MARGIN
             )
             rest_z = p.height_m + self._params.centroid_height_m
-            on_surface = rewards.tolerance(c[2] - rest_z, bounds=(-0.003, 0.003), margin=0.02)
+            on_surface = rewards.tolerance(
+                c[2] - rest_z, bounds=(-_SURFACE_BAND, _SURFACE_BAND), margin=_TOP_MARGIN
+            )
             return {"on_target": float(over_top * on_surface), "at_rest": float(at_rest)}
         outside_r = self.bottle.body_radius_m + self.bottle.wall_thickness_m
         outside_r += self._params.tube_outer_radius_m
         outside = rewards.tolerance(
-            float(np.hypot(c[0], c[1])), bounds=(outside_r, np.inf), margin=0.03
+            float(np.hypot(c[0], c[1])), bounds=(outside_r, np.inf), margin=_OUTSIDE_MARGIN
         )
         return {"on_target": float(outside), "at_rest": float(at_rest)}
 

@@ -27,6 +27,10 @@ _VERIFY_TRIES = 6
 _MIN_DISTANCE_M, _MAX_DISTANCE_M = 0.0, 0.5
 _MIN_HEIGHT_M, _MAX_HEIGHT_M = 0.005, 0.5
 _NECK_MARGIN_M = 0.002  # clearance kept between the robot and the neck (m)
+# At rest on the top: C higher than a quarter of the tube height above the top face (upright C
+# sits h_o/2 above it, a tilted robot lower; on the floor beside the pillar it is far below).
+_ON_TOP_CENTROID_FRACTION = 0.25
+_OUTSIDE_MAX_HEIGHT_M = 0.05  # at rest outside the bottle means on the floor: C below this (m)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -78,7 +82,7 @@ def on_pillar_top(result: JumpResult, pillar: Pillar, p: JumperParams) -> bool:
     rest = result.rest_point_m
     if rest is None:
         return False
-    above = rest[2] > pillar.height_m + 0.25 * p.tube_height_m
+    above = rest[2] > pillar.height_m + _ON_TOP_CENTROID_FRACTION * p.tube_height_m
     within = pillar.distance_m <= rest[0] <= pillar.distance_m + pillar.width_m
     return bool(above and within)
 
@@ -178,7 +182,7 @@ def escaped(result: JumpResult, bottle: Bottle, p: JumperParams) -> bool:
     if rest is None:
         return False
     outside = bottle.body_radius_m + bottle.wall_thickness_m + p.tube_outer_radius_m
-    return bool(np.hypot(rest[0], rest[1]) > outside and rest[2] < 0.05)
+    return bool(np.hypot(rest[0], rest[1]) > outside and rest[2] < _OUTSIDE_MAX_HEIGHT_M)
 
 
 def design_bottle(

@@ -154,18 +154,3 @@ def bar_reference_angle_rad(theta_1_rad: float) -> float:
     """Tilt of the frame line theta is measured from, so that the bar is flush with the bottom
     plane at theta_1 (pi/2 - theta_1 from the tube axis, toward +x)."""
     return 0.5 * math.pi - theta_1_rad
-
-
-def bar_direction(angle_rad: float, theta_1_rad: float) -> np.ndarray:
-    """Unit vector along the bar (frame coordinates) at bar angle theta.
-
-    At theta_1 it lies along +x on the bottom plane; toward theta_2 it rotates down into the
-    ground by theta_2 - theta_1 (27 deg for the seed's angles), pushing the frame up on the -x side.
-    """
-    phi = angle_rad + bar_reference_angle_rad(theta_1_rad)
-    return np.array([math.sin(phi), 0.0, math.cos(phi)])
-
-
-def envelope(p: JumperParams) -> trimesh.Trimesh:
-    """Outer solid of the frame for display: tube + cap."""
-    return trimesh.util.concatenate([tube(p), cap(p)])

@@ -25,15 +25,11 @@ from softjump.jumper.params import DEFAULT_PARAMS, JumperParams
 ROBOT_FILE = "jumper.xml"
 
 
-def _r(x: float, digits: int = 4) -> float:
-    """Round to `digits` significant digits (house style: no exporter noise)."""
-    if x == 0.0 or not math.isfinite(x):
-        return float(x)
-    return float(f"{x:.{digits}g}")
+_r = mjcf.significant  # 4 significant digits (house style: no exporter noise)
 
 
 def _rv(values) -> list[float]:
-    return [_r(float(v)) for v in values]
+    return mjcf.significant_all(values)
 
 
 def _quat_y(angle_rad: float) -> list[float]:
@@ -306,9 +302,7 @@ def assets() -> dict[str, bytes]:
     from softjump import paths
 
     root = paths.robot_dir("jumper")
-    files = {ROBOT_FILE: (root / ROBOT_FILE).read_bytes()}
-    for name in ("visual.xml", "skybox.xml", "materials.xml"):
-        files[f"../common/{name}"] = (paths.models_dir() / "common" / name).read_bytes()
+    files = {ROBOT_FILE: (root / ROBOT_FILE).read_bytes(), **mjcf.common_assets()}
     for mesh in (root / "assets").glob("*"):
         files[f"assets/{mesh.name}"] = mesh.read_bytes()
     return files
@@ -348,7 +342,3 @@ def spring_energy_j(model: mujoco.MjModel, data: mujoco.MjData) -> float:
     theta = data.qpos[joint.qposadr[0]]
     theta_2 = model.qpos_spring[joint.qposadr[0]]
     return 0.5 * float(joint.stiffness[0]) * float(theta - theta_2) ** 2
-
-
-def centroid_position_m(data: mujoco.MjData, model: mujoco.MjModel) -> np.ndarray:
-    return data.site("centroid").xpos.copy()
