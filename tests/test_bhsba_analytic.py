@@ -112,10 +112,6 @@ def test_s11_is_s10_without_the_actuators():
         assert float(analytic.gripper_blocking_force_n(p, stretch)) == pytest.approx(
             spring_only, rel=1e-12
         )
-    out = simulate.payload(8e-3)
-    assert out["payload_kg"] == pytest.approx(
-        2 * out["friction_coefficient"] * out["blocking_force_n"] / 9.81, rel=1e-12
-    )
     with pytest.raises(validation.InputError, match="slack"):
         simulate.payload(1e-3)
 

@@ -129,7 +129,8 @@ def test_cli_swing_json_and_errors(capsys):
     assert cli.main([*argv, "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["snapped"] and out["time_before_snap_s"] > 0 and out["time_after_snap_s"] > 0
-    assert out["analytic"]["rest_angle_rad"] == pytest.approx(54.76 * DEG, abs=0.01 * DEG)
+    expected = analytic.equilibrium_angle_rad(BhsbaParams(variant="bh-sba", pretension_m=6e-3))
+    assert out["analytic"]["rest_angle_rad"] == pytest.approx(expected, abs=0.01 * DEG)
     assert cli.main(["bhsba", "swing", "--pretension", "0.4", "--json"]) == 2
     assert "no bistability" in capsys.readouterr().err
     assert cli.main(["bhsba", "crawl", "--pressure", "-3", "--json"]) == 2

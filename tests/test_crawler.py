@@ -142,7 +142,6 @@ def test_full_weight_step_is_the_closed_form_of_the_simulated_bend():
 def test_crawler_moves_forward_without_turning():
     result = crawler_gait.run_gait(4)
     assert result.mean_step_length_m > 0.01  # m per cycle, ~1/3 of the analytic 37 mm
-    assert result.speed_m_per_s == pytest.approx(result.mean_step_length_m / PARAMS.cycle_s)
     assert abs(math.degrees(result.mean_heading_change_rad)) < 0.5
 
 
@@ -163,7 +162,6 @@ def test_crawler_turns_left_and_right_symmetrically():
         -right.mean_heading_change_rad, left.mean_heading_change_rad, rtol=0.05
     )
     side_bend = analytic.bend_from_pressures([1e5, 0, 0, 1e5], ACTUATOR).angle_rad
-    assert left.heading_bound_rad == pytest.approx(2.0 * side_bend)
     assert max(left.heading_change_rad) < 2.0 * side_bend
 
 

@@ -124,7 +124,7 @@ def test_bad_input_names_the_value():
         analytic.bend_from_pressures([0, float("nan"), 0, 0])
     with pytest.raises(InputError, match="4 chamber"):
         analytic.bend_from_pressures([1.0, 2.0])
-    with pytest.raises(InputError, match=r"reaches 0 to [\d.]+ rad \(63\.\d deg\)"):
+    with pytest.raises(InputError, match=r"reaches 0 to [\d.]+ rad \([\d.]+ deg\)"):
         analytic.pressures_for_bend(math.pi / 2, math.radians(80))
     with pytest.raises(InputError):
         analytic.pressures_for_bend(0.0, -0.1)

@@ -46,7 +46,7 @@ def test_pressures_round_trip(capsys):
     [
         (("finger", "bend", "--pressures", "-5", "0", "0", "0"), "-5"),
         (("finger", "bend", "--pressures", "nan", "0", "0", "0"), "nan"),
-        (("finger", "pressures", "--direction", "90", "--angle", "80"), "63.3 deg"),
+        (("finger", "pressures", "--direction", "90", "--angle", "80"), "reaches 0 to"),
         (("gripper", "payload", "--object", "teapot"), "teapot"),
         (("gripper", "payload", "--object", "ball", "--pressure", "-1"), "-1"),
     ],

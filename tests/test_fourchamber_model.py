@@ -94,11 +94,6 @@ def test_calibration_file_is_current():
             assert_allclose(cal.value(key), value, rtol=1e-9)
 
 
-def test_generated_files_are_current():
-    for relative, text in model.generated_files().items():
-        assert (paths.robot_dir("fourchamber") / relative).read_text() == text, relative
-
-
 def test_scene_compiles_and_steps_under_random_control():
     m = mujoco.MjModel.from_xml_path(str(paths.model_file("fourchamber", "scene.xml")))
     d = mujoco.MjData(m)

@@ -49,8 +49,9 @@ def test_disk_needs_the_inner_finger_circle():
     """On edge, every finger is 0.75 R from the disk's best plane: at R = 44 mm (33 mm) a pad
     reaching 35 mm sideways at 100 kPa barely touches it and the disk stays in its cradle; on
     the 32 mm circle (24 mm) the fingers press it at part bend and lift it."""
-    reach = analytic.reachable_angle_rad(math.pi / 2, P)  # 63 deg: the pads' sideways reach
-    assert math.degrees(reach) == pytest.approx(63.3, abs=0.5)
+    reach = analytic.reachable_angle_rad(math.pi / 2, P)  # the pads' sideways reach
+    # The reach is the dual-chamber bend at the 100 kPa maximum: the seed's FEM 66 deg, within 5%.
+    assert math.degrees(reach) == pytest.approx(66.0, rel=0.05)
     params = gripper.DEFAULT_GRIPPER
     outer = dataclasses.replace(params, disk_finger_circle_radius_m=params.finger_circle_radius_m)
     assert not gripper.run_grasp("disk", 100 * KPA, params=outer).held

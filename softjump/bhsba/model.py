@@ -23,6 +23,7 @@ import mujoco
 from softjump import mjcf, paths, validation
 from softjump.bhsba import analytic
 from softjump.bhsba.params import BhsbaParams, gripper_params
+from softjump.constants import GRAVITY_M_PER_S2
 
 _SPINE_BAR_M = 3.0e-3  # ASSUMPTION: PLA spine bar half-width (visual, inertia)
 _GAP_M = 1.0e-3  # ASSUMPTION: clearance between spine and actuators
@@ -248,7 +249,7 @@ def toe_preload_nm(p: BhsbaParams) -> float:
     (mu s cos(alpha) = 4.5 mm > a = 2.1 mm at N = m g / 4).
     """
     del p
-    weight = CRAWLER_MASS_KG * 9.81 / 4.0
+    weight = CRAWLER_MASS_KG * GRAVITY_M_PER_S2 / 4.0
     return 2.0 * weight * TOE_LENGTH_M * math.sin(TOE_ANGLE_RAD)
 
 

@@ -19,6 +19,7 @@ import numpy as np
 from softjump import pneumatics, validation
 from softjump.bhsba import analytic, model
 from softjump.bhsba.params import GRIPPER_PRETENSION_M, BhsbaParams, gripper_params
+from softjump.constants import GRAVITY_M_PER_S2
 
 SWING_TARGET_RAD = math.radians(60.0)  # seed 002 Movie S2: every variant swings -60 -> 60 deg
 _HOLD_S = 0.4  # s: settle under the first face's pressure before the switch
@@ -440,7 +441,7 @@ def payload(stretch_m: float, pretension_m: float = GRIPPER_PRETENSION_M) -> dic
         "blocking_force_with_actuators_n": full,
         "friction_coefficient": mu,
         "minimum_stretch_m": minimum,
-        "payload_kg": 2.0 * mu * force / 9.81,
+        "payload_kg": 2.0 * mu * force / GRAVITY_M_PER_S2,
     }
 
 

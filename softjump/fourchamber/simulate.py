@@ -7,6 +7,7 @@ import dataclasses
 import mujoco
 import numpy as np
 
+from softjump.constants import GRAVITY_M_PER_S2
 from softjump.fourchamber import analytic, model
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 from softjump.fourchamber.supply import ChamberSupply
@@ -40,7 +41,7 @@ class Finger:
         Without `supply` the pressures act at once (static check); with one they follow it.
         """
         m, d = self.model, self.data
-        m.opt.gravity[:] = (0.0, 0.0, -9.81) if gravity else (0.0, 0.0, 0.0)
+        m.opt.gravity[:] = (0.0, 0.0, -GRAVITY_M_PER_S2) if gravity else (0.0, 0.0, 0.0)
         if reset:
             mujoco.mj_resetData(m, d)
             self.drive.reset()

@@ -18,6 +18,7 @@ from softjump.calibration.jumper_body import (
     INCISION_L2_M,
     SHELL_SHEAR_MODULUS_PA,
 )
+from softjump.constants import ATMOSPHERIC_PRESSURE_PA
 
 
 @dataclasses.dataclass(frozen=True)
@@ -50,7 +51,7 @@ class JumperParams:
     # Inflation, seed 000 §3.1: syringe pump at 0.1 mL/s; Eq. 3 for air compressibility.
     syringe_rate_m3_per_s: float = 0.1e-6
     system_volume_m3: float = 10.0e-6  # ASSUMPTION: syringe + tubing + actuator, Eq. 3's V_system
-    atmospheric_pressure_pa: float = 101.325e3  # p_0, standard atmosphere
+    atmospheric_pressure_pa: float = ATMOSPHERIC_PRESSURE_PA  # p_0, standard atmosphere
     pulse_time_constant_s: float = 5.0e-3  # ASSUMPTION: pulse system (seed Fig. S5) line lag
     max_pressure_pa: float = (
         150.0e3  # ASSUMPTION: pulse-system regulator range (seed §3.2 used 30-50)
