@@ -78,13 +78,6 @@ def actuator_torque_nm(p: BhsbaParams, theta_rad: float | np.ndarray) -> np.ndar
     return p.n_actuators * (bend + stretch)
 
 
-def actuator_stiffness_nm_per_rad(p: BhsbaParams, theta_rad: float | np.ndarray) -> np.ndarray:
-    """d^2 U_actuator / dtheta^2 (N m / rad), central difference of the analytic torque."""
-    h = 1e-6
-    theta = np.asarray(theta_rad, dtype=float)
-    return (actuator_torque_nm(p, theta + h) - actuator_torque_nm(p, theta - h)) / (2.0 * h)
-
-
 def spring_extension_m(p: BhsbaParams, theta_rad: float | np.ndarray) -> np.ndarray:
     """Delta x_I - L_1 (1 - cos(theta/2)) (S-2)."""
     theta = np.asarray(theta_rad, dtype=float)
@@ -220,26 +213,6 @@ def gripper_blocking_force_n(p: BhsbaParams, stretch_m: float | np.ndarray) -> n
         * p.anchor_distance_m
         / p.length_m
     )
-
-
-def static_angle_rad(p: BhsbaParams, torque_nm: float, start_rad: float = 0.0) -> float:
-    """Quasi-static angle under a pressure torque, dU/dtheta = torque, clipped at the stops.
-
-    Follows the branch reached from `start_rad` by increasing theta (for SBA / H-SBA, the unique
-    solution).
-    """
-    limit = p.stop_angle_rad if p.has_spine else math.pi - 1e-6
-
-    def residual(t: float) -> float:
-        return float(joint_torque_nm(p, t)) - torque_nm
-
-    grid = np.linspace(start_rad, limit, 2001)
-    res = joint_torque_nm(p, grid) - torque_nm
-    crossing = np.nonzero((res[:-1] < 0.0) & (res[1:] >= 0.0))[0]
-    if crossing.size == 0:
-        return float(limit)
-    i = int(crossing[0])
-    return float(optimize.brentq(residual, grid[i], grid[i + 1], xtol=1e-12))
 
 
 def snap_torque_nm(p: BhsbaParams) -> float:

@@ -146,14 +146,6 @@ def chamber_controls(
     return mechanics.stiffness_nm_per_rad * hinge_angles_for_bend(bend, params.n_units)
 
 
-def chamber_controls_checked(
-    pressures_pa: np.ndarray, mechanics: FingerMechanics, params: ActuatorParams = DEFAULT
-) -> np.ndarray:
-    """`chamber_controls` for pressures already checked (a supply's output), per control step."""
-    bend = analytic.bend_of_checked(pressures_pa, mechanics.curves)
-    return mechanics.stiffness_nm_per_rad * hinge_angles_for_bend(bend, params.n_units)
-
-
 class FingerDrive:
     """Writes one finger's pressures into MuJoCo: motor controls and the hinge stiffness.
 
