@@ -4,6 +4,8 @@ A chamber's gauge pressure p follows its command u as dp/dt = clip((u - p)/tau, 
 first-order lag with time constant tau (valve and line) whose rate is capped at r (the supply's
 flow limit). Hysteresis is a play operator of half-width h*u_max on the pressure the structure
 sees, the usual rate-independent model of elastomer loading/unloading loops.
+`isothermal_fill_step` is the air-mass form of the flow limit for a volume that changes (a
+chamber that bends): the line's standard-air flow is capped, not the pressure rate.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ import math
 import numpy as np
 
 from softjump import validation
+from softjump.constants import ATMOSPHERIC_PRESSURE_PA
 
 
 @dataclasses.dataclass(frozen=True)
@@ -83,3 +86,38 @@ def play_operator(previous: np.ndarray, value: np.ndarray, half_width: float) ->
     if half_width == 0.0:
         return np.array(value, dtype=float)
     return np.clip(previous, value - half_width, value + half_width)
+
+
+def isothermal_fill_step(
+    pressure_pa: np.ndarray,
+    target_pa: np.ndarray,
+    volume_m3: np.ndarray,
+    new_volume_m3: np.ndarray,
+    max_flow_m3_per_s: float,
+    dt_s: float,
+    atmospheric_pressure_pa: float = ATMOSPHERIC_PRESSURE_PA,
+) -> np.ndarray:
+    """Gauge pressure of a gas volume after dt_s, fed through a flow limit (isothermal, ideal gas).
+
+    The air held, as a standard-air volume N = (p + p0) V / p0, changes only by the line's flow q
+    (standard m^3/s): N' = N + q dt, so a volume changing from V to V' (a chamber that bends or
+    balloons) compresses or expands its air. The line delivers the flow that would bring the
+    pressure to `target_pa` at V', capped at |q| <= max_flow (filling and venting alike).
+    With V' = V this is dp/dt = clip(., +-p0 Q / V), the constant-volume flow limit.
+    """
+    validation.positive("dt_s", dt_s, "s")
+    if not max_flow_m3_per_s > 0.0:
+        raise validation.InputError(f"max_flow_m3_per_s must be > 0, got {max_flow_m3_per_s!r}")
+    p0 = atmospheric_pressure_pa
+    volume = np.asarray(volume_m3, dtype=float)
+    new_volume = np.asarray(new_volume_m3, dtype=float)
+    if np.any(~(volume > 0.0)) or np.any(~(new_volume > 0.0)):
+        raise validation.InputError(
+            f"gas volumes must be > 0 m^3, got {volume!r} -> {new_volume!r}"
+        )
+    held = (np.asarray(pressure_pa, dtype=float) + p0) * volume / p0
+    wanted = (np.asarray(target_pa, dtype=float) + p0) * new_volume / p0
+    if math.isinf(max_flow_m3_per_s):
+        return np.broadcast_to(np.asarray(target_pa, dtype=float), held.shape).copy()
+    flow = np.clip((wanted - held) / dt_s, -max_flow_m3_per_s, max_flow_m3_per_s)
+    return (held + flow * dt_s) * p0 / new_volume - p0

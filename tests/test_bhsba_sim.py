@@ -10,7 +10,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from softjump import cli, validation
+from softjump import cli, constants, pneumatics, validation
 from softjump.bhsba import analytic, model, simulate
 from softjump.bhsba.params import BhsbaParams
 
@@ -81,23 +81,49 @@ def test_swing_time_converges_in_timestep():
     assert fine.swing_time_s == pytest.approx(coarse.swing_time_s, rel=0.01)
 
 
+def test_isothermal_fill_is_boyle_and_the_flow_limited_fill_time():
+    """The air-mass supply: a constant volume filled through Q reaches p after V p / (p0 Q)
+    (isothermal); a sealed volume (no net flow) compressed from V to V / 2 obeys Boyle's law."""
+    p0 = constants.ATMOSPHERIC_PRESSURE_PA
+    volume, flow, target, dt = 19.3e-6, 5.0e-5, 38.0e3, 1e-4
+    pressure, t = np.zeros(1), 0.0
+    while pressure[0] < target - 1.0:
+        pressure = pneumatics.isothermal_fill_step(pressure, [target], volume, volume, flow, dt)
+        t += dt
+    assert t == pytest.approx(volume * target / (p0 * flow), rel=0.01)
+    squeezed = pneumatics.isothermal_fill_step(np.zeros(1), [0.0], volume, 0.5 * volume, 1e-30, dt)
+    assert squeezed[0] + p0 == pytest.approx(2.0 * p0, rel=1e-9)
+    with pytest.raises(validation.InputError, match="-1"):
+        pneumatics.isothermal_fill_step(np.zeros(1), [0.0], -1.0, volume, flow, dt)
+
+
+def test_face_volume_is_the_work_conjugate_of_the_pressure_torque():
+    """dV/dtheta of a face = its torque per pressure (virtual work), and the tube is pi d^2 L / 4."""
+    p = BhsbaParams()
+    a = p.actuator
+    assert p.face_volume_rate_m3_per_rad == pytest.approx(
+        p.n_actuators * float(a.pressure_torque_nm(20e3)) / 20e3, rel=1e-9
+    )
+    assert p.dead_volume_m3 == pytest.approx(math.pi * 0.002**2 * 1.0, rel=1e-9)
+
+
 # Seed 002 Movie S2: BH-SBA 0.13 s at 20 kPa, SBA 0.16 s at 38 kPa, H-SBA 0.27 s at 80 kPa.
-# Tolerance +-30 %. The analytic calibration misses them (README "Swing: what the seed's three
-# pressures imply": no angle-independent pressure map meets all three under S-2). Strict
-# xfails with the measured values: a calibration (FEM) that reaches the seed flags them.
+# Tolerance +-30 %. Measured with the air-mass supply (3 L/min, 1 m of 4 mm tube + chambers
+# that grow with the bend; README "Swing"): SBA 0.142 s, H-SBA 0.285 s. The BH-SBA at 20 kPa
+# stays a strict xfail: the pressure map's quasi-static snap needs 22.2 kPa, which no supply
+# changes (the steady state is the map's); a calibration that reaches it flags the xfail.
 _SEED_SWINGS = [("bh-sba", 20e3, 0.13), ("sba", 38e3, 0.16), ("h-sba", 80e3, 0.27)]
-_MEASURED = {
-    "bh-sba": "does not snap at 20 kPa (stalls at -40 deg; quasi-static snap needs 22.2 kPa)",
-    "sba": "0.082 s from -169 deg (linear map over-bends; seed 0.16 s)",
-    "h-sba": "0.107 s (over-driven: reaches 60 deg at ~45 kPa; seed 0.27 s)",
-}
+_BH_SBA_20KPA = (
+    "does not snap at 20 kPa with the air-mass supply either (stalls at -37.7 deg; quasi-static "
+    "snap needs 22.2 kPa); 0.185 s at 25 kPa"
+)
 
 
 @pytest.mark.parametrize(
     "variant, pressure_pa, seed_s",
     [
-        pytest.param(*case, marks=pytest.mark.xfail(strict=True, reason=_MEASURED[case[0]]))
-        for case in _SEED_SWINGS
+        pytest.param(*_SEED_SWINGS[0], marks=pytest.mark.xfail(strict=True, reason=_BH_SBA_20KPA)),
+        *_SEED_SWINGS[1:],
     ],
 )
 def test_seed_swing_times(variant, pressure_pa, seed_s):
@@ -106,7 +132,18 @@ def test_seed_swing_times(variant, pressure_pa, seed_s):
     assert result.swing_time_s == pytest.approx(seed_s, rel=0.3)
 
 
-@pytest.mark.xfail(strict=True, reason="BH-SBA does not snap at 20 kPa (SBA 0.082 s, H-SBA 0.107 s)")
+def test_flow_limited_swing_times_grow_with_the_supplied_air():
+    """The supply sets the soft variants' swings: the H-SBA (80 kPa) takes longer than the SBA
+    (38 kPa), and twice the tube's volume lengthens both (more air to move through 3 L/min)."""
+    base = {v: simulate.swing(variant=v, pressure_pa=s).swing_time_s for v, s, _ in _SEED_SWINGS[1:]}
+    assert base["h-sba"] > base["sba"]
+    for variant, pressure_pa, _ in _SEED_SWINGS[1:]:
+        long_tube = BhsbaParams(variant=variant, tube_length_m=2.0)
+        slower = simulate.swing(params=long_tube, pressure_pa=pressure_pa).swing_time_s
+        assert slower > 1.2 * base[variant]
+
+
+@pytest.mark.xfail(strict=True, reason="BH-SBA does not snap at 20 kPa (SBA 0.142 s, H-SBA 0.285 s)")
 def test_bh_sba_is_the_fastest_swing():
     times = {
         v: simulate.swing(variant=v, pretension_m=6e-3, pressure_pa=s).swing_time_s

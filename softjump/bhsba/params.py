@@ -17,6 +17,7 @@ import math
 import numpy as np
 
 from softjump import calibration, pneumatics, validation
+from softjump.constants import ATMOSPHERIC_PRESSURE_PA
 
 VARIANTS = ("sba", "h-sba", "bh-sba")
 REQUIRED = (
@@ -93,11 +94,12 @@ class BhsbaParams:
     loss_factor: float = 0.2  # ASSUMPTION: tan(delta) of Ecoflex near 3 Hz (Kelvin-Voigt)
     loss_reference_hz: float = 3.2  # seed 002 Movie S1/S4 actuation frequency, for tan(delta)
     stop_timeconst_s: float = 2.0e-3  # ASSUMPTION: MuJoCo limit solref, critically damped stop
-    # Pneumatic supply: first-order line with a flow limit.
+    # Pneumatic supply: first-order line with a flow limit on the air mass (isothermal).
     supply_time_constant_s: float = 5.0e-3  # ASSUMPTION: solenoid valve and line lag
-    supply_flow_m3_per_s: float = 3.0e-3 / 60.0  # seed 002 Fig. S7 caption: ~3 L/min
-    dead_volume_m3: float = 1.5e-6  # ASSUMPTION: tubing and fittings per line
-    atmospheric_pressure_pa: float = 101.325e3  # standard atmosphere
+    supply_flow_m3_per_s: float = 3.0e-3 / 60.0  # seed 002 Fig. S7 caption: ~3 L/min (standard)
+    tube_inner_diameter_m: float = 4.0e-3  # ASSUMPTION: 6 x 4 mm push-in PU tube (catalogue)
+    tube_length_m: float = 1.0  # ASSUMPTION: one 1 m bench run, valve manifold to actuator
+    atmospheric_pressure_pa: float = ATMOSPHERIC_PRESSURE_PA  # standard atmosphere
     # Numerics.
     timestep_s: float = 1.0e-4  # halving it changes the swing time < 1 % (tests)
 
@@ -147,10 +149,31 @@ class BhsbaParams:
         """Kelvin-Voigt retardation time tan(delta) / omega_ref (s)."""
         return self.loss_factor / (2.0 * math.pi * self.loss_reference_hz)
 
-    def supply(self) -> pneumatics.SupplyParams:
-        """One line feeding the same face of all actuators: flow limit as a pressure rate."""
+    @property
+    def dead_volume_m3(self) -> float:
+        """Air in one line's tube, pi d^2 / 4 x length (m^3), filled and vented with the face."""
+        return 0.25 * math.pi * self.tube_inner_diameter_m**2 * self.tube_length_m
+
+    @property
+    def chamber_volume_m3(self) -> float:
+        """Air in one face's chambers of all actuators, straight (m^3)."""
         a = self.actuator
-        volume = self.n_actuators * a.channel_volume_m3 * self.length_m / a.length_m
+        return self.n_actuators * a.channel_volume_m3 * self.length_m / a.length_m
+
+    @property
+    def face_volume_rate_m3_per_rad(self) -> float:
+        """dV/dtheta of one face (all actuators), the work conjugate of the pressure torque.
+
+        By virtual work the face's torque is T = p dV/dtheta, so dV/dtheta = dT_b/dp (Maxwell);
+        the calibrated curve's mean slope T_b(p_max) / p_max (exact for the linear map).
+        """
+        a = self.actuator
+        return self.n_actuators * a.max_torque_nm() / a.max_pressure_pa
+
+    def supply(self) -> pneumatics.SupplyParams:
+        """One line feeding the same face of all actuators: flow limit as a pressure rate at the
+        straight volume (the constant-volume reading; `simulate.SpineDriver` uses the air mass)."""
+        volume = self.chamber_volume_m3
         rate = self.atmospheric_pressure_pa * self.supply_flow_m3_per_s / (
             volume + self.dead_volume_m3
         )

@@ -4,8 +4,9 @@
 actuators' elastic torque dU_actuator/dtheta (S-2's bending + stretching, nonlinear in theta),
 a Kelvin-Voigt damping torque tau_r * d2U/dtheta2 * omega (tau_r from the loss factor), and the
 pressure torque of the two faces from the calibrated blocked-torque curve, with each face's
-pressure from `softjump.pneumatics` (first-order line with a flow limit). The spring and the
-stops are MuJoCo's own (tendon, joint limit).
+pressure from its air mass (`softjump.pneumatics.isothermal_fill_step`: tube + chambers whose
+volume follows the bend, fed through the supply's flow limit). The spring and the stops are
+MuJoCo's own (tendon, joint limit).
 """
 
 from __future__ import annotations
@@ -62,8 +63,8 @@ class SpineDriver:
 
     Each joint has two faces: face "pos" bends toward +theta, face "neg" toward -theta. Pressure
     commands are ordered (joint0_pos, joint0_neg, joint1_pos, ...). The supply is advanced every
-    `SUPPLY_INTERVAL_S` (an exact first-order step, then the flow cap), the elastic torque
-    every physics step.
+    `SUPPLY_INTERVAL_S` (the first-order lag's target, reached through the capped air flow at
+    the faces' volumes then), the elastic torque every physics step.
     """
 
     SUPPLY_INTERVAL_S = 1.0e-3  # s: resolves the 37 ms flow-limited 20 kPa ramp to 0.6 kPa
@@ -75,8 +76,19 @@ class SpineDriver:
         self.ctrl = [int(m.actuator(motors[name]).id) for name in joints]
         self.torque = [_ScalarTorque(p) for p in self.params]
         self.tau_r = [p.retardation_time_s for p in self.params]
-        supply = self.params[0].supply()
-        self.supply = pneumatics.PneumaticSupply(supply, 2 * len(self.params))
+        p0 = self.params[0]
+        self.supply_params = p0.supply()
+        self.flow_m3_per_s = p0.supply_flow_m3_per_s
+        self.atmospheric_pressure_pa = p0.atmospheric_pressure_pa
+        # Each face's air: tube + chambers, growing with theta on "pos", shrinking on "neg".
+        self.base_volume_m3 = np.repeat(
+            [p.dead_volume_m3 + p.chamber_volume_m3 for p in self.params], 2
+        )
+        self.volume_rate_m3_per_rad = np.repeat(
+            [p.face_volume_rate_m3_per_rad for p in self.params], 2
+        ) * np.tile([1.0, -1.0], len(self.params))
+        self.pressure_pa = np.zeros(2 * len(self.params))
+        self._volume_m3: np.ndarray | None = None
         self.max_pressure_pa = self.params[0].actuator.max_pressure_pa
         self.pressure_torque = [
             (np.asarray(p.actuator.pressure_grid_pa), p.n_actuators * np.asarray(
@@ -86,12 +98,33 @@ class SpineDriver:
         self._until_supply_s = 0.0
 
     def reset(self, pressure_pa: np.ndarray | float = 0.0) -> None:
-        self.supply.reset(pressure_pa)
+        self.pressure_pa[:] = pressure_pa
+        self._volume_m3 = None  # taken at the next supply step, at the joints' angles then
         self._until_supply_s = 0.0
         self._update_bend()
 
     def pressures_pa(self) -> np.ndarray:
-        return self.supply.felt_pressure_pa.copy()
+        return self.pressure_pa.copy()
+
+    def face_volumes_m3(self, d: mujoco.MjData) -> np.ndarray:
+        """Air volume of every face at the joints' current angles (m^3)."""
+        theta = np.repeat([float(d.qpos[adr]) for adr in self.qpos], 2)
+        return self.base_volume_m3 + self.volume_rate_m3_per_rad * theta
+
+    def _supply_step(self, d: mujoco.MjData, command: np.ndarray, dt_s: float) -> None:
+        """Isothermal air mass in each face, fed toward the first-order lag's target."""
+        volume = self.face_volumes_m3(d)
+        old = volume if self._volume_m3 is None else self._volume_m3
+        tau = self.supply_params.time_constant_s
+        if tau == 0.0:
+            target = command
+        else:
+            target = command + (self.pressure_pa - command) * math.exp(-dt_s / tau)
+        self.pressure_pa = pneumatics.isothermal_fill_step(
+            self.pressure_pa, target, old, volume, self.flow_m3_per_s, dt_s,
+            self.atmospheric_pressure_pa,
+        )
+        self._volume_m3 = volume
 
     def check_command(self, command_pa: np.ndarray) -> np.ndarray:
         command = np.asarray(command_pa, dtype=float)
@@ -115,7 +148,7 @@ class SpineDriver:
         return self._bend[i]
 
     def _update_bend(self) -> None:
-        felt = self.supply.felt_pressure_pa
+        felt = self.pressure_pa
         for i, (grid, torque) in enumerate(self.pressure_torque):
             p_pos, p_neg = felt[2 * i], felt[2 * i + 1]
             self._bend[i] = float(np.interp(p_pos, grid, torque) - np.interp(p_neg, grid, torque))
@@ -132,7 +165,7 @@ class SpineDriver:
         dt = m.opt.timestep
         for _ in range(n):
             if self._until_supply_s <= 0.5 * dt:
-                self.supply.step(command, self.SUPPLY_INTERVAL_S)
+                self._supply_step(d, command, self.SUPPLY_INTERVAL_S)
                 self._update_bend()
                 self._until_supply_s += self.SUPPLY_INTERVAL_S
             self._until_supply_s -= dt
@@ -153,7 +186,7 @@ class SwingResult:
     reached_target: bool
     snapped: bool  # crossed the planar state theta = 0
     time_before_snap_s: float | None  # switch -> theta crosses 0 (state I)
-    time_after_snap_s: float | None  # crossing -> arrival at the target / first peak
+    time_after_snap_s: float | None  # crossing -> arrival at the target (or the peak angle)
     swing_time_s: float | None
     peak_angular_speed_rad_per_s: float
     energy_input_j: float  # mechanical work of the pressure torque over the swing
@@ -230,13 +263,16 @@ def swing(
         speed[k] = d.qvel[0]
         if t_cross is None and angle[k] >= 0.0:
             t_cross = time_s[k]
-        if t_cross is not None and (angle[k] >= target - _REACHED_TOL_RAD or speed[k] <= 0.0):
+        if t_cross is not None and angle[k] >= target - _REACHED_TOL_RAD:
             t_end = time_s[k]
             last = k + 1
             break
     time_s, angle, speed = time_s[:last], angle[:last], speed[:last]
     end = float(angle[-1])
     reached = end >= target - _REACHED_TOL_RAD
+    if t_cross is not None and t_end is None:
+        # Snapped but never arrived within the window: "after the snap" runs to the peak angle.
+        t_end = float(time_s[int(np.argmax(angle))])
     return SwingResult(
         variant=p.variant,
         pretension_m=p.pretension_m if p.has_spring else 0.0,
