@@ -34,8 +34,8 @@ _INPUTS = {
     "snap_volume_change_m3": 1.7e-6,  # seed 000 §3.1
     "post_snap_volume_change_m3": 2.4e-6,  # seed 000 §3.1
     "post_snap_dip_pressure_pa": 22.0e3,  # seed 000 §3.1, pressure drop after snapping
-    "theta_1_deg": 78.0,  # seed 000 §3.2
-    "theta_2_deg": 105.0,  # seed 000 §3.2
+    "theta_1_rad": math.radians(78.0),  # seed 000 §3.2 prints 78 deg
+    "theta_2_rad": math.radians(105.0),  # seed 000 §3.2 prints 105 deg
 }
 
 
@@ -48,8 +48,8 @@ def values() -> dict[str, float]:
         "snap_volume_change_m3": _INPUTS["snap_volume_change_m3"],
         "post_snap_volume_change_m3": _INPUTS["post_snap_volume_change_m3"],
         "snap_energy_j": snap_energy_j,
-        "theta_1_rad": math.radians(_INPUTS["theta_1_deg"]),
-        "theta_2_rad": math.radians(_INPUTS["theta_2_deg"]),
+        "theta_1_rad": _INPUTS["theta_1_rad"],
+        "theta_2_rad": _INPUTS["theta_2_rad"],
     }
 
 
