@@ -23,6 +23,11 @@ def test_jump_json_is_si(capsys):
     assert out["energy"]["total_energy_j"] == pytest.approx(
         out["energy"]["snap_energy_j"] + out["energy"]["ejection_energy_j"]
     )
+    # The trajectory of C (every 1 ms) reaches the reported apex and landing point.
+    trajectory = out["trajectory"]
+    z = [c[2] for c in trajectory["centroid_m"]]
+    assert max(z) == pytest.approx(out["apex_height_m"], abs=2e-3)
+    assert len(trajectory["time_s"]) == len(z) == len(trajectory["in_contact"])
 
 
 def test_quasi_static_reports_the_syringe_time(capsys):

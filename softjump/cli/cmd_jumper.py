@@ -7,6 +7,8 @@ import argparse
 from softjump import units, validation
 from softjump.cli.output import add_json_flag
 
+_TRAJECTORY_STRIDE = 10  # samples of 0.1 ms: the JSON trajectory of C every 1 ms
+
 
 def register(subparsers: argparse._SubParsersAction) -> None:
     jump = subparsers.add_parser("jump", help="one jump of the directional jumper on flat ground")
@@ -15,7 +17,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     how.add_argument(
         "--quasi-static", action="store_true", help="slow syringe inflation (0.1 mL/s) to p_c"
     )
-    jump.add_argument("--trajectory", action="store_true", help="include C's trajectory in --json")
+    jump.add_argument(
+        "--full-trajectory",
+        action="store_true",
+        help="C's trajectory at every 0.1 ms sample in --json (default: every 1 ms)",
+    )
     add_json_flag(jump)
     jump.set_defaults(func=_jump)
 
@@ -59,8 +65,12 @@ def _jump(args: argparse.Namespace) -> dict:
     summary["calibration_source"] = snap.source
     if args.quasi_static:
         summary["inflation_time_s"] = snap.syringe_time_to_snap_s(JumperParams())
-    if args.trajectory:
-        summary["trajectory"] = {"time_s": result.time_s, "centroid_m": result.centroid_m}
+    every = 1 if args.full_trajectory else _TRAJECTORY_STRIDE
+    summary["trajectory"] = {
+        "time_s": result.time_s[::every],
+        "centroid_m": result.centroid_m[::every],
+        "in_contact": result.in_contact[::every],
+    }
     return summary
 
 
