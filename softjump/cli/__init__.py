@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import pkgutil
 import sys
 
@@ -42,5 +43,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"softjump {args.command}: error: {err}", file=sys.stderr)
         return 2
     if result is not None:
-        output.emit(result, as_json=getattr(args, "json", False))
+        try:
+            output.emit(result, as_json=getattr(args, "json", False))
+        except BrokenPipeError:  # `softjump ... | head`: the reader left, nothing to report
+            sys.stdout = open(os.devnull, "w")  # noqa: SIM115 (interpreter closes it at exit)
     return 0

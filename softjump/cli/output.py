@@ -30,8 +30,10 @@ def table(result: dict[str, Any], prefix: str = "") -> list[str]:
         if counts.get(label, 0) > 1:
             label = key
         if isinstance(value, dict):
-            rows.append(f"{prefix}{key}:")
-            rows.extend(table(value, prefix + "  "))
+            nested = table(value, prefix + "  ")
+            if nested:  # a dict of arrays only (a trajectory) is for --json
+                rows.append(f"{prefix}{key}:")
+                rows.extend(nested)
         elif isinstance(value, (bool, str)):
             rows.append(f"{prefix}{label:<34} {value}")
         elif isinstance(value, (int, float)):
