@@ -42,33 +42,17 @@
       <geom name="tail_actuator_1" class="visual" type="box" size="0.01125 0.007 0.01" pos="0.01125 0 0.014" material="bhsba_actuator" mass="0.0063"/>
       <site name="anchor_tail" pos="0.007499 0 0" size="0.001" group="4"/>
         <body name="fin_0" pos="0.0225 0 0">
-          <joint name="fin_hinge_0" type="hinge" axis="0 0 1" stiffness="0.05556" damping="4.421e-05"/>
-          <geom name="fin_0" type="box" size="0.002812 0.000125 0.02" pos="0.002812 0 0" mass="7.763e-05" contype="0" conaffinity="0" rgba=".9 .9 .95 .6" fluidshape="ellipsoid"/>
-          <body name="fin_1" pos="0.005625 0 0">
-            <joint name="fin_hinge_1" type="hinge" axis="0 0 1" stiffness="0.02778" damping="2.21e-05"/>
-            <geom name="fin_1" type="box" size="0.002812 0.000125 0.02" pos="0.002812 0 0" mass="7.763e-05" contype="0" conaffinity="0" rgba=".9 .9 .95 .6" fluidshape="ellipsoid"/>
-            <body name="fin_2" pos="0.005625 0 0">
-              <joint name="fin_hinge_2" type="hinge" axis="0 0 1" stiffness="0.02778" damping="2.21e-05"/>
-              <geom name="fin_2" type="box" size="0.002812 0.000125 0.02" pos="0.002812 0 0" mass="7.763e-05" contype="0" conaffinity="0" rgba=".9 .9 .95 .6" fluidshape="ellipsoid"/>
-              <body name="fin_3" pos="0.005625 0 0">
-                <joint name="fin_hinge_3" type="hinge" axis="0 0 1" stiffness="0.02778" damping="2.21e-05"/>
-                <geom name="fin_3" type="box" size="0.002812 0.000125 0.02" pos="0.002812 0 0" mass="7.763e-05" contype="0" conaffinity="0" rgba=".9 .9 .95 .6" fluidshape="ellipsoid"/>
-                <body name="fin_4" pos="0.005625 0 0">
-                  <joint name="fin_hinge_4" type="hinge" axis="0 0 1" stiffness="0.02778" damping="2.21e-05"/>
-                  <geom name="fin_4" type="box" size="0.002812 0.000125 0.02" pos="0.002812 0 0" mass="7.763e-05" contype="0" conaffinity="0" rgba=".9 .9 .95 .6" fluidshape="ellipsoid"/>
-                  <body name="fin_5" pos="0.005625 0 0">
-                    <joint name="fin_hinge_5" type="hinge" axis="0 0 1" stiffness="0.02778" damping="2.21e-05"/>
-                    <geom name="fin_5" type="box" size="0.002812 0.000125 0.02" pos="0.002812 0 0" mass="7.763e-05" contype="0" conaffinity="0" rgba=".9 .9 .95 .6" fluidshape="ellipsoid"/>
-                    <body name="fin_6" pos="0.005625 0 0">
-                      <joint name="fin_hinge_6" type="hinge" axis="0 0 1" stiffness="0.02778" damping="2.21e-05"/>
-                      <geom name="fin_6" type="box" size="0.002812 0.000125 0.02" pos="0.002812 0 0" mass="7.763e-05" contype="0" conaffinity="0" rgba=".9 .9 .95 .6" fluidshape="ellipsoid"/>
-                      <body name="fin_7" pos="0.005625 0 0">
-                        <joint name="fin_hinge_7" type="hinge" axis="0 0 1" stiffness="0.02778" damping="2.21e-05"/>
-                        <geom name="fin_7" type="box" size="0.002812 0.000125 0.02" pos="0.002812 0 0" mass="7.763e-05" contype="0" conaffinity="0" rgba=".9 .9 .95 .6" fluidshape="ellipsoid"/>
-                      </body>
-                    </body>
-                  </body>
-                </body>
+          <joint name="fin_hinge_0" type="hinge" axis="0 0 1" stiffness="0.02778" damping="2.21e-05"/>
+          <geom name="fin_0" type="box" size="0.005625 0.000125 0.02" pos="0.005625 0 0" mass="0.0001553" contype="0" conaffinity="0" rgba=".9 .9 .95 .6" fluidshape="ellipsoid"/>
+          <body name="fin_1" pos="0.01125 0 0">
+            <joint name="fin_hinge_1" type="hinge" axis="0 0 1" stiffness="0.01389" damping="1.105e-05"/>
+            <geom name="fin_1" type="box" size="0.005625 0.000125 0.02" pos="0.005625 0 0" mass="0.0001553" contype="0" conaffinity="0" rgba=".9 .9 .95 .6" fluidshape="ellipsoid"/>
+            <body name="fin_2" pos="0.01125 0 0">
+              <joint name="fin_hinge_2" type="hinge" axis="0 0 1" stiffness="0.01389" damping="1.105e-05"/>
+              <geom name="fin_2" type="box" size="0.005625 0.000125 0.02" pos="0.005625 0 0" mass="0.0001553" contype="0" conaffinity="0" rgba=".9 .9 .95 .6" fluidshape="ellipsoid"/>
+              <body name="fin_3" pos="0.01125 0 0">
+                <joint name="fin_hinge_3" type="hinge" axis="0 0 1" stiffness="0.01389" damping="1.105e-05"/>
+                <geom name="fin_3" type="box" size="0.005625 0.000125 0.02" pos="0.005625 0 0" mass="0.0001553" contype="0" conaffinity="0" rgba=".9 .9 .95 .6" fluidshape="ellipsoid"/>
               </body>
             </body>
           </body>

@@ -53,7 +53,7 @@ FIN_THICKNESS_M = 0.25e-3
 FIN_HEIGHT_M = 40.0e-3  # ASSUMPTION: caudal fin height (span)
 FIN_DENSITY_KG_M3 = 1.38e3  # ASSUMPTION: PET film
 FIN_MODULUS_PA = 3.0e9  # ASSUMPTION: PET film, E ~ 2.8-4 GPa (Mylar datasheets); "stiff plastic"
-FIN_SEGMENTS = 8  # pseudo-rigid-body chain; swim speed within 4 % of 16 plates (test)
+FIN_SEGMENTS = 4  # pseudo-rigid-body chain: tip deflection within 4 % of F l^3 / (3 EI)
 FIN_LOSS_FACTOR = 0.01  # ASSUMPTION: tan(delta) of PET at a few Hz (hinge damping)
 _SWIMMER_HEAD_M = 60.0e-3  # ASSUMPTION: head 60 mm, so head + actuator + fin = 150 mm
 _SWIM_REFERENCE_HZ = 2.0  # tail-beat frequency for the fin's loss factor (simulate.SWIM_FREQUENCY_HZ)

@@ -67,7 +67,7 @@ class SpineDriver:
     the faces' volumes then), the elastic torque every physics step.
     """
 
-    SUPPLY_INTERVAL_S = 1.0e-3  # s: resolves the 37 ms flow-limited 20 kPa ramp to 0.6 kPa
+    SUPPLY_INTERVAL_S = 1.0e-3  # s: 0.26 kPa steps of the 76 ms 20 kPa fill; 0.2 ms: < 0.6 %
 
     def __init__(self, m: mujoco.MjModel, joints: dict[str, BhsbaParams], motors: dict[str, str]):
         self.params = list(joints.values())

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 from typing import Any
 
 from softjump import units, validation
@@ -26,6 +27,10 @@ def register(subparsers) -> None:
     swing.add_argument(
         "--instantaneous", action="store_true",
         help="pressure step instead of the flow-limited supply (the seed's FEM, Table S4)",
+    )
+    swing.add_argument(
+        "--tube-length", type=float, default=None, metavar="MM",
+        help="supply tube (4 mm bore) per face, mm (ASSUMPTION: 1000)",
     )
     swing.set_defaults(func=_swing)
 
@@ -95,6 +100,9 @@ def _analytic(p: BhsbaParams) -> dict[str, Any]:
 
 def _swing(args) -> dict[str, Any]:
     p = _params(args)
+    if args.tube_length is not None:
+        tube_mm = validation.in_range("tube length", args.tube_length, 0.0, 1.0e4, "mm")
+        p = dataclasses.replace(p, tube_length_m=units.mm_to_m(tube_mm))
     pressure_pa = _pressure_pa(args, p)
     analytic_part = _analytic(p)
     result = simulate.swing(
@@ -103,6 +111,12 @@ def _swing(args) -> dict[str, Any]:
     out = result.summary()
     out["angle_swept_rad"] = result.end_angle_rad - result.start_angle_rad
     out["analytic"] = analytic_part
+    out["supply"] = {
+        "flow_m3_per_s": p.supply_flow_m3_per_s,
+        "tube_volume_m3": p.dead_volume_m3,
+        "chamber_volume_m3": p.chamber_volume_m3,
+        "face_volume_rate_m3_per_rad": p.face_volume_rate_m3_per_rad,
+    }
     return out
 
 
