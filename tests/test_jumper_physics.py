@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import mujoco
@@ -110,3 +111,14 @@ def test_pressure_below_snap_pressure_never_snaps(snap):
 def test_bad_pressures_are_rejected_naming_the_value(bad):
     with pytest.raises(ValueError, match="pressure"):
         simulate_jump(bad)
+
+
+def test_a_given_calibration_sets_the_latch_and_spring_reference(snap):
+    """The loader does not care which calibration: the robot is built for the one passed in."""
+    other = dataclasses.replace(snap, theta_1_rad=1.25, theta_2_rad=2.0)
+    model = scene_model(P, snap=other)
+    latch = model.equality("latch")
+    np.testing.assert_allclose(latch.data[0], 1.25, atol=1e-3)
+    np.testing.assert_allclose(model.qpos_spring[model.joint("bar_hinge").qposadr[0]], 2.0, atol=1e-3)
+    jump = simulate_jump(40e3, snap=other)
+    assert jump.jumped

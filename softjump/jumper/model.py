@@ -280,8 +280,9 @@ def bottle_scene_xml() -> str:
 
 
 @functools.lru_cache(maxsize=4)
-def robot_xml(p: JumperParams = DEFAULT_PARAMS) -> str:
-    return mjcf.tidy_xml(robot_spec(p).to_xml())
+def robot_xml(p: JumperParams = DEFAULT_PARAMS, snap: SnapModel | None = None) -> str:
+    """The robot's MJCF for parameters `p` and shell calibration `snap` (shipped if None)."""
+    return mjcf.tidy_xml(robot_spec(p, snap or SnapModel.load()).to_xml())
 
 
 def generated_files() -> dict[str, str]:

@@ -72,9 +72,9 @@ class JumpResult:
 
 
 @functools.lru_cache(maxsize=16)
-def _compiled(scene_xml: str, params: JumperParams) -> mujoco.MjModel:
+def _compiled(scene_xml: str, params: JumperParams, snap: SnapModel) -> mujoco.MjModel:
     files = model_lib.assets()
-    files[model_lib.ROBOT_FILE] = model_lib.robot_xml(params).encode()
+    files[model_lib.ROBOT_FILE] = model_lib.robot_xml(params, snap).encode()
     model = mujoco.MjModel.from_xml_string(scene_xml, files)
     model.opt.enableflags |= mujoco.mjtEnableBit.mjENBL_ENERGY
     return model
@@ -84,8 +84,13 @@ def scene_model(
     params: JumperParams = DEFAULT_PARAMS,
     pillar: model_lib.Pillar | None = None,
     bottle: bottle_lib.Bottle | None = None,
+    snap: SnapModel | None = None,
 ) -> mujoco.MjModel:
-    """A compiled scene: flat floor, or with a pillar, or with the bottle (a fresh copy)."""
+    """A compiled scene: flat floor, or with a pillar, or with the bottle (a fresh copy).
+
+    The robot is built for `snap` (latch angle, spring reference): the shipped calibration
+    unless another is given.
+    """
     if pillar is not None and bottle is not None:
         raise ValueError("a scene has a pillar or a bottle, not both")
     if pillar is not None:
@@ -94,7 +99,7 @@ def scene_model(
         xml = model_lib.bottle_scene_xml()
     else:
         xml = model_lib.scene_xml()
-    return _compiled(xml, params).__copy__()
+    return _compiled(xml, params, snap or SnapModel.load()).__copy__()
 
 
 def simulate_jump(
@@ -118,7 +123,7 @@ def simulate_jump(
         raise ValueError(f"until must be 'landing' or 'rest', got {until!r}")
     snap = snap or SnapModel.load()
     budget = snap.energy(mode, pressure_pa, params)
-    model = scene_model(params, pillar, bottle)
+    model = scene_model(params, pillar, bottle, snap)
     model.opt.timestep = timestep_s or params.timestep_s
     data = mujoco.MjData(model)
     mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
