@@ -275,6 +275,7 @@ def record_video(
     fps: float = 30,
     camera: str = "tracking",
     task_kwargs: dict[str, Any] | None = None,
+    slowdown: float = 1.0,
 ) -> dict[str, Any]:
     """Render one scripted episode of `domain`/`task` headless and write it as an mp4.
 
@@ -288,6 +289,8 @@ def record_video(
         camera: "tracking" (the model's camera named `tracking`, else its first camera that
             follows a body, else a free camera tracking the robot) or a camera name.
         task_kwargs: extra keyword arguments of the task's factory.
+        slowdown: slow motion factor: frames are taken at fps * slowdown per simulated second
+            and play at fps (a 1 ms snap needs it).
 
     Returns:
         frames, duration_s, path, frame size, episode figures and the robot body's position
@@ -299,6 +302,8 @@ def record_video(
     target = check_suffix(out_path, ".mp4", "video output")
     duration_s = check_duration_s(duration_s)
     fps = check_fps(fps)
+    slowdown = in_range("slowdown", slowdown, 1.0, 100.0, "")
+    check_fps(fps * slowdown)
     width = _check_image_side("width", width)
     height = _check_image_side("height", height)
     env = load_env(domain, task, seed, task_kwargs)
@@ -334,8 +339,9 @@ def record_video(
             renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
             writer.append_data(renderer.render())
 
-        result = run_episode(env, policy, clip_s, fps, on_frame)
+        result = run_episode(env, policy, clip_s, fps * slowdown, on_frame)
     return {
+        "slowdown": slowdown,
         "path": str(target),
         "domain": domain,
         "task": task,

@@ -8,6 +8,8 @@ from softjump import units, validation
 from softjump.cli.output import add_json_flag
 
 _TRAJECTORY_STRIDE = 10  # samples of 0.1 ms: the JSON trajectory of C every 1 ms
+_DEMO_DURATION_S = 0.6  # s of simulated time: snap, flight and landing on the pillar
+_DEMO_SLOWDOWN = 8.0  # the flight lasts ~0.2 s: 8x slow motion shows it
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -103,5 +105,7 @@ def _demo(args: argparse.Namespace) -> dict:
             "distance_m": DEFAULT_PILLAR.distance_m,
             "height_m": DEFAULT_PILLAR.height_m,
         },
+        duration_s=_DEMO_DURATION_S,
+        slowdown=_DEMO_SLOWDOWN,
     )
     return {"design": design.summary(), "video": video}

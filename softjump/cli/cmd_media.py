@@ -17,7 +17,10 @@ def register(subparsers) -> None:
     _episode_arguments(video, ".mp4")
     video.add_argument("--width", type=int, default=640, help="frame width in px (even)")
     video.add_argument("--height", type=int, default=480, help="frame height in px (even)")
-    video.add_argument("--fps", type=float, default=30.0, help="frames per simulated second")
+    video.add_argument("--fps", type=float, default=30.0, help="frames per second of video")
+    video.add_argument(
+        "--slowdown", type=float, default=1.0, help="slow motion factor (1 = real time)"
+    )
     video.add_argument(
         "--camera",
         default="tracking",
@@ -66,6 +69,7 @@ def _video(args: argparse.Namespace) -> dict[str, Any]:
         height=args.height,
         fps=args.fps,
         camera=args.camera,
+        slowdown=args.slowdown,
     )
 
 
