@@ -10,7 +10,7 @@ import pytest
 from softjump import jsonio, paths
 from softjump.calibration import files, jumper_seed, jumper_shell
 from softjump.cli import main
-from softjump.fem import benchmarks
+from softjump.fem import benchmarks, shapes
 
 
 @pytest.fixture(scope="module")
@@ -66,6 +66,25 @@ def test_snap_pressure_lies_below_the_clamped_shell_bound(coarse):
     assert 0 < v["snap_pressure_pa"] < clamped.snap_pressure_pa
     assert v["volume_limit_pressure_pa"] < v["snap_pressure_pa"]
     assert v["volume_limit_volume_change_m3"] > v["snap_volume_change_m3"]
+
+
+def test_syringe_snap_lies_between_the_volume_and_pressure_limits(coarse):
+    # Seed 000 Eq. 3: the stroke dV + (p/p0) V_system is fixed through the snap, so the volume
+    # jump equals the pressure drop times V_system/p0; the snap lies between the volume limit
+    # (V_system -> 0) and the pressure limit (V_system -> infinity) and tends to each.
+    v, p0 = coarse.values, jumper_shell.AMBIENT_PRESSURE_PA
+    assert v["volume_limit_pressure_pa"] < v["syringe_snap_pressure_pa"] <= v["snap_pressure_pa"]
+    jump = v["syringe_post_snap_volume_change_m3"] - v["syringe_snap_volume_change_m3"]
+    drop = v["syringe_snap_pressure_pa"] - v["syringe_post_snap_pressure_pa"]
+    assert jump == pytest.approx(drop * jumper_shell.SYRINGE_SYSTEM_VOLUME_M3 / p0, rel=1e-6)
+    assert drop > 0
+    # Pure volume control: first_volume_maximum is a parabola on the coarse Riks points, the
+    # syringe snap is resolved with short steps; they agree within 5 %.
+    stiff = shapes.syringe_snap(coarse.snap, 1e-12, p0)
+    assert stiff.snap_pressure_pa == pytest.approx(v["volume_limit_pressure_pa"], rel=0.05)
+    assert stiff.post_snap_volume_change_m3 == pytest.approx(stiff.snap_volume_change_m3, 1e-6)
+    soft = shapes.syringe_snap(coarse.snap, 1e-3, p0)  # 1 L of air: pressure control
+    assert soft.snap_pressure_pa == pytest.approx(v["snap_pressure_pa"], rel=0.01)
 
 
 def _fem_file():

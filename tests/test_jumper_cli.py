@@ -33,8 +33,10 @@ def test_jump_json_is_si(capsys):
 def test_quasi_static_reports_the_syringe_time(capsys):
     out = _json(capsys, ["jump", "--quasi-static", "--json"])
     assert out["mode"] == "quasi_static"
-    # Eq. 3: (V_1 + p_c/p_0 V_system) / 0.1 mL/s with the seed calibration and V_system = 10 mL.
-    assert out["inflation_time_s"] == pytest.approx((1.7 + 28 / 101.325 * 10) / 0.1, rel=1e-3)
+    # Eq. 3: (V_1 + p_c/p_0 V_system) / 0.1 mL/s with the seed calibration, and V_system from
+    # the seed's own 28 -> 22 kPa drop over the 0.7 mL jump: 0.7 mL * p_0 / 6 kPa.
+    v_system_ml = 0.7 * 101.325 / 6.0
+    assert out["inflation_time_s"] == pytest.approx((1.7 + 28 / 101.325 * v_system_ml) / 0.1, rel=1e-3)
 
 
 @pytest.mark.parametrize(

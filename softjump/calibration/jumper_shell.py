@@ -19,6 +19,7 @@ import numpy as np
 from softjump.calibration import files, jumper_seed
 from softjump.calibration.jumper_body import BODY, CAP_SHEAR_MODULUS_PA, SHELL_SHEAR_MODULUS_PA
 from softjump.calibration.jumper_seed import REQUIRED
+from softjump.constants import ATMOSPHERIC_PRESSURE_PA
 from softjump.fem import SOLVER_VERSION, material, shapes
 from softjump.fem.material import DEFAULT_BULK_RATIO
 
@@ -32,6 +33,18 @@ SEED = {key: value for key, value in jumper_seed.values().items() if key != "sna
 # until our FEM agrees with it (README, "Calibration"); copy it over to ship the FEM.
 NAME = "shell_fem"
 
+# Syringe-controlled snap (seed 000 section 3.1): the seed inflates with a syringe pump and
+# converts stroke to cavity volume with its Eq. 3, dV = dV_syringe - (p/p0) V_system. p0: the
+# "initial air pressure", ASSUMPTION standard atmosphere (the seed gives no value; the same
+# p_0 as softjump.jumper.params).
+AMBIENT_PRESSURE_PA = ATMOSPHERIC_PRESSURE_PA
+# V_system is not printed; Eq. 3 with the stroke fixed during the fast snap ties it to the
+# seed's own numbers (section 3.1): the 28 -> 22 kPa drop comes with the 1.7 -> 2.4 mL jump, so
+# V_system = 0.7 mL * p0 / 6 kPa = 11.8 mL. Derived, not fitted; used only to predict where
+# our structure snaps under the seed's loading (the snap pressure and post-snap pressure are
+# then independent comparisons; the volume jump is not, Eq. 3 ties it to the pressure drop).
+SYRINGE_SYSTEM_VOLUME_M3 = (2.4e-6 - 1.7e-6) * AMBIENT_PRESSURE_PA / (28e3 - 22e3)
+
 
 def inputs(refinement: int) -> dict[str, Any]:
     """Everything the result depends on (recorded in the file and hashed)."""
@@ -43,6 +56,8 @@ def inputs(refinement: int) -> dict[str, Any]:
         "bulk_ratio": DEFAULT_BULK_RATIO,
         "element": "Q9/P0 mixed u-p, axisymmetric",
         "mesh_refinement": int(refinement),
+        "syringe_system_volume_m3": SYRINGE_SYSTEM_VOLUME_M3,
+        "ambient_pressure_pa": AMBIENT_PRESSURE_PA,
     }
 
 
@@ -77,6 +92,11 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
         "snap_energy_trapezoid_j": snap.snap_energy_trapezoid_j,
         "initial_cavity_volume_m3": snap.initial_volume_m3,
     }
+    syringe = shapes.syringe_snap(snap, SYRINGE_SYSTEM_VOLUME_M3, AMBIENT_PRESSURE_PA)
+    values["syringe_snap_pressure_pa"] = syringe.snap_pressure_pa
+    values["syringe_snap_volume_change_m3"] = syringe.snap_volume_change_m3
+    values["syringe_post_snap_pressure_pa"] = syringe.post_snap_pressure_pa
+    values["syringe_post_snap_volume_change_m3"] = syringe.post_snap_volume_change_m3
     if snap.volume_limit_pressure_pa is not None:
         values["volume_limit_pressure_pa"] = snap.volume_limit_pressure_pa
         values["volume_limit_volume_change_m3"] = snap.volume_limit_volume_change_m3
@@ -97,7 +117,9 @@ NOTES = (
     __doc__.strip()
     + "\n\nsnap_pressure_pa is the first pressure maximum of the path (the snap under pressure"
     " control); volume_limit_* is the first volume maximum after it (the snap under volume"
-    " control). snap_energy_j = p_c (V_2 - V_1) - (E_2 - E_1), the area between the path and"
+    " control). syringe_* is the snap under the seed's syringe inflation (Eq. 3, V_system"
+    " from its section 3.1 numbers): the first maximum of dV + (p/p0) V_system and the state"
+    " with the same stroke on the inverted branch. snap_energy_j = p_c (V_2 - V_1) - (E_2 - E_1), the area between the path and"
     " p = p_c; snap_energy_trapezoid_j is the same area by trapezoids on the traced path."
 )
 

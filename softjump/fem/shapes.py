@@ -204,6 +204,97 @@ class SnapResult:
     n_steps: int
     newton_iterations: int
     wall_time_s: float
+    path: object = None  # the traced solver.Path (for syringe_snap)
+    solver: object = None  # the solver.Solver that traced it
+
+
+@dataclasses.dataclass
+class SyringeSnap:
+    """The snap when a syringe pushes air into the cavity (seed 000 section 3.1, Eq. 3).
+
+    The syringe fixes the air mass; with the seed's linearised isothermal gas law its stroke is
+    dV_syringe = dV + (p / p0) V_system (p gauge, dV the cavity's volume change), so the
+    structure snaps at the first maximum of dV_syringe along its path (where dp/dV = -p0/V_system,
+    after the pressure maximum) and jumps, stroke fixed, to the stable state with the same value.
+    """
+
+    system_volume_m3: float
+    ambient_pressure_pa: float
+    snap_pressure_pa: float
+    snap_volume_change_m3: float
+    post_snap_pressure_pa: float
+    post_snap_volume_change_m3: float
+
+
+def syringe_snap(
+    snap: SnapResult, system_volume_m3: float, ambient_pressure_pa: float
+) -> SyringeSnap:
+    """Snap under syringe (air-mass) control with the system compliance V_system / p0."""
+    positive("system volume", system_volume_m3, "m^3")
+    positive("ambient pressure", ambient_pressure_pa, "Pa")
+    solver, path = snap.solver, snap.path
+    if solver is None or path is None:
+        raise InputError("syringe_snap needs the SnapResult of jumper_snap (with its path)")
+    c = system_volume_m3 / ambient_pressure_pa  # m^3/Pa
+    v0 = snap.initial_volume_m3
+
+    def stroke(q) -> float:
+        return q.volume_m3 - v0 + c * q.pressure_pa
+
+    s = np.array([stroke(q) for q in path.points])
+    peaks = [i for i in range(1, len(s) - 1) if s[i] >= s[i - 1] and s[i] > s[i + 1]]
+    if not peaks:
+        raise InputError(f"no syringe limit point with V_system = {system_volume_m3!r} m^3")
+    i = peaks[0]
+    # Resolve the maximum with short arc-length steps from the point before it.
+    gap = float(np.linalg.norm(solver._y(path.points[i + 1]) - solver._y(path.points[i - 1])))
+    fine = solver.continuation(
+        gap / 16,
+        lambda q: len(q.points) > 2 and stroke(q.points[-1]) < stroke(q.points[-2]),
+        ds_max=gap / 16,
+        max_steps=64,
+        start=path.points[i - 1],
+        direction=1.0 if path.points[i].pressure_pa >= path.points[i - 1].pressure_pa else -1.0,
+    )
+    sf = np.array([stroke(q) for q in fine.points])
+    k = int(np.argmax(sf))
+    k = min(max(k, 1), len(sf) - 2)
+    # Parabola through the three points around the maximum, in the step index.
+    a, b, _ = np.polyfit([-1.0, 0.0, 1.0], sf[k - 1 : k + 2], 2)
+    x = float(np.clip(-b / (2 * a), -1.0, 1.0)) if a < 0 else 0.0
+    w = np.array([x * (x - 1) / 2, 1 - x * x, x * (x + 1) / 2])
+    pts = fine.points[k - 1 : k + 2]
+    p1 = float(w @ [q.pressure_pa for q in pts])
+    v1 = float(w @ [q.volume_m3 for q in pts]) - v0
+    s1 = v1 + c * p1
+    # Post-snap: the last upward crossing of the stroke s1 on the traced path (the stable,
+    # rising inverted branch), polished with the stroke held at s1.
+    cross = [j for j in range(i + 1, len(s)) if s[j - 1] < s1 <= s[j]]
+    if not cross:
+        raise InputError("the traced path does not reach the syringe snap's stroke again")
+    j = cross[-1]
+    f = (s1 - s[j - 1]) / (s[j] - s[j - 1])
+    qa, qb = path.points[j - 1], path.points[j]
+    guess = dataclasses.replace(
+        qb,
+        pressure_pa=qa.pressure_pa + f * (qb.pressure_pa - qa.pressure_pa),
+        u=qa.u + f * (qb.u - qa.u),
+        pe=qa.pe + f * (qb.pe - qa.pe),
+    )
+    scale = max(abs(v0), 1e-30)
+
+    def held(uf, p, vol, g):
+        return (vol - v0 + c * p - s1) / scale, g / scale, c / scale
+
+    post = solver.newton(guess, held, "post-snap state at the syringe stroke")
+    return SyringeSnap(
+        system_volume_m3=float(system_volume_m3),
+        ambient_pressure_pa=float(ambient_pressure_pa),
+        snap_pressure_pa=p1,
+        snap_volume_change_m3=v1,
+        post_snap_pressure_pa=float(post.pressure_pa),
+        post_snap_volume_change_m3=float(post.volume_m3 - v0),
+    )
 
 
 def jumper_snap(jm: JumperModel, ds: float = 0.1, ds_max: float = 0.4) -> SnapResult:
@@ -273,6 +364,8 @@ def jumper_snap(jm: JumperModel, ds: float = 0.1, ds_max: float = 0.4) -> SnapRe
         n_steps=len(path.points) - 1 + len(fine.points) - 1,
         newton_iterations=solver.iterations,
         wall_time_s=time.perf_counter() - t0,
+        path=path,
+        solver=solver,
     )
 
 

@@ -18,6 +18,7 @@ from softjump.calibration.jumper_body import (
     INCISION_L2_M,
     SHELL_SHEAR_MODULUS_PA,
 )
+from softjump.calibration.jumper_shell import SYRINGE_SYSTEM_VOLUME_M3
 from softjump.constants import ATMOSPHERIC_PRESSURE_PA
 
 
@@ -50,7 +51,9 @@ class JumperParams:
     bar_armature_kg_m2: float = 5.0e-9
     # Inflation, seed 000 §3.1: syringe pump at 0.1 mL/s; Eq. 3 for air compressibility.
     syringe_rate_m3_per_s: float = 0.1e-6
-    system_volume_m3: float = 10.0e-6  # ASSUMPTION: syringe + tubing + actuator, Eq. 3's V_system
+    # Eq. 3's V_system (syringe + tubing + actuator): not printed; derived from seed §3.1's own
+    # 28 -> 22 kPa drop with the 1.7 -> 2.4 mL jump at fixed stroke: 11.8 mL.
+    system_volume_m3: float = SYRINGE_SYSTEM_VOLUME_M3
     atmospheric_pressure_pa: float = ATMOSPHERIC_PRESSURE_PA  # p_0, standard atmosphere
     pulse_time_constant_s: float = 5.0e-3  # ASSUMPTION: pulse system (seed Fig. S5) line lag
     max_pressure_pa: float = (
