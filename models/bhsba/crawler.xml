@@ -1,71 +1,80 @@
 <mujoco model="bhsba crawler (bh-sba)">
-  <compiler angle="radian" autolimits="true"/>
+  <compiler angle="radian"/>
+
   <option timestep="0.0001" integrator="implicitfast"/>
+
+  <size nkey="1"/>
+
   <default>
     <default class="bhsba">
-      <geom friction="0.5 0.005 0.0001" solref="0.002 1" condim="3"/>
+      <geom friction="0.5" solref="0.002"/>
       <default class="visual">
-        <geom contype="0" conaffinity="0" group="2" mass="0"/>
+        <geom contype="0" conaffinity="0" group="2"/>
       </default>
       <default class="collision">
-        <geom group="3" mass="0"/>
+        <geom group="3"/>
       </default>
       <default class="spine_hinge">
-        <joint type="hinge" axis="0 1 0" range="-1.047 1.047" solreflimit="0.002 1" solimplimit="0.95 0.99 0.001"/>
+        <joint solreflimit="0.002" solimplimit="0.95 0.99" range="-1.047 1.047" axis="0 1 0"/>
       </default>
       <default class="bend">
-        <motor ctrlrange="-0.1344 0.1344"/>
+        <general ctrlrange="-0.1344 0.1344"/>
       </default>
     </default>
   </default>
+
   <asset>
-    <material name="bhsba_actuator" rgba=".85 .85 .8 1"/>
-    <material name="bhsba_spine" rgba=".3 .45 .75 1"/>
-    <material name="bhsba_spring" rgba=".8 .2 .2 1"/>
+    <material name="bhsba_actuator" rgba="0.85 0.85 0.8 1"/>
+    <material name="bhsba_spine" rgba="0.3 0.45 0.75 1"/>
+    <material name="bhsba_spring" rgba="0.8 0.2 0.2 1"/>
   </asset>
+
   <worldbody>
-    <body name="rear_link" pos="0 0 0.03354" quat="0.9716 0 0.2367 0" childclass="bhsba">
-      <freejoint name="root"/>
-      <geom name="rear_spine" class="visual" type="box" size="0.0175 0.003 0.003" pos="-0.0175 0 0" material="bhsba_spine" mass="0.002"/>
-      <geom name="rear_actuator_0" class="visual" type="box" size="0.0175 0.01 0.007" pos="-0.0175 -0.014 0" material="bhsba_actuator" mass="0.0098"/>
-      <geom name="rear_actuator_0_collision" class="collision" type="box" size="0.0175 0.01 0.007" pos="-0.0175 -0.014 0"/>
-      <geom name="rear_actuator_1" class="visual" type="box" size="0.0175 0.01 0.007" pos="-0.0175 0.014 0" material="bhsba_actuator" mass="0.0098"/>
-      <geom name="rear_actuator_1_collision" class="collision" type="box" size="0.0175 0.01 0.007" pos="-0.0175 0.014 0"/>
-      <geom name="rear_leg_left" type="capsule" size="0.002" fromto="-0.035 0.028 0 -0.04355 0.028 -0.02349" mass="0.00045" material="bhsba_spine"/>
-      <geom name="rear_leg_right" type="capsule" size="0.002" fromto="-0.035 -0.028 0 -0.04355 -0.028 -0.02349" mass="0.00045" material="bhsba_spine"/>
-      <geom name="rear_bar" class="visual" type="capsule" size="0.002" fromto="-0.035 -0.028 0 -0.035 0.028 0" material="bhsba_spine"/>
-      <site name="anchor_rear" pos="-0.01167 0 0" size="0.001" group="4"/>
+    <body name="rear_link" childclass="bhsba" pos="0 0 0.03354" quat="0.9716 0 0.2367 0">
+      <joint name="root" class="main" type="free"/>
+      <geom name="rear_spine" class="visual" size="0.0175 0.003 0.003" pos="-0.0175 0 0" type="box" mass="0.002" material="bhsba_spine"/>
+      <geom name="rear_actuator_0" class="visual" size="0.0175 0.01 0.007" pos="-0.0175 -0.014 0" type="box" material="bhsba_actuator"/>
+      <geom name="rear_actuator_0_collision" class="collision" size="0.0175 0.01 0.007" pos="-0.0175 -0.014 0" type="box" mass="0"/>
+      <geom name="rear_actuator_1" class="visual" size="0.0175 0.01 0.007" pos="-0.0175 0.014 0" type="box" material="bhsba_actuator"/>
+      <geom name="rear_actuator_1_collision" class="collision" size="0.0175 0.01 0.007" pos="-0.0175 0.014 0" type="box" mass="0"/>
+      <geom name="rear_leg_left" size="0.002 0.0125" pos="-0.03927 0.028 -0.01175" quat="0.9848 0 0.1737 0" type="capsule" mass="0.00045" material="bhsba_spine"/>
+      <geom name="rear_leg_right" size="0.002 0.0125" pos="-0.03927 -0.028 -0.01175" quat="0.9848 0 0.1737 0" type="capsule" mass="0.00045" material="bhsba_spine"/>
+      <geom name="rear_bar" class="visual" size="0.002 0.028" pos="-0.035 0 0" quat="0.7071 0.7071 0 0" type="capsule" mass="0" material="bhsba_spine"/>
+      <site name="anchor_rear" size="0.001" pos="-0.01167 0 0" group="4"/>
       <site name="centroid" size="0.001" group="4"/>
-      <camera name="tracking" mode="trackcom" pos="0.05 -0.35 0.12" xyaxes="1 0 0 0 0.33 1"/>
+      <camera name="tracking" quat="0.8104 0.5859 0 0" pos="0.05 -0.35 0.12" mode="trackcom"/>
       <body name="front_link">
         <joint name="spine_hinge" class="spine_hinge"/>
-      <geom name="front_spine" class="visual" type="box" size="0.0175 0.003 0.003" pos="0.0175 0 0" material="bhsba_spine" mass="0.002"/>
-      <geom name="front_actuator_0" class="visual" type="box" size="0.0175 0.01 0.007" pos="0.0175 -0.014 0" material="bhsba_actuator" mass="0.0098"/>
-      <geom name="front_actuator_0_collision" class="collision" type="box" size="0.0175 0.01 0.007" pos="0.0175 -0.014 0"/>
-      <geom name="front_actuator_1" class="visual" type="box" size="0.0175 0.01 0.007" pos="0.0175 0.014 0" material="bhsba_actuator" mass="0.0098"/>
-      <geom name="front_actuator_1_collision" class="collision" type="box" size="0.0175 0.01 0.007" pos="0.0175 0.014 0"/>
-      <geom name="front_leg_left" type="capsule" size="0.002" fromto="0.035 0.028 0 0.02645 0.028 -0.02349" mass="0.00045" material="bhsba_spine"/>
-      <geom name="front_leg_right" type="capsule" size="0.002" fromto="0.035 -0.028 0 0.02645 -0.028 -0.02349" mass="0.00045" material="bhsba_spine"/>
-      <geom name="front_bar" class="visual" type="capsule" size="0.002" fromto="0.035 -0.028 0 0.035 0.028 0" material="bhsba_spine"/>
-      <site name="anchor_front" pos="0.01167 0 0" size="0.001" group="4"/>
+        <geom name="front_spine" class="visual" size="0.0175 0.003 0.003" pos="0.0175 0 0" type="box" mass="0.002" material="bhsba_spine"/>
+        <geom name="front_actuator_0" class="visual" size="0.0175 0.01 0.007" pos="0.0175 -0.014 0" type="box" material="bhsba_actuator"/>
+        <geom name="front_actuator_0_collision" class="collision" size="0.0175 0.01 0.007" pos="0.0175 -0.014 0" type="box" mass="0"/>
+        <geom name="front_actuator_1" class="visual" size="0.0175 0.01 0.007" pos="0.0175 0.014 0" type="box" material="bhsba_actuator"/>
+        <geom name="front_actuator_1_collision" class="collision" size="0.0175 0.01 0.007" pos="0.0175 0.014 0" type="box" mass="0"/>
+        <geom name="front_leg_left" size="0.002 0.0125" pos="0.03072 0.028 -0.01175" quat="0.9848 0 0.1737 0" type="capsule" mass="0.00045" material="bhsba_spine"/>
+        <geom name="front_leg_right" size="0.002 0.0125" pos="0.03072 -0.028 -0.01175" quat="0.9848 0 0.1737 0" type="capsule" mass="0.00045" material="bhsba_spine"/>
+        <geom name="front_bar" class="visual" size="0.002 0.028" pos="0.035 0 0" quat="0.7071 0.7071 0 0" type="capsule" mass="0" material="bhsba_spine"/>
+        <site name="anchor_front" size="0.001" pos="0.01167 0 0" group="4"/>
       </body>
     </body>
   </worldbody>
+
   <tendon>
-    <spatial name="spring" stiffness="1290" springlength="0.01733"
-             width="0.001" material="bhsba_spring">
+    <spatial name="spring" width="0.001" stiffness="1290" springlength="0.01733" material="bhsba_spring">
       <site site="anchor_rear"/>
       <site site="anchor_front"/>
     </spatial>
   </tendon>
+
   <actuator>
-    <motor name="spine_bend" class="bend" joint="spine_hinge"/>
+    <general name="spine_bend" class="bend" joint="spine_hinge"/>
   </actuator>
+
   <sensor>
-    <framepos name="framepos_centroid" objtype="site" objname="centroid"/>
-    <framelinvel name="framelinvel_centroid" objtype="site" objname="centroid"/>
-    <jointpos name="jointpos_spine_hinge" joint="spine_hinge"/>
+    <framepos objtype="site" objname="centroid" name="framepos_centroid"/>
+    <framelinvel objtype="site" objname="centroid" name="framelinvel_centroid"/>
+    <jointpos joint="spine_hinge" name="jointpos_spine_hinge"/>
   </sensor>
+
   <keyframe>
     <key name="home" qpos="0 0 0.03354 0.9716 0 0.2367 0 -0.9558"/>
   </keyframe>

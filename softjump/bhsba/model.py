@@ -1,4 +1,6 @@
-"""MJCF of the BH-SBA rigs, generated from `BhsbaParams`: swing rig, crawler, swimmer, gripper.
+"""MJCF of the BH-SBA rigs, built with MjSpec from `BhsbaParams`: swing rig, crawler, swimmer,
+gripper (`*_spec` builders; `*_xml` is `spec.to_xml()` through `mjcf.tidy_xml`). The scenes are
+small text templates that include the robot file and ../common/*.xml.
 
 Every rig uses the same pseudo-rigid-body reading of the seed's model (seed 002 S-2): two rigid
 links of L/2 on a revolute centre joint (`*_hinge`), each carrying half of the actuators' and the
@@ -56,7 +58,7 @@ FIN_MODULUS_PA = 3.0e9  # ASSUMPTION: PET film, E ~ 2.8-4 GPa (Mylar datasheets)
 FIN_SEGMENTS = 4  # pseudo-rigid-body chain: tip deflection within 4 % of F l^3 / (3 EI)
 FIN_LOSS_FACTOR = 0.01  # ASSUMPTION: tan(delta) of PET at a few Hz (hinge damping)
 _SWIMMER_HEAD_M = 60.0e-3  # ASSUMPTION: head 60 mm, so head + actuator + fin = 150 mm
-_SWIM_REFERENCE_HZ = 2.0  # tail-beat frequency for the fin's loss factor (simulate.SWIM_FREQUENCY_HZ)
+_SWIM_REFERENCE_HZ = 2.0  # tail-beat Hz for the fin's loss factor (simulate.SWIM_FREQUENCY_HZ)
 WATER_DENSITY_KG_M3 = 1.0e3  # water at 20 C
 WATER_VISCOSITY_PA_S = 1.0e-3  # water at 20 C
 # Gripper, ASSUMPTIONS on the rig (seed 002 Movie S9 gives k, stop angle and 90 kPa).
@@ -73,63 +75,96 @@ ROBOT_FILES = {
 }
 
 
-def _r(x: float) -> str:
-    return f"{mjcf.significant(float(x)):g}"
+_r = mjcf.significant  # 4 significant digits (house style: no exporter noise)
+_G = mujoco.mjtGeom
+_SITE_SIZE_M = [0.001, 0.005, 0.005]  # sphere sites: only the radius matters
 
 
-def _v(*xs: float) -> str:
-    return " ".join(_r(x) for x in xs)
+def _rv(*values: float) -> list[float]:
+    return mjcf.significant_all(values)
 
 
-def _hinge_class(p: BhsbaParams, axis: str) -> str:
+def _fmt(*values: float) -> str:
+    """Scene text: numbers rounded to 4 significant digits."""
+    return " ".join(f"{_r(float(x)):g}" for x in values)
+
+
+def _friction(mu: float) -> list[float]:
+    return [_r(mu), 0.005, 0.0001]
+
+
+def _new_spec(name: str, p: BhsbaParams) -> mujoco.MjSpec:
+    """An empty spec with the house compiler and options (radians, SI, implicitfast)."""
+    spec = mujoco.MjSpec()
+    spec.modelname = name
+    spec.compiler.degree = False
+    spec.compiler.autolimits = True
+    spec.option.timestep = _r(p.timestep_s)
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    for material, rgba in (
+        ("bhsba_actuator", [0.85, 0.85, 0.8, 1.0]),
+        ("bhsba_spine", [0.3, 0.45, 0.75, 1.0]),
+        ("bhsba_spring", [0.8, 0.2, 0.2, 1.0]),
+    ):
+        spec.add_material(name=material, rgba=rgba)
+    return spec
+
+
+@dataclasses.dataclass(frozen=True)
+class _Classes:
+    main: mujoco.MjsDefault
+    visual: mujoco.MjsDefault
+    collision: mujoco.MjsDefault
+    hinge: mujoco.MjsDefault
+    bend: mujoco.MjsDefault
+
+
+def _add_defaults(
+    spec: mujoco.MjSpec, p: BhsbaParams, axis: list[float], friction: float = FOOT_FRICTION
+) -> _Classes:
+    """Class `bhsba` (contacts), `visual`, `collision`, `spine_hinge` (stops) and `bend` (motor)."""
+    main = spec.add_default("bhsba", spec.default)
+    main.geom.friction = _friction(friction)
+    main.geom.solref = [0.002, 1.0]
+    main.geom.condim = 3
+    visual = spec.add_default("visual", main)
+    visual.geom.contype = 0
+    visual.geom.conaffinity = 0
+    visual.geom.group = 2
+    visual.geom.mass = 0.0
+    collision = spec.add_default("collision", main)
+    collision.geom.group = 3
+    collision.geom.mass = 0.0
+    hinge = spec.add_default("spine_hinge", main)
+    hinge.joint.type = mujoco.mjtJoint.mjJNT_HINGE
+    hinge.joint.axis = axis
+    rng = p.stop_angle_rad if p.has_spine else _SELF_CONTACT_RAD
+    hinge.joint.range = _rv(-rng, rng)
+    hinge.joint.solref_limit = [_r(p.stop_timeconst_s), 1.0]
     if p.has_spine:
-        rng = p.stop_angle_rad
-        limit = f'solreflimit="{_r(p.stop_timeconst_s)} 1" solimplimit="0.95 0.99 0.001"'
-    else:
-        rng = _SELF_CONTACT_RAD
-        limit = f'solreflimit="{_r(p.stop_timeconst_s)} 1"'
-    return (
-        f'      <default class="spine_hinge">\n'
-        f'        <joint type="hinge" axis="{axis}" range="{_r(-rng)} {_r(rng)}" {limit}/>\n'
-        f"      </default>\n"
-    )
-
-
-def _defaults(p: BhsbaParams, axis: str, friction: float = FOOT_FRICTION) -> str:
+        hinge.joint.solimp_limit[:3] = [0.95, 0.99, 0.001]
     torque = p.n_actuators * p.actuator.max_torque_nm()
-    return f"""  <default>
-    <default class="bhsba">
-      <geom friction="{_r(friction)} 0.005 0.0001" solref="0.002 1" condim="3"/>
-      <default class="visual">
-        <geom contype="0" conaffinity="0" group="2" mass="0"/>
-      </default>
-      <default class="collision">
-        <geom group="3" mass="0"/>
-      </default>
-{_hinge_class(p, axis)}      <default class="bend">
-        <motor ctrlrange="{_r(-torque)} {_r(torque)}"/>
-      </default>
-    </default>
-  </default>
-"""
+    bend = spec.add_default("bend", main)
+    bend.actuator.set_to_motor()
+    bend.actuator.ctrlrange = _rv(-torque, torque)
+    return _Classes(main, visual, collision, hinge, bend)
 
 
-def _assets() -> str:
-    return """  <asset>
-    <material name="bhsba_actuator" rgba=".85 .85 .8 1"/>
-    <material name="bhsba_spine" rgba=".3 .45 .75 1"/>
-    <material name="bhsba_spring" rgba=".8 .2 .2 1"/>
-  </asset>
-"""
-
-
-def _link_geoms(
-    p: BhsbaParams, prefix: str, sign: float, bend_axis: str, mass: bool, collide: bool = False
-) -> str:
+def _add_link_geoms(
+    body: mujoco.MjsBody,
+    p: BhsbaParams,
+    cls: _Classes,
+    prefix: str,
+    sign: float,
+    bend_axis: str,
+    mass: bool,
+    collide: bool = False,
+) -> None:
     """Spine bar and actuator halves of one link, from the joint toward sign * x.
 
     `bend_axis` "z": actuators stacked along z (bending in the x-y plane); "y": side by side
-    along y (bending in the x-z plane).
+    along y (bending in the x-z plane). The boxes have no fluid forces (the swimmer's fluid
+    model acts on its head shell and fin only).
     """
     a = p.actuator
     half = 0.25 * p.length_m
@@ -137,58 +172,73 @@ def _link_geoms(
     m_act = 0.5 * p.actuator_mass_kg if mass else 0.0
     m_spine = 0.5 * p.spine_mass_kg if (mass and p.has_spine) else 0.0
     off = 0.5 * a.section_width_m + _SPINE_BAR_M + _GAP_M
-    lines = []
     if p.has_spine:
-        size = _v(half, _SPINE_BAR_M, _SPINE_BAR_M)
-        lines.append(
-            f'      <geom name="{prefix}_spine" class="visual" type="box" size="{size}" '
-            f'pos="{_r(cx)} 0 0" material="bhsba_spine" mass="{_r(m_spine)}"/>'
+        body.add_geom(
+            name=f"{prefix}_spine",
+            default=cls.visual,
+            type=_G.mjGEOM_BOX,
+            size=_rv(half, _SPINE_BAR_M, _SPINE_BAR_M),
+            pos=_rv(cx, 0, 0),
+            material="bhsba_spine",
+            mass=_r(m_spine),
         )
     for i, s in enumerate((-1.0, 1.0) if p.n_actuators == 2 else (0.0,)):
         if bend_axis == "z":
-            size = _v(half, 0.5 * a.section_thickness_m, 0.5 * a.section_width_m)
-            pos = _v(cx, 0, s * off)
+            size = _rv(half, 0.5 * a.section_thickness_m, 0.5 * a.section_width_m)
+            pos = _rv(cx, 0, s * off)
         else:
-            size = _v(half, 0.5 * a.section_width_m, 0.5 * a.section_thickness_m)
-            pos = _v(cx, s * off, 0)
-        lines.append(
-            f'      <geom name="{prefix}_actuator_{i}" class="visual" type="box" size="{size}" '
-            f'pos="{pos}" material="bhsba_actuator" mass="{_r(m_act)}"/>'
+            size = _rv(half, 0.5 * a.section_width_m, 0.5 * a.section_thickness_m)
+            pos = _rv(cx, s * off, 0)
+        body.add_geom(
+            name=f"{prefix}_actuator_{i}",
+            default=cls.visual,
+            type=_G.mjGEOM_BOX,
+            size=size,
+            pos=pos,
+            material="bhsba_actuator",
+            mass=_r(m_act),
         )
         if collide:
-            lines.append(
-                f'      <geom name="{prefix}_actuator_{i}_collision" class="collision" type="box" '
-                f'size="{size}" pos="{pos}"/>'
+            body.add_geom(
+                name=f"{prefix}_actuator_{i}_collision",
+                default=cls.collision,
+                type=_G.mjGEOM_BOX,
+                size=size,
+                pos=pos,
             )
-    return "\n".join(lines) + "\n"
 
 
-def _spring_tendon(p: BhsbaParams, base: str, tip: str) -> str:
-    if not p.has_spring:
-        return ""
-    rest = p.anchor_distance_m - p.pretension_m
-    return f"""  <tendon>
-    <spatial name="spring" stiffness="{_r(p.spring_stiffness_n_per_m)}" springlength="{_r(rest)}"
-             width="0.001" material="bhsba_spring">
-      <site site="{base}"/>
-      <site site="{tip}"/>
-    </spatial>
-  </tendon>
-"""
+def _add_spring(spec: mujoco.MjSpec, p: BhsbaParams, name: str, base: str, tip: str) -> None:
+    """The BH-SBA's spring: a spatial tendon, stiffness k, rest length L_1 - Delta x_I."""
+    rest = _r(p.anchor_distance_m - p.pretension_m)
+    spring = spec.add_tendon(
+        name=name,
+        stiffness=[_r(p.spring_stiffness_n_per_m), 0.0, 0.0],
+        springlength=[rest, rest],
+        width=0.001,
+        material="bhsba_spring",
+    )
+    spring.wrap_site(base)
+    spring.wrap_site(tip)
 
 
-def _anchor_sites(p: BhsbaParams, sign: float, name: str) -> str:
-    return (
-        f'      <site name="{name}" pos="{_r(sign * 0.5 * p.anchor_distance_m)} 0 0" '
-        f'size="0.001" group="4"/>\n'
+def _add_anchor(body: mujoco.MjsBody, p: BhsbaParams, sign: float, name: str) -> None:
+    body.add_site(
+        name=name, pos=_rv(sign * 0.5 * p.anchor_distance_m, 0, 0), size=_SITE_SIZE_M, group=4
     )
 
 
-def _header(name: str, p: BhsbaParams, extra_option: str = "") -> str:
-    return f"""<mujoco model="{name}">
-  <compiler angle="radian" autolimits="true"/>
-  <option timestep="{_r(p.timestep_s)}" integrator="implicitfast"{extra_option}/>
-"""
+def _add_bend_motor(spec: mujoco.MjSpec, cls: _Classes, name: str, joint: str) -> None:
+    spec.add_actuator(name=name, default=cls.bend, target=joint, trntype=mujoco.mjtTrn.mjTRN_JOINT)
+
+
+def _add_sensor(spec: mujoco.MjSpec, kind: str, objtype: str, objname: str) -> None:
+    spec.add_sensor(
+        name=f"{kind}_{objname}",
+        type=getattr(mujoco.mjtSensor, f"mjSENS_{kind.upper()}"),
+        objtype=getattr(mujoco.mjtObj, f"mjOBJ_{objtype.upper()}"),
+        objname=objname,
+    )
 
 
 def _home_angle(p: BhsbaParams) -> float:
@@ -198,41 +248,38 @@ def _home_angle(p: BhsbaParams) -> float:
     return 0.0
 
 
-def swing_rig_xml(p: BhsbaParams | None = None) -> str:
+def swing_rig_spec(p: BhsbaParams | None = None) -> mujoco.MjSpec:
     """The seed's swing test: lower link clamped, upper link swings in the horizontal plane."""
     p = p or BhsbaParams()
-    return (
-        _header(f"bhsba swing rig ({p.variant})", p)
-        + _defaults(p, "0 0 1")
-        + _assets()
-        + f"""  <worldbody>
-    <body name="base_link" pos="0 0 0.05" childclass="bhsba">
-{_link_geoms(p, "base", -1.0, "z", mass=False)}{_anchor_sites(p, -1.0, "anchor_base")}\
-      <camera name="top" pos="0 0 0.25" xyaxes="1 0 0 0 1 0"/>
-      <body name="swing_link">
-        <joint name="spine_hinge" class="spine_hinge"/>
-{_link_geoms(p, "swing", 1.0, "z", mass=True)}{_anchor_sites(p, 1.0, "anchor_swing")}\
-        <site name="swing_tip" pos="{_r(0.5 * p.length_m)} 0 0" size="0.001" group="4"/>
-        <camera name="tracking" mode="targetbody" target="swing_link" pos="0.05 -0.2 0.2"/>
-      </body>
-    </body>
-  </worldbody>
-"""
-        + _spring_tendon(p, "anchor_base", "anchor_swing")
-        + """  <actuator>
-    <motor name="spine_bend" class="bend" joint="spine_hinge"/>
-  </actuator>
-  <sensor>
-    <jointpos name="jointpos_spine_hinge" joint="spine_hinge"/>
-    <jointvel name="jointvel_spine_hinge" joint="spine_hinge"/>
-  </sensor>
-"""
-        + f"""  <keyframe>
-    <key name="home" qpos="{_r(_home_angle(p))}"/>
-  </keyframe>
-</mujoco>
-"""
+    spec = _new_spec(f"bhsba swing rig ({p.variant})", p)
+    cls = _add_defaults(spec, p, [0, 0, 1])
+    base = spec.worldbody.add_body(name="base_link", pos=[0, 0, 0.05], childclass="bhsba")
+    _add_link_geoms(base, p, cls, "base", -1.0, "z", mass=False)
+    _add_anchor(base, p, -1.0, "anchor_base")
+    base.add_camera(name="top", pos=[0, 0, 0.25], xyaxes=[1, 0, 0, 0, 1, 0])
+    swing = base.add_body(name="swing_link")
+    swing.add_joint(name="spine_hinge", default=cls.hinge)
+    _add_link_geoms(swing, p, cls, "swing", 1.0, "z", mass=True)
+    _add_anchor(swing, p, 1.0, "anchor_swing")
+    swing.add_site(name="swing_tip", pos=_rv(0.5 * p.length_m, 0, 0), size=_SITE_SIZE_M, group=4)
+    swing.add_camera(
+        name="tracking",
+        mode=mujoco.mjtCamLight.mjCAMLIGHT_TARGETBODY,
+        targetbody="swing_link",
+        pos=[0.05, -0.2, 0.2],
     )
+    if p.has_spring:
+        _add_spring(spec, p, "spring", "anchor_base", "anchor_swing")
+    _add_bend_motor(spec, cls, "spine_bend", "spine_hinge")
+    _add_sensor(spec, "jointpos", "joint", "spine_hinge")
+    _add_sensor(spec, "jointvel", "joint", "spine_hinge")
+    spec.add_key(name="home", qpos=[_r(_home_angle(p))])
+    return spec
+
+
+def swing_rig_xml(p: BhsbaParams | None = None) -> str:
+    """`models/bhsba/swing_rig.xml` for parameters `p`."""
+    return mjcf.tidy_xml(swing_rig_spec(p).to_xml())
 
 
 def _crawler_leg_mass_kg(p: BhsbaParams) -> float:
@@ -253,102 +300,123 @@ def toe_preload_nm(p: BhsbaParams) -> float:
     return 2.0 * weight * TOE_LENGTH_M * math.sin(TOE_ANGLE_RAD)
 
 
-def _ratchet_foot(p: BhsbaParams, name: str, pos: str) -> str:
+def _add_ratchet_foot(link: mujoco.MjsBody, p: BhsbaParams, name: str, pos: list[float]) -> None:
     """A pawl foot: toe hinged at the leg tip, raked back, stop at 0, folds back when dragged."""
     s, alpha = TOE_LENGTH_M, TOE_ANGLE_RAD
     k = toe_preload_nm(p) / TOE_PRELOAD_RAD
-    return (
-        f'      <body name="{name}_foot" pos="{pos}">\n'
-        f'        <joint name="{name}_toe" type="hinge" axis="0 1 0" range="0 {_r(TOE_FOLD_RAD)}" '
-        f'stiffness="{_r(k)}" springref="{_r(-TOE_PRELOAD_RAD)}" damping="{_r(TOE_DAMPING)}" '
-        f'solreflimit="0.002 1"/>\n'
-        f'        <geom name="{name}_toe" type="capsule" size="{_r(TOE_RADIUS_M)}" '
-        f'fromto="0 0 0 {_v(-s * math.sin(alpha), 0, -s * math.cos(alpha))}" '
-        f'mass="{_r(TOE_MASS_KG)}" friction="{_r(TOE_FRICTION)} 0.005 0.0001" '
-        f'material="bhsba_spring"/>\n'
-        f"      </body>\n"
+    foot = link.add_body(name=f"{name}_foot", pos=pos)
+    foot.add_joint(
+        name=f"{name}_toe",
+        type=mujoco.mjtJoint.mjJNT_HINGE,
+        axis=[0, 1, 0],
+        range=[0.0, _r(TOE_FOLD_RAD)],
+        stiffness=[_r(k), 0.0, 0.0],
+        springref=_r(-TOE_PRELOAD_RAD),
+        damping=[_r(TOE_DAMPING), 0.0, 0.0],
+        solref_limit=[0.002, 1.0],
+    )
+    foot.add_geom(
+        name=f"{name}_toe",
+        type=_G.mjGEOM_CAPSULE,
+        size=[_r(TOE_RADIUS_M), 0, 0],
+        fromto=[0, 0, 0] + _rv(-s * math.sin(alpha), 0, -s * math.cos(alpha)),
+        mass=_r(TOE_MASS_KG),
+        friction=_friction(TOE_FRICTION),
+        material="bhsba_spring",
     )
 
 
-def crawler_xml(
+def crawler_spec(
     p: BhsbaParams | None = None, leg_rake_rad: float | None = None, feet: str = "rigid"
-) -> str:
+) -> mujoco.MjSpec:
     """The crawler: the actuator as the body, bending in the sagittal plane, four legs.
 
     `feet="rigid"` (default): rigid legs raked back by `leg_rake_rad` (tips behind the hips;
     rake 20 deg < atan(0.5) = 26.6 deg, so a leg pushed back jams and one dragged forward
     slides), one friction everywhere; by fore-aft symmetry unraked rigid legs cannot travel.
     `feet="ratchet"` (evaluated, not adopted: README): legs normal to the links, each ending in
-    a pawl toe (`_ratchet_foot`) that jams on its stop when pushed back (alpha < atan mu) and
-    folds onto a smooth heel when dragged forward.
+    a pawl toe (`_add_ratchet_foot`) that jams on its stop when pushed back (alpha < atan mu)
+    and folds onto a smooth heel when dragged forward.
     """
     p = p or BhsbaParams()
     if feet not in ("ratchet", "rigid"):
         raise validation.InputError(f"feet must be 'ratchet' or 'rigid', got {feet!r}")
     if leg_rake_rad is None:
         leg_rake_rad = 0.0 if feet == "ratchet" else LEG_RAKE_RAD
-    leg_m = _crawler_leg_mass_kg(p) - (TOE_MASS_KG if feet == "ratchet" else 0.0)
-    heel = f' friction="{_r(HEEL_FRICTION)} 0.005 0.0001"' if feet == "ratchet" else ""
+    ratchet = feet == "ratchet"
+    leg_m = _crawler_leg_mass_kg(p) - (TOE_MASS_KG if ratchet else 0.0)
     half_w = 0.5 * CRAWLER_WIDTH_M - 2.0e-3
-    legs = {}
-    for link, sign in (("rear", -1.0), ("front", 1.0)):
+    z0 = LEG_LENGTH_M * math.cos(leg_rake_rad) + 0.002
+    if ratchet:
+        z0 += TOE_LENGTH_M * math.cos(TOE_ANGLE_RAD) + TOE_RADIUS_M - 0.002
+    theta0 = _home_angle(p)
+    quat_rear = _rv(math.cos(-theta0 / 4), 0, math.sin(-theta0 / 4), 0)
+    height = _r(z0 + 0.5 * 0.5 * p.length_m * abs(math.sin(theta0 / 2)))
+
+    spec = _new_spec(f"bhsba crawler ({p.variant})", p)
+    cls = _add_defaults(spec, p, [0, 1, 0])
+
+    def legs(body: mujoco.MjsBody, link: str, sign: float) -> None:
         x = sign * 0.5 * p.length_m
         tip_x = x - LEG_LENGTH_M * math.sin(leg_rake_rad)
         tip_z = -LEG_LENGTH_M * math.cos(leg_rake_rad)
-        lines = []
         for side, y in (("left", half_w), ("right", -half_w)):
-            lines.append(
-                f'      <geom name="{link}_leg_{side}" type="capsule" size="0.002" '
-                f'fromto="{_v(x, y, 0, tip_x, y, tip_z)}" mass="{_r(leg_m)}" '
-                f'material="bhsba_spine"{heel}/>'
+            leg = body.add_geom(
+                name=f"{link}_leg_{side}",
+                default=cls.main,
+                type=_G.mjGEOM_CAPSULE,
+                size=[0.002, 0, 0],
+                fromto=_rv(x, y, 0, tip_x, y, tip_z),
+                mass=_r(leg_m),
+                material="bhsba_spine",
             )
-            if feet == "ratchet":
-                lines.append(_ratchet_foot(p, f"{link}_{side}", _v(tip_x, y, tip_z)).rstrip())
-        lines.append(
-            f'      <geom name="{link}_bar" class="visual" type="capsule" size="0.002" '
-            f'fromto="{_v(x, -half_w, 0, x, half_w, 0)}" material="bhsba_spine"/>'
+            if ratchet:
+                leg.friction = _friction(HEEL_FRICTION)
+                _add_ratchet_foot(body, p, f"{link}_{side}", _rv(tip_x, y, tip_z))
+        body.add_geom(
+            name=f"{link}_bar",
+            default=cls.visual,
+            type=_G.mjGEOM_CAPSULE,
+            size=[0.002, 0, 0],
+            fromto=_rv(x, -half_w, 0, x, half_w, 0),
+            material="bhsba_spine",
         )
-        legs[link] = "\n".join(lines) + "\n"
-    z0 = LEG_LENGTH_M * math.cos(leg_rake_rad) + 0.002
-    if feet == "ratchet":
-        z0 += TOE_LENGTH_M * math.cos(TOE_ANGLE_RAD) + TOE_RADIUS_M - 0.002
-    toes = " 0 0 0 0" if feet == "ratchet" else ""
-    theta0 = _home_angle(p)
-    quat_rear = _v(math.cos(-theta0 / 4), 0, math.sin(-theta0 / 4), 0)
-    height = z0 + 0.5 * 0.5 * p.length_m * abs(math.sin(theta0 / 2))
-    return (
-        _header(f"bhsba crawler ({p.variant})", p)
-        + _defaults(p, "0 1 0")
-        + _assets()
-        + f"""  <worldbody>
-    <body name="rear_link" pos="0 0 {_r(height)}" quat="{quat_rear}" childclass="bhsba">
-      <freejoint name="root"/>
-{_link_geoms(p, "rear", -1.0, "y", mass=True, collide=True)}{legs["rear"]}{_anchor_sites(p, -1.0, "anchor_rear")}\
-      <site name="centroid" size="0.001" group="4"/>
-      <camera name="tracking" mode="trackcom" pos="0.05 -0.35 0.12" xyaxes="1 0 0 0 0.33 1"/>
-      <body name="front_link">
-        <joint name="spine_hinge" class="spine_hinge"/>
-{_link_geoms(p, "front", 1.0, "y", mass=True, collide=True)}{legs["front"]}{_anchor_sites(p, 1.0, "anchor_front")}\
-      </body>
-    </body>
-  </worldbody>
-"""
-        + _spring_tendon(p, "anchor_rear", "anchor_front")
-        + """  <actuator>
-    <motor name="spine_bend" class="bend" joint="spine_hinge"/>
-  </actuator>
-  <sensor>
-    <framepos name="framepos_centroid" objtype="site" objname="centroid"/>
-    <framelinvel name="framelinvel_centroid" objtype="site" objname="centroid"/>
-    <jointpos name="jointpos_spine_hinge" joint="spine_hinge"/>
-  </sensor>
-"""
-        + f"""  <keyframe>
-    <key name="home" qpos="0 0 {_r(height)} {quat_rear}{toes[:4]} {_r(theta0)}{toes[4:]}"/>
-  </keyframe>
-</mujoco>
-"""
+
+    rear = spec.worldbody.add_body(
+        name="rear_link", pos=[0, 0, height], quat=quat_rear, childclass="bhsba"
     )
+    rear.add_freejoint(name="root")
+    _add_link_geoms(rear, p, cls, "rear", -1.0, "y", mass=True, collide=True)
+    legs(rear, "rear", -1.0)
+    _add_anchor(rear, p, -1.0, "anchor_rear")
+    rear.add_site(name="centroid", size=_SITE_SIZE_M, group=4)
+    rear.add_camera(
+        name="tracking",
+        mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
+        pos=[0.05, -0.35, 0.12],
+        xyaxes=[1, 0, 0, 0, 0.33, 1],
+    )
+    front = rear.add_body(name="front_link")
+    front.add_joint(name="spine_hinge", default=cls.hinge)
+    _add_link_geoms(front, p, cls, "front", 1.0, "y", mass=True, collide=True)
+    legs(front, "front", 1.0)
+    _add_anchor(front, p, 1.0, "anchor_front")
+    if p.has_spring:
+        _add_spring(spec, p, "spring", "anchor_rear", "anchor_front")
+    _add_bend_motor(spec, cls, "spine_bend", "spine_hinge")
+    _add_sensor(spec, "framepos", "site", "centroid")
+    _add_sensor(spec, "framelinvel", "site", "centroid")
+    _add_sensor(spec, "jointpos", "joint", "spine_hinge")
+    toes = [0.0, 0.0] if ratchet else []
+    spec.add_key(name="home", qpos=[0, 0, height, *quat_rear, *toes, _r(theta0), *toes])
+    return spec
+
+
+def crawler_xml(
+    p: BhsbaParams | None = None, leg_rake_rad: float | None = None, feet: str = "rigid"
+) -> str:
+    """`models/bhsba/crawler.xml` for parameters `p` (options as `crawler_spec`)."""
+    return mjcf.tidy_xml(crawler_spec(p, leg_rake_rad, feet).to_xml())
 
 
 def swimmer_params(p: BhsbaParams | None = None) -> BhsbaParams:
@@ -379,30 +447,40 @@ def fin_length_m(sp: BhsbaParams) -> float:
     return SWIMMER_LENGTH_M - sp.length_m - _SWIMMER_HEAD_M
 
 
-def _fin_chain(sp: BhsbaParams, fluid: str) -> str:
+def _add_fin_chain(tail: mujoco.MjsBody, sp: BhsbaParams, cls: _Classes) -> None:
     """The fin as hinged PET plates (passive, flexible), rooted at the tail link's end."""
     length = fin_length_m(sp)
     seg = length / FIN_SEGMENTS
     mass = FIN_DENSITY_KG_M3 * seg * FIN_HEIGHT_M * FIN_THICKNESS_M
-    size = _v(0.5 * seg, 0.5 * FIN_THICKNESS_M, 0.5 * FIN_HEIGHT_M)
     # Kelvin-Voigt hinge damping c = k tan(delta) / omega at the tail-beat frequency.
     omega = 2.0 * math.pi * _SWIM_REFERENCE_HZ
-    out, close = "", ""
+    parent = tail
     for i, k in enumerate(fin_hinge_stiffnesses_nm_per_rad(length)):
         pos = 0.5 * sp.length_m if i == 0 else seg
-        indent = "        " + "  " * i
-        out += (
-            f'{indent}<body name="fin_{i}" pos="{_r(pos)} 0 0">\n'
-            f'{indent}  <joint name="fin_hinge_{i}" type="hinge" axis="0 0 1" '
-            f'stiffness="{_r(k)}" damping="{_r(k * FIN_LOSS_FACTOR / omega)}"/>\n'
-            f'{indent}  <geom name="fin_{i}" type="box" size="{size}" pos="{_r(0.5 * seg)} 0 0" '
-            f'mass="{_r(mass)}" contype="0" conaffinity="0" rgba=".9 .9 .95 .6" {fluid}/>\n'
+        plate = parent.add_body(name=f"fin_{i}", pos=_rv(pos, 0, 0))
+        plate.add_joint(
+            name=f"fin_hinge_{i}",
+            type=mujoco.mjtJoint.mjJNT_HINGE,
+            axis=[0, 0, 1],
+            stiffness=[_r(k), 0.0, 0.0],
+            damping=[_r(k * FIN_LOSS_FACTOR / omega), 0.0, 0.0],
         )
-        close = f"{indent}</body>\n" + close
-    return out + close
+        plate.add_geom(
+            name=f"fin_{i}",
+            default=cls.main,
+            type=_G.mjGEOM_BOX,
+            size=_rv(0.5 * seg, 0.5 * FIN_THICKNESS_M, 0.5 * FIN_HEIGHT_M),
+            pos=_rv(0.5 * seg, 0, 0),
+            mass=_r(mass),
+            contype=0,
+            conaffinity=0,
+            rgba=[0.9, 0.9, 0.95, 0.6],
+            fluid_ellipsoid=1,
+        )
+        parent = plate
 
 
-def swimmer_xml(p: BhsbaParams | None = None) -> str:
+def swimmer_spec(p: BhsbaParams | None = None) -> mujoco.MjSpec:
     """Fish-like swimmer: head, the BH-SBA as the tail joint, a stiff fin; MuJoCo fluid model."""
     p = p or BhsbaParams()
     sp = swimmer_params(p)
@@ -413,52 +491,53 @@ def swimmer_xml(p: BhsbaParams | None = None) -> str:
     head_mass = SWIMMER_MASS_KG - sp.n_actuators * sp.actuator_mass_kg - spine - fin_mass
     a = sp.actuator
     head_r = 0.5 * math.hypot(a.section_width_m, a.section_thickness_m)
-    fluid = 'fluidshape="ellipsoid"'
-    geoms = {}
-    for link, sign in (("head", -1.0), ("tail", 1.0)):
-        g = _link_geoms(sp, link, sign, "z", mass=True)
-        geoms[link] = g
-    return (
-        _header(
-            f"bhsba swimmer ({p.variant})",
-            sp,
-            f' gravity="0 0 0" density="{_r(WATER_DENSITY_KG_M3)}"'
-            f' viscosity="{_r(WATER_VISCOSITY_PA_S)}"',
-        )
-        + _defaults(sp, "0 0 1")
-        + _assets()
-        + f"""  <worldbody>
-    <body name="head" pos="0 0 0.1" childclass="bhsba">
-      <freejoint name="root"/>
-      <geom name="head_shell" type="ellipsoid" size="{_v(0.5 * head_len, head_r, head_r)}"
-            pos="{_r(-0.5 * sp.length_m - 0.5 * head_len)} 0 0" mass="{_r(head_mass)}"
-            material="bhsba_spine" contype="0" conaffinity="0" {fluid}/>
-{geoms["head"]}{_anchor_sites(sp, -1.0, "anchor_head")}\
-      <site name="centroid" size="0.001" group="4"/>
-      <camera name="tracking" mode="trackcom" pos="0 0 0.45" xyaxes="1 0 0 0 1 0"/>
-      <body name="tail_link">
-        <joint name="spine_hinge" class="spine_hinge"/>
-{geoms["tail"]}{_anchor_sites(sp, 1.0, "anchor_tail")}\
-{_fin_chain(sp, fluid)}      </body>
-    </body>
-  </worldbody>
-"""
-        + _spring_tendon(sp, "anchor_head", "anchor_tail")
-        + """  <actuator>
-    <motor name="spine_bend" class="bend" joint="spine_hinge"/>
-  </actuator>
-  <sensor>
-    <framepos name="framepos_centroid" objtype="site" objname="centroid"/>
-    <framelinvel name="framelinvel_centroid" objtype="site" objname="centroid"/>
-    <jointpos name="jointpos_spine_hinge" joint="spine_hinge"/>
-  </sensor>
-"""
-        + f"""  <keyframe>
-    <key name="home" qpos="0 0 0.1 1 0 0 0 {_r(_home_angle(sp))}"/>
-  </keyframe>
-</mujoco>
-""".replace('class="visual" type="box"', f'class="visual" {fluid} type="box"')
+
+    spec = _new_spec(f"bhsba swimmer ({p.variant})", sp)
+    spec.option.gravity = [0.0, 0.0, 0.0]
+    spec.option.density = _r(WATER_DENSITY_KG_M3)
+    spec.option.viscosity = _r(WATER_VISCOSITY_PA_S)
+    cls = _add_defaults(spec, sp, [0, 0, 1])
+    head = spec.worldbody.add_body(name="head", pos=[0, 0, 0.1], childclass="bhsba")
+    head.add_freejoint(name="root")
+    head.add_geom(
+        name="head_shell",
+        default=cls.main,
+        type=_G.mjGEOM_ELLIPSOID,
+        size=_rv(0.5 * head_len, head_r, head_r),
+        pos=_rv(-0.5 * sp.length_m - 0.5 * head_len, 0, 0),
+        mass=_r(head_mass),
+        material="bhsba_spine",
+        contype=0,
+        conaffinity=0,
+        fluid_ellipsoid=1,
     )
+    _add_link_geoms(head, sp, cls, "head", -1.0, "z", mass=True)
+    _add_anchor(head, sp, -1.0, "anchor_head")
+    head.add_site(name="centroid", size=_SITE_SIZE_M, group=4)
+    head.add_camera(
+        name="tracking",
+        mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
+        pos=[0, 0, 0.45],
+        xyaxes=[1, 0, 0, 0, 1, 0],
+    )
+    tail = head.add_body(name="tail_link")
+    tail.add_joint(name="spine_hinge", default=cls.hinge)
+    _add_link_geoms(tail, sp, cls, "tail", 1.0, "z", mass=True)
+    _add_anchor(tail, sp, 1.0, "anchor_tail")
+    _add_fin_chain(tail, sp, cls)
+    if sp.has_spring:
+        _add_spring(spec, sp, "spring", "anchor_head", "anchor_tail")
+    _add_bend_motor(spec, cls, "spine_bend", "spine_hinge")
+    _add_sensor(spec, "framepos", "site", "centroid")
+    _add_sensor(spec, "framelinvel", "site", "centroid")
+    _add_sensor(spec, "jointpos", "joint", "spine_hinge")
+    spec.add_key(name="home", qpos=[0, 0, 0.1, 1, 0, 0, 0, _r(_home_angle(sp))])
+    return spec
+
+
+def swimmer_xml(p: BhsbaParams | None = None) -> str:
+    """`models/bhsba/swimmer.xml` for parameters `p` (the actuator scaled by `swimmer_params`)."""
+    return mjcf.tidy_xml(swimmer_spec(p).to_xml())
 
 
 @dataclasses.dataclass(frozen=True)
@@ -469,81 +548,82 @@ class GraspObject:
     mass_kg: float = 57.0e-3  # a fresh egg, about 57 g
 
 
-def gripper_xml(p: BhsbaParams | None = None, obj: GraspObject = GraspObject()) -> str:
+def gripper_spec(p: BhsbaParams | None = None, obj: GraspObject = GraspObject()) -> mujoco.MjSpec:
     """Two BH-SBA fingers hanging from a palm on a vertical slide; an object on the floor."""
     p = p or gripper_params()
-    fingers = []
+    spec = _new_spec("bhsba gripper", p)
+    cls = _add_defaults(spec, p, [0, 1, 0], friction=GRIPPER_FRICTION)
+    lift = spec.add_default("lift", cls.main)
+    lift.actuator.set_to_position(kp=_r(GRIPPER_LIFT_KP_N_PER_M))
+    lift.actuator.ctrlrange = [0.0, _r(GRIPPER_LIFT_RANGE_M)]
+
+    palm_z = p.length_m + 0.3 * obj.radius_m  # fingertips below the object's equator
+    palm = spec.worldbody.add_body(name="palm", pos=[0, 0, _r(palm_z)], childclass="bhsba")
+    palm.add_joint(
+        name="lift", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1], damping=[20.0, 0.0, 0.0]
+    )
+    palm.add_geom(
+        name="palm_plate",
+        default=cls.main,
+        type=_G.mjGEOM_BOX,
+        size=_rv(0.5 * GRIPPER_FINGER_GAP_M + 0.01, 0.02, 0.004),
+        mass=0.05,
+        material="bhsba_spine",
+    )
+    palm.add_camera(
+        name="tracking",
+        mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
+        pos=[0, -0.35, 0],
+        xyaxes=[1, 0, 0, 0, 0, 1],
+    )
     for name, sign in (("left", 1.0), ("right", -1.0)):
         # Finger frame: x down the finger (toward -z world), hinge axis so +theta closes.
-        x0 = sign * 0.5 * GRIPPER_FINGER_GAP_M
-        quat = _v(math.sqrt(0.5), 0, math.sqrt(0.5), 0)  # x -> -z
-        axis = "0 1 0" if sign > 0 else "0 -1 0"
-        fingers.append(
-            f"""      <body name="{name}_root" pos="{_r(x0)} 0 {_r(-0.5 * p.length_m)}" quat="{quat}">
-{_link_geoms(p, f"{name}_base", -1.0, "y", mass=True)}{_anchor_sites(p, -1.0, f"anchor_{name}_base")}\
-        <body name="{name}_finger">
-          <joint name="{name}_hinge" class="spine_hinge" axis="{axis}"/>
-{_link_geoms(p, f"{name}_tip", 1.0, "y", mass=True)}{_anchor_sites(p, 1.0, f"anchor_{name}_tip")}\
-          <geom name="{name}_pad" type="capsule" size="0.006"
-                fromto="{_v(0.05 * p.length_m, 0, 0, 0.5 * p.length_m, 0, 0)}" mass="0.001"/>
-        </body>
-      </body>
-"""
+        root = palm.add_body(
+            name=f"{name}_root",
+            pos=_rv(sign * 0.5 * GRIPPER_FINGER_GAP_M, 0, -0.5 * p.length_m),
+            quat=_rv(math.sqrt(0.5), 0, math.sqrt(0.5), 0),  # x -> -z
         )
-    tendons = ""
-    if p.has_spring:
-        rest = p.anchor_distance_m - p.pretension_m
-        tendons = "  <tendon>\n"
-        for name in ("left", "right"):
-            tendons += (
-                f'    <spatial name="{name}_spring" stiffness="{_r(p.spring_stiffness_n_per_m)}" '
-                f'springlength="{_r(rest)}" width="0.001" material="bhsba_spring">\n'
-                f'      <site site="anchor_{name}_base"/>\n      <site site="anchor_{name}_tip"/>\n'
-                f"    </spatial>\n"
-            )
-        tendons += "  </tendon>\n"
-    theta0 = _home_angle(p)
-    palm_z = p.length_m + 0.3 * obj.radius_m  # fingertips below the object's equator
-    return (
-        _header("bhsba gripper", p)
-        + _defaults(p, "0 1 0", friction=GRIPPER_FRICTION).replace(
-            "    </default>\n  </default>",
-            f'      <default class="lift">\n        <position kp="{_r(GRIPPER_LIFT_KP_N_PER_M)}" ctrlrange="0 {_r(GRIPPER_LIFT_RANGE_M)}"/>\n'
-            "      </default>\n    </default>\n  </default>",
+        _add_link_geoms(root, p, cls, f"{name}_base", -1.0, "y", mass=True)
+        _add_anchor(root, p, -1.0, f"anchor_{name}_base")
+        finger = root.add_body(name=f"{name}_finger")
+        finger.add_joint(name=f"{name}_hinge", default=cls.hinge, axis=[0, sign, 0])
+        _add_link_geoms(finger, p, cls, f"{name}_tip", 1.0, "y", mass=True)
+        _add_anchor(finger, p, 1.0, f"anchor_{name}_tip")
+        finger.add_geom(
+            name=f"{name}_pad",
+            default=cls.main,
+            type=_G.mjGEOM_CAPSULE,
+            size=[0.006, 0, 0],
+            fromto=_rv(0.05 * p.length_m, 0, 0, 0.5 * p.length_m, 0, 0),
+            mass=0.001,
         )
-        + _assets()
-        + f"""  <worldbody>
-    <body name="palm" pos="0 0 {_r(palm_z)}" childclass="bhsba">
-      <joint name="lift" type="slide" axis="0 0 1" damping="20"/>
-      <geom name="palm_plate" type="box" size="{_v(0.5 * GRIPPER_FINGER_GAP_M + 0.01, 0.02, 0.004)}"
-            mass="0.05" material="bhsba_spine"/>
-      <camera name="tracking" mode="trackcom" pos="0 -0.35 0" xyaxes="1 0 0 0 0 1"/>
-{"".join(fingers)}    </body>
-    <body name="object" pos="0 0 {_r(obj.radius_m)}">
-      <freejoint name="object_root"/>
-      <geom name="object" type="sphere" size="{_r(obj.radius_m)}" mass="{_r(obj.mass_kg)}"
-            friction="{_r(GRIPPER_FRICTION)} 0.005 0.0001" material="bhsba_actuator"/>
-    </body>
-  </worldbody>
-"""
-        + tendons
-        + """  <actuator>
-    <motor name="left_bend" class="bend" joint="left_hinge"/>
-    <motor name="right_bend" class="bend" joint="right_hinge"/>
-    <position name="lift" class="lift" joint="lift"/>
-  </actuator>
-  <sensor>
-    <framepos name="framepos_object" objtype="body" objname="object"/>
-    <jointpos name="jointpos_left_hinge" joint="left_hinge"/>
-    <jointpos name="jointpos_right_hinge" joint="right_hinge"/>
-  </sensor>
-"""
-        + f"""  <keyframe>
-    <key name="home" qpos="0 {_r(theta0)} {_r(theta0)} 0 0 {_r(obj.radius_m)} 1 0 0 0"/>
-  </keyframe>
-</mujoco>
-"""
+    ball = spec.worldbody.add_body(name="object", pos=[0, 0, _r(obj.radius_m)])
+    ball.add_freejoint(name="object_root")
+    ball.add_geom(
+        name="object",
+        type=_G.mjGEOM_SPHERE,
+        size=[_r(obj.radius_m), 0, 0],
+        mass=_r(obj.mass_kg),
+        friction=_friction(GRIPPER_FRICTION),
+        material="bhsba_actuator",
     )
+    if p.has_spring:
+        for name in ("left", "right"):
+            _add_spring(spec, p, f"{name}_spring", f"anchor_{name}_base", f"anchor_{name}_tip")
+    _add_bend_motor(spec, cls, "left_bend", "left_hinge")
+    _add_bend_motor(spec, cls, "right_bend", "right_hinge")
+    spec.add_actuator(name="lift", default=lift, target="lift", trntype=mujoco.mjtTrn.mjTRN_JOINT)
+    _add_sensor(spec, "framepos", "body", "object")
+    _add_sensor(spec, "jointpos", "joint", "left_hinge")
+    _add_sensor(spec, "jointpos", "joint", "right_hinge")
+    theta0 = _r(_home_angle(p))
+    spec.add_key(name="home", qpos=[0, theta0, theta0, 0, 0, _r(obj.radius_m), 1, 0, 0, 0])
+    return spec
+
+
+def gripper_xml(p: BhsbaParams | None = None, obj: GraspObject = GraspObject()) -> str:
+    """`models/bhsba/gripper.xml` for parameters `p` (gripper fingers if None)."""
+    return mjcf.tidy_xml(gripper_spec(p, obj).to_xml())
 
 
 def scene_xml(kind: str, slope_rad: float = 0.0) -> str:
@@ -551,13 +631,13 @@ def scene_xml(kind: str, slope_rad: float = 0.0) -> str:
     robot = ROBOT_FILES[kind]
     floor = ""
     if kind in ("crawler", "gripper"):
-        quat = _v(math.cos(slope_rad / 2), 0, -math.sin(slope_rad / 2), 0)
+        quat = _fmt(math.cos(slope_rad / 2), 0, -math.sin(slope_rad / 2), 0)
         # MuJoCo takes the larger friction of a pair: the crawler's floor is as smooth as the
         # heels, so each foot part brings its own coefficient.
         mu = HEEL_FRICTION if kind == "crawler" else FOOT_FRICTION
         floor = (
             f'    <geom name="floor" type="plane" size="2 2 0.05" material="grid" quat="{quat}"\n'
-            f'          friction="{_r(mu)} 0.005 0.0001" solref="0.002 1"/>\n'
+            f'          friction="{_fmt(mu)} 0.005 0.0001" solref="0.002 1"/>\n'
         )
     return f"""<mujoco model="bhsba {kind} scene">
   <include file="{robot}"/>
@@ -575,16 +655,23 @@ def scene_xml(kind: str, slope_rad: float = 0.0) -> str:
 
 
 _BUILDERS = {
-    "swing": swing_rig_xml,
-    "crawler": crawler_xml,
-    "swimmer": swimmer_xml,
-    "gripper": gripper_xml,
+    "swing": swing_rig_spec,
+    "crawler": crawler_spec,
+    "swimmer": swimmer_spec,
+    "gripper": gripper_spec,
 }
+
+
+def robot_spec(kind: str, p: BhsbaParams | None = None, **design) -> mujoco.MjSpec:
+    """The rig's MjSpec; `design` passes builder options (e.g. leg_rake_rad, feet)."""
+    if kind not in _BUILDERS:
+        raise validation.InputError(f"unknown BH-SBA rig {kind!r}; known: {sorted(_BUILDERS)}")
+    return _BUILDERS[kind](p, **design)
 
 
 def robot_xml(kind: str, p: BhsbaParams | None = None, **design) -> str:
     """The rig's MJCF text; `design` passes builder options (e.g. leg_rake_rad)."""
-    return _BUILDERS[kind](p, **design)
+    return mjcf.tidy_xml(robot_spec(kind, p, **design).to_xml())
 
 
 @functools.lru_cache(maxsize=1)
