@@ -123,7 +123,8 @@ def _swing(args) -> dict[str, Any]:
 def _crawl(args) -> dict[str, Any]:
     p = _params(args)
     pressure_pa = _pressure_pa(args, p)
-    slope_rad = units.deg_to_rad(validation.finite("slope", args.slope, "deg"))
+    # The model takes |slope| <= 0.5 rad (28.6 deg); say so in degrees here.
+    slope_rad = units.deg_to_rad(validation.in_range("--slope", args.slope, -28.6, 28.6, "deg"))
     result = simulate.crawl(
         params=p, pressure_pa=pressure_pa, frequency_hz=args.frequency, slope_rad=slope_rad,
         duration_s=args.duration,
@@ -144,6 +145,6 @@ def _swim(args) -> dict[str, Any]:
 
 
 def _payload(args) -> dict[str, Any]:
-    stretch_m = units.mm_to_m(validation.finite("stretch", args.stretch, "mm"))
+    stretch_m = units.mm_to_m(validation.non_negative("--stretch", args.stretch, "mm"))
     pretension_m = units.mm_to_m(validation.finite("pretension", args.pretension, "mm"))
     return simulate.payload(stretch_m, pretension_m)

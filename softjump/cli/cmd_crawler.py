@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from softjump import units
+from softjump import units, validation
 from softjump.cli.output import add_json_flag
 
 
@@ -46,7 +46,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 def _gait(args: argparse.Namespace) -> dict:
     from softjump.fourchamber import crawler_gait
 
-    pressure = None if args.pressure is None else units.kpa_to_pa(args.pressure)
+    pressure = None
+    if args.pressure is not None:  # checked here in the user's kPa, the model checks its range
+        pressure = units.kpa_to_pa(validation.non_negative("--pressure", args.pressure, "kPa"))
     result = crawler_gait.run_gait(
         cycles=args.cycles,
         steer=args.steer,
