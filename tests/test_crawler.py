@@ -192,7 +192,7 @@ def test_cli_gait_json_and_exit_code():
     assert result["speed_m_per_s"] > 0.0
     with contextlib.redirect_stderr(io.StringIO()) as err:
         assert cli_main(["crawler", "gait", "--cycles", "2", "--pressure", "-5"]) == 2
-    assert "-5000" in err.getvalue()
+    assert "got -5.0" in err.getvalue() and "kPa" in err.getvalue()  # in the user's units
 
 
 def test_crawl_to_policy_reaches_the_target():
