@@ -18,6 +18,26 @@ def significant(x: float, digits: int = 4) -> float:
     return float(f"{x:.{digits}g}")
 
 
+# The shared includes every scene opens with (dm_control suite/common style), indented 2.
+COMMON_INCLUDES = """  <include file="../common/visual.xml"/>
+  <include file="../common/skybox.xml"/>
+  <include file="../common/materials.xml"/>"""
+
+
+def add_role_defaults(spec, main):
+    """`visual` (no contacts, group 2) and `collision` (group 3) classes under `main`, massless:
+    the house-style role classes; inertia comes from explicit body inertials."""
+    visual = spec.add_default("visual", main)
+    visual.geom.contype = 0
+    visual.geom.conaffinity = 0
+    visual.geom.group = 2
+    visual.geom.mass = 0.0
+    collision = spec.add_default("collision", main)
+    collision.geom.group = 3
+    collision.geom.mass = 0.0
+    return visual, collision
+
+
 def significant_all(values, digits: int = 4) -> list[float]:
     """Each of `values` rounded to `digits` significant digits."""
     return [significant(float(v), digits) for v in values]

@@ -55,14 +55,7 @@ def pillar(
             float(height_m if height_m is not None else model_lib.DEFAULT_PILLAR.height_m),
         )
     task = Jumper(target="pillar", random=random, fixed_pillar=fixed)
-    environment_kwargs = environment_kwargs or {}
-    return control.Environment(
-        physics,
-        task,
-        time_limit=time_limit,
-        control_timestep=_CONTROL_TIMESTEP,
-        **environment_kwargs,
-    )
+    return _environment(physics, task, time_limit, environment_kwargs)
 
 
 @SUITE.add("benchmarking")
@@ -70,13 +63,16 @@ def bottle_escape(time_limit=_TIME_LIMIT, random=None, environment_kwargs=None):
     """Start on the floor of the 130 mm bottle; come to rest outside it."""
     physics = Physics.from_xml_string(*get_model_and_assets("bottle"))
     task = Jumper(target="bottle", random=random)
-    environment_kwargs = environment_kwargs or {}
+    return _environment(physics, task, time_limit, environment_kwargs)
+
+
+def _environment(physics, task, time_limit, environment_kwargs):
     return control.Environment(
         physics,
         task,
         time_limit=time_limit,
         control_timestep=_CONTROL_TIMESTEP,
-        **environment_kwargs,
+        **(environment_kwargs or {}),
     )
 
 
@@ -223,11 +219,6 @@ def _place_pillar(physics, pillar: model_lib.Pillar) -> None:
     physics.forward()
 
 
-@functools.lru_cache(maxsize=64)
-def _designed_pressure(distance_m: float, height_m: float) -> float:
-    return design_pillar(distance_m, height_m).pressure_pa
-
-
 def _pillar_policy(env):
     """Command the designed pressure for the episode's pillar (seed 000 §3.3 strategy)."""
     state = {}
@@ -237,7 +228,7 @@ def _pillar_policy(env):
         key = (task.pillar.distance_m, task.pillar.height_m)
         if state.get("key") != key:
             state["key"] = key
-            state["pressure"] = _designed_pressure(*key)
+            state["pressure"] = design_pillar(*key).pressure_pa
         return np.array([state["pressure"]])
 
     return policy

@@ -127,14 +127,7 @@ def _add_defaults(
     main.geom.friction = _friction(friction)
     main.geom.solref = [0.002, 1.0]
     main.geom.condim = 3
-    visual = spec.add_default("visual", main)
-    visual.geom.contype = 0
-    visual.geom.conaffinity = 0
-    visual.geom.group = 2
-    visual.geom.mass = 0.0
-    collision = spec.add_default("collision", main)
-    collision.geom.group = 3
-    collision.geom.mass = 0.0
+    visual, collision = mjcf.add_role_defaults(spec, main)
     hinge = spec.add_default("spine_hinge", main)
     hinge.joint.type = mujoco.mjtJoint.mjJNT_HINGE
     hinge.joint.axis = axis
@@ -641,9 +634,7 @@ def scene_xml(kind: str, slope_rad: float = 0.0) -> str:
         )
     return f"""<mujoco model="bhsba {kind} scene">
   <include file="{robot}"/>
-  <include file="../common/visual.xml"/>
-  <include file="../common/skybox.xml"/>
-  <include file="../common/materials.xml"/>
+{mjcf.COMMON_INCLUDES}
 
   <statistic center="0 0 0.05" extent="0.3"/>
   <worldbody>

@@ -328,9 +328,7 @@ def scene_xml(params: CrawlerParams = DEFAULT_CRAWLER, extra_worldbody: str = ""
     """The crawler on a floor (`models/fourchamber/crawler_scene.xml` when no extras)."""
     return f"""<mujoco model="crawler scene">
   <include file="{ROBOT_FILE}"/>
-  <include file="../common/visual.xml"/>
-  <include file="../common/skybox.xml"/>
-  <include file="../common/materials.xml"/>
+{mjcf.COMMON_INCLUDES}
 
   <statistic center="0 0 0.02" extent="0.25"/>
 

@@ -437,11 +437,9 @@ def robot_xml(params: ActuatorParams = DEFAULT) -> str:
 
 def scene_xml() -> str:
     """`models/fourchamber/scene.xml`: the finger with light, floor and the shared visuals."""
-    return """<mujoco model="fourchamber finger scene">
+    return f"""<mujoco model="fourchamber finger scene">
   <include file="finger.xml"/>
-  <include file="../common/visual.xml"/>
-  <include file="../common/skybox.xml"/>
-  <include file="../common/materials.xml"/>
+{mjcf.COMMON_INCLUDES}
 
   <statistic center="0 0 0.05" extent="0.15"/>
 

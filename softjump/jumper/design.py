@@ -10,6 +10,7 @@ scene with the obstacle, to rest.
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import numpy as np
 
@@ -94,10 +95,19 @@ def design_pillar(
     params: JumperParams = DEFAULT_PARAMS,
     snap: SnapModel | None = None,
 ) -> Design:
-    """The cheapest inflation that lands the jumper on the pillar (l_p, h_p); InputError if none."""
+    """The cheapest inflation that lands the jumper on the pillar (l_p, h_p); InputError if none.
+
+    Deterministic, so results are cached: the demo and the pillar policy ask the same question.
+    """
     validation.in_range("pillar distance", distance_m, _MIN_DISTANCE_M, _MAX_DISTANCE_M, "m")
     validation.in_range("pillar height", height_m, _MIN_HEIGHT_M, _MAX_HEIGHT_M, "m")
-    snap = snap or SnapModel.load()
+    return _design_pillar(float(distance_m), float(height_m), params, snap or SnapModel.load())
+
+
+@functools.lru_cache(maxsize=64)
+def _design_pillar(
+    distance_m: float, height_m: float, params: JumperParams, snap: SnapModel
+) -> Design:
     pillar = Pillar(distance_m, height_m)
     x_t, z_t = pillar.target_point_m
 

@@ -55,14 +55,7 @@ def robot_spec(p: JumperParams = DEFAULT_PARAMS, snap: SnapModel | None = None) 
     main.geom.friction = [_r(p.friction), 0.005, 0.0001]
     main.geom.solref = [_r(p.contact_timeconst_s), _r(p.contact_dampratio)]
     main.geom.condim = 3
-    visual = spec.add_default("visual", main)
-    visual.geom.contype = 0
-    visual.geom.conaffinity = 0
-    visual.geom.group = 2
-    visual.geom.mass = 0.0
-    collision = spec.add_default("collision", main)
-    collision.geom.group = 3
-    collision.geom.mass = 0.0
+    visual, collision = mjcf.add_role_defaults(spec, main)
     bar_class = spec.add_default("bar_hinge", main)
     bar_class.joint.range = _rv([snap.theta_1_rad - 0.05, snap.theta_2_rad + 0.55])
     bar_class.joint.damping = [_r(p.bar_damping_nms_per_rad), 0, 0]
@@ -218,9 +211,7 @@ def robot_spec(p: JumperParams = DEFAULT_PARAMS, snap: SnapModel | None = None) 
 def _scene_text(title: str, body: str, extra_assets: str = "") -> str:
     return f"""<mujoco model="{title}">
   <include file="jumper.xml"/>
-  <include file="../common/visual.xml"/>
-  <include file="../common/skybox.xml"/>
-  <include file="../common/materials.xml"/>
+{mjcf.COMMON_INCLUDES}
 
   <statistic center="0.05 0 0.05" extent="0.3"/>
 {extra_assets}
