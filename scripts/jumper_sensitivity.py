@@ -1,9 +1,9 @@
 """How much the jumper's predictions hang on the two readings the seed leaves open.
 
 Prints apex and range of C at quasi-static inflation and at 30 / 50 / 80 kPa for:
-- the shipped model (seed calibration, c_s read as 0.3 N mm s/rad);
+- the shipped model (FEM shell calibration `shell.json`, c_s read as 0.3 N mm s/rad);
 - c_s read as a linear dashpot of 0.3 N s/m at the 6 mm bar tip (1.08e-5 N m s/rad);
-- the shell calibration from our FEM (`models/jumper/calibration/shell_fem.json`).
+- the seed's shell values (`models/jumper/calibration/shell_seed.json`).
 `models/jumper/README.md` quotes the table; rerun it after changing either reading.
 """
 
@@ -12,7 +12,7 @@ from __future__ import annotations
 import dataclasses
 import sys
 
-from softjump import paths, units
+from softjump import units
 from softjump.jumper import JumperParams, SnapModel, simulate_jump
 
 _PRESSURES_PA = (None, 30e3, 50e3, 80e3)  # None: quasi-static inflation
@@ -34,17 +34,18 @@ def _row(label: str, params: JumperParams, snap: SnapModel) -> str:
 
 def main() -> int:
     shipped = JumperParams()
-    dashpot = dataclasses.replace(
-        shipped, bar_damping_nms_per_rad=0.3 * shipped.bar_length_m**2
-    )
-    seed = SnapModel.load()
-    fem_file = paths.calibration_file("jumper", "shell_fem")
+    dashpot = dataclasses.replace(shipped, bar_damping_nms_per_rad=0.3 * shipped.bar_length_m**2)
+    fem = SnapModel.load()
+    seed = SnapModel.load(name="shell_seed")
     print("| model | quasi-static | 30 kPa | 50 kPa | 80 kPa |  (apex / range of C, mm)")
     print("| --- | --- | --- | --- | --- |")
-    print(_row("shipped (seed shell, c_s 3e-4 N m s/rad)", shipped, seed))
-    print(_row("c_s as 0.3 N s/m dashpot at the bar tip", dashpot, seed))
-    if fem_file.exists():
-        print(_row("our FEM shell (p_c 14.4 kPa, U_s 8.2 mJ)", shipped, SnapModel.load(fem_file)))
+    label = (
+        f"shipped (FEM shell: p_c {fem.snap_pressure_pa / 1e3:.1f} kPa, U_s "
+        f"{fem.snap_energy_j * 1e3:.1f} mJ; c_s 3e-4 N m s/rad)"
+    )
+    print(_row(label, shipped, fem))
+    print(_row("c_s as 0.3 N s/m dashpot at the bar tip", dashpot, fem))
+    print(_row("seed shell values (28 kPa, U_s 2.8 mJ, 78 -> 105 deg)", shipped, seed))
     return 0
 
 

@@ -8,6 +8,7 @@
 - jumper_angle.png: bar angle against cavity volume with the seed's theta_1, theta_2.
 - actuator_angles.png: pressure-angle curves of the shipped four-chamber and SBA calibration
   files (whatever their source) against the seed values.
+- sba_map.png: the BH-SBA actuator's FEM free bending and spine-held torque map (sba.json).
 Needs matplotlib (not a runtime dependency of softjump).
 """
 
@@ -85,11 +86,35 @@ def jumper(result: jumper_shell.Result, out: Path) -> list[Path]:
         color="tab:blue",
         label="seed: drop to 22 kPa, 2.4 mL",
     )
+    # The seed's control: syringe snap at fixed stroke (Eq. 3), from the limit of the stroke to
+    # the state with the same stroke on the inverted branch.
+    if "syringe_snap_pressure_pa" in v:
+        ps = np.array([v["syringe_snap_pressure_pa"], v["syringe_post_snap_pressure_pa"]]) / 1e3
+        vs = np.array([v["syringe_snap_volume_change_m3"], v["syringe_post_snap_volume_change_m3"]])
+        ax.plot(
+            vs * 1e6,
+            ps,
+            "D--",
+            color="tab:green",
+            ms=5,
+            label=f"syringe snap (Eq. 3): {ps[0]:.1f} → {ps[1]:.1f} kPa, "
+            f"{vs[0] * 1e6:.2f} → {vs[1] * 1e6:.2f} mL",
+        )
+    k = v.get("pressure_scale", 1.0)
+    if k != 1.0:
+        ax.plot(
+            dv_ml,
+            p_kpa / k,
+            "-",
+            color="0.6",
+            lw=0.8,
+            label=f"unfitted: seed moduli (path / {k:.3f}, exact scaling)",
+        )
     ax.set_xlabel("cavity volume change ΔV (mL)")
     ax.set_ylabel("pressure p (kPa)")
     ax.set_xlim(0, max(3.0, v2 + 0.6))
     ax.set_ylim(min(-6.0, p_kpa.min() - 1), max(35.0, 1.25 * pc))
-    ax.set_title("Jumper shell under internal pressure (axisymmetric FEM, no incision)")
+    ax.set_title(f"Jumper shell, axisymmetric FEM (no incision), μ_eff = {k:.4g} μ")
     ax.legend(fontsize=7, loc="upper left")
     ax.grid(alpha=0.3)
     fig.tight_layout()
@@ -193,6 +218,110 @@ def actuators(out: Path) -> list[Path]:
     return [path]
 
 
+def sba(out: Path) -> list[Path]:
+    """sba_map.png: the BH-SBA actuator's FEM free bending (seed 002 Movie S2's SBA point
+    beside it) and its spine-held pressure torque T_p(p, theta), from the shipped file."""
+    plt = _plt()
+    cal = calibration.load("bhsba", "sba")
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    c = cal.curves["free_bending"]
+    axes[0].plot(np.array(c["pressure_pa"]) / 1e3, np.degrees(c["angle_rad"]), "-",
+                 color="tab:red", label=f"free bending ({cal.source})")
+    axes[0].plot([38], [60], "*", ms=12, color="k", label="seed 002 Movie S2: SBA 60° at 38 kPa")
+    axes[0].axvline(cal.value("max_pressure_pa") / 1e3, ls=":", color="grey",
+                    label="end of the spine-held map")
+    axes[0].set_ylabel("tip angle (deg)")
+    axes[0].set_title("free actuator")
+    m = cal.curves.get("torque_map")
+    if m:
+        angles = np.unique(m["angle_rad"])
+        shape = (len(angles), -1)
+        pressure = np.asarray(m["pressure_pa"]).reshape(shape)[0] / 1e3
+        torque = np.asarray(m["torque_nm"]).reshape(shape) * 1e3
+        for a, row in zip(angles, torque, strict=True):
+            axes[1].plot(pressure, row, "-o", ms=3, label=f"θ = {np.degrees(a):+.0f}°")
+        axes[1].set_ylabel("pressure torque of one face, one actuator (mN m)")
+        axes[1].set_title("on the spine (S-2 kinematics); θ > 0: bent its own way")
+    for ax in axes:
+        ax.set_xlabel("pressure (kPa)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    path = out / "sba_map.png"
+    _save(fig, path)
+    plt.close(fig)
+    return [path]
+
+
+def fourchamber(out: Path) -> list[Path]:
+    """fourchamber_angles.png (FEM curves, the balance with the FEM's k and with the seed's
+    k = 0.6, seed points) and fourchamber_unit.png (the unit's slice at 100 kPa, free)."""
+    import dataclasses
+
+    from softjump.calibration import pneunet_analytic, pneunet_unit
+    from softjump.fem import shapes
+    from softjump.fem.solver import Solver
+
+    plt = _plt()
+    unit = calibration.load("fourchamber", pneunet_unit.NAME, required=pneunet_unit.REQUIRED)
+    n = unit.value("n_units")
+    section = pneunet_unit.SECTION
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    colours = {"dual_chamber": "tab:blue", "single_chamber": "tab:orange"}
+    for key, label in (("dual_chamber", "two chambers"), ("single_chamber", "one chamber")):
+        c = unit.curves[key]
+        how = "FEM" if key == "dual_chamber" else "FEM dual at p/sqrt 2"
+        ax.plot(
+            np.array(c["pressure_pa"]) / 1e3,
+            n * np.degrees(c["unit_angle_rad"]),
+            "o-",
+            color=colours[key],
+            label=f"{label}: {how} ({unit.source})",
+        )
+    for k, style in ((unit.value("influence_k"), "--"), (0.6, ":")):
+        fitted = dataclasses.replace(section, influence_k=k)
+        for mode, key in (("dual", "dual_chamber"), ("single", "single_chamber")):
+            c = pneunet_analytic.curve(fitted, mode, 21)
+            ax.plot(
+                np.array(c["pressure_pa"]) / 1e3,
+                n * np.degrees(c["unit_angle_rad"]),
+                style,
+                color=colours[key],
+                label=f"{mode}: moment balance, k = {k:.2f}",
+            )
+    ax.plot([100, 100], [66, 50], "*", ms=13, color="k", label="seed 001 §2.2 FEM: 66°, 50°")
+    ax.set_xlabel("chamber pressure (kPa)")
+    ax.set_ylabel(f"bending angle, n = {n:.0f} units (deg)")
+    ax.set_ylim(0, 120)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    ax.set_title("Four-chamber unit (seed 001): FEM against the balance and the seed")
+    fig.tight_layout()
+    files = [out / "fourchamber_angles.png"]
+    _save(fig, files[0])
+    plt.close(fig)
+
+    free = pneunet_unit.beam(pneunet_unit.SHIPPED_REFINEMENT)
+    solver = Solver(free.model, section.unit_length_m, 0.2 * section.c10_pa)
+    state = solver.at_pressure(solver.initial(), section.max_pressure_pa)
+    fig, ax = plt.subplots(figsize=(6, 6))
+    x0 = free.model.mesh.nodes * 1e3
+    x1 = (free.model.mesh.nodes + state.u.reshape(-1, 2)) * 1e3
+    ax.plot(x0[:, 0], x0[:, 1], ".", ms=1.5, color="0.7", label="unloaded")
+    ax.plot(x1[:, 0], x1[:, 1], ".", ms=1.5, color="tab:red", label="100 kPa, chambers 1+2")
+    theta = math.degrees(abs(shapes.tip_rotation_rad(free, state.u)))
+    ax.set_title(f"One unit, mid-gap to mid-gap: {theta:.2f}° per unit ({n * theta:.1f}° for n)")
+    ax.set_xlabel("x along the actuator (mm)")
+    ax.set_ylabel("y across the section (mm)")
+    ax.set_aspect("equal")
+    ax.legend(fontsize=8, markerscale=6)
+    fig.tight_layout()
+    files.append(out / "fourchamber_unit.png")
+    _save(fig, files[1])
+    plt.close(fig)
+    return files
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--refinement", type=int, default=jumper_shell.SHIPPED_REFINEMENT)
@@ -203,6 +332,8 @@ def main() -> None:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     written = jumper(jumper_shell.compute(args.refinement), out) + actuators(out)
+    written += fourchamber(out)
+    written += sba(out)
     for path in written:
         print(path)
 

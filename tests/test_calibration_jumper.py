@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 
+import numpy as np
 import pytest
 
 from softjump import jsonio, paths
@@ -51,13 +53,14 @@ def test_snap_inverts_the_shell_and_matches_the_seed_volumes(coarse):
 
 def test_snap_pressure_lies_below_the_clamped_shell_bound(coarse):
     # The film and tube hinge the shell's rim: it must snap below the same shell fully clamped
-    # (Budiansky cap, E = 3 mu, nu -> 0.5), and the volume limit comes after the pressure limit.
+    # (Budiansky cap, E = 3 mu_eff, nu -> 0.5), and the volume limit comes after the pressure
+    # limit.
     b = jumper_shell.BODY
     clamped = benchmarks.clamped_cap(
         b.shell_radius_m,
         b.shell_thickness_m,
         b.shell_polar_angle_rad,
-        3 * jumper_shell.SHELL_SHEAR_MODULUS_PA,
+        3 * jumper_shell.PRESSURE_SCALE * jumper_shell.SHELL_SHEAR_MODULUS_PA,
         0.49,
         n_arc=24,
     )
@@ -85,20 +88,50 @@ def test_syringe_snap_lies_between_the_volume_and_pressure_limits(coarse):
     assert stiff.post_snap_volume_change_m3 == pytest.approx(stiff.snap_volume_change_m3, 1e-6)
     soft = shapes.syringe_snap(coarse.snap, 1e-3, p0)  # 1 L of air: pressure control
     assert soft.snap_pressure_pa == pytest.approx(v["snap_pressure_pa"], rel=0.01)
+    # Released energy: the air's line flattens to p = p_c as V_system grows, so the syringe's
+    # area tends to U_s (within 3 % at 1 L); a stiffer air column releases less.
+    assert soft.snap_energy_j == pytest.approx(v["snap_energy_j"], rel=0.03)
+    assert 0.0 < v["syringe_snap_energy_j"] < v["snap_energy_j"]
 
 
-def _fem_file():
-    for name in ("shell", "shell_fem"):
-        path = paths.calibration_file("jumper", name)
-        if path.exists():
-            cal = files.load("jumper", name, path=path)
-            if cal.source == "fem":
-                return cal
-    pytest.skip("no FEM jumper calibration shipped yet")
+def test_the_fitted_scale_reproduces_the_seeds_syringe_snap(coarse):
+    # The one fitted quantity (jumper_shell.PRESSURE_SCALE, fitted at refinement 3): the snap
+    # under the seed's syringe control at 28 kPa (seed 000 §3.1). The coarse mesh is 1.6 %
+    # softer than the shipped one (softjump/fem/README.md, mesh convergence): within 3 %.
+    v = coarse.values
+    assert v["pressure_scale"] == jumper_shell.PRESSURE_SCALE
+    assert v["syringe_snap_pressure_pa"] == pytest.approx(
+        jumper_shell.FIT_TARGET_PRESSURE_PA, rel=0.03
+    )
 
 
-def test_shipped_fem_file_is_current_and_matches_a_coarse_recompute(coarse):
-    cal = _fem_file()
+def test_syringe_post_snap_pressure_predicts_the_seeds_22_kpa(coarse):
+    # Not fitted: after the snap at fixed stroke the pressure falls to 22 kPa (seed 000 §3.1);
+    # ours within 10 % (V_system comes from the seed's own Eq. 3 numbers, README).
+    v = coarse.values
+    assert v["syringe_post_snap_pressure_pa"] == pytest.approx(22e3, rel=0.10)
+    assert v["syringe_post_snap_pressure_pa"] < v["syringe_snap_pressure_pa"]
+
+
+def test_the_path_scales_exactly_with_the_moduli(coarse):
+    # Incompressible (here kappa = 5000 mu in every region) hyperelastic body under pressure:
+    # a state (u, p_e, p) of the body with moduli k mu is a state (u, p_e / k, p / k) of the
+    # body with mu, so the pressure scale changes no volume or angle. Residual of the unscaled
+    # model at every 5th point of the scaled path, relative to the pressure load: < 1e-6.
+    k = jumper_shell.PRESSURE_SCALE
+    m1 = jumper_shell.model(jumper_shell.CHECK_REFINEMENT, scale=1.0).model
+    free = m1.free
+    for q in coarse.snap.path.points[5::5]:
+        fint, _ = m1.internal(q.u, tangent=False, pe=q.pe / k)
+        _, g, _ = m1.volume(q.u, derivatives=True)
+        load = (q.pressure_pa / k) * g[free]
+        assert np.linalg.norm(fint[free] - load) < 1e-6 * np.linalg.norm(load)
+
+
+def test_shipped_file_is_the_fem_and_current(coarse):
+    cal = files.load("jumper", jumper_shell.NAME, required=jumper_seed.REQUIRED)
+    assert cal.source == "fem"
+    assert "pv" in cal.curves and len(cal.curves["pv"]["pressure_pa"]) > 20
     expected = files.inputs_hash(
         jsonio.to_jsonable(jumper_shell.inputs(jumper_shell.SHIPPED_REFINEMENT)),
         jumper_shell.SOLVER_VERSION,
@@ -106,6 +139,7 @@ def test_shipped_fem_file_is_current_and_matches_a_coarse_recompute(coarse):
     assert cal.inputs_sha256 == expected, "shipped file is stale: run softjump calibrate"
     for key in jumper_seed.REQUIRED:
         assert coarse.values[key] == pytest.approx(cal.values[key], rel=0.05), key
+    assert not paths.calibration_file("jumper", "shell_fem").exists()
 
 
 def test_fem_cap_cli_prints_the_limit_pressure(capsys):
@@ -195,3 +229,36 @@ def test_fem_cap_cli_prints_the_limit_pressure(capsys):
 def test_bad_input_exits_2_naming_the_value(argv, needle, capsys):
     assert main(argv) == 2
     assert needle in capsys.readouterr().err
+
+
+def _pappus_volume_m3(polygon: np.ndarray) -> float:
+    """Volume swept by a closed (r, z) polygon about the axis: 2 pi r_centroid A (Pappus)."""
+    r, z = polygon[:, 0], polygon[:, 1]
+    r1, z1 = np.roll(r, -1), np.roll(z, -1)
+    cross = r * z1 - r1 * z
+    area = 0.5 * cross.sum()
+    r_c = ((r + r1) * cross).sum() / (6 * area)
+    return abs(2 * math.pi * r_c * area)
+
+
+def test_junction_fillets_remove_their_revolved_area_from_the_cavity():
+    # The fillet readings (softjump/fem/README.md, junction table) are straight chamfers of
+    # leg s: the cavity loses the revolved triangle at the foot and, at the rim, the region
+    # between the film top, the chamfer and the shell's outer arc (Pappus; arc as a polygon).
+    b = jumper_shell.BODY
+    sr, sf = 0.5e-3, 0.6e-3
+    sharp = jumper_shell.model(1, b, 1.0).model
+    filleted = jumper_shell.model(
+        1, dataclasses.replace(b, rim_fillet_m=sr, foot_fillet_m=sf), 1.0
+    ).model
+    v_sharp = sharp.volume(np.zeros(sharp.n_dof))
+    v_fillet = filleted.volume(np.zeros(filleted.n_dof))
+    ro, tf = b.tube_inner_radius_m, b.film_thickness_m
+    foot = np.array([[ro - sf, tf], [ro, tf], [ro, tf + sf]])
+    rho, th = b.shell_radius_m + b.shell_thickness_m / 2, b.shell_polar_angle_rad
+    zc = tf - rho * math.cos(th)
+    phi = np.linspace(th - sr / rho, th, 400)
+    arc = np.stack([rho * np.sin(phi), zc + rho * np.cos(phi)], axis=1)  # S -> rim corner
+    rim = np.vstack([arc, [[arc[-1, 0] + sr, tf]]])
+    expected = _pappus_volume_m3(foot) + _pappus_volume_m3(rim)
+    assert v_sharp - v_fillet == pytest.approx(expected, rel=1e-4)

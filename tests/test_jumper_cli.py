@@ -8,6 +8,7 @@ import math
 import pytest
 
 from softjump.cli import main
+from softjump.jumper import SnapModel
 
 
 def _json(capsys, argv):
@@ -33,10 +34,23 @@ def test_jump_json_is_si(capsys):
 def test_quasi_static_reports_the_syringe_time(capsys):
     out = _json(capsys, ["jump", "--quasi-static", "--json"])
     assert out["mode"] == "quasi_static"
-    # Eq. 3: (V_1 + p_c/p_0 V_system) / 0.1 mL/s with the seed calibration, and V_system from
-    # the seed's own 28 -> 22 kPa drop over the 0.7 mL jump: 0.7 mL * p_0 / 6 kPa.
+    # Eq. 3: (V_1 + p_c/p_0 V_system) / 0.1 mL/s, V_system from the seed's own 28 -> 22 kPa
+    # drop over the 0.7 mL jump: 0.7 mL * p_0 / 6 kPa; closed form on the shipped calibration.
+    snap = SnapModel.load()
     v_system_ml = 0.7 * 101.325 / 6.0
-    assert out["inflation_time_s"] == pytest.approx((1.7 + 28 / 101.325 * v_system_ml) / 0.1, rel=1e-3)
+    v1_ml, pc_kpa = snap.snap_volume_change_m3 * 1e6, snap.snap_pressure_pa / 1e3
+    expected_s = (v1_ml + pc_kpa / 101.325 * v_system_ml) / 0.1
+    assert out["inflation_time_s"] == pytest.approx(expected_s, rel=1e-3)
+    # Against the seed's numbers (1.7 mL at 28 kPa): the FEM's V_1 is 20 % short, the time 6 %.
+    seed_s = (1.7 + 28 / 101.325 * v_system_ml) / 0.1
+    assert out["inflation_time_s"] == pytest.approx(seed_s, rel=0.10)
+
+
+def test_below_snap_pressure_quotes_both_pressures(capsys):
+    pc_kpa = SnapModel.load().snap_pressure_pa / 1e3
+    assert main(["jump", "--pressure", "20"]) == 2
+    err = capsys.readouterr().err
+    assert f"20 kPa is below the snapping pressure p_c = {pc_kpa:.3g} kPa" in err
 
 
 @pytest.mark.parametrize(
@@ -45,7 +59,6 @@ def test_quasi_static_reports_the_syringe_time(capsys):
         (["jump", "--pressure", "-5"], "got -5.0"),
         (["jump", "--pressure", "nan"], "finite"),
         (["jump", "--pressure", "1e6"], "got 1000000.0"),
-        (["jump", "--pressure", "20"], "20 kPa is below the snapping pressure p_c = 28 kPa"),
         (["design", "pillar", "--distance", "80", "--height", "900"], "--height"),
         (["design", "pillar", "--distance", "80", "--height", "450"], "out of reach"),
     ],

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
-from softjump.jumper import JumperParams, design_bottle, design_pillar, simulate_jump
+from softjump.jumper import JumperParams, SnapModel, design_bottle, design_pillar, simulate_jump
 from softjump.jumper.bottle import Bottle
 from softjump.jumper.design import on_pillar_top
 from softjump.jumper.model import Pillar
@@ -24,7 +26,12 @@ def test_designed_pressure_lands_on_the_pillar(distance_m, height_m):
     pressure = None if design.mode == "quasi_static" else design.pressure_pa
     again = simulate_jump(pressure, mode=design.mode, pillar=pillar, until="rest")
     assert on_pillar_top(again, pillar, P)
-    np.testing.assert_allclose(again.rest_point_m[2], height_m + P.centroid_height_m, atol=2e-3)
+    # At rest on the top: C at h_p + h_o / 2 when flat, raised at most by the drop of the bar's
+    # tip below the bottom plane, which stays at theta_2 after the snap (L sin(theta_2 - theta_1)).
+    snap = SnapModel.load()
+    tip_drop_m = P.bar_length_m * math.sin(snap.theta_2_rad - snap.theta_1_rad)
+    flat_m = height_m + P.centroid_height_m
+    assert flat_m - 1e-3 < again.rest_point_m[2] < flat_m + tip_drop_m
     # The flat-ground trajectory of C passes (l_p + r_o, h_p + r_o) no lower than the target.
     if design.mode == "preset":
         _, c = simulate_jump(pressure).flight()

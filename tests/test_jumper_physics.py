@@ -119,6 +119,8 @@ def test_a_given_calibration_sets_the_latch_and_spring_reference(snap):
     model = scene_model(P, snap=other)
     latch = model.equality("latch")
     np.testing.assert_allclose(latch.data[0], 1.25, atol=1e-3)
-    np.testing.assert_allclose(model.qpos_spring[model.joint("bar_hinge").qposadr[0]], 2.0, atol=1e-3)
+    np.testing.assert_allclose(
+        model.qpos_spring[model.joint("bar_hinge").qposadr[0]], 2.0, atol=1e-3
+    )
     jump = simulate_jump(40e3, snap=other)
     assert jump.jumped

@@ -20,6 +20,10 @@ BODY = shapes.JumperBody(
     shell_polar_angle_rad=math.radians(60.0),  # theta, seed 000 §2.2
     shell_thickness_m=1.0e-3,  # t_i, seed 000 §2.2
     film_thickness_m=0.5e-3,  # t_f, seed 000 §2.2
+    # Junction: sharp corners (ASSUMPTION; the seed's Fig. 1A is lost). Fillets were tried and
+    # predict the seed no better (softjump/fem/README.md, "Jumper shell").
+    rim_fillet_m=0.0,
+    foot_fillet_m=0.0,
 )
 INCISION_L1_M = 4.0e-3  # l_1, seed 000 §2.2
 INCISION_L2_M = 4.0e-3  # l_2, seed 000 §2.2

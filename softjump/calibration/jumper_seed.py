@@ -1,4 +1,7 @@
-"""The jumper shell's calibration read off seed 000, used until `softjump calibrate` runs the FEM.
+"""The jumper shell's calibration read off seed 000 (`shell_seed.json`), kept for comparison.
+
+The jumper loads the FEM calibration (`shell.json`, `softjump.calibration.jumper_shell`) by
+default; `SnapModel.load(name=NAME)` loads this one.
 
 Values and their sections (`../shared/seeds/000_1f52223c87bac0ff.txt`):
 - p_c = 28 kPa: section 3.1, snapping pressure under 0.1 mL/s syringe inflation.
@@ -17,6 +20,7 @@ import math
 from softjump.calibration import files
 
 GENERATOR = "softjump.calibration.jumper_seed"
+NAME = "shell_seed"
 SOLVER_VERSION = "seed-000-v1"
 
 # Keys every jumper shell calibration carries (the FEM one too).
@@ -54,10 +58,10 @@ def values() -> dict[str, float]:
 
 
 def write(path=None) -> files.Calibration:
-    """Write `models/jumper/calibration/shell.json` from the seed values."""
+    """Write `models/jumper/calibration/shell_seed.json` from the seed values."""
     return files.write(
         "jumper",
-        "shell",
+        NAME,
         source="seed",
         generator=GENERATOR,
         solver_version=SOLVER_VERSION,

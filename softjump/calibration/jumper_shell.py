@@ -6,7 +6,14 @@ returns the values `softjump.calibration.jumper_seed.REQUIRED` names, plus the p
 incision is left out (seed 000 section 3.1: the curves with and without it are similar, Fig.
 S4). Modelling choices (ASSUMPTIONS): r_i is the shell's mid-surface radius; the film is the
 flat annulus z in [0, t_f] from the shell's rim face to the tube's foot, of the shell's
-material; bar angles are measured between the rim -> pole chord and the tube axis.
+material, with sharp corners (fillets tried, softjump/fem/README.md); bar angles are measured
+between the rim -> pole chord and the tube axis.
+
+One fitted quantity: PRESSURE_SCALE multiplies every shear modulus (an effective modulus). The
+stated geometry snaps at half the seed's measured 28 kPa (the junction's compliance, whose
+shape the lost Fig. 1A held); the scale is set so the snap under the seed's own control
+(syringe, Eq. 3) is 28 kPa. An incompressible body's path scales exactly with mu, so volumes
+and angles are untouched predictions; pressures and energies carry the scale.
 """
 
 from __future__ import annotations
@@ -22,16 +29,15 @@ from softjump.calibration.jumper_seed import REQUIRED
 from softjump.constants import ATMOSPHERIC_PRESSURE_PA
 from softjump.fem import SOLVER_VERSION, material, shapes
 from softjump.fem.material import DEFAULT_BULK_RATIO
+from softjump.validation import positive
 
 GENERATOR = "softjump.calibration.jumper_shell"
 SHIPPED_REFINEMENT = 3  # mesh of the shipped file (scripts/bench_fem.py times it)
 CHECK_REFINEMENT = 2  # coarse mesh of `softjump calibrate --check`
 
-# Seed values for comparison only (never used to tune): seed 000 §3.1, §3.2.
+# Seed values for comparison (the fit uses only FIT_TARGET_PRESSURE_PA): seed 000 §3.1, §3.2.
 SEED = {key: value for key, value in jumper_seed.values().items() if key != "snap_energy_j"}
-# The FEM result is written beside the shipped shell.json, which keeps the seed's measured snap
-# until our FEM agrees with it (README, "Calibration"); copy it over to ship the FEM.
-NAME = "shell_fem"
+NAME = "shell"  # the jumper loads models/jumper/calibration/shell.json by default
 
 # Syringe-controlled snap (seed 000 section 3.1): the seed inflates with a syringe pump and
 # converts stroke to cavity volume with its Eq. 3, dV = dV_syringe - (p/p0) V_system. p0: the
@@ -40,10 +46,18 @@ NAME = "shell_fem"
 AMBIENT_PRESSURE_PA = ATMOSPHERIC_PRESSURE_PA
 # V_system is not printed; Eq. 3 with the stroke fixed during the fast snap ties it to the
 # seed's own numbers (section 3.1): the 28 -> 22 kPa drop comes with the 1.7 -> 2.4 mL jump, so
-# V_system = 0.7 mL * p0 / 6 kPa = 11.8 mL. Derived, not fitted; used only to predict where
-# our structure snaps under the seed's loading (the snap pressure and post-snap pressure are
-# then independent comparisons; the volume jump is not, Eq. 3 ties it to the pressure drop).
+# V_system = 0.7 mL * p0 / 6 kPa = 11.8 mL. Derived, not fitted; it sets the seed's loading
+# for the fit below and makes the post-snap pressure an independent prediction (the volume
+# jump is not: Eq. 3 ties it to the pressure drop).
 SYRINGE_SYSTEM_VOLUME_M3 = (2.4e-6 - 1.7e-6) * AMBIENT_PRESSURE_PA / (28e3 - 22e3)
+
+# The one fitted quantity (softjump/fem/README.md, "Jumper shell"): mu_eff / mu for every region.
+# Target: seed 000 section 3.1's measured snap, 28 kPa, under its syringe control (V_system
+# above). Fitted by `fit_pressure_scale()` at SHIPPED_REFINEMENT (unscaled body: syringe snap
+# 13.96 kPa; fit 1.9682, `scripts/jumper_junction.py --fit --refinement 3`), rounded to 4
+# digits; tests/test_calibration_jumper.py checks it still gives 28 kPa.
+FIT_TARGET_PRESSURE_PA = 28.0e3  # seed 000 §3.1, published (not withheld)
+PRESSURE_SCALE = 1.968
 
 
 def inputs(refinement: int) -> dict[str, Any]:
@@ -52,6 +66,8 @@ def inputs(refinement: int) -> dict[str, Any]:
         "body": dataclasses.asdict(BODY),
         "shell_shear_modulus_pa": SHELL_SHEAR_MODULUS_PA,
         "cap_shear_modulus_pa": CAP_SHEAR_MODULUS_PA,
+        "pressure_scale": PRESSURE_SCALE,
+        "fit_target_pressure_pa": FIT_TARGET_PRESSURE_PA,
         "material_model": "nearly incompressible neo-Hookean",
         "bulk_ratio": DEFAULT_BULK_RATIO,
         "element": "Q9/P0 mixed u-p, axisymmetric",
@@ -61,13 +77,53 @@ def inputs(refinement: int) -> dict[str, Any]:
     }
 
 
-def model(refinement: int) -> shapes.JumperModel:
+def model(
+    refinement: int, body: shapes.JumperBody = BODY, scale: float = PRESSURE_SCALE
+) -> shapes.JumperModel:
+    """The FEM body with every shear modulus times `scale` (1: the seed's moduli)."""
+    positive("pressure scale", scale)
     return shapes.jumper_model(
-        BODY,
-        material.neo_hookean(SHELL_SHEAR_MODULUS_PA),
-        material.neo_hookean(CAP_SHEAR_MODULUS_PA),
+        body,
+        material.neo_hookean(scale * SHELL_SHEAR_MODULUS_PA),
+        material.neo_hookean(scale * CAP_SHEAR_MODULUS_PA),
         refinement=refinement,
     )
+
+
+def syringe_scaled(snap: shapes.SnapResult, scale: float) -> shapes.SyringeSnap:
+    """The syringe snap of the body whose moduli are `scale` times those `snap` was traced with.
+
+    The path scales exactly (p -> scale p at the same volumes), so the stroke
+    dV + (p'/p0) V_system equals the unscaled path's with V_system * scale; pressures scale back.
+    """
+    y = shapes.syringe_snap(snap, SYRINGE_SYSTEM_VOLUME_M3 * scale, AMBIENT_PRESSURE_PA)
+    return dataclasses.replace(
+        y,
+        system_volume_m3=SYRINGE_SYSTEM_VOLUME_M3,
+        snap_pressure_pa=scale * y.snap_pressure_pa,
+        post_snap_pressure_pa=scale * y.post_snap_pressure_pa,
+        snap_energy_j=scale * y.snap_energy_j,
+    )
+
+
+def fit_pressure_scale(
+    snap: shapes.SnapResult, target_pa: float = FIT_TARGET_PRESSURE_PA, tol: float = 1e-4
+) -> float:
+    """Scale of the moduli that puts the syringe snap of `snap`'s body at `target_pa` (secant)."""
+    positive("target pressure", target_pa, "Pa")
+
+    def miss(k: float) -> float:
+        return syringe_scaled(snap, k).snap_pressure_pa / target_pa - 1.0
+
+    k0 = target_pa / snap.snap_pressure_pa
+    k1 = 1.02 * k0
+    f0, f1 = miss(k0), miss(k1)
+    for _ in range(20):
+        if abs(f1) < tol:
+            return float(k1)
+        k0, k1, f0 = k1, k1 - f1 * (k1 - k0) / (f1 - f0), f1
+        f1 = miss(k1)
+    raise files.CalibrationError(f"pressure scale fit did not converge (last {k1!r})")
 
 
 @dataclasses.dataclass
@@ -78,9 +134,13 @@ class Result:
     jumper_model: shapes.JumperModel
 
 
-def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
+def compute(
+    refinement: int = SHIPPED_REFINEMENT,
+    body: shapes.JumperBody = BODY,
+    scale: float = PRESSURE_SCALE,
+) -> Result:
     """Run the FEM and collect the calibration values (SI)."""
-    jm = model(refinement)
+    jm = model(refinement, body, scale)
     snap = shapes.jumper_snap(jm)
     values = {
         "snap_pressure_pa": snap.snap_pressure_pa,
@@ -91,12 +151,14 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
         "theta_2_rad": snap.theta_2_rad,
         "snap_energy_trapezoid_j": snap.snap_energy_trapezoid_j,
         "initial_cavity_volume_m3": snap.initial_volume_m3,
+        "pressure_scale": float(scale),
     }
     syringe = shapes.syringe_snap(snap, SYRINGE_SYSTEM_VOLUME_M3, AMBIENT_PRESSURE_PA)
     values["syringe_snap_pressure_pa"] = syringe.snap_pressure_pa
     values["syringe_snap_volume_change_m3"] = syringe.snap_volume_change_m3
     values["syringe_post_snap_pressure_pa"] = syringe.post_snap_pressure_pa
     values["syringe_post_snap_volume_change_m3"] = syringe.post_snap_volume_change_m3
+    values["syringe_snap_energy_j"] = syringe.snap_energy_j
     if snap.volume_limit_pressure_pa is not None:
         values["volume_limit_pressure_pa"] = snap.volume_limit_pressure_pa
         values["volume_limit_volume_change_m3"] = snap.volume_limit_volume_change_m3
@@ -114,12 +176,14 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
 
 
 NOTES = (
-    __doc__.strip()
-    + "\n\nsnap_pressure_pa is the first pressure maximum of the path (the snap under pressure"
+    __doc__.strip() + "\n\npressure_scale is the fitted mu_eff / mu (inputs, values)."
+    " snap_pressure_pa is the first pressure maximum of the path (the snap under pressure"
     " control); volume_limit_* is the first volume maximum after it (the snap under volume"
     " control). syringe_* is the snap under the seed's syringe inflation (Eq. 3, V_system"
     " from its section 3.1 numbers): the first maximum of dV + (p/p0) V_system and the state"
-    " with the same stroke on the inverted branch. snap_energy_j = p_c (V_2 - V_1) - (E_2 - E_1), the area between the path and"
+    " with the same stroke on the inverted branch; syringe_snap_energy_j is the energy the"
+    " structure releases there (the area between the air's line and the path)."
+    " snap_energy_j = p_c (V_2 - V_1) - (E_2 - E_1), the area between the path and"
     " p = p_c; snap_energy_trapezoid_j is the same area by trapezoids on the traced path."
 )
 
@@ -127,7 +191,7 @@ NOTES = (
 def write(
     result: Result | None = None, refinement: int = SHIPPED_REFINEMENT, path=None
 ) -> files.Calibration:
-    """Compute (unless given) and atomically write models/jumper/calibration/shell_fem.json."""
+    """Compute (unless given) and atomically write models/jumper/calibration/shell.json."""
     result = result or compute(refinement)
     return files.write(
         "jumper",

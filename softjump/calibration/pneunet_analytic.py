@@ -57,7 +57,8 @@ class PneuNetSection:
     thickness `constraint_thickness_m` into four square chambers, each closed on its two outer
     sides by walls of thickness `wall_thickness_m`. Along the axis a unit of pitch
     `unit_length_m` is a chamber of length `chamber_length_m` between two end walls of
-    `end_wall_thickness_m`, then a gap (the PneuNet inter-chamber gap) of `gap_m`.
+    `end_wall_thickness_m`, then a gap (the PneuNet inter-chamber gap) of `gap_m`, in which only
+    a centred cross of the two constraint arms, each `gap_cruciform_span_m` long, joins the units.
     """
 
     unit_length_m: float = 6.5e-3  # l, seed 001 §3.1 (after Eq. 5)
@@ -76,6 +77,11 @@ class PneuNetSection:
     wall_thickness_m: float = 1.5e-3  # ASSUMPTION
     end_wall_thickness_m: float = 1.0e-3  # ASSUMPTION (front/back walls of a unit)
     gap_m: float = 1.5e-3  # ASSUMPTION: inter-chamber gap along the axis (PneuNet gap)
+    # Span of each cruciform arm that remains in the inter-unit gaps (a centred cross of the
+    # two 1 mm arms; the gaps cut everything outside it). The balance takes the constraint as
+    # rigid and never reads it; the shipped section keeps the full arms (ASSUMPTION). The FEM
+    # reading (`pneunet_unit.SECTION`) cuts it back (README "FEM reading of the unit").
+    gap_cruciform_span_m: float = 16.0e-3
     max_pressure_pa: float = 100.0e3  # seed 001 §2.2/§4.2: tests and FEM up to 100 kPa
 
     @property
@@ -93,6 +99,11 @@ class PneuNetSection:
             raise files.CalibrationError(
                 f"section leaves no chamber: width {self.chamber_width_m!r} m, length "
                 f"{self.chamber_length_m!r} m"
+            )
+        if not self.constraint_thickness_m < self.gap_cruciform_span_m <= self.outer_width_m:
+            raise files.CalibrationError(
+                f"gap cruciform span must be in ({self.constraint_thickness_m!r}, "
+                f"{self.outer_width_m!r}] m, got {self.gap_cruciform_span_m!r} m"
             )
 
 

@@ -1,37 +1,55 @@
-"""The four-chamber PneuNet unit's calibration from softjump.fem (seed 001): NOT shipped yet.
+"""The four-chamber PneuNet unit's calibration from softjump.fem (seed 001 §2.2, §3, §4.2).
 
-Not registered in `softjump calibrate` (`calibration/run.py`): on the section of
-`pneunet_analytic.DEFAULT_SECTION` it gives 5.5 deg at 100 kPa (two chambers, 7 units) against
-the seed's FEM 66 deg, because that section's full-height cruciform web in the inter-unit gaps
-dominates the bending (softjump/fem/README.md "Four-chamber unit"). Run it by hand to study
-the section; `write()` would replace `models/fourchamber/calibration/unit.json`.
+Writes `models/fourchamber/calibration/unit_fem.json` (source "fem"; registered in
+`softjump calibrate`), same keys as `pneunet_analytic` (`REQUIRED`, curves `single_chamber` /
+`dual_chamber` with `pressure_pa`, `unit_angle_rad`, `blocked_moment_nm`). The finger loads
+the analytic `unit.json` by default: this reading's unit is 6.7x softer against an external
+moment than the seed's gripper and crawler need (models/fourchamber/README.md "FEM reading of
+the unit"); `model.FingerMechanics.load(calibration=files.load("fourchamber", "unit_fem"))`
+drives a finger with it.
 
-FEM model ("2.5D" plane strain, our reading of the 3D unit): the longitudinal section of one
-unit in the dual-chamber bending plane (phi = 90 deg). From the bending side up: the outer wall
-of chambers 3/4, chambers 3/4 (vented), the cruciform's horizontal arm, chambers 1/2
+FEM model ("2.5D" plane strain, our reading of the 3D unit; softjump/fem/README.md section
+"Four-chamber unit"): the longitudinal section of one unit in the two-chamber bending plane
+(phi = 90 deg), from mid-gap to mid-gap. Across the section, bottom up: the outer wall of
+chambers 3/4, chambers 3/4 (vented), the cruciform's transverse arm, chambers 1/2
 (pressurised), their outer wall; along the axis half a gap, an end wall, the chamber, an end
 wall, half a gap. Each cell carries the out-of-plane depth of the material the 3D section has
-there: walls, end walls and the horizontal arm span the whole width W; beside the chambers
-only the cruciform's vertical arm and the two side walls remain (t_c + 2 t_w); in the gaps
-the cruciform alone joins the units (its vertical arm, t_c deep, and its horizontal arm, W
-deep). The pressurised cavity is two chambers wide. Every slice is in plane strain (the
-seed's own "no deformation across the width", §3). Geometry and Yeoh material (C10 = 0.16,
-C20 = 0.02 MPa, seed 001 §2.2) come from `pneunet_analytic.DEFAULT_SECTION`, the actuator's
-one source of truth. One end of the unit is clamped; the unit angle is the other end's
-rotation; the blocked moment holds that face's axial displacements.
-The influence coefficient the FEM implies is the least-squares k of the seed's balance
-p S = k M_res(theta_u) (`pneunet_analytic`, dual chamber) over the FEM points, as the seed
-fitted k on dual-chamber data (§4.2). The single-chamber (phi = 45 deg) bend is 3D and outside
-this 2D model: its curve is the balance with that k (the seed's own procedure) and its blocked
-moment p S_single scaled by the FEM's dual-chamber blocked-moment efficiency.
+there: outer walls, end walls and the transverse arm span the width W; beside the chambers the
+longitudinal arm and the two side walls remain (t_c + 2 t_w, thin plates in the plane, plane
+stress); in the gaps only a centred cross of the two arms, each `gap_cruciform_span_m` long,
+joins the units (the longitudinal arm as a thin plate, the transverse arm as a plate of that
+width). Walls are plane strain (their width is held by the end walls). Yeoh C10 = 0.16,
+C20 = 0.02 MPa (seed 001 §2.2); geometry: `SECTION` below, the analytic section with uniform
+1 mm walls and the cross cut back in the gaps. The base mid-gap face is clamped; the unit angle is the tip
+mid-gap face's rotation; the blocked moment holds that face's axial displacements.
+
+The one lost dimension sized to a seed number is `gap_cruciform_span_m`: the two-chamber bend
+at 100 kPa is the seed's FEM 66 deg (n = 7) on the shipped mesh (`size_gap_span`). The checks
+are then the FEM-implied influence coefficient k (least squares of the seed's balance
+p S = k M_res(theta_u), `pneunet_analytic`, over the FEM dual-chamber points, as the seed
+fitted k on dual-chamber data, §4.2) against the seed's 0.6, and the one-chamber bend against
+the seed's FEM 50 deg.
+
+One chamber (phi = 45 deg) is a 3D bend about the section's diagonal, outside this slice. Its
+curve comes from the FEM dual curve by load superposition: chamber 1's pressure load is half
+of the 1+2 load plus half of the 1+4 load (loads add), the two dual loads are 90 deg apart,
+and a section with four-fold symmetry bends alike in every direction (its second moment is
+isotropic), so in the linear range the single-chamber unit responds as the dual-chamber unit
+does to 1/sqrt(2) of the pressure: theta_s(p) = theta_d(p / sqrt 2), M_s(p) = M_d(p) / sqrt 2.
+The seed's own route (the balance with the FEM-implied k) is reported beside it
+(`bend_angle_single_balance_100kpa_rad`): the balance neglects the passive neighbours' walls
+on the tension side (seed assumption 1), so it breaks this superposition even at small
+pressure (its single/dual ratio is 0.84, superposition's 0.71, the seed FEM's 0.76).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
 from typing import Any
 
 import numpy as np
+from scipy import optimize
 
 from softjump.calibration import files, pneunet_analytic
 from softjump.fem import SOLVER_VERSION, material, shapes
@@ -40,26 +58,52 @@ from softjump.fem.solver import Solver
 
 GENERATOR = "softjump.calibration.pneunet_unit"
 REQUIRED = pneunet_analytic.REQUIRED
-SECTION = pneunet_analytic.DEFAULT_SECTION
-SHIPPED_REFINEMENT = 2
+NAME = "unit_fem"  # beside the shipped analytic unit.json (module docstring)
+# The FEM reading of the lost section (ASSUMPTIONS, models/fourchamber/README.md): uniform walls
+# (seed 001 §3.1 "uniform wall thickness") of the one surviving wall dimension, the 1 mm
+# constraint (§4.1); the cross left in the gaps SIZED so the two-chamber bend at 100 kPa is the
+# seed's FEM 66 deg (`size_gap_span`; full 16 mm arms give 11 deg). The shipped analytic section
+# keeps 1.5 mm walls: in this FEM it reaches at most 55 deg with any cross.
+SECTION = dataclasses.replace(
+    pneunet_analytic.DEFAULT_SECTION, wall_thickness_m=1.0e-3, gap_cruciform_span_m=6.91e-3
+)
+SHIPPED_REFINEMENT = 2  # elements per mm
 CHECK_REFINEMENT = 1
 CURVE_POINTS = 11
+SEED_DUAL_100KPA_RAD = math.radians(66.0)  # seed 001 §2.2 FEM, two chambers, 100 kPa
 
 
 def inputs(refinement: int) -> dict[str, Any]:
+    """What the calibration is computed from (hashed into the file)."""
     return {
         "section": dataclasses.asdict(SECTION),
         "bulk_ratio": DEFAULT_BULK_RATIO,
-        "element": "Q9/P0 mixed u-p, plane strain, layered depths",
+        "element": "Q9/P0 mixed u-p, plane strain, layered depths, plane-stress webs",
         "elements_per_mm": 1.0 * refinement,
         "curve_points": CURVE_POINTS,
+        "single_chamber": "dual FEM curve at p / sqrt(2) (load superposition)",
     }
 
 
-def _layout():
-    s = SECTION
-    W, tc, tw = s.outer_width_m, s.constraint_thickness_m, s.wall_thickness_m
-    half_gap = s.gap_m / 2
+@dataclasses.dataclass(frozen=True)
+class Layout:
+    """The unit's longitudinal section as `shapes.layered_beam` takes it (SI)."""
+
+    columns_m: list[float]
+    rows_m: list[float]
+    depth_m: list[list[float]]
+    chambers: list[tuple[int, int]]
+    cavity_depth_m: float
+    thin: list[tuple[int, int]]
+    neutral_y_m: float
+
+
+def layout(section: pneunet_analytic.PneuNetSection = SECTION) -> Layout:
+    """Cells, depths and plane-stress webs of one unit in the dual-chamber bending plane."""
+    section.check()
+    s = section
+    w, tc, tw, cw = s.outer_width_m, s.constraint_thickness_m, s.wall_thickness_m, s.chamber_width_m
+    half_gap = 0.5 * s.gap_m
     columns = [
         half_gap,
         s.end_wall_thickness_m,
@@ -67,35 +111,141 @@ def _layout():
         s.end_wall_thickness_m,
         half_gap,
     ]
-    rows = [tw, s.chamber_width_m, tc, s.chamber_width_m, tw]
-    beside = tc + 2 * tw  # vertical arm and side walls beside the chambers
+    half_span = 0.5 * s.gap_cruciform_span_m
+    beside = tc + 2.0 * tw  # longitudinal arm and side walls beside the chambers
+    if half_span <= 0.5 * tc + cw:  # the arm in the gap ends beside the chambers
+        inner = half_span - 0.5 * tc
+        rows = [tw, cw - inner, inner, tc, inner, cw - inner, tw]
+        gap_col = [0.0, 0.0, tc, s.gap_cruciform_span_m, tc, 0.0, 0.0]
+        chamber_rows, web_rows = (4, 5), (1, 2, 4, 5)
+        gap_web_rows = (2, 4)
+    else:  # ... or in the outer walls
+        inner = half_span - 0.5 * tc - cw
+        rows = [tw - inner, inner, cw, tc, cw, inner, tw - inner]
+        gap_col = [0.0, tc, tc, s.gap_cruciform_span_m, tc, tc, 0.0]
+        chamber_rows, web_rows = (4,), (2, 4)
+        gap_web_rows = (1, 2, 4, 5)
     depth = [
-        [tc, W, W, W, tc],
-        [tc, W, beside, W, tc],
-        [W, W, W, W, W],
-        [tc, W, beside, W, tc],
-        [tc, W, W, W, tc],
+        [gap_col[j], w, beside if j in web_rows else w, w, gap_col[j]] for j in range(len(rows))
     ]
-    # Thin plates (plane stress): the web and side walls beside the chambers, the web in the gaps.
-    thin = [(2, 1), (2, 3)] + [(i, j) for i in (0, 4) for j in (0, 1, 3, 4)]
-    return columns, rows, depth, [(2, 3)], 2 * s.chamber_width_m, thin
+    thin = [(2, j) for j in web_rows] + [(i, j) for j in gap_web_rows for i in (0, 4)]
+    chambers = [(2, j) for j in chamber_rows]
+    if rows[0] <= 1e-12:  # arms over the full width: no wall-only rows in the gap
+        rows, depth = rows[1:-1], depth[1:-1]
+        thin = [(i, j - 1) for i, j in thin]
+        chambers = [(i, j - 1) for i, j in chambers]
+    neutral = 0.5 * sum(rows)
+    return Layout(
+        columns_m=columns,
+        rows_m=rows,
+        depth_m=depth,
+        chambers=chambers,
+        cavity_depth_m=2.0 * cw,
+        thin=thin,
+        neutral_y_m=neutral,
+    )
 
 
-def beam(refinement: int) -> shapes.PatternedBeam:
-    columns, rows, depth, chambers, cavity_depth, thin = _layout()
-    mat = material.yeoh(SECTION.c10_pa, SECTION.c20_pa)
-    neutral = rows[0] + rows[1] + rows[2] / 2
+def beam(refinement: float, section: pneunet_analytic.PneuNetSection = SECTION):
+    """The unit as a `shapes.PatternedBeam` (base mid-gap face clamped)."""
+    lay = layout(section)
+    return shapes.layered_beam(
+        lay.columns_m,
+        lay.rows_m,
+        lay.depth_m,
+        lay.chambers,
+        lay.cavity_depth_m,
+        material.yeoh(section.c10_pa, section.c20_pa),
+        float(refinement),
+        neutral_y_m=lay.neutral_y_m,
+        thin=lay.thin,
+    )
+
+
+def chain_beam(refinement: float, n_units: int, section: pneunet_analytic.PneuNetSection = SECTION):
+    """`n_units` units in a row (mid-gap to mid-gap, full gaps between them), all chambers 1+2
+    at one pressure: checks that one unit with a clamped and a free mid-gap face bends as a
+    unit inside the chain does (seed §3 assumption 4, every unit bends alike)."""
+    lay = layout(section)
+    c = lay.columns_m
+    columns = [c[0]] + (c[1:4] + [c[4] + c[0]]) * (n_units - 1) + c[1:4] + [c[4]]
+    depth = [[r[0]] + (r[1:4] + [r[4]]) * (n_units - 1) + r[1:4] + [r[4]] for r in lay.depth_m]
+    chambers = [(i + 4 * k, j) for k in range(n_units) for i, j in lay.chambers]
+    thin = []
+    for i, j in lay.thin:
+        if i == 2:  # beside the chambers
+            thin += [(2 + 4 * k, j) for k in range(n_units)]
+        else:  # in the gaps
+            thin += [(4 * k, j) for k in range(n_units + 1)]
     return shapes.layered_beam(
         columns,
-        rows,
+        lay.rows_m,
         depth,
         chambers,
-        cavity_depth,
-        mat,
-        1.0 * refinement,
-        neutral_y_m=neutral,
+        lay.cavity_depth_m,
+        material.yeoh(section.c10_pa, section.c20_pa),
+        float(refinement),
+        neutral_y_m=lay.neutral_y_m,
         thin=thin,
     )
+
+
+def dual_curve(
+    refinement: float,
+    pressures_pa: np.ndarray,
+    section: pneunet_analytic.PneuNetSection = SECTION,
+) -> tuple[np.ndarray, np.ndarray]:
+    """FEM unit angle (rad) and blocked moment (N m) of one unit, chambers 1+2 at each pressure."""
+    scale = 0.2 * section.c10_pa
+    free = beam(refinement, section)
+    solver = Solver(free.model, section.unit_length_m, scale)
+    states = solver.pressure_states(pressures_pa, what="free four-chamber unit")
+    angles = np.array([abs(shapes.tip_rotation_rad(free, q.u)) for q in states])
+    held = beam(refinement, section)
+    held.model.fix(held.tip_nodes, (0,))
+    solver = Solver(held.model, section.unit_length_m, scale)
+    states = solver.pressure_states(pressures_pa, what="blocked four-chamber unit")
+    moments = np.array([abs(shapes.blocked_moment(held, solver, q)) for q in states])
+    return angles, moments
+
+
+def implied_k(
+    pressures_pa: np.ndarray,
+    unit_angles_rad: np.ndarray,
+    section: pneunet_analytic.PneuNetSection = SECTION,
+) -> float:
+    """Least-squares k of the seed's balance p S = k M_res(theta_u) over the dual points."""
+    s_dual = pneunet_analytic.driving_moment_per_pa(section, "dual")
+    m_res = np.array(
+        [pneunet_analytic.resisting_moment_nm(section, "dual", a) for a in unit_angles_rad]
+    )
+    return float(np.sum(pressures_pa * s_dual * m_res) / np.sum(m_res**2))
+
+
+def wall_stress_pa(
+    refinement: float,
+    pressure_pa: float = 100.0e3,
+    section: pneunet_analytic.PneuNetSection = SECTION,
+) -> tuple[float, float]:
+    """Mean von Mises stress (Pa) of the free unit's material on the pressurised (chambers 1/2)
+    and on the vented side of the transverse arm, end walls included, gaps excluded (the seed's
+    §2.2 "average wall stress" of active and passive chambers)."""
+    free = beam(refinement, section)
+    solver = Solver(free.model, section.unit_length_m, 0.2 * section.c10_pa)
+    state = solver.at_pressure(solver.initial(), pressure_pa, what="four-chamber wall stress")
+    m = free.model
+    s11, s12, _, s22, s33 = np.moveaxis(m.cauchy_stress(state.u), -1, 0)
+    vm = np.sqrt(0.5 * ((s11 - s22) ** 2 + (s22 - s33) ** 2 + (s33 - s11) ** 2) + 3.0 * s12**2)
+    centre = m.mesh.nodes[m.mesh.elements].mean(axis=1)
+    half_gap, arm = 0.5 * section.gap_m, 0.5 * section.constraint_thickness_m
+    unit = (centre[:, 0] > half_gap) & (centre[:, 0] < free.length_m - half_gap)
+    weight = m._w  # quadrature weights x depth (m^3)
+
+    def mean(mask):
+        return float(np.sum(weight[mask] * vm[mask]) / np.sum(weight[mask]))
+
+    y = centre[:, 1] - free.neutral_y_m
+    return mean(unit & (y > arm)), mean(unit & (y < -arm))
 
 
 @dataclasses.dataclass
@@ -105,39 +255,39 @@ class Result:
 
 
 def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
-    """FEM free bending and blocked moment of one unit, dual chamber, 0 to 100 kPa."""
-    SECTION.check()
-    pressures = np.linspace(0.0, SECTION.max_pressure_pa, CURVE_POINTS)
-    scale = 2 * SECTION.c10_pa / 10
-    free = beam(refinement)
-    s = Solver(free.model, SECTION.unit_length_m, scale)
-    states = s.pressure_states(pressures, what="free unit")
-    angles = np.array([abs(shapes.tip_rotation_rad(free, q.u)) for q in states])
-    blocked = beam(refinement)
-    blocked.model.fix(blocked.tip_nodes, (0,))
-    sb = Solver(blocked.model, SECTION.unit_length_m, scale)
-    states = sb.pressure_states(pressures, what="blocked unit")
-    moments = np.array([abs(shapes.blocked_moment(blocked, sb, q)) for q in states])
-    s_dual = pneunet_analytic.driving_moment_per_pa(SECTION, "dual")
-    s_single = pneunet_analytic.driving_moment_per_pa(SECTION, "single")
-    m_res = np.array([pneunet_analytic.resisting_moment_nm(SECTION, "dual", a) for a in angles])
-    k = float(np.sum(pressures * s_dual * m_res) / np.sum(m_res**2))
-    fitted = dataclasses.replace(SECTION, influence_k=k)
-    single = np.array(
-        [pneunet_analytic.unit_angle_rad(fitted, "single", float(p)) for p in pressures]
-    )
-    efficiency = moments[1:] / (pressures[1:] * s_dual)
-    single_moment = pressures * s_single * np.concatenate([[efficiency[0]], efficiency])
-    n = SECTION.n_units
+    """FEM free bend and blocked moment of one unit (dual), single by superposition, k."""
+    section = SECTION
+    section.check()
+    pressures = np.linspace(0.0, section.max_pressure_pa, CURVE_POINTS)
+    angles, moments = dual_curve(refinement, pressures, section)
+    if np.any(np.diff(angles) <= 0.0) or np.any(np.diff(moments) <= 0.0):
+        raise files.CalibrationError(
+            f"FEM unit curve does not rise strictly with pressure: angles {angles.tolist()!r} rad"
+        )
+    k = implied_k(pressures, angles, section)
+    p_ref = 100.0e3  # the seed's reference pressure, §2.2
+    active, passive = wall_stress_pa(refinement, p_ref, section)
+    # One chamber: the dual curve at p / sqrt(2) (module docstring).
+    single = np.interp(pressures / math.sqrt(2.0), pressures, angles)
+    single_moment = moments / math.sqrt(2.0)
+    fitted = dataclasses.replace(section, influence_k=k)
+    n = section.n_units
+    s_dual = pneunet_analytic.driving_moment_per_pa(section, "dual")
     values = {
         "influence_k": k,
         "n_units": float(n),
-        "bend_angle_single_100kpa_rad": n * float(np.interp(100e3, pressures, single)),
-        "bend_angle_dual_100kpa_rad": n * float(np.interp(100e3, pressures, angles)),
-        "driving_moment_single_m3": s_single,
+        "bend_angle_single_100kpa_rad": n * float(np.interp(p_ref, pressures, single)),
+        "bend_angle_dual_100kpa_rad": n * float(np.interp(p_ref, pressures, angles)),
+        "bend_angle_single_balance_100kpa_rad": n
+        * pneunet_analytic.unit_angle_rad(fitted, "single", p_ref),
+        "bend_angle_dual_balance_100kpa_rad": n
+        * pneunet_analytic.unit_angle_rad(fitted, "dual", p_ref),
+        "driving_moment_single_m3": pneunet_analytic.driving_moment_per_pa(section, "single"),
         "driving_moment_dual_m3": s_dual,
-        "blocked_efficiency_dual": float(efficiency[-1]),
-        "max_pressure_pa": SECTION.max_pressure_pa,
+        "blocked_efficiency_dual": float(moments[-1] / (pressures[-1] * s_dual)),
+        "active_wall_stress_100kpa_pa": active,
+        "passive_wall_stress_100kpa_pa": passive,
+        "max_pressure_pa": section.max_pressure_pa,
     }
     curves = {
         "single_chamber": {
@@ -154,13 +304,34 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
     return Result(values, curves)
 
 
+def size_gap_span(
+    target_rad: float = SEED_DUAL_100KPA_RAD,
+    refinement: float = SHIPPED_REFINEMENT,
+    bracket_m: tuple[float, float] = (5.0e-3, 10.0e-3),
+    xtol_m: float = 1.0e-5,
+) -> float:
+    """The gap cruciform span at which the FEM's dual bend (n units, 100 kPa) is `target_rad`.
+
+    How `SECTION.gap_cruciform_span_m` was chosen (not run by `calibrate`).
+    """
+    p = np.array([0.0, 50.0e3, 100.0e3])
+
+    def miss(span):
+        section = dataclasses.replace(SECTION, gap_cruciform_span_m=float(span))
+        angles, _ = dual_curve(refinement, p, section)
+        return section.n_units * angles[-1] - target_rad
+
+    return float(optimize.brentq(miss, *bracket_m, xtol=xtol_m))
+
+
 def write(
     result: Result | None = None, refinement: int = SHIPPED_REFINEMENT, path=None
 ) -> files.Calibration:
+    """Write `models/fourchamber/calibration/unit_fem.json` (only once the result is complete)."""
     result = result or compute(refinement)
     return files.write(
         "fourchamber",
-        "unit",
+        NAME,
         source="fem",
         generator=GENERATOR,
         solver_version=SOLVER_VERSION,

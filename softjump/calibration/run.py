@@ -18,11 +18,11 @@ from softjump import jsonio
 from softjump.calibration import files
 from softjump.validation import InputError
 
-# module, robot, name. The four-chamber unit has no FEM calibration yet (its cruciform's
-# bending stiffness is 3D; see softjump/fem/README.md), so unit.json stays analytic.
+# module, robot, name.
 CALIBRATIONS = (
-    ("softjump.calibration.jumper_shell", "jumper", "shell_fem"),  # shell.json: seed (README)
+    ("softjump.calibration.jumper_shell", "jumper", "shell"),  # shell_seed.json: the seed's
     ("softjump.calibration.sba_actuator", "bhsba", "sba"),
+    ("softjump.calibration.pneunet_unit", "fourchamber", "unit_fem"),  # unit.json: analytic
 )
 CHECK_RTOL = 0.05
 

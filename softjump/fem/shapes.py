@@ -14,7 +14,7 @@ import numpy as np
 
 from softjump.fem import material, mesh
 from softjump.fem.model import Model
-from softjump.validation import InputError, positive
+from softjump.validation import InputError, non_negative, positive
 
 
 @dataclasses.dataclass(frozen=True)
@@ -36,9 +36,18 @@ class JumperBody:
     shell_polar_angle_rad: float
     shell_thickness_m: float
     film_thickness_m: float
+    # Junction fillets (our reading of the moulded junction, seed 000 Fig. 1A lost): straight
+    # fillets of equal legs (m) in the two re-entrant cavity corners of the film, where its top
+    # meets the shell's outer face (rim) and where it meets the tube's inner wall (foot). 0: none.
+    rim_fillet_m: float = 0.0
+    foot_fillet_m: float = 0.0
 
     def check(self) -> None:
+        fillets = ("rim_fillet_m", "foot_fillet_m")
         for f in dataclasses.fields(self):
+            if f.name in fillets:
+                non_negative(f.name, getattr(self, f.name), "m")
+                continue
             positive(f.name, getattr(self, f.name), "rad" if f.name.endswith("rad") else "m")
         if not 0 < self.shell_polar_angle_rad < math.pi / 2:
             raise InputError(
@@ -62,14 +71,68 @@ class JumperBody:
         )
         if rise + self.film_thickness_m >= self.tube_height_m:
             raise InputError(f"shell (rise {rise!r} m) does not fit under the cap")
+        film_width = self.tube_inner_radius_m - rim_outer
+        if self.rim_fillet_m + self.foot_fillet_m >= 0.9 * film_width:
+            raise InputError(
+                f"junction fillets {self.rim_fillet_m!r} m + {self.foot_fillet_m!r} m leave no "
+                f"flat film (film top {film_width!r} m wide)"
+            )
+        arc = (self.shell_radius_m + self.shell_thickness_m / 2) * self.shell_polar_angle_rad
+        if self.rim_fillet_m >= 0.5 * arc:
+            raise InputError(f"rim fillet {self.rim_fillet_m!r} m exceeds half the shell")
 
 
 @dataclasses.dataclass
 class JumperModel:
     model: Model
-    hinge_node: int  # shell rim, mid-surface
+    hinge_node: int  # shell rim, mid-surface (nearest node)
     pole_node: int  # shell pole, mid-surface
     body: JumperBody
+    # The rim's mid-surface point as a weighted sum of nodes (exact where a node sits there).
+    hinge_nodes: tuple[int, ...] = ()
+    hinge_weights: tuple[float, ...] = ()
+
+
+def _coons(bottom, top, left, right) -> mesh.Mapping:
+    """Transfinite (Coons) map from four edge curves c(s) -> (x, y) arrays (corners shared)."""
+
+    def mapping(s, t):
+        b, tp, lf, rt = (
+            np.asarray(c(u)) for c, u in ((bottom, s), (top, s), (left, t), (right, t))
+        )
+        c00, c10, c01, c11 = (
+            np.asarray(c(np.array(v)))
+            for c, v in ((bottom, 0.0), (bottom, 1.0), (top, 0.0), (top, 1.0))
+        )
+        xy = (
+            (1 - t) * b
+            + t * tp
+            + (1 - s) * lf
+            + s * rt
+            - (
+                (1 - s) * (1 - t) * c00[..., None, None]
+                + s * (1 - t) * c10[..., None, None]
+                + (1 - s) * t * c01[..., None, None]
+                + s * t * c11[..., None, None]
+            )
+        )
+        return xy[0], xy[1]
+
+    return mapping
+
+
+def _segment(a, b):
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return lambda u: np.stack([a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1])])
+
+
+def _arc(center, rho, phi0, phi1):
+    return lambda u: np.stack(
+        [
+            center[0] + rho * np.sin(phi0 + u * (phi1 - phi0)),
+            center[1] + rho * np.cos(phi0 + u * (phi1 - phi0)),
+        ]
+    )
 
 
 def jumper_model(
@@ -81,7 +144,8 @@ def jumper_model(
     """Q9 mesh of the jumper body; `refinement` scales every element count (1 = coarse).
 
     Elements through every wall: 2 * refinement; along the shell's meridian 12 * refinement
-    (graded 3:1 toward the rim, where the hinge bends most).
+    (graded 3:1 toward the rim, where the hinge bends most). Junction fillets (body.rim_fillet_m,
+    body.foot_fillet_m) are straight, equal-legged, and meshed into the neighbouring blocks.
     """
     body.check()
     if refinement < 1:
@@ -91,45 +155,116 @@ def jumper_model(
     R, th, ti = body.shell_radius_m, body.shell_polar_angle_rad, body.shell_thickness_m
     tf, ro, to = body.film_thickness_m, body.tube_inner_radius_m, body.tube_thickness_m
     ho, tc = body.tube_height_m, body.cap_thickness_m
+    sr, sf = body.rim_fillet_m, body.foot_fillet_m
     # The shell's rim face is the radial segment at polar angle theta; the sphere is placed so
     # its outer corner is at z = t_f, level with the film's top (with the seed's values its
     # inner corner is then at z = 0: t_i cos(theta) = t_f).
     zc = tf - (R + ti / 2) * math.cos(th)
     a_in = (R - ti / 2) * np.array([math.sin(th), math.cos(th)]) + [0.0, zc]
     a_out = (R + ti / 2) * np.array([math.sin(th), math.cos(th)]) + [0.0, zc]
+    mid = 0.5 * (a_in + a_out)  # rim, mid-surface
     b = mesh.MeshBuilder(2)
-    b.block(
-        "shell",
-        mesh.polar((0.0, zc), R - ti / 2, R + ti / 2, 0.0, th),
-        12 * n,
-        nt,
-        sides={"t1": "shell_outer", "s0": "shell_pole", "s1": "shell_rim"},
-        s_dist=mesh.grading(1 / 3),
+    cavity = ["shell_outer"]
+    if sr <= 0.0:
+        b.block(
+            "shell",
+            mesh.polar((0.0, zc), R - ti / 2, R + ti / 2, 0.0, th),
+            12 * n,
+            nt,
+            sides={"t1": "shell_outer", "s0": "shell_pole", "s1": "shell_rim"},
+            s_dist=mesh.grading(1 / 3),
+        )
+        film_left = (tuple(a_in), tuple(a_out))
+        film_x0 = a_out[0]
+    else:
+        # Rim fillet: a straight chamfer from S on the shell's outer face (arc length sr above
+        # the rim corner) to F on the film top (sr out from it). The rim strip of the shell
+        # between polar angle phi_s and theta is extended radially to the chamfer (block A);
+        # the film under the chamfer is block B; their common edge is the rim face's line
+        # from a_in through a_out to X on the chamfer.
+        phi_s = th - sr / (R + ti / 2)
+        s_pt = (R + ti / 2) * np.array([math.sin(phi_s), math.cos(phi_s)]) + [0.0, zc]
+        s_in = (R - ti / 2) * np.array([math.sin(phi_s), math.cos(phi_s)]) + [0.0, zc]
+        f_pt = np.array([a_out[0] + sr, tf])
+        d_rim = (a_out - a_in) / np.linalg.norm(a_out - a_in)
+        d_ch = f_pt - s_pt
+        # a_in + lam d_rim = s_pt + mu d_ch
+        lam, _mu = np.linalg.solve(np.stack([d_rim, -d_ch], axis=1), s_pt - a_in)
+        x_pt = a_in + lam * d_rim
+        nrim = max(2, round(12 * n * 0.25))  # elements along the rim strip
+        b.block(
+            "shell",
+            mesh.polar((0.0, zc), R - ti / 2, R + ti / 2, 0.0, phi_s),
+            12 * n,
+            nt,
+            sides={"t1": "shell_outer", "s0": "shell_pole"},
+            s_dist=mesh.grading(1 / 3),
+        )
+        b.block(
+            "shell",
+            _coons(
+                _arc((0.0, zc), R - ti / 2, phi_s, th),
+                _segment(s_pt, x_pt),
+                _segment(s_in, s_pt),
+                _segment(a_in, x_pt),
+            ),
+            nrim,
+            nt,
+            sides={"t1": "rim_fillet_shell", "s1": "shell_rim"},
+        )
+        f_bottom = np.array([f_pt[0], 0.0])
+        b.block(
+            "shell",
+            mesh.bilinear(tuple(a_in), tuple(f_bottom), tuple(f_pt), tuple(x_pt)),
+            n,
+            nt,
+            sides={"t1": "rim_fillet_film"},
+        )
+        cavity += ["rim_fillet_shell", "rim_fillet_film"]
+        film_left = (tuple(f_bottom), tuple(f_pt))
+        film_x0 = f_pt[0]
+    # Film: from the shell's rim face (or the rim fillet) to the tube's inner wall (or the foot
+    # fillet), spanning z in [0, t_f]; its top face continues the cavity wall.
+    x2 = ro - sf
+    nfilm = (
+        2 * n
+        if sr <= 0.0 and sf <= 0.0
+        else max(n, round(2 * n * (x2 - film_x0) / (ro - a_out[0])))
     )
-    # Film: from the shell's rim face (its outer corner at z = t_f) to the tube's inner wall,
-    # where it spans z in [0, t_f]; its top face continues the cavity wall.
     b.block(
         "shell",
-        mesh.bilinear(tuple(a_in), (ro, 0.0), (ro, tf), tuple(a_out)),
-        2 * n,
+        mesh.bilinear(film_left[0], (x2, 0.0), (x2, tf), film_left[1]),
+        nfilm,
         nt,
         sides={"t1": "film_top"},
     )
+    cavity.append("film_top")
+    zf = tf + sf  # top of the foot (the tube's inner wall starts here)
+    if sf > 0.0:
+        b.block(
+            "shell",
+            mesh.bilinear((x2, 0.0), (ro, 0.0), (ro, zf), (x2, tf)),
+            n,
+            nt,
+            sides={"t1": "foot_fillet"},
+        )
+        cavity.append("foot_fillet")
     b.block(
         "shell",
-        mesh.bilinear((ro, 0.0), (ro + to, 0.0), (ro + to, tf), (ro, tf)),
+        mesh.bilinear((ro, 0.0), (ro + to, 0.0), (ro + to, zf), (ro, zf)),
         nt,
         nt,
     )
-    nz = max(6 * n, round((ho - tf) / to * nt / 1.5))
+    nz = max(6 * n, round((ho - zf) / to * nt / 1.5))
     b.block(
         "shell",
-        mesh.bilinear((ro, tf), (ro + to, tf), (ro + to, ho), (ro, ho)),
+        mesh.bilinear((ro, zf), (ro + to, zf), (ro + to, ho), (ro, ho)),
         nt,
         nz,
         sides={"s0": "tube_inner"},
         t_dist=_both_ends(2.0),
     )
+    cavity += ["tube_inner", "-cap_bottom"]
     ncap_t = max(2, round(nt * tc / to / 1.5))
     b.block(
         "cap", mesh.bilinear((ro, ho), (ro + to, ho), (ro + to, ho + tc), (ro, ho + tc)), nt, ncap_t
@@ -148,10 +283,25 @@ def jumper_model(
     # One z dof against rigid translation (the pressure load is self-equilibrated).
     foot = model.nodes_where(lambda x, y: (np.abs(x - ro - to) < 1e-9) & (np.abs(y) < 1e-9))
     model.fix(foot[:1], (1,))
-    model.set_cavity(msh.chain("shell_outer", "film_top", "tube_inner", "-cap_bottom"))
+    model.set_cavity(msh.chain(*cavity))
     rim = msh.chains["shell_rim"]
     pole = msh.chains["shell_pole"]
-    return JumperModel(model, int(rim[len(rim) // 2]), int(pole[len(pole) // 2]), body)
+    # The rim's mid-surface point on the rim chain (a straight segment from a_in): linear
+    # interpolation between the two chain nodes around it.
+    xr = msh.nodes[rim]
+    dist = np.linalg.norm(xr - a_in, axis=1)
+    target = float(np.linalg.norm(mid - a_in))
+    k = int(np.clip(np.searchsorted(dist, target), 1, len(rim) - 1))
+    w = (target - dist[k - 1]) / (dist[k] - dist[k - 1])
+    nearest = int(rim[k] if w > 0.5 else rim[k - 1])
+    return JumperModel(
+        model,
+        nearest,
+        int(pole[len(pole) // 2]),
+        body,
+        hinge_nodes=(int(rim[k - 1]), int(rim[k])),
+        hinge_weights=(float(1 - w), float(w)),
+    )
 
 
 def _both_ends(ratio: float):
@@ -172,7 +322,12 @@ def bar_angle_rad(jm: JumperModel, u: np.ndarray) -> float:
     the tube axis pointing to the cap; 60 deg undeformed, 90 deg flat, > 90 deg inverted.
     """
     x = jm.model.mesh.nodes + u.reshape(-1, 2)
-    bar = x[jm.pole_node] - x[jm.hinge_node]
+    hinge = (
+        sum(w * x[i] for i, w in zip(jm.hinge_nodes, jm.hinge_weights, strict=True))
+        if jm.hinge_nodes
+        else x[jm.hinge_node]
+    )
+    bar = x[jm.pole_node] - hinge
     return float(
         math.atan2(-bar[0], bar[1]) if bar[0] < 0 else math.pi - math.atan2(bar[0], bar[1])
     )
@@ -224,6 +379,9 @@ class SyringeSnap:
     snap_volume_change_m3: float
     post_snap_pressure_pa: float
     post_snap_volume_change_m3: float
+    # Energy the structure releases in the snap at fixed stroke: the area between the air's
+    # line p = p_1 - (p0 / V_system)(V - V_1) and the equilibrium path, = int p_line dV - (E_2 - E_1).
+    snap_energy_j: float = float("nan")
 
 
 def syringe_snap(
@@ -287,13 +445,18 @@ def syringe_snap(
         return (vol - v0 + c * p - s1) / scale, g / scale, c / scale
 
     post = solver.newton(guess, held, "post-snap state at the syringe stroke")
+    u1 = sum(wk * q.u for wk, q in zip(w, pts, strict=True))
+    v2 = float(post.volume_m3 - v0)
+    e1, e2 = solver.model.energy(u1), solver.model.energy(post.u)
+    released = 0.5 * (p1 + float(post.pressure_pa)) * (v2 - v1) - (e2 - e1)
     return SyringeSnap(
         system_volume_m3=float(system_volume_m3),
         ambient_pressure_pa=float(ambient_pressure_pa),
         snap_pressure_pa=p1,
         snap_volume_change_m3=v1,
         post_snap_pressure_pa=float(post.pressure_pa),
-        post_snap_volume_change_m3=float(post.volume_m3 - v0),
+        post_snap_volume_change_m3=v2,
+        snap_energy_j=float(released),
     )
 
 

@@ -42,9 +42,12 @@ class SnapModel:
     source: str = "seed"
 
     @classmethod
-    def load(cls, path=None) -> SnapModel:
-        """From `models/jumper/calibration/shell.json` (or `path`)."""
-        cal = calibration.load("jumper", "shell", required=REQUIRED_KEYS, path=path)
+    def load(cls, path=None, name: str = "shell") -> SnapModel:
+        """From `models/jumper/calibration/<name>.json` (or `path`).
+
+        "shell" (default) is the FEM calibration, "shell_seed" the seed's values.
+        """
+        cal = calibration.load("jumper", name, required=REQUIRED_KEYS, path=path)
         values = {key: cal.value(key) for key in REQUIRED_KEYS}
         if not values["theta_2_rad"] > values["theta_1_rad"]:
             raise calibration.CalibrationError(

@@ -3,7 +3,8 @@
 Seed: `../shared/seeds/000_1f52223c87bac0ff.txt` (cited as "seed 000 §x"), parameter reading in
 `../shared/seeds/README.md`. Values marked ASSUMPTION are ours; `models/jumper/README.md`
 lists them all with units. The shell's snapping mechanics (p_c, V_1, U_s, theta_1, theta_2) are
-not here: they come from `models/jumper/calibration/shell.json` (seed values or FEM).
+not here: they come from `models/jumper/calibration/shell.json` (FEM; `shell_seed.json` holds
+the seed's values for comparison).
 """
 
 from __future__ import annotations
@@ -56,9 +57,9 @@ class JumperParams:
     system_volume_m3: float = SYRINGE_SYSTEM_VOLUME_M3
     atmospheric_pressure_pa: float = ATMOSPHERIC_PRESSURE_PA  # p_0, standard atmosphere
     pulse_time_constant_s: float = 5.0e-3  # ASSUMPTION: pulse system (seed Fig. S5) line lag
-    max_pressure_pa: float = (
-        150.0e3  # ASSUMPTION: pulse-system regulator range (seed §3.2 used 30-50)
-    )
+    # ASSUMPTION: pulse-system regulator range, 2 bar gauge (seed §3.2 used 30-50 kPa). Raised
+    # from 150 kPa with the FEM shell, whose bottle escape needs 168 kPa (models/jumper/README.md).
+    max_pressure_pa: float = 200.0e3
     # Contact, ASSUMPTIONS: silicone on a rigid floor/pillar/glass.
     friction: float = 0.8  # sliding friction coefficient
     contact_timeconst_s: float = 2.0e-4  # MuJoCo solref time constant (stiff, mm-scale impacts)
