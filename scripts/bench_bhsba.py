@@ -1,7 +1,8 @@
 """Steps per second of the BH-SBA rigs through softjump and through raw `mujoco.mj_step`.
 
 Same compiled model, same run: `softjump` is `SpineDriver.step` (supply + elastic torque each
-step, one Python call per step), `raw` the bare `mj_step` loop (no actuator elasticity), and
+step, one Python call per step; the crawler's directional pads too), `raw` the bare `mj_step`
+loop (no actuator elasticity), and
 `dm_control` the crawl task's `env.step` (20 physics steps per control step). Ratios are the
 figures to compare between machines (../shared/NOTES.md).
 """
@@ -33,6 +34,8 @@ def bench(kind: str, steps: int) -> dict[str, float]:
     mujoco.mj_resetDataKeyframe(m, d, 0)
     joint = {"spine_hinge": p} if kind != "swimmer" else {"spine_hinge": model.swimmer_params(p)}
     driver = simulate.SpineDriver(m, joint, {"spine_hinge": "spine_bend"})
+    if kind == "crawler":  # the directional pads re-decide their friction every step
+        driver.before_physics_step = simulate.DirectionalFeet(m).update
     command = np.array([20e3, 0.0])
 
     def raw(n):
@@ -45,11 +48,18 @@ def bench(kind: str, steps: int) -> dict[str, float]:
     raw_sps = _rate(raw, steps)
     mujoco.mj_resetDataKeyframe(m, d, 0)
     soft_sps = _rate(through, steps)
-    return {
+    out = {
         "raw_steps_per_s": raw_sps,
         "softjump_steps_per_s": soft_sps,
         "softjump_over_raw": soft_sps / raw_sps,
     }
+    if kind == "crawler":  # the pads' share of the cost
+        driver.before_physics_step = None
+        mujoco.mj_resetDataKeyframe(m, d, 0)
+        bare = _rate(through, steps)
+        out["softjump_without_pads_steps_per_s"] = bare
+        out["without_pads_over_raw"] = bare / raw_sps
+    return out
 
 
 def bench_task(steps: int) -> float:

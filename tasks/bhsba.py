@@ -74,6 +74,7 @@ def crawl(
     p = BhsbaParams(variant=variant, pretension_m=pretension_m)
     physics = Physics.from_xml_string(*get_model_and_assets("crawler", p, slope_rad))
     physics.configure({"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    physics.configure_feet(slope_rad)
     return _env(physics, Bhsba("crawl", random=random), time_limit, environment_kwargs)
 
 
@@ -85,6 +86,7 @@ def swim(
     """Swim head first (-x) in still water (MuJoCo ellipsoid fluid model)."""
     p = BhsbaParams(variant=variant, pretension_m=pretension_m)
     physics = Physics.from_xml_string(*get_model_and_assets("swimmer", p))
+    model_lib.zero_fin_virtual_mass(physics.model.ptr)  # the plate chain's continuum limit
     physics.configure({"spine_hinge": model_lib.swimmer_params(p)}, {"spine_hinge": "spine_bend"})
     return _env(physics, Bhsba("swim", random=random), time_limit, environment_kwargs)
 
@@ -98,7 +100,8 @@ def grasp(
     p = gripper_params(pretension_m)
     physics = Physics.from_xml_string(*get_model_and_assets("gripper", p))
     physics.configure(
-        {"left_hinge": p, "right_hinge": p}, {"left_hinge": "left_bend", "right_hinge": "right_bend"}
+        {"left_hinge": p, "right_hinge": p},
+        {"left_hinge": "left_bend", "right_hinge": "right_bend"},
     )
     return _env(physics, Bhsba("grasp", random=random), time_limit, environment_kwargs)
 
@@ -110,6 +113,12 @@ class Physics(mujoco.Physics):
         self._joints, self._motors = joints, motors
         self._driver = simulate.SpineDriver(self.model.ptr, joints, motors)
         self._command = np.zeros(2 * len(joints))
+
+    def configure_feet(self, slope_rad: float) -> None:
+        """The crawler's directional pads (`simulate.DirectionalFeet`), gripping up the floor."""
+        along = np.array([math.cos(slope_rad), 0.0, math.sin(slope_rad)])
+        pads = simulate.DirectionalFeet(self.model.ptr, along=along)
+        self._driver.before_physics_step = pads.update
 
     def set_command(self, command_pa: np.ndarray) -> None:
         self._command = np.asarray(command_pa, dtype=float)
@@ -206,10 +215,14 @@ class Bhsba(base.Task):
         return rewards.tolerance(-v[0], (_SWIM_SPEED, math.inf), margin=_SWIM_SPEED)
 
 
-def _alternating(pressure_pa: float, frequency_hz: float):
+def _alternating(pressure_pa: float | None, frequency_hz: float):
+    """The gait's policy factory; pressure None: the swimmer's (read when the policy is made)."""
+
     def factory(env):
+        pressure = simulate.swim_pressure_pa() if pressure_pa is None else pressure_pa
+
         def policy(time_step):
-            return simulate.alternating_command(env.physics.data.time, pressure_pa, frequency_hz)
+            return simulate.alternating_command(env.physics.data.time, pressure, frequency_hz)
 
         return policy
 
@@ -229,6 +242,6 @@ def _grasp_policy(env):
 POLICIES = {
     "swing": _alternating(SWING_PRESSURE_PA, SWING_FREQUENCY_HZ),
     "crawl": _alternating(CRAWL_PRESSURE_PA, CRAWL_FREQUENCY_HZ),
-    "swim": _alternating(simulate.SWIM_PRESSURE_PA, simulate.SWIM_FREQUENCY_HZ),
+    "swim": _alternating(None, simulate.SWIM_FREQUENCY_HZ),  # 160 kPa capped (simulate)
     "grasp": _grasp_policy,
 }

@@ -78,6 +78,8 @@ def test_equilibrium_angle_is_a_minimum_of_u_total(dx_mm):
     assert analytic.energy_barrier_j(p) > 0.0
 
 
+# With the shipped analytic EI (seed E = 35 kPa): 60.3 / 63.6 / 65.2 deg. (The FEM file's EI,
+# 2.4x larger, would give 45.2 / 48.1 / 49.5 deg: README "FEM map".)
 def test_fig_s7_pretensions_rest_on_the_stop():
     """Fig. S7 / Movie S3 pick 7.2, 8 and 8.4 mm with the 60 deg lock: theta_eq >= theta_s there."""
     for dx in (7.2, 8.0, 8.4):
@@ -117,18 +119,26 @@ def test_s11_is_s10_without_the_actuators():
 
 
 def test_calibration_closed_form_and_file():
-    """EI = E b h^3/12; theta_free = A_c e L p / EI; sba.json holds exactly these values."""
+    """EI = E b h^3/12; theta_free = A_c e L p / EI with the interleaved chambers (e = 3 mm);
+    sba.json holds exactly these values, and the FEM file the same geometry."""
     inputs = sba_analytic.INPUTS
     ei = 35e3 * 0.020 * 0.014**3 / 12
     assert sba_analytic.bending_stiffness_n_m2() == pytest.approx(ei, rel=1e-12)
-    torque = 6e-3 * 16e-3 * 3.5e-3 * 20e3
+    torque = 6e-3 * 16e-3 * 3.0e-3 * 20e3
     assert float(sba_analytic.free_angle_rad(20e3)) == pytest.approx(
         torque * inputs["length_m"] / ei, rel=1e-12
     )
+    assert sba_analytic.chambers_per_face() == 8
+    assert sba_analytic.channel_volume_m3() == pytest.approx(8 * 2e-3 * 6e-3 * 16e-3, rel=1e-12)
     cal = calibration.load("bhsba", "sba", required=sba_analytic.REQUIRED)
     assert cal.source == "analytic"
-    for key, value in sba_analytic.values().items():
+    closed = sba_analytic.values()
+    for key, value in closed.items():
         assert cal.value(key) == pytest.approx(value, rel=1e-12), key
+    fem = calibration.load("bhsba", "sba_fem", required=sba_analytic.REQUIRED)
+    for key in ("length_m", "section_width_m", "section_thickness_m", "mass_per_length_kg_per_m",
+                "channel_volume_m3"):
+        assert fem.value(key) == pytest.approx(closed[key], rel=1e-9), key
     assert set(sba_analytic.CURVES) <= set(cal.curves)
 
 

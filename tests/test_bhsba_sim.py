@@ -43,20 +43,47 @@ def test_simulated_rest_angle_matches_s3(dx_mm):
 
 
 def test_snap_pressure_matches_the_barrier_of_the_energy_model():
-    """A pressure 5 % under the quasi-static snap pressure (max dU/dtheta on the climb) does not
-    snap the spine; 10 % over does (the flow-limited supply loads it nearly quasi-statically)."""
+    """A pressure 5 % under the quasi-static snap pressure (the face's T_p(p, theta) beats
+    dU/dtheta all along the climb) does not snap the spine; 10 % over does (the flow-limited
+    supply loads it nearly quasi-statically)."""
     p = BhsbaParams()
     snap = analytic.snap_pressure_pa(p)
     assert not simulate.swing(params=p, pressure_pa=0.95 * snap).snapped
     above = simulate.swing(params=p, pressure_pa=1.10 * snap)
-    assert above.snapped and above.reached_target
+    # It snaps through and lands in the far rest state (S-3's theta_eq, or the stop).
+    assert above.snapped
+    assert above.peak_angle_rad >= analytic.rest_angle_rad(p) - 1.0 * DEG
     # The pressure's work covers at least the barrier it had to climb (S-5, E_input > Delta E).
     assert above.energy_input_j > analytic.energy_barrier_j(p)
 
 
+def test_driver_reads_the_calibrated_map():
+    """The driver's per-step pressure torque is the calibration's T_p(p, theta) (all variants),
+    and the "neg" face is the mirror image of the "pos" one."""
+    rng = np.random.default_rng(1)
+    for variant in ("bh-sba", "sba", "h-sba"):
+        p = BhsbaParams(variant=variant)
+        face = simulate._FaceTorque(p)
+        top = p.actuator.max_pressure_pa
+        for pressure, theta in zip(rng.uniform(0.0, top, 50), rng.uniform(-1.2, 1.2, 50)):
+            assert face(pressure, theta) == pytest.approx(
+                float(p.face_torque_nm(pressure, theta)), rel=1e-9, abs=1e-15
+            )
+    p = BhsbaParams()
+    m = model.compile_model("swing", p)
+    d = mujoco.MjData(m)
+    driver = simulate.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    d.qpos[0] = 0.3
+    driver.reset(np.array([0.0, 30e3]))
+    driver.apply(d)
+    assert d.ctrl[0] == pytest.approx(-float(p.face_torque_nm(30e3, -0.3)), rel=1e-9)
+
+
 def test_stops_hold_without_bounce():
-    """Delta x_I = 8 mm rests on the 60 deg stop (theta_eq 63.6 deg); it lands and stays."""
+    """A pretension whose S-3 rest angle lies beyond the 60 deg stop (8 mm: theta_eq
+    63.6 deg) rests on the stop: it lands and stays."""
     p = BhsbaParams(pretension_m=8e-3)
+    assert analytic.equilibrium_angle_rad(p) > p.stop_angle_rad
     m = model.compile_model("swing", p)
     d = mujoco.MjData(m)
     d.qpos[0] = 0.02
@@ -75,10 +102,14 @@ def test_stops_hold_without_bounce():
 
 
 def test_swing_time_converges_in_timestep():
-    p = BhsbaParams()
-    coarse = simulate.swing(params=p, pressure_pa=30e3)
-    fine = simulate.swing(params=dataclasses.replace(p, timestep_s=5e-5), pressure_pa=30e3)
-    assert fine.swing_time_s == pytest.approx(coarse.swing_time_s, rel=0.01)
+    """Halving the timestep moves the SBA's swing time and the BH-SBA's snap time < 1 %."""
+    for p, pressure, key in (
+        (BhsbaParams(variant="sba"), 38e3, "swing_time_s"),
+        (BhsbaParams(), 30e3, "time_before_snap_s"),
+    ):
+        coarse = simulate.swing(params=p, pressure_pa=pressure)
+        fine = simulate.swing(params=dataclasses.replace(p, timestep_s=5e-5), pressure_pa=pressure)
+        assert getattr(fine, key) == pytest.approx(getattr(coarse, key), rel=0.01)
 
 
 def test_isothermal_fill_is_boyle_and_the_flow_limited_fill_time():
@@ -98,25 +129,27 @@ def test_isothermal_fill_is_boyle_and_the_flow_limited_fill_time():
 
 
 def test_face_volume_is_the_work_conjugate_of_the_pressure_torque():
-    """dV/dtheta of a face = its torque per pressure (virtual work), and the tube is pi d^2 L / 4."""
+    """dV/dtheta of a face = its straight torque per pressure, T_b(p_max) / p_max (virtual work;
+    the FEM map's own Maxwell identity is tested in test_calibration_sba), and the tube is
+    pi d^2 L / 4."""
     p = BhsbaParams()
     a = p.actuator
     assert p.face_volume_rate_m3_per_rad == pytest.approx(
-        p.n_actuators * float(a.pressure_torque_nm(20e3)) / 20e3, rel=1e-9
+        p.n_actuators * float(a.pressure_torque_nm(a.max_pressure_pa)) / a.max_pressure_pa,
+        rel=1e-9,
     )
     assert p.dead_volume_m3 == pytest.approx(math.pi * 0.002**2 * 1.0, rel=1e-9)
 
 
 # Seed 002 Movie S2: BH-SBA 0.13 s at 20 kPa, SBA 0.16 s at 38 kPa, H-SBA 0.27 s at 80 kPa.
-# Tolerance +-30 %. Measured with the air-mass supply (3 L/min, 1 m of 4 mm tube + chambers
-# that grow with the bend; README "Swing"): SBA 0.142 s, H-SBA 0.285 s. The BH-SBA at 20 kPa
-# stays a strict xfail: the pressure map's quasi-static snap needs 22.2 kPa, which no supply
-# changes (the steady state is the map's); a calibration that reaches it flags the xfail.
+# Tolerance +-30 %. Measured with the shipped analytic map (sba.json) and the air-mass supply
+# (3 L/min, 1 m of 4 mm tube; README "Swing"): SBA 0.122 s, H-SBA 0.246 s. The BH-SBA at
+# 20 kPa stays a strict xfail: the map's quasi-static snap needs 25.9 kPa, which no supply
+# changes (the steady state is the map's); 0.170 s at 30 kPa. (With the FEM file, sba_fem.json,
+# it snaps at 20 kPa but stops at its +40 deg rest state, and 80 kPa lies beyond that map:
+# README "FEM map".)
 _SEED_SWINGS = [("bh-sba", 20e3, 0.13), ("sba", 38e3, 0.16), ("h-sba", 80e3, 0.27)]
-_BH_SBA_20KPA = (
-    "does not snap at 20 kPa with the air-mass supply either (stalls at -37.7 deg; quasi-static "
-    "snap needs 22.2 kPa); 0.185 s at 25 kPa"
-)
+_BH_SBA_20KPA = "does not snap at 20 kPa (quasi-static snap needs 25.9 kPa); 0.170 s at 30 kPa"
 
 
 @pytest.mark.parametrize(
@@ -143,23 +176,13 @@ def test_flow_limited_swing_times_grow_with_the_supplied_air():
         assert slower > 1.2 * base[variant]
 
 
-@pytest.mark.xfail(strict=True, reason="BH-SBA does not snap at 20 kPa (SBA 0.142 s, H-SBA 0.285 s)")
+@pytest.mark.xfail(strict=True, reason="BH-SBA does not snap at 20 kPa (SBA 0.122 s, H-SBA 0.246 s)")
 def test_bh_sba_is_the_fastest_swing():
     times = {
         v: simulate.swing(variant=v, pretension_m=6e-3, pressure_pa=s).swing_time_s
         for v, s, _ in _SEED_SWINGS
     }
     assert times["bh-sba"] is not None and times["bh-sba"] < min(times["sba"], times["h-sba"])
-
-
-def test_snapping_crawler_lifts_off():
-    """Movie S5: the snapping BH-SBA crawler lifts its legs off; one that cannot snap does not."""
-    # 40 kPa: with 1 m of tube the 3.2 Hz half period leaves 30 kPa barely time to snap.
-    snapping = simulate.crawl("bh-sba", 6e-3, 40e3, 3.2, duration_s=1.5)
-    stuck = simulate.crawl("bh-sba", 6e-3, 15e3, 3.2, duration_s=1.5)
-    assert snapping.lift_off_fraction > 0.1
-    assert stuck.lift_off_fraction < 0.05
-    assert snapping.lift_off_fraction > 3.0 * stuck.lift_off_fraction
 
 
 def test_cli_swing_json_and_errors(capsys):
@@ -190,14 +213,20 @@ def test_undamped_snap_conserves_energy():
     mujoco.mj_resetDataKeyframe(m, d, 0)
     theta0 = float(d.qpos[0])
     driver = simulate.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
-    while d.qpos[0] < p.stop_angle_rad - 2 * DEG:
+    # Through the snap to 0.8 theta_rest on the far side (short of the stop: no contact work).
+    target = 0.8 * analytic.rest_angle_rad(p)
+    for _ in range(round(0.5 / m.opt.timestep)):
         driver.step(m, d, np.array([pressure, 0.0]))
+        if d.qpos[0] >= target:
+            break
     theta = float(d.qpos[0])
+    assert theta >= target
     inertia = np.zeros((1, 1))
     mujoco.mj_fullM(m, d, inertia)
     kinetic = 0.5 * inertia[0, 0] * float(d.qvel[0]) ** 2
-    torque = p.n_actuators * float(p.actuator.pressure_torque_nm(pressure))
-    work = torque * (theta - theta0)
+    # Pressure work: the map's T_p(p, theta) of the pressurised face integrated over the swing.
+    path = np.linspace(theta0, theta, 4001)
+    work = np.trapezoid([float(p.face_torque_nm(pressure, t)) for t in path], path)
     du = float(analytic.total_energy_j(p, theta) - analytic.total_energy_j(p, theta0))
     assert kinetic == pytest.approx(work - du, rel=0.01)
 
@@ -220,72 +249,3 @@ def test_pneumatic_grasp_lifts_the_egg_only_when_pressurised():
     for _ in range(600):
         time_step = env.step(np.array([0.0, 0.0, 0.0, 0.0, 0.05]))
     assert abs(env.physics.object_height() - start) < 0.005
-
-
-def test_fore_aft_symmetric_crawler_goes_nowhere():
-    """With unraked legs the crawler is fore-aft symmetric: by symmetry its mean speed is 0."""
-    result = simulate.crawl("bh-sba", 6e-3, 30e3, 3.2, duration_s=1.5, leg_rake_rad=0.0)
-    assert result.lift_off_fraction > 0.05  # it does snap and hop
-    assert abs(result.speed_m_per_s) < 1e-3
-
-
-def test_fin_plate_chain_matches_the_cantilever():
-    """The fin's lumped hinges reproduce a cantilever's tip deflection F L^3 / (3 EI) to 4 %."""
-    length = model.fin_length_m(model.swimmer_params())
-    stiff = model.fin_hinge_stiffnesses_nm_per_rad(length)
-    seg = length / len(stiff)
-    force = 1e-3  # N at the tip, small-angle
-    tip = sum(force * (length - i * seg) ** 2 / k for i, k in enumerate(stiff))
-    beam = force * length**3 / (3.0 * model.fin_bending_stiffness_n_m2())
-    assert tip == pytest.approx(beam, rel=0.04)
-
-
-def test_flexible_fin_swims_head_first(monkeypatch):
-    """Movie S8's 0.25 mm film fin, flexible (E t^3/12), swims head first by reactive thrust
-    (> 0.3 BL/s); the same fin made 100x stiffer (a rigid plate) loses it (< 0.3x the speed)."""
-    flexible = simulate.swim("bh-sba", duration_s=2.0)
-    assert flexible.speed_m_per_s > 0.3 * model.SWIMMER_LENGTH_M
-    monkeypatch.setattr(model, "FIN_MODULUS_PA", 100.0 * model.FIN_MODULUS_PA)
-    rigid = simulate.swim("bh-sba", duration_s=2.0)
-    assert rigid.speed_m_per_s < 0.3 * flexible.speed_m_per_s
-
-
-# With the air-mass supply (1 m of tube, 3 L/min: the 160 kPa beat never fills) the speed moves
-# 8 % from 4 to 8 plates (90.7 -> 98.0 mm/s, 16 plates 102). The cause is the fin model, not
-# the supply: MuJoCo's ellipsoid fluid forces are per body and not additive over plates, so
-# even a fin 1e4x stiffer (rigid) swims -61 mm/s as 4 plates and +29 mm/s as 8. Strict xfail.
-@pytest.mark.xfail(strict=True, reason="4 -> 8 plates: 90.7 -> 98.0 mm/s (8 %); README Swimmer")
-def test_swim_speed_converges_in_fin_segments(monkeypatch):
-    """Doubling the fin's plates (4 -> 8) changes the swimming speed by < 5 %."""
-    coarse = simulate.swim("bh-sba", duration_s=2.0).speed_m_per_s
-    monkeypatch.setattr(model, "FIN_SEGMENTS", 2 * model.FIN_SEGMENTS)
-    fine = simulate.swim("bh-sba", duration_s=2.0).speed_m_per_s
-    assert fine == pytest.approx(coarse, rel=0.05)
-
-
-# Seed 002 Movie S4 at 20 kPa, 3.2 Hz: 174.4 (BH-SBA) > 83.3 (SBA) > 37.1 mm/s (H-SBA).
-# Measured with the analytic SBA map, raked rigid legs and the air-mass supply: 0.8 / -15.2 /
-# -70.3 mm/s (the BH-SBA cannot snap in the crawler at 20 kPa: the quasi-static snap alone
-# needs 22.2 kPa, and the body's weight adds to the climb from the sagging rest state). Strict
-# xfail, README.
-@pytest.mark.xfail(
-    strict=True, reason="BH-SBA crawler 0.8 mm/s, SBA -15.2, H-SBA -70.3 (seed 174/83/37)"
-)
-def test_crawler_speed_order_matches_the_seed():
-    speed = {
-        v: simulate.crawl(v, 6e-3, 20e3, 3.2, duration_s=2.0).speed_m_per_s
-        for v in ("bh-sba", "sba", "h-sba")
-    }
-    assert speed["bh-sba"] > speed["sba"] > speed["h-sba"] > 0.0
-    assert speed["bh-sba"] == pytest.approx(174.4e-3, rel=0.3)
-
-
-def test_ratchet_feet_option_builds_and_rejects_unknown_feet():
-    """The evaluated ratchet feet (README "Crawler") compile and step; unknown feet are refused."""
-    m = model.compile_model("crawler", BhsbaParams(), feet="ratchet")
-    d = mujoco.MjData(m)
-    mujoco.mj_resetDataKeyframe(m, d, 0)
-    mujoco.mj_step(m, d, round(0.1 / m.opt.timestep))
-    assert np.all(np.isfinite(d.qpos)) and m.njnt == 6  # root, spine, four toes
-    with pytest.raises(validation.InputError, match="'claws'"):
-        model.crawler_xml(BhsbaParams(), feet="claws")

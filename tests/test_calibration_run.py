@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import hashlib
 
+import numpy as np
 import pytest
 
 from softjump import paths
@@ -16,27 +17,46 @@ def _digest(robot, name):
 
 
 def test_failed_calibration_leaves_the_shipped_file_untouched(monkeypatch):
-    # The SBA section of sba_analytic (0.5 mm chamber roofs of Ecoflex-50) balloons in the FEM
-    # before 20 kPa, so no complete map exists: calibrate must fail, naming why, and keep the file.
+    # A section whose map ends before 20 kPa (here: every spine-held sweep fails at 15 kPa, as
+    # a section with thinner roofs would balloon) must fail `calibrate`, naming why, and keep
+    # the shipped file.
     monkeypatch.setattr(sba_actuator, "SHIPPED_REFINEMENT", sba_actuator.CHECK_REFINEMENT)
-    before = _digest("bhsba", "sba")
+    monkeypatch.setattr(
+        sba_actuator,
+        "free_bending",
+        lambda refinement: (np.array([0.0, 30e3]), np.array([0.0, 1.0]), "max pressure"),
+    )
+    monkeypatch.setattr(
+        sba_actuator,
+        "spine_states",
+        lambda refinement, angles, pressures: {
+            float(a): sba_actuator.Sweep(
+                [(0.0, 0.0, 1e-6), (10e3, -1e-3, 1.1e-6)], "no convergence at 15000 Pa", 15e3
+            )
+            for a in angles
+        },
+    )
+    before = _digest("bhsba", sba_actuator.NAME)
     with pytest.raises(CalibrationError, match="balloon"):
         run.calibrate(("bhsba",), progress=False)
-    assert _digest("bhsba", "sba") == before
+    assert _digest("bhsba", sba_actuator.NAME) == before
 
 
-def test_sba_section_balloons_below_20_kpa_on_the_coarse_mesh():
-    # Plane-strain membrane estimate for a clamped roof strip (thickness t, span w): inflation
-    # runs away at p ~ mu t / (w / 2) = 38 kPa * 0.5 / 1 ~ 19 kPa; the FEM map must end there.
-    with pytest.raises(CalibrationError) as info:
-        sba_actuator.compute(sba_actuator.CHECK_REFINEMENT)
-    ends_pa = float(str(info.value).split("ends at ")[1].split(" Pa")[0])
-    assert 3.0e3 < ends_pa < 20.0e3
+def test_map_end_is_below_the_first_failed_sweep():
+    """The map ends at the last grid pressure below 0.9 x the first failing sweep pressure."""
+    pressures = np.arange(0.0, 160e3 + 1, 10e3)
+    table = {0.0: sba_actuator.Sweep([]), -1.0: sba_actuator.Sweep([], "no convergence", 69780.3)}
+    end, why = sba_actuator.map_end_pa(table, pressures)
+    assert end == 60e3 and "balloon limit near 6.978e+04 Pa at -57 deg" in why
+    assert sba_actuator.map_end_pa({0.0: sba_actuator.Sweep([])}, pressures)[0] == 160e3
 
 
-def test_check_reports_a_non_fem_shipped_file_as_stale():
-    cal_source = paths.calibration_file("bhsba", "sba").read_text()
-    if '"source": "fem"' in cal_source:
-        pytest.skip("SBA file already from the FEM")
-    with pytest.raises(CalibrationError, match="bhsba/sba"):
-        run.check(("bhsba",), progress=False)
+@pytest.mark.slow
+def test_check_passes_for_the_shipped_sba_file():
+    """`softjump calibrate --check` for bhsba: the FEM file (sba_fem.json) is current (inputs hash) and
+    its required values agree with the coarse-mesh recompute within CHECK_RTOL (~45 s)."""
+    report = run.check(("bhsba",), progress=False)
+    entry = report[f"bhsba/{sba_actuator.NAME}"]
+    assert report["stale"] is False and entry["source"] == "fem"
+    for key in sba_actuator.REQUIRED:
+        assert entry[key]["relative_difference"] < run.CHECK_RTOL

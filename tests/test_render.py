@@ -269,7 +269,12 @@ def test_jumper_pillar_side_video_shows_the_robot_where_the_physics_puts_it(tmp_
             for p in result["robot_trajectory_m"]
         ]
     )
-    assert np.ptp(pixels[:, 0]) > 50  # the jump crosses a sixth of the image
+    # On screen the jump spans at least the pillar's distance (projected at the start's depth).
+    start = np.asarray(result["robot_trajectory_m"][0])
+    beyond = start + np.array([jumper_start.task.pillar.distance_m, 0.0, 0.0])
+    cam = (physics.model.ptr, physics.data.ptr, "side")
+    distance_px = abs(_project(*cam, beyond, JUMPER_W, JUMPER_H)[0] - pixels[0, 0])
+    assert distance_px > 20 and np.ptp(pixels[:, 0]) > 0.9 * distance_px
     for k, frame in enumerate(frames):
         # Compare with the frame whose robot is farthest away: what is at the projected spot
         # now must differ from the background seen there then.

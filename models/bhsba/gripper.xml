@@ -18,7 +18,7 @@
         <joint solreflimit="0.002" solimplimit="0.95 0.99" range="-1.484 1.484" axis="0 1 0"/>
       </default>
       <default class="bend">
-        <general ctrlrange="-0.1344 0.1344"/>
+        <general ctrlrange="-0.09216 0.09216"/>
       </default>
       <default class="lift">
         <general ctrlrange="0 0.1" input="pos" biastype="affine" gainprm="500" biasprm="0 -500"/>
@@ -39,28 +39,28 @@
       <camera name="tracking" quat="0.7071 0.7071 0 0" pos="0 -0.35 0" mode="trackcom"/>
       <body name="left_root" pos="0.04 0 -0.035" quat="0.7071 0 0.7071 0">
         <geom name="left_base_spine" class="visual" size="0.0175 0.003 0.003" pos="-0.0175 0 0" type="box" mass="0.002" material="bhsba_spine"/>
-        <geom name="left_base_actuator_0" class="visual" size="0.0175 0.01 0.007" pos="-0.0175 -0.014 0" type="box" material="bhsba_actuator"/>
-        <geom name="left_base_actuator_1" class="visual" size="0.0175 0.01 0.007" pos="-0.0175 0.014 0" type="box" material="bhsba_actuator"/>
+        <geom name="left_base_actuator_0" class="visual" size="0.0175 0.01 0.007" pos="-0.0175 -0.014 0" type="box" mass="0.008264" material="bhsba_actuator"/>
+        <geom name="left_base_actuator_1" class="visual" size="0.0175 0.01 0.007" pos="-0.0175 0.014 0" type="box" mass="0.008264" material="bhsba_actuator"/>
         <site name="anchor_left_base" size="0.001" pos="-0.01167 0 0" group="4"/>
         <body name="left_finger">
           <joint name="left_hinge" class="spine_hinge"/>
           <geom name="left_tip_spine" class="visual" size="0.0175 0.003 0.003" pos="0.0175 0 0" type="box" mass="0.002" material="bhsba_spine"/>
-          <geom name="left_tip_actuator_0" class="visual" size="0.0175 0.01 0.007" pos="0.0175 -0.014 0" type="box" material="bhsba_actuator"/>
-          <geom name="left_tip_actuator_1" class="visual" size="0.0175 0.01 0.007" pos="0.0175 0.014 0" type="box" material="bhsba_actuator"/>
+          <geom name="left_tip_actuator_0" class="visual" size="0.0175 0.01 0.007" pos="0.0175 -0.014 0" type="box" mass="0.008264" material="bhsba_actuator"/>
+          <geom name="left_tip_actuator_1" class="visual" size="0.0175 0.01 0.007" pos="0.0175 0.014 0" type="box" mass="0.008264" material="bhsba_actuator"/>
           <geom name="left_pad" size="0.006 0.01575" pos="0.01925 0 0" quat="0.7071 0 -0.7071 0" type="capsule" mass="0.001"/>
           <site name="anchor_left_tip" size="0.001" pos="0.01167 0 0" group="4"/>
         </body>
       </body>
       <body name="right_root" pos="-0.04 0 -0.035" quat="0.7071 0 0.7071 0">
         <geom name="right_base_spine" class="visual" size="0.0175 0.003 0.003" pos="-0.0175 0 0" type="box" mass="0.002" material="bhsba_spine"/>
-        <geom name="right_base_actuator_0" class="visual" size="0.0175 0.01 0.007" pos="-0.0175 -0.014 0" type="box" material="bhsba_actuator"/>
-        <geom name="right_base_actuator_1" class="visual" size="0.0175 0.01 0.007" pos="-0.0175 0.014 0" type="box" material="bhsba_actuator"/>
+        <geom name="right_base_actuator_0" class="visual" size="0.0175 0.01 0.007" pos="-0.0175 -0.014 0" type="box" mass="0.008264" material="bhsba_actuator"/>
+        <geom name="right_base_actuator_1" class="visual" size="0.0175 0.01 0.007" pos="-0.0175 0.014 0" type="box" mass="0.008264" material="bhsba_actuator"/>
         <site name="anchor_right_base" size="0.001" pos="-0.01167 0 0" group="4"/>
         <body name="right_finger">
           <joint name="right_hinge" class="spine_hinge" axis="0 -1 0"/>
           <geom name="right_tip_spine" class="visual" size="0.0175 0.003 0.003" pos="0.0175 0 0" type="box" mass="0.002" material="bhsba_spine"/>
-          <geom name="right_tip_actuator_0" class="visual" size="0.0175 0.01 0.007" pos="0.0175 -0.014 0" type="box" material="bhsba_actuator"/>
-          <geom name="right_tip_actuator_1" class="visual" size="0.0175 0.01 0.007" pos="0.0175 0.014 0" type="box" material="bhsba_actuator"/>
+          <geom name="right_tip_actuator_0" class="visual" size="0.0175 0.01 0.007" pos="0.0175 -0.014 0" type="box" mass="0.008264" material="bhsba_actuator"/>
+          <geom name="right_tip_actuator_1" class="visual" size="0.0175 0.01 0.007" pos="0.0175 0.014 0" type="box" mass="0.008264" material="bhsba_actuator"/>
           <geom name="right_pad" size="0.006 0.01575" pos="0.01925 0 0" quat="0.7071 0 -0.7071 0" type="capsule" mass="0.001"/>
           <site name="anchor_right_tip" size="0.001" pos="0.01167 0 0" group="4"/>
         </body>

@@ -18,7 +18,7 @@
         <joint solreflimit="0.002" solimplimit="0.95 0.99" range="-1.047 1.047"/>
       </default>
       <default class="bend">
-        <general ctrlrange="-0.1344 0.1344"/>
+        <general ctrlrange="-0.09216 0.09216"/>
       </default>
     </default>
   </default>
@@ -32,18 +32,20 @@
   <worldbody>
     <body name="head" childclass="bhsba" pos="0 0 0.1">
       <joint name="root" class="main" type="free"/>
-      <geom name="head_shell" size="0.03 0.01221 0.01221" pos="-0.0525 0 0" type="ellipsoid" contype="0" conaffinity="0" fluidshape="ellipsoid" mass="0.02118" material="bhsba_spine"/>
+      <geom name="head_shell" size="0.03 0.01221 0.01221" pos="-0.0525 0 0" type="ellipsoid" contype="0" conaffinity="0" fluidshape="ellipsoid" mass="0.02513" material="bhsba_spine"/>
       <geom name="head_spine" class="visual" size="0.01125 0.003 0.003" pos="-0.01125 0 0" type="box" mass="0.002" material="bhsba_spine"/>
-      <geom name="head_actuator_0" class="visual" size="0.01125 0.007 0.01" pos="-0.01125 0 -0.014" type="box" material="bhsba_actuator"/>
-      <geom name="head_actuator_1" class="visual" size="0.01125 0.007 0.01" pos="-0.01125 0 0.014" type="box" material="bhsba_actuator"/>
+      <geom name="head_actuator_0" class="visual" size="0.01125 0.007 0.01" pos="-0.01125 0 -0.014" type="box" mass="0.005313" material="bhsba_actuator"/>
+      <geom name="head_actuator_1" class="visual" size="0.01125 0.007 0.01" pos="-0.01125 0 0.014" type="box" mass="0.005313" material="bhsba_actuator"/>
+      <geom name="head_actuator_fluid" class="visual" size="0.01125 0.0125 0.0125" pos="-0.01125 0 0" type="ellipsoid" group="3" rgba="0.5 0.7 0.9 0.2" fluidshape="ellipsoid" mass="0"/>
       <site name="anchor_head" size="0.001" pos="-0.007499 0 0" group="4"/>
       <site name="centroid" size="0.001" group="4"/>
       <camera name="tracking" pos="0 0 0.45" mode="trackcom"/>
       <body name="tail_link">
         <joint name="spine_hinge" class="spine_hinge"/>
         <geom name="tail_spine" class="visual" size="0.01125 0.003 0.003" pos="0.01125 0 0" type="box" mass="0.002" material="bhsba_spine"/>
-        <geom name="tail_actuator_0" class="visual" size="0.01125 0.007 0.01" pos="0.01125 0 -0.014" type="box" material="bhsba_actuator"/>
-        <geom name="tail_actuator_1" class="visual" size="0.01125 0.007 0.01" pos="0.01125 0 0.014" type="box" material="bhsba_actuator"/>
+        <geom name="tail_actuator_0" class="visual" size="0.01125 0.007 0.01" pos="0.01125 0 -0.014" type="box" mass="0.005313" material="bhsba_actuator"/>
+        <geom name="tail_actuator_1" class="visual" size="0.01125 0.007 0.01" pos="0.01125 0 0.014" type="box" mass="0.005313" material="bhsba_actuator"/>
+        <geom name="tail_actuator_fluid" class="visual" size="0.01125 0.0125 0.0125" pos="0.01125 0 0" type="ellipsoid" group="3" rgba="0.5 0.7 0.9 0.2" fluidshape="ellipsoid" mass="0"/>
         <site name="anchor_tail" size="0.001" pos="0.007499 0 0" group="4"/>
         <body name="fin_0" pos="0.0225 0 0">
           <joint name="fin_hinge_0" stiffness="0.02778" damping="2.21e-05"/>

@@ -18,7 +18,7 @@
         <joint solreflimit="0.002" solimplimit="0.95 0.99" range="-1.047 1.047"/>
       </default>
       <default class="bend">
-        <general ctrlrange="-0.1344 0.1344"/>
+        <general ctrlrange="-0.09216 0.09216"/>
       </default>
     </default>
   </default>
@@ -39,8 +39,8 @@
       <body name="swing_link">
         <joint name="spine_hinge" class="spine_hinge"/>
         <geom name="swing_spine" class="visual" size="0.0175 0.003 0.003" pos="0.0175 0 0" type="box" mass="0.002" material="bhsba_spine"/>
-        <geom name="swing_actuator_0" class="visual" size="0.0175 0.007 0.01" pos="0.0175 0 -0.014" type="box" material="bhsba_actuator"/>
-        <geom name="swing_actuator_1" class="visual" size="0.0175 0.007 0.01" pos="0.0175 0 0.014" type="box" material="bhsba_actuator"/>
+        <geom name="swing_actuator_0" class="visual" size="0.0175 0.007 0.01" pos="0.0175 0 -0.014" type="box" mass="0.008264" material="bhsba_actuator"/>
+        <geom name="swing_actuator_1" class="visual" size="0.0175 0.007 0.01" pos="0.0175 0 0.014" type="box" mass="0.008264" material="bhsba_actuator"/>
         <site name="anchor_swing" size="0.001" pos="0.01167 0 0" group="4"/>
         <site name="swing_tip" size="0.001" pos="0.035 0 0" group="4"/>
         <camera name="tracking" target="swing_link" pos="0.05 -0.2 0.2" mode="targetbody"/>

@@ -233,7 +233,7 @@ def snap_torque_nm(p: BhsbaParams) -> float:
 
 
 def pressure_for_torque_pa(p: BhsbaParams, torque_nm: float) -> float:
-    """Pressure whose blocked torque (all n actuators' faces) is `torque_nm`, from the curve."""
+    """Pressure whose straight blocked torque (all n actuators' faces) is `torque_nm`."""
     a = p.actuator
     total = p.n_actuators * np.asarray(a.torque_grid_nm)
     if torque_nm > total[-1]:
@@ -241,6 +241,27 @@ def pressure_for_torque_pa(p: BhsbaParams, torque_nm: float) -> float:
     return float(np.interp(torque_nm, total, a.pressure_grid_pa))
 
 
+def _climbs(p: BhsbaParams, pressure_pa: float, theta: np.ndarray) -> bool:
+    """Whether one face at `pressure_pa` out-torques dU/dtheta everywhere on the climb."""
+    drive = np.array([float(p.face_torque_nm(pressure_pa, t)) for t in theta])
+    return bool(np.all(drive > joint_torque_nm(p, theta)))
+
+
 def snap_pressure_pa(p: BhsbaParams) -> float:
-    """Smallest steady pressure that snaps the BH-SBA quasi-statically (inf beyond the curve)."""
-    return pressure_for_torque_pa(p, snap_torque_nm(p))
+    """Smallest steady pressure that snaps the BH-SBA quasi-statically (inf beyond the map).
+
+    One face pressurised, the other vented: the face's pressure torque at each angle of the
+    climb from -theta_rest to the planar state, T_p(p, theta) (the calibrated map; it depends
+    on the angle when the file has a torque_map), must exceed dU/dtheta there. Bisection on p.
+    """
+    a = p.actuator
+    if not a.map_angles_rad:
+        return pressure_for_torque_pa(p, snap_torque_nm(p))
+    theta = np.linspace(-rest_angle_rad(p), 0.0, 241)
+    lo, hi = 0.0, a.max_pressure_pa
+    if not _climbs(p, hi, theta):
+        return math.inf
+    while hi - lo > 1.0:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if _climbs(p, mid, theta) else (mid, hi)
+    return hi

@@ -35,8 +35,17 @@ _SELF_CONTACT_RAD = math.pi - 0.2  # SBA: the two halves touch beyond this bend
 CRAWLER_MASS_KG = 45.0e-3  # seed 002 Movie S4: 45 g
 CRAWLER_WIDTH_M = 60.0e-3  # seed 002 Movie S4: 6 cm wide (feet at the outer edge)
 LEG_LENGTH_M = 25.0e-3  # ASSUMPTION: feet below the belly in both rest states
-LEG_RAKE_RAD = math.radians(20.0)  # ASSUMPTION: legs raked backward
+CRAWLER_LEG_RADIUS_M = 2.0e-3  # ASSUMPTION: leg capsule radius (rounded tip)
+LEG_RAKE_RAD = math.radians(20.0)  # ASSUMPTION: legs raked backward (feet="rigid" only)
 FOOT_FRICTION = 0.5  # ASSUMPTION: PLA / rubber foot on a bench (rigid feet; belly)
+# Directional feet (default), ASSUMPTION: each leg ends in a pad that grips when loaded backward
+# and slides when dragged forward (the ratchet a raked leg or a scaled pad makes), as a Coulomb
+# friction coefficient chosen by the direction of the pad's tangential load
+# (`simulate.DirectionalFeet`). Values: the ratchet option's silicone toe and smooth heel.
+FOOT_GRIP_FRICTION = 0.8  # ASSUMPTION: silicone pad, loaded backward
+FOOT_SLIDE_FRICTION = 0.2  # ASSUMPTION: smooth PLA, dragged forward (= the floor's value)
+FEET = ("directional", "rigid", "ratchet")
+CRAWLER_LEGS = ("rear_leg_left", "rear_leg_right", "front_leg_left", "front_leg_right")
 # Ratchet (pawl) feet, ASSUMPTIONS: a stated mechanism standing in for the seed's legs.
 TOE_LENGTH_M = 6.0e-3  # pawl toe, hinge to tip
 TOE_ANGLE_RAD = math.radians(20.0)  # raked back from the leg; < atan(TOE_FRICTION): self-locks
@@ -61,6 +70,7 @@ _SWIMMER_HEAD_M = 60.0e-3  # ASSUMPTION: head 60 mm, so head + actuator + fin = 
 _SWIM_REFERENCE_HZ = 2.0  # tail-beat Hz for the fin's loss factor (simulate.SWIM_FREQUENCY_HZ)
 WATER_DENSITY_KG_M3 = 1.0e3  # water at 20 C
 WATER_VISCOSITY_PA_S = 1.0e-3  # water at 20 C
+SWIMMER_ACTUATOR_DIAMETER_M = 25.0e-3  # seed 002 Movie S8: the actuator is 25 mm across
 # Gripper, ASSUMPTIONS on the rig (seed 002 Movie S9 gives k, stop angle and 90 kPa).
 GRIPPER_FINGER_GAP_M = 80.0e-3  # ASSUMPTION: palm width between the finger roots
 GRIPPER_FRICTION = 0.8  # ASSUMPTION: silicone finger on the object
@@ -156,8 +166,8 @@ def _add_link_geoms(
     """Spine bar and actuator halves of one link, from the joint toward sign * x.
 
     `bend_axis` "z": actuators stacked along z (bending in the x-y plane); "y": side by side
-    along y (bending in the x-z plane). The boxes have no fluid forces (the swimmer's fluid
-    model acts on its head shell and fin only).
+    along y (bending in the x-z plane). The boxes have no fluid forces (the swimmer's water
+    acts on its head shell, the actuator ellipsoids of `_add_actuator_fluid` and the fin).
     """
     a = p.actuator
     half = 0.25 * p.length_m
@@ -275,7 +285,8 @@ def swing_rig_xml(p: BhsbaParams | None = None) -> str:
     return mjcf.tidy_xml(swing_rig_spec(p).to_xml())
 
 
-def _crawler_leg_mass_kg(p: BhsbaParams) -> float:
+def crawler_leg_mass_kg(p: BhsbaParams) -> float:
+    """Mass of one leg: 45 g (Movie S4) less the actuators and spine, shared by four legs."""
     spine = p.spine_mass_kg if p.has_spine else 0.0
     return max(CRAWLER_MASS_KG - p.n_actuators * p.actuator_mass_kg - spine, 1.0e-3) / 4.0
 
@@ -320,24 +331,26 @@ def _add_ratchet_foot(link: mujoco.MjsBody, p: BhsbaParams, name: str, pos: list
 
 
 def crawler_spec(
-    p: BhsbaParams | None = None, leg_rake_rad: float | None = None, feet: str = "rigid"
+    p: BhsbaParams | None = None, leg_rake_rad: float | None = None, feet: str = "directional"
 ) -> mujoco.MjSpec:
     """The crawler: the actuator as the body, bending in the sagittal plane, four legs.
 
-    `feet="rigid"` (default): rigid legs raked back by `leg_rake_rad` (tips behind the hips;
-    rake 20 deg < atan(0.5) = 26.6 deg, so a leg pushed back jams and one dragged forward
-    slides), one friction everywhere; by fore-aft symmetry unraked rigid legs cannot travel.
+    `feet="directional"` (default): legs normal to the links, their tips carrying the slide
+    friction `FOOT_SLIDE_FRICTION`; `simulate.DirectionalFeet` raises a tip to
+    `FOOT_GRIP_FRICTION` while its load points backward (anchoring pads, README "Crawler").
+    `feet="rigid"`: rigid legs raked back by `leg_rake_rad` (tips behind the hips), one
+    friction everywhere; by fore-aft symmetry unraked rigid legs cannot travel.
     `feet="ratchet"` (evaluated, not adopted: README): legs normal to the links, each ending in
     a pawl toe (`_add_ratchet_foot`) that jams on its stop when pushed back (alpha < atan mu)
     and folds onto a smooth heel when dragged forward.
     """
     p = p or BhsbaParams()
-    if feet not in ("ratchet", "rigid"):
-        raise validation.InputError(f"feet must be 'ratchet' or 'rigid', got {feet!r}")
+    if feet not in FEET:
+        raise validation.InputError(f"feet must be one of {FEET}, got {feet!r}")
     if leg_rake_rad is None:
-        leg_rake_rad = 0.0 if feet == "ratchet" else LEG_RAKE_RAD
+        leg_rake_rad = LEG_RAKE_RAD if feet == "rigid" else 0.0
     ratchet = feet == "ratchet"
-    leg_m = _crawler_leg_mass_kg(p) - (TOE_MASS_KG if ratchet else 0.0)
+    leg_m = crawler_leg_mass_kg(p) - (TOE_MASS_KG if ratchet else 0.0)
     half_w = 0.5 * CRAWLER_WIDTH_M - 2.0e-3
     z0 = LEG_LENGTH_M * math.cos(leg_rake_rad) + 0.002
     if ratchet:
@@ -358,7 +371,7 @@ def crawler_spec(
                 name=f"{link}_leg_{side}",
                 default=cls.main,
                 type=_G.mjGEOM_CAPSULE,
-                size=[0.002, 0, 0],
+                size=[CRAWLER_LEG_RADIUS_M, 0, 0],
                 fromto=_rv(x, y, 0, tip_x, y, tip_z),
                 mass=_r(leg_m),
                 material="bhsba_spine",
@@ -366,6 +379,8 @@ def crawler_spec(
             if ratchet:
                 leg.friction = _friction(HEEL_FRICTION)
                 _add_ratchet_foot(body, p, f"{link}_{side}", _rv(tip_x, y, tip_z))
+            elif feet == "directional":
+                leg.friction = _friction(FOOT_SLIDE_FRICTION)
         body.add_geom(
             name=f"{link}_bar",
             default=cls.visual,
@@ -406,7 +421,7 @@ def crawler_spec(
 
 
 def crawler_xml(
-    p: BhsbaParams | None = None, leg_rake_rad: float | None = None, feet: str = "rigid"
+    p: BhsbaParams | None = None, leg_rake_rad: float | None = None, feet: str = "directional"
 ) -> str:
     """`models/bhsba/crawler.xml` for parameters `p` (options as `crawler_spec`)."""
     return mjcf.tidy_xml(crawler_spec(p, leg_rake_rad, feet).to_xml())
@@ -438,6 +453,37 @@ def fin_hinge_stiffnesses_nm_per_rad(fin_length_m: float) -> list[float]:
 def fin_length_m(sp: BhsbaParams) -> float:
     """Fin chord: 150 mm overall less the 45 mm actuator and the 60 mm head (ASSUMPTION)."""
     return SWIMMER_LENGTH_M - sp.length_m - _SWIMMER_HEAD_M
+
+
+def _add_actuator_fluid(body: mujoco.MjsBody, sp: BhsbaParams, cls: _Classes, name: str,
+                        sign: float) -> None:
+    """The wetted actuator half of a link as a 25 mm ellipsoid (Movie S8), fluid forces only."""
+    r = 0.5 * SWIMMER_ACTUATOR_DIAMETER_M
+    body.add_geom(
+        name=name,
+        default=cls.visual,
+        type=_G.mjGEOM_ELLIPSOID,
+        size=_rv(0.25 * sp.length_m, r, r),
+        pos=_rv(sign * 0.25 * sp.length_m, 0, 0),
+        group=3,
+        rgba=[0.5, 0.7, 0.9, 0.2],
+        fluid_ellipsoid=1,
+    )
+
+
+def zero_fin_virtual_mass(m: mujoco.MjModel) -> None:
+    """Drop MuJoCo's ellipsoid added-mass terms on the fin plates (compiled model).
+
+    MuJoCo computes each plate's virtual mass and inertia from its own ellipsoid: for a plate
+    whose chord c / n is short against its height, the normal virtual mass goes as (c / n)^2,
+    so the chain's sum falls as 1 / n and vanishes in the continuum limit of the plate chain.
+    Setting it to zero is that limit (the speed then converges in the plate count, README);
+    the drag, angular drag and Kutta / Magnus lift terms stay. MJCF cannot express it, so the
+    library applies it after compiling (`compile_model`, `tasks/bhsba.py`).
+    """
+    for g in range(m.ngeom):
+        if m.geom(g).name.startswith("fin_") and m.geom_fluid[g, 0] > 0.0:
+            m.geom_fluid[g, 6:12] = 0.0
 
 
 def _add_fin_chain(tail: mujoco.MjsBody, sp: BhsbaParams, cls: _Classes) -> None:
@@ -505,6 +551,7 @@ def swimmer_spec(p: BhsbaParams | None = None) -> mujoco.MjSpec:
         fluid_ellipsoid=1,
     )
     _add_link_geoms(head, sp, cls, "head", -1.0, "z", mass=True)
+    _add_actuator_fluid(head, sp, cls, "head_actuator_fluid", -1.0)
     _add_anchor(head, sp, -1.0, "anchor_head")
     head.add_site(name="centroid", size=_SITE_SIZE_M, group=4)
     head.add_camera(
@@ -516,6 +563,7 @@ def swimmer_spec(p: BhsbaParams | None = None) -> mujoco.MjSpec:
     tail = head.add_body(name="tail_link")
     tail.add_joint(name="spine_hinge", default=cls.hinge)
     _add_link_geoms(tail, sp, cls, "tail", 1.0, "z", mass=True)
+    _add_actuator_fluid(tail, sp, cls, "tail_actuator_fluid", 1.0)
     _add_anchor(tail, sp, 1.0, "anchor_tail")
     _add_fin_chain(tail, sp, cls)
     if sp.has_spring:
@@ -677,7 +725,10 @@ def compile_model(
     """Compile a scene from memory (the generated text, not the committed files)."""
     assets = dict(_common_assets())
     assets[ROBOT_FILES[kind]] = robot_xml(kind, p, **design).encode()
-    return mujoco.MjModel.from_xml_string(scene_xml(kind, slope_rad), assets)
+    m = mujoco.MjModel.from_xml_string(scene_xml(kind, slope_rad), assets)
+    if kind == "swimmer":
+        zero_fin_virtual_mass(m)
+    return m
 
 
 def generated_files() -> dict[str, str]:

@@ -4,7 +4,8 @@ Seed: `../shared/seeds/002_ff9d69c7e7fbcbc5.txt` ("seed 002", the supplement). I
 S2 did not survive the text extraction; Table S1 values are those quoted in issue 5, Table S2's
 timing is replaced by a stated ASSUMPTION (`tasks/bhsba.py`). The soft bending actuator's
 mechanics (EI, EA, mass, pressure torque) are not here: they come from
-`models/bhsba/calibration/sba.json` (closed form now, FEM later) through `SbaActuator.load`.
+`models/bhsba/calibration/sba.json` (FEM, `softjump.calibration.sba_actuator`) through
+`SbaActuator.load`.
 `models/bhsba/README.md` lists every value with unit and source.
 """
 
@@ -13,6 +14,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+import typing
 
 import numpy as np
 
@@ -34,7 +36,14 @@ REQUIRED = (
 
 @dataclasses.dataclass(frozen=True)
 class SbaActuator:
-    """One soft bending actuator as the calibration file describes it (SI)."""
+    """One soft bending actuator as the calibration file describes it (SI).
+
+    The pressure torque of one face is T_p(p, theta) at the spine's joint angle theta (positive
+    theta: bent the way that face drives), from the file's `torque_map` (FEM, spine-held) when
+    it has one, else the straight `blocked_torque` curve at every angle. The free actuator (SBA,
+    no spine) uses the torque that holds its FEM free-bending angle against its own EI,
+    EI theta_free(p) / L (`free_torque_nm`).
+    """
 
     bending_stiffness_n_m2: float  # EI, homogenised
     axial_stiffness_n: float  # EA, homogenised (S-2's stretching term)
@@ -45,18 +54,69 @@ class SbaActuator:
     channel_volume_m3: float  # one face's channel over L_cal
     max_pressure_pa: float
     pressure_grid_pa: tuple[float, ...]
-    torque_grid_nm: tuple[float, ...]  # blocked torque of one face (pressure-independent of angle)
+    torque_grid_nm: tuple[float, ...]  # blocked torque of one face, held straight
+    map_angles_rad: tuple[float, ...] = ()  # torque_map grid (empty: no angle dependence)
+    map_torque_nm: tuple[tuple[float, ...], ...] = ()  # [angle][pressure], pressure_grid_pa
+    free_pressure_pa: tuple[float, ...] = ()  # free_bending curve
+    free_angle_rad: tuple[float, ...] = ()
 
     @classmethod
     def load(cls) -> SbaActuator:
         return _load_actuator()
 
-    def pressure_torque_nm(self, pressure_pa: float | np.ndarray) -> np.ndarray:
-        """Blocked torque of one pressurised face (N m), interpolated in the calibrated curve."""
-        return np.interp(pressure_pa, self.pressure_grid_pa, self.torque_grid_nm)
+    def pressure_torque_nm(
+        self, pressure_pa: float | np.ndarray, theta_rad: float = 0.0
+    ) -> np.ndarray:
+        """Pressure torque of one face at joint angle theta (N m), interpolated in the map
+        (bilinear; theta clamped to the map's range, the stops)."""
+        if not self.map_angles_rad:
+            return np.interp(pressure_pa, self.pressure_grid_pa, self.torque_grid_nm)
+        return _MapInterpolator.of(self)(pressure_pa, theta_rad)
+
+    def free_torque_nm(self, pressure_pa: float | np.ndarray) -> np.ndarray:
+        """EI theta_free(p) / L (N m): the torque that holds the free FEM bend (SBA)."""
+        if not self.free_pressure_pa:
+            return self.pressure_torque_nm(pressure_pa)
+        angle = np.interp(pressure_pa, self.free_pressure_pa, self.free_angle_rad)
+        return self.bending_stiffness_n_m2 * angle / self.length_m
 
     def max_torque_nm(self) -> float:
-        return float(self.pressure_torque_nm(self.max_pressure_pa))
+        """Largest pressure torque of one face anywhere in the map (N m)."""
+        peaks = [float(np.max(np.abs(self.torque_grid_nm)))]
+        if self.map_torque_nm:
+            peaks.append(float(np.max(np.abs(self.map_torque_nm))))
+        if self.free_pressure_pa:
+            peaks.append(float(np.max(np.abs(self.free_torque_nm(self.free_pressure_pa)))))
+        return max(peaks)
+
+    def straight_torque_nm(self) -> float:
+        """Blocked torque of one face at max_pressure_pa, held straight (N m)."""
+        return float(np.interp(self.max_pressure_pa, self.pressure_grid_pa, self.torque_grid_nm))
+
+
+class _MapInterpolator:
+    """Bilinear T_p(p, theta) on the calibrated grid, fast for scalars (one per actuator)."""
+
+    _cache: typing.ClassVar[dict[int, _MapInterpolator]] = {}
+
+    def __init__(self, a: SbaActuator):
+        self.angles = np.asarray(a.map_angles_rad)
+        self.pressures = np.asarray(a.pressure_grid_pa)
+        self.table = np.asarray(a.map_torque_nm)
+
+    @classmethod
+    def of(cls, a: SbaActuator) -> _MapInterpolator:
+        key = id(a)
+        if key not in cls._cache:
+            cls._cache[key] = cls(a)
+        return cls._cache[key]
+
+    def __call__(self, pressure_pa, theta_rad: float):
+        th = float(np.clip(theta_rad, self.angles[0], self.angles[-1]))
+        j = int(np.clip(np.searchsorted(self.angles, th) - 1, 0, len(self.angles) - 2))
+        w = (th - self.angles[j]) / (self.angles[j + 1] - self.angles[j])
+        row = (1.0 - w) * self.table[j] + w * self.table[j + 1]
+        return np.interp(pressure_pa, self.pressures, row)
 
 
 @functools.lru_cache(maxsize=1)
@@ -70,10 +130,27 @@ def _load_actuator() -> SbaActuator:
         raise calibration.CalibrationError(
             f"{cal.path}: blocked_torque pressures must rise from 0 Pa, got {pressure.tolist()!r}"
         )
+    extra: dict = {}
+    tmap = cal.curves.get("torque_map")
+    if tmap:
+        angles = np.unique(tmap["angle_rad"])
+        table = np.asarray(tmap["torque_nm"]).reshape(len(angles), -1)
+        grid = np.asarray(tmap["pressure_pa"]).reshape(len(angles), -1)
+        if table.shape[1] != len(pressure) or not np.allclose(grid, pressure[None, :]):
+            raise calibration.CalibrationError(
+                f"{cal.path}: torque_map must be angles x the blocked_torque pressures"
+            )
+        extra["map_angles_rad"] = tuple(angles.tolist())
+        extra["map_torque_nm"] = tuple(tuple(r) for r in table.tolist())
+    free = cal.curves.get("free_bending")
+    if free and cal.source == "fem":
+        extra["free_pressure_pa"] = tuple(free["pressure_pa"])
+        extra["free_angle_rad"] = tuple(free["angle_rad"])
     return SbaActuator(
         **{key: cal.value(key) for key in REQUIRED},
         pressure_grid_pa=tuple(curve["pressure_pa"]),
         torque_grid_nm=tuple(curve["torque_nm"]),
+        **extra,
     )
 
 
@@ -164,11 +241,19 @@ class BhsbaParams:
     def face_volume_rate_m3_per_rad(self) -> float:
         """dV/dtheta of one face (all actuators), the work conjugate of the pressure torque.
 
-        By virtual work the face's torque is T = p dV/dtheta, so dV/dtheta = dT_b/dp (Maxwell);
-        the calibrated curve's mean slope T_b(p_max) / p_max (exact for the linear map).
+        By virtual work dV/dtheta = dT_p/dp (Maxwell); the straight curve's mean slope
+        T_b(p_max) / p_max (exact for a linear map; the FEM map's slope varies, README).
         """
         a = self.actuator
-        return self.n_actuators * a.max_torque_nm() / a.max_pressure_pa
+        return self.n_actuators * a.straight_torque_nm() / a.max_pressure_pa
+
+    def face_torque_nm(self, pressure_pa: float | np.ndarray, theta_rad: float) -> np.ndarray:
+        """Pressure torque of one face of all actuators at joint angle theta (N m, positive
+        toward the face's own bend): the spine-held map, or the free actuator's (SBA)."""
+        a = self.actuator
+        if not self.has_spine:
+            return self.n_actuators * a.free_torque_nm(pressure_pa)
+        return self.n_actuators * a.pressure_torque_nm(pressure_pa, theta_rad)
 
     def supply(self) -> pneumatics.SupplyParams:
         """One line feeding the same face of all actuators: flow limit as a pressure rate at the

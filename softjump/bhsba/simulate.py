@@ -11,6 +11,7 @@ MuJoCo's own (tendon, joint limit).
 
 from __future__ import annotations
 
+import bisect
 import dataclasses
 import math
 
@@ -58,6 +59,50 @@ class _ScalarTorque:
         return self.n * (bend + stretch)
 
 
+class _FaceTorque:
+    """Fast scalar BhsbaParams.face_torque_nm (same tables, bilinear): one face of all actuators
+    at pressure p and joint angle theta (N m). Pure Python on short lists: it runs twice per
+    physics step."""
+
+    def __init__(self, p: BhsbaParams):
+        a = p.actuator
+        n = p.n_actuators
+        self.angles: list[float] = []
+        if not p.has_spine:
+            grid = list(a.free_pressure_pa or a.pressure_grid_pa)
+            self.rows = [[float(v) for v in p.face_torque_nm(np.asarray(grid), 0.0)]]
+        elif a.map_angles_rad:
+            grid = list(a.pressure_grid_pa)
+            self.angles = list(a.map_angles_rad)
+            self.rows = [[n * v for v in row] for row in a.map_torque_nm]
+        else:
+            grid = list(a.pressure_grid_pa)
+            self.rows = [[n * v for v in a.torque_grid_nm]]
+        self.grid = grid
+
+    @staticmethod
+    def _interp(xs: list[float], ys: list[float], x: float) -> float:
+        if x <= xs[0]:
+            return ys[0]
+        if x >= xs[-1]:
+            return ys[-1]
+        k = bisect.bisect_right(xs, x) - 1
+        f = (x - xs[k]) / (xs[k + 1] - xs[k])
+        return ys[k] + f * (ys[k + 1] - ys[k])
+
+    def __call__(self, pressure_pa: float, theta_rad: float) -> float:
+        if pressure_pa <= 0.0:
+            return 0.0
+        if not self.angles:
+            return self._interp(self.grid, self.rows[0], pressure_pa)
+        th = min(max(theta_rad, self.angles[0]), self.angles[-1])
+        j = min(max(bisect.bisect_right(self.angles, th) - 1, 0), len(self.angles) - 2)
+        w = (th - self.angles[j]) / (self.angles[j + 1] - self.angles[j])
+        lo = self._interp(self.grid, self.rows[j], pressure_pa)
+        hi = self._interp(self.grid, self.rows[j + 1], pressure_pa)
+        return lo + w * (hi - lo)
+
+
 class SpineDriver:
     """Elastic, damping and pressure torques of every spine joint of a compiled rig.
 
@@ -75,6 +120,7 @@ class SpineDriver:
         self.qpos = [int(m.joint(name).qposadr[0]) for name in joints]
         self.ctrl = [int(m.actuator(motors[name]).id) for name in joints]
         self.torque = [_ScalarTorque(p) for p in self.params]
+        self.face_torque = [_FaceTorque(p) for p in self.params]
         self.tau_r = [p.retardation_time_s for p in self.params]
         p0 = self.params[0]
         self.supply_params = p0.supply()
@@ -90,12 +136,11 @@ class SpineDriver:
         self.pressure_pa = np.zeros(2 * len(self.params))
         self._volume_m3: np.ndarray | None = None
         self.max_pressure_pa = self.params[0].actuator.max_pressure_pa
-        self.pressure_torque = [
-            (np.asarray(p.actuator.pressure_grid_pa), p.n_actuators * np.asarray(
-                p.actuator.torque_grid_nm)) for p in self.params
-        ]
         self._bend = [0.0] * len(self.params)
+        self._theta = [0.0] * len(self.params)
         self._until_supply_s = 0.0
+        # Optional hook f(m, d) run before every mj_step (the crawler's DirectionalFeet).
+        self.before_physics_step = None
 
     def reset(self, pressure_pa: np.ndarray | float = 0.0) -> None:
         self.pressure_pa[:] = pressure_pa
@@ -148,13 +193,17 @@ class SpineDriver:
         return self._bend[i]
 
     def _update_bend(self) -> None:
+        """Both faces' pressure torques at the joints' angles: the "neg" face is the mirror
+        image of the "pos" one, T_neg(p, theta) = T_pos(p, -theta) acting toward -theta."""
         felt = self.pressure_pa
-        for i, (grid, torque) in enumerate(self.pressure_torque):
-            p_pos, p_neg = felt[2 * i], felt[2 * i + 1]
-            self._bend[i] = float(np.interp(p_pos, grid, torque) - np.interp(p_neg, grid, torque))
+        for i, face in enumerate(self.face_torque):
+            theta = self._theta[i]
+            self._bend[i] = face(float(felt[2 * i]), theta) - face(float(felt[2 * i + 1]), -theta)
 
     def apply(self, d: mujoco.MjData) -> None:
         """Write the pressure torque to the bend motors and the elastic torque to qfrc_applied."""
+        self._theta = [float(d.qpos[adr]) for adr in self.qpos]
+        self._update_bend()
         for i, (dof, adr, ctrl) in enumerate(zip(self.dof, self.qpos, self.ctrl, strict=True)):
             d.ctrl[ctrl] = self._bend[i]
             d.qfrc_applied[dof] = -self.elastic_torque_nm(i, float(d.qpos[adr]), float(d.qvel[dof]))
@@ -166,10 +215,11 @@ class SpineDriver:
         for _ in range(n):
             if self._until_supply_s <= 0.5 * dt:
                 self._supply_step(d, command, self.SUPPLY_INTERVAL_S)
-                self._update_bend()
                 self._until_supply_s += self.SUPPLY_INTERVAL_S
             self._until_supply_s -= dt
             self.apply(d)
+            if self.before_physics_step is not None:
+                self.before_physics_step(m, d)
             mujoco.mj_step(m, d)
 
 
@@ -202,7 +252,15 @@ class SwingResult:
 
 
 def check_pressure(pressure_pa: float, p: BhsbaParams) -> float:
-    return validation.pressure_pa(pressure_pa, p.actuator.max_pressure_pa)
+    """A supply pressure within the actuator calibration's range (InputError otherwise)."""
+    top = p.actuator.max_pressure_pa
+    number = validation.non_negative("pressure", pressure_pa, "Pa")
+    if number > top:
+        raise validation.InputError(
+            f"pressure {pressure_pa!r} Pa is beyond the SBA calibration's range ({top:g} Pa, "
+            "the range of models/bhsba/calibration/sba.json)"
+        )
+    return number
 
 
 def swing(
@@ -302,14 +360,107 @@ def settle(p: BhsbaParams, start_rad: float, duration_s: float = 1.5) -> float:
     return float(d.qpos[0])
 
 
-def alternating_command(time_s: float, pressure_pa: float, frequency_hz: float) -> np.ndarray:
-    """(pos, neg) face commands of the gait: each face on for half of every period.
+def alternating_command(
+    time_s: float, pressure_pa: float, frequency_hz: float, duty: float = 1.0
+) -> np.ndarray:
+    """(pos, neg) face commands of the gait: each face on for `duty` of its half period.
 
-    ASSUMPTION standing in for Table S2 (lost in the extraction): a 50 % square-wave
-    alternation at the average frequency, positive face first.
+    ASSUMPTION standing in for Table S2 (lost in the extraction): a square-wave alternation at
+    the average frequency, positive face first; duty 1 (default) is the 50 % wave, duty < 1
+    vents both faces for the rest of each half period (Fig. S2: "at all other times, channels
+    are not actuated").
     """
     phase = (time_s * frequency_hz) % 1.0
-    return np.array([pressure_pa, 0.0]) if phase < 0.5 else np.array([0.0, pressure_pa])
+    on = pressure_pa if (phase % 0.5) < 0.5 * duty else 0.0
+    return np.array([on, 0.0]) if phase < 0.5 else np.array([0.0, on])
+
+
+class DirectionalFeet:
+    """Direction-dependent Coulomb friction of the crawler's feet (ASSUMPTION, README "Crawler").
+
+    Each leg tip is a pad that grips when loaded backward and slides when dragged forward, the
+    ratchet that raked legs or scaled pads make. Before every physics step the pad's friction
+    coefficient is set from the direction of its tangential contact force of the step before:
+    `grip` while the floor pushes the pad forward (along +`along`, the crawl direction), `slide`
+    otherwise. MuJoCo takes the larger coefficient of a pair, so the floor carries `slide`.
+    """
+
+    UPDATE_INTERVAL_S = 1.0e-4  # s: every physics step (a 1 ms lag slows the gait ~10 %)
+
+    def __init__(
+        self,
+        m: mujoco.MjModel,
+        legs: tuple[str, ...] = model.CRAWLER_LEGS,
+        along: np.ndarray | None = None,
+        grip: float | None = None,
+        slide: float | None = None,
+    ):
+        self.ids = np.array([m.geom(name).id for name in legs])
+        self.pad_ids = [int(g) for g in self.ids]
+        self.floor = int(m.geom("floor").id)
+        self.along = np.array([1.0, 0.0, 0.0]) if along is None else np.asarray(along, float)
+        self.grip = model.FOOT_GRIP_FRICTION if grip is None else grip
+        self.slide = model.FOOT_SLIDE_FRICTION if slide is None else slide
+        self._force = np.zeros(6)
+        self._every = max(round(self.UPDATE_INTERVAL_S / m.opt.timestep), 1)
+        self._calls = 0
+        self._pad_index = [-1] * m.ngeom
+        for i, g in enumerate(self.pad_ids):
+            self._pad_index[g] = i
+        self._along = [float(x) for x in self.along]
+        m.geom_friction[self.ids, 0] = self.slide
+
+    def forward_loads_n(self, m: mujoco.MjModel, d: mujoco.MjData) -> np.ndarray:
+        """Tangential contact force on each pad along the crawl direction (N, + forward)."""
+        out = [0.0] * len(self.pad_ids)
+        if d.ncon == 0:
+            return np.array(out)
+        contact = d.contact
+        pyramidal = m.opt.cone == mujoco.mjtCone.mjCONE_PYRAMIDAL
+        ax, ay, az = self._along
+        floor, index = self.floor, self._pad_index
+        pairs = contact.geom.tolist()
+        hits = []
+        for j, (g1, g2) in enumerate(pairs):
+            if g1 == floor and index[g2] >= 0:
+                hits.append((j, index[g2], 1.0))  # the force is geom1's on geom2
+            elif g2 == floor and index[g1] >= 0:
+                hits.append((j, index[g1], -1.0))
+        if not hits:
+            return np.array(out)
+        address = contact.efc_address.tolist()
+        frames = contact.frame.tolist()  # rows: normal, tangent 1, tangent 2
+        mus = contact.friction.tolist()
+        dims = contact.dim.tolist()
+        efc = d.efc_force.tolist()
+        for j, pad, sign in hits:
+            adr = address[j]
+            if adr < 0:
+                continue
+            if pyramidal and dims[j] == 3:
+                # Pyramid edges n +- mu_i t_i: tangential force mu_i (f_2i - f_2i+1) along t_i.
+                f0, f1, f2, f3 = efc[adr : adr + 4]
+                force = (f0 + f1 + f2 + f3, mus[j][0] * (f0 - f1), mus[j][1] * (f2 - f3))
+            else:
+                mujoco.mj_contactForce(m, d, j, self._force)
+                force = self._force[:3].tolist()
+            frame = frames[j]
+            world = [sum(force[r] * frame[3 * r + c] for r in range(3)) for c in range(3)]
+            out[pad] += sign * (world[0] * ax + world[1] * ay + world[2] * az)
+        return np.array(out)
+
+    def update(self, m: mujoco.MjModel, d: mujoco.MjData) -> None:
+        """Set every pad's friction from the direction of its last tangential load.
+
+        Called before every physics step; re-decides every `UPDATE_INTERVAL_S` (default: each
+        0.1 ms step; the decision lags the load by one step, README "Crawler").
+        """
+        self._calls = (self._calls + 1) % self._every
+        if self._calls != 1 % self._every:
+            return
+        loads = self.forward_loads_n(m, d)
+        for g, load in zip(self.pad_ids, loads.tolist(), strict=True):
+            m.geom_friction[g, 0] = self.grip if load > 0.0 else self.slide
 
 
 @dataclasses.dataclass(frozen=True)
@@ -323,6 +474,8 @@ class CrawlResult:
     body_length_m: float
     lift_off_fraction: float  # share of time with no foot on the floor
     duration_s: float
+    stroke_rad: float  # peak-to-peak spine angle after the first period
+    peak_angle_rad: float  # largest spine angle after the first period (> 0: it snapped)
 
 
 def crawl(
@@ -334,40 +487,84 @@ def crawl(
     duration_s: float = 2.5,
     params: BhsbaParams | None = None,
     leg_rake_rad: float | None = None,
-    feet: str = "rigid",
+    feet: str = "directional",
+    start_offset_rad: float = 0.0,
+    prescribed_amplitude_rad: float | None = None,
+    pad_direction: int = 1,
+    duty: float = 1.0,
 ) -> CrawlResult:
-    """Run the crawler on a floor tilted by `slope_rad` (uphill along +x) under the gait."""
+    """Run the crawler on a floor tilted by `slope_rad` (uphill along +x) under the gait.
+
+    `start_offset_rad` perturbs the initial spine angle (`crawl_ensemble`). With
+    `prescribed_amplitude_rad` the actuator is replaced by a stiff servo that moves the spine
+    between -A and +A with a half-cosine transition filling each half period (a kinematic
+    probe of the feet: the quasi-static closed form is `anchored_gait_speed_m_per_s`).
+    `pad_direction=-1` makes the directional pads grip forward instead: the crawler's mirror
+    image (a symmetry check). `duty`: share of each half period a face is pressurised
+    (`alternating_command`).
+    """
     p = params or BhsbaParams(variant=variant, pretension_m=pretension_m)
     check_pressure(pressure_pa, p)
     validation.in_range("frequency", frequency_hz, 0.1, 20.0, "Hz")
     validation.in_range("slope", slope_rad, -0.5, 0.5, "rad")
     validation.in_range("duration", duration_s, 0.5, 30.0, "s")
+    validation.in_range("start offset", start_offset_rad, -0.1, 0.1, "rad")
+    validation.in_range("duty", duty, 0.05, 1.0, "")
+    if prescribed_amplitude_rad is not None:
+        validation.in_range("amplitude", prescribed_amplitude_rad, 0.0, p.stop_angle_rad, "rad")
     if p.has_spring:
         analytic.require_bistable(p)
     m = model.compile_model("crawler", p, slope_rad, leg_rake_rad=leg_rake_rad, feet=feet)
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, 0)
+    hinge = m.joint("spine_hinge")
+    qadr, dadr = int(hinge.qposadr[0]), int(hinge.dofadr[0])
+    d.qpos[qadr] += start_offset_rad
     driver = SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
-    dt = m.opt.timestep
-    # Settle on the floor unpressurised for 0.2 s, then start the gait.
-    driver.step(m, d, np.zeros(2), round(0.2 / dt))
-    site = m.site("centroid").id
     along = np.array([math.cos(slope_rad), 0.0, math.sin(slope_rad)])
+    if pad_direction not in (1, -1):
+        raise validation.InputError(f"pad_direction must be 1 or -1, got {pad_direction!r}")
+    pads = DirectionalFeet(m, along=pad_direction * along) if feet == "directional" else None
+    dt = m.opt.timestep
+    if pads is not None:
+        driver.before_physics_step = pads.update
+    # The supply reads the command once per SUPPLY_INTERVAL_S: step in blocks of that length.
+    block = max(round(SpineDriver.SUPPLY_INTERVAL_S / dt), 1)
+
+    def advance(k: int, steps: int) -> None:
+        command = alternating_command(k * dt, pressure_pa, frequency_hz, duty) if k >= 0 else None
+        if prescribed_amplitude_rad is None:
+            driver.step(m, d, np.zeros(2) if command is None else command, steps)
+            return
+        for i in range(steps):
+            time_s = -1.0 if k < 0 else (k + i) * dt
+            target = _servo_target_rad(time_s, prescribed_amplitude_rad, frequency_hz)
+            d.qfrc_applied[dadr] = _SERVO_KP * (target - d.qpos[qadr]) - _SERVO_KD * d.qvel[dadr]
+            if pads is not None:
+                pads.update(m, d)
+            mujoco.mj_step(m, d)
+
+    # Settle on the floor unpressurised for 0.2 s, then start the gait.
+    advance(-1, round(0.2 / dt))
+    site = m.site("centroid").id
     floor = m.geom("floor").id
     n = round(duration_s / dt)
     t0_index = round(1.0 / frequency_hz / dt)
     _require_cycles(duration_s, frequency_hz)
-    x0 = None
-    airborne = 0
-    for k in range(n):
-        if k == t0_index:
+    x0 = float(d.site_xpos[site] @ along)
+    airborne = samples = 0
+    lo, hi = math.inf, -math.inf
+    for k in range(0, n, block):
+        if k <= t0_index < k + block:
+            advance(k, t0_index - k)
             x0 = float(d.site_xpos[site] @ along)
-        driver.step(m, d, alternating_command(k * dt, pressure_pa, frequency_hz))
-        if k >= t0_index:
-            touching = any(
-                d.contact[j].geom1 == floor or d.contact[j].geom2 == floor for j in range(d.ncon)
-            )
-            airborne += not touching
+            advance(t0_index, k + block - t0_index)
+        else:
+            advance(k, min(block, n - k))
+        if k >= t0_index:  # sampled once per block (1 ms)
+            samples += 1
+            airborne += not (d.ncon > 0 and bool((d.contact.geom == floor).any()))
+            lo, hi = min(lo, float(d.qpos[qadr])), max(hi, float(d.qpos[qadr]))
     x1 = float(d.site_xpos[site] @ along)
     span = (n - t0_index) * dt
     speed = (x1 - x0) / span
@@ -379,12 +576,138 @@ def crawl(
         speed_m_per_s=speed,
         speed_bl_per_s=speed / p.length_m,
         body_length_m=p.length_m,
-        lift_off_fraction=airborne / max(n - t0_index, 1),
+        lift_off_fraction=airborne / max(samples, 1),
         duration_s=duration_s,
+        stroke_rad=hi - lo,
+        peak_angle_rad=hi,
+    )
+
+
+_SERVO_KP = 1.0  # N m / rad: prescribed-stroke servo (link inertia ~7e-6 kg m^2: ~60 Hz)
+_SERVO_KD = 5.0e-3  # N m s / rad: about critical for that inertia
+
+
+def _servo_target_rad(time_s: float, amplitude_rad: float, frequency_hz: float) -> float:
+    """-A before the gait; then each half period a half-cosine from -+A to +-A."""
+    if time_s < 0.0:
+        return -amplitude_rad
+    phase = (time_s * frequency_hz) % 1.0
+    sign = 1.0 if phase < 0.5 else -1.0
+    u = (phase % 0.5) / 0.5
+    return -sign * amplitude_rad * math.cos(math.pi * u)
+
+
+def anchored_gait_speed_m_per_s(
+    amplitude_rad: float, frequency_hz: float, leg_length_m: float = model.LEG_LENGTH_M,
+    foot_radius_m: float = model.CRAWLER_LEG_RADIUS_M,
+) -> float:
+    """Quasi-static speed of the crawler whose feet anchor in turn (closed form).
+
+    The spine swings between -A and +A; each link turns by A, so each unraked leg's tip moves
+    2 l sin(A / 2) against its hip, and the rounded tip rolls r A more. Rear feet anchored while
+    the feet spread, front feet while they close: the body advances by the change of the
+    feet's span, 4 l sin(A / 2) + 2 r A, once per gait period.
+    """
+    return frequency_hz * (
+        4.0 * leg_length_m * math.sin(0.5 * amplitude_rad) + 2.0 * foot_radius_m * amplitude_rad
+    )
+
+
+def crawler_weight_torque_nm(p: BhsbaParams, theta_rad: float | np.ndarray) -> np.ndarray:
+    """dU_g/dtheta of the crawler standing on its four feet (N m; closed form, no pitch).
+
+    With legs l normal to the links at their ends and tip radius r, the hinge stands
+    H = (L/2) sin(theta/2) + l cos(theta/2) + r above the floor (theta > 0 arches the body);
+    each link's body half (mass m_b) sits L/4 from the hinge, its two legs (m_l) at the end.
+    U_g = 2 g [m_b ((L/4) sin phi + l cos phi + r) + m_l ((l/2) cos phi + r)], phi = theta/2.
+    Positive where the weight resists arching: the climb out of the sagging rest state.
+    """
+    phi = 0.5 * np.asarray(theta_rad, dtype=float)
+    spine = p.spine_mass_kg if p.has_spine else 0.0
+    m_body = 0.5 * (p.n_actuators * p.actuator_mass_kg + spine)
+    m_legs = 2.0 * model.crawler_leg_mass_kg(p)
+    l, quarter = model.LEG_LENGTH_M, 0.25 * p.length_m
+    du_dphi = m_body * (quarter * np.cos(phi) - l * np.sin(phi)) - m_legs * 0.5 * l * np.sin(phi)
+    return GRAVITY_M_PER_S2 * du_dphi  # 2 g (...) d/dphi, times dphi/dtheta = 1/2
+
+
+def crawler_snap_pressure_pa(p: BhsbaParams) -> float:
+    """Quasi-static pressure that snaps the standing BH-SBA crawler out of its sagging state.
+
+    One face's pressure torque T_p(p, theta) (the calibrated map, `BhsbaParams.face_torque_nm`)
+    must exceed dU_total/dtheta (S-2) + dU_g/dtheta (`crawler_weight_torque_nm`) at every angle
+    from the rest angle -theta_rest over the top of the loaded barrier (where that sum turns
+    negative; up to the stop if it never does). Bisection on p; inf beyond the map. Feet
+    sliding freely: the pads' friction adds to it.
+    """
+    analytic.require_bistable(p)
+    theta = np.linspace(-analytic.rest_angle_rad(p), p.stop_angle_rad, 481)
+    need = analytic.joint_torque_nm(p, theta) + crawler_weight_torque_nm(p, theta)
+    over = np.flatnonzero((need < 0.0) & (theta > 0.0))
+    if over.size:
+        theta, need = theta[: over[0]], need[: over[0]]
+
+    def climbs(pressure_pa: float) -> bool:
+        drive = np.array([float(p.face_torque_nm(pressure_pa, t)) for t in theta])
+        return bool(np.all(drive > need))
+
+    lo, hi = 0.0, p.actuator.max_pressure_pa
+    if not climbs(hi):
+        return math.inf
+    while hi - lo > 1.0:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if climbs(mid) else (mid, hi)
+    return hi
+
+
+@dataclasses.dataclass(frozen=True)
+class CrawlEnsemble:
+    """Crawl speeds over small perturbations of the start (the gait can be chaotic)."""
+
+    speeds_m_per_s: tuple[float, ...]
+    offsets_rad: tuple[float, ...]
+    mean_m_per_s: float
+    std_m_per_s: float
+    median_m_per_s: float
+    stroke_rad: float  # mean peak-to-peak spine angle
+    lift_off_fraction: float  # mean
+
+
+CRAWL_OFFSETS_RAD = (-1.0e-4, -1.0e-5, -1.0e-6, 0.0, 1.0e-6, 1.0e-5, 1.0e-4)
+
+
+def crawl_ensemble(
+    offsets_rad: tuple[float, ...] = CRAWL_OFFSETS_RAD, **crawl_kwargs
+) -> CrawlEnsemble:
+    """`crawl` repeated with the initial spine angle perturbed by each offset; mean and spread."""
+    runs = [crawl(start_offset_rad=off, **crawl_kwargs) for off in offsets_rad]
+    speeds = np.array([r.speed_m_per_s for r in runs])
+    return CrawlEnsemble(
+        speeds_m_per_s=tuple(float(v) for v in speeds),
+        offsets_rad=tuple(offsets_rad),
+        mean_m_per_s=float(speeds.mean()),
+        std_m_per_s=float(speeds.std(ddof=1)) if len(speeds) > 1 else 0.0,
+        median_m_per_s=float(np.median(speeds)),
+        stroke_rad=float(np.mean([r.stroke_rad for r in runs])),
+        lift_off_fraction=float(np.mean([r.lift_off_fraction for r in runs])),
     )
 
 
 SWIM_PRESSURE_PA = 160.0e3  # seed 002 Movie S8
+
+
+def swim_pressure_pa(p: BhsbaParams | None = None) -> float:
+    """The swimmer's supply: Movie S8's 160 kPa, capped at the SBA calibration's range.
+
+    The swimmer's own 45 mm x 25 mm actuator is not calibrated; it borrows the 70 mm SBA's
+    map, which (FEM) ends below 160 kPa. With 1 m of tube a 0.25 s half beat fills to about
+    87 kPa at constant volume (14.5 mL, 3 L/min), so the cap trims the top of each fill rather
+    than a held pressure (README "Swimmer").
+    """
+    top = (p or BhsbaParams()).actuator.max_pressure_pa
+    return min(SWIM_PRESSURE_PA, top)
+
+
 SWIM_FREQUENCY_HZ = 2.0  # ASSUMPTION: Table S2's swimmer timing is lost
 
 
@@ -403,13 +726,18 @@ class SwimResult:
 def swim(
     variant: str = "bh-sba",
     pretension_m: float = 6.0e-3,
-    pressure_pa: float = SWIM_PRESSURE_PA,
+    pressure_pa: float | None = None,
     frequency_hz: float = SWIM_FREQUENCY_HZ,
     duration_s: float = 3.0,
 ) -> SwimResult:
-    """The fish-like swimmer (Movie S8) in still water through MuJoCo's ellipsoid fluid model."""
+    """The fish-like swimmer (Movie S8) in still water through MuJoCo's ellipsoid fluid model.
+
+    `pressure_pa` None: `swim_pressure_pa` (160 kPa capped at the calibration's range).
+    """
     base = BhsbaParams(variant=variant, pretension_m=pretension_m)
     p = model.swimmer_params(base)
+    if pressure_pa is None:
+        pressure_pa = swim_pressure_pa(p)
     check_pressure(pressure_pa, p)
     validation.in_range("frequency", frequency_hz, 0.1, 20.0, "Hz")
     validation.in_range("duration", duration_s, 0.5, 30.0, "s")

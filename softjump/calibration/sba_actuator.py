@@ -1,16 +1,33 @@
-"""The BH-SBA soft bending actuator's calibration from softjump.fem (plane-strain section).
+"""The BH-SBA soft bending actuator's calibration from softjump.fem (2.5D longitudinal section).
+
+Writes `models/bhsba/calibration/sba_fem.json` (`NAME`); the robots load the analytic `sba.json`.
 
 Model: the longitudinal section of one SBA (x along the 70 mm length, y through the 14 mm
-thickness) in plane strain across the width, Ecoflex-50 Yeoh (seed 002 Table S1:
-C10 = 0.019, C20 = 0.0009, C30 = -4.75e-6 MPa), chambers as `sba_analytic.INPUTS` lays them
-out (2 mm along the length, 6 mm deep, 2 mm walls, one row per face, centred in each half),
-base clamped. Per-unit-depth results are multiplied by the section width b (ASSUMPTION: the
-2 mm side walls are left out, i.e. the chambers span the width).
-- free_bending: tip rotation against the pressure in one face's chambers (Riks path; it ends
-  at max_pressure_pa or at the first limit point, the roof's ballooning instability).
-- blocked_torque: the moment that holds the tip face straight (its x displacements held).
-- bending_stiffness_n_m2: homogenised EI = M_blocked / kappa_free at small pressure (linear
-  range), kappa_free = theta_tip / L; axial_stiffness_n: EA from a small axial stretch.
+thickness), Ecoflex-50 Yeoh (seed 002 section 5: C10 = 0.019, C20 = 0.0009,
+C30 = -4.75e-6 MPa), chambers as `sba_analytic.INPUTS` lays them out (interleaved 2 x 6 mm
+chambers of the two faces, 1 mm roofs, 2 mm walls and side walls, 4 mm end walls). Every cell
+carries the out-of-plane depth of the material the 3D actuator has there ("2.5D"): 20 mm
+where the section is solid, the two 2 mm side walls beside a chamber; the pressure acts over
+the chamber's 16 mm span. Every cell is a plane-stress plate (sigma_zz = 0, exactly
+incompressible): a 20 mm wide beam bends with free lateral faces (its Searle parameter
+b^2 / (R h) < 0.5 at these curvatures). The pressurised face's chambers lie below the
+mid-plane (y < h/2), so pressure bends the actuator toward +y (counter-clockwise, +theta).
+- free_bending: tip rotation against pressure, base clamped, tip free (Riks; ends at
+  max_pressure_pa, at a pressure limit point, or where the tip passes 180 deg: the curled
+  actuator would touch itself and the FEM has no contact).
+- torque_map (one actuator, one face): the actuator held on seed 002 S-2's kinematics (links
+  of L/2 on its axis, joint at mid-length; uniform curvature 2 tan(theta/2) / L, axial strain
+  eps): base face clamped, tip face moved rigidly with the second link, and the neutral axis
+  y = h/2 held on S-2's arc (`spine_nodes`; without it the straight spine-held actuator buckles
+  between its tied ends near 33 kPa). The joint torque is the generalised reaction
+  T(p, theta) = dPi/dtheta (Pi = stored energy - p V; envelope theorem: the held nodes'
+  reactions times their d u / d theta); the pressure torque is
+  T_p(p, theta) = T(0, theta) - T(p, theta) (positive: the face drives +theta). 9 angles in
+  [-60, 60] deg, 10 kPa steps; the map ends below the first failed sweep (`map_end_pa`).
+- blocked_torque: T_p(p, 0), the actuator held straight on the spine.
+- spine_elastic_torque: T(0, theta), to set beside S-2's EI/EA terms.
+- bending_stiffness_n_m2: EI = M_blocked / kappa_free at small pressure (tip x held for M),
+  axial_stiffness_n: EA from a small axial stretch (linear).
 """
 
 from __future__ import annotations
@@ -20,17 +37,22 @@ import math
 from typing import Any
 
 import numpy as np
+import scipy.sparse.linalg as spla
 
 from softjump.calibration import files, sba_analytic
 from softjump.fem import SOLVER_VERSION, material, shapes
 from softjump.fem.material import DEFAULT_BULK_RATIO
-from softjump.fem.solver import ConvergenceError, Solver
+from softjump.fem.solver import ConvergenceError, Solver, State
 
 GENERATOR = "softjump.calibration.sba_actuator"
 REQUIRED = sba_analytic.REQUIRED
+# Written beside the shipped analytic sba.json (models/bhsba/README.md "FEM map"): this
+# reading's map ends at 60 kPa (its 1 mm roofs balloon) and its section is 2.4x stiffer than the
+# seed's homogenised E = 35 kPa, both against the seed's operation (80, 90, 160 kPa; +-60 deg).
+NAME = "sba_fem"
 SHIPPED_REFINEMENT = 2
 CHECK_REFINEMENT = 1
-YEOH_PA = (0.019e6, 0.0009e6, -4.75e-6 * 1e6)  # seed 002 Table S1, Ecoflex-50, MPa -> Pa
+YEOH_PA = (0.019e6, 0.0009e6, -4.75e-6 * 1e6)  # seed 002 section 5, Ecoflex-50, MPa -> Pa
 GEOMETRY = {
     k: sba_analytic.INPUTS[k]
     for k in (
@@ -39,17 +61,26 @@ GEOMETRY = {
         "section_thickness_m",
         "channel_gap_m",
         "channel_depth_m",
+        "side_wall_m",
         "chamber_wall_m",
-        "channel_offset_m",
+        "roof_m",
+        "end_wall_m",
         "density_kg_per_m3",
         "max_pressure_pa",
     )
 }
-CURVE_POINTS = 11
+# Map grids (numerics): the spine holds the actuators within the stops, +-60 deg (Table S1).
+MAP_ANGLES_RAD = tuple(np.radians(np.arange(-60.0, 61.0, 15.0)).tolist())
+MAP_PRESSURE_STEP_PA = 10.0e3
+ANGLE_STEP_RAD = math.radians(5.0)  # continuation step of the spine's bend
+CURVE_POINTS = 17
 SMALL_PRESSURE_PA = 200.0  # linear range for EI
-# The map ends where the chambers have ballooned to this many times their volume (the thin roofs
-# then bulge into each other; the FEM has no contact).
-BALLOON_LIMIT = 3.0
+FREE_ANGLE_LIMIT_RAD = math.pi  # the free tip curls past this: self-contact, no contact in FEM
+# The map ends below the first pressure where a sweep fails to converge (the chambers' roofs
+# approach their ballooning limit point there, dp/dV -> 0): a 10 % margin, so the shipped
+# and the coarse check mesh (whose limit lies ~10 % higher) end at the same grid pressure.
+BALLOON_MARGIN = 0.9
+SWEEP_ITERATIONS = 12  # Newton iterations per map state before the increment is halved
 
 
 def inputs(refinement: int) -> dict[str, Any]:
@@ -57,132 +88,332 @@ def inputs(refinement: int) -> dict[str, Any]:
         "geometry": GEOMETRY,
         "yeoh_pa": list(YEOH_PA),
         "bulk_ratio": DEFAULT_BULK_RATIO,
-        "element": "Q9/P0 mixed u-p, plane strain",
+        "element": "Q9, plane stress (incompressible), layered depths",
         "elements_per_mm": 0.5 * refinement,
+        "map_angles_rad": list(MAP_ANGLES_RAD),
+        "map_pressure_step_pa": MAP_PRESSURE_STEP_PA,
+        "balloon_margin": BALLOON_MARGIN,
         "curve_points": CURVE_POINTS,
     }
 
 
-def _layout():
+def layout(pressurised: str = "lower"):
+    """Cells of the section: (columns, rows, depths, chamber cells, chamber span, thin cells).
+
+    Rows bottom up: roof, lower chambers, upper chambers, roof. Columns base out: end wall,
+    then (lower chamber, wall, upper chamber, wall) repeated, the last wall an end wall.
+    `pressurised` names the face whose chambers form the cavity ("lower": bends to +y).
+    """
     g = GEOMETRY
-    wall, gap = g["chamber_wall_m"], g["channel_gap_m"]
-    n = int((g["length_m"] - wall) // (gap + wall))
-    columns = [wall] + [gap, wall] * n
-    columns[-1] += g["length_m"] - sum(columns)
-    h, depth, e = g["section_thickness_m"], g["channel_depth_m"], g["channel_offset_m"]
-    mid = 2 * (e - depth / 2)
-    roof = h / 2 - e - depth / 2
-    rows = [roof, depth, mid, depth, roof]
+    gap, wall, end = g["channel_gap_m"], g["chamber_wall_m"], g["end_wall_m"]
+    n = sba_analytic.chambers_per_face(sba_analytic.INPUTS)
+    columns = [end] + [gap, wall, gap, wall] * n
+    columns[-1] = end
+    h, depth, roof = g["section_thickness_m"], g["channel_depth_m"], g["roof_m"]
+    if abs(2 * (roof + depth) - h) > 1e-9:
+        raise files.CalibrationError(
+            f"interleaved layout needs 2 (roof + depth) = h, got {2 * (roof + depth)!r} m "
+            f"against {h!r} m"
+        )
+    rows = [roof, depth, depth, roof]
+    b, side = g["section_width_m"], g["side_wall_m"]
+    table = [[b] * len(columns) for _ in rows]
+    chambers = []
+    for i in range(len(columns)):
+        k = (i - 1) % 4
+        if i == 0 or i == len(columns) - 1 or k not in (0, 2):
+            continue
+        row = 1 if k == 0 else 2  # lower chambers first
+        table[row][i] = 2 * side
+        if (row == 1) == (pressurised == "lower"):
+            chambers.append((i, row))
+    thin = [(i, j) for j in range(len(rows)) for i in range(len(columns))]
+    return columns, rows, table, chambers, b - 2 * side, thin
 
-    def pattern(inside: str) -> str:
-        return "".join(inside if i % 2 else "s" for i in range(len(columns)))
 
-    cells = ["s" * len(columns), pattern("v"), "s" * len(columns), pattern("c"), "s" * len(columns)]
-    return columns, rows, cells
-
-
-def beam(refinement: int) -> shapes.PatternedBeam:
-    columns, rows, cells = _layout()
+def beam(refinement: int, pressurised: str = "lower") -> shapes.PatternedBeam:
+    columns, rows, table, chambers, span, thin = layout(pressurised)
     mat = material.yeoh(*YEOH_PA)
-    h = GEOMETRY["section_thickness_m"]
-    return shapes.patterned_beam(columns, rows, cells, mat, 0.5 * refinement, neutral_y_m=h / 2)
+    return shapes.layered_beam(
+        columns,
+        rows,
+        table,
+        chambers,
+        span,
+        mat,
+        0.5 * refinement,
+        neutral_y_m=GEOMETRY["section_thickness_m"] / 2,
+        thin=thin,
+    )
+
+
+def _solver(b: shapes.PatternedBeam, max_iterations: int = 25) -> Solver:
+    return Solver(
+        b.model, GEOMETRY["section_thickness_m"], 2 * YEOH_PA[0] / 10,
+        max_iterations=max_iterations,
+    )
 
 
 @dataclasses.dataclass
 class Result:
     values: dict[str, float]
     curves: dict[str, dict[str, list[float]]]
+    ended: str = ""  # why the map and the free-bending curve end
+
+
+def free_bending(refinement: int) -> tuple[np.ndarray, np.ndarray, str]:
+    """(pressures, tip angles, why the path ended) of the free actuator (Riks)."""
+    free = beam(refinement)
+    s = _solver(free)
+    p_max = GEOMETRY["max_pressure_pa"]
+
+    def stop(path):
+        p = path.pressure_pa
+        curled = abs(shapes.tip_rotation_rad(free, path.points[-1].u)) > FREE_ANGLE_LIMIT_RAD
+        return p[-1] >= p_max or (len(p) > 2 and p[-1] < p[-2]) or curled
+
+    why = "max pressure"
+    try:
+        path = s.continuation(0.05, stop, ds_max=0.3, max_steps=300)
+    except ConvergenceError as err:  # keep the converged part (reported as the curve's range)
+        if err.path is None or len(err.path.points) < 5:
+            raise
+        path, why = err.path, f"no convergence beyond ({err})"
+    p = path.pressure_pa
+    angle = np.array([shapes.tip_rotation_rad(free, q.u) for q in path.points])
+    if len(p) > 2 and p[-1] < p[-2]:
+        why = "pressure limit point"
+    elif abs(angle[-1]) > FREE_ANGLE_LIMIT_RAD:
+        why = "tip curled past 180 deg (self-contact)"
+    # Up to the pressure maximum and the largest bend (past it the ballooned chambers' last
+    # unconverged steps can turn the tip back).
+    last = min(int(np.argmax(p)), int(np.argmax(np.abs(angle))))
+    return p[: last + 1], angle[: last + 1], why
+
+
+def _arc_positions(b: shapes.PatternedBeam, theta_rad: float) -> np.ndarray:
+    """S-2's arc field at joint angle theta: where every node of the section goes (N, 2).
+
+    The neutral axis y_n = h/2 becomes the arc of curvature kappa = 2 tan(theta/2) / L,
+    uniformly shortened by eps = 1 - theta / (2 tan(theta/2)): the point (x, y) lands at arc
+    length x (1 - eps), offset y - y_n along the normal. On the tip face this is exactly the
+    rigid rotation of a link of L/2 about the joint at (L/2, y_n).
+    """
+    x0 = b.model.mesh.nodes
+    if abs(theta_rad) < 1e-12:
+        return x0.copy()
+    L, yn = b.length_m, b.neutral_y_m
+    eta = x0[:, 1] - yn
+    r = L / (2.0 * math.tan(theta_rad / 2.0))
+    alpha = (x0[:, 0] / L) * theta_rad
+    return np.stack([(r - eta) * np.sin(alpha), yn + r - (r - eta) * np.cos(alpha)], axis=1)
+
+
+def spine_displacement(b: shapes.PatternedBeam, theta_rad: float) -> tuple[np.ndarray, np.ndarray]:
+    """Displacement of every node on S-2's arc at theta (N, 2) and its theta-derivative."""
+    h = 1e-6
+    u = _arc_positions(b, theta_rad) - b.model.mesh.nodes
+    du = (_arc_positions(b, theta_rad + h) - _arc_positions(b, theta_rad - h)) / (2.0 * h)
+    return u, du
+
+
+def spine_nodes(b: shapes.PatternedBeam) -> np.ndarray:
+    """Nodes held on S-2's arc: the tip face (tied to the link) and the neutral axis y = h/2
+    (the seed's uniform curvature; without it a spine-held actuator pushed by its chambers
+    buckles between its tied ends, at ~33 kPa on the straight spine)."""
+    y = b.model.mesh.nodes[:, 1]
+    axis = np.nonzero(np.abs(y - b.neutral_y_m) < 1e-9)[0]
+    return np.union1d(b.tip_nodes, axis)
+
+
+def _reaction(b: shapes.PatternedBeam, state: State) -> np.ndarray:
+    m = b.model
+    fint, _ = m.internal(state.u, False, state.pe)
+    _, g, _ = m.volume(state.u, True)
+    return (fint - state.pressure_pa * g).reshape(-1, 2)
+
+
+def joint_torque_nm(
+    b: shapes.PatternedBeam, held: np.ndarray, state: State, theta_rad: float
+) -> float:
+    """dPi/dtheta of one actuator on the spine (N m): sum over held nodes of r . du/dtheta."""
+    _, du = spine_displacement(b, theta_rad)
+    return float(np.sum(_reaction(b, state)[held] * du[held]))
+
+
+@dataclasses.dataclass
+class Sweep:
+    """One spine angle's pressure sweep: (pressure, joint torque, volume) rows, why it ended
+    and the pressure it failed at (None if it reached the grid's top)."""
+
+    rows: list[tuple[float, float, float]]
+    why: str = "max pressure"
+    failed_pa: float | None = None
+
+
+def _sweep(s: Solver, start: State, pressures, what: str) -> tuple[list[State], float | None, str]:
+    """Equilibria at increasing pressures from `start` until one fails (its pressure, why)."""
+    out, cur, prev = [], start, None
+    for target in map(float, pressures):
+        if target == cur.pressure_pa:
+            out.append(cur)
+            continue
+        trial, tries = target, 0
+        while True:
+            guess = cur
+            if prev is not None:
+                r = (trial - cur.pressure_pa) / (cur.pressure_pa - prev.pressure_pa)
+                guess = dataclasses.replace(
+                    cur, u=cur.u + r * (cur.u - prev.u), pe=cur.pe + r * (cur.pe - prev.pe)
+                )
+            try:
+                new = s.at_pressure(guess, trial, f"{what} at {trial:.6g} Pa")
+            except ConvergenceError as err:
+                tries += 1
+                if tries > 3:
+                    return out, trial, f"no convergence at {trial:.6g} Pa ({err})"
+                trial = cur.pressure_pa + 0.5 * (trial - cur.pressure_pa)
+                continue
+            prev, cur = cur, new
+            if trial == target:
+                break
+            trial, tries = target, 0
+        out.append(cur)
+    return out, None, "max pressure"
+
+
+def spine_states(refinement: int, angles_rad, pressures_pa) -> dict[float, Sweep]:
+    """Spine-held actuator: {angle: Sweep of (pressure, joint torque, volume) rows}.
+
+    The bend is reached from the straight state in steps of ANGLE_STEP_RAD at p = 0 (each
+    predicted by the arc field), then the pressure rises at that angle.
+    """
+    b = beam(refinement)
+    held = spine_nodes(b)
+    b.model.fix(held)
+    s = _solver(b, SWEEP_ITERATIONS)
+    dofs = np.concatenate([2 * held, 2 * held + 1])
+    out: dict[float, Sweep] = {}
+    for sign in (1.0, -1.0):
+        cur, cur_theta = s.initial(), 0.0
+        for target in sorted((a for a in angles_rad if sign * a >= 0.0), key=abs):
+            while abs(target - cur_theta) > 1e-12:
+                nxt = cur_theta + sign * min(ANGLE_STEP_RAD, abs(target - cur_theta))
+                new_u = spine_displacement(b, nxt)[0].ravel()
+                u = cur.u + new_u - spine_displacement(b, cur_theta)[0].ravel()
+                u[dofs] = new_u[dofs]
+                cur = s.at_pressure(
+                    dataclasses.replace(cur, u=u), 0.0, f"spine bend to {math.degrees(nxt):.1f} deg"
+                )
+                cur_theta = nxt
+            what = f"spine-held at {math.degrees(target):.0f} deg"
+            states, failed, why = _sweep(s, cur, pressures_pa, what)
+            rows = [
+                (q.pressure_pa, joint_torque_nm(b, held, q, target), q.volume_m3) for q in states
+            ]
+            out[float(target)] = Sweep(rows, why, failed)
+    return out
+
+
+def map_end_pa(table: dict, pressures: np.ndarray) -> tuple[float, str]:
+    """Where the map ends: the last grid pressure below BALLOON_MARGIN x the first pressure
+    at which any angle's sweep failed (the chambers' ballooning limit point), or the grid's top.
+    """
+    failed = [(w.failed_pa, a) for a, w in table.items() if w.failed_pa is not None]
+    if not failed:
+        return float(pressures[-1]), "max pressure"
+    first, angle = min(failed)
+    end = float(pressures[pressures <= BALLOON_MARGIN * first + 1e-6][-1])
+    return end, f"balloon limit near {first:.4g} Pa at {math.degrees(angle):.0f} deg"
 
 
 def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
     g = GEOMETRY
-    b, L, p_max = g["section_width_m"], g["length_m"], g["max_pressure_pa"]
-    # Free bending by Riks until p_max or a pressure limit point.
+    L, p_max = g["length_m"], g["max_pressure_pa"]
+    # Homogenised stiffnesses from the small-pressure response.
     free = beam(refinement)
-    mu = 2 * YEOH_PA[0]
-    s = Solver(free.model, g["section_thickness_m"], mu / 10)
-
-    def stop(path):
-        p = path.pressure_pa
-        ballooned = path.volume_m3[-1] > BALLOON_LIMIT * s.V0
-        return p[-1] >= p_max or (len(p) > 2 and p[-1] < p[-2]) or ballooned
-
-    try:
-        path = s.continuation(0.05, stop, ds_max=0.3, max_steps=300)
-    except ConvergenceError as err:  # keep the converged part (reported as the map's range)
-        if err.path is None or len(err.path.points) < 5:
-            raise
-        path = err.path
-    p_path = path.pressure_pa
-    ang = np.array([abs(shapes.tip_rotation_rad(free, q.u)) for q in path.points])
-    last = int(np.argmax(p_path))
-    p_top = min(float(p_path[last]), p_max)
-    pressures = np.linspace(0.0, p_top, CURVE_POINTS)
-    angle = np.interp(pressures, p_path[: last + 1], ang[: last + 1])
-    small = s.at_pressure(s.initial(), SMALL_PRESSURE_PA, "small-pressure free bending")
-    theta_small = abs(shapes.tip_rotation_rad(free, small.u))
-    # Blocked: the tip face's x displacements held too.
+    sf = _solver(free)
+    small_f = sf.at_pressure(sf.initial(), SMALL_PRESSURE_PA, "small-pressure free bending")
+    theta_small = abs(shapes.tip_rotation_rad(free, small_f.u))
     blocked = beam(refinement)
     blocked.model.fix(blocked.tip_nodes, (0,))
-    sb = Solver(blocked.model, g["section_thickness_m"], mu / 10)
-    states = sb.pressure_states(pressures, what="blocked actuator")
-    torque = [abs(shapes.blocked_moment(blocked, sb, q)) * b for q in states]
+    sb = _solver(blocked)
     small_b = sb.at_pressure(sb.initial(), SMALL_PRESSURE_PA, "small-pressure blocked")
-    m_small = abs(shapes.blocked_moment(blocked, sb, small_b)) * b
+    m_small = abs(shapes.blocked_moment(blocked, sb, small_b))
     ei = m_small / (theta_small / L)
-    # Axial stiffness: the unpressurised beam stretched by 0.1 % at the tip.
-    axial = beam(refinement)
-    ea = _axial_stiffness(axial, refinement) * b
-    if 20.0e3 > p_top:
+    ea = axial_stiffness_n(refinement)
+    # Free bending.
+    p_free, ang_free, why_free = free_bending(refinement)
+    # Spine-held torque map.
+    pressures = np.arange(0.0, p_max + 0.5, MAP_PRESSURE_STEP_PA)
+    table = spine_states(refinement, MAP_ANGLES_RAD, pressures)
+    end, why_map = map_end_pa(table, pressures)
+    end = min(end, float(pressures[pressures <= p_free[-1] + 1e-6][-1]))
+    if end < 20.0e3:
         raise files.CalibrationError(
-            f"SBA free bending ends at {p_top:.6g} Pa, before 20 kPa: the chambers balloon "
-            f"(volume > {BALLOON_LIMIT:g} x) or reach a pressure limit point (tip at "
-            f"{np.degrees(angle[-1]):.0f} deg; FEM EI = {ei:.3g} N m^2, EA = {ea:.3g} N)"
+            f"SBA map ends at {end:.6g} Pa, before 20 kPa ({why_map}; free bending: {why_free})"
         )
+    grid_p = pressures[pressures <= end + 1e-6]
+    angles = sorted(table)
+    torque = np.array([[r[1] for r in table[a].rows[: len(grid_p)]] for a in angles])  # (A, P)
+    volume = np.array([[r[2] for r in table[a].rows[: len(grid_p)]] for a in angles])
+    pressure_torque = torque[:, :1] - torque
+    i0 = angles.index(0.0)
+    solid_i = g["section_width_m"] * g["section_thickness_m"] ** 3 / 12.0
+    young = 6.0 * YEOH_PA[0]  # small-strain E = 6 C10 (incompressible)
     values = {
         "bending_stiffness_n_m2": ei,
         "axial_stiffness_n": ea,
         "length_m": L,
-        "section_width_m": b,
+        "section_width_m": g["section_width_m"],
         "section_thickness_m": g["section_thickness_m"],
-        "mass_per_length_kg_per_m": g["density_kg_per_m3"]
-        * _solid_area_fraction()
-        * b
-        * g["section_thickness_m"],
-        "channel_volume_m3": s.V0 * b,
-        "free_angle_at_20kpa_rad": float(np.interp(20.0e3, p_path[: last + 1], ang[: last + 1])),
-        "max_pressure_pa": p_top,
+        "mass_per_length_kg_per_m": sba_analytic.mass_per_length_kg_per_m(sba_analytic.INPUTS),
+        "channel_volume_m3": sf.V0,
+        "free_angle_at_20kpa_rad": float(np.interp(20.0e3, p_free, np.abs(ang_free))),
+        "max_pressure_pa": end,
+        "first_failure_pressure_pa": _first_failure(table, p_max),
+        "free_bending_end_pressure_pa": float(p_free[-1]),
         "torque_per_pressure_nm_per_pa": m_small / SMALL_PRESSURE_PA,
-        "limit_pressure_pa": float(p_path[last]) if p_path[last] < p_max else math.inf,
+        "material_youngs_modulus_pa": young,
+        "homogenised_modulus_pa": ei / solid_i,
+        "bending_stiffness_ratio": ei / (young * solid_i),
+        "axial_stiffness_ratio": ea / (young * g["section_width_m"] * g["section_thickness_m"]),
     }
-    if not math.isfinite(values["limit_pressure_pa"]):
-        del values["limit_pressure_pa"]
     curves = {
-        "free_bending": {"pressure_pa": pressures.tolist(), "angle_rad": angle.tolist()},
-        "blocked_torque": {"pressure_pa": pressures.tolist(), "torque_nm": torque},
+        "free_bending": {"pressure_pa": p_free.tolist(), "angle_rad": np.abs(ang_free).tolist()},
+        "blocked_torque": {
+            "pressure_pa": grid_p.tolist(),
+            "torque_nm": pressure_torque[i0].tolist(),
+        },
+        "torque_map": {
+            "angle_rad": np.repeat(angles, len(grid_p)).tolist(),
+            "pressure_pa": np.tile(grid_p, len(angles)).tolist(),
+            "torque_nm": pressure_torque.ravel().tolist(),
+            "volume_m3": volume.ravel().tolist(),
+        },
+        "spine_elastic_torque": {"angle_rad": list(angles), "torque_nm": torque[:, 0].tolist()},
     }
-    return Result(values, curves)
+    return Result(values, curves, f"map: {why_map}; free bending: {why_free}")
 
 
-def _solid_area_fraction() -> float:
-    columns, rows, cells = _layout()
-    total = sum(columns) * sum(rows)
-    solid = sum(
-        c * r for j, r in enumerate(rows) for i, c in enumerate(columns) if cells[j][i] == "s"
-    )
-    return solid / total
+def _first_failure(table: dict[float, Sweep], p_max: float) -> float:
+    failed = [w.failed_pa for w in table.values() if w.failed_pa is not None]
+    return min(failed) if failed else p_max
 
 
-def _axial_stiffness(axial: shapes.PatternedBeam, refinement: int) -> float:
-    """EA per unit depth (N/m) from a 0.1 % tip stretch (reaction / strain)."""
+def _solid_inertia_m4() -> float:
+    g = GEOMETRY
+    return g["section_width_m"] * g["section_thickness_m"] ** 3 / 12.0
+
+
+def axial_stiffness_n(refinement: int) -> float:
+    """EA (N) from a 0.1 % tip stretch of the unpressurised actuator (linear: reaction/strain)."""
+    axial = beam(refinement)
     m = axial.model
     m.fix(axial.tip_nodes, (0,))
     strain = 1e-3
     u = np.zeros(m.n_dof)
     u[2 * axial.tip_nodes] = strain * axial.length_m
-    # Linear response: K_ff u_f = -K_fc u_c.
-    import scipy.sparse.linalg as spla
-
     _, K = m.internal(np.zeros(m.n_dof))
     free = m.free
     u[free] = spla.spsolve(K[free][:, free].tocsc(), -(K[free][:, ~free] @ u[~free]))
@@ -196,14 +427,14 @@ def write(
     result = result or compute(refinement)
     return files.write(
         sba_analytic.ROBOT,
-        sba_analytic.NAME,
+        NAME,
         source="fem",
         generator=GENERATOR,
         solver_version=SOLVER_VERSION,
         inputs=inputs(refinement),
         values=result.values,
         curves=result.curves,
-        notes=__doc__.strip(),
+        notes=__doc__.strip() + ("\nEnds: " + result.ended if result.ended else ""),
         path=path,
     )
 

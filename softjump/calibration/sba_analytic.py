@@ -1,8 +1,10 @@
 """Closed-form calibration of the BH-SBA's soft bending actuator (SBA): EI, EA, pressure torque.
 
-Writes `models/bhsba/calibration/sba.json` (source "analytic"); `softjump.fem` may later write the
-same file (same keys) from a finite-element run. This module is the one source of truth for the
-actuator's geometry and material: `softjump.bhsba` reads them only through the calibration file.
+Writes the shipped `models/bhsba/calibration/sba.json` (source "analytic"). The FEM
+(`sba_actuator`) writes `sba_fem.json` with the same keys beside it; it is not the default
+(models/bhsba/README.md "FEM map": it ends at 60 kPa and is 2.4x stiffer than the seed's E).
+This module is the one source of truth for the actuator's geometry and material:
+`softjump.bhsba` reads them only through the calibration file.
 
 Seed: `../shared/seeds/002_ff9d69c7e7fbcbc5.txt` ("seed 002"). Its Table S1 did not survive the text
 extraction; the values below are Table S1 as quoted in issue 5 (E, L, channel, section) and the
@@ -12,21 +14,22 @@ Model (homogenised, linear elastic, as seed 002 S-2 "simplified through homogeni
 - Section: a solid b x h rectangle (b = 20 mm wide, h = 14 mm thick in the bending direction;
   ASSUMPTION on which side is which: two 20 mm actuators beside a spine make the 60 mm wide
   crawler of Movie S4). EI = E b h^3 / 12, EA = E b h.
-- Channels: Fig. S1B calls them "patterned": PneuNet-style chambers, 2 mm gap along the length
-  and 6 mm deep (Table S1's "channel 2 x 6 mm"), spanning the width less two side walls
-  (ASSUMPTION: 2 mm each, span w_c = 16 mm), centred in each half of the thickness (ASSUMPTION:
-  e = h/4 = 3.5 mm: 6 mm chamber, 0.5 mm roof, 0.5 mm to the mid-plane), one set per face of
-  the two-way actuator. Inter-chamber walls 2 mm (ASSUMPTION) set the chamber volume only.
+- Channels (our reading of the lost Table S1 section, every dimension an ASSUMPTION but the
+  2 x 6 mm channel; models/bhsba/README.md): Fig. S1B's "patterned channel" as PneuNet
+  chambers 2 mm along the length and 6 mm deep through the thickness, spanning the width less
+  two 2 mm side walls (w_c = 16 mm). A two-way 14 mm section cannot stack two 6 mm chambers
+  with walls >= 1 mm (6 + 6 leaves 2 mm for two roofs and a strain layer), so the two faces'
+  chambers interleave along the length: two identical cast halves (1 mm sealing roof, 6 mm
+  chambers, 2 mm walls) bonded face to face, offset by half a pitch, so each half's chamber
+  mouths are closed by the other half's walls. Pitch: chamber 2, wall 2, chamber of the other
+  face 2, wall 2 mm; 4 mm end walls; 8 chambers per face. Each chamber reaches the mid-plane;
+  its centroid sits e = h/2 - roof - depth/2 = 3 mm from it.
 - Pressure torque: cutting the beam through a pressurised chamber, the fluid pushes on the
   chamber's end wall with p A_c (A_c = w_c x depth) at its centroid; the solid must carry that
-  as a tension p A_c and a moment p A_c e about the neutral axis (the driving moment of the
-  pressure on the chamber's front and rear walls). Blocked torque T_b(p) = A_c e p; free
-  curvature kappa = T_b / EI, so the free bending angle is theta_free(p) = A_c e L p / EI
-  (uniform curvature, linear). Neglected: the axial strain p A_c / EA, wall ballooning and
-  strain stiffening (the seed's Yeoh C20 > 0), so the free angle grows without bound with p and
-  overestimates large bends; the map is meant for the constrained (spine) variants.
-  (A straight 2 x 6 mm channel along the length would give A_c = 12 mm^2, 8x less torque:
-  too little for the BH-SBA to cross its S-4 barrier at 20 kPa by the S-5 energy argument.)
+  as a tension p A_c and a moment p A_c e about the neutral axis. Blocked torque
+  T_b(p) = A_c e p; free angle theta_free(p) = A_c e L p / EI (uniform curvature, linear).
+  Neglected: the axial strain, the walls' bending, strain stiffening, ballooning; the FEM
+  calibration (`sba_actuator`, `sba_fem.json`) resolves them.
 """
 
 from __future__ import annotations
@@ -36,7 +39,7 @@ import numpy as np
 from softjump.calibration import files
 
 GENERATOR = "softjump.calibration.sba_analytic"
-SOLVER_VERSION = "sba-analytic-v2"
+SOLVER_VERSION = "sba-analytic-v3"
 ROBOT = "bhsba"
 NAME = "sba"
 
@@ -60,10 +63,12 @@ INPUTS = {
     "channel_gap_m": 2.0e-3,  # seed 002 Table S1 (issue 5): channel 2 x 6 mm; gap along L
     "channel_depth_m": 6.0e-3,  # seed 002 Table S1 (issue 5): depth through the thickness
     "side_wall_m": 2.0e-3,  # ASSUMPTION: chamber side walls, span = b - 2 x side wall
-    "chamber_wall_m": 2.0e-3,  # ASSUMPTION: walls between chambers (volume only)
-    "channel_offset_m": 3.5e-3,  # ASSUMPTION: chamber centred in its half, e = h / 4
+    "chamber_wall_m": 2.0e-3,  # ASSUMPTION: wall between neighbouring (interleaved) chambers
+    "roof_m": 1.0e-3,  # ASSUMPTION: sealing layer over each face's chambers (cast Ecoflex)
+    "end_wall_m": 4.0e-3,  # ASSUMPTION: solid ends (base and tip), 70 mm = 2 x 4 + 8 x 8 - 2
+    "channel_offset_m": 3.0e-3,  # chamber centroid to mid-plane, h/2 - roof - depth/2
     "density_kg_per_m3": 1.0e3,  # seed 002 Table S1 as read in seeds README (1e-9 t/mm^3)
-    "max_pressure_pa": 200.0e3,  # ASSUMPTION: range of the map (seed uses up to 160 kPa)
+    "max_pressure_pa": 160.0e3,  # ASSUMPTION: range of the map, the seed's highest (Movie S8)
     "curve_points": 21,
 }
 
@@ -90,11 +95,23 @@ def chamber_area_m2(inputs: dict = INPUTS) -> float:
     return inputs["channel_depth_m"] * span
 
 
+def chambers_per_face(inputs: dict = INPUTS) -> int:
+    """Chambers of one face: the interleaved pitch 2 (gap + wall) between the end walls."""
+    pitch = 2.0 * (inputs["channel_gap_m"] + inputs["chamber_wall_m"])
+    inner = inputs["length_m"] - 2.0 * inputs["end_wall_m"] + inputs["chamber_wall_m"]
+    return round(inner / pitch)
+
+
 def channel_volume_m3(inputs: dict = INPUTS) -> float:
-    """Air volume of one face's chambers over the length (m^3): A_c L x gap / pitch."""
-    gap = inputs["channel_gap_m"]
-    fraction = gap / (gap + inputs["chamber_wall_m"])
-    return chamber_area_m2(inputs) * inputs["length_m"] * fraction
+    """Air volume of one face's chambers (m^3): n_c x A_c x gap."""
+    return chambers_per_face(inputs) * chamber_area_m2(inputs) * inputs["channel_gap_m"]
+
+
+def mass_per_length_kg_per_m(inputs: dict = INPUTS) -> float:
+    """Solid rubber per length: b h less both faces' chambers, times the density (kg/m)."""
+    solid = inputs["section_width_m"] * inputs["section_thickness_m"] * inputs["length_m"]
+    solid -= 2.0 * channel_volume_m3(inputs)
+    return inputs["density_kg_per_m3"] * solid / inputs["length_m"]
 
 
 def blocked_torque_nm(pressure_pa: float | np.ndarray, inputs: dict = INPUTS) -> np.ndarray:
@@ -117,7 +134,7 @@ def values(inputs: dict = INPUTS) -> dict[str, float]:
         "length_m": inputs["length_m"],
         "section_width_m": b,
         "section_thickness_m": h,
-        "mass_per_length_kg_per_m": inputs["density_kg_per_m3"] * b * h,
+        "mass_per_length_kg_per_m": mass_per_length_kg_per_m(inputs),
         "channel_volume_m3": channel_volume_m3(inputs),
         "torque_per_pressure_nm_per_pa": torque_per_pressure_nm_per_pa(inputs),
         "free_angle_at_20kpa_rad": float(free_angle_rad(20.0e3, inputs)),

@@ -7,7 +7,7 @@ import dataclasses
 from typing import Any
 
 from softjump import units, validation
-from softjump.bhsba import analytic, simulate
+from softjump.bhsba import analytic, model, simulate
 from softjump.bhsba.params import GRIPPER_PRETENSION_M, VARIANTS, BhsbaParams
 from softjump.cli import output
 
@@ -39,10 +39,18 @@ def register(subparsers) -> None:
     crawl.add_argument("--frequency", type=float, default=3.2, metavar="HZ", help="gait, Hz")
     crawl.add_argument("--slope", type=float, default=0.0, metavar="DEG", help="floor tilt, deg")
     crawl.add_argument("--duration", type=float, default=2.5, metavar="S", help="simulated s")
+    crawl.add_argument(
+        "--feet", choices=model.FEET, default="directional",
+        help="directional pads (default), raked rigid legs, or pawl toes (README Crawler)",
+    )
+    crawl.add_argument(
+        "--ensemble", action="store_true",
+        help="also run the start perturbed by +-1e-6..1e-4 rad: mean and spread (chaotic gaits)",
+    )
     crawl.set_defaults(func=_crawl)
 
     swim = sub.add_parser("swim", help="fish-like swimmer in water (seed Movie S8)")
-    _common(swim, pressure_kpa=160.0)
+    _common(swim, pressure_kpa=None)
     swim.add_argument(
         "--frequency", type=float, default=simulate.SWIM_FREQUENCY_HZ, metavar="HZ",
         help="tail beat, Hz (ASSUMPTION: the seed's is lost)",
@@ -50,7 +58,9 @@ def register(subparsers) -> None:
     swim.add_argument("--duration", type=float, default=3.0, metavar="S", help="simulated s")
     swim.set_defaults(func=_swim)
 
-    payload = sub.add_parser("payload", help="largest payload of the motor-stretched gripper (S-11)")
+    payload = sub.add_parser(
+        "payload", help="largest payload of the motor-stretched gripper (S-11)"
+    )
     payload.add_argument(
         "--stretch", type=float, required=True, metavar="MM", help="spring pulled by the motor, mm"
     )
@@ -62,13 +72,15 @@ def register(subparsers) -> None:
     payload.set_defaults(func=_payload)
 
 
-def _common(parser: argparse.ArgumentParser, pressure_kpa: float) -> None:
+def _common(parser: argparse.ArgumentParser, pressure_kpa: float | None) -> None:
     parser.add_argument("--variant", choices=VARIANTS, default="bh-sba", help="actuator variant")
     parser.add_argument(
         "--pretension", type=float, default=6.0, metavar="MM", help="spring Delta x_I, mm"
     )
     parser.add_argument(
-        "--pressure", type=float, default=pressure_kpa, metavar="KPA", help="supply, kPa"
+        "--pressure", type=float, default=pressure_kpa, metavar="KPA",
+        help="supply, kPa" + ("" if pressure_kpa is not None else
+                              " (default: the seed's 160, capped at the calibration's range)"),
     )
     output.add_json_flag(parser)
 
@@ -125,17 +137,28 @@ def _crawl(args) -> dict[str, Any]:
     pressure_pa = _pressure_pa(args, p)
     # The model takes |slope| <= 0.5 rad (28.6 deg); say so in degrees here.
     slope_rad = units.deg_to_rad(validation.in_range("--slope", args.slope, -28.6, 28.6, "deg"))
-    result = simulate.crawl(
-        params=p, pressure_pa=pressure_pa, frequency_hz=args.frequency, slope_rad=slope_rad,
-        duration_s=args.duration,
-    )
+    kwargs = {
+        "params": p, "pressure_pa": pressure_pa, "frequency_hz": args.frequency,
+        "slope_rad": slope_rad, "duration_s": args.duration, "feet": args.feet,
+    }
+    result = simulate.crawl(**kwargs)
     out = dict(result.__dict__)
-    out["climbs"] = (result.speed_m_per_s > 0.0) if slope_rad > 0.0 else None
+    out["feet"] = args.feet
+    speed = result.speed_m_per_s
+    if args.ensemble:
+        ens = simulate.crawl_ensemble(**kwargs)
+        out["ensemble"] = dataclasses.asdict(ens)
+        speed = ens.mean_m_per_s
+    out["climbs"] = (speed > 0.0) if slope_rad > 0.0 else None
+    # The standing crawler's quasi-static snap (S-2 plus the weight; BH-SBA only).
+    out["crawler_snap_pressure_pa"] = simulate.crawler_snap_pressure_pa(p) if p.has_spring else None
     return out
 
 
 def _swim(args) -> dict[str, Any]:
     p = _params(args)
+    if args.pressure is None:
+        args.pressure = units.pa_to_kpa(simulate.swim_pressure_pa(p))
     pressure_pa = _pressure_pa(args, p)
     result = simulate.swim(
         variant=p.variant, pretension_m=p.pretension_m, pressure_pa=pressure_pa,
