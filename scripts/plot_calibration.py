@@ -177,35 +177,41 @@ def jumper(result: jumper_shell.Result, out: Path) -> list[Path]:
 
 
 def actuators(out: Path) -> list[Path]:
+    """actuator_angles.png: the shipped (solid) and FEM (dashed) curves of both soft actuators."""
     plt = _plt()
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
-    try:
-        unit = calibration.load("fourchamber", "unit")
+    for name, style in (("unit", "-"), ("unit_fem", "--")):
+        try:
+            unit = calibration.load("fourchamber", name)
+        except calibration.CalibrationError as err:
+            axes[0].set_title(f"four-chamber: {err}")
+            continue
         n = unit.value("n_units") if "n_units" in unit.values else 7
         for key, label in (("single_chamber", "one chamber"), ("dual_chamber", "two chambers")):
             c = unit.curves[key]
             axes[0].plot(
                 np.array(c["pressure_pa"]) / 1e3,
                 n * np.degrees(c["unit_angle_rad"]),
-                label=f"{label} ({unit.source})",
+                style,
+                label=f"{label} ({name}.json, {unit.source})",
             )
-        axes[0].plot(
-            [100, 100], [50, 66], "*", ms=12, color="k", label="seed 001 §2.2 FEM: 50°, 66°"
-        )
         axes[0].set_title(f"Four-chamber actuator, n = {n:.0f} units")
-    except calibration.CalibrationError as err:
-        axes[0].set_title(f"four-chamber: {err}")
-    try:
-        sba = calibration.load("bhsba", "sba")
+    axes[0].plot([100, 100], [50, 66], "*", ms=12, color="k", label="seed 001 §2.2 FEM: 50°, 66°")
+    for name, style in (("sba", "-"), ("sba_fem", "--")):
+        try:
+            sba = calibration.load("bhsba", name)
+        except calibration.CalibrationError as err:
+            axes[1].set_title(f"SBA: {err}")
+            continue
         c = sba.curves["free_bending"]
         axes[1].plot(
             np.array(c["pressure_pa"]) / 1e3,
             np.degrees(c["angle_rad"]),
-            label=f"free bending ({sba.source})",
+            style,
+            label=f"free bending ({name}.json, {sba.source})",
         )
         axes[1].set_title("BH-SBA bending actuator (seed 002)")
-    except calibration.CalibrationError as err:
-        axes[1].set_title(f"SBA: {err}")
+    axes[1].set_ylim(0, 200)
     for ax in axes:
         ax.set_xlabel("pressure (kPa)")
         ax.set_ylabel("bending angle (deg)")
@@ -220,13 +226,19 @@ def actuators(out: Path) -> list[Path]:
 
 def sba(out: Path) -> list[Path]:
     """sba_map.png: the BH-SBA actuator's FEM free bending (seed 002 Movie S2's SBA point
-    beside it) and its spine-held pressure torque T_p(p, theta), from the shipped file."""
+    and the shipped analytic map beside it) and its spine-held pressure torque T_p(p, theta),
+    from sba_fem.json."""
     plt = _plt()
-    cal = calibration.load("bhsba", "sba")
+    cal = calibration.load("bhsba", "sba_fem")
+    shipped = calibration.load("bhsba", "sba")
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     c = cal.curves["free_bending"]
     axes[0].plot(np.array(c["pressure_pa"]) / 1e3, np.degrees(c["angle_rad"]), "-",
-                 color="tab:red", label=f"free bending ({cal.source})")
+                 color="tab:red", label=f"free bending ({cal.source}, sba_fem.json)")
+    c = shipped.curves["free_bending"]
+    axes[0].plot(np.array(c["pressure_pa"]) / 1e3, np.degrees(c["angle_rad"]), "--",
+                 color="tab:blue", label=f"free bending (shipped sba.json, {shipped.source})")
+    axes[0].set_ylim(0, 200)
     axes[0].plot([38], [60], "*", ms=12, color="k", label="seed 002 Movie S2: SBA 60° at 38 kPa")
     axes[0].axvline(cal.value("max_pressure_pa") / 1e3, ls=":", color="grey",
                     label="end of the spine-held map")

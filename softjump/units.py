@@ -40,6 +40,8 @@ _DISPLAY = {
     "_m": ("mm", 1.0e3),
     "_m_per_s": ("mm/s", 1.0e3),
     "_m3": ("mL", 1.0e6),
+    "_m3_per_s": ("mL/s", 1.0e6),
+    "_m3_per_rad": ("mL/rad", 1.0e6),
     "_j": ("mJ", 1.0e3),
     "_j_per_kg": ("J/kg", 1.0),
     "_rad": ("deg", 180.0 / math.pi),

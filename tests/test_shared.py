@@ -17,6 +17,9 @@ def test_unit_round_trips():
     assert units.m_to_mm(units.mm_to_m(130.0)) == pytest.approx(130.0)
     assert units.display("apex_height_m", 0.13) == ("apex_height", pytest.approx(130.0), "mm")
     assert units.display("launch_angle_rad", math.pi / 2)[1:] == (pytest.approx(90.0), "deg")
+    # Compound suffixes win over their tails (3 L/min = 50 mL/s, not "m3_per" in ms).
+    assert units.display("flow_m3_per_s", 5e-5) == ("flow", pytest.approx(50.0), "mL/s")
+    assert units.display("rate_m3_per_rad", 3.3e-5) == ("rate", pytest.approx(33.0), "mL/rad")
 
 
 def test_first_order_supply_reaches_95_percent_in_its_response_time():
