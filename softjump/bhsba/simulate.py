@@ -411,42 +411,34 @@ class DirectionalFeet:
         m.geom_friction[self.ids, 0] = self.slide
 
     def forward_loads_n(self, m: mujoco.MjModel, d: mujoco.MjData) -> np.ndarray:
-        """Tangential contact force on each pad along the crawl direction (N, + forward)."""
+        """Tangential contact force on each pad along the crawl direction (N, + forward).
+
+        Runs before every physics step, so it stays in plain Python over the few contacts
+        (numpy's per-call overhead on 4-element arrays costs more than the arithmetic).
+        """
         out = [0.0] * len(self.pad_ids)
         if d.ncon == 0:
             return np.array(out)
-        contact = d.contact
-        pyramidal = m.opt.cone == mujoco.mjtCone.mjCONE_PYRAMIDAL
-        ax, ay, az = self._along
+        contact, force = d.contact, self._force
         floor, index = self.floor, self._pad_index
-        pairs = contact.geom.tolist()
-        hits = []
-        for j, (g1, g2) in enumerate(pairs):
+        ax, ay, az = self._along
+        frames = None
+        for j, (g1, g2) in enumerate(contact.geom.tolist()):
             if g1 == floor and index[g2] >= 0:
-                hits.append((j, index[g2], 1.0))  # the force is geom1's on geom2
+                pad, sign = index[g2], 1.0  # the force is geom1's on geom2
             elif g2 == floor and index[g1] >= 0:
-                hits.append((j, index[g1], -1.0))
-        if not hits:
-            return np.array(out)
-        address = contact.efc_address.tolist()
-        frames = contact.frame.tolist()  # rows: normal, tangent 1, tangent 2
-        mus = contact.friction.tolist()
-        dims = contact.dim.tolist()
-        efc = d.efc_force.tolist()
-        for j, pad, sign in hits:
-            adr = address[j]
-            if adr < 0:
-                continue
-            if pyramidal and dims[j] == 3:
-                # Pyramid edges n +- mu_i t_i: tangential force mu_i (f_2i - f_2i+1) along t_i.
-                f0, f1, f2, f3 = efc[adr : adr + 4]
-                force = (f0 + f1 + f2 + f3, mus[j][0] * (f0 - f1), mus[j][1] * (f2 - f3))
+                pad, sign = index[g1], -1.0
             else:
-                mujoco.mj_contactForce(m, d, j, self._force)
-                force = self._force[:3].tolist()
-            frame = frames[j]
-            world = [sum(force[r] * frame[3 * r + c] for r in range(3)) for c in range(3)]
-            out[pad] += sign * (world[0] * ax + world[1] * ay + world[2] * az)
+                continue
+            mujoco.mj_contactForce(m, d, j, force)  # contact frame: normal, tangent 1, 2
+            if frames is None:
+                frames = contact.frame.tolist()  # rows of each: normal, tangent 1, 2 (world)
+            fr = frames[j]
+            out[pad] += sign * (
+                force[0] * (fr[0] * ax + fr[1] * ay + fr[2] * az)
+                + force[1] * (fr[3] * ax + fr[4] * ay + fr[5] * az)
+                + force[2] * (fr[6] * ax + fr[7] * ay + fr[8] * az)
+            )
         return np.array(out)
 
     def update(self, m: mujoco.MjModel, d: mujoco.MjData) -> None:
