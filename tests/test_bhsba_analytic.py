@@ -79,7 +79,7 @@ def test_equilibrium_angle_is_a_minimum_of_u_total(dx_mm):
 
 
 # With the shipped analytic EI (seed E = 35 kPa): 60.3 / 63.6 / 65.2 deg. (The FEM file's EI,
-# 2.4x larger, would give 45.2 / 48.1 / 49.5 deg: README "FEM map".)
+# 2.4x larger, would give 45.3 / 48.2 / 49.6 deg: README "FEM map".)
 def test_fig_s7_pretensions_rest_on_the_stop():
     """Fig. S7 / Movie S3 pick 7.2, 8 and 8.4 mm with the 60 deg lock: theta_eq >= theta_s there."""
     for dx in (7.2, 8.0, 8.4):

@@ -87,8 +87,8 @@ def test_fore_aft_symmetric_crawler_goes_nowhere():
 def test_weight_loaded_arch_matches_the_closed_form(monkeypatch):
     """Standing arched on slippery feet (mu 0.01), the unpressurised BH-SBA crawler settles where
     S-2's torque balances the weight's, dU_total/dtheta + dU_g/dtheta = 0 on the arched side
-    (`crawler_weight_torque_nm`), within 0.5 deg, below the unloaded rest angle (by 0.39 deg
-    at 6 mm with the shipped map)."""
+    (`crawler_weight_torque_nm`), within 0.15 deg, below the unloaded rest angle (the weight
+    lowers it 0.39 deg at 6 mm with the shipped map; measured 54.47 against 54.38 deg)."""
     from scipy import optimize
 
     for name in ("HEEL_FRICTION", "FOOT_SLIDE_FRICTION", "FOOT_GRIP_FRICTION"):
@@ -118,7 +118,7 @@ def test_weight_loaded_arch_matches_the_closed_form(monkeypatch):
     ]
     driver = simulate.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
     driver.step(m, d, np.zeros(2), round(1.0 / m.opt.timestep))
-    assert float(d.qpos[7]) == pytest.approx(loaded, abs=0.5 * DEG)
+    assert float(d.qpos[7]) == pytest.approx(loaded, abs=0.15 * DEG)
     assert loaded < rest - 0.2 * DEG
 
 
@@ -274,7 +274,7 @@ def test_fin_virtual_mass_of_the_plate_chain_vanishes_as_one_over_n(monkeypatch)
 def test_flexible_fin_swims_head_first_and_faster_than_a_rigid_one(monkeypatch):
     """Movie S8's 0.25 mm film fin, flexible (E t^3/12), swims head first (> 0.1 BL/s); the
     same fin 100x stiffer (a rigid flapping plate) still swims by its Kutta lift, but slower
-    (< 0.9x; measured 0.76x): the flexible fin's pitch lag tilts its lift forward."""
+    (< 0.9x; measured 0.62x): the flexible fin's pitch lag tilts its lift forward."""
     flexible = simulate.swim("bh-sba", duration_s=2.0)
     assert flexible.speed_m_per_s > 0.1 * model.SWIMMER_LENGTH_M
     monkeypatch.setattr(model, "FIN_MODULUS_PA", 100.0 * model.FIN_MODULUS_PA)
@@ -283,8 +283,8 @@ def test_flexible_fin_swims_head_first_and_faster_than_a_rigid_one(monkeypatch):
 
 
 def test_swim_speed_converges_in_fin_segments(monkeypatch):
-    """Doubling the fin's plates (4 -> 8) changes the swimming speed by < 3 % (measured 0.6 %,
-    31.6 -> 31.4 mm/s; with MuJoCo's per-plate virtual mass kept: -24.2 -> +10.9 mm/s)."""
+    """Doubling the fin's plates (4 -> 8) changes the swimming speed by < 3 % (measured 0.9 %,
+    89.7 -> 90.5 mm/s; with MuJoCo's per-plate virtual mass kept: 77.0 -> 84.2 mm/s)."""
     coarse = simulate.swim("bh-sba", duration_s=2.0).speed_m_per_s
     monkeypatch.setattr(model, "FIN_SEGMENTS", 2 * model.FIN_SEGMENTS)
     fine = simulate.swim("bh-sba", duration_s=2.0).speed_m_per_s

@@ -57,19 +57,21 @@ def test_snap_pressure_matches_the_barrier_of_the_energy_model():
     assert above.energy_input_j > analytic.energy_barrier_j(p)
 
 
-def test_driver_reads_the_calibrated_map():
-    """The driver's per-step pressure torque is the calibration's T_p(p, theta) (all variants),
-    and the "neg" face is the mirror image of the "pos" one."""
+@pytest.mark.parametrize("calibration_name", ["sba", "sba_fem"])
+def test_driver_reads_the_calibrated_map(calibration_name):
+    """The driver's per-step pressure torque is the calibration's T_p(p, theta) (all variants;
+    the shipped analytic map and the FEM file's angle-dependent one), and the "neg" face is the
+    mirror image of the "pos" one."""
     rng = np.random.default_rng(1)
     for variant in ("bh-sba", "sba", "h-sba"):
-        p = BhsbaParams(variant=variant)
+        p = BhsbaParams(variant=variant, actuator_calibration=calibration_name)
         face = simulate._FaceTorque(p)
         top = p.actuator.max_pressure_pa
         for pressure, theta in zip(rng.uniform(0.0, top, 50), rng.uniform(-1.2, 1.2, 50)):
             assert face(pressure, theta) == pytest.approx(
                 float(p.face_torque_nm(pressure, theta)), rel=1e-9, abs=1e-15
             )
-    p = BhsbaParams()
+    p = BhsbaParams(actuator_calibration=calibration_name)
     m = model.compile_model("swing", p)
     d = mujoco.MjData(m)
     driver = simulate.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
@@ -77,6 +79,18 @@ def test_driver_reads_the_calibrated_map():
     driver.reset(np.array([0.0, 30e3]))
     driver.apply(d)
     assert d.ctrl[0] == pytest.approx(-float(p.face_torque_nm(30e3, -0.3)), rel=1e-9)
+
+
+def test_fem_map_snaps_the_bh_sba_at_the_seeds_20_kpa_but_short_of_the_stop():
+    """Seed 002 Movie S1: the BH-SBA (6 mm) swings at 20 kPa. Through the FEM file
+    (`sba_fem.json`, README "FEM map") the quasi-static snap lies below it (13.8 kPa) and the
+    simulated swing crosses the planar state, but comes to rest at S-3's theta_eq with the FEM's
+    EI (40.4 deg), short of the 60 deg stop the seed reaches."""
+    p = BhsbaParams(actuator_calibration="sba_fem")
+    assert analytic.snap_pressure_pa(p) < 20e3
+    result = simulate.swing(params=p, pressure_pa=20e3)
+    assert result.snapped and not result.reached_target
+    assert result.peak_angle_rad == pytest.approx(analytic.rest_angle_rad(p), abs=2.0 * DEG)
 
 
 def test_stops_hold_without_bounce():

@@ -20,9 +20,10 @@ def coarse():
     return pneunet_unit.compute(pneunet_unit.CHECK_REFINEMENT)
 
 
-def test_dual_chamber_bend_is_the_seed_fem(coarse):
-    """Seed §2.2 FEM: 66 deg at 100 kPa, chambers 1+2, n = 7. The gap cross's span is sized to
-    it on the shipped mesh; the coarse mesh lands within 2 % (discretisation)."""
+def test_dual_chamber_bend_holds_its_sizing_target_on_the_check_mesh(coarse):
+    """A fit check, not a validation: the gap cross's span is sized so the shipped mesh bends
+    the seed FEM's 66 deg (§2.2, 100 kPa, chambers 1+2, n = 7); the coarse `--check` mesh lands
+    within 2 % of it (discretisation)."""
     theta = coarse.values["bend_angle_dual_100kpa_rad"]
     assert_allclose(math.degrees(theta), 66.0, rtol=0.02)
 

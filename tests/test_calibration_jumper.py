@@ -105,12 +105,13 @@ def test_the_fitted_scale_reproduces_the_seeds_syringe_snap(coarse):
     )
 
 
-def test_syringe_post_snap_pressure_predicts_the_seeds_22_kpa(coarse):
-    # Not fitted: after the snap at fixed stroke the pressure falls to 22 kPa (seed 000 §3.1);
-    # ours within 10 % (V_system comes from the seed's own Eq. 3 numbers, README).
+def test_syringe_pressure_drop_predicts_the_seeds_6_kpa(coarse):
+    # Not fitted: at fixed stroke the snap drops the pressure from 28 to 22 kPa (seed 000 §3.1).
+    # With the snap fitted to 28 kPa the drop (equivalently the volume jump, Eq. 3) is what the
+    # FEM predicts: 5.0 kPa against 6 kPa, within 20 % (the seed reads both off its Fig. 1C).
     v = coarse.values
-    assert v["syringe_post_snap_pressure_pa"] == pytest.approx(22e3, rel=0.10)
-    assert v["syringe_post_snap_pressure_pa"] < v["syringe_snap_pressure_pa"]
+    drop = v["syringe_snap_pressure_pa"] - v["syringe_post_snap_pressure_pa"]
+    assert drop == pytest.approx(28e3 - 22e3, rel=0.20)
 
 
 def test_the_path_scales_exactly_with_the_moduli(coarse):

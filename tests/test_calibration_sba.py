@@ -111,7 +111,7 @@ def _map():
     )
 
 
-def test_shipped_map_is_from_the_fem_and_monotonic():
+def test_fem_map_is_from_the_fem_and_monotonic():
     """The map: the straight blocked torque and the free angle grow with pressure; at every
     pressure the face's torque falls as the spine bends it its own way (the spine's chord
     L cos(theta/2) squeezes the chambers' axial push: S-2's eps); p = 0 gives no torque."""

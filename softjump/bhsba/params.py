@@ -4,7 +4,8 @@ Seed: `../shared/seeds/002_ff9d69c7e7fbcbc5.txt` ("seed 002", the supplement). I
 S2 did not survive the text extraction; Table S1 values are those quoted in issue 5, Table S2's
 timing is replaced by a stated ASSUMPTION (`tasks/bhsba.py`). The soft bending actuator's
 mechanics (EI, EA, mass, pressure torque) are not here: they come from
-`models/bhsba/calibration/sba.json` (FEM, `softjump.calibration.sba_actuator`) through
+`models/bhsba/calibration/sba.json` (analytic, `softjump.calibration.sba_analytic`; the FEM
+file `sba_fem.json` has the same keys and a torque map, README "FEM map") through
 `SbaActuator.load`.
 `models/bhsba/README.md` lists every value with unit and source.
 """
@@ -14,7 +15,6 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
-import typing
 
 import numpy as np
 
@@ -41,8 +41,8 @@ class SbaActuator:
     The pressure torque of one face is T_p(p, theta) at the spine's joint angle theta (positive
     theta: bent the way that face drives), from the file's `torque_map` (FEM, spine-held) when
     it has one, else the straight `blocked_torque` curve at every angle. The free actuator (SBA,
-    no spine) uses the torque that holds its FEM free-bending angle against its own EI,
-    EI theta_free(p) / L (`free_torque_nm`).
+    no spine) uses, for a FEM file, the torque that holds its FEM free-bending angle against its
+    own EI, EI theta_free(p) / L (`free_torque_nm`); for the analytic file the blocked torque.
     """
 
     bending_stiffness_n_m2: float  # EI, homogenised
@@ -61,8 +61,9 @@ class SbaActuator:
     free_angle_rad: tuple[float, ...] = ()
 
     @classmethod
-    def load(cls) -> SbaActuator:
-        return _load_actuator()
+    def load(cls, name: str = "sba") -> SbaActuator:
+        """From `models/bhsba/calibration/<name>.json` (default: the shipped analytic map)."""
+        return _load_actuator(name)
 
     def pressure_torque_nm(
         self, pressure_pa: float | np.ndarray, theta_rad: float = 0.0
@@ -71,7 +72,7 @@ class SbaActuator:
         (bilinear; theta clamped to the map's range, the stops)."""
         if not self.map_angles_rad:
             return np.interp(pressure_pa, self.pressure_grid_pa, self.torque_grid_nm)
-        return _MapInterpolator.of(self)(pressure_pa, theta_rad)
+        return self._map(pressure_pa, theta_rad)
 
     def free_torque_nm(self, pressure_pa: float | np.ndarray) -> np.ndarray:
         """EI theta_free(p) / L (N m): the torque that holds the free FEM bend (SBA)."""
@@ -89,6 +90,11 @@ class SbaActuator:
             peaks.append(float(np.max(np.abs(self.free_torque_nm(self.free_pressure_pa)))))
         return max(peaks)
 
+    @functools.cached_property
+    def _map(self) -> _MapInterpolator:
+        """The bilinear table, built once per actuator (the instance's own attribute)."""
+        return _MapInterpolator(self)
+
     def straight_torque_nm(self) -> float:
         """Blocked torque of one face at max_pressure_pa, held straight (N m)."""
         return float(np.interp(self.max_pressure_pa, self.pressure_grid_pa, self.torque_grid_nm))
@@ -97,19 +103,10 @@ class SbaActuator:
 class _MapInterpolator:
     """Bilinear T_p(p, theta) on the calibrated grid, fast for scalars (one per actuator)."""
 
-    _cache: typing.ClassVar[dict[int, _MapInterpolator]] = {}
-
     def __init__(self, a: SbaActuator):
         self.angles = np.asarray(a.map_angles_rad)
         self.pressures = np.asarray(a.pressure_grid_pa)
         self.table = np.asarray(a.map_torque_nm)
-
-    @classmethod
-    def of(cls, a: SbaActuator) -> _MapInterpolator:
-        key = id(a)
-        if key not in cls._cache:
-            cls._cache[key] = cls(a)
-        return cls._cache[key]
 
     def __call__(self, pressure_pa, theta_rad: float):
         th = float(np.clip(theta_rad, self.angles[0], self.angles[-1]))
@@ -119,9 +116,9 @@ class _MapInterpolator:
         return np.interp(pressure_pa, self.pressures, row)
 
 
-@functools.lru_cache(maxsize=1)
-def _load_actuator() -> SbaActuator:
-    cal = calibration.load("bhsba", "sba", required=REQUIRED)
+@functools.lru_cache(maxsize=4)
+def _load_actuator(name: str) -> SbaActuator:
+    cal = calibration.load("bhsba", name, required=REQUIRED)
     curve = cal.curves.get("blocked_torque")
     if not curve or "pressure_pa" not in curve or "torque_nm" not in curve:
         raise calibration.CalibrationError(f"{cal.path}: curve 'blocked_torque' missing")
@@ -134,9 +131,16 @@ def _load_actuator() -> SbaActuator:
     tmap = cal.curves.get("torque_map")
     if tmap:
         angles = np.unique(tmap["angle_rad"])
-        table = np.asarray(tmap["torque_nm"]).reshape(len(angles), -1)
-        grid = np.asarray(tmap["pressure_pa"]).reshape(len(angles), -1)
-        if table.shape[1] != len(pressure) or not np.allclose(grid, pressure[None, :]):
+        n = len(pressure)
+        column = np.asarray(tmap["angle_rad"])
+        if column.size != len(angles) * n or not np.array_equal(column, np.repeat(angles, n)):
+            raise calibration.CalibrationError(
+                f"{cal.path}: torque_map must list every angle (rising) at the {n} "
+                f"blocked_torque pressures, got {column.size} rows"
+            )
+        table = np.asarray(tmap["torque_nm"]).reshape(len(angles), n)
+        grid = np.asarray(tmap["pressure_pa"]).reshape(len(angles), n)
+        if not np.allclose(grid, pressure[None, :]):
             raise calibration.CalibrationError(
                 f"{cal.path}: torque_map must be angles x the blocked_torque pressures"
             )
@@ -144,6 +148,10 @@ def _load_actuator() -> SbaActuator:
         extra["map_torque_nm"] = tuple(tuple(r) for r in table.tolist())
     free = cal.curves.get("free_bending")
     if free and cal.source == "fem":
+        if np.any(np.diff(free["pressure_pa"]) <= 0.0) or np.any(np.diff(free["angle_rad"]) < 0.0):
+            raise calibration.CalibrationError(
+                f"{cal.path}: free_bending must rise in pressure and angle"
+            )
         extra["free_pressure_pa"] = tuple(free["pressure_pa"])
         extra["free_angle_rad"] = tuple(free["angle_rad"])
     return SbaActuator(
@@ -179,6 +187,8 @@ class BhsbaParams:
     atmospheric_pressure_pa: float = ATMOSPHERIC_PRESSURE_PA  # standard atmosphere
     # Numerics.
     timestep_s: float = 1.0e-4  # halving it changes the swing time < 1 % (tests)
+    # Which actuator calibration to load: "sba" (shipped, analytic) or "sba_fem" (README).
+    actuator_calibration: str = "sba"
 
     def __post_init__(self) -> None:
         if self.variant not in VARIANTS:
@@ -205,7 +215,7 @@ class BhsbaParams:
 
     @property
     def actuator(self) -> SbaActuator:
-        return SbaActuator.load()
+        return SbaActuator.load(self.actuator_calibration)
 
     @property
     def bending_stiffness_n_m2(self) -> float:

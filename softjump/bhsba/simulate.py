@@ -121,6 +121,8 @@ class SpineDriver:
         self.ctrl = [int(m.actuator(motors[name]).id) for name in joints]
         self.torque = [_ScalarTorque(p) for p in self.params]
         self.face_torque = [_FaceTorque(p) for p in self.params]
+        # An angle-independent map changes the pressure torque only when the supply steps.
+        self._angle_dependent = any(face.angles for face in self.face_torque)
         self.tau_r = [p.retardation_time_s for p in self.params]
         p0 = self.params[0]
         self.supply_params = p0.supply()
@@ -203,7 +205,8 @@ class SpineDriver:
     def apply(self, d: mujoco.MjData) -> None:
         """Write the pressure torque to the bend motors and the elastic torque to qfrc_applied."""
         self._theta = [float(d.qpos[adr]) for adr in self.qpos]
-        self._update_bend()
+        if self._angle_dependent:
+            self._update_bend()
         for i, (dof, adr, ctrl) in enumerate(zip(self.dof, self.qpos, self.ctrl, strict=True)):
             d.ctrl[ctrl] = self._bend[i]
             d.qfrc_applied[dof] = -self.elastic_torque_nm(i, float(d.qpos[adr]), float(d.qvel[dof]))
@@ -216,6 +219,8 @@ class SpineDriver:
             if self._until_supply_s <= 0.5 * dt:
                 self._supply_step(d, command, self.SUPPLY_INTERVAL_S)
                 self._until_supply_s += self.SUPPLY_INTERVAL_S
+                if not self._angle_dependent:
+                    self._update_bend()
             self._until_supply_s -= dt
             self.apply(d)
             if self.before_physics_step is not None:
@@ -409,6 +414,12 @@ class DirectionalFeet:
             self._pad_index[g] = i
         self._along = [float(x) for x in self.along]
         m.geom_friction[self.ids, 0] = self.slide
+        # MuJoCo takes the larger coefficient of a pair: a floor above `slide` would hide it.
+        if m.geom_friction[self.floor, 0] > self.slide:
+            raise validation.InputError(
+                f"floor friction {m.geom_friction[self.floor, 0]!r} exceeds the pads' sliding "
+                f"friction {self.slide!r}: the pads could not slide"
+            )
 
     def forward_loads_n(self, m: mujoco.MjModel, d: mujoco.MjData) -> np.ndarray:
         """Tangential contact force on each pad along the crawl direction (N, + forward).
@@ -692,9 +703,9 @@ def swim_pressure_pa(p: BhsbaParams | None = None) -> float:
     """The swimmer's supply: Movie S8's 160 kPa, capped at the SBA calibration's range.
 
     The swimmer's own 45 mm x 25 mm actuator is not calibrated; it borrows the 70 mm SBA's
-    map, which (FEM) ends below 160 kPa. With 1 m of tube a 0.25 s half beat fills to about
-    87 kPa at constant volume (14.5 mL, 3 L/min), so the cap trims the top of each fill rather
-    than a held pressure (README "Swimmer").
+    map (the shipped analytic one reaches 160 kPa; the FEM one ends at 60 kPa). With 1 m of
+    tube a 0.25 s half beat fills to about 87 kPa at constant volume (14.5 mL, 3 L/min), so a
+    cap trims the top of each fill rather than a held pressure (README "Swimmer").
     """
     top = (p or BhsbaParams()).actuator.max_pressure_pa
     return min(SWIM_PRESSURE_PA, top)

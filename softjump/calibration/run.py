@@ -20,7 +20,7 @@ from softjump.validation import InputError
 
 # module, robot, name.
 CALIBRATIONS = (
-    ("softjump.calibration.jumper_shell", "jumper", "shell"),  # shell_seed.json: the seed's
+    ("softjump.calibration.jumper_shell", "jumper", "shell"),  # the robot's; seed: shell_seed
     ("softjump.calibration.sba_actuator", "bhsba", "sba_fem"),  # sba.json: analytic
     ("softjump.calibration.pneunet_unit", "fourchamber", "unit_fem"),  # unit.json: analytic
 )
