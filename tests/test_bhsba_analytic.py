@@ -129,6 +129,11 @@ def test_calibration_closed_form_and_file():
         torque * inputs["length_m"] / ei, rel=1e-12
     )
     assert sba_analytic.chambers_per_face() == 8
+    # The stated chamber offset is the layout's: h/2 - roof - depth/2 from the mid-plane.
+    assert inputs["channel_offset_m"] == pytest.approx(
+        inputs["section_thickness_m"] / 2 - inputs["roof_m"] - inputs["channel_depth_m"] / 2,
+        rel=1e-12,
+    )
     assert sba_analytic.channel_volume_m3() == pytest.approx(8 * 2e-3 * 6e-3 * 16e-3, rel=1e-12)
     cal = calibration.load("bhsba", "sba", required=sba_analytic.REQUIRED)
     assert cal.source == "analytic"

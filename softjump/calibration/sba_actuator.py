@@ -401,11 +401,6 @@ def _first_failure(table: dict[float, Sweep], p_max: float) -> float:
     return min(failed) if failed else p_max
 
 
-def _solid_inertia_m4() -> float:
-    g = GEOMETRY
-    return g["section_width_m"] * g["section_thickness_m"] ** 3 / 12.0
-
-
 def axial_stiffness_n(refinement: int) -> float:
     """EA (N) from a 0.1 % tip stretch of the unpressurised actuator (linear: reaction/strain)."""
     axial = beam(refinement)
