@@ -244,12 +244,11 @@ def sba(out: Path) -> list[Path]:
                     label="end of the spine-held map")
     axes[0].set_ylabel("tip angle (deg)")
     axes[0].set_title("free actuator")
-    m = cal.curves.get("torque_map")
-    if m:
-        angles = np.unique(m["angle_rad"])
-        shape = (len(angles), -1)
-        pressure = np.asarray(m["pressure_pa"]).reshape(shape)[0] / 1e3
-        torque = np.asarray(m["torque_nm"]).reshape(shape) * 1e3
+    if "torque_map" in cal.curves:
+        from softjump.calibration import sba_analytic
+
+        angles, pressure, torque, _ = sba_analytic.torque_map_table(cal)
+        pressure, torque = pressure / 1e3, torque * 1e3
         for a, row in zip(angles, torque, strict=True):
             axes[1].plot(pressure, row, "-o", ms=3, label=f"θ = {np.degrees(a):+.0f}°")
         axes[1].set_ylabel("pressure torque of one face, one actuator (mN m)")

@@ -99,16 +99,7 @@ def test_spine_elastic_torque_is_odd_and_near_s2():
 
 def _map():
     cal = calibration.load("bhsba", sba_actuator.NAME)
-    m = cal.curves["torque_map"]
-    angles = np.unique(m["angle_rad"])
-    shape = (len(angles), -1)
-    return (
-        cal,
-        angles,
-        np.asarray(m["pressure_pa"]).reshape(shape)[0],
-        np.asarray(m["torque_nm"]).reshape(shape),
-        np.asarray(m["volume_m3"]).reshape(shape),
-    )
+    return (cal, *sba_analytic.torque_map_table(cal))
 
 
 def test_fem_map_is_from_the_fem_and_monotonic():
@@ -180,3 +171,18 @@ def test_models_refuse_pressures_beyond_the_shipped_map():
     top = calibration.load("bhsba", "sba").value("max_pressure_pa")
     with pytest.raises(validation.InputError, match=f"{top + 10e3!r} Pa is beyond.*{top:g} Pa"):
         simulate.check_pressure(top + 10e3, BhsbaParams())
+
+
+def test_a_ragged_torque_map_is_refused_naming_the_file(tmp_path):
+    """A corrupt calibration (a torque_map missing its last row) is a CalibrationError that
+    names the file, not a numpy reshape error."""
+    import json
+
+    shipped = calibration.load("bhsba", sba_actuator.NAME)
+    raw = json.loads(shipped.path.read_text())
+    for column in raw["curves"]["torque_map"].values():
+        del column[-1]
+    bad = tmp_path / "ragged.json"
+    bad.write_text(json.dumps(raw))
+    with pytest.raises(calibration.CalibrationError, match="ragged.json.*every angle"):
+        sba_analytic.torque_map_table(calibration.load("bhsba", "ragged", path=bad))

@@ -241,10 +241,23 @@ def pressure_for_torque_pa(p: BhsbaParams, torque_nm: float) -> float:
     return float(np.interp(torque_nm, total, a.pressure_grid_pa))
 
 
-def _climbs(p: BhsbaParams, pressure_pa: float, theta: np.ndarray) -> bool:
-    """Whether one face at `pressure_pa` out-torques dU/dtheta everywhere on the climb."""
-    drive = np.array([float(p.face_torque_nm(pressure_pa, t)) for t in theta])
-    return bool(np.all(drive > joint_torque_nm(p, theta)))
+def lowest_climbing_pressure_pa(
+    p: BhsbaParams, theta_rad: np.ndarray, need_nm: np.ndarray
+) -> float:
+    """Smallest pressure whose one-face torque T_p(p, theta) beats `need_nm` at every angle of
+    `theta_rad` (bisection to 1 Pa; inf if the map's top pressure does not)."""
+
+    def climbs(pressure_pa: float) -> bool:
+        drive = np.array([float(p.face_torque_nm(pressure_pa, t)) for t in theta_rad])
+        return bool(np.all(drive > need_nm))
+
+    lo, hi = 0.0, p.actuator.max_pressure_pa
+    if not climbs(hi):
+        return math.inf
+    while hi - lo > 1.0:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if climbs(mid) else (mid, hi)
+    return hi
 
 
 def snap_pressure_pa(p: BhsbaParams) -> float:
@@ -258,10 +271,4 @@ def snap_pressure_pa(p: BhsbaParams) -> float:
     if not a.map_angles_rad:
         return pressure_for_torque_pa(p, snap_torque_nm(p))
     theta = np.linspace(-rest_angle_rad(p), 0.0, 241)
-    lo, hi = 0.0, a.max_pressure_pa
-    if not _climbs(p, hi, theta):
-        return math.inf
-    while hi - lo > 1.0:
-        mid = 0.5 * (lo + hi)
-        lo, hi = (lo, mid) if _climbs(p, mid, theta) else (mid, hi)
-    return hi
+    return lowest_climbing_pressure_pa(p, theta, joint_torque_nm(p, theta))

@@ -19,6 +19,7 @@ import math
 import numpy as np
 
 from softjump import calibration, pneumatics, validation
+from softjump.calibration import sba_analytic
 from softjump.constants import ATMOSPHERIC_PRESSURE_PA
 
 VARIANTS = ("sba", "h-sba", "bh-sba")
@@ -130,17 +131,8 @@ def _load_actuator(name: str) -> SbaActuator:
     extra: dict = {}
     tmap = cal.curves.get("torque_map")
     if tmap:
-        angles = np.unique(tmap["angle_rad"])
-        n = len(pressure)
-        column = np.asarray(tmap["angle_rad"])
-        if column.size != len(angles) * n or not np.array_equal(column, np.repeat(angles, n)):
-            raise calibration.CalibrationError(
-                f"{cal.path}: torque_map must list every angle (rising) at the {n} "
-                f"blocked_torque pressures, got {column.size} rows"
-            )
-        table = np.asarray(tmap["torque_nm"]).reshape(len(angles), n)
-        grid = np.asarray(tmap["pressure_pa"]).reshape(len(angles), n)
-        if not np.allclose(grid, pressure[None, :]):
+        angles, grid, table, _ = sba_analytic.torque_map_table(cal)
+        if grid.shape != pressure.shape or not np.allclose(grid, pressure):
             raise calibration.CalibrationError(
                 f"{cal.path}: torque_map must be angles x the blocked_torque pressures"
             )

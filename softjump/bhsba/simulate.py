@@ -649,18 +649,7 @@ def crawler_snap_pressure_pa(p: BhsbaParams) -> float:
     over = np.flatnonzero((need < 0.0) & (theta > 0.0))
     if over.size:
         theta, need = theta[: over[0]], need[: over[0]]
-
-    def climbs(pressure_pa: float) -> bool:
-        drive = np.array([float(p.face_torque_nm(pressure_pa, t)) for t in theta])
-        return bool(np.all(drive > need))
-
-    lo, hi = 0.0, p.actuator.max_pressure_pa
-    if not climbs(hi):
-        return math.inf
-    while hi - lo > 1.0:
-        mid = 0.5 * (lo + hi)
-        lo, hi = (lo, mid) if climbs(mid) else (mid, hi)
-    return hi
+    return analytic.lowest_climbing_pressure_pa(p, theta, need)
 
 
 @dataclasses.dataclass(frozen=True)

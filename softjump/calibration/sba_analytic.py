@@ -156,6 +156,29 @@ def curves(inputs: dict = INPUTS) -> dict[str, dict[str, list[float]]]:
     }
 
 
+def torque_map_table(
+    cal: files.Calibration,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
+    """(angles_rad, pressures_pa, torque_nm[angle, pressure], volume_m3 or None) of a file's
+    `torque_map` curve (rows: every angle, rising, at every pressure); CalibrationError naming
+    the file if it is not that grid."""
+    m = cal.curves["torque_map"]
+    column = np.asarray(m["angle_rad"])
+    angles = np.unique(column)
+    n = column.size // max(len(angles), 1)
+    if n < 2 or column.size != len(angles) * n or not np.array_equal(column, np.repeat(angles, n)):
+        raise files.CalibrationError(
+            f"{cal.path}: torque_map must list every angle (rising) at the same pressures, got "
+            f"{column.size} rows for {len(angles)} angles"
+        )
+    grid = np.asarray(m["pressure_pa"]).reshape(len(angles), n)
+    if not np.allclose(grid, grid[0][None, :]) or np.any(np.diff(grid[0]) <= 0.0):
+        raise files.CalibrationError(f"{cal.path}: torque_map pressures differ between angles")
+    torque = np.asarray(m["torque_nm"]).reshape(len(angles), n)
+    volume = np.asarray(m["volume_m3"]).reshape(len(angles), n) if "volume_m3" in m else None
+    return angles, grid[0], torque, volume
+
+
 def write(path=None) -> files.Calibration:
     """Write `models/bhsba/calibration/sba.json` from the closed-form model."""
     return files.write(
