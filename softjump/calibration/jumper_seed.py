@@ -41,6 +41,7 @@ _INPUTS = {
     "theta_1_rad": math.radians(78.0),  # seed 000 §3.2 prints 78 deg
     "theta_2_rad": math.radians(105.0),  # seed 000 §3.2 prints 105 deg
 }
+MEASURED = _INPUTS  # the seed's numbers, for the FEM calibration to derive from and compare with
 
 
 def values() -> dict[str, float]:

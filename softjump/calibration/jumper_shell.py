@@ -49,14 +49,19 @@ AMBIENT_PRESSURE_PA = ATMOSPHERIC_PRESSURE_PA
 # V_system = 0.7 mL * p0 / 6 kPa = 11.8 mL. Derived, not fitted; it sets the seed's loading
 # for the fit below and makes the post-snap pressure an independent prediction (the volume
 # jump is not: Eq. 3 ties it to the pressure drop).
-SYRINGE_SYSTEM_VOLUME_M3 = (2.4e-6 - 1.7e-6) * AMBIENT_PRESSURE_PA / (28e3 - 22e3)
+_SEED = jumper_seed.MEASURED
+SYRINGE_SYSTEM_VOLUME_M3 = (
+    (_SEED["post_snap_volume_change_m3"] - _SEED["snap_volume_change_m3"])
+    * AMBIENT_PRESSURE_PA
+    / (_SEED["snap_pressure_pa"] - _SEED["post_snap_dip_pressure_pa"])
+)
 
 # The one fitted quantity (softjump/fem/README.md, "Jumper shell"): mu_eff / mu for every region.
 # Target: seed 000 section 3.1's measured snap, 28 kPa, under its syringe control (V_system
 # above). Fitted by `fit_pressure_scale()` at SHIPPED_REFINEMENT (unscaled body: syringe snap
 # 13.96 kPa; fit 1.9682, `scripts/jumper_junction.py --fit --refinement 3`), rounded to 4
 # digits; tests/test_calibration_jumper.py checks it still gives 28 kPa.
-FIT_TARGET_PRESSURE_PA = 28.0e3  # seed 000 §3.1, published (not withheld)
+FIT_TARGET_PRESSURE_PA = _SEED["snap_pressure_pa"]  # 28 kPa, seed 000 §3.1, published
 PRESSURE_SCALE = 1.968
 
 

@@ -239,7 +239,7 @@ def wall_stress_pa(
     centre = m.mesh.nodes[m.mesh.elements].mean(axis=1)
     half_gap, arm = 0.5 * section.gap_m, 0.5 * section.constraint_thickness_m
     unit = (centre[:, 0] > half_gap) & (centre[:, 0] < free.length_m - half_gap)
-    weight = m._w  # quadrature weights x depth (m^3)
+    weight = m.quadrature_weights  # quadrature weights x depth (m^3)
 
     def mean(mask):
         return float(np.sum(weight[mask] * vm[mask]) / np.sum(weight[mask]))

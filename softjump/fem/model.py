@@ -378,6 +378,11 @@ class Model:
         return np.where(self._mixed, pe + self._kappa * (dtheta + self._last_rp), 0.0)
 
     # ---- post-processing --------------------------------------------------------------
+    @property
+    def quadrature_weights(self) -> np.ndarray:
+        """(element, point) weights x the reference depth or 2 pi R (m^3): sum = body volume."""
+        return self._w
+
     def element_jacobian(self, u: np.ndarray) -> np.ndarray:
         """theta_e = deformed / reference volume of each element."""
         f5 = self._kinematics(u)
