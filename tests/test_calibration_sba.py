@@ -169,7 +169,7 @@ def test_models_refuse_pressures_beyond_the_shipped_map():
     from softjump.bhsba.params import BhsbaParams
 
     top = calibration.load("bhsba", "sba").value("max_pressure_pa")
-    with pytest.raises(validation.InputError, match=f"{top + 10e3!r} Pa is beyond.*{top:g} Pa"):
+    with pytest.raises(validation.InputError, match=f"<= {top:g} Pa.*got {top + 10e3!r}"):
         simulate.check_pressure(top + 10e3, BhsbaParams())
 
 

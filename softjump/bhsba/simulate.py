@@ -258,14 +258,7 @@ class SwingResult:
 
 def check_pressure(pressure_pa: float, p: BhsbaParams) -> float:
     """A supply pressure within the actuator calibration's range (InputError otherwise)."""
-    top = p.actuator.max_pressure_pa
-    number = validation.non_negative("pressure", pressure_pa, "Pa")
-    if number > top:
-        raise validation.InputError(
-            f"pressure {pressure_pa!r} Pa is beyond the SBA calibration's range ({top:g} Pa, "
-            "the range of models/bhsba/calibration/sba.json)"
-        )
-    return number
+    return validation.pressure_pa(pressure_pa, p.actuator.max_pressure_pa)
 
 
 def swing(
