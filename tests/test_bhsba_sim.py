@@ -179,6 +179,21 @@ def test_seed_swing_times(variant, pressure_pa, seed_s):
     assert result.swing_time_s == pytest.approx(seed_s, rel=0.3)
 
 
+def test_seed_fem_conditions_snap_the_bh_sba_at_20_kpa_by_energy():
+    """S-5 (E_input > Delta E): under the seed FEM's own conditions (a pressure step, no
+    material damping: section 5 models Ecoflex as hyperelastic) the 20 kPa face's work over the
+    climb, 11 mJ, exceeds the 9.27 mJ barrier, so the BH-SBA snaps dynamically although the
+    quasi-static snap needs 25.9 kPa (measured 0.204 s to the stop). With the assumed loss factor
+    (0.2) or the flow-limited supply it does not: the 20 kPa xfail above."""
+    p = BhsbaParams(loss_factor=0.0)
+    assert analytic.snap_pressure_pa(p) > 20e3
+    result = simulate.swing(params=p, pressure_pa=20e3, instantaneous=True)
+    assert result.snapped and result.reached_target
+    assert result.energy_input_j > analytic.energy_barrier_j(p)
+    damped = simulate.swing(params=BhsbaParams(), pressure_pa=20e3, instantaneous=True)
+    assert not damped.snapped
+
+
 def test_flow_limited_swing_times_grow_with_the_supplied_air():
     """The supply sets the soft variants' swings: the H-SBA (80 kPa) takes longer than the SBA
     (38 kPa), and twice the tube's volume lengthens both (more air to move through 3 L/min)."""
