@@ -250,7 +250,12 @@ def sba(out: Path) -> list[Path]:
         angles, pressure, torque, _ = sba_analytic.torque_map_table(cal)
         pressure, torque = pressure / 1e3, torque * 1e3
         for a, row in zip(angles, torque, strict=True):
-            axes[1].plot(pressure, row, "-o", ms=3, label=f"θ = {np.degrees(a):+.0f}°")
+            line = axes[1].plot(pressure, row, "-o", ms=3, label=f"θ = {np.degrees(a):+.0f}°")
+            shipped_row = sba_analytic.spine_torque_nm(pressure * 1e3, a) * 1e3
+            axes[1].plot(pressure, shipped_row, "--", color=line[0].get_color())
+        beta = sba_analytic.INPUTS["spine_coupling"]
+        axes[1].plot([], [], "k-o", ms=3, label="solid: FEM (sba_fem.json)")
+        axes[1].plot([], [], "k--", label=f"dashed: shipped sba.json (β = {beta:g})")
         axes[1].set_ylabel("pressure torque of one face, one actuator (mN m)")
         axes[1].set_title("on the spine (S-2 kinematics); θ > 0: bent its own way")
     for ax in axes:

@@ -145,6 +145,76 @@ def test_calibration_closed_form_and_file():
                 "channel_volume_m3"):
         assert fem.value(key) == pytest.approx(closed[key], rel=1e-9), key
     assert set(sba_analytic.CURVES) <= set(cal.curves)
+    # The committed file is the generator's (`python -m softjump.calibration.sba_analytic`).
+    assert cal.solver_version == sba_analytic.SOLVER_VERSION
+    assert cal.inputs == sba_analytic.INPUTS
+    for name, curve in sba_analytic.curves().items():
+        for key, column in curve.items():
+            np.testing.assert_allclose(cal.curves[name][key], column, rtol=1e-12, err_msg=name)
+
+
+def test_spine_map_is_the_virtual_work_of_s2_kinematics():
+    """sba-analytic-v4: on the spine a face's chambers change volume by A_c (2 e tan(theta/2)
+    - beta L eps) (S-2's kappa and eps), and its torque is p dV/dtheta (virtual work); straight it
+    is the blocked torque A_c e p, and without the squeeze (beta = 0) the lever is e sec^2."""
+    theta = np.linspace(-1.4, 1.4, 57)
+    h = 1e-6
+    rate = (
+        sba_analytic.spine_volume_change_m3(theta + h) - sba_analytic.spine_volume_change_m3(theta - h)
+    ) / (2 * h)
+    torque = sba_analytic.spine_torque_nm(50e3, theta)
+    np.testing.assert_allclose(torque, 50e3 * rate, rtol=1e-6, atol=1e-12)
+    assert float(sba_analytic.spine_torque_nm(20e3, 0.0)) == pytest.approx(
+        float(sba_analytic.blocked_torque_nm(20e3)), rel=1e-12
+    )
+    plain = dict(sba_analytic.INPUTS, spine_coupling=0.0)
+    e = plain["channel_offset_m"]
+    np.testing.assert_allclose(sba_analytic.spine_lever_m(theta, plain), e / np.cos(theta / 2) ** 2)
+    # The loaded file: the driver's volume (the map's T / p integrated over the angles) is the
+    # closed form's to the grid's trapezoid error, and the map is the closed form.
+    a = BhsbaParams().actuator
+    grid = np.asarray(a.map_angles_rad)
+    np.testing.assert_allclose(
+        a.volume_change_m3(grid), sba_analytic.spine_volume_change_m3(grid), rtol=2e-3, atol=1e-10
+    )
+    for t in (-1.0, -0.3, 0.4, 1.0):
+        assert float(a.pressure_torque_nm(80e3, t)) == pytest.approx(
+            float(sba_analytic.spine_torque_nm(80e3, t)), rel=2e-3
+        )
+
+
+def _coupling_window() -> tuple[float, float]:
+    """The spine couplings beta that meet seed 002's spine statements quasi-statically (closed
+    form: T_p is linear in beta). Lower bound: Fig. S7 caption, the 8 mm BH-SBA swings at 30 kPa
+    (the face beats S-2's dU/dtheta all along the climb from its rest state). Upper bound: Movie
+    S2, the H-SBA reaches the 60 deg stop at 80 kPa (the face beats the actuators' elasticity
+    from straight to the stop)."""
+    g = sba_analytic.INPUTS
+    area, e, length = sba_analytic.chamber_area_m2(), g["channel_offset_m"], g["length_m"]
+    bh = _p(8.0)
+    climb = np.linspace(-analytic.rest_angle_rad(bh), -1e-4, 4001)
+    need = analytic.joint_torque_nm(bh, climb) / (bh.n_actuators * area * 30e3)
+    squeeze = -length * sba_analytic.spine_strain_rate(climb)
+    low = float(np.max((need - e / np.cos(climb / 2) ** 2) / squeeze))
+    hs = BhsbaParams(variant="h-sba")
+    bend = np.linspace(1e-4, hs.stop_angle_rad, 4001)
+    need = analytic.actuator_torque_nm(hs, bend) / (hs.n_actuators * area * 80e3)
+    squeeze = length * sba_analytic.spine_strain_rate(bend)
+    high = float(np.min((e / np.cos(bend / 2) ** 2 - need) / squeeze))
+    return low, high
+
+
+def test_spine_coupling_is_the_middle_of_the_seed_window():
+    """The one fitted input of sba.json (models/bhsba/README.md "Spine coupling"): the window
+    that Fig. S7 (8 mm at 30 kPa) and Movie S2 (H-SBA at 80 kPa) leave is 0.119-0.160; the shipped
+    beta is its middle (rounded to 0.01). Movie S2's BH-SBA at 20 kPa (6 mm) needs only
+    beta >= 0.109, inside it, so it is a check, not a second fit."""
+    low, high = _coupling_window()
+    assert 0.10 < low < high < 0.2
+    beta = sba_analytic.INPUTS["spine_coupling"]
+    assert beta == pytest.approx(0.5 * (low + high), abs=0.005)
+    assert analytic.snap_pressure_pa(_p(6.0)) < 20e3
+    assert analytic.snap_pressure_pa(_p(8.0)) < 30e3
 
 
 def test_bad_inputs_say_why():

@@ -57,6 +57,23 @@ def test_snap_pressure_matches_the_barrier_of_the_energy_model():
     assert above.energy_input_j > analytic.energy_barrier_j(p)
 
 
+def test_driver_elastic_torque_and_stiffness_are_s2s():
+    """The driver's per-step actuator torque is S-2's dU_actuator/dtheta (`analytic`), and the
+    stiffness its Kelvin-Voigt damping uses is that torque's derivative (closed form against a
+    central difference), for every variant, through the series branch near 0."""
+    for variant in ("bh-sba", "sba", "h-sba"):
+        p = BhsbaParams(variant=variant)
+        fast = simulate._ScalarTorque(p)
+        for theta in (-2.5, -1.0, -0.3, -2e-4, 0.0, 5e-4, 0.5, 1.047, 2.9):
+            torque, stiffness = fast.torque_and_stiffness(theta)
+            assert torque == pytest.approx(float(analytic.actuator_torque_nm(p, theta)), abs=1e-12)
+            h = 1e-6
+            numeric = (
+                analytic.actuator_torque_nm(p, theta + h) - analytic.actuator_torque_nm(p, theta - h)
+            ) / (2 * h)
+            assert stiffness == pytest.approx(float(numeric), rel=1e-6)
+
+
 @pytest.mark.parametrize("calibration_name", ["sba", "sba_fem"])
 def test_driver_reads_the_calibrated_map(calibration_name):
     """The driver's per-step pressure torque is the calibration's T_p(p, theta) (all variants;
@@ -156,14 +173,12 @@ def test_face_volume_is_the_work_conjugate_of_the_pressure_torque():
 
 
 # Seed 002 Movie S2: BH-SBA 0.13 s at 20 kPa, SBA 0.16 s at 38 kPa, H-SBA 0.27 s at 80 kPa.
-# Tolerance +-30 %. Measured with the shipped analytic map (sba.json) and the air-mass supply
-# (3 L/min, 1 m of 4 mm tube; README "Swing"): SBA 0.122 s, H-SBA 0.246 s. The BH-SBA at
-# 20 kPa stays a strict xfail: the map's quasi-static snap needs 25.9 kPa, which no supply
-# changes (the steady state is the map's); 0.170 s at 30 kPa. (With the FEM file, sba_fem.json,
-# it snaps at 20 kPa but stops at its +40 deg rest state, and 80 kPa lies beyond that map:
-# README "FEM map".)
+# Tolerance +-30 %. Measured with the shipped analytic map (sba.json, sba-analytic-v4, spine
+# coupling 0.14) and the air-mass supply (3 L/min, 1 m of 4 mm tube; README "Swing"): SBA
+# 0.122 s, H-SBA 0.280 s. The BH-SBA (6 mm) snaps at 20 kPa (quasi-static 19.1 kPa) but takes
+# 0.173 s, +33 %: a strict xfail (0.130 s at 30 kPa).
 _SEED_SWINGS = [("bh-sba", 20e3, 0.13), ("sba", 38e3, 0.16), ("h-sba", 80e3, 0.27)]
-_BH_SBA_20KPA = "does not snap at 20 kPa (quasi-static snap needs 25.9 kPa); 0.170 s at 30 kPa"
+_BH_SBA_20KPA = "snaps at 20 kPa but slowly: 0.173 s against 0.13 (quasi-static snap 19.1 kPa)"
 
 
 @pytest.mark.parametrize(
@@ -179,19 +194,35 @@ def test_seed_swing_times(variant, pressure_pa, seed_s):
     assert result.swing_time_s == pytest.approx(seed_s, rel=0.3)
 
 
-def test_seed_fem_conditions_snap_the_bh_sba_at_20_kpa_by_energy():
-    """S-5 (E_input > Delta E): under the seed FEM's own conditions (a pressure step, no
-    material damping: section 5 models Ecoflex as hyperelastic) the 20 kPa face's work over the
-    climb, 11 mJ, exceeds the 9.27 mJ barrier, so the BH-SBA snaps dynamically although the
-    quasi-static snap needs 25.9 kPa (measured 0.204 s to the stop). With the assumed loss factor
-    (0.2) or the flow-limited supply it does not: the 20 kPa xfail above."""
-    p = BhsbaParams(loss_factor=0.0)
-    assert analytic.snap_pressure_pa(p) > 20e3
-    result = simulate.swing(params=p, pressure_pa=20e3, instantaneous=True)
+def test_bh_sba_snaps_to_its_stop_at_the_seeds_20_kpa():
+    """Seed 002 Movie S1 / S2: the BH-SBA swings from one rest state to the other at 20 kPa,
+    through the flow-limited supply (the quasi-static snap lies just below, 19.1 kPa); 0.9x of
+    that does not snap it. Its pressure work covers the barrier (S-5, E_input > Delta E)."""
+    p = BhsbaParams(pretension_m=6e-3)
+    snap = analytic.snap_pressure_pa(p)
+    assert snap < 20e3
+    result = simulate.swing(params=p, pressure_pa=20e3)
     assert result.snapped and result.reached_target
     assert result.energy_input_j > analytic.energy_barrier_j(p)
-    damped = simulate.swing(params=BhsbaParams(), pressure_pa=20e3, instantaneous=True)
-    assert not damped.snapped
+    assert not simulate.swing(params=p, pressure_pa=0.9 * snap).snapped
+
+
+@pytest.mark.parametrize("pretension_mm", [3.1, 6.0, 7.0, 8.0])
+def test_fig_s7_pretensions_all_swing_at_30_kpa(pretension_mm):
+    """Seed 002 Fig. S7 caption: BH-SBAs with Delta x_I = 3.1, 6, 7 and 8 mm all swing when
+    pressurised at 30 kPa with ~3 L/min (the sba-analytic-v3 map needed 41.3 kPa at 8 mm)."""
+    result = simulate.swing(pretension_m=pretension_mm * 1e-3, pressure_pa=30e3)
+    assert result.snapped and result.reached_target
+
+
+@pytest.mark.parametrize("pretension_mm", [7.2, 8.0, 8.4])
+def test_movie_s3_locked_at_the_stop_snaps_under_40_kpa_step(pretension_mm):
+    """Seed 002 Movie S3 / Fig. S7: with Delta x_I = 7.2, 8 and 8.4 mm all BH-SBAs rest at the
+    60 deg stop and are actuated by a 40 kPa instantaneous pressure (the seed's FEM): each
+    starts at -60 deg and snaps to +60 deg."""
+    result = simulate.swing(pretension_m=pretension_mm * 1e-3, pressure_pa=40e3, instantaneous=True)
+    assert result.start_angle_rad == pytest.approx(-60.0 * DEG, abs=0.5 * DEG)
+    assert result.snapped and result.reached_target
 
 
 def test_flow_limited_swing_times_grow_with_the_supplied_air():
@@ -205,7 +236,7 @@ def test_flow_limited_swing_times_grow_with_the_supplied_air():
         assert slower > 1.2 * base[variant]
 
 
-@pytest.mark.xfail(strict=True, reason="BH-SBA does not snap at 20 kPa (SBA 0.122 s, H-SBA 0.246 s)")
+@pytest.mark.xfail(strict=True, reason="BH-SBA 0.173 s at 20 kPa, SBA 0.122 s (H-SBA 0.280 s)")
 def test_bh_sba_is_the_fastest_swing():
     times = {
         v: simulate.swing(variant=v, pretension_m=6e-3, pressure_pa=s).swing_time_s

@@ -18,7 +18,7 @@
         <joint solreflimit="0.002" solimplimit="0.95 0.99" range="-1.047 1.047" axis="0 1 0"/>
       </default>
       <default class="bend">
-        <general ctrlrange="-0.09216 0.09216"/>
+        <general ctrlrange="-0.2702 0.2702"/>
       </default>
     </default>
   </default>

@@ -17,8 +17,7 @@ from scipy import optimize
 
 from softjump import validation
 from softjump.bhsba.params import BhsbaParams
-
-_SMALL = 1e-3  # rad: below it the series of theta / (2 tan(theta/2)) is used
+from softjump.calibration import sba_analytic
 
 
 def curvature_per_m(p: BhsbaParams, theta_rad: float | np.ndarray) -> np.ndarray:
@@ -37,25 +36,15 @@ def _dcurvature(p: BhsbaParams, theta: np.ndarray) -> np.ndarray:
 
 def strain(p: BhsbaParams, theta_rad: float | np.ndarray) -> np.ndarray:
     """Axial (compressive) strain of the actuator, 1 - theta / (2 tan(theta/2)) (S-2); 0 alone."""
-    theta = np.abs(np.asarray(theta_rad, dtype=float))
     if not p.has_spine:
-        return np.zeros_like(theta)
-    safe = np.where(theta < _SMALL, 1.0, theta)
-    exact = 1.0 - safe / (2.0 * np.tan(0.5 * safe))
-    series = theta**2 / 12.0 + theta**4 / 720.0
-    return np.where(theta < _SMALL, series, exact)
+        return np.zeros_like(np.asarray(theta_rad, dtype=float))
+    return sba_analytic.spine_strain(theta_rad)
 
 
 def _dstrain(p: BhsbaParams, theta_rad: np.ndarray) -> np.ndarray:
-    theta = np.asarray(theta_rad, dtype=float)
     if not p.has_spine:
-        return np.zeros_like(theta)
-    a = np.abs(theta)
-    safe = np.where(a < _SMALL, 1.0, a)
-    t = np.tan(0.5 * safe)
-    exact = -(1.0 / (2.0 * t) - safe * (1.0 + t**2) / (4.0 * t**2))
-    series = a / 6.0 + a**3 / 180.0
-    return np.sign(theta) * np.where(a < _SMALL, series, exact)
+        return np.zeros_like(np.asarray(theta_rad, dtype=float))
+    return sba_analytic.spine_strain_rate(theta_rad)
 
 
 def actuator_energy_j(p: BhsbaParams, theta_rad: float | np.ndarray) -> np.ndarray:

@@ -4,9 +4,9 @@ Seed: `../shared/seeds/002_ff9d69c7e7fbcbc5.txt` ("seed 002", the supplement). I
 S2 did not survive the text extraction; Table S1 values are those quoted in issue 5, Table S2's
 timing is replaced by a stated ASSUMPTION (`tasks/bhsba.py`). The soft bending actuator's
 mechanics (EI, EA, mass, pressure torque) are not here: they come from
-`models/bhsba/calibration/sba.json` (analytic, `softjump.calibration.sba_analytic`; the FEM
-file `sba_fem.json` has the same keys and a torque map, README "FEM map") through
-`SbaActuator.load`.
+`models/bhsba/calibration/sba.json` (analytic, `softjump.calibration.sba_analytic`, with its
+spine-held torque map; the FEM file `sba_fem.json` has the same keys, README "FEM map")
+through `SbaActuator.load`.
 `models/bhsba/README.md` lists every value with unit and source.
 """
 
@@ -99,6 +99,27 @@ class SbaActuator:
     def straight_torque_nm(self) -> float:
         """Blocked torque of one face at max_pressure_pa, held straight (N m)."""
         return float(np.interp(self.max_pressure_pa, self.pressure_grid_pa, self.torque_grid_nm))
+
+    def volume_change_m3(self, theta_rad: float | np.ndarray) -> np.ndarray:
+        """Change of one face's chamber volume with the spine-held angle (m^3, 0 straight).
+
+        Virtual work (Maxwell): dV/dtheta = dT_p/dp, taken as the secant T_p(p_max, theta) /
+        p_max (exact for a map linear in p) and integrated over the map's angles; without a
+        map the straight slope times theta.
+        """
+        if not self.map_angles_rad:
+            return self.straight_torque_nm() / self.max_pressure_pa * np.asarray(theta_rad)
+        angles, volume = self._volume_table
+        return np.interp(theta_rad, angles, volume)
+
+    @functools.cached_property
+    def _volume_table(self) -> tuple[np.ndarray, np.ndarray]:
+        angles = np.asarray(self.map_angles_rad)
+        rate = np.array([float(self._map(self.max_pressure_pa, t)) for t in angles])
+        rate /= self.max_pressure_pa
+        steps = 0.5 * (rate[1:] + rate[:-1]) * np.diff(angles)
+        cumulative = np.concatenate(([0.0], np.cumsum(steps)))
+        return angles, cumulative - np.interp(0.0, angles, cumulative)
 
 
 class _MapInterpolator:
@@ -241,13 +262,20 @@ class BhsbaParams:
 
     @property
     def face_volume_rate_m3_per_rad(self) -> float:
-        """dV/dtheta of one face (all actuators), the work conjugate of the pressure torque.
-
-        By virtual work dV/dtheta = dT_p/dp (Maxwell); the straight curve's mean slope
-        T_b(p_max) / p_max (exact for a linear map; the FEM map's slope varies, README).
-        """
+        """dV/dtheta of one face (all actuators) held straight, T_b(p_max) / p_max (virtual
+        work, dV/dtheta = dT_p/dp); at other angles `face_volume_change_m3`."""
         a = self.actuator
         return self.n_actuators * a.straight_torque_nm() / a.max_pressure_pa
+
+    def face_volume_change_m3(self, theta_rad: float | np.ndarray) -> np.ndarray:
+        """Change of one face's air volume (all actuators) at joint angle theta, positive
+        toward the face's own bend (m^3): the spine-held map's, or the free bend's (SBA)."""
+        a = self.actuator
+        if not self.has_spine:
+            return self.n_actuators * a.straight_torque_nm() / a.max_pressure_pa * np.asarray(
+                theta_rad
+            )
+        return self.n_actuators * a.volume_change_m3(theta_rad)
 
     def face_torque_nm(self, pressure_pa: float | np.ndarray, theta_rad: float) -> np.ndarray:
         """Pressure torque of one face of all actuators at joint angle theta (N m, positive

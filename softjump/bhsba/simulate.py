@@ -30,7 +30,8 @@ _REACHED_TOL_RAD = math.radians(0.5)  # within 0.5 deg of the target counts as a
 
 
 class _ScalarTorque:
-    """Fast scalar dU_actuator/dtheta for one joint (same formulas as `analytic`)."""
+    """Fast scalar dU_actuator/dtheta and its theta-derivative for one joint (the formulas of
+    `analytic`, differentiated once more in closed form for the Kelvin-Voigt damping)."""
 
     def __init__(self, p: BhsbaParams):
         a = p.actuator
@@ -41,22 +42,30 @@ class _ScalarTorque:
         self.length = p.length_m
 
     def __call__(self, theta: float) -> float:
+        return self.torque_and_stiffness(theta)[0]
+
+    def torque_and_stiffness(self, theta: float) -> tuple[float, float]:
+        """(dU/dtheta, d^2U/dtheta^2) in N m and N m/rad."""
         if not self.spine:
-            return self.n * self.ei * theta / self.length
-        half = 0.5 * theta
-        c = math.cos(half)
-        t = math.tan(half)
-        bend = self.ei * 2.0 * t / (self.length * c * c)
+            k = self.n * self.ei / self.length
+            return k * theta, k
+        t = math.tan(0.5 * theta)
+        t2 = t * t
+        bend = self.ei * 2.0 * t * (1.0 + t2) / self.length
+        dbend = self.ei * (1.0 + 3.0 * t2) * (1.0 + t2) / self.length
         a = abs(theta)
         if a < 1e-3:
-            eps = a * a / 12.0
-            deps = a / 6.0
+            eps, deps, ddeps = a * a / 12.0, a / 6.0, 1.0 / 6.0
         else:
-            ta = math.tan(0.5 * a)
-            eps = 1.0 - a / (2.0 * ta)
-            deps = -(1.0 / (2.0 * ta) - a * (1.0 + ta * ta) / (4.0 * ta * ta))
+            u = 0.5 * a
+            cot = 1.0 / math.tan(u)
+            csc2 = 1.0 + cot * cot
+            eps = 1.0 - u * cot
+            deps = 0.5 * (u * csc2 - cot)  # d eps / d|theta|
+            ddeps = 0.5 * csc2 * eps  # d^2 eps / dtheta^2 = csc^2(u) (1 - u cot u) / 2
         stretch = self.ea_l * eps * math.copysign(deps, theta)
-        return self.n * (bend + stretch)
+        dstretch = self.ea_l * (deps * deps + eps * ddeps)
+        return self.n * (bend + stretch), self.n * (dbend + dstretch)
 
 
 class _FaceTorque:
@@ -132,9 +141,6 @@ class SpineDriver:
         self.base_volume_m3 = np.repeat(
             [p.dead_volume_m3 + p.chamber_volume_m3 for p in self.params], 2
         )
-        self.volume_rate_m3_per_rad = np.repeat(
-            [p.face_volume_rate_m3_per_rad for p in self.params], 2
-        ) * np.tile([1.0, -1.0], len(self.params))
         self.pressure_pa = np.zeros(2 * len(self.params))
         self._volume_m3: np.ndarray | None = None
         self.max_pressure_pa = self.params[0].actuator.max_pressure_pa
@@ -155,8 +161,11 @@ class SpineDriver:
 
     def face_volumes_m3(self, d: mujoco.MjData) -> np.ndarray:
         """Air volume of every face at the joints' current angles (m^3)."""
-        theta = np.repeat([float(d.qpos[adr]) for adr in self.qpos], 2)
-        return self.base_volume_m3 + self.volume_rate_m3_per_rad * theta
+        change = []
+        for p, adr in zip(self.params, self.qpos, strict=True):
+            theta = float(d.qpos[adr])
+            change += [p.face_volume_change_m3(theta), p.face_volume_change_m3(-theta)]
+        return self.base_volume_m3 + np.asarray(change, dtype=float)
 
     def _supply_step(self, d: mujoco.MjData, command: np.ndarray, dt_s: float) -> None:
         """Isothermal air mass in each face, fed toward the first-order lag's target."""
@@ -185,10 +194,8 @@ class SpineDriver:
 
     def elastic_torque_nm(self, i: int, theta: float, omega: float) -> float:
         """Actuator elasticity plus Kelvin-Voigt damping at joint i (N m, resisting)."""
-        f = self.torque[i]
-        h = 1e-6
-        stiffness = (f(theta + h) - f(theta - h)) / (2.0 * h)
-        return f(theta) + self.tau_r[i] * stiffness * omega
+        torque, stiffness = self.torque[i].torque_and_stiffness(theta)
+        return torque + self.tau_r[i] * stiffness * omega
 
     def bend_torque_nm(self, i: int) -> float:
         """Pressure torque at joint i from the two faces' felt pressures (N m)."""

@@ -28,8 +28,17 @@ Model (homogenised, linear elastic, as seed 002 S-2 "simplified through homogeni
   chamber's end wall with p A_c (A_c = w_c x depth) at its centroid; the solid must carry that
   as a tension p A_c and a moment p A_c e about the neutral axis. Blocked torque
   T_b(p) = A_c e p; free angle theta_free(p) = A_c e L p / EI (uniform curvature, linear).
-  Neglected: the axial strain, the walls' bending, strain stiffening, ballooning; the FEM
-  calibration (`sba_actuator`, `sba_fem.json`) resolves them.
+- On the spine (sba-analytic-v4), the torque is the pressure's virtual work through S-2's
+  kinematics: a face's chambers gain A_c e L dkappa/dtheta per radian from the bend
+  (kappa = 2 tan(theta/2) / L) and lose A_c beta L d eps/dtheta from S-2's axial squeeze
+  eps = 1 - theta / (2 tan(theta/2)), so T_p(p, theta) = p A_c (e sec^2(theta/2)
+  - beta L d eps/dtheta) and the face volume V_0 + A_c (2 e tan(theta/2) - beta L eps). beta is
+  the share of S-2's squeeze that shortens the chambers (1: the whole actuator's shortening
+  is chamber gap). It is the file's one FITTED input (`spine_coupling`), fitted to seed 002's
+  Movie S2 and Fig. S7 statements (models/bhsba/README.md "Spine coupling"; tested in
+  tests/test_bhsba_analytic.py).
+  Neglected: the walls' bending, strain stiffening, ballooning; the FEM calibration
+  (`sba_actuator`, `sba_fem.json`) resolves them.
 """
 
 from __future__ import annotations
@@ -38,8 +47,10 @@ import numpy as np
 
 from softjump.calibration import files
 
+_SMALL_RAD = 1e-3  # below it the series of theta / (2 tan(theta/2)) is used
+
 GENERATOR = "softjump.calibration.sba_analytic"
-SOLVER_VERSION = "sba-analytic-v3"
+SOLVER_VERSION = "sba-analytic-v4"
 ROBOT = "bhsba"
 NAME = "sba"
 
@@ -53,7 +64,7 @@ REQUIRED = (
     "free_angle_at_20kpa_rad",
     "max_pressure_pa",
 )
-CURVES = ("free_bending", "blocked_torque")
+CURVES = ("free_bending", "blocked_torque")  # the analytic file adds "torque_map"
 
 INPUTS = {
     "youngs_modulus_pa": 35.0e3,  # seed 002 Table S1 (via issue 5): E of Ecoflex-50, homogenised
@@ -69,7 +80,13 @@ INPUTS = {
     "channel_offset_m": 3.0e-3,  # chamber centroid to mid-plane, h/2 - roof - depth/2
     "density_kg_per_m3": 1.0e3,  # seed 002 Table S1 as read in seeds README (1e-9 t/mm^3)
     "max_pressure_pa": 160.0e3,  # ASSUMPTION: range of the map, the seed's highest (Movie S8)
+    # FITTED (models/bhsba/README.md "Spine coupling"): share of S-2's axial squeeze taken by the
+    # chambers; the middle of the window 0.118-0.158 that seed 002's three spine statements
+    # leave (Fig. S7 caption: 8 mm snaps at 30 kPa; Movie S2: H-SBA reaches 60 deg at 80 kPa).
+    "spine_coupling": 0.14,
     "curve_points": 21,
+    "map_max_angle_rad": 1.5707963267948966,  # torque_map range +-90 deg: the gripper's 85 deg stop
+    "map_angle_points": 73,  # 2.5 deg steps
 }
 
 
@@ -126,6 +143,52 @@ def free_angle_rad(pressure_pa: float | np.ndarray, inputs: dict = INPUTS) -> np
     )
 
 
+def spine_strain(theta_rad: float | np.ndarray) -> np.ndarray:
+    """S-2's axial (compressive) strain of an actuator on the spine, 1 - theta / (2 tan(theta/2))
+    (even in theta; series below 1e-3 rad)."""
+    theta = np.abs(np.asarray(theta_rad, dtype=float))
+    safe = np.where(theta < _SMALL_RAD, 1.0, theta)
+    exact = 1.0 - safe / (2.0 * np.tan(0.5 * safe))
+    series = theta**2 / 12.0 + theta**4 / 720.0
+    return np.where(theta < _SMALL_RAD, series, exact)
+
+
+def spine_strain_rate(theta_rad: float | np.ndarray) -> np.ndarray:
+    """d eps / d theta of `spine_strain` (odd in theta)."""
+    theta = np.asarray(theta_rad, dtype=float)
+    a = np.abs(theta)
+    safe = np.where(a < _SMALL_RAD, 1.0, a)
+    t = np.tan(0.5 * safe)
+    exact = -(1.0 / (2.0 * t) - safe * (1.0 + t**2) / (4.0 * t**2))
+    series = a / 6.0 + a**3 / 180.0
+    return np.sign(theta) * np.where(a < _SMALL_RAD, series, exact)
+
+
+def spine_lever_m(theta_rad: float | np.ndarray, inputs: dict = INPUTS) -> np.ndarray:
+    """T_p / (p A_c) on the spine: e sec^2(theta/2) - beta L d eps/dtheta (m)."""
+    theta = np.asarray(theta_rad, dtype=float)
+    bend = inputs["channel_offset_m"] / np.cos(0.5 * theta) ** 2
+    return bend - inputs["spine_coupling"] * inputs["length_m"] * spine_strain_rate(theta)
+
+
+def spine_torque_nm(
+    pressure_pa: float | np.ndarray, theta_rad: float | np.ndarray, inputs: dict = INPUTS
+) -> np.ndarray:
+    """T_p(p, theta): one face of one actuator on the spine, toward that face's bend (N m)."""
+    return chamber_area_m2(inputs) * np.asarray(pressure_pa, dtype=float) * spine_lever_m(
+        theta_rad, inputs
+    )
+
+
+def spine_volume_change_m3(theta_rad: float | np.ndarray, inputs: dict = INPUTS) -> np.ndarray:
+    """Change of one face's chamber volume on the spine, A_c (2 e tan(theta/2) - beta L eps)
+    (m^3): its theta-derivative is T_p / p (virtual work)."""
+    theta = np.asarray(theta_rad, dtype=float)
+    bend = 2.0 * inputs["channel_offset_m"] * np.tan(0.5 * theta)
+    squeeze = inputs["spine_coupling"] * inputs["length_m"] * spine_strain(theta)
+    return chamber_area_m2(inputs) * (bend - squeeze)
+
+
 def values(inputs: dict = INPUTS) -> dict[str, float]:
     b, h = inputs["section_width_m"], inputs["section_thickness_m"]
     return {
@@ -153,6 +216,22 @@ def curves(inputs: dict = INPUTS) -> dict[str, dict[str, list[float]]]:
             "pressure_pa": pressure.tolist(),
             "torque_nm": blocked_torque_nm(pressure, inputs).tolist(),
         },
+        "torque_map": torque_map(pressure, inputs),
+    }
+
+
+def torque_map(pressure_pa: np.ndarray, inputs: dict = INPUTS) -> dict[str, list[float]]:
+    """The spine-held T_p(p, theta) and face volume on the FEM file's grid layout (rows: every
+    angle at every pressure)."""
+    top = inputs["map_max_angle_rad"]
+    angles = np.linspace(-top, top, int(inputs["map_angle_points"]))
+    theta, p = np.repeat(angles, pressure_pa.size), np.tile(pressure_pa, angles.size)
+    volume = channel_volume_m3(inputs) + spine_volume_change_m3(theta, inputs)
+    return {
+        "angle_rad": theta.tolist(),
+        "pressure_pa": p.tolist(),
+        "torque_nm": spine_torque_nm(p, theta, inputs).tolist(),
+        "volume_m3": volume.tolist(),
     }
 
 
