@@ -10,7 +10,7 @@ import pytest
 
 from softjump import calibration, validation
 from softjump.bhsba import analytic, simulate
-from softjump.bhsba.params import BhsbaParams, gripper_params
+from softjump.bhsba.params import BhsbaParams, SbaActuator, gripper_params
 from softjump.calibration import sba_analytic
 
 DEG = math.pi / 180.0
@@ -181,6 +181,22 @@ def test_spine_map_is_the_virtual_work_of_s2_kinematics():
         assert float(a.pressure_torque_nm(80e3, t)) == pytest.approx(
             float(sba_analytic.spine_torque_nm(80e3, t)), rel=2e-3
         )
+
+
+def test_a_shorter_spine_regenerates_the_squeeze_of_its_own_length():
+    """The swimmer's 45 mm actuator (Movie S8) borrows the 70 mm file, but S-2's squeeze lever
+    beta L is its own length's: the map is regenerated from the file's inputs (closed form at
+    L = 45 mm), straight it is the same blocked torque, and the 70 mm spine keeps the file."""
+    short = BhsbaParams().scaled(45e-3)
+    inputs = dict(sba_analytic.INPUTS, length_m=45e-3)
+    for theta in (-1.0, -0.4, 0.5, 1.0):
+        assert float(short.actuator.pressure_torque_nm(80e3, theta)) == pytest.approx(
+            float(sba_analytic.spine_torque_nm(80e3, theta, inputs)), rel=2e-3
+        )
+    assert float(short.actuator.pressure_torque_nm(50e3, 0.0)) == pytest.approx(
+        float(sba_analytic.blocked_torque_nm(50e3)), rel=1e-12
+    )
+    assert BhsbaParams().actuator is SbaActuator.load("sba")
 
 
 def _coupling_window() -> tuple[float, float]:

@@ -175,6 +175,30 @@ def _load_actuator(name: str) -> SbaActuator:
     )
 
 
+@functools.lru_cache(maxsize=8)
+def _actuator_on_spine_of(name: str, length_m: float) -> SbaActuator:
+    """The calibration's actuator on a spine of another length (the 45 mm swimmer).
+
+    An analytic file's spine map is regenerated from the inputs it records, since S-2's
+    squeeze lever beta L scales with the actuator's length; a FEM map is borrowed as computed.
+    """
+    a = _load_actuator(name)
+    cal = calibration.load("bhsba", name, required=REQUIRED)
+    if cal.source != "analytic" or not a.map_angles_rad or math.isclose(length_m, a.length_m):
+        return a
+    curve = sba_analytic.torque_map(
+        np.asarray(a.pressure_grid_pa), dict(cal.inputs, length_m=length_m)
+    )
+    n = len(a.pressure_grid_pa)
+    table = np.asarray(curve["torque_nm"]).reshape(-1, n)
+    angles = np.asarray(curve["angle_rad"])[::n]
+    return dataclasses.replace(
+        a,
+        map_angles_rad=tuple(angles.tolist()),
+        map_torque_nm=tuple(tuple(r) for r in table.tolist()),
+    )
+
+
 @dataclasses.dataclass(frozen=True)
 class BhsbaParams:
     """The spine, its spring and stops, the actuators' damping, supply and numerics."""
@@ -228,7 +252,8 @@ class BhsbaParams:
 
     @property
     def actuator(self) -> SbaActuator:
-        return SbaActuator.load(self.actuator_calibration)
+        """The calibrated actuator, its spine-held map at this spine's length."""
+        return _actuator_on_spine_of(self.actuator_calibration, self.length_m)
 
     @property
     def bending_stiffness_n_m2(self) -> float:
