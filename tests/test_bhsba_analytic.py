@@ -170,8 +170,8 @@ def test_spine_map_is_the_virtual_work_of_s2_kinematics():
     plain = dict(sba_analytic.INPUTS, spine_coupling=0.0)
     e = plain["channel_offset_m"]
     np.testing.assert_allclose(sba_analytic.spine_lever_m(theta, plain), e / np.cos(theta / 2) ** 2)
-    # The loaded file: the driver's volume (the map's T / p integrated over the angles) is the
-    # closed form's to the grid's trapezoid error, and the map is the closed form.
+    # The loaded file: the driver's volume (the map's T / p integrated over the angles) and the
+    # bilinear map are the closed form's to the 2.5 deg grid's interpolation error (2e-3).
     a = BhsbaParams().actuator
     grid = np.asarray(a.map_angles_rad)
     np.testing.assert_allclose(
@@ -205,18 +205,18 @@ def _coupling_window() -> tuple[float, float]:
     (the face beats S-2's dU/dtheta all along the climb from its rest state). Upper bound: Movie
     S2, the H-SBA reaches the 60 deg stop at 80 kPa (the face beats the actuators' elasticity
     from straight to the stop)."""
-    g = sba_analytic.INPUTS
-    area, e, length = sba_analytic.chamber_area_m2(), g["channel_offset_m"], g["length_m"]
+    unsqueezed = dict(sba_analytic.INPUTS, spine_coupling=0.0)
+    area, length = sba_analytic.chamber_area_m2(), unsqueezed["length_m"]
     bh = _p(8.0)
     climb = np.linspace(-analytic.rest_angle_rad(bh), -1e-4, 4001)
     need = analytic.joint_torque_nm(bh, climb) / (bh.n_actuators * area * 30e3)
     squeeze = -length * sba_analytic.spine_strain_rate(climb)
-    low = float(np.max((need - e / np.cos(climb / 2) ** 2) / squeeze))
+    low = float(np.max((need - sba_analytic.spine_lever_m(climb, unsqueezed)) / squeeze))
     hs = BhsbaParams(variant="h-sba")
     bend = np.linspace(1e-4, hs.stop_angle_rad, 4001)
     need = analytic.actuator_torque_nm(hs, bend) / (hs.n_actuators * area * 80e3)
     squeeze = length * sba_analytic.spine_strain_rate(bend)
-    high = float(np.min((e / np.cos(bend / 2) ** 2 - need) / squeeze))
+    high = float(np.min((sba_analytic.spine_lever_m(bend, unsqueezed) - need) / squeeze))
     return low, high
 
 

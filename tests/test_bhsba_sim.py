@@ -159,16 +159,31 @@ def test_isothermal_fill_is_boyle_and_the_flow_limited_fill_time():
         pneumatics.isothermal_fill_step(np.zeros(1), [0.0], -1.0, volume, flow, dt)
 
 
-def test_face_volume_is_the_work_conjugate_of_the_pressure_torque():
-    """dV/dtheta of a face = its straight torque per pressure, T_b(p_max) / p_max (virtual work;
-    the FEM map's own Maxwell identity is tested in test_calibration_sba), and the tube is
-    pi d^2 L / 4."""
-    p = BhsbaParams()
-    a = p.actuator
-    assert p.face_volume_rate_m3_per_rad == pytest.approx(
-        p.n_actuators * float(a.pressure_torque_nm(a.max_pressure_pa)) / a.max_pressure_pa,
-        rel=1e-9,
-    )
+@pytest.mark.parametrize("calibration_name", ["sba", "sba_fem"])
+def test_face_volume_is_the_work_conjugate_of_the_pressure_torque(calibration_name):
+    """Virtual work: each face's pressure times the rate of its air volume with the joint
+    angle, p dV/dtheta as the driver computes the volume (`face_volumes_m3`), is the joint
+    torque the driver applies for that face: +T_p(p, theta) for "pos", -T_p(p, -theta) for
+    "neg" (finite difference of the
+    volume against the map; exact for the analytic map, at the map's top pressure for the FEM
+    one, whose secant the volume uses). The tube is pi d^2 L / 4."""
+    p = BhsbaParams(actuator_calibration=calibration_name)
+    m = model.compile_model("swing", p)
+    d = mujoco.MjData(m)
+    driver = simulate.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    face = simulate._FaceTorque(p)
+    top = p.actuator.max_pressure_pa
+    pressures = (0.3 * top, top) if calibration_name == "sba" else (top,)
+    h = 1e-6
+    for theta in (-1.0, -0.45, 0.0, 0.2, 0.7, 1.0):
+        d.qpos[0] = theta + h
+        plus = driver.face_volumes_m3(d)
+        d.qpos[0] = theta - h
+        minus = driver.face_volumes_m3(d)
+        rate = (plus - minus) / (2 * h)
+        for pressure in pressures:
+            assert pressure * rate[0] == pytest.approx(face(pressure, theta), rel=1e-5)
+            assert pressure * rate[1] == pytest.approx(-face(pressure, -theta), rel=1e-5)
     assert p.dead_volume_m3 == pytest.approx(math.pi * 0.002**2 * 1.0, rel=1e-9)
 
 
@@ -176,7 +191,9 @@ def test_face_volume_is_the_work_conjugate_of_the_pressure_torque():
 # Tolerance +-30 %. Measured with the shipped analytic map (sba.json, sba-analytic-v4, spine
 # coupling 0.14) and the air-mass supply (3 L/min, 1 m of 4 mm tube; README "Swing"): SBA
 # 0.122 s, H-SBA 0.280 s. The BH-SBA (6 mm) snaps at 20 kPa (quasi-static 19.1 kPa) but takes
-# 0.173 s, +33 %: a strict xfail (0.130 s at 30 kPa).
+# 0.173 s, +33 %: a strict xfail (0.130 s at 30 kPa). It sits near the band's edge: beta from
+# 0.145, inside the fitted window, gives 0.169 s and would pass (README "Spine coupling"); if
+# a change makes it pass, the README's account of the miss must change with it.
 _SEED_SWINGS = [("bh-sba", 20e3, 0.13), ("sba", 38e3, 0.16), ("h-sba", 80e3, 0.27)]
 _BH_SBA_20KPA = "snaps at 20 kPa but slowly: 0.173 s against 0.13 (quasi-static snap 19.1 kPa)"
 

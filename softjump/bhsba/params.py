@@ -40,8 +40,8 @@ class SbaActuator:
     """One soft bending actuator as the calibration file describes it (SI).
 
     The pressure torque of one face is T_p(p, theta) at the spine's joint angle theta (positive
-    theta: bent the way that face drives), from the file's `torque_map` (FEM, spine-held) when
-    it has one, else the straight `blocked_torque` curve at every angle. The free actuator (SBA,
+    theta: bent the way that face drives), from the file's spine-held `torque_map` (analytic
+    v4 or FEM) when it has one, else the straight `blocked_torque` curve at every angle. The free actuator (SBA,
     no spine) uses, for a FEM file, the torque that holds its FEM free-bending angle against its
     own EI, EI theta_free(p) / L (`free_torque_nm`); for the analytic file the blocked torque.
     """
@@ -104,22 +104,35 @@ class SbaActuator:
         """Change of one face's chamber volume with the spine-held angle (m^3, 0 straight).
 
         Virtual work (Maxwell): dV/dtheta = dT_p/dp, taken as the secant T_p(p_max, theta) /
-        p_max (exact for a map linear in p) and integrated over the map's angles; without a
-        map the straight slope times theta.
+        p_max (exact for a map linear in p, as the analytic one is; the FEM map's recorded
+        volumes are not read) and integrated exactly over the map's piecewise-linear angle
+        rows, so p dV/dtheta is the interpolated torque at every angle; beyond the map's angles
+        the end rates continue. Without a map: the straight slope times theta.
         """
         if not self.map_angles_rad:
             return self.straight_torque_nm() / self.max_pressure_pa * np.asarray(theta_rad)
-        angles, volume = self._volume_table
-        return np.interp(theta_rad, angles, volume)
+        angles, rate, volume = self._volume_table
+        theta = np.asarray(theta_rad, dtype=float)
+        j = np.clip(np.searchsorted(angles, theta) - 1, 0, angles.size - 2)
+        x = theta - angles[j]
+        h = angles[j + 1] - angles[j]
+        inside = volume[j] + rate[j] * x + 0.5 * (rate[j + 1] - rate[j]) * x * x / h
+        below = volume[0] + rate[0] * (theta - angles[0])
+        above = volume[-1] + rate[-1] * (theta - angles[-1])
+        return np.where(theta < angles[0], below, np.where(theta > angles[-1], above, inside))
 
     @functools.cached_property
-    def _volume_table(self) -> tuple[np.ndarray, np.ndarray]:
+    def _volume_table(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Map angles, dV/dtheta there and V there, with V(0) = 0."""
         angles = np.asarray(self.map_angles_rad)
         rate = np.array([float(self._map(self.max_pressure_pa, t)) for t in angles])
         rate /= self.max_pressure_pa
         steps = 0.5 * (rate[1:] + rate[:-1]) * np.diff(angles)
         cumulative = np.concatenate(([0.0], np.cumsum(steps)))
-        return angles, cumulative - np.interp(0.0, angles, cumulative)
+        j = int(np.clip(np.searchsorted(angles, 0.0) - 1, 0, angles.size - 2))
+        x, h = -angles[j], angles[j + 1] - angles[j]
+        at_zero = cumulative[j] + rate[j] * x + 0.5 * (rate[j + 1] - rate[j]) * x * x / h
+        return angles, rate, cumulative - at_zero
 
 
 class _MapInterpolator:

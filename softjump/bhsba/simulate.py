@@ -3,7 +3,7 @@
 `SpineDriver` closes the loop MuJoCo cannot do natively: every physics step it writes the
 actuators' elastic torque dU_actuator/dtheta (S-2's bending + stretching, nonlinear in theta),
 a Kelvin-Voigt damping torque tau_r * d2U/dtheta2 * omega (tau_r from the loss factor), and the
-pressure torque of the two faces from the calibrated blocked-torque curve, with each face's
+pressure torque of the two faces from the calibrated map T_p(p, theta), with each face's
 pressure from its air mass (`softjump.pneumatics.isothermal_fill_step`: tube + chambers whose
 volume follows the bend, fed through the supply's flow limit). The spring and the stops are
 MuJoCo's own (tendon, joint limit).
@@ -137,7 +137,8 @@ class SpineDriver:
         self.supply_params = p0.supply()
         self.flow_m3_per_s = p0.supply_flow_m3_per_s
         self.atmospheric_pressure_pa = p0.atmospheric_pressure_pa
-        # Each face's air: tube + chambers, growing with theta on "pos", shrinking on "neg".
+        # Each face's air: tube + chambers; the chambers' volume follows the bend
+        # (`BhsbaParams.face_volume_change_m3`, the map's virtual work).
         self.base_volume_m3 = np.repeat(
             [p.dead_volume_m3 + p.chamber_volume_m3 for p in self.params], 2
         )

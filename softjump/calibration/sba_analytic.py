@@ -29,10 +29,13 @@ Model (homogenised, linear elastic, as seed 002 S-2 "simplified through homogeni
   as a tension p A_c and a moment p A_c e about the neutral axis. Blocked torque
   T_b(p) = A_c e p; free angle theta_free(p) = A_c e L p / EI (uniform curvature, linear).
 - On the spine (sba-analytic-v4), the torque is the pressure's virtual work through S-2's
-  kinematics: a face's chambers gain A_c e L dkappa/dtheta per radian from the bend
-  (kappa = 2 tan(theta/2) / L) and lose A_c beta L d eps/dtheta from S-2's axial squeeze
-  eps = 1 - theta / (2 tan(theta/2)), so T_p(p, theta) = p A_c (e sec^2(theta/2)
-  - beta L d eps/dtheta) and the face volume V_0 + A_c (2 e tan(theta/2) - beta L eps). beta is
+  strain field (the small-strain sum its energy uses: fibre strain kappa y - eps over the
+  length L, kappa = 2 tan(theta/2) / L, eps = 1 - theta / (2 tan(theta/2))): a face's chambers
+  at y = e gain A_c e L dkappa/dtheta per radian from the bend and lose A_c beta L d eps/dtheta
+  from the axial squeeze, so T_p(p, theta) = p A_c (e sec^2(theta/2) - beta L d eps/dtheta) and
+  the face volume V_0 + A_c (2 e tan(theta/2) - beta L eps). (The exact length of that fibre on
+  S-2's arc, (R + e) theta, would give the bend lever e at every angle; models/bhsba/README.md
+  "Spine coupling" says what that changes.) beta is
   the share of S-2's squeeze that shortens the chambers (1: the whole actuator's shortening
   is chamber gap). It is the file's one FITTED input (`spine_coupling`), fitted to seed 002's
   Movie S2 and Fig. S7 statements (models/bhsba/README.md "Spine coupling"; tested in
@@ -81,7 +84,7 @@ INPUTS = {
     "density_kg_per_m3": 1.0e3,  # seed 002 Table S1 as read in seeds README (1e-9 t/mm^3)
     "max_pressure_pa": 160.0e3,  # ASSUMPTION: range of the map, the seed's highest (Movie S8)
     # FITTED (models/bhsba/README.md "Spine coupling"): share of S-2's axial squeeze taken by the
-    # chambers; the middle of the window 0.118-0.158 that seed 002's three spine statements
+    # chambers; the middle of the window 0.119-0.160 that seed 002's three spine statements
     # leave (Fig. S7 caption: 8 mm snaps at 30 kPa; Movie S2: H-SBA reaches 60 deg at 80 kPa).
     "spine_coupling": 0.14,
     "curve_points": 21,
@@ -221,17 +224,16 @@ def curves(inputs: dict = INPUTS) -> dict[str, dict[str, list[float]]]:
 
 
 def torque_map(pressure_pa: np.ndarray, inputs: dict = INPUTS) -> dict[str, list[float]]:
-    """The spine-held T_p(p, theta) and face volume on the FEM file's grid layout (rows: every
-    angle at every pressure)."""
+    """The spine-held T_p(p, theta) on the FEM file's grid layout (rows: every angle at every
+    pressure). No volume column: the robots take the face volume from the torque (virtual
+    work, `SbaActuator.volume_change_m3`), its one source."""
     top = inputs["map_max_angle_rad"]
     angles = np.linspace(-top, top, int(inputs["map_angle_points"]))
     theta, p = np.repeat(angles, pressure_pa.size), np.tile(pressure_pa, angles.size)
-    volume = channel_volume_m3(inputs) + spine_volume_change_m3(theta, inputs)
     return {
         "angle_rad": theta.tolist(),
         "pressure_pa": p.tolist(),
         "torque_nm": spine_torque_nm(p, theta, inputs).tolist(),
-        "volume_m3": volume.tolist(),
     }
 
 

@@ -127,7 +127,7 @@ def _swing(args) -> dict[str, Any]:
         "flow_m3_per_s": p.supply_flow_m3_per_s,
         "tube_volume_m3": p.dead_volume_m3,
         "chamber_volume_m3": p.chamber_volume_m3,
-        "face_volume_rate_m3_per_rad": p.face_volume_rate_m3_per_rad,
+        "straight_face_volume_rate_m3_per_rad": p.face_volume_rate_m3_per_rad,
     }
     return out
 
