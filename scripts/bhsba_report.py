@@ -171,7 +171,30 @@ def grip_section() -> None:
     )
 
 
+def coupling_section() -> None:
+    print('## spine coupling beta (README "Spine coupling"), flow-limited supply')
+    for beta in (0.0, 0.12, 0.14, 0.145, 0.15, 0.2, 1.0):
+        bh = BhsbaParams(spine_coupling=beta)
+        hs = BhsbaParams(variant="h-sba", spine_coupling=beta)
+        r = simulate.swing(params=bh, pressure_pa=20e3)
+        h = simulate.swing(params=hs, pressure_pa=80e3)
+        print(
+            f"beta {beta:g}: snap 6 mm {analytic.snap_pressure_pa(bh) / 1e3:.1f} kPa, 8 mm "
+            f"{analytic.snap_pressure_pa(BhsbaParams(pretension_m=8e-3, spine_coupling=beta)) / 1e3:.1f}"
+            f" kPa; BH-SBA 20 kPa {_ms(r.swing_time_s)}; H-SBA 80 kPa {_ms(h.swing_time_s)}"
+            f" (peak {h.peak_angle_rad * DEG:.1f} deg)"
+        )
+    print("## damping and tube (BH-SBA 6 mm, 20 kPa)")
+    for loss in (0.0, 0.05, 0.1, 0.2, 0.3):
+        r = simulate.swing(params=BhsbaParams(loss_factor=loss), pressure_pa=20e3)
+        print(f"loss factor {loss:g}: {_ms(r.swing_time_s)}")
+    for tube in (0.25, 0.5, 1.0, 2.0):
+        r = simulate.swing(params=BhsbaParams(tube_length_m=tube), pressure_pa=20e3)
+        print(f"tube {tube:g} m: {_ms(r.swing_time_s)}")
+
+
 SECTIONS = {
+    "coupling": coupling_section,
     "swing": swing_section,
     "crawl": crawl_section,
     "crawl-table": table_section,

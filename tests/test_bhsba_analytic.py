@@ -199,6 +199,25 @@ def test_a_shorter_spine_regenerates_the_squeeze_of_its_own_length():
     assert BhsbaParams().actuator is SbaActuator.load("sba")
 
 
+def test_spine_coupling_override_regenerates_the_analytic_map_only():
+    """`BhsbaParams(spine_coupling=...)` (sensitivity studies, CLI --spine-coupling) rebuilds the
+    analytic map from the file's inputs with that beta (beta = 0: the bend lever e sec^2 alone);
+    a FEM map has no beta to change, and beta outside [0, 1] is refused, naming the value."""
+    for beta in (0.0, 0.2):
+        a = BhsbaParams(spine_coupling=beta).actuator
+        inputs = dict(sba_analytic.INPUTS, spine_coupling=beta)
+        for theta in (-0.9, 0.6):
+            assert float(a.pressure_torque_nm(40e3, theta)) == pytest.approx(
+                float(sba_analytic.spine_torque_nm(40e3, theta, inputs)), rel=2e-3
+            )
+    assert BhsbaParams(spine_coupling=0.2).effective_spine_coupling == 0.2
+    assert BhsbaParams().effective_spine_coupling == sba_analytic.INPUTS["spine_coupling"]
+    with pytest.raises(validation.InputError, match="0.3"):
+        BhsbaParams(actuator_calibration="sba_fem", spine_coupling=0.3)
+    with pytest.raises(validation.InputError, match="-0.1"):
+        BhsbaParams(spine_coupling=-0.1)
+
+
 def _coupling_window() -> tuple[float, float]:
     """The spine couplings beta that meet seed 002's spine statements quasi-statically (closed
     form: T_p is linear in beta). Lower bound: Fig. S7 caption, the 8 mm BH-SBA swings at 30 kPa

@@ -278,6 +278,23 @@ def test_cli_swing_json_and_errors(capsys):
     assert "-3" in capsys.readouterr().err
     assert cli.main(["bhsba", "payload", "--stretch", "6", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["payload_kg"] > 0
+    assert cli.main([*argv, "--spine-coupling", "1.5", "--json"]) == 2
+    assert "1.5" in capsys.readouterr().err
+
+
+def test_above_the_fitted_window_the_h_sba_misses_its_stop(capsys):
+    """The window's upper bound in MuJoCo (README "Spine coupling"): with the shipped beta the
+    H-SBA reaches its 60 deg stop at Movie S2's 80 kPa; with beta = 0.2, above the window's
+    0.160, the squeeze holds it short of the stop (quasi-static 54.5 deg). Through the CLI's
+    sensitivity flag, which reports the beta it used."""
+    argv = ["bhsba", "swing", "--variant", "h-sba", "--pressure", "80", "--json"]
+    assert cli.main(argv) == 0
+    shipped = json.loads(capsys.readouterr().out)
+    assert shipped["reached_target"] and shipped["spine_coupling"] == pytest.approx(0.14)
+    assert cli.main([*argv, "--spine-coupling", "0.2"]) == 0
+    above = json.loads(capsys.readouterr().out)
+    assert not above["reached_target"] and above["spine_coupling"] == pytest.approx(0.2)
+    assert above["peak_angle_rad"] < 57.0 * DEG
 
 
 def test_undamped_snap_conserves_energy():

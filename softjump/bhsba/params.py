@@ -188,20 +188,30 @@ def _load_actuator(name: str) -> SbaActuator:
     )
 
 
-@functools.lru_cache(maxsize=8)
-def _actuator_on_spine_of(name: str, length_m: float) -> SbaActuator:
-    """The calibration's actuator on a spine of another length (the 45 mm swimmer).
+@functools.lru_cache(maxsize=16)
+def _actuator_on_spine_of(
+    name: str, length_m: float, spine_coupling: float | None = None
+) -> SbaActuator:
+    """The calibration's actuator on a spine of another length (the 45 mm swimmer), or with
+    another spine coupling beta (a sensitivity study; None: the file's).
 
     An analytic file's spine map is regenerated from the inputs it records, since S-2's
-    squeeze lever beta L scales with the actuator's length; a FEM map is borrowed as computed.
+    squeeze lever beta L scales with the actuator's length; a FEM map is borrowed as computed
+    and has no beta to change.
     """
     a = _load_actuator(name)
     cal = calibration.load("bhsba", name, required=REQUIRED)
-    if cal.source != "analytic" or not a.map_angles_rad or math.isclose(length_m, a.length_m):
+    if spine_coupling is not None and (cal.source != "analytic" or not a.map_angles_rad):
+        raise validation.InputError(
+            f"a spine coupling ({spine_coupling!r}) applies to the analytic map only; "
+            f"{name!r} is a {cal.source!r} file without one"
+        )
+    inputs = dict(cal.inputs, length_m=length_m)
+    if spine_coupling is not None:
+        inputs["spine_coupling"] = spine_coupling
+    if cal.source != "analytic" or not a.map_angles_rad or inputs == cal.inputs:
         return a
-    curve = sba_analytic.torque_map(
-        np.asarray(a.pressure_grid_pa), dict(cal.inputs, length_m=length_m)
-    )
+    curve = sba_analytic.torque_map(np.asarray(a.pressure_grid_pa), inputs)
     n = len(a.pressure_grid_pa)
     table = np.asarray(curve["torque_nm"]).reshape(-1, n)
     angles = np.asarray(curve["angle_rad"])[::n]
@@ -239,6 +249,8 @@ class BhsbaParams:
     timestep_s: float = 1.0e-4  # halving it changes the swing time < 1 % (tests)
     # Which actuator calibration to load: "sba" (shipped, analytic) or "sba_fem" (README).
     actuator_calibration: str = "sba"
+    # The analytic map's spine coupling beta; None: the file's (fitted, 0.14). Sensitivity only.
+    spine_coupling: float | None = None
 
     def __post_init__(self) -> None:
         if self.variant not in VARIANTS:
@@ -248,6 +260,10 @@ class BhsbaParams:
         validation.non_negative("spring_stiffness_n_per_m", self.spring_stiffness_n_per_m, "N/m")
         validation.in_range("stop_angle_rad", self.stop_angle_rad, 1e-3, math.pi - 1e-3, "rad")
         validation.finite("pretension_m", self.pretension_m, "m")
+        if self.spine_coupling is not None:
+            validation.in_range("spine coupling", self.spine_coupling, 0.0, 1.0, "")
+            # Build the map now, so a FEM file (which has no beta) is refused here.
+            _actuator_on_spine_of(self.actuator_calibration, self.length_m, self.spine_coupling)
         if self.has_spring and not 0.0 <= self.pretension_m < self.anchor_distance_m:
             raise validation.InputError(
                 f"pretension must be in [0, L_1 = {self.anchor_distance_m * 1e3:g} mm) so the "
@@ -266,7 +282,15 @@ class BhsbaParams:
     @property
     def actuator(self) -> SbaActuator:
         """The calibrated actuator, its spine-held map at this spine's length."""
-        return _actuator_on_spine_of(self.actuator_calibration, self.length_m)
+        return _actuator_on_spine_of(self.actuator_calibration, self.length_m, self.spine_coupling)
+
+    @property
+    def effective_spine_coupling(self) -> float | None:
+        """beta in use: the override, else the analytic file's (None for a FEM map)."""
+        if self.spine_coupling is not None:
+            return self.spine_coupling
+        cal = calibration.load("bhsba", self.actuator_calibration, required=REQUIRED)
+        return cal.inputs.get("spine_coupling")
 
     @property
     def bending_stiffness_n_m2(self) -> float:

@@ -722,12 +722,14 @@ def swim(
     pressure_pa: float | None = None,
     frequency_hz: float = SWIM_FREQUENCY_HZ,
     duration_s: float = 3.0,
+    params: BhsbaParams | None = None,
 ) -> SwimResult:
     """The fish-like swimmer (Movie S8) in still water through MuJoCo's ellipsoid fluid model.
 
     `pressure_pa` None: `swim_pressure_pa` (160 kPa capped at the calibration's range).
+    `params`: the 70 mm design to shorten (default: `variant` and `pretension_m`).
     """
-    base = BhsbaParams(variant=variant, pretension_m=pretension_m)
+    base = params or BhsbaParams(variant=variant, pretension_m=pretension_m)
     p = model.swimmer_params(base)
     if pressure_pa is None:
         pressure_pa = swim_pressure_pa(p)

@@ -82,12 +82,19 @@ def _common(parser: argparse.ArgumentParser, pressure_kpa: float | None) -> None
         help="supply, kPa" + ("" if pressure_kpa is not None else
                               " (default: the seed's 160, capped at the calibration's range)"),
     )
+    parser.add_argument(
+        "--spine-coupling", type=float, default=None, metavar="BETA",
+        help="share of S-2's squeeze the chambers take, 0-1 (default: sba.json's fitted 0.14; "
+        "for sensitivity studies)",
+    )
     output.add_json_flag(parser)
 
 
 def _params(args) -> BhsbaParams:
     pretension_m = units.mm_to_m(validation.finite("pretension", args.pretension, "mm"))
-    return BhsbaParams(variant=args.variant, pretension_m=pretension_m)
+    return BhsbaParams(
+        variant=args.variant, pretension_m=pretension_m, spine_coupling=args.spine_coupling
+    )
 
 
 def _pressure_pa(args, p: BhsbaParams) -> float:
@@ -123,6 +130,7 @@ def _swing(args) -> dict[str, Any]:
     out = result.summary()
     out["angle_swept_rad"] = result.end_angle_rad - result.start_angle_rad
     out["analytic"] = analytic_part
+    out["spine_coupling"] = p.effective_spine_coupling
     out["supply"] = {
         "flow_m3_per_s": p.supply_flow_m3_per_s,
         "tube_volume_m3": p.dead_volume_m3,
@@ -161,8 +169,7 @@ def _swim(args) -> dict[str, Any]:
         args.pressure = units.pa_to_kpa(simulate.swim_pressure_pa(p))
     pressure_pa = _pressure_pa(args, p)
     result = simulate.swim(
-        variant=p.variant, pretension_m=p.pretension_m, pressure_pa=pressure_pa,
-        frequency_hz=args.frequency, duration_s=args.duration,
+        pressure_pa=pressure_pa, frequency_hz=args.frequency, duration_s=args.duration, params=p
     )
     return dict(result.__dict__)
 
