@@ -44,6 +44,14 @@ def swing_section() -> None:
             f"{r.start_angle_rad * DEG:.1f} -> {r.end_angle_rad * DEG:.1f} deg "
             f"(peak {r.peak_angle_rad * DEG:.1f}), work {r.energy_input_j * 1e3:.2f} mJ"
         )
+    print("## Fig. S6: dynamic blocking force at 28 deg (6 mm)")
+    for pressure in (20e3, 30e3, 40e3, 60e3, 80e3):
+        r = simulate.blocking_force(pressure_pa=pressure)
+        print(
+            f"{pressure / 1e3:g} kPa: static {r.static_force_n:.3f} N, settled "
+            f"{r.settled_force_n:.3f} N, peak {r.peak_force_n:.1f} N, contact after "
+            f"{_ms(r.time_to_contact_s)} at {r.impact_speed_rad_per_s * DEG:.0f} deg/s"
+        )
     print("## Table S4 / Movie S3: 40 kPa step")
     for dx in (7.2, 8.0, 8.4):
         r = simulate.swing(pretension_m=dx * 1e-3, pressure_pa=40e3, instantaneous=True)

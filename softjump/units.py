@@ -34,6 +34,10 @@ def deg_to_rad(angle_deg: float) -> float:
     return math.radians(float(angle_deg))
 
 
+def rad_to_deg(angle_rad: float) -> float:
+    return math.degrees(angle_rad)
+
+
 # SI key suffix -> (display unit, factor to multiply the SI value by). Longest suffix wins.
 _DISPLAY = {
     "_pa": ("kPa", 1.0e-3),

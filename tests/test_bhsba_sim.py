@@ -297,6 +297,44 @@ def test_above_the_fitted_window_the_h_sba_misses_its_stop(capsys):
     assert above["peak_angle_rad"] < 57.0 * DEG
 
 
+def test_force_plate_reproduces_the_static_blocking_force_s10():
+    """Seed 002 S-10 (Fig. S4): the unpressurised BH-SBA released past the planar state comes to
+    rest on a force plate at 28 deg (Fig. S6's angle), pressing it with T / ((L/2) cos theta)."""
+    p = BhsbaParams(pretension_m=6e-3)
+    m = model.compile_model("swing", p, block_angle_rad=simulate.BLOCK_ANGLE_RAD)
+    d = mujoco.MjData(m)
+    d.qpos[0] = 20.0 * DEG
+    driver = simulate.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    driver.step(m, d, np.zeros(2), round(0.5 / m.opt.timestep))
+    wrench = np.zeros(6)
+    assert d.ncon == 1
+    mujoco.mj_contactForce(m, d, 0, wrench)
+    theta = float(d.qpos[0])
+    assert theta == pytest.approx(simulate.BLOCK_ANGLE_RAD, abs=0.2 * DEG)
+    assert wrench[0] == pytest.approx(float(analytic.blocking_force_n(p, theta)), rel=0.01)
+    # The closed form with the face's torque reduces to S-10 without pressure.
+    assert simulate.static_blocking_force_n(p, 0.0, theta) == pytest.approx(
+        float(analytic.blocking_force_n(p, theta)), rel=1e-12
+    )
+
+
+def test_dynamic_blocking_force_rises_with_pressure(capsys):
+    """Seed 002 Fig. S6 (values not in the text): the BH-SBA (6 mm) swung into a plate at 28 deg.
+    Pressed on it, the plate carries the static force (S-9/S-10 plus the face's torque) to 1 %;
+    the impact's peak exceeds it, and both rise from 20 to 40 kPa. CLI `bhsba block`."""
+    low = simulate.blocking_force(pressure_pa=20e3)
+    high = simulate.blocking_force(pressure_pa=40e3)
+    for r in (low, high):
+        assert r.settled_force_n == pytest.approx(r.static_force_n, rel=0.01)
+        assert r.peak_force_n > 2.0 * r.settled_force_n
+    assert high.settled_force_n > low.settled_force_n and high.peak_force_n > low.peak_force_n
+    assert cli.main(["bhsba", "block", "--pressure", "20", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["settled_force_n"] == pytest.approx(low.settled_force_n, rel=1e-9)
+    assert cli.main(["bhsba", "block", "--angle", "70", "--json"]) == 2
+    assert "70" in capsys.readouterr().err
+
+
 def test_undamped_snap_conserves_energy():
     """No damping, pressure step: kinetic energy = pressure work - (U(theta) - U(theta_0)) (S-2)."""
     p = dataclasses.replace(BhsbaParams(), loss_factor=0.0, supply_time_constant_s=0.0,

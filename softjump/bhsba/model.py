@@ -251,8 +251,35 @@ def _home_angle(p: BhsbaParams) -> float:
     return 0.0
 
 
-def swing_rig_spec(p: BhsbaParams | None = None) -> mujoco.MjSpec:
-    """The seed's swing test: lower link clamped, upper link swings in the horizontal plane."""
+BLOCK_PROBE_RADIUS_M = 2.0e-3  # ASSUMPTION: rounded tip that presses on the force plate
+BLOCK_PLATE_HALF_M = (0.02, 2.0e-3, 0.02)  # ASSUMPTION: force plate (its size does not matter)
+
+
+def _add_force_plate(base: mujoco.MjsBody, p: BhsbaParams, cls: _Classes, angle_rad: float) -> None:
+    """Fig. S6's force sensor: a rigid plate across the swing plane, normal to the clamped link,
+    that the swinging tip meets at joint angle `angle_rad` (the force then acts along y, at the
+    lever arm (L/2) cos(angle) of seed 002 S-10)."""
+    tip_x = 0.5 * p.length_m * math.cos(angle_rad)
+    tip_y = 0.5 * p.length_m * math.sin(angle_rad)
+    plate_y = tip_y + BLOCK_PROBE_RADIUS_M + BLOCK_PLATE_HALF_M[1]
+    base.add_geom(
+        name="force_plate",
+        default=cls.collision,
+        type=_G.mjGEOM_BOX,
+        size=_rv(*BLOCK_PLATE_HALF_M),
+        pos=_rv(tip_x, plate_y, 0.0),
+        rgba=[0.6, 0.6, 0.65, 1.0],
+        group=0,
+    )
+
+
+def swing_rig_spec(
+    p: BhsbaParams | None = None, block_angle_rad: float | None = None
+) -> mujoco.MjSpec:
+    """The seed's swing test: lower link clamped, upper link swings in the horizontal plane.
+
+    `block_angle_rad`: Fig. S6's dynamic blocking-force test, a force plate the tip meets there.
+    """
     p = p or BhsbaParams()
     spec = _new_spec(f"bhsba swing rig ({p.variant})", p)
     cls = _add_defaults(spec, p, [0, 0, 1])
@@ -265,6 +292,16 @@ def swing_rig_spec(p: BhsbaParams | None = None) -> mujoco.MjSpec:
     _add_link_geoms(swing, p, cls, "swing", 1.0, "z", mass=True)
     _add_anchor(swing, p, 1.0, "anchor_swing")
     swing.add_site(name="swing_tip", pos=_rv(0.5 * p.length_m, 0, 0), size=_SITE_SIZE_M, group=4)
+    if block_angle_rad is not None:
+        swing.add_geom(
+            name="swing_probe",
+            default=cls.collision,
+            type=_G.mjGEOM_SPHERE,
+            size=_rv(BLOCK_PROBE_RADIUS_M, 0, 0),
+            pos=_rv(0.5 * p.length_m, 0, 0),
+            mass=0.0,
+        )
+        _add_force_plate(base, p, cls, block_angle_rad)
     swing.add_camera(
         name="tracking",
         mode=mujoco.mjtCamLight.mjCAMLIGHT_TARGETBODY,

@@ -289,25 +289,11 @@ def swing(
     replaces the flow-limited supply by a pressure step (the seed's FEM, Fig. S7 / Table S4).
     """
     p = params or BhsbaParams(variant=variant, pretension_m=pretension_m)
-    check_pressure(pressure_pa, p)
-    if p.has_spring:
-        analytic.require_bistable(p)
     if instantaneous:
         p = dataclasses.replace(p, supply_time_constant_s=0.0, supply_flow_m3_per_s=math.inf)
     target = min(target_rad, p.stop_angle_rad) if p.has_spine else target_rad
-    m = model.compile_model("swing", p)
-    d = mujoco.MjData(m)
-    mujoco.mj_resetDataKeyframe(m, d, 0)
-    driver = SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
-    start = start or ("rest" if p.has_spring else "held")
-    if start not in ("rest", "held"):
-        raise validation.InputError(f"start must be 'rest' or 'held', got {start!r}")
-    if start == "rest" and not p.has_spring:
-        raise validation.InputError(f"variant {p.variant!r} has no rest state off zero to start at")
-    hold = np.array([0.0, pressure_pa if start == "held" else 0.0])
-    driver.reset(hold)
+    m, d, driver = _rig_at_start(p, pressure_pa, start)
     dt = m.opt.timestep
-    driver.step(m, d, hold, round(_HOLD_S / dt))
     start_angle = float(d.qpos[0])
     n = round(_SWING_WINDOW_S / dt)
     time_s = np.empty(n)
@@ -353,6 +339,109 @@ def swing(
         energy_input_j=work,
         time_s=time_s,
         angle_rad=angle,
+    )
+
+
+def _rig_at_start(
+    p: BhsbaParams, pressure_pa: float, start: str | None, **design
+) -> tuple[mujoco.MjModel, mujoco.MjData, SpineDriver]:
+    """The swing rig (with `design` options) settled in its start state (`swing`'s `start`)."""
+    check_pressure(pressure_pa, p)
+    if p.has_spring:
+        analytic.require_bistable(p)
+    m = model.compile_model("swing", p, **design)
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, 0)
+    driver = SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    start = start or ("rest" if p.has_spring else "held")
+    if start not in ("rest", "held"):
+        raise validation.InputError(f"start must be 'rest' or 'held', got {start!r}")
+    if start == "rest" and not p.has_spring:
+        raise validation.InputError(f"variant {p.variant!r} has no rest state off zero to start at")
+    hold = np.array([0.0, pressure_pa if start == "held" else 0.0])
+    driver.reset(hold)
+    driver.step(m, d, hold, round(_HOLD_S / m.opt.timestep))
+    return m, d, driver
+
+
+BLOCK_ANGLE_RAD = math.radians(28.0)  # seed 002 Fig. S6: "at the bending angle of ~28 deg"
+_BLOCK_WINDOW_S = 0.8  # s: switch -> end of the record
+_BLOCK_SETTLE_S = 0.05  # s: the settled force is the mean over the record's last 50 ms
+
+
+@dataclasses.dataclass(frozen=True)
+class BlockResult:
+    """Fig. S6's dynamic blocking force: the swing stopped by a force plate at one angle."""
+
+    variant: str
+    pretension_m: float
+    pressure_pa: float
+    block_angle_rad: float
+    static_force_n: float  # closed form: (T_p(p, theta_b) - dU/dtheta) / ((L/2) cos theta_b)
+    settled_force_n: float  # simulated, pressed on the plate after the swing (mean, last 50 ms)
+    peak_force_n: float  # simulated, largest plate force (the impact; set by the plate's solref)
+    time_to_contact_s: float | None  # switch -> first touch
+    impact_speed_rad_per_s: float  # joint speed at the first touch
+
+
+def static_blocking_force_n(p: BhsbaParams, pressure_pa: float, theta_rad: float) -> float:
+    """Force on a plate normal to the clamped link at the tip, one face at `pressure_pa`
+    (S-9/S-10 with the face's torque: (T_p(p, theta) - dU_total/dtheta) / ((L/2) cos theta))."""
+    torque = float(p.face_torque_nm(pressure_pa, theta_rad)) - float(
+        analytic.joint_torque_nm(p, theta_rad)
+    )
+    return torque / (0.5 * p.length_m * math.cos(theta_rad))
+
+
+def blocking_force(
+    variant: str = "bh-sba",
+    pretension_m: float = 6.0e-3,
+    pressure_pa: float = 20.0e3,
+    block_angle_rad: float = BLOCK_ANGLE_RAD,
+    params: BhsbaParams | None = None,
+) -> BlockResult:
+    """Seed 002 Fig. S6: swing as in `swing` (from the rest state, or held by the other face)
+    into a force plate the tip meets at `block_angle_rad`; the plate's normal force over time.
+
+    The peak is the impact's, so it depends on the plate's assumed contact stiffness (the
+    MJCF's solref, 2 ms); the settled force is the static one the closed form gives.
+    """
+    p = params or BhsbaParams(variant=variant, pretension_m=pretension_m)
+    top = p.stop_angle_rad if p.has_spine else math.pi / 2.0
+    validation.in_range("block angle", block_angle_rad, 0.0, top - 1e-3, "rad")
+    m, d, driver = _rig_at_start(p, pressure_pa, None, block_angle_rad=block_angle_rad)
+    probe, plate = m.geom("swing_probe").id, m.geom("force_plate").id
+    if float(d.qpos[0]) >= block_angle_rad:
+        raise validation.InputError(
+            f"block angle {block_angle_rad!r} rad lies behind the start angle {float(d.qpos[0]):.4g}"
+        )
+    dt = m.opt.timestep
+    n = round(_BLOCK_WINDOW_S / dt)
+    force = np.zeros(n)
+    wrench = np.zeros(6)
+    command = np.array([pressure_pa, 0.0])
+    t_contact, speed = None, 0.0
+    for k in range(n):
+        omega = float(d.qvel[0])
+        driver.step(m, d, command)
+        for i in range(d.ncon):
+            c = d.contact[i]
+            if {int(c.geom1), int(c.geom2)} == {probe, plate}:
+                mujoco.mj_contactForce(m, d, i, wrench)
+                force[k] += wrench[0]
+        if t_contact is None and force[k] > 0.0:
+            t_contact, speed = (k + 1) * dt, omega
+    last = round(_BLOCK_SETTLE_S / dt)
+    return BlockResult(
+        variant=p.variant,
+        pretension_m=p.pretension_m if p.has_spring else 0.0,
+        pressure_pa=pressure_pa,
+        block_angle_rad=block_angle_rad,
+        static_force_n=static_blocking_force_n(p, pressure_pa, block_angle_rad),
+        settled_force_n=float(force[-last:].mean()),
+        peak_force_n=float(force.max()),
+        time_to_contact_s=t_contact,
+        impact_speed_rad_per_s=speed,
     )
 
 

@@ -34,6 +34,16 @@ def register(subparsers) -> None:
     )
     swing.set_defaults(func=_swing)
 
+    block = sub.add_parser(
+        "block", help="dynamic blocking force: the swing stopped by a force plate (seed Fig. S6)"
+    )
+    _common(block, pressure_kpa=20.0)
+    block.add_argument(
+        "--angle", type=float, default=units.rad_to_deg(simulate.BLOCK_ANGLE_RAD), metavar="DEG",
+        help="joint angle where the tip meets the plate, deg (seed Fig. S6: ~28)",
+    )
+    block.set_defaults(func=_block)
+
     crawl = sub.add_parser("crawl", help="crawler speed on a (tilted) floor (seed Movie S4, S7)")
     _common(crawl, pressure_kpa=20.0)
     crawl.add_argument("--frequency", type=float, default=3.2, metavar="HZ", help="gait, Hz")
@@ -138,6 +148,15 @@ def _swing(args) -> dict[str, Any]:
         "straight_face_volume_rate_m3_per_rad": p.face_volume_rate_m3_per_rad,
     }
     return out
+
+
+def _block(args) -> dict[str, Any]:
+    p = _params(args)
+    pressure_pa = _pressure_pa(args, p)
+    top_deg = units.rad_to_deg(p.stop_angle_rad) if p.has_spine else 90.0
+    angle_rad = units.deg_to_rad(validation.in_range("--angle", args.angle, 0.0, top_deg, "deg"))
+    result = simulate.blocking_force(pressure_pa=pressure_pa, block_angle_rad=angle_rad, params=p)
+    return dataclasses.asdict(result)
 
 
 def _crawl(args) -> dict[str, Any]:
