@@ -49,8 +49,9 @@ def swing_section() -> None:
         r = simulate.blocking_force(pressure_pa=pressure)
         print(
             f"{pressure / 1e3:g} kPa: static {r.static_force_n:.3f} N, settled "
-            f"{r.settled_force_n:.3f} N, peak {r.peak_force_n:.1f} N, contact after "
-            f"{_ms(r.time_to_contact_s)} at {r.impact_speed_rad_per_s * DEG:.0f} deg/s"
+            f"{r.settled_force_n:.3f} N, contact after {_ms(r.time_to_contact_s)} at "
+            f"{r.impact_speed_rad_per_s * DEG:.0f} deg/s, impulse {r.impact_impulse_n_s * 1e3:.2f}"
+            f" mN s (momentum {r.impact_momentum_n_s * 1e3:.2f}), peak {r.peak_force_n:.1f} N"
         )
     print("## Table S4 / Movie S3: 40 kPa step")
     for dx in (7.2, 8.0, 8.4):

@@ -216,6 +216,16 @@ def test_spine_coupling_override_regenerates_the_analytic_map_only():
         BhsbaParams(actuator_calibration="sba_fem", spine_coupling=0.3)
     with pytest.raises(validation.InputError, match="-0.1"):
         BhsbaParams(spine_coupling=-0.1)
+    with pytest.raises(validation.InputError, match="SBA"):
+        BhsbaParams(variant="sba", spine_coupling=0.3)
+    # The file's own beta gives the file's actuator; the 45 mm swimmer takes both changes.
+    shipped = sba_analytic.INPUTS["spine_coupling"]
+    assert BhsbaParams(spine_coupling=shipped).actuator is SbaActuator.load("sba")
+    swimmer = BhsbaParams(spine_coupling=0.3).scaled(45e-3).actuator
+    both = dict(sba_analytic.INPUTS, spine_coupling=0.3, length_m=45e-3)
+    assert float(swimmer.pressure_torque_nm(60e3, 0.8)) == pytest.approx(
+        float(sba_analytic.spine_torque_nm(60e3, 0.8, both)), rel=2e-3
+    )
 
 
 def _coupling_window() -> tuple[float, float]:

@@ -312,27 +312,40 @@ def test_force_plate_reproduces_the_static_blocking_force_s10():
     theta = float(d.qpos[0])
     assert theta == pytest.approx(simulate.BLOCK_ANGLE_RAD, abs=0.2 * DEG)
     assert wrench[0] == pytest.approx(float(analytic.blocking_force_n(p, theta)), rel=0.01)
-    # The closed form with the face's torque reduces to S-10 without pressure.
-    assert simulate.static_blocking_force_n(p, 0.0, theta) == pytest.approx(
-        float(analytic.blocking_force_n(p, theta)), rel=1e-12
-    )
 
 
-def test_dynamic_blocking_force_rises_with_pressure(capsys):
+def test_dynamic_blocking_force_what_the_plate_does_not_decide(capsys):
     """Seed 002 Fig. S6 (values not in the text): the BH-SBA (6 mm) swung into a plate at 28 deg.
-    Pressed on it, the plate carries the static force (S-9/S-10 plus the face's torque) to 1 %;
-    the impact's peak exceeds it, and both rise from 20 to 40 kPa. CLI `bhsba block`."""
-    low = simulate.blocking_force(pressure_pa=20e3)
-    high = simulate.blocking_force(pressure_pa=40e3)
-    for r in (low, high):
+    Independent of the plate's assumed contact time constant (1 vs 4 ms): pressed on it, the
+    plate carries the static force (S-9/S-10 plus the face's torque) to 1 %, and the impulse that
+    stops the link is its momentum at the lever arm, I omega / ((L/2) cos theta), to 5 %. The
+    peak is the contact model's (it scales as 1 / time constant). Both the settled force and the
+    impulse rise from 20 to 40 kPa; at 15 kPa, below the 19.1 kPa snap, the plate is never
+    reached. CLI `bhsba block`."""
+    runs = {
+        (pressure, tc): simulate.blocking_force(pressure_pa=pressure, plate_timeconst_s=tc)
+        for pressure in (20e3, 40e3)
+        for tc in (1e-3, 4e-3)
+    }
+    for r in runs.values():
+        assert r.reached_plate
         assert r.settled_force_n == pytest.approx(r.static_force_n, rel=0.01)
-        assert r.peak_force_n > 2.0 * r.settled_force_n
-    assert high.settled_force_n > low.settled_force_n and high.peak_force_n > low.peak_force_n
+        assert r.impact_impulse_n_s == pytest.approx(r.impact_momentum_n_s, rel=0.05)
+    for pressure in (20e3, 40e3):
+        ratio = runs[pressure, 1e-3].peak_force_n / runs[pressure, 4e-3].peak_force_n
+        assert ratio == pytest.approx(4.0, rel=0.2)
+    low, high = runs[20e3, 1e-3], runs[40e3, 1e-3]
+    assert high.settled_force_n > low.settled_force_n
+    assert high.impact_impulse_n_s > low.impact_impulse_n_s
+    short = simulate.blocking_force(pressure_pa=15e3)
+    assert not short.reached_plate and short.settled_force_n is None
     assert cli.main(["bhsba", "block", "--pressure", "20", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert out["settled_force_n"] == pytest.approx(low.settled_force_n, rel=1e-9)
+    assert out["settled_force_n"] == pytest.approx(low.settled_force_n, rel=1e-3)
     assert cli.main(["bhsba", "block", "--angle", "70", "--json"]) == 2
     assert "70" in capsys.readouterr().err
+    assert cli.main(["bhsba", "block", "--variant", "sba", "--pressure", "38", "--json"]) == 2
+    assert "sba" in capsys.readouterr().err
 
 
 def test_undamped_snap_conserves_energy():

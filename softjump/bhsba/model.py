@@ -253,12 +253,16 @@ def _home_angle(p: BhsbaParams) -> float:
 
 BLOCK_PROBE_RADIUS_M = 2.0e-3  # ASSUMPTION: rounded tip that presses on the force plate
 BLOCK_PLATE_HALF_M = (0.02, 2.0e-3, 0.02)  # ASSUMPTION: force plate (its size does not matter)
+BLOCK_PLATE_TIMECONST_S = 2.0e-3  # ASSUMPTION: plate contact solref (the rig's contact default)
 
 
-def _add_force_plate(base: mujoco.MjsBody, p: BhsbaParams, cls: _Classes, angle_rad: float) -> None:
-    """Fig. S6's force sensor: a rigid plate across the swing plane, normal to the clamped link,
-    that the swinging tip meets at joint angle `angle_rad` (the force then acts along y, at the
-    lever arm (L/2) cos(angle) of seed 002 S-10)."""
+def _add_force_plate(
+    base: mujoco.MjsBody, p: BhsbaParams, cls: _Classes, angle_rad: float, timeconst_s: float
+) -> None:
+    """Fig. S6's force sensor: a rigid plate parallel to the clamped link (its normal across
+    it), that the swinging tip's probe meets at joint angle `angle_rad`: the force acts along
+    that normal, at the lever arm (L/2) cos(angle) of seed 002 S-10. Only the probe touches it
+    (the actuator boxes do not collide)."""
     tip_x = 0.5 * p.length_m * math.cos(angle_rad)
     tip_y = 0.5 * p.length_m * math.sin(angle_rad)
     plate_y = tip_y + BLOCK_PROBE_RADIUS_M + BLOCK_PLATE_HALF_M[1]
@@ -270,15 +274,20 @@ def _add_force_plate(base: mujoco.MjsBody, p: BhsbaParams, cls: _Classes, angle_
         pos=_rv(tip_x, plate_y, 0.0),
         rgba=[0.6, 0.6, 0.65, 1.0],
         group=0,
+        solref=[_r(timeconst_s), 1.0],
+        condim=1,  # ASSUMPTION: frictionless, a sensor of the normal force
     )
 
 
 def swing_rig_spec(
-    p: BhsbaParams | None = None, block_angle_rad: float | None = None
+    p: BhsbaParams | None = None,
+    block_angle_rad: float | None = None,
+    plate_timeconst_s: float = BLOCK_PLATE_TIMECONST_S,
 ) -> mujoco.MjSpec:
     """The seed's swing test: lower link clamped, upper link swings in the horizontal plane.
 
-    `block_angle_rad`: Fig. S6's dynamic blocking-force test, a force plate the tip meets there.
+    `block_angle_rad`: Fig. S6's dynamic blocking-force test, a force plate the tip meets there
+    (contact time constant `plate_timeconst_s`).
     """
     p = p or BhsbaParams()
     spec = _new_spec(f"bhsba swing rig ({p.variant})", p)
@@ -300,8 +309,10 @@ def swing_rig_spec(
             size=_rv(BLOCK_PROBE_RADIUS_M, 0, 0),
             pos=_rv(0.5 * p.length_m, 0, 0),
             mass=0.0,
+            solref=[_r(plate_timeconst_s), 1.0],  # MuJoCo mixes the pair's: the same on both
+            condim=1,
         )
-        _add_force_plate(base, p, cls, block_angle_rad)
+        _add_force_plate(base, p, cls, block_angle_rad, plate_timeconst_s)
     swing.add_camera(
         name="tracking",
         mode=mujoco.mjtCamLight.mjCAMLIGHT_TARGETBODY,

@@ -262,6 +262,11 @@ class BhsbaParams:
         validation.finite("pretension_m", self.pretension_m, "m")
         if self.spine_coupling is not None:
             validation.in_range("spine coupling", self.spine_coupling, 0.0, 1.0, "")
+            if not self.has_spine:
+                raise validation.InputError(
+                    f"a spine coupling ({self.spine_coupling!r}) needs a spine: the free SBA "
+                    "bends without S-2's squeeze"
+                )
             # Build the map now, so a FEM file (which has no beta) is refused here.
             _actuator_on_spine_of(self.actuator_calibration, self.length_m, self.spine_coupling)
         if self.has_spring and not 0.0 <= self.pretension_m < self.anchor_distance_m:

@@ -367,30 +367,59 @@ def _rig_at_start(
 BLOCK_ANGLE_RAD = math.radians(28.0)  # seed 002 Fig. S6: "at the bending angle of ~28 deg"
 _BLOCK_WINDOW_S = 0.8  # s: switch -> end of the record
 _BLOCK_SETTLE_S = 0.05  # s: the settled force is the mean over the record's last 50 ms
+_BLOCK_SETTLED_SPREAD = 0.02  # settled only if the force varies < 2 % over that window
+_BLOCK_STOPPED = 0.01  # the impact ends when the joint speed falls below 1 % of its value
 
 
 @dataclasses.dataclass(frozen=True)
 class BlockResult:
-    """Fig. S6's dynamic blocking force: the swing stopped by a force plate at one angle."""
+    """Fig. S6's dynamic blocking force: the swing stopped by a force plate at one angle.
+
+    Forces are the plate's normal force on the tip probe (N). None where the swing never
+    reaches the plate, or the face cannot hold the tip on it (static force <= 0), or the force
+    has not settled by the end of the record.
+    """
 
     variant: str
     pretension_m: float
     pressure_pa: float
     block_angle_rad: float
-    static_force_n: float  # closed form: (T_p(p, theta_b) - dU/dtheta) / ((L/2) cos theta_b)
-    settled_force_n: float  # simulated, pressed on the plate after the swing (mean, last 50 ms)
-    peak_force_n: float  # simulated, largest plate force (the impact; set by the plate's solref)
+    plate_timeconst_s: float  # the plate's assumed contact time constant (MuJoCo solref)
+    reached_plate: bool
+    static_force_n: float | None  # (T_p(p, theta_b) - dU/dtheta) / ((L/2) cos theta_b)
+    settled_force_n: float | None  # simulated, pressed on the plate (mean, last 50 ms)
     time_to_contact_s: float | None  # switch -> first touch
-    impact_speed_rad_per_s: float  # joint speed at the first touch
+    impact_speed_rad_per_s: float | None  # joint speed at the first touch
+    impact_momentum_n_s: float | None  # closed form I_hinge omega / ((L/2) cos theta_b)
+    impact_impulse_n_s: float | None  # simulated: plate impulse beyond the other torques' share
+    # while the link stops (the integral of F - tau_other / arm)
+    peak_force_n: float | None  # simulated largest force: ~ 1 / plate_timeconst_s (not physics)
+
+
+def max_block_angle_rad(p: BhsbaParams) -> float:
+    """Largest plate angle: just short of the stop (the spine variants have one)."""
+    return p.stop_angle_rad - 1e-3
 
 
 def static_blocking_force_n(p: BhsbaParams, pressure_pa: float, theta_rad: float) -> float:
-    """Force on a plate normal to the clamped link at the tip, one face at `pressure_pa`
+    """Force on a plate across the clamped link's normal at the tip, one face at `pressure_pa`
     (S-9/S-10 with the face's torque: (T_p(p, theta) - dU_total/dtheta) / ((L/2) cos theta))."""
     torque = float(p.face_torque_nm(pressure_pa, theta_rad)) - float(
         analytic.joint_torque_nm(p, theta_rad)
     )
     return torque / (0.5 * p.length_m * math.cos(theta_rad))
+
+
+def _hinge_inertia_kg_m2(m: mujoco.MjModel, body: str) -> float:
+    """The swinging body's moment of inertia about its hinge (z) axis (parallel axis)."""
+    b = m.body(body)
+    inertia = np.asarray(m.body_inertia[b.id])
+    quat = np.asarray(m.body_iquat[b.id])
+    rot = np.zeros(9)
+    mujoco.mju_quat2Mat(rot, quat)
+    axis_in_inertia_frame = rot.reshape(3, 3).T @ np.array([0.0, 0.0, 1.0])
+    offset = np.asarray(m.body_ipos[b.id])[:2]
+    return float(inertia @ axis_in_inertia_frame**2 + m.body_mass[b.id] * offset @ offset)
 
 
 def blocking_force(
@@ -399,49 +428,76 @@ def blocking_force(
     pressure_pa: float = 20.0e3,
     block_angle_rad: float = BLOCK_ANGLE_RAD,
     params: BhsbaParams | None = None,
+    plate_timeconst_s: float = model.BLOCK_PLATE_TIMECONST_S,
 ) -> BlockResult:
-    """Seed 002 Fig. S6: swing as in `swing` (from the rest state, or held by the other face)
-    into a force plate the tip meets at `block_angle_rad`; the plate's normal force over time.
+    """Seed 002 Fig. S6 (BH-SBA; H-SBA too): swing as in `swing` (from the rest state, or held
+    by the other face) into a force plate the tip meets at `block_angle_rad`.
 
-    The peak is the impact's, so it depends on the plate's assumed contact stiffness (the
-    MJCF's solref, 2 ms); the settled force is the static one the closed form gives.
+    What does not depend on the plate's assumed stiffness: the settled force (the static one),
+    the impact speed, and the impulse that stops the link (its momentum at the lever arm).
+    The peak force does (~ 1 / plate_timeconst_s).
     """
     p = params or BhsbaParams(variant=variant, pretension_m=pretension_m)
-    top = p.stop_angle_rad if p.has_spine else math.pi / 2.0
-    validation.in_range("block angle", block_angle_rad, 0.0, top - 1e-3, "rad")
-    m, d, driver = _rig_at_start(p, pressure_pa, None, block_angle_rad=block_angle_rad)
-    probe, plate = m.geom("swing_probe").id, m.geom("force_plate").id
-    if float(d.qpos[0]) >= block_angle_rad:
+    if not p.has_spine:
         raise validation.InputError(
-            f"block angle {block_angle_rad!r} rad lies behind the start angle {float(d.qpos[0]):.4g}"
+            "the blocking-force rig needs a spine (h-sba, bh-sba): the free SBA has no hinge "
+            f"for the plate's lever arm, got variant {p.variant!r}"
         )
+    validation.in_range("block angle", block_angle_rad, 0.0, max_block_angle_rad(p), "rad")
+    validation.in_range("plate time constant", plate_timeconst_s, 1e-4, 0.1, "s")
+    m, d, driver = _rig_at_start(
+        p, pressure_pa, None, block_angle_rad=block_angle_rad, plate_timeconst_s=plate_timeconst_s
+    )
+    probe, plate = m.geom("swing_probe").id, m.geom("force_plate").id
     dt = m.opt.timestep
     n = round(_BLOCK_WINDOW_S / dt)
-    force = np.zeros(n)
+    force, speed, other = np.zeros(n), np.zeros(n), np.zeros(n)
     wrench = np.zeros(6)
     command = np.array([pressure_pa, 0.0])
-    t_contact, speed = None, 0.0
+    k_contact = None
     for k in range(n):
         omega = float(d.qvel[0])
         driver.step(m, d, command)
+        speed[k] = float(d.qvel[0])
+        # Every joint torque but the plate's in that step: pressure, elasticity and damping, spring.
+        other[k] = float(d.qfrc_actuator[0] + d.qfrc_applied[0] + d.qfrc_passive[0])
         for i in range(d.ncon):
             c = d.contact[i]
             if {int(c.geom1), int(c.geom2)} == {probe, plate}:
                 mujoco.mj_contactForce(m, d, i, wrench)
                 force[k] += wrench[0]
-        if t_contact is None and force[k] > 0.0:
-            t_contact, speed = (k + 1) * dt, omega
-    last = round(_BLOCK_SETTLE_S / dt)
+        if k_contact is None and force[k] > 0.0:
+            k_contact, impact = k, omega
+    static = static_blocking_force_n(p, pressure_pa, block_angle_rad)
+    none = dict.fromkeys(
+        ("time_to_contact_s", "impact_speed_rad_per_s", "impact_momentum_n_s",
+         "impact_impulse_n_s", "peak_force_n", "settled_force_n"),
+    )
+    out = {}
+    if k_contact is not None:
+        arm = 0.5 * p.length_m * math.cos(block_angle_rad)
+        after = speed[k_contact:]
+        stopped = np.flatnonzero(np.abs(after) <= _BLOCK_STOPPED * abs(impact))
+        end = k_contact + (int(stopped[0]) + 1 if stopped.size else after.size)
+        tail = force[-round(_BLOCK_SETTLE_S / dt):]
+        settled = static > 0.0 and float(tail.std()) <= _BLOCK_SETTLED_SPREAD * float(tail.mean())
+        out = {
+            "time_to_contact_s": (k_contact + 1) * dt,
+            "impact_speed_rad_per_s": impact,
+            "impact_momentum_n_s": _hinge_inertia_kg_m2(m, "swing_link") * impact / arm,
+            "impact_impulse_n_s": float(np.sum(force[k_contact:end] - other[k_contact:end] / arm) * dt),
+            "peak_force_n": float(force.max()),
+            "settled_force_n": float(tail.mean()) if settled else None,
+        }
     return BlockResult(
         variant=p.variant,
         pretension_m=p.pretension_m if p.has_spring else 0.0,
         pressure_pa=pressure_pa,
         block_angle_rad=block_angle_rad,
-        static_force_n=static_blocking_force_n(p, pressure_pa, block_angle_rad),
-        settled_force_n=float(force[-last:].mean()),
-        peak_force_n=float(force.max()),
-        time_to_contact_s=t_contact,
-        impact_speed_rad_per_s=speed,
+        plate_timeconst_s=plate_timeconst_s,
+        reached_plate=k_contact is not None,
+        static_force_n=static if static > 0.0 else None,
+        **{**none, **out},
     )
 
 

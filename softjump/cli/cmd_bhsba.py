@@ -153,10 +153,14 @@ def _swing(args) -> dict[str, Any]:
 def _block(args) -> dict[str, Any]:
     p = _params(args)
     pressure_pa = _pressure_pa(args, p)
-    top_deg = units.rad_to_deg(p.stop_angle_rad) if p.has_spine else 90.0
+    if not p.has_spine:
+        raise validation.InputError(
+            f"--variant {p.variant} has no spine: the blocking-force rig needs h-sba or bh-sba"
+        )
+    top_deg = round(units.rad_to_deg(simulate.max_block_angle_rad(p)), 2)
     angle_rad = units.deg_to_rad(validation.in_range("--angle", args.angle, 0.0, top_deg, "deg"))
     result = simulate.blocking_force(pressure_pa=pressure_pa, block_angle_rad=angle_rad, params=p)
-    return dataclasses.asdict(result)
+    return {**dataclasses.asdict(result), "spine_coupling": p.effective_spine_coupling}
 
 
 def _crawl(args) -> dict[str, Any]:
@@ -170,6 +174,7 @@ def _crawl(args) -> dict[str, Any]:
     }
     result = simulate.crawl(**kwargs)
     out = dict(result.__dict__)
+    out["spine_coupling"] = p.effective_spine_coupling
     out["feet"] = args.feet
     speed = result.speed_m_per_s
     if args.ensemble:
@@ -190,7 +195,7 @@ def _swim(args) -> dict[str, Any]:
     result = simulate.swim(
         pressure_pa=pressure_pa, frequency_hz=args.frequency, duration_s=args.duration, params=p
     )
-    return dict(result.__dict__)
+    return {**result.__dict__, "spine_coupling": p.effective_spine_coupling}
 
 
 def _payload(args) -> dict[str, Any]:
