@@ -181,6 +181,10 @@ def test_face_volume_is_the_work_conjugate_of_the_pressure_torque(calibration_na
         d.qpos[0] = theta - h
         minus = driver.face_volumes_m3(d)
         rate = (plus - minus) / (2 * h)
+        # The driver's fast scalar volume is BhsbaParams.face_volume_change_m3.
+        assert plus[0] - driver.base_volume_m3[0] == pytest.approx(
+            float(p.face_volume_change_m3(theta + h)), rel=1e-12, abs=1e-18
+        )
         for pressure in pressures:
             assert pressure * rate[0] == pytest.approx(face(pressure, theta), rel=1e-5)
             assert pressure * rate[1] == pytest.approx(-face(pressure, -theta), rel=1e-5)

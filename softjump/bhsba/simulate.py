@@ -88,6 +88,14 @@ class _FaceTorque:
             grid = list(a.pressure_grid_pa)
             self.rows = [[n * v for v in a.torque_grid_nm]]
         self.grid = grid
+        # Rows linear in p (the analytic map: T = p A_c lever(theta)) need no pressure lookup.
+        top = grid[-1]
+        self.slopes: list[float] | None = [row[-1] / top for row in self.rows]
+        for row, slope in zip(self.rows, self.slopes, strict=True):
+            scale = max(abs(v) for v in row) or 1.0
+            if grid[0] != 0.0 or any(abs(v - slope * g) > 1e-12 * scale for v, g in zip(row, grid)):
+                self.slopes = None
+                break
 
     @staticmethod
     def _interp(xs: list[float], ys: list[float], x: float) -> float:
@@ -107,9 +115,39 @@ class _FaceTorque:
         th = min(max(theta_rad, self.angles[0]), self.angles[-1])
         j = min(max(bisect.bisect_right(self.angles, th) - 1, 0), len(self.angles) - 2)
         w = (th - self.angles[j]) / (self.angles[j + 1] - self.angles[j])
+        if self.slopes is not None and pressure_pa <= self.grid[-1]:
+            return pressure_pa * (self.slopes[j] + w * (self.slopes[j + 1] - self.slopes[j]))
         lo = self._interp(self.grid, self.rows[j], pressure_pa)
         hi = self._interp(self.grid, self.rows[j + 1], pressure_pa)
         return lo + w * (hi - lo)
+
+
+class _FaceVolume:
+    """Fast scalar BhsbaParams.face_volume_change_m3 (the same piecewise-quadratic integral of
+    the map's T / p): one face of all actuators (m^3). Runs at every supply step."""
+
+    def __init__(self, p: BhsbaParams):
+        a = p.actuator
+        self.n = p.n_actuators
+        self.angles: list[float] = []
+        if p.has_spine and a.map_angles_rad:
+            angles, rate, volume = a._volume_table
+            self.angles, self.rate, self.volume = angles.tolist(), rate.tolist(), volume.tolist()
+        else:
+            self.slope = a.straight_torque_nm() / a.max_pressure_pa
+
+    def __call__(self, theta_rad: float) -> float:
+        if not self.angles:
+            return self.n * self.slope * theta_rad
+        angles, rate, volume = self.angles, self.rate, self.volume
+        if theta_rad < angles[0]:
+            return self.n * (volume[0] + rate[0] * (theta_rad - angles[0]))
+        if theta_rad > angles[-1]:
+            return self.n * (volume[-1] + rate[-1] * (theta_rad - angles[-1]))
+        j = min(max(bisect.bisect_right(angles, theta_rad) - 1, 0), len(angles) - 2)
+        x = theta_rad - angles[j]
+        h = angles[j + 1] - angles[j]
+        return self.n * (volume[j] + rate[j] * x + 0.5 * (rate[j + 1] - rate[j]) * x * x / h)
 
 
 class SpineDriver:
@@ -130,6 +168,7 @@ class SpineDriver:
         self.ctrl = [int(m.actuator(motors[name]).id) for name in joints]
         self.torque = [_ScalarTorque(p) for p in self.params]
         self.face_torque = [_FaceTorque(p) for p in self.params]
+        self.face_volume = [_FaceVolume(p) for p in self.params]
         # An angle-independent map changes the pressure torque only when the supply steps.
         self._angle_dependent = any(face.angles for face in self.face_torque)
         self.tau_r = [p.retardation_time_s for p in self.params]
@@ -163,9 +202,9 @@ class SpineDriver:
     def face_volumes_m3(self, d: mujoco.MjData) -> np.ndarray:
         """Air volume of every face at the joints' current angles (m^3)."""
         change = []
-        for p, adr in zip(self.params, self.qpos, strict=True):
+        for volume, adr in zip(self.face_volume, self.qpos, strict=True):
             theta = float(d.qpos[adr])
-            change += [p.face_volume_change_m3(theta), p.face_volume_change_m3(-theta)]
+            change += [volume(theta), volume(-theta)]
         return self.base_volume_m3 + np.asarray(change, dtype=float)
 
     def _supply_step(self, d: mujoco.MjData, command: np.ndarray, dt_s: float) -> None:
