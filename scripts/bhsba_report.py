@@ -158,6 +158,31 @@ def swim_section() -> None:
             print(f"E x {scale}: {speed * 1e3:.1f} mm/s")
     finally:
         model.FIN_SEGMENTS, model.FIN_MODULUS_PA = saved
+    print("## what the fin model's choices do (BH-SBA, 2 s)")
+    zero, compile_model = model.zero_fin_virtual_mass, model.compile_model
+    try:
+        model.zero_fin_virtual_mass = lambda m: None  # keep MuJoCo's per-plate added mass
+        for n in (4, 8):
+            model.FIN_SEGMENTS = n
+            print(
+                f"virtual mass kept, {n} plates: {simulate.swim(duration_s=2.0).speed_m_per_s * 1e3:.1f} mm/s"
+            )
+        model.FIN_SEGMENTS, model.zero_fin_virtual_mass = saved[0], zero
+
+        def no_kutta(kind, *args, **kwargs):
+            m = compile_model(kind, *args, **kwargs)
+            for g in range(m.ngeom):
+                if m.geom(g).name.startswith("fin"):
+                    m.geom_fluid[g, 4] = 0.0  # Kutta lift coefficient
+            return m
+
+        model.compile_model = no_kutta
+        print(
+            f"Kutta lift off on the plates: {simulate.swim(duration_s=2.0).speed_m_per_s * 1e3:.1f} mm/s"
+        )
+    finally:
+        model.FIN_SEGMENTS, model.zero_fin_virtual_mass = saved[0], zero
+        model.compile_model = compile_model
 
 
 def grip_section() -> None:
