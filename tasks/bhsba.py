@@ -13,6 +13,7 @@ from dm_control.suite import base
 from dm_control.utils import containers, rewards
 from dm_env import specs
 
+from softjump.bhsba import driver as spine_driver
 from softjump.bhsba import model as model_lib
 from softjump.bhsba import simulate
 from softjump.bhsba.params import GRIPPER_PRETENSION_M, BhsbaParams, gripper_params
@@ -111,7 +112,7 @@ class Physics(mujoco.Physics):
 
     def configure(self, joints: dict[str, BhsbaParams], motors: dict[str, str]) -> None:
         self._joints, self._motors = joints, motors
-        self._driver = simulate.SpineDriver(self.model.ptr, joints, motors)
+        self._driver = spine_driver.SpineDriver(self.model.ptr, joints, motors)
         self._command = np.zeros(2 * len(joints))
 
     def configure_feet(self, slope_rad: float) -> None:

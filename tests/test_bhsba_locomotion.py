@@ -11,6 +11,7 @@ import pytest
 
 from softjump import cli, validation
 from softjump.bhsba import analytic, model, simulate
+from softjump.bhsba import driver as spine_driver
 from softjump.bhsba.params import BhsbaParams
 
 DEG = math.pi / 180.0
@@ -25,7 +26,7 @@ def _slide_on_incline(slope_rad: float, duration_s: float = 0.3) -> float:
     m = model.compile_model("crawler", p)
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, 0)
-    driver = simulate.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    driver = spine_driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
     pads = simulate.DirectionalFeet(m)
     driver.before_physics_step = pads.update
     driver.step(m, d, np.zeros(2), round(0.3 / m.opt.timestep))  # stand
@@ -116,7 +117,7 @@ def test_weight_loaded_arch_matches_the_closed_form(monkeypatch):
         0,
         rest,
     ]
-    driver = simulate.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    driver = spine_driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
     driver.step(m, d, np.zeros(2), round(1.0 / m.opt.timestep))
     assert float(d.qpos[7]) == pytest.approx(loaded, abs=0.15 * DEG)
     assert loaded < rest - 0.2 * DEG

@@ -12,6 +12,7 @@ import pytest
 
 from softjump import cli, constants, pneumatics, validation
 from softjump.bhsba import analytic, model, simulate
+from softjump.bhsba import driver as spine_driver
 from softjump.bhsba.params import BhsbaParams
 
 DEG = math.pi / 180.0
@@ -63,7 +64,7 @@ def test_driver_elastic_torque_and_stiffness_are_s2s():
     central difference), for every variant, through the series branch near 0."""
     for variant in ("bh-sba", "sba", "h-sba"):
         p = BhsbaParams(variant=variant)
-        fast = simulate._ScalarTorque(p)
+        fast = spine_driver._ScalarTorque(p)
         for theta in (-2.5, -1.0, -0.3, -2e-4, 0.0, 5e-4, 0.5, 1.047, 2.9):
             torque, stiffness = fast.torque_and_stiffness(theta)
             assert torque == pytest.approx(float(analytic.actuator_torque_nm(p, theta)), abs=1e-12)
@@ -82,7 +83,7 @@ def test_driver_reads_the_calibrated_map(calibration_name):
     rng = np.random.default_rng(1)
     for variant in ("bh-sba", "sba", "h-sba"):
         p = BhsbaParams(variant=variant, actuator_calibration=calibration_name)
-        face = simulate._FaceTorque(p)
+        face = spine_driver._FaceTorque(p)
         top = p.actuator.max_pressure_pa
         for pressure, theta in zip(rng.uniform(0.0, top, 50), rng.uniform(-1.2, 1.2, 50)):
             assert face(pressure, theta) == pytest.approx(
@@ -91,7 +92,7 @@ def test_driver_reads_the_calibrated_map(calibration_name):
     p = BhsbaParams(actuator_calibration=calibration_name)
     m = model.compile_model("swing", p)
     d = mujoco.MjData(m)
-    driver = simulate.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    driver = spine_driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
     d.qpos[0] = 0.3
     driver.reset(np.array([0.0, 30e3]))
     driver.apply(d)
@@ -118,7 +119,7 @@ def test_stops_hold_without_bounce():
     m = model.compile_model("swing", p)
     d = mujoco.MjData(m)
     d.qpos[0] = 0.02
-    driver = simulate.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    driver = spine_driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
     angles = []
     for _ in range(round(0.6 / m.opt.timestep)):
         driver.step(m, d, np.zeros(2))
@@ -170,8 +171,8 @@ def test_face_volume_is_the_work_conjugate_of_the_pressure_torque(calibration_na
     p = BhsbaParams(actuator_calibration=calibration_name)
     m = model.compile_model("swing", p)
     d = mujoco.MjData(m)
-    driver = simulate.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
-    face = simulate._FaceTorque(p)
+    driver = spine_driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    face = spine_driver._FaceTorque(p)
     top = p.actuator.max_pressure_pa
     pressures = (0.3 * top, top) if calibration_name == "sba" else (top,)
     h = 1e-6
@@ -308,7 +309,7 @@ def test_force_plate_reproduces_the_static_blocking_force_s10():
     m = model.compile_model("swing", p, block_angle_rad=simulate.BLOCK_ANGLE_RAD)
     d = mujoco.MjData(m)
     d.qpos[0] = 20.0 * DEG
-    driver = simulate.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    driver = spine_driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
     driver.step(m, d, np.zeros(2), round(0.5 / m.opt.timestep))
     wrench = np.zeros(6)
     assert d.ncon == 1
@@ -361,7 +362,7 @@ def test_undamped_snap_conserves_energy():
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, 0)
     theta0 = float(d.qpos[0])
-    driver = simulate.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    driver = spine_driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
     # Through the snap to 0.8 theta_rest on the far side (short of the stop: no contact work).
     target = 0.8 * analytic.rest_angle_rad(p)
     for _ in range(round(0.5 / m.opt.timestep)):

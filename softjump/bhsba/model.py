@@ -9,7 +9,7 @@ so they do not bounce (the seed's FEM put damping on its stops, section 5). The 
 is a spatial tendon between anchor sites on the spine axis L_1/2 from the joint, stiffness k and
 rest length L_1 - Delta x_I, which gives exactly S-2's extension Delta x_I - L_1 (1 - cos(theta/2)).
 The actuators' elasticity (S-2's bending and stretching energy, nonlinear in theta) and the
-pressure torque act through `softjump.bhsba.simulate.SpineDriver`, which writes the joint torque
+pressure torque act through `softjump.bhsba.driver.SpineDriver`, which writes the joint torque
 each physics step; the `*_bend` motor carries the pressure torque (ctrl in N m) so it can be
 plotted. Without the spine (SBA) the hinge has no stops, only a self-contact range.
 """

@@ -354,7 +354,7 @@ class BhsbaParams:
 
     def supply(self) -> pneumatics.SupplyParams:
         """One line feeding the same face of all actuators: flow limit as a pressure rate at the
-        straight volume (the constant-volume reading; `simulate.SpineDriver` uses the air mass)."""
+        straight volume (the constant-volume reading; `driver.SpineDriver` uses the air mass)."""
         volume = self.chamber_volume_m3
         rate = self.atmospheric_pressure_pa * self.supply_flow_m3_per_s / (
             volume + self.dead_volume_m3

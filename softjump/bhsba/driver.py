@@ -1,0 +1,267 @@
+"""The BH-SBA's joint driver: what MuJoCo cannot do natively, each physics step.
+
+`SpineDriver` writes the actuators' elastic torque dU_actuator/dtheta (seed 002 S-2's bending +
+stretching, nonlinear in theta), a Kelvin-Voigt damping torque tau_r * d2U/dtheta2 * omega
+(tau_r from the loss factor), and the pressure torque of the two faces from the calibrated map
+T_p(p, theta), with each face's pressure from its air mass (`softjump.pneumatics.
+isothermal_fill_step`: tube + chambers whose volume follows the bend by virtual work, fed
+through the supply's flow limit). The spring and the stops are MuJoCo's own (tendon, joint
+limit). The experiments that use it are in `softjump.bhsba.simulate`.
+"""
+
+from __future__ import annotations
+
+import bisect
+import math
+
+import mujoco
+import numpy as np
+
+from softjump import pneumatics, validation
+from softjump.bhsba.params import BhsbaParams
+
+
+class _ScalarTorque:
+    """Fast scalar dU_actuator/dtheta and its theta-derivative for one joint (the formulas of
+    `analytic`, differentiated once more in closed form for the Kelvin-Voigt damping)."""
+
+    def __init__(self, p: BhsbaParams):
+        a = p.actuator
+        self.n = p.n_actuators
+        self.spine = p.has_spine
+        self.ei = a.bending_stiffness_n_m2
+        self.ea_l = a.axial_stiffness_n * p.length_m
+        self.length = p.length_m
+
+    def __call__(self, theta: float) -> float:
+        return self.torque_and_stiffness(theta)[0]
+
+    def torque_and_stiffness(self, theta: float) -> tuple[float, float]:
+        """(dU/dtheta, d^2U/dtheta^2) in N m and N m/rad."""
+        if not self.spine:
+            k = self.n * self.ei / self.length
+            return k * theta, k
+        t = math.tan(0.5 * theta)
+        t2 = t * t
+        bend = self.ei * 2.0 * t * (1.0 + t2) / self.length
+        dbend = self.ei * (1.0 + 3.0 * t2) * (1.0 + t2) / self.length
+        a = abs(theta)
+        if a < 1e-3:
+            eps, deps, ddeps = a * a / 12.0, a / 6.0, 1.0 / 6.0
+        else:
+            u = 0.5 * a
+            cot = 1.0 / math.tan(u)
+            csc2 = 1.0 + cot * cot
+            eps = 1.0 - u * cot
+            deps = 0.5 * (u * csc2 - cot)  # d eps / d|theta|
+            ddeps = 0.5 * csc2 * eps  # d^2 eps / dtheta^2 = csc^2(u) (1 - u cot u) / 2
+        stretch = self.ea_l * eps * math.copysign(deps, theta)
+        dstretch = self.ea_l * (deps * deps + eps * ddeps)
+        return self.n * (bend + stretch), self.n * (dbend + dstretch)
+
+
+class _FaceTorque:
+    """Fast scalar BhsbaParams.face_torque_nm (same tables, bilinear): one face of all actuators
+    at pressure p and joint angle theta (N m). Pure Python on short lists: it runs twice per
+    physics step."""
+
+    def __init__(self, p: BhsbaParams):
+        a = p.actuator
+        n = p.n_actuators
+        self.angles: list[float] = []
+        if not p.has_spine:
+            grid = list(a.free_pressure_pa or a.pressure_grid_pa)
+            self.rows = [[float(v) for v in p.face_torque_nm(np.asarray(grid), 0.0)]]
+        elif a.map_angles_rad:
+            grid = list(a.pressure_grid_pa)
+            self.angles = list(a.map_angles_rad)
+            self.rows = [[n * v for v in row] for row in a.map_torque_nm]
+        else:
+            grid = list(a.pressure_grid_pa)
+            self.rows = [[n * v for v in a.torque_grid_nm]]
+        self.grid = grid
+        # Rows linear in p (the analytic map: T = p A_c lever(theta)) need no pressure lookup.
+        top = grid[-1]
+        self.slopes: list[float] | None = [row[-1] / top for row in self.rows]
+        for row, slope in zip(self.rows, self.slopes, strict=True):
+            scale = max(abs(v) for v in row) or 1.0
+            if grid[0] != 0.0 or any(abs(v - slope * g) > 1e-12 * scale for v, g in zip(row, grid)):
+                self.slopes = None
+                break
+
+    @staticmethod
+    def _interp(xs: list[float], ys: list[float], x: float) -> float:
+        if x <= xs[0]:
+            return ys[0]
+        if x >= xs[-1]:
+            return ys[-1]
+        k = bisect.bisect_right(xs, x) - 1
+        f = (x - xs[k]) / (xs[k + 1] - xs[k])
+        return ys[k] + f * (ys[k + 1] - ys[k])
+
+    def __call__(self, pressure_pa: float, theta_rad: float) -> float:
+        if pressure_pa <= 0.0:
+            return 0.0
+        if not self.angles:
+            return self._interp(self.grid, self.rows[0], pressure_pa)
+        th = min(max(theta_rad, self.angles[0]), self.angles[-1])
+        j = min(max(bisect.bisect_right(self.angles, th) - 1, 0), len(self.angles) - 2)
+        w = (th - self.angles[j]) / (self.angles[j + 1] - self.angles[j])
+        if self.slopes is not None and pressure_pa <= self.grid[-1]:
+            return pressure_pa * (self.slopes[j] + w * (self.slopes[j + 1] - self.slopes[j]))
+        lo = self._interp(self.grid, self.rows[j], pressure_pa)
+        hi = self._interp(self.grid, self.rows[j + 1], pressure_pa)
+        return lo + w * (hi - lo)
+
+
+class _FaceVolume:
+    """Fast scalar BhsbaParams.face_volume_change_m3 (the same piecewise-quadratic integral of
+    the map's T / p): one face of all actuators (m^3). Runs at every supply step."""
+
+    def __init__(self, p: BhsbaParams):
+        a = p.actuator
+        self.n = p.n_actuators
+        self.angles: list[float] = []
+        if p.has_spine and a.map_angles_rad:
+            angles, rate, volume = a._volume_table
+            self.angles, self.rate, self.volume = angles.tolist(), rate.tolist(), volume.tolist()
+        else:
+            self.slope = a.straight_torque_nm() / a.max_pressure_pa
+
+    def __call__(self, theta_rad: float) -> float:
+        if not self.angles:
+            return self.n * self.slope * theta_rad
+        angles, rate, volume = self.angles, self.rate, self.volume
+        if theta_rad < angles[0]:
+            return self.n * (volume[0] + rate[0] * (theta_rad - angles[0]))
+        if theta_rad > angles[-1]:
+            return self.n * (volume[-1] + rate[-1] * (theta_rad - angles[-1]))
+        j = min(max(bisect.bisect_right(angles, theta_rad) - 1, 0), len(angles) - 2)
+        x = theta_rad - angles[j]
+        h = angles[j + 1] - angles[j]
+        return self.n * (volume[j] + rate[j] * x + 0.5 * (rate[j + 1] - rate[j]) * x * x / h)
+
+
+class SpineDriver:
+    """Elastic, damping and pressure torques of every spine joint of a compiled rig.
+
+    Each joint has two faces: face "pos" bends toward +theta, face "neg" toward -theta. Pressure
+    commands are ordered (joint0_pos, joint0_neg, joint1_pos, ...). The supply is advanced every
+    `SUPPLY_INTERVAL_S` (the first-order lag's target, reached through the capped air flow at
+    the faces' volumes then), the elastic torque every physics step.
+    """
+
+    SUPPLY_INTERVAL_S = 1.0e-3  # s: 0.26 kPa steps of the 76 ms 20 kPa fill; 0.2 ms: < 0.6 %
+
+    def __init__(self, m: mujoco.MjModel, joints: dict[str, BhsbaParams], motors: dict[str, str]):
+        self.params = list(joints.values())
+        self.dof = [int(m.joint(name).dofadr[0]) for name in joints]
+        self.qpos = [int(m.joint(name).qposadr[0]) for name in joints]
+        self.ctrl = [int(m.actuator(motors[name]).id) for name in joints]
+        self.torque = [_ScalarTorque(p) for p in self.params]
+        self.face_torque = [_FaceTorque(p) for p in self.params]
+        self.face_volume = [_FaceVolume(p) for p in self.params]
+        # An angle-independent map changes the pressure torque only when the supply steps.
+        self._angle_dependent = any(face.angles for face in self.face_torque)
+        self.tau_r = [p.retardation_time_s for p in self.params]
+        p0 = self.params[0]
+        self.supply_params = p0.supply()
+        self.flow_m3_per_s = p0.supply_flow_m3_per_s
+        self.atmospheric_pressure_pa = p0.atmospheric_pressure_pa
+        # Each face's air: tube + chambers; the chambers' volume follows the bend
+        # (`BhsbaParams.face_volume_change_m3`, the map's virtual work).
+        self.base_volume_m3 = np.repeat(
+            [p.dead_volume_m3 + p.chamber_volume_m3 for p in self.params], 2
+        )
+        self.pressure_pa = np.zeros(2 * len(self.params))
+        self._volume_m3: np.ndarray | None = None
+        self.max_pressure_pa = self.params[0].actuator.max_pressure_pa
+        self._bend = [0.0] * len(self.params)
+        self._theta = [0.0] * len(self.params)
+        self._until_supply_s = 0.0
+        # Optional hook f(m, d) run before every mj_step (the crawler's DirectionalFeet).
+        self.before_physics_step = None
+
+    def reset(self, pressure_pa: np.ndarray | float = 0.0) -> None:
+        self.pressure_pa[:] = pressure_pa
+        self._volume_m3 = None  # taken at the next supply step, at the joints' angles then
+        self._until_supply_s = 0.0
+        self._update_bend()
+
+    def pressures_pa(self) -> np.ndarray:
+        return self.pressure_pa.copy()
+
+    def face_volumes_m3(self, d: mujoco.MjData) -> np.ndarray:
+        """Air volume of every face at the joints' current angles (m^3)."""
+        change = []
+        for volume, adr in zip(self.face_volume, self.qpos, strict=True):
+            theta = float(d.qpos[adr])
+            change += [volume(theta), volume(-theta)]
+        return self.base_volume_m3 + np.asarray(change, dtype=float)
+
+    def _supply_step(self, d: mujoco.MjData, command: np.ndarray, dt_s: float) -> None:
+        """Isothermal air mass in each face, fed toward the first-order lag's target."""
+        volume = self.face_volumes_m3(d)
+        old = volume if self._volume_m3 is None else self._volume_m3
+        tau = self.supply_params.time_constant_s
+        if tau == 0.0:
+            target = command
+        else:
+            target = command + (self.pressure_pa - command) * math.exp(-dt_s / tau)
+        self.pressure_pa = pneumatics.isothermal_fill_step(
+            self.pressure_pa, target, old, volume, self.flow_m3_per_s, dt_s,
+            self.atmospheric_pressure_pa,
+        )
+        self._volume_m3 = volume
+
+    def check_command(self, command_pa: np.ndarray) -> np.ndarray:
+        command = np.asarray(command_pa, dtype=float)
+        if np.any(~np.isfinite(command)) or np.any(command < 0.0) or np.any(
+            command > self.max_pressure_pa
+        ):
+            raise validation.InputError(
+                f"pressure commands must be in [0, {self.max_pressure_pa:g}] Pa, got {command!r}"
+            )
+        return command
+
+    def elastic_torque_nm(self, i: int, theta: float, omega: float) -> float:
+        """Actuator elasticity plus Kelvin-Voigt damping at joint i (N m, resisting)."""
+        torque, stiffness = self.torque[i].torque_and_stiffness(theta)
+        return torque + self.tau_r[i] * stiffness * omega
+
+    def bend_torque_nm(self, i: int) -> float:
+        """Pressure torque at joint i from the two faces' felt pressures (N m)."""
+        return self._bend[i]
+
+    def _update_bend(self) -> None:
+        """Both faces' pressure torques at the joints' angles: the "neg" face is the mirror
+        image of the "pos" one, T_neg(p, theta) = T_pos(p, -theta) acting toward -theta."""
+        felt = self.pressure_pa
+        for i, face in enumerate(self.face_torque):
+            theta = self._theta[i]
+            self._bend[i] = face(float(felt[2 * i]), theta) - face(float(felt[2 * i + 1]), -theta)
+
+    def apply(self, d: mujoco.MjData) -> None:
+        """Write the pressure torque to the bend motors and the elastic torque to qfrc_applied."""
+        self._theta = [float(d.qpos[adr]) for adr in self.qpos]
+        if self._angle_dependent:
+            self._update_bend()
+        for i, (dof, adr, ctrl) in enumerate(zip(self.dof, self.qpos, self.ctrl, strict=True)):
+            d.ctrl[ctrl] = self._bend[i]
+            d.qfrc_applied[dof] = -self.elastic_torque_nm(i, float(d.qpos[adr]), float(d.qvel[dof]))
+
+    def step(self, m: mujoco.MjModel, d: mujoco.MjData, command_pa: np.ndarray, n: int = 1) -> None:
+        """n physics steps under constant pressure commands."""
+        command = self.check_command(command_pa)
+        dt = m.opt.timestep
+        for _ in range(n):
+            if self._until_supply_s <= 0.5 * dt:
+                self._supply_step(d, command, self.SUPPLY_INTERVAL_S)
+                self._until_supply_s += self.SUPPLY_INTERVAL_S
+                if not self._angle_dependent:
+                    self._update_bend()
+            self._until_supply_s -= dt
+            self.apply(d)
+            if self.before_physics_step is not None:
+                self.before_physics_step(m, d)
+            mujoco.mj_step(m, d)
