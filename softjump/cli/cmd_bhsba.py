@@ -1,4 +1,4 @@
-"""`softjump bhsba swing|crawl|swim|payload`: the BH-SBA spine, its crawler, swimmer and gripper."""
+"""`softjump bhsba swing|block|crawl|swim|design|payload`: the BH-SBA spine and its robots."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ from typing import Any
 
 from softjump import units, validation
 from softjump.bhsba import analytic, model, simulate
+from softjump.bhsba import design as bhsba_design
 from softjump.bhsba.params import GRIPPER_PRETENSION_M, VARIANTS, BhsbaParams
 from softjump.cli import output
 
@@ -67,6 +68,25 @@ def register(subparsers) -> None:
     )
     swim.add_argument("--duration", type=float, default=3.0, metavar="S", help="simulated s")
     swim.set_defaults(func=_swim)
+
+    design = sub.add_parser(
+        "design", help="spring pretension for a rest angle or a snap pressure, checked in MuJoCo"
+    )
+    goal = design.add_mutually_exclusive_group(required=True)
+    goal.add_argument("--rest-angle", type=float, metavar="DEG", help="rest state, deg")
+    goal.add_argument(
+        "--snap-pressure", type=float, metavar="KPA", help="quasi-static snap pressure, kPa"
+    )
+    design.add_argument(
+        "--crawler", action="store_true",
+        help="with --snap-pressure: the standing crawler's snap (its weight added)",
+    )
+    design.add_argument(
+        "--spine-coupling", type=float, default=None, metavar="BETA",
+        help="share of S-2's squeeze the chambers take (default: sba.json's fitted 0.14)",
+    )
+    output.add_json_flag(design)
+    design.set_defaults(func=_design)
 
     payload = sub.add_parser(
         "payload", help="largest payload of the motor-stretched gripper (S-11)"
@@ -196,6 +216,20 @@ def _swim(args) -> dict[str, Any]:
         pressure_pa=pressure_pa, frequency_hz=args.frequency, duration_s=args.duration, params=p
     )
     return {**result.__dict__, "spine_coupling": p.effective_spine_coupling}
+
+
+def _design(args) -> dict[str, Any]:
+    p = BhsbaParams(spine_coupling=args.spine_coupling)
+    if args.rest_angle is not None:
+        top = round(units.rad_to_deg(p.stop_angle_rad), 6)
+        angle_deg = validation.in_range("--rest-angle", args.rest_angle, 0.06, top, "deg")
+        theta_rad = min(units.deg_to_rad(angle_deg), p.stop_angle_rad)
+        result = bhsba_design.design_rest_angle(theta_rad, p)
+    else:
+        top = units.pa_to_kpa(p.actuator.max_pressure_pa)
+        kpa = validation.in_range("--snap-pressure", args.snap_pressure, 0.0, top, "kPa")
+        result = bhsba_design.design_snap_pressure(units.kpa_to_pa(kpa), p, crawler=args.crawler)
+    return dataclasses.asdict(result)
 
 
 def _payload(args) -> dict[str, Any]:
