@@ -34,12 +34,14 @@ def test_rest_angle_design_inverts_s3():
 def test_snap_pressure_design_snaps_just_above_and_not_below_in_mujoco():
     """The pretension whose quasi-static snap is Movie S2's 20 kPa: the flow-limited swing snaps
     at +5 % and not at -5 % (the verification the design reports); standing, the crawler's
-    weight asks for a weaker spring to snap at the same pressure."""
+    weight asks for a weaker spring to snap at the same pressure, and its gait confirms it."""
     rig = design.design_snap_pressure(20e3)
     assert rig.snap_pressure_pa == pytest.approx(20e3, rel=1e-3)
     assert rig.snaps_above and not rig.snaps_below and rig.verified
     crawler = design.design_snap_pressure(20e3, crawler=True)
     assert crawler.crawler_snap_pressure_pa == pytest.approx(20e3, rel=1e-3)
+    # In its 2.63 Hz gait (Movie S6) it passes the planar state at 1.2x, not at 0.95x.
+    assert crawler.snaps_above and not crawler.snaps_below and crawler.verified
     assert crawler.pretension_m < rig.pretension_m
     assert crawler.snap_pressure_pa < 20e3
     again = simulate.crawler_snap_pressure_pa(BhsbaParams(pretension_m=crawler.pretension_m))

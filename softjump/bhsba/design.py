@@ -20,6 +20,9 @@ from softjump.bhsba import analytic, simulate
 from softjump.bhsba.params import BhsbaParams
 
 _MARGIN = 0.05  # the verification swings at (1 -+ 5 %) of the designed snap pressure
+# The standing crawler is checked in its gait at Movie S6's 2.63 Hz, at 0.95x and 1.2x of the
+# designed pressure: the fill's dynamics need a wider margin above (tests/test_bhsba_locomotion).
+_CRAWLER_BELOW, _CRAWLER_ABOVE, _CRAWLER_HZ, _CRAWLER_S = 0.95, 1.2, 2.63, 1.2
 _SCAN = 40  # pretensions scanned to find the rising branch of the snap pressure
 
 
@@ -34,8 +37,9 @@ class PretensionDesign:
     snap_pressure_pa: float  # quasi-static, swing rig
     crawler_snap_pressure_pa: float  # quasi-static, standing crawler (its weight added)
     simulated_rest_angle_rad: float  # the swing rig released near the planar state
-    snaps_above: bool | None  # the swing at (1 + 5 %) of the target pressure snaps
-    snaps_below: bool | None  # ... at (1 - 5 %)
+    snaps_above: bool | None  # rig: the swing at 1.05x the target pressure snaps; crawler: the
+    # 2.63 Hz gait at 1.2x passes the planar state
+    snaps_below: bool | None  # ... at 0.95x
     verified: bool
 
 
@@ -103,6 +107,17 @@ def _verify(p: BhsbaParams, target: str, pressure_pa: float | None) -> Pretensio
     if pressure_pa is not None and target == "snap_pressure":
         above = simulate.swing(params=p, pressure_pa=(1.0 + _MARGIN) * pressure_pa).snapped
         below = simulate.swing(params=p, pressure_pa=(1.0 - _MARGIN) * pressure_pa).snapped
+    elif pressure_pa is not None:
+
+        def gait_snaps(factor: float) -> bool:
+            top = p.actuator.max_pressure_pa
+            run = simulate.crawl(
+                params=p, pressure_pa=min(factor * pressure_pa, top), frequency_hz=_CRAWLER_HZ,
+                duration_s=_CRAWLER_S,
+            )
+            return run.peak_angle_rad > 0.0
+
+        above, below = gait_snaps(_CRAWLER_ABOVE), gait_snaps(_CRAWLER_BELOW)
     rest_ok = abs(settled - rest) < math.radians(0.5)
     snap_ok = above is None or (above and not below)
     return PretensionDesign(
@@ -128,8 +143,8 @@ def design_rest_angle(theta_rad: float, p: BhsbaParams | None = None) -> Pretens
 def design_snap_pressure(
     pressure_pa: float, p: BhsbaParams | None = None, crawler: bool = False
 ) -> PretensionDesign:
-    """The pretension that snaps (swing rig, or standing crawler) at `pressure_pa`; the swing
-    rig's case is checked in MuJoCo at +-5 % of the pressure."""
+    """The pretension that snaps (swing rig, or standing crawler) at `pressure_pa`, checked in
+    MuJoCo: the rig's swing at +-5 % of the pressure, the crawler's 2.63 Hz gait at 0.95x / 1.2x."""
     p = p or BhsbaParams()
     dx = pretension_for_snap_pressure_m(pressure_pa, p, crawler)
     target = "crawler_snap_pressure" if crawler else "snap_pressure"
