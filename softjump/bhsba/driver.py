@@ -115,31 +115,19 @@ class _FaceTorque:
 
 
 class _FaceVolume:
-    """Fast scalar BhsbaParams.face_volume_change_m3 (the same piecewise-quadratic integral of
-    the map's T / p): one face of all actuators (m^3). Runs at every supply step."""
+    """Fast scalar BhsbaParams.face_volume_change_m3: one face of all actuators (m^3), the
+    actuator's `volume_curve` (the free SBA: its straight slope). Runs every supply step."""
 
     def __init__(self, p: BhsbaParams):
         a = p.actuator
         self.n = p.n_actuators
-        self.angles: list[float] = []
-        if p.has_spine and a.map_angles_rad:
-            angles, rate, volume = a._volume_table
-            self.angles, self.rate, self.volume = angles.tolist(), rate.tolist(), volume.tolist()
-        else:
-            self.slope = a.straight_torque_nm() / a.max_pressure_pa
+        self.curve = a.volume_curve if p.has_spine else None
+        self.slope = a.straight_torque_nm() / a.max_pressure_pa
 
     def __call__(self, theta_rad: float) -> float:
-        if not self.angles:
+        if self.curve is None:
             return self.n * self.slope * theta_rad
-        angles, rate, volume = self.angles, self.rate, self.volume
-        if theta_rad < angles[0]:
-            return self.n * (volume[0] + rate[0] * (theta_rad - angles[0]))
-        if theta_rad > angles[-1]:
-            return self.n * (volume[-1] + rate[-1] * (theta_rad - angles[-1]))
-        j = min(max(bisect.bisect_right(angles, theta_rad) - 1, 0), len(angles) - 2)
-        x = theta_rad - angles[j]
-        h = angles[j + 1] - angles[j]
-        return self.n * (volume[j] + rate[j] * x + 0.5 * (rate[j + 1] - rate[j]) * x * x / h)
+        return self.n * self.curve(theta_rad)
 
 
 class SpineDriver:

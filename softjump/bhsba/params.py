@@ -12,6 +12,7 @@ through `SbaActuator.load`.
 
 from __future__ import annotations
 
+import bisect
 import dataclasses
 import functools
 import math
@@ -109,30 +110,44 @@ class SbaActuator:
         rows, so p dV/dtheta is the interpolated torque at every angle; beyond the map's angles
         the end rates continue. Without a map: the straight slope times theta.
         """
-        if not self.map_angles_rad:
-            return self.straight_torque_nm() / self.max_pressure_pa * np.asarray(theta_rad)
-        angles, rate, volume = self._volume_table
+        curve = self.volume_curve
         theta = np.asarray(theta_rad, dtype=float)
-        j = np.clip(np.searchsorted(angles, theta) - 1, 0, angles.size - 2)
-        x = theta - angles[j]
-        h = angles[j + 1] - angles[j]
-        inside = volume[j] + rate[j] * x + 0.5 * (rate[j + 1] - rate[j]) * x * x / h
-        below = volume[0] + rate[0] * (theta - angles[0])
-        above = volume[-1] + rate[-1] * (theta - angles[-1])
-        return np.where(theta < angles[0], below, np.where(theta > angles[-1], above, inside))
+        return np.reshape([curve(float(t)) for t in theta.ravel()], theta.shape)
 
     @functools.cached_property
-    def _volume_table(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Map angles, dV/dtheta there and V there, with V(0) = 0."""
-        angles = np.asarray(self.map_angles_rad)
-        rate = np.array([float(self._map(self.max_pressure_pa, t)) for t in angles])
-        rate /= self.max_pressure_pa
-        steps = 0.5 * (rate[1:] + rate[:-1]) * np.diff(angles)
-        cumulative = np.concatenate(([0.0], np.cumsum(steps)))
-        j = int(np.clip(np.searchsorted(angles, 0.0) - 1, 0, angles.size - 2))
-        x, h = -angles[j], angles[j + 1] - angles[j]
-        at_zero = cumulative[j] + rate[j] * x + 0.5 * (rate[j + 1] - rate[j]) * x * x / h
-        return angles, rate, cumulative - at_zero
+    def volume_curve(self) -> _VolumeCurve:
+        """`volume_change_m3` as a fast scalar function (the driver's, every supply step)."""
+        slope = self.straight_torque_nm() / self.max_pressure_pa
+        if not self.map_angles_rad:
+            return _VolumeCurve([-1.0, 1.0], [slope, slope])
+        rate = [float(self._map(self.max_pressure_pa, t)) / self.max_pressure_pa
+                for t in self.map_angles_rad]
+        return _VolumeCurve(list(self.map_angles_rad), rate)
+
+
+class _VolumeCurve:
+    """V(theta) - V(0) whose derivative is the piecewise-linear rate through (angles, rate),
+    continued linearly beyond the ends: the exact integral, pure Python for scalars."""
+
+    def __init__(self, angles: list[float], rate: list[float]):
+        self.angles, self.rate = angles, rate
+        self.volume = [0.0]
+        for j in range(len(angles) - 1):
+            step = 0.5 * (rate[j] + rate[j + 1]) * (angles[j + 1] - angles[j])
+            self.volume.append(self.volume[-1] + step)
+        at_zero = self(0.0)
+        self.volume = [v - at_zero for v in self.volume]
+
+    def __call__(self, theta_rad: float) -> float:
+        angles, rate, volume = self.angles, self.rate, self.volume
+        if theta_rad <= angles[0]:
+            return volume[0] + rate[0] * (theta_rad - angles[0])
+        if theta_rad >= angles[-1]:
+            return volume[-1] + rate[-1] * (theta_rad - angles[-1])
+        j = min(bisect.bisect_right(angles, theta_rad) - 1, len(angles) - 2)
+        x = theta_rad - angles[j]
+        h = angles[j + 1] - angles[j]
+        return volume[j] + rate[j] * x + 0.5 * (rate[j + 1] - rate[j]) * x * x / h
 
 
 class _MapInterpolator:

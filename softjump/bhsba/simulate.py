@@ -190,10 +190,13 @@ def max_block_angle_rad(p: BhsbaParams) -> float:
 def static_blocking_force_n(p: BhsbaParams, pressure_pa: float, theta_rad: float) -> float:
     """Force on a plate across the clamped link's normal at the tip, one face at `pressure_pa`
     (S-9/S-10 with the face's torque: (T_p(p, theta) - dU_total/dtheta) / ((L/2) cos theta))."""
-    torque = float(p.face_torque_nm(pressure_pa, theta_rad)) - float(
-        analytic.joint_torque_nm(p, theta_rad)
-    )
-    return torque / (0.5 * p.length_m * math.cos(theta_rad))
+    pressure_part = float(p.face_torque_nm(pressure_pa, theta_rad)) / _tip_lever_m(p, theta_rad)
+    return float(analytic.blocking_force_n(p, theta_rad)) + pressure_part
+
+
+def _tip_lever_m(p: BhsbaParams, theta_rad: float) -> float:
+    """S-10's lever arm of a force across the clamped link at the tip, (L/2) cos(theta)."""
+    return 0.5 * p.length_m * math.cos(theta_rad)
 
 
 def _hinge_inertia_kg_m2(m: mujoco.MjModel, body: str) -> float:
@@ -261,7 +264,7 @@ def blocking_force(
     )
     out = {}
     if k_contact is not None:
-        arm = 0.5 * p.length_m * math.cos(block_angle_rad)
+        arm = _tip_lever_m(p, block_angle_rad)
         after = speed[k_contact:]
         stopped = np.flatnonzero(np.abs(after) <= _BLOCK_STOPPED * abs(impact))
         end = k_contact + (int(stopped[0]) + 1 if stopped.size else after.size)

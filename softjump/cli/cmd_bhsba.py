@@ -81,10 +81,7 @@ def register(subparsers) -> None:
         "--crawler", action="store_true",
         help="with --snap-pressure: the standing crawler's snap (its weight added)",
     )
-    design.add_argument(
-        "--spine-coupling", type=float, default=None, metavar="BETA",
-        help="share of S-2's squeeze the chambers take (default: sba.json's fitted 0.14)",
-    )
+    _spine_coupling_flag(design)
     output.add_json_flag(design)
     design.set_defaults(func=_design)
 
@@ -112,12 +109,16 @@ def _common(parser: argparse.ArgumentParser, pressure_kpa: float | None) -> None
         help="supply, kPa" + ("" if pressure_kpa is not None else
                               " (default: the seed's 160, capped at the calibration's range)"),
     )
+    _spine_coupling_flag(parser)
+    output.add_json_flag(parser)
+
+
+def _spine_coupling_flag(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--spine-coupling", type=float, default=None, metavar="BETA",
         help="share of S-2's squeeze the chambers take, 0-1 (default: sba.json's fitted 0.14; "
         "for sensitivity studies)",
     )
-    output.add_json_flag(parser)
 
 
 def _params(args) -> BhsbaParams:
@@ -127,10 +128,22 @@ def _params(args) -> BhsbaParams:
     )
 
 
-def _pressure_pa(args, p: BhsbaParams) -> float:
+def _pressure_pa(
+    args, p: BhsbaParams, flag: str = "pressure", value_kpa: float | None = None
+) -> float:
+    """A supply pressure given in kPa (`--pressure` unless `value_kpa`), within the map, in Pa."""
     max_kpa = units.pa_to_kpa(p.actuator.max_pressure_pa)
-    pressure_kpa = validation.in_range("pressure", args.pressure, 0.0, max_kpa, "kPa")
+    kpa = args.pressure if value_kpa is None else value_kpa
+    pressure_kpa = validation.in_range(flag, kpa, 0.0, max_kpa, "kPa")
     return simulate.check_pressure(units.kpa_to_pa(pressure_kpa), p)
+
+
+def _angle_rad(flag: str, value_deg: float, low_deg: float, top_rad: float) -> float:
+    """An angle given in degrees, checked against a range whose top is in radians (compared at
+    1e-6 deg, so a top of 60 deg accepts 60), in rad."""
+    top_deg = round(units.rad_to_deg(top_rad), 6)
+    angle_deg = validation.in_range(flag, value_deg, low_deg, top_deg, "deg")
+    return min(units.deg_to_rad(angle_deg), top_rad)
 
 
 def _analytic(p: BhsbaParams) -> dict[str, Any]:
@@ -173,12 +186,7 @@ def _swing(args) -> dict[str, Any]:
 def _block(args) -> dict[str, Any]:
     p = _params(args)
     pressure_pa = _pressure_pa(args, p)
-    if not p.has_spine:
-        raise validation.InputError(
-            f"--variant {p.variant} has no spine: the blocking-force rig needs h-sba or bh-sba"
-        )
-    top_deg = round(units.rad_to_deg(simulate.max_block_angle_rad(p)), 2)
-    angle_rad = units.deg_to_rad(validation.in_range("--angle", args.angle, 0.0, top_deg, "deg"))
+    angle_rad = _angle_rad("--angle", args.angle, 0.0, simulate.max_block_angle_rad(p))
     result = simulate.blocking_force(pressure_pa=pressure_pa, block_angle_rad=angle_rad, params=p)
     return {**dataclasses.asdict(result), "spine_coupling": p.effective_spine_coupling}
 
@@ -221,14 +229,11 @@ def _swim(args) -> dict[str, Any]:
 def _design(args) -> dict[str, Any]:
     p = BhsbaParams(spine_coupling=args.spine_coupling)
     if args.rest_angle is not None:
-        top = round(units.rad_to_deg(p.stop_angle_rad), 6)
-        angle_deg = validation.in_range("--rest-angle", args.rest_angle, 0.06, top, "deg")
-        theta_rad = min(units.deg_to_rad(angle_deg), p.stop_angle_rad)
+        theta_rad = _angle_rad("--rest-angle", args.rest_angle, 0.06, p.stop_angle_rad)
         result = bhsba_design.design_rest_angle(theta_rad, p)
     else:
-        top = units.pa_to_kpa(p.actuator.max_pressure_pa)
-        kpa = validation.in_range("--snap-pressure", args.snap_pressure, 0.0, top, "kPa")
-        result = bhsba_design.design_snap_pressure(units.kpa_to_pa(kpa), p, crawler=args.crawler)
+        pressure_pa = _pressure_pa(args, p, "--snap-pressure", args.snap_pressure)
+        result = bhsba_design.design_snap_pressure(pressure_pa, p, crawler=args.crawler)
     return dataclasses.asdict(result)
 
 
