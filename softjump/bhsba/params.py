@@ -226,15 +226,11 @@ def _actuator_on_spine_of(
         inputs["spine_coupling"] = spine_coupling
     if cal.source != "analytic" or not a.map_angles_rad or inputs == cal.inputs:
         return a
-    curve = sba_analytic.torque_map(np.asarray(a.pressure_grid_pa), inputs)
-    n = len(a.pressure_grid_pa)
-    table = np.asarray(curve["torque_nm"]).reshape(-1, n)
-    angles = np.asarray(curve["angle_rad"])[::n]
-    return dataclasses.replace(
-        a,
-        map_angles_rad=tuple(angles.tolist()),
-        map_torque_nm=tuple(tuple(r) for r in table.tolist()),
+    # The file's own grid, rebuilt by the generator's closed form with the changed inputs.
+    table = sba_analytic.spine_torque_nm(
+        np.asarray(a.pressure_grid_pa)[None, :], np.asarray(a.map_angles_rad)[:, None], inputs
     )
+    return dataclasses.replace(a, map_torque_nm=tuple(tuple(r) for r in table.tolist()))
 
 
 @dataclasses.dataclass(frozen=True)
