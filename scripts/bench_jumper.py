@@ -8,6 +8,7 @@ wall time of one `design pillar` (80 mm, 130 mm). Ratios, not absolute figures, 
 
 from __future__ import annotations
 
+import argparse
 import time
 
 import mujoco
@@ -56,7 +57,8 @@ def task_steps_per_s(n_control: int = 200) -> float:
     return n_control * env._n_sub_steps / elapsed
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
+    argparse.ArgumentParser(description=__doc__.splitlines()[0]).parse_args(argv)
     sim, n_steps = simulate_steps_per_s()
     raw = raw_steps_per_s(n_steps, python_loop=False)
     loop = raw_steps_per_s(n_steps, python_loop=True)

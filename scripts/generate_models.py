@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import importlib
 import sys
 
@@ -20,8 +21,10 @@ def generated(robot: str) -> dict[str, str]:
     return files
 
 
-def main() -> int:
-    robots = sys.argv[1:] or ROBOTS
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("robots", nargs="*", choices=ROBOTS, help="default: all")
+    robots = parser.parse_args(argv).robots or ROBOTS
     for robot in robots:
         for relative, text in generated(robot).items():
             path = paths.models_dir() / robot / relative

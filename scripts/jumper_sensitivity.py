@@ -9,6 +9,7 @@ Prints apex and range of C at quasi-static inflation and at 30 / 50 / 80 kPa for
 
 from __future__ import annotations
 
+import argparse
 import dataclasses
 import sys
 
@@ -32,7 +33,8 @@ def _row(label: str, params: JumperParams, snap: SnapModel) -> str:
     return f"| {label} | " + " | ".join(cells) + " |"
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
+    argparse.ArgumentParser(description=__doc__.splitlines()[0]).parse_args(argv)
     shipped = JumperParams()
     dashpot = dataclasses.replace(shipped, bar_damping_nms_per_rad=0.3 * shipped.bar_length_m**2)
     fem = SnapModel.load()

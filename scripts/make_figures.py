@@ -6,6 +6,7 @@ at fixed simulated times, through the scene's `side` camera, side by side.
 
 from __future__ import annotations
 
+import argparse
 import os
 import sys
 
@@ -21,7 +22,8 @@ _TIMES_S = (0.0, 0.06, 0.12, 0.18, 0.3, 0.6)  # s after the start of the episode
 OUT = paths.models_dir().parent / "docs" / "jumper_pillar.png"  # run from a source checkout
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
+    argparse.ArgumentParser(description=__doc__.splitlines()[0]).parse_args(argv)
     env = suite.load("jumper", "pillar", task_kwargs={"distance_m": 0.08, "height_m": 0.13})
     policy = suite.policies("jumper")["pillar"](env)
     time_step = env.reset()
