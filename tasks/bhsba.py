@@ -58,7 +58,12 @@ def swing(
     time_limit=_SWING_TIME_LIMIT, random=None, environment_kwargs=None, variant="bh-sba",
     pretension_m=6.0e-3,
 ):
-    """Swing the spine from stop to stop (Movie S1): reward for sitting on either stop."""
+    """Swing the spine from stop to stop (Movie S1): reward 1 on each arrival at the far stop.
+
+    The target is the stop opposite the start; reaching it (within _SWING_TOLERANCE) pays 1
+    for that control step and flips the target, so the return counts stop-to-stop swings and
+    resting on a stop, or near one at the rest angle, earns nothing.
+    """
     p = BhsbaParams(variant=variant, pretension_m=pretension_m)
     physics = Physics.from_xml_string(*get_model_and_assets("swing", p))
     physics.configure({"spine_hinge": p}, {"spine_hinge": "spine_bend"})
@@ -167,7 +172,17 @@ class Bhsba(base.Task):
         mujoco_lib.mj_forward(physics.model.ptr, physics.data.ptr)
         physics.reset_supply()
         self._start = self._position(physics)
+        if self._kind == "swing":
+            self._target_sign = 1.0 if physics.spine_angles()[0] <= 0.0 else -1.0
+            self._arrived = 0.0
         super().initialize_episode(physics)
+
+    def after_step(self, physics):
+        if self._kind == "swing":
+            short = self._stop_rad - self._target_sign * float(physics.spine_angles()[0])
+            self._arrived = rewards.tolerance(short, (-math.inf, _SWING_TOLERANCE))
+            if self._arrived > 0.0:
+                self._target_sign = -self._target_sign
 
     def _position(self, physics) -> np.ndarray:
         if self._kind == "grasp":
@@ -208,12 +223,13 @@ class Bhsba(base.Task):
             lift = physics.object_height() - self._start[0]
             return rewards.tolerance(lift, (_LIFT_HEIGHT, math.inf), margin=_LIFT_HEIGHT)
         if self._kind == "swing":
-            off_stop = self._stop_rad - abs(float(physics.spine_angles()[0]))
-            return rewards.tolerance(off_stop, (-math.inf, _SWING_TOLERANCE), margin=0.5)
+            return self._arrived
         v = physics.centroid_velocity()
-        if self._kind == "crawl":
-            return rewards.tolerance(v[0], (_CRAWL_SPEED, math.inf), margin=_CRAWL_SPEED)
-        return rewards.tolerance(-v[0], (_SWIM_SPEED, math.inf), margin=_SWIM_SPEED)
+        # Linear from 0 at standstill (or backward) to 1 at the target speed (dm_control walker).
+        forward, target = (v[0], _CRAWL_SPEED) if self._kind == "crawl" else (-v[0], _SWIM_SPEED)
+        return rewards.tolerance(
+            forward, (target, math.inf), margin=target, value_at_margin=0.0, sigmoid="linear"
+        )
 
 
 def _alternating(pressure_pa: float | None, frequency_hz: float):

@@ -163,7 +163,9 @@ def test_sba_crawl_speed_matches_the_seed_over_perturbations():
 # Measured with the shipped analytic map (v4): H-SBA 88.8 +- 1.4 mm/s against the seed's 37.1
 # (the squeeze share beta = 0.14 that Movie S2's H-SBA allows still lets the spine stroke 93 deg
 # at 20 kPa; with the FEM file's nearly full squeeze it was 45.9). Strict xfail, README "Crawler".
-@pytest.mark.xfail(strict=True, reason="H-SBA crawler 88.8 mm/s (seed 37.1), SBA 105.2")
+@pytest.mark.xfail(
+    strict=True, raises=AssertionError, reason="H-SBA crawler 88.8 mm/s (seed 37.1), SBA 105.2"
+)
 def test_h_sba_crawls_slower_than_the_sba_as_in_the_seed():
     """Movie S4: H-SBA 37.1 mm/s within 30 %, and SBA / H-SBA = 2.25 within 30 %."""
     sba, h_sba = _soft_ensemble("sba").mean_m_per_s, _soft_ensemble("h-sba").mean_m_per_s
@@ -176,12 +178,16 @@ def test_h_sba_crawls_slower_than_the_sba_as_in_the_seed():
 # SBA and H-SBA parts are the tests above. Measured (directional pads, shipped analytic map):
 # BH-SBA 12.0 mm/s (SBA 105.2, H-SBA 88.8). The BH-SBA does not snap: standing, it needs
 # 24.7 kPa quasi-statically (the weight adds 5.6 kPa to the rig's 19.1). Strict xfail.
-@pytest.mark.xfail(strict=True, reason="BH-SBA crawler 12.0 mm/s: no snap at 20 kPa (seed 174.4)")
+@pytest.mark.xfail(
+    strict=True,
+    raises=AssertionError,
+    reason="BH-SBA crawler 12.0 mm/s: no snap at 20 kPa (seed 174.4)",
+)
 def test_bh_sba_crawler_is_the_fastest_at_the_seed_speed():
-    """Within 30 % of 174.4 mm/s, which also puts it above the SBA's and H-SBA's bounds."""
+    """Within 30 % of 174.4 mm/s, and faster than the simulated SBA and H-SBA crawlers."""
     ens = simulate.crawl_ensemble(offsets_rad=(-1e-5, 1e-5), variant="bh-sba", duration_s=2.0)
     assert ens.mean_m_per_s == pytest.approx(174.4e-3, rel=0.3)
-    assert 0.7 * 174.4e-3 > 1.3 * max(_SEED_SOFT_CRAWL.values())
+    assert ens.mean_m_per_s > max(_soft_ensemble(v).mean_m_per_s for v in ("sba", "h-sba"))
 
 
 def test_feet_options_build_and_unknown_feet_are_refused():

@@ -153,6 +153,7 @@ def test_isothermal_fill_is_boyle_and_the_flow_limited_fill_time():
     while pressure[0] < target - 1.0:
         pressure = pneumatics.isothermal_fill_step(pressure, [target], volume, volume, flow, dt)
         t += dt
+        assert t < 1.0, "no fill within 1 s"
     assert t == pytest.approx(volume * target / (p0 * flow), rel=0.01)
     squeezed = pneumatics.isothermal_fill_step(np.zeros(1), [0.0], volume, 0.5 * volume, 1e-30, dt)
     assert squeezed[0] + p0 == pytest.approx(2.0 * p0, rel=1e-9)
@@ -206,7 +207,10 @@ _BH_SBA_20KPA = "snaps at 20 kPa but slowly: 0.173 s against 0.13 (quasi-static 
 @pytest.mark.parametrize(
     "variant, pressure_pa, seed_s",
     [
-        pytest.param(*_SEED_SWINGS[0], marks=pytest.mark.xfail(strict=True, reason=_BH_SBA_20KPA)),
+        pytest.param(
+            *_SEED_SWINGS[0],
+            marks=pytest.mark.xfail(strict=True, raises=AssertionError, reason=_BH_SBA_20KPA),
+        ),
         *_SEED_SWINGS[1:],
     ],
 )
@@ -255,10 +259,15 @@ def test_flow_limited_swing_times_grow_with_the_supplied_air():
     for variant, pressure_pa, _ in _SEED_SWINGS[1:]:
         long_tube = BhsbaParams(variant=variant, tube_length_m=2.0)
         slower = simulate.swing(params=long_tube, pressure_pa=pressure_pa).swing_time_s
+        # The flow-limited fill moves (p / p0)(V_tube + V_face) through Q: the 2 m tube takes
+        # (25.1 + 3.1) / (12.6 + 3.1) = 1.8x the air; the motion's own time does not scale,
+        # so 1.2x is a floor (README: SBA 0.122 -> 0.172 s, 1.41x).
         assert slower > 1.2 * base[variant]
 
 
-@pytest.mark.xfail(strict=True, reason="BH-SBA 0.173 s at 20 kPa, SBA 0.122 s (H-SBA 0.280 s)")
+@pytest.mark.xfail(
+    strict=True, raises=AssertionError, reason="BH-SBA 0.173 s at 20 kPa, SBA 0.122 s (H-SBA 0.280 s)"
+)
 def test_bh_sba_is_the_fastest_swing():
     times = {
         v: simulate.swing(variant=v, pretension_m=6e-3, pressure_pa=s).swing_time_s

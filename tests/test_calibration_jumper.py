@@ -38,10 +38,13 @@ def test_snap_inverts_the_shell_and_matches_the_seed_volumes(coarse):
     v, seed = coarse.values, jumper_shell.SEED
     # Bar angles: below 90 deg (shell still inward) at the limit point, past 90 after the snap.
     assert v["theta_1_rad"] < math.pi / 2 < v["theta_2_rad"]
-    # Seed 000 §3.2: 78 / 105 deg (their FEM); ours within 10 deg.
-    assert abs(v["theta_1_rad"] - seed["theta_1_rad"]) < math.radians(10)
+    # Seed 000 §3.2: 78 / 105 deg (their FEM). Not fitted: predicted on our reading of the lost
+    # film junction. Acceptance band 12 deg for both (ASSUMED; the shipped file predicts 71.6 /
+    # 114.4 deg, -6.4 / +9.4 deg, models/jumper/README.md).
+    assert abs(v["theta_1_rad"] - seed["theta_1_rad"]) < math.radians(12)
     assert abs(v["theta_2_rad"] - seed["theta_2_rad"]) < math.radians(12)
-    # Seed 000 §3.1: the volume jumps 1.7 -> 2.4 mL: the jump within 15 %, ends within 25 %.
+    # Seed 000 §3.1: the volume jumps 1.7 -> 2.4 mL: the jump within 15 %, ends within 25 %
+    # (ASSUMED bands for predictions; the shipped file: V_1 -20 %, V_2 -13 %, the jump +3 %).
     jump = v["post_snap_volume_change_m3"] - v["snap_volume_change_m3"]
     seed_jump = seed["post_snap_volume_change_m3"] - seed["snap_volume_change_m3"]
     assert jump == pytest.approx(seed_jump, rel=0.15)
@@ -74,7 +77,8 @@ def test_snap_pressure_lies_below_the_clamped_shell_bound(coarse):
 def test_syringe_snap_lies_between_the_volume_and_pressure_limits(coarse):
     # Seed 000 Eq. 3: the stroke dV + (p/p0) V_system is fixed through the snap, so the volume
     # jump equals the pressure drop times V_system/p0; the snap lies between the volume limit
-    # (V_system -> 0) and the pressure limit (V_system -> infinity) and tends to each.
+    # (V_system -> 0) and the pressure limit (V_system -> infinity) and tends to each. The
+    # stroke is the post-snap solve's constraint: the jump check shows the written state met it.
     v, p0 = coarse.values, jumper_shell.AMBIENT_PRESSURE_PA
     assert v["volume_limit_pressure_pa"] < v["syringe_snap_pressure_pa"] <= v["snap_pressure_pa"]
     jump = v["syringe_post_snap_volume_change_m3"] - v["syringe_snap_volume_change_m3"]

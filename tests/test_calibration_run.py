@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import hashlib
+import shutil
 
 import numpy as np
 import pytest
@@ -16,10 +17,20 @@ def _digest(robot, name):
     return hashlib.sha256(path.read_bytes()).hexdigest() if path.exists() else None
 
 
-def test_failed_calibration_leaves_the_shipped_file_untouched(monkeypatch):
+def test_failed_calibration_leaves_the_shipped_file_untouched(monkeypatch, tmp_path):
     # A section whose map ends before 20 kPa (here: every spine-held sweep fails at 15 kPa, as
     # a section with thinner roofs would balloon) must fail `calibrate`, naming why, and keep
-    # the shipped file.
+    # the shipped file. The files live in a copy, so a regression cannot overwrite the package's.
+    shipped = paths.calibration_file
+
+    def copy_of(robot, name):
+        path = tmp_path / robot / f"{name}.json"
+        if not path.exists() and shipped(robot, name).exists():
+            path.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(shipped(robot, name), path)
+        return path
+
+    monkeypatch.setattr(paths, "calibration_file", copy_of)
     monkeypatch.setattr(sba_actuator, "SHIPPED_REFINEMENT", sba_actuator.CHECK_REFINEMENT)
     monkeypatch.setattr(
         sba_actuator,

@@ -11,7 +11,11 @@ from softjump.validation import InputError
 
 @pytest.mark.parametrize("pressure_pa", [40e3, 70e3, 100e3])
 def test_response_time_is_195_ms_over_40_to_100_kpa(pressure_pa):
-    """Seed §4.3: 0 -> setpoint in 195 ms on average, little change over 40-100 kPa."""
+    """Seed §4.3: 0 -> setpoint in 195 ms on average, little change over 40-100 kPa.
+
+    A calibration round trip, not a prediction: the line's time constant is set from the seed's
+    195 ms (`ActuatorParams.response_time_s`); this checks the simulated step response (supply
+    discretisation, hysteresis off) returns it at every pressure, as a linear lag must."""
     assert_allclose(simulate.response_time_s(pressure_pa), 0.195, atol=0.002)
 
 
@@ -51,6 +55,7 @@ def test_bend_follows_the_pressure_response():
         bend = finger.run(p, dt, supply=supply)
         while bend.angle_rad < 0.9 * final:
             t += dt
+            assert t < 1.5, "the bend never reached 90 % of its 1.5 s value"
             bend = finger.run(p, dt, supply=supply, reset=False)
         return t + dt
 

@@ -21,8 +21,12 @@ def test_jump_json_is_si(capsys):
     assert out["pressure_pa"] == pytest.approx(40e3)
     assert out["jumped"] is True
     assert 0.0 < out["launch_angle_rad"] < math.pi / 2
-    assert out["energy"]["total_energy_j"] == pytest.approx(
-        out["energy"]["snap_energy_j"] + out["energy"]["ejection_energy_j"]
+    # Eq. 4 on the shipped shell: U_s from the FEM file, U_a = 0.12 p_i V_1 (preset pressure).
+    snap, energy = SnapModel.load(), out["energy"]
+    assert energy["snap_energy_j"] == pytest.approx(snap.snap_energy_j)
+    assert energy["ejection_energy_j"] == pytest.approx(0.12 * 40e3 * snap.snap_volume_change_m3)
+    assert energy["total_energy_j"] == pytest.approx(
+        energy["snap_energy_j"] + energy["ejection_energy_j"]
     )
     # The trajectory of C (every 1 ms) reaches the reported apex and landing point.
     trajectory = out["trajectory"]

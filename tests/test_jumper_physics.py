@@ -22,11 +22,19 @@ def snap() -> SnapModel:
 
 
 def test_spring_holds_all_of_u_t_at_theta_1(snap):
-    """Eq. 5: k_s (theta_1 - theta_2)^2 / 2 = U_t, and U_a = c p_i V_1 (Eq. 4)."""
+    """Eq. 5: the MJCF hinge, latched at theta_1 and released, holds U_t in its spring with the
+    analytic k_s = 2 U_t / (theta_1 - theta_2)^2 (to the MJCF's rounding of the angles); and
+    U_a = c p_i V_1 (Eq. 4)."""
     budget = snap.energy("preset", 40e3, P)
+    model = scene_model(P)
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, 0)
+    model_lib.reset_latch(model, data)
+    model_lib.release_latch(model, data, budget.total_energy_j, snap)
+    np.testing.assert_allclose(model_lib.spring_energy_j(model, data), budget.total_energy_j)
+    stiffness = model.jnt_stiffness[model.joint("bar_hinge").id]
     k = snap.spring_stiffness_nm_per_rad(budget.total_energy_j)
-    stored = 0.5 * k * (snap.theta_1_rad - snap.theta_2_rad) ** 2
-    np.testing.assert_allclose(stored, budget.total_energy_j, rtol=1e-12)
+    np.testing.assert_allclose(stiffness, k, rtol=3e-3)  # keyframe angles: 4 digits in the MJCF
     np.testing.assert_allclose(budget.ejection_energy_j, 0.12 * 40e3 * snap.snap_volume_change_m3)
     quasi = snap.energy("quasi_static", None, P)
     np.testing.assert_allclose(

@@ -34,9 +34,12 @@ def test_snap_fires_when_the_chamber_reaches_p_c():
     snap = SnapModel.load()
     env = suite.load("jumper", "pillar", task_kwargs={"random": 0, "time_limit": 0.05})
     time_step = env.reset()
-    while not env.task.snapped:
+    for _ in range(round(0.05 / env.control_timestep())):  # the episode's steps
         before = env.physics.chamber_pressure()
         time_step = env.step(np.array([60e3]))
+        if env.task.snapped:
+            break
+    assert env.task.snapped, "no snap within the 50 ms episode at 60 kPa"
     assert before < snap.snap_pressure_pa <= env.physics.chamber_pressure()
     for _ in range(5):
         time_step = env.step(np.array([60e3]))

@@ -28,6 +28,7 @@ def test_first_order_supply_reaches_95_percent_in_its_response_time():
     dt, t = 1e-3, 0.0
     while supply.step(100e3, dt)[0] < 95e3:
         t += dt
+        assert t < 1.0, "no 95 % within 1 s"
     assert t == pytest.approx(0.195, abs=2e-3)
 
 

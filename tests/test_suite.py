@@ -3,6 +3,9 @@
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -12,10 +15,36 @@ from softjump.validation import InputError
 _STEPS = 30
 
 
-def test_every_domain_is_found():
-    assert ("jumper", "pillar") in suite.ALL_TASKS
-    assert ("jumper", "bottle_escape") in suite.ALL_TASKS
+def _readme_tasks() -> set[tuple[str, str]]:
+    """The (domain, task) rows of README's "Domains and tasks" table."""
+    text = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    return set(re.findall(r"^\| `(\w+)` \| `(\w+)` \|", text, flags=re.MULTILINE))
+
+
+def test_every_task_the_readme_lists_is_registered():
+    assert set(suite.ALL_TASKS) == _readme_tasks()
+    assert len(suite.ALL_TASKS) == 10
     assert set(suite.BENCHMARKING) <= set(suite.ALL_TASKS)
+
+
+def _episode_return(domain, task, scripted):
+    env = suite.load(domain, task, task_kwargs={"random": 1})
+    policy = suite.policies(domain)[task](env) if scripted else None
+    zero = np.zeros(env.action_spec().shape)
+    time_step, total = env.reset(), 0.0
+    for _ in range(10_000):  # the longest episode has 3000 control steps
+        time_step = env.step(policy(time_step) if scripted else zero)
+        total += time_step.reward
+        if time_step.last():
+            return total
+    raise AssertionError(f"{domain}/{task}: the episode did not end")
+
+
+@pytest.mark.parametrize("domain, task", suite.ALL_TASKS)
+def test_the_scripted_policy_earns_more_than_doing_nothing(domain, task):
+    """Each reward pays for the task being done: doing nothing earns less than half of what
+    the task's own scripted policy (the seed's gait, design or timing) earns."""
+    assert 2.0 * _episode_return(domain, task, False) < _episode_return(domain, task, True)
 
 
 def _rollout(domain, task, seed):

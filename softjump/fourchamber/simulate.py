@@ -11,6 +11,7 @@ from softjump.constants import GRAVITY_M_PER_S2
 from softjump.fourchamber import analytic, model
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 from softjump.fourchamber.supply import ChamberSupply
+from softjump.validation import InputError
 
 CONTROL_DT_S = 0.005  # s: pneumatic update period (the line's time constant is 65 ms)
 
@@ -96,4 +97,6 @@ def response_time_s(pressure_pa: float, params: ActuatorParams = DEFAULT, fracti
     dt, t = 1.0e-4, 0.0
     while supply.step([pressure_pa, 0, 0, 0], dt)[0] < fraction * pressure_pa:
         t += dt
+        if t > 60.0:
+            raise InputError(f"the line never reaches {fraction!r} of {pressure_pa!r} Pa in 60 s")
     return t + dt
