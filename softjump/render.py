@@ -263,6 +263,23 @@ def _check_image_side(name: str, value: int) -> int:
     return int(value)
 
 
+def _check_written_video(path: Path, frames: int, target: Path) -> None:
+    """OSError unless `path` decodes to `frames` frames (imageio does not report an ffmpeg
+    that died mid-write, e.g. on a full disk), so a broken video never replaces `target`."""
+    import imageio
+
+    try:
+        with imageio.get_reader(path, format="FFMPEG") as reader:
+            written = reader.count_frames()
+    except (OSError, RuntimeError, ValueError) as err:
+        first = (str(err).strip().splitlines() or [type(err).__name__])[0]
+        raise OSError(f"writing {str(target)!r} failed: the video does not decode ({first})") from err
+    if written != frames:
+        raise OSError(
+            f"writing {str(target)!r} failed: {written} of {frames} frames reached the file"
+        )
+
+
 def record_video(
     domain: str,
     task: str,
@@ -340,6 +357,11 @@ def record_video(
             writer.append_data(renderer.render())
 
         result = run_episode(env, policy, clip_s, fps * slowdown, on_frame)
+        writer.close()  # flush ffmpeg, then check what it wrote before the rename
+        _check_written_video(tmp, result["frames"], target)
+    # run_episode's rate and duration are the sampling's, in simulated time; the file's differ
+    # by the slowdown.
+    sample_rate_hz, clip_s = result.pop("frame_rate_hz"), result.pop("duration_s")
     return {
         "slowdown": slowdown,
         "path": str(target),
@@ -349,5 +371,9 @@ def record_video(
         "width_px": width,
         "height_px": height,
         "camera": camera,
+        "frame_rate_hz": float(fps),  # playback rate of the mp4
+        "duration_s": result["frames"] / fps,  # playback length of the mp4
+        "sample_rate_hz": sample_rate_hz,  # frames per simulated second
+        "clip_sim_s": clip_s,
         **result,
     }

@@ -281,6 +281,9 @@ def record_rerun(
             recording.send_recording_name(f"{domain} {task} seed {seed}")
             meshes, moving = _log_recording(recording, model, geoms, times, xpos, xquat, channels)
             recording.flush()
+        except RuntimeError as err:  # rerun's file writer died (e.g. a full disk)
+            first = (str(err).strip().splitlines() or [type(err).__name__])[0]
+            raise OSError(f"writing {str(target)!r} failed: {first}") from err
         finally:
             recording.disconnect()
     return {

@@ -25,6 +25,9 @@ _CONTROL_TIMESTEP = 0.002  # s
 _TIME_LIMIT = 1.5  # s
 _PILLAR_DISTANCE_RANGE = (0.04, 0.09)  # m, includes the seed's 50, 70, 80 mm (seed 000 §3.3)
 _PILLAR_HEIGHT_RANGE = (0.04, 0.14)  # m, includes the seed's 50, 90, 130 mm
+# The draw keeps h_p <= 1.75 l_p: nearer, taller pillars lie beyond the jump's steepest flight
+# (design scan, models/jumper/README.md "Reach"; the seed's h_p / l_p are 1.0, 1.29, 1.63).
+_PILLAR_MAX_HEIGHT_PER_DISTANCE = 1.75
 _BOTTLE_START_RANGE = (-0.046, -0.040)  # m from the bottle axis, on the floor
 _REST_SPEED = 0.01  # m/s: at rest below this
 _REST_MARGIN = 0.1  # m/s
@@ -40,6 +43,15 @@ def get_model_and_assets(scene: str = "pillar") -> tuple[str, dict[str, bytes]]:
         "bottle": model_lib.bottle_scene_xml,
     }[scene]()
     return xml, model_lib.assets()
+
+
+def draw_pillar(random: np.random.RandomState) -> model_lib.Pillar:
+    """A pillar uniform over the task's range, within the reachable h_p <= 1.75 l_p."""
+    while True:
+        distance_m = float(random.uniform(*_PILLAR_DISTANCE_RANGE))
+        height_m = float(random.uniform(*_PILLAR_HEIGHT_RANGE))
+        if height_m <= _PILLAR_MAX_HEIGHT_PER_DISTANCE * distance_m:
+            return model_lib.Pillar(distance_m, height_m)
 
 
 @SUITE.add("benchmarking")
@@ -150,10 +162,7 @@ class Jumper(base.Task):
         physics.reset(keyframe_id=0)
         self.snapped = False
         if self._target == "pillar":
-            self.pillar = self._fixed_pillar or model_lib.Pillar(
-                float(self.random.uniform(*_PILLAR_DISTANCE_RANGE)),
-                float(self.random.uniform(*_PILLAR_HEIGHT_RANGE)),
-            )
+            self.pillar = self._fixed_pillar or draw_pillar(self.random)
             _place_pillar(physics, self.pillar)
         else:
             physics.named.data.qpos["root"][0] = self.random.uniform(*_BOTTLE_START_RANGE)

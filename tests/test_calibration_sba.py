@@ -186,3 +186,21 @@ def test_a_ragged_torque_map_is_refused_naming_the_file(tmp_path):
     bad.write_text(json.dumps(raw))
     with pytest.raises(calibration.CalibrationError, match="ragged.json.*every angle"):
         sba_analytic.torque_map_table(calibration.load("bhsba", "ragged", path=bad))
+
+
+@pytest.mark.parametrize("key", ["bending_stiffness_n_m2", "max_pressure_pa"])
+def test_a_non_positive_calibration_value_is_refused(tmp_path, monkeypatch, key):
+    """Values are not in the inputs hash, so a hand-edited stiffness or pressure range would
+    change every answer silently: the loader refuses a non-positive one, naming it."""
+    import json
+
+    from softjump import paths
+    from softjump.bhsba import params
+
+    raw = json.loads(paths.calibration_file("bhsba", "sba").read_text())
+    raw["values"][key] = 0.0
+    bad = tmp_path / "sba.json"
+    bad.write_text(json.dumps(raw))
+    monkeypatch.setattr(paths, "calibration_file", lambda robot, name: bad)
+    with pytest.raises(calibration.CalibrationError, match=f"{key} = 0.0 must be > 0"):
+        params._load_actuator.__wrapped__("sba")

@@ -54,7 +54,7 @@ def test_below_snap_pressure_quotes_both_pressures(capsys):
     pc_kpa = SnapModel.load().snap_pressure_pa / 1e3
     assert main(["jump", "--pressure", "20"]) == 2
     err = capsys.readouterr().err
-    assert f"20 kPa is below the snapping pressure p_c = {pc_kpa:.3g} kPa" in err
+    assert f"20 kPa is below the snapping pressure p_c = {pc_kpa:.6g} kPa" in err
 
 
 @pytest.mark.parametrize(
@@ -65,6 +65,14 @@ def test_below_snap_pressure_quotes_both_pressures(capsys):
         (["jump", "--pressure", "1e6"], "got 1000000.0"),
         (["design", "pillar", "--distance", "80", "--height", "900"], "--height"),
         (["design", "pillar", "--distance", "80", "--height", "450"], "out of reach"),
+        (["design", "pillar", "--distance", "0", "--height", "130"], "height 130 mm"),
+        (["jump", "--pressure", "28.24"], "p_c = 28.24"),  # p_c 28.2469 kPa, not "28.2"
+        (["crawler", "gait", "--pressure", "150"], "[0, 100] (in kPa), got 150"),
+        (["crawler", "gait", "--steer-fraction", "0.5"], "needs --steer"),
+        (["bhsba", "payload", "--stretch", "25"], "[0, 20] (in mm), got 25"),
+        (["bhsba", "design", "--rest-angle", "50", "--crawler"], "--crawler"),
+        (["fem", "cap", "--radius", "10", "--thickness", "1", "--half-angle", "0.001",
+          "--young", "100", "--poisson", "0.3"], "--half-angle"),
     ],
 )
 def test_bad_input_exits_2_naming_the_value(capsys, argv, message):

@@ -12,6 +12,7 @@ import pytest
 from softjump.jumper import BelowSnapPressure, JumperParams, SnapModel, geometry, simulate_jump
 from softjump.jumper import model as model_lib
 from softjump.jumper.simulate import scene_model
+from softjump.validation import InputError
 
 P = JumperParams()
 
@@ -132,3 +133,13 @@ def test_a_given_calibration_sets_the_latch_and_spring_reference(snap):
     )
     jump = simulate_jump(40e3, snap=other)
     assert jump.jumped
+
+
+def test_an_unstable_jump_is_an_error_not_a_hang(snap):
+    """A calibration with an absurd snap energy (1 MJ) blows MuJoCo up; MuJoCo then resets its
+    clock to 0, so the loop counts steps and the error names the energy."""
+    absurd = dataclasses.replace(snap, snap_energy_j=1e6)
+    with pytest.raises(InputError, match="unstable"):
+        simulate_jump(40e3, snap=absurd)
+    with pytest.raises(InputError, match="timestep_s"):
+        simulate_jump(40e3, timestep_s=0.0)

@@ -62,3 +62,18 @@ def test_scripted_bottle_policy_gets_out():
     last = _run(env, _POLICIES["bottle_escape"](env))
     assert last.reward > 0.95
     assert np.hypot(*last.observation["centroid_position"][:2]) > 0.06
+
+
+def test_pillar_draws_stay_in_the_reachable_region():
+    """The task draws h_p <= 1.75 l_p (models/jumper/README.md "Reach"), and the design lands
+    the robot on pillars along that edge (the nearest, the middle and the 70 mm draw)."""
+    from softjump.jumper import design_pillar
+
+    tasks = suite.domain_module("jumper")
+    random = np.random.RandomState(0)
+    for _ in range(2000):
+        pillar = tasks.draw_pillar(random)
+        assert 0.04 <= pillar.distance_m <= 0.09 and 0.04 <= pillar.height_m <= 0.14
+        assert pillar.height_m <= 1.75 * pillar.distance_m
+    for distance_m in (0.04, 0.055, 0.07):
+        assert design_pillar(distance_m, 1.75 * distance_m).verified

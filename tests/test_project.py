@@ -6,6 +6,8 @@ import json
 import re
 from pathlib import Path
 
+import pytest
+
 REPO = Path(__file__).resolve().parents[1]
 
 
@@ -44,4 +46,8 @@ def test_the_readme_demo_lands_on_the_pillar_and_films_it(tmp_path, capsys):
     assert video["path"] == str(out) and out.stat().st_size > 0
     with imageio.get_reader(out, format="FFMPEG") as reader:
         assert reader.count_frames() == video["frames"] > 0
+        assert reader.get_meta_data()["fps"] == pytest.approx(video["frame_rate_hz"])
+    # Slow motion: the frames sample simulated time `slowdown` times faster than they play.
+    assert video["sample_rate_hz"] == pytest.approx(video["slowdown"] * video["frame_rate_hz"])
+    assert video["duration_s"] == pytest.approx(video["frames"] / video["frame_rate_hz"])
     assert [p.name for p in tmp_path.iterdir()] == ["pillar.mp4"]  # no temp file left

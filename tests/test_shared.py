@@ -97,6 +97,28 @@ def test_hand_edited_calibration_is_caught(tmp_path):
         calibration.load("jumper", "shell", path=written.path)
 
 
+@pytest.mark.parametrize(
+    "curves, message",
+    [
+        (5, "'curves' is int"),
+        ({"path": 3}, "curve 'path' is not an object"),
+        ({"path": {"p_pa": 1.0}}, "column 'p_pa' is not a non-empty list"),
+        ({"path": {"p_pa": ["1"]}}, "column 'p_pa'"),
+        ({"path": {"p_pa": []}}, "column 'p_pa'"),
+        ({"path": {"p_pa": [float("nan")]}}, "finite numbers"),
+        ({"path": {"p_pa": [1.0, 2.0], "v_m3": [1.0]}}, "ragged"),
+    ],
+)
+def test_corrupt_calibration_curves_are_named(tmp_path, curves, message):
+    written = _write(tmp_path)
+    raw = json.loads(written.path.read_text())
+    raw["curves"] = curves
+    written.path.write_text(json.dumps(raw))
+    with pytest.raises(calibration.CalibrationError, match=message) as err:
+        calibration.load("jumper", "shell", path=written.path)
+    assert str(written.path) in str(err.value)
+
+
 def test_failed_write_keeps_the_old_file(tmp_path):
     written = _write(tmp_path)
     before = written.path.read_text()

@@ -169,6 +169,9 @@ class _MapInterpolator:
 @functools.lru_cache(maxsize=4)
 def _load_actuator(name: str) -> SbaActuator:
     cal = calibration.load("bhsba", name, required=REQUIRED)
+    for key in REQUIRED:  # every one is a size, a stiffness, a mass or a pressure
+        if not cal.value(key) > 0.0:
+            raise calibration.CalibrationError(f"{cal.path}: {key} = {cal.value(key)!r} must be > 0")
     curve = cal.curves.get("blocked_torque")
     if not curve or "pressure_pa" not in curve or "torque_nm" not in curve:
         raise calibration.CalibrationError(f"{cal.path}: curve 'blocked_torque' missing")

@@ -704,6 +704,9 @@ def swim(
     )
 
 
+MAX_STRETCH_M = 20.0e-3  # ASSUMPTION: the motor's stroke on the gripper spring (README)
+
+
 def payload(stretch_m: float, pretension_m: float = GRIPPER_PRETENSION_M) -> dict[str, float]:
     """Largest payload the motor-stretched BH-SBA gripper holds (seed 002 S-11, Movie S9).
 
@@ -711,7 +714,7 @@ def payload(stretch_m: float, pretension_m: float = GRIPPER_PRETENSION_M) -> dic
     mu = model.GRIPPER_FRICTION) holds m g <= 2 mu f_b. S-10 with the soft actuators' torque
     at the stop is given beside it (S-11 neglects them, valid for the stiff spring).
     """
-    validation.in_range("stretch", stretch_m, 0.0, 20.0e-3, "m")
+    validation.in_range("stretch", stretch_m, 0.0, MAX_STRETCH_M, "m")
     p = gripper_params(pretension_m)
     analytic.require_bistable(p)
     minimum = -analytic.rest_extension_m(p)

@@ -75,6 +75,10 @@ def load(
     return _from_dict(raw, file, required)
 
 
+def _is_finite_number(x: Any) -> bool:
+    return not isinstance(x, bool) and isinstance(x, (int, float)) and math.isfinite(x)
+
+
 def _from_dict(raw: Any, file: Path, required: tuple[str, ...]) -> Calibration:
     if not isinstance(raw, dict) or raw.get("format") != FORMAT:
         raise CalibrationError(f"{file}: not a softjump calibration file (format != {FORMAT!r})")
@@ -92,11 +96,7 @@ def _from_dict(raw: Any, file: Path, required: tuple[str, ...]) -> Calibration:
     if not isinstance(values, dict) or not values:
         raise CalibrationError(f"{file}: 'values' missing or empty")
     for key, number in values.items():
-        if (
-            isinstance(number, bool)
-            or not isinstance(number, (int, float))
-            or not math.isfinite(number)
-        ):
+        if not _is_finite_number(number):
             raise CalibrationError(f"{file}: value {key!r} = {number!r} is not a finite number")
     missing = [key for key in required if key not in values]
     if missing:
@@ -105,10 +105,21 @@ def _from_dict(raw: Any, file: Path, required: tuple[str, ...]) -> Calibration:
     if inputs_hash(inputs, raw["solver_version"]) != raw["inputs_sha256"]:
         raise CalibrationError(f"{file}: inputs_sha256 does not match its inputs (edited by hand?)")
     curves = raw.get("curves", {})
+    if not isinstance(curves, dict):
+        raise CalibrationError(f"{file}: 'curves' is {type(curves).__name__}, not an object")
     for curve_name, columns in curves.items():
-        lengths = {len(v) for v in columns.values()} if isinstance(columns, dict) else {None}
-        if len(lengths) != 1 or None in lengths:
-            raise CalibrationError(f"{file}: curve {curve_name!r} has ragged or bad columns")
+        if not isinstance(columns, dict) or not columns:
+            raise CalibrationError(f"{file}: curve {curve_name!r} is not an object of columns")
+        for column, numbers in columns.items():
+            if not isinstance(numbers, list) or not numbers or not all(
+                _is_finite_number(x) for x in numbers
+            ):
+                raise CalibrationError(
+                    f"{file}: curve {curve_name!r} column {column!r} is not a non-empty list of "
+                    "finite numbers"
+                )
+        if len({len(v) for v in columns.values()}) != 1:
+            raise CalibrationError(f"{file}: curve {curve_name!r} has ragged columns")
     return Calibration(
         robot=raw["robot"],
         name=raw["name"],

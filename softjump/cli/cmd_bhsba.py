@@ -229,6 +229,10 @@ def _swim(args) -> dict[str, Any]:
 def _design(args) -> dict[str, Any]:
     p = BhsbaParams(spine_coupling=args.spine_coupling)
     if args.rest_angle is not None:
+        if args.crawler:
+            raise validation.InputError(
+                "--crawler applies to --snap-pressure only (the rest angle is the rig's, S-3)"
+            )
         theta_rad = _angle_rad("--rest-angle", args.rest_angle, 0.06, p.stop_angle_rad)
         result = bhsba_design.design_rest_angle(theta_rad, p)
     else:
@@ -238,6 +242,7 @@ def _design(args) -> dict[str, Any]:
 
 
 def _payload(args) -> dict[str, Any]:
-    stretch_m = units.mm_to_m(validation.non_negative("--stretch", args.stretch, "mm"))
+    top_mm = units.m_to_mm(simulate.MAX_STRETCH_M)
+    stretch_m = units.mm_to_m(validation.in_range("--stretch", args.stretch, 0.0, top_mm, "mm"))
     pretension_m = units.mm_to_m(validation.finite("pretension", args.pretension, "mm"))
     return simulate.payload(stretch_m, pretension_m)

@@ -45,10 +45,17 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def _gait(args: argparse.Namespace) -> dict:
     from softjump.fourchamber import crawler_gait
+    from softjump.fourchamber.params import DEFAULT
 
+    if args.steer_fraction is not None and args.steer is None:
+        raise validation.InputError(
+            f"--steer-fraction {args.steer_fraction!r} needs --steer left|right"
+        )
     pressure = None
-    if args.pressure is not None:  # checked here in the user's kPa, the model checks its range
-        pressure = units.kpa_to_pa(validation.non_negative("--pressure", args.pressure, "kPa"))
+    if args.pressure is not None:  # checked here in the user's kPa
+        max_kpa = units.pa_to_kpa(DEFAULT.max_pressure_pa)
+        pressure_kpa = validation.in_range("--pressure", args.pressure, 0.0, max_kpa, "kPa")
+        pressure = units.kpa_to_pa(pressure_kpa)
     result = crawler_gait.run_gait(
         cycles=args.cycles,
         steer=args.steer,

@@ -57,8 +57,7 @@ def _cap(args: argparse.Namespace) -> dict:
             f"thickness must be < radius, got --thickness {args.thickness!r} mm >= --radius "
             f"{args.radius!r} mm"
         )
-    if not 0.0 < args.half_angle <= 90.0:
-        raise InputError(f"--half-angle must be in (0, 90] deg, got {args.half_angle!r}")
+    in_range("--half-angle", args.half_angle, units.rad_to_deg(1e-3), 90.0, "deg")
     if radius / thickness > 1e4:
         raise InputError(
             f"--radius / --thickness must be <= 1e4, got {args.radius!r} / {args.thickness!r}"

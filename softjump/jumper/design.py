@@ -14,7 +14,7 @@ import functools
 
 import numpy as np
 
-from softjump import validation
+from softjump import units, validation
 from softjump.jumper.analytic import SnapModel
 from softjump.jumper.bottle import Bottle
 from softjump.jumper.model import Pillar
@@ -88,6 +88,14 @@ def on_pillar_top(result: JumpResult, pillar: Pillar, p: JumperParams) -> bool:
     return bool(above and within)
 
 
+def _mm(length_m: float) -> str:
+    return f"{units.m_to_mm(length_m):.4g} mm"
+
+
+def _kpa(pressure_pa: float) -> str:
+    return f"{units.pa_to_kpa(pressure_pa):.4g} kPa"
+
+
 def design_pillar(
     distance_m: float,
     height_m: float,
@@ -135,8 +143,9 @@ def _design_pillar(
         previous = pressure
     if high is None:
         raise validation.InputError(
-            f"pillar at distance {distance_m:g} m, height {height_m:g} m is out of reach: no "
-            f"pressure up to {params.max_pressure_pa:g} Pa lifts C through ({x_t:.4g}, {z_t:.4g}) m"
+            f"pillar at distance {_mm(distance_m)}, height {_mm(height_m)} is out of reach: no "
+            f"pressure up to {_kpa(params.max_pressure_pa)} lifts C through "
+            f"({_mm(x_t)}, {_mm(z_t)})"
         )
     if low is not None:
         for _ in range(_BISECTION_STEPS):
@@ -147,10 +156,12 @@ def _design_pillar(
         result = verify("preset", pressure)
         if on_pillar_top(result, pillar, params):
             return Design("pillar", "preset", pressure, True, result)
+    rest = result.rest_point_m
+    where = "never rests" if rest is None else f"rests at x {_mm(rest[0])}, z {_mm(rest[2])}"
     raise validation.InputError(
-        f"pillar at distance {distance_m:g} m, height {height_m:g} m: the jump through the target "
-        f"at {high:.0f} Pa does not come to rest on the {pillar.width_m:g} m top in simulation "
-        f"(it rests at {result.rest_point_m}); no pressure in the supported range lands there"
+        f"pillar at distance {_mm(distance_m)}, height {_mm(height_m)}: the jump through the "
+        f"target at {_kpa(high)} does not come to rest on the {_mm(pillar.width_m)} top in "
+        f"simulation (it {where}); no pressure in the supported range lands there"
     )
 
 

@@ -9,6 +9,7 @@ import math
 import mujoco
 import numpy as np
 
+from softjump import validation
 from softjump.jumper import bottle as bottle_lib
 from softjump.jumper import model as model_lib
 from softjump.jumper.analytic import EnergyBudget, SnapModel
@@ -121,6 +122,9 @@ def simulate_jump(
     """
     if until not in ("landing", "rest"):
         raise ValueError(f"until must be 'landing' or 'rest', got {until!r}")
+    if timestep_s is not None:
+        validation.positive("timestep_s", timestep_s, "s")
+    validation.positive("max_time_s", max_time_s, "s")
     snap = snap or SnapModel.load()
     budget = snap.energy(mode, pressure_pa, params)
     model = scene_model(params, pillar, bottle, snap)
@@ -145,8 +149,16 @@ def simulate_jump(
     takeoff_index = landing_index = airborne_since = None
     rest_point = None
     still_since = None
-    while data.time - t0 < max_time_s:
+    # Counted in steps, not data.time: MuJoCo resets an unstable simulation to time 0.
+    for _ in range(math.ceil(max_time_s / (chunk * dt))):
         mujoco.mj_step(model, data, nstep=chunk)
+        if data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number or not np.all(
+            np.isfinite(data.qpos)
+        ):
+            raise validation.InputError(
+                f"the jump's simulation went unstable at {pressure_pa!r} Pa (snap energy "
+                f"{budget.total_energy_j!r} J, timestep {dt!r} s): check the calibration"
+            )
         times.append(data.time - t0)
         points.append(data.site_xpos[site_id].copy())
         contacts.append(data.ncon > 0)
