@@ -6,5 +6,36 @@ whatever display the shell has. osmesa does not work on these machines.
 """
 
 import os
+import subprocess
+import sys
 
-os.environ["MUJOCO_GL"] = "egl"
+import pytest
+
+os.environ["MUJOCO_GL"] = "egl"  # before any test module imports mujoco
+
+
+@pytest.fixture
+def cli_under_file_limit():
+    """Run `softjump <argv>` in a child whose files may not grow past `limit_bytes` (as on a
+    full disk); returns the CompletedProcess (text stderr)."""
+
+    def run(argv: list[str], limit_bytes: int) -> subprocess.CompletedProcess:
+        import resource
+
+        def limit_file_size():
+            resource.setrlimit(resource.RLIMIT_FSIZE, (limit_bytes, limit_bytes))
+
+        code = "import sys; from softjump.cli import main; sys.exit(main(sys.argv[1:]))"
+        # No .pyc or shader-cache writes: only the output file may hit the limit.
+        env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1", MESA_SHADER_CACHE_DISABLE="true")
+        return subprocess.run(
+            [sys.executable, "-c", code, *argv],
+            check=False,
+            preexec_fn=limit_file_size,
+            capture_output=True,
+            text=True,
+            env=env,
+            timeout=300,
+        )
+
+    return run

@@ -351,32 +351,13 @@ def test_tracking_camera_choice(cameras, expected):
         assert model.camera(cam.fixedcamid).name == expected
 
 
-def test_a_video_write_that_fails_midway_keeps_the_old_file(tmp_path):
+def test_a_video_write_that_fails_midway_keeps_the_old_file(tmp_path, cli_under_file_limit):
     """A file-size limit kills ffmpeg mid-write (as a full disk would): the command exits 2 with
     one line, the previous video survives and no partial file is left."""
-    import resource
-
     out = tmp_path / "keep.mp4"
     out.write_bytes(b"previous video")
-    code = (
-        "import sys; from softjump.cli import main; "
-        "sys.exit(main(['video', 'jumper', 'pillar', '--out', sys.argv[1], '--duration', '1']))"
-    )
-    env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1", MESA_SHADER_CACHE_DISABLE="true")
-    limit = 16 * 1024  # bytes per file: below the 1 s clip, above anything else written
-
-    def limit_file_size():
-        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
-
-    proc = subprocess.run(
-        [sys.executable, "-c", code, str(out)],
-        check=False,
-        preexec_fn=limit_file_size,
-        capture_output=True,
-        text=True,
-        env=env,
-        timeout=300,
-    )
+    argv = ["video", "jumper", "pillar", "--out", str(out), "--duration", "1"]
+    proc = cli_under_file_limit(argv, 16 * 1024)  # below the 1 s clip, above all else written
     assert proc.returncode == 2, proc.stderr
     assert "failed" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
     assert out.read_bytes() == b"previous video"

@@ -287,32 +287,14 @@ def test_jumper_pillar_recording_has_frames_channels_and_bounded_energy(tmp_path
     assert np.ptp(bar_rad) > 0.1  # the bar swung from theta_1 toward theta_2
 
 
-def test_a_recording_that_fails_midway_is_one_line_and_leaves_no_file(tmp_path):
+def test_a_recording_that_fails_midway_is_one_line_and_leaves_no_file(
+    tmp_path, cli_under_file_limit
+):
     """A file-size limit stops rerun's writer mid-file (as a full disk would): exit 2, one
     `softjump record: error` line naming the path, and no .rrd or partial file left."""
-    import os
-    import resource
-
     out = tmp_path / "big.rrd"
-    code = (
-        "import sys; from softjump.cli import main; "
-        "sys.exit(main(['record', 'jumper', 'pillar', '--out', sys.argv[1], '--duration', '1']))"
-    )
-    env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1", MESA_SHADER_CACHE_DISABLE="true")
-    limit = 8 * 1024  # bytes per file: below the recording's meshes and poses
-
-    def limit_file_size():
-        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
-
-    proc = subprocess.run(
-        [sys.executable, "-c", code, str(out)],
-        check=False,
-        preexec_fn=limit_file_size,
-        capture_output=True,
-        text=True,
-        env=env,
-        timeout=300,
-    )
+    argv = ["record", "jumper", "pillar", "--out", str(out), "--duration", "1"]
+    proc = cli_under_file_limit(argv, 8 * 1024)  # below the recording's meshes and poses
     assert proc.returncode == 2, proc.stderr
     errors = [line for line in proc.stderr.splitlines() if line.startswith("softjump record")]
     assert len(errors) == 1 and "failed" in errors[0] and str(out) in errors[0]
