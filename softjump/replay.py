@@ -274,18 +274,22 @@ def record_rerun(
     xquat = np.stack([q for _, q in poses])  # (frames, nbody, 4), wxyz
     geoms = _drawn_geoms(model)
 
+    # Logged into memory, then written by Python through atomic_path: a failing disk is then an
+    # OSError here (rerun's own file sink can hang when its writer dies).
+    recording = rr.RecordingStream(_APPLICATION_ID)
+    memory = recording.memory_recording()
+    try:
+        recording.send_recording_name(f"{domain} {task} seed {seed}")
+        meshes, moving = _log_recording(recording, model, geoms, times, xpos, xquat, channels)
+        recording.flush()
+        data = memory.drain_as_bytes()
+    finally:
+        recording.disconnect()
     with jsonio.atomic_path(target) as tmp:
-        recording = rr.RecordingStream(_APPLICATION_ID)
-        recording.save(tmp)
-        try:  # disconnect (flush and close the file) before atomic_path renames or removes it
-            recording.send_recording_name(f"{domain} {task} seed {seed}")
-            meshes, moving = _log_recording(recording, model, geoms, times, xpos, xquat, channels)
-            recording.flush()
-        except RuntimeError as err:  # rerun's file writer died (e.g. a full disk)
-            first = (str(err).strip().splitlines() or [type(err).__name__])[0]
-            raise OSError(f"writing {str(target)!r} failed: {first}") from err
-        finally:
-            recording.disconnect()
+        try:
+            tmp.write_bytes(data)
+        except OSError as err:
+            raise OSError(f"writing {str(target)!r} failed: {err.strerror or err}") from err
     return {
         "path": str(target),
         "domain": domain,
