@@ -445,7 +445,7 @@ def crawl(
     check_pressure(pressure_pa, p)
     validation.in_range("frequency", frequency_hz, 0.1, 20.0, "Hz")
     validation.in_range("slope", slope_rad, -0.5, 0.5, "rad")
-    validation.in_range("duration", duration_s, 0.5, 30.0, "s")
+    _require_cycles(duration_s, frequency_hz)
     validation.in_range("start offset", start_offset_rad, -0.1, 0.1, "rad")
     validation.in_range("duty", duty, 0.05, 1.0, "")
     if prescribed_amplitude_rad is not None:
@@ -488,7 +488,6 @@ def crawl(
     floor = m.geom("floor").id
     n = round(duration_s / dt)
     t0_index = round(1.0 / frequency_hz / dt)
-    _require_cycles(duration_s, frequency_hz)
     x0 = float(d.site_xpos[site] @ along)
     airborne = samples = 0
     lo, hi = math.inf, -math.inf
@@ -669,7 +668,7 @@ def swim(
         pressure_pa = swim_pressure_pa(p)
     check_pressure(pressure_pa, p)
     validation.in_range("frequency", frequency_hz, 0.1, 20.0, "Hz")
-    validation.in_range("duration", duration_s, 0.5, 30.0, "s")
+    _require_cycles(duration_s, frequency_hz)
     if p.has_spring:
         analytic.require_bistable(p)
     m = model.compile_model("swimmer", base)
@@ -681,7 +680,6 @@ def swim(
     heading = np.array([-1.0, 0.0, 0.0])  # the head points along -x
     n = round(duration_s / dt)
     k0 = round(1.0 / frequency_hz / dt)
-    _require_cycles(duration_s, frequency_hz)
     x0 = None
     angles = []
     for k in range(n):
@@ -742,9 +740,12 @@ def payload(stretch_m: float, pretension_m: float = GRIPPER_PRETENSION_M) -> dic
 
 
 def _require_cycles(duration_s: float, frequency_hz: float) -> None:
-    """Speeds are measured after the first gait period: the run must last at least two."""
-    if duration_s < 2.0 / frequency_hz:
+    """Speeds are measured after the first gait period: the run must last at least two (and at
+    least 0.5 s), and at most 30 s."""
+    shortest_s = max(0.5, 2.0 / frequency_hz)
+    validation.finite("duration", duration_s, "s")
+    if not shortest_s <= duration_s <= 30.0:
         raise validation.InputError(
-            f"duration must cover at least two gait periods (>= {2.0 / frequency_hz:g} s at "
-            f"{frequency_hz:g} Hz), got {duration_s!r} s"
+            f"duration must be in [{shortest_s:g}, 30] s (at least two gait periods at "
+            f"{frequency_hz:g} Hz and 0.5 s), got {duration_s!r} s"
         )
