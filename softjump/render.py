@@ -272,8 +272,10 @@ def _check_written_video(path: Path, frames: int, target: Path) -> None:
         with imageio.get_reader(path, format="FFMPEG") as reader:
             written = reader.count_frames()
     except (OSError, RuntimeError, ValueError) as err:
-        first = (str(err).strip().splitlines() or [type(err).__name__])[0]
-        raise OSError(f"writing {str(target)!r} failed: the video does not decode ({first})") from err
+        raise OSError(
+            f"writing {str(target)!r} failed: ffmpeg stopped before finishing the file (full "
+            "disk or file size limit?); the previous file, if any, is kept"
+        ) from err
     if written != frames:
         raise OSError(
             f"writing {str(target)!r} failed: {written} of {frames} frames reached the file"
@@ -302,7 +304,8 @@ def record_video(
         seed: episode seed (the task's `random`).
         duration_s: simulated seconds to film (s); None: the task's time limit.
         width, height: frame size (px, even).
-        fps: frames per second of simulated time (Hz); the video plays at this rate.
+        fps: playback rate of the mp4 (Hz); with `slowdown` s the frames sample simulated time at
+            fps * s.
         camera: "tracking" (the model's camera named `tracking`, else its first camera that
             follows a body, else a free camera tracking the robot) or a camera name.
         task_kwargs: extra keyword arguments of the task's factory.

@@ -32,8 +32,11 @@ _LIFT_HEIGHT = 0.03  # m: object raised this far counts as held
 # POLICIES: Table S2's timing is lost; ASSUMPTION: 50 % alternation of the two faces.
 CRAWL_PRESSURE_PA = 20.0e3  # seed 002 Movie S4
 CRAWL_FREQUENCY_HZ = 3.2  # seed 002 Movie S4
-SWING_PRESSURE_PA = 20.0e3  # seed 002 Movie S1
-SWING_FREQUENCY_HZ = 3.2  # seed 002 Movie S1
+# Swing gait per variant, (pressure Pa, frequency Hz): seed 002 Movie S1 (BH-SBA, 20 kPa,
+# 3.2 Hz) and Movie S2's pressures for 60 deg (SBA 38, H-SBA 80 kPa); the soft variants'
+# frequencies are ASSUMPTIONS: 3.2 Hz for the SBA (Movie S2: 0.16 s a swing), 1.6 Hz for the
+# H-SBA (Movie S2: 0.27 s a swing, inside a 0.31 s half period).
+SWING_GAITS = {"bh-sba": (20.0e3, 3.2), "sba": (38.0e3, 3.2), "h-sba": (80.0e3, 1.6)}
 GRASP_PRESSURE_PA = 90.0e3  # seed 002 Movie S9
 GRASP_CLOSE_S = 0.4  # ASSUMPTION: close for 0.4 s, then lift
 GRASP_LIFT_M = 0.05  # ASSUMPTION: lift stroke
@@ -60,14 +63,15 @@ def swing(
 ):
     """Swing the spine from stop to stop (Movie S1): reward 1 on each arrival at the far stop.
 
-    The target is the stop opposite the start; reaching it (within _SWING_TOLERANCE) pays 1
-    for that control step and flips the target, so the return counts stop-to-stop swings and
-    resting on a stop, or near one at the rest angle, earns nothing.
+    The target is the stop opposite the start (+-theta_s; the SBA, which has no stops, the
+    same +-60 deg, Movie S2's swing angle); reaching it (within _SWING_TOLERANCE, or past it)
+    pays 1 for that control step and flips the target, so the return counts swings and resting
+    on a stop, or near one at the rest angle, earns nothing. The target's sign is observed.
     """
     p = BhsbaParams(variant=variant, pretension_m=pretension_m)
     physics = Physics.from_xml_string(*get_model_and_assets("swing", p))
     physics.configure({"spine_hinge": p}, {"spine_hinge": "spine_bend"})
-    task = Bhsba("swing", random=random, stop_rad=p.stop_angle_rad)
+    task = Bhsba("swing", random=random, stop_rad=p.stop_angle_rad, variant=variant)
     return _env(physics, task, time_limit, environment_kwargs)
 
 
@@ -162,9 +166,12 @@ class Physics(mujoco.Physics):
 class Bhsba(base.Task):
     """One task class; `kind` selects swing, crawl, swim or grasp."""
 
-    def __init__(self, kind: str, random=None, stop_rad: float = math.pi / 3):
+    def __init__(
+        self, kind: str, random=None, stop_rad: float = math.pi / 3, variant: str = "bh-sba"
+    ):
         self._kind = kind
         self._stop_rad = stop_rad
+        self.variant = variant
         super().__init__(random=random)
 
     def initialize_episode(self, physics):
@@ -214,6 +221,7 @@ class Bhsba(base.Task):
             obs["object_height"] = np.array([physics.object_height()])
         elif self._kind == "swing":
             obs["angular_velocity"] = np.array([physics.named.data.qvel["spine_hinge"][0]])
+            obs["target_stop"] = np.array([self._target_sign])  # +1: the positive stop
         else:
             obs["velocity"] = physics.centroid_velocity()
         return obs
@@ -256,8 +264,14 @@ def _grasp_policy(env):
     return policy
 
 
+def _swing_policy(env):
+    """The variant's swing gait (SWING_GAITS), faces alternating from the positive one."""
+    pressure_pa, frequency_hz = SWING_GAITS[env.task.variant]
+    return _alternating(pressure_pa, frequency_hz)(env)
+
+
 POLICIES = {
-    "swing": _alternating(SWING_PRESSURE_PA, SWING_FREQUENCY_HZ),
+    "swing": _swing_policy,
     "crawl": _alternating(CRAWL_PRESSURE_PA, CRAWL_FREQUENCY_HZ),
     "swim": _alternating(None, simulate.SWIM_FREQUENCY_HZ),  # 160 kPa capped (simulate)
     "grasp": _grasp_policy,

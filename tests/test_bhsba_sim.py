@@ -408,3 +408,25 @@ def test_pneumatic_grasp_lifts_the_egg_only_when_pressurised():
     for _ in range(600):
         time_step = env.step(np.array([0.0, 0.0, 0.0, 0.0, 0.05]))
     assert abs(env.physics.object_height() - start) < 0.005
+
+
+@pytest.mark.parametrize("variant", ["bh-sba", "sba", "h-sba"])
+def test_the_swing_task_counts_one_arrival_per_half_period(variant):
+    """`bhsba/swing` with each variant's seed gait (Movie S1 / S2 pressures): every half period
+    of the square wave ends in an arrival at the far +-60 deg, so the 1.5 s episode pays
+    floor(1.5 s x 2 f) arrivals, the first from the start state included."""
+    import sys
+
+    from softjump import suite
+
+    env = suite.load("bhsba", "swing", task_kwargs={"variant": variant})
+    tasks = sys.modules["softjump.tasks.bhsba"]
+    _, frequency_hz = tasks.SWING_GAITS[variant]
+    policy = tasks.POLICIES["swing"](env)
+    time_step, arrivals, targets = env.reset(), 0.0, []
+    while not time_step.last():
+        time_step = env.step(policy(time_step))
+        arrivals += time_step.reward
+        targets.append(float(time_step.observation["target_stop"][0]))
+    assert arrivals == math.floor(1.5 * 2.0 * frequency_hz)
+    assert targets[-1] == (-1.0) ** arrivals  # the observed target flips at each arrival

@@ -54,7 +54,7 @@ def test_below_snap_pressure_quotes_both_pressures(capsys):
     pc_kpa = SnapModel.load().snap_pressure_pa / 1e3
     assert main(["jump", "--pressure", "20"]) == 2
     err = capsys.readouterr().err
-    assert f"20 kPa is below the snapping pressure p_c = {pc_kpa:.6g} kPa" in err
+    assert f"20 kPa is below the snapping pressure p_c = {pc_kpa:.8g} kPa" in err
 
 
 @pytest.mark.parametrize(

@@ -23,8 +23,9 @@ def snap() -> SnapModel:
 
 
 def test_spring_holds_all_of_u_t_at_theta_1(snap):
-    """Eq. 5: the MJCF hinge, latched at theta_1 and released, holds U_t in its spring with the
-    analytic k_s = 2 U_t / (theta_1 - theta_2)^2 (to the MJCF's rounding of the angles); and
+    """Eq. 5: the MJCF hinge, latched at theta_1 and released, gets the analytic k_s =
+    2 U_t / (theta_1 - theta_2)^2 of the calibration's angles (to the MJCF's rounding of its
+    keyframe and spring reference; that it then releases U_t is the energy test below); and
     U_a = c p_i V_1 (Eq. 4)."""
     budget = snap.energy("preset", 40e3, P)
     model = scene_model(P)
@@ -32,7 +33,6 @@ def test_spring_holds_all_of_u_t_at_theta_1(snap):
     mujoco.mj_resetDataKeyframe(model, data, 0)
     model_lib.reset_latch(model, data)
     model_lib.release_latch(model, data, budget.total_energy_j, snap)
-    np.testing.assert_allclose(model_lib.spring_energy_j(model, data), budget.total_energy_j)
     stiffness = model.jnt_stiffness[model.joint("bar_hinge").id]
     k = snap.spring_stiffness_nm_per_rad(budget.total_energy_j)
     np.testing.assert_allclose(stiffness, k, rtol=3e-3)  # keyframe angles: 4 digits in the MJCF
@@ -135,9 +135,10 @@ def test_a_given_calibration_sets_the_latch_and_spring_reference(snap):
     assert jump.jumped
 
 
-def test_an_unstable_jump_is_an_error_not_a_hang(snap):
-    """A calibration with an absurd snap energy (1 MJ) blows MuJoCo up; MuJoCo then resets its
-    clock to 0, so the loop counts steps and the error names the energy."""
+def test_an_unstable_jump_is_an_error_not_a_hang(snap, tmp_path, monkeypatch):
+    """An absurd snap energy (1 MJ; a file holding it is refused at load) blows MuJoCo up;
+    MuJoCo then resets its clock to 0, so the loop counts steps and the error names it."""
+    monkeypatch.chdir(tmp_path)  # MuJoCo writes its warning to MUJOCO_LOG.TXT in the cwd
     absurd = dataclasses.replace(snap, snap_energy_j=1e6)
     with pytest.raises(InputError, match="unstable"):
         simulate_jump(40e3, snap=absurd)

@@ -296,7 +296,7 @@ def test_a_recording_that_fails_midway_is_one_line_and_leaves_no_file(
     argv = ["record", "jumper", "pillar", "--out", str(out), "--duration", "1"]
     proc = cli_under_file_limit(argv, 8 * 1024)  # below the recording's meshes and poses
     assert proc.returncode == 2, proc.stderr
-    errors = [line for line in proc.stderr.splitlines() if line.startswith("softjump record")]
-    assert len(errors) == 1 and "failed" in errors[0] and str(out) in errors[0]
-    assert "Traceback" not in proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("softjump record: error: writing")
+    assert str(out) in lines[0] and "File too large" in lines[0]
     assert list(tmp_path.iterdir()) == []

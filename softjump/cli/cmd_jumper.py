@@ -60,7 +60,7 @@ def _jump(args: argparse.Namespace) -> dict:
         except BelowSnapPressure as err:
             raise validation.InputError(
                 f"--pressure {pressure_kpa:g} kPa is below the snapping pressure p_c = "
-                f"{units.pa_to_kpa(err.snap_pressure_pa):.6g} kPa: the shell never snaps and "
+                f"{units.pa_to_kpa(err.snap_pressure_pa):.8g} kPa: the shell never snaps and "
                 "the robot does not jump"
             ) from None
     summary = result.summary()

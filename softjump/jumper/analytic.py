@@ -59,6 +59,14 @@ class SnapModel:
                 raise calibration.CalibrationError(
                     f"{cal.path}: {key} must be > 0, got {values[key]}"
                 )
+        # U_s = p_c (V_2 - V_1) + E_1 - E_2 with E_2 >= 0 and E_1 <= p_c V_1 (p <= p_c up to the
+        # limit point): the snap cannot release more than p_c V_2.
+        bound_j = values["snap_pressure_pa"] * values["post_snap_volume_change_m3"]
+        if values["snap_energy_j"] > bound_j:
+            raise calibration.CalibrationError(
+                f"{cal.path}: snap_energy_j {values['snap_energy_j']!r} J exceeds p_c V_2 = "
+                f"{bound_j:.4g} J, the most a snap at p_c can release"
+            )
         return cls(**values, source=cal.source)
 
     def energy(self, mode: str, pressure_pa: float | None, p: JumperParams) -> EnergyBudget:

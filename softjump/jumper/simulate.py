@@ -9,7 +9,7 @@ import math
 import mujoco
 import numpy as np
 
-from softjump import validation
+from softjump import units, validation
 from softjump.jumper import bottle as bottle_lib
 from softjump.jumper import model as model_lib
 from softjump.jumper.analytic import EnergyBudget, SnapModel
@@ -156,8 +156,9 @@ def simulate_jump(
             np.isfinite(data.qpos)
         ):
             raise validation.InputError(
-                f"the jump's simulation went unstable at {pressure_pa!r} Pa (snap energy "
-                f"{budget.total_energy_j!r} J, timestep {dt!r} s): check the calibration"
+                f"the jump's simulation went unstable at {units.pa_to_kpa(budget.pressure_pa):g} "
+                f"kPa (U_t {budget.total_energy_j:.4g} J from the "
+                f"{snap.source!r} shell calibration, timestep {dt:g} s)"
             )
         times.append(data.time - t0)
         points.append(data.site_xpos[site_id].copy())
