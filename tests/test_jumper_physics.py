@@ -138,9 +138,10 @@ def test_a_given_calibration_sets_the_latch_and_spring_reference(snap):
 def test_an_unstable_jump_is_an_error_not_a_hang(snap, tmp_path, monkeypatch):
     """An absurd snap energy (1 MJ; a file holding it is refused at load) blows MuJoCo up;
     MuJoCo then resets its clock to 0, so the loop counts steps and the error names it."""
-    monkeypatch.chdir(tmp_path)  # MuJoCo writes its warning to MUJOCO_LOG.TXT in the cwd
+    monkeypatch.chdir(tmp_path)  # uncaptured, MuJoCo would log to MUJOCO_LOG.TXT here
     absurd = dataclasses.replace(snap, snap_energy_j=1e6)
-    with pytest.raises(InputError, match="unstable"):
+    with pytest.raises(InputError, match="unstable at 40 kPa .* MuJoCo: Nan, Inf or huge"):
         simulate_jump(40e3, snap=absurd)
+    assert list(tmp_path.iterdir()) == []
     with pytest.raises(InputError, match="timestep_s"):
         simulate_jump(40e3, timestep_s=0.0)

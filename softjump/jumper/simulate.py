@@ -9,7 +9,7 @@ import math
 import mujoco
 import numpy as np
 
-from softjump import units, validation
+from softjump import mujoco_warnings, units, validation
 from softjump.jumper import bottle as bottle_lib
 from softjump.jumper import model as model_lib
 from softjump.jumper.analytic import EnergyBudget, SnapModel
@@ -149,45 +149,46 @@ def simulate_jump(
     takeoff_index = landing_index = airborne_since = None
     rest_point = None
     still_since = None
-    # Counted in steps, not data.time: MuJoCo resets an unstable simulation to time 0.
-    for _ in range(math.ceil(max_time_s / (chunk * dt))):
-        mujoco.mj_step(model, data, nstep=chunk)
-        if data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number or not np.all(
-            np.isfinite(data.qpos)
-        ):
-            raise validation.InputError(
-                f"the jump's simulation went unstable at {units.pa_to_kpa(budget.pressure_pa):g} "
-                f"kPa (U_t {budget.total_energy_j:.4g} J from the "
-                f"{snap.source!r} shell calibration, timestep {dt:g} s)"
-            )
-        times.append(data.time - t0)
-        points.append(data.site_xpos[site_id].copy())
-        contacts.append(data.ncon > 0)
-        states.append((data.qpos.copy(), data.qvel.copy()))
-        i = len(times) - 1
-        if takeoff_index is None:
-            # The first contact-free run of at least _AIRBORNE_MIN_S is the flight.
-            if contacts[-1]:
-                airborne_since = None
-            elif airborne_since is None:
-                airborne_since = i
-            elif times[-1] - times[airborne_since] >= _AIRBORNE_MIN_S:
-                takeoff_index = airborne_since
-        elif landing_index is None and contacts[-1]:
-            landing_index = i
-            if until == "landing":
-                break
-        if landing_index is not None and until == "rest":
-            speed = float(np.linalg.norm(data.qvel[:3]))
-            if speed < _REST_SPEED_M_PER_S:
-                still_since = data.time if still_since is None else still_since
-                if data.time - still_since >= _REST_HOLD_S:
-                    rest_point = points[-1]
+    # Counted in steps, not data.time: MuJoCo resets an unstable simulation to time 0. Its
+    # warnings are captured, so instability ends in one error (no print, no MUJOCO_LOG.TXT).
+    with mujoco_warnings.captured() as warnings:
+        for _ in range(math.ceil(max_time_s / (chunk * dt))):
+            mujoco.mj_step(model, data, nstep=chunk)
+            if warnings or not np.all(np.isfinite(data.qpos)):
+                raise validation.InputError(
+                    f"the jump's simulation went unstable at "
+                    f"{units.pa_to_kpa(budget.pressure_pa):g} kPa (U_t {budget.total_energy_j:.4g} "
+                    f"J from the {snap.source!r} shell calibration, timestep {dt:g} s): "
+                    f"MuJoCo: {warnings[0] if warnings else 'non-finite state'}"
+                )
+            times.append(data.time - t0)
+            points.append(data.site_xpos[site_id].copy())
+            contacts.append(data.ncon > 0)
+            states.append((data.qpos.copy(), data.qvel.copy()))
+            i = len(times) - 1
+            if takeoff_index is None:
+                # The first contact-free run of at least _AIRBORNE_MIN_S is the flight.
+                if contacts[-1]:
+                    airborne_since = None
+                elif airborne_since is None:
+                    airborne_since = i
+                elif times[-1] - times[airborne_since] >= _AIRBORNE_MIN_S:
+                    takeoff_index = airborne_since
+            elif landing_index is None and contacts[-1]:
+                landing_index = i
+                if until == "landing":
                     break
-            else:
-                still_since = None
-        if takeoff_index is None and data.time - t0 > 0.2:
-            break  # no flight within 0.2 s of the snap: it did not jump
+            if landing_index is not None and until == "rest":
+                speed = float(np.linalg.norm(data.qvel[:3]))
+                if speed < _REST_SPEED_M_PER_S:
+                    still_since = data.time if still_since is None else still_since
+                    if data.time - still_since >= _REST_HOLD_S:
+                        rest_point = points[-1]
+                        break
+                else:
+                    still_since = None
+            if takeoff_index is None and data.time - t0 > 0.2:
+                break  # no flight within 0.2 s of the snap: it did not jump
 
     time = np.array(times)
     centroid = np.array(points)
