@@ -124,3 +124,18 @@ def test_bad_section_is_named():
     bad = dataclasses.replace(S, gap_cruciform_span_m=20e-3)
     with pytest.raises(files.CalibrationError, match="0.02"):
         pneunet_unit.layout(bad)
+
+
+@pytest.mark.parametrize(
+    "edit, message",
+    [({"n_units": 6.0}, "n_units = 6.0"), ({"max_pressure_pa": 50e3}, "below the finger's")],
+)
+def test_a_unit_file_for_another_finger_is_refused(edit, message):
+    """The curves are one unit's: a file computed for another unit count, or one that stops
+    below the finger's 100 kPa, is refused by name (its values are not in the inputs hash)."""
+    from softjump.fourchamber import model
+
+    shipped = files.load("fourchamber", "unit")
+    other = dataclasses.replace(shipped, values={**shipped.values, **edit})
+    with pytest.raises(calibration.CalibrationError, match=message):
+        model.FingerMechanics.load(calibration=other)

@@ -83,6 +83,18 @@ class FingerMechanics:
         cal = calibration or calibration_files.load(
             ROBOT, "unit", required=pneunet_analytic.REQUIRED
         )
+        # The file's curves are one unit's; they hold for this finger only if it was computed
+        # for the same unit count and covers the finger's pressure range.
+        if cal.values.get("n_units", params.n_units) != params.n_units:
+            raise calibration_files.CalibrationError(
+                f"{cal.path or cal.name}: computed for n_units = {cal.values['n_units']!r}, the "
+                f"finger has {params.n_units!r}"
+            )
+        if cal.values.get("max_pressure_pa", params.max_pressure_pa) < params.max_pressure_pa:
+            raise calibration_files.CalibrationError(
+                f"{cal.path or cal.name}: max_pressure_pa {cal.values['max_pressure_pa']!r} is "
+                f"below the finger's {params.max_pressure_pa!r} Pa"
+            )
         curves = analytic.UnitCurves.from_calibration(cal, params.n_units)
         dual = cal.curves["dual_chamber"]
         blocked = float(
