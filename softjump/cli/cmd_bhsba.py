@@ -122,7 +122,7 @@ def _spine_coupling_flag(parser: argparse.ArgumentParser) -> None:
 
 
 def _params(args) -> BhsbaParams:
-    pretension_m = units.mm_to_m(validation.finite("pretension", args.pretension, "mm"))
+    pretension_m = units.mm_to_m(validation.finite("--pretension", args.pretension, "mm"))
     return BhsbaParams(
         variant=args.variant, pretension_m=pretension_m, spine_coupling=args.spine_coupling
     )
@@ -163,7 +163,7 @@ def _analytic(p: BhsbaParams) -> dict[str, Any]:
 def _swing(args) -> dict[str, Any]:
     p = _params(args)
     if args.tube_length is not None:
-        tube_mm = validation.in_range("tube length", args.tube_length, 0.0, 1.0e4, "mm")
+        tube_mm = validation.in_range("--tube-length", args.tube_length, 0.0, 1.0e4, "mm")
         p = dataclasses.replace(p, tube_length_m=units.mm_to_m(tube_mm))
     pressure_pa = _pressure_pa(args, p)
     analytic_part = _analytic(p)
@@ -244,5 +244,5 @@ def _design(args) -> dict[str, Any]:
 def _payload(args) -> dict[str, Any]:
     top_mm = units.m_to_mm(simulate.MAX_STRETCH_M)
     stretch_m = units.mm_to_m(validation.in_range("--stretch", args.stretch, 0.0, top_mm, "mm"))
-    pretension_m = units.mm_to_m(validation.finite("pretension", args.pretension, "mm"))
+    pretension_m = units.mm_to_m(validation.finite("--pretension", args.pretension, "mm"))
     return simulate.payload(stretch_m, pretension_m)

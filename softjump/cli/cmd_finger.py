@@ -87,7 +87,7 @@ def _bend(args) -> dict[str, Any]:
 
 def _pressures(args) -> dict[str, Any]:
     phi = units.deg_to_rad(validation.in_range("--direction", args.direction, -360.0, 360.0, "deg"))
-    theta = units.deg_to_rad(validation.non_negative("angle", args.angle, "deg"))
+    theta = units.deg_to_rad(validation.non_negative("--angle", args.angle, "deg"))
     curves = model.FingerMechanics.load(DEFAULT).curves
     pressures = analytic.pressures_for_bend(phi, theta, DEFAULT, curves)
     back = analytic.bend_from_pressures(pressures, DEFAULT, curves)
@@ -105,7 +105,7 @@ def _payload(args) -> dict[str, Any]:
     obj = gripper.object_named(args.object)
     max_kpa = units.pa_to_kpa(DEFAULT.max_pressure_pa)
     pressure_pa = units.kpa_to_pa(
-        validation.in_range("pressure", args.pressure, 0.0, max_kpa, "kPa")
+        validation.in_range("--pressure", args.pressure, 0.0, max_kpa, "kPa")
     )
     mass, trials = gripper.payload_kg(obj.name, pressure_pa)
     own = gripper.run_grasp(obj.name, pressure_pa)

@@ -229,8 +229,8 @@ def pressures_for_bend(
     if pressures.max() > params.max_pressure_pa * (1.0 + 1e-9):
         limit = reachable_angle_rad(phi, params, curves)
         raise validation.InputError(
-            f"bending angle {theta!r} rad ({math.degrees(theta):.1f} deg) toward "
-            f"{math.degrees(phi):.1f} deg is not reachable: this direction reaches 0 to "
+            f"bending angle {theta!r} rad ({math.degrees(theta):.4g} deg) toward "
+            f"{math.degrees(phi):.4g} deg is not reachable: this direction reaches 0 to "
             f"{limit:.4f} rad ({math.degrees(limit):.1f} deg) at {params.max_pressure_pa:g} Pa per "
             "chamber"
         )
