@@ -51,7 +51,7 @@
                       <joint name="front_bend_y_6" stiffness="0.1598" range="-0.5 0.5" armature="1.124e-06" damping="0.0006033" axis="0 1 0"/>
                       <geom name="front_unit_geom_6" size="0.008 0.008 0.0025" type="box" contype="2" mass="0.0009571" material="fourchamber_silicone"/>
                       <body name="front_tip" pos="0 0 0.00325">
-                        <geom name="front_tip_pad" size="0.0072 0.003" pos="0 0 0.003" type="capsule" contype="0" conaffinity="0" condim="4" group="2" solref="0.01" solimp="0.7 0.95 0.004" mass="0.0009861" material="fourchamber_tip"/>
+                        <geom name="front_tip_pad" size="0.0072 0.003" pos="0 0 0.003" type="capsule" contype="0" conaffinity="0" condim="4" group="2" priority="1" solref="0.01" solimp="0.7 0.95 0.004" mass="0.0009861" material="fourchamber_tip"/>
                         <geom name="front_stem" size="0.00125 0.004" pos="0 0.004 0.006" quat="0.7071 0.7071 0 0" type="capsule" contype="2" mass="0.0005" material="crawler_cup"/>
                         <site name="front_tip_site" size="0.0016"/>
                         <body name="front_cup" pos="0 0.008 0.006" quat="0.5 0.5 -0.5 0.5">
@@ -100,7 +100,7 @@
                       <joint name="rear_bend_y_6" stiffness="0.1598" range="-0.5 0.5" armature="1.124e-06" damping="0.0006033" axis="0 1 0"/>
                       <geom name="rear_unit_geom_6" size="0.008 0.008 0.0025" type="box" contype="2" mass="0.0009571" material="fourchamber_silicone"/>
                       <body name="rear_tip" pos="0 0 0.00325">
-                        <geom name="rear_tip_pad" size="0.0072 0.003" pos="0 0 0.003" type="capsule" contype="0" conaffinity="0" condim="4" group="2" solref="0.01" solimp="0.7 0.95 0.004" mass="0.0009861" material="fourchamber_tip"/>
+                        <geom name="rear_tip_pad" size="0.0072 0.003" pos="0 0 0.003" type="capsule" contype="0" conaffinity="0" condim="4" group="2" priority="1" solref="0.01" solimp="0.7 0.95 0.004" mass="0.0009861" material="fourchamber_tip"/>
                         <geom name="rear_stem" size="0.00125 0.004" pos="0 0.004 0.006" quat="0.7071 0.7071 0 0" type="capsule" contype="2" mass="0.0005" material="crawler_cup"/>
                         <site name="rear_tip_site" size="0.0016"/>
                         <body name="rear_cup" pos="0 0.008 0.006" quat="-0.5 -0.5 -0.5 0.5">

@@ -47,7 +47,7 @@
                       <joint name="finger_bend_y_6" stiffness="0.1598" range="-0.5 0.5" armature="1.124e-06" damping="0.0006033" axis="0 1 0"/>
                       <geom name="finger_unit_geom_6" size="0.008 0.008 0.0025" type="box" contype="2" mass="0.0009571" material="fourchamber_silicone"/>
                       <body name="finger_tip" pos="0 0 0.00325">
-                        <geom name="finger_tip_pad" size="0.0072 0.003" pos="0 0 0.003" type="capsule" contype="2" condim="4" solref="0.01" solimp="0.7 0.95 0.004" mass="0.0009861" material="fourchamber_tip"/>
+                        <geom name="finger_tip_pad" size="0.0072 0.003" pos="0 0 0.003" type="capsule" contype="2" condim="4" priority="1" solref="0.01" solimp="0.7 0.95 0.004" mass="0.0009861" material="fourchamber_tip"/>
                         <site name="finger_tip_site" size="0.0016"/>
                       </body>
                     </body>

@@ -8,8 +8,8 @@
 
   <worldbody>
     <light name="top" pos="0 0 1.5" dir="0 0 -1" directional="true"/>
-    <geom name="floor" type="plane" size="1 1 0.05" material="grid" friction="0.8"
-          solref="0.0002 1.0"/>
+    <geom name="floor" type="plane" size="1 1 0.05" material="grid"
+          friction="0.8 0.005 0.0001" solref="0.0002 1.0"/>
     <camera name="side" pos="0.06 -0.5 0.1" xyaxes="1 0 0 0 0.1 1"/>
   </worldbody>
 </mujoco>

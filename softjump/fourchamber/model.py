@@ -357,6 +357,7 @@ def add_finger(
         solref=list(TIP_SOLREF),
         solimp=list(TIP_SOLIMP),
         condim=4,
+        priority=1,  # the tip's own contact values govern (not a mix with the object's default)
     )
     return FingerHandles(
         prefix=prefix,

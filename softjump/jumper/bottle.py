@@ -125,7 +125,9 @@ def asset_xml() -> str:
     return f'  <asset>\n    <mesh name="bottle" file="{VISUAL_MESH}"/>\n  </asset>\n'
 
 
-def worldbody_xml(bottle: Bottle) -> str:
+def worldbody_xml(bottle: Bottle, contact_xml: str = "") -> str:
+    """The bottle's body: the visual mesh and its collision boxes (`contact_xml`: their
+    friction / solref attributes)."""
     lines = [
         '    <body name="bottle">',
         (
@@ -139,7 +141,7 @@ def worldbody_xml(bottle: Bottle) -> str:
         size = " ".join(_g(v) for v in box["size"])
         lines.append(
             f'      <geom name="bottle_wall_{i}" type="box" group="3" rgba=".6 .8 .9 0" '
-            f'pos="{pos}" quat="{quat}" size="{size}"/>'
+            f'pos="{pos}" quat="{quat}" size="{size}" {contact_xml}/>'
         )
     lines.append("    </body>")
     return "\n".join(lines) + "\n"

@@ -208,6 +208,17 @@ def robot_spec(p: JumperParams = DEFAULT_PARAMS, snap: SnapModel | None = None) 
     return spec
 
 
+def surface_contact_xml() -> str:
+    """Friction and solref of every rigid surface the robot meets (floor, pillar, bottle): the
+    robot's own contact values (README: friction 0.8, 2e-4 s), so MuJoCo's mix of the two
+    geoms is those values rather than an average with its 0.02 s default."""
+    p = JumperParams()
+    return (
+        f'friction="{_r(p.friction)} 0.005 0.0001" '
+        f'solref="{_r(p.contact_timeconst_s)} {_r(p.contact_dampratio)}"'
+    )
+
+
 def _scene_text(title: str, body: str, extra_assets: str = "") -> str:
     return f"""<mujoco model="{title}">
   <include file="jumper.xml"/>
@@ -217,8 +228,8 @@ def _scene_text(title: str, body: str, extra_assets: str = "") -> str:
 {extra_assets}
   <worldbody>
     <light name="top" pos="0 0 1.5" dir="0 0 -1" directional="true"/>
-    <geom name="floor" type="plane" size="1 1 0.05" material="grid" friction="{_r(JumperParams().friction)}"
-          solref="{_r(JumperParams().contact_timeconst_s)} {_r(JumperParams().contact_dampratio)}"/>
+    <geom name="floor" type="plane" size="1 1 0.05" material="grid"
+          {surface_contact_xml()}/>
     <camera name="side" pos="0.06 -0.5 0.1" xyaxes="1 0 0 0 0.1 1"/>
 {body}  </worldbody>
 </mujoco>
@@ -243,7 +254,7 @@ class Pillar:
 def pillar_body(pillar: Pillar) -> str:
     half = 0.5 * pillar.width_m
     return (
-        f'    <geom name="pillar" type="box" material="prop"\n'
+        f'    <geom name="pillar" type="box" material="prop" {surface_contact_xml()}\n'
         f'          size="{_r(half)} {_r(half)} {_r(0.5 * pillar.height_m)}"\n'
         f'          pos="{_r(pillar.distance_m + half)} 0 {_r(0.5 * pillar.height_m)}"/>\n'
     )
@@ -265,7 +276,7 @@ def bottle_scene_xml() -> str:
 
     return _scene_text(
         "jumper bottle scene",
-        bottle.worldbody_xml(bottle.Bottle()),
+        bottle.worldbody_xml(bottle.Bottle(), surface_contact_xml()),
         extra_assets=bottle.asset_xml(),
     )
 
