@@ -16,7 +16,14 @@ from dm_env import specs
 from softjump.bhsba import driver as spine_driver
 from softjump.bhsba import model as model_lib
 from softjump.bhsba import simulate
-from softjump.bhsba.params import GRIPPER_PRETENSION_M, BhsbaParams, gripper_params
+from softjump.bhsba.params import (
+    GRIPPER_PRETENSION_M,
+    SEED_FREQUENCY_HZ,
+    SEED_PRESSURE_PA,
+    SEED_PRETENSION_M,
+    BhsbaParams,
+    gripper_params,
+)
 
 SUITE = containers.TaggedTasks()
 
@@ -30,13 +37,17 @@ _CRAWL_SPEED = 0.1  # m/s: full reward at or above (seed Movie S4 speeds are 37-
 _SWIM_SPEED = 0.1  # m/s
 _LIFT_HEIGHT = 0.03  # m: object raised this far counts as held
 # POLICIES: Table S2's timing is lost; ASSUMPTION: 50 % alternation of the two faces.
-CRAWL_PRESSURE_PA = 20.0e3  # seed 002 Movie S4
-CRAWL_FREQUENCY_HZ = 3.2  # seed 002 Movie S4
+CRAWL_PRESSURE_PA = SEED_PRESSURE_PA  # seed 002 Movie S4
+CRAWL_FREQUENCY_HZ = SEED_FREQUENCY_HZ  # seed 002 Movie S4
 # Swing gait per variant, (pressure Pa, frequency Hz): seed 002 Movie S1 (BH-SBA, 20 kPa,
 # 3.2 Hz) and Movie S2's pressures for 60 deg (SBA 38, H-SBA 80 kPa); the soft variants'
 # frequencies are ASSUMPTIONS: 3.2 Hz for the SBA (Movie S2: 0.16 s a swing), 1.6 Hz for the
 # H-SBA (Movie S2: 0.27 s a swing, inside a 0.31 s half period).
-SWING_GAITS = {"bh-sba": (20.0e3, 3.2), "sba": (38.0e3, 3.2), "h-sba": (80.0e3, 1.6)}
+SWING_GAITS = {
+    "bh-sba": (SEED_PRESSURE_PA, SEED_FREQUENCY_HZ),
+    "sba": (38.0e3, SEED_FREQUENCY_HZ),
+    "h-sba": (80.0e3, 1.6),
+}
 GRASP_PRESSURE_PA = 90.0e3  # seed 002 Movie S9
 GRASP_CLOSE_S = 0.4  # ASSUMPTION: close for 0.4 s, then lift
 GRASP_LIFT_M = 0.05  # ASSUMPTION: lift stroke
@@ -59,7 +70,7 @@ def _env(physics, task, time_limit, environment_kwargs):
 @SUITE.add("easy")
 def swing(
     time_limit=_SWING_TIME_LIMIT, random=None, environment_kwargs=None, variant="bh-sba",
-    pretension_m=6.0e-3,
+    pretension_m=SEED_PRETENSION_M,
 ):
     """Swing the spine from stop to stop (Movie S1): reward 1 on each arrival at the far stop.
 
@@ -78,7 +89,7 @@ def swing(
 @SUITE.add("benchmarking")
 def crawl(
     time_limit=_CRAWL_TIME_LIMIT, random=None, environment_kwargs=None, variant="bh-sba",
-    pretension_m=6.0e-3, slope_rad=0.0,
+    pretension_m=SEED_PRETENSION_M, slope_rad=0.0,
 ):
     """Crawl forward (+x) on a floor tilted by slope_rad; `variant` sba, h-sba or bh-sba."""
     p = BhsbaParams(variant=variant, pretension_m=pretension_m)
@@ -91,7 +102,7 @@ def crawl(
 @SUITE.add("benchmarking")
 def swim(
     time_limit=_SWIM_TIME_LIMIT, random=None, environment_kwargs=None, variant="bh-sba",
-    pretension_m=6.0e-3,
+    pretension_m=SEED_PRETENSION_M,
 ):
     """Swim head first (-x) in still water (MuJoCo ellipsoid fluid model)."""
     p = BhsbaParams(variant=variant, pretension_m=pretension_m)

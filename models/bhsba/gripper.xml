@@ -68,7 +68,7 @@
     </body>
     <body name="object" pos="0 0 0.022">
       <joint name="object_root" type="free"/>
-      <geom name="object" size="0.022" friction="0.8" mass="0.057" material="bhsba_actuator"/>
+      <geom name="object" size="0.022" friction="0.8" solref="0.002" mass="0.057" material="bhsba_actuator"/>
     </body>
   </worldbody>
 

@@ -24,12 +24,13 @@ import mujoco
 
 from softjump import mjcf, paths, validation
 from softjump.bhsba import analytic
-from softjump.bhsba.params import BhsbaParams, gripper_params
+from softjump.bhsba.params import SWIM_FREQUENCY_HZ, BhsbaParams, gripper_params
 from softjump.constants import GRAVITY_M_PER_S2
 
 _SPINE_BAR_M = 3.0e-3  # ASSUMPTION: PLA spine bar half-width (visual, inertia)
 _GAP_M = 1.0e-3  # ASSUMPTION: clearance between spine and actuators
-_SELF_CONTACT_RAD = math.pi - 0.2  # SBA: the two halves touch beyond this bend
+_SELF_CONTACT_RAD = math.pi - 0.2  # ASSUMPTION: SBA: the two halves touch beyond this bend
+CONTACT_TIMECONST_S = 2.0e-3  # ASSUMPTION: every contact's solref (robot, floor, plate, object)
 
 # Crawler, ASSUMPTIONS (the seed's legs, Fig. 4 of the main paper, are not in the supplement).
 CRAWLER_MASS_KG = 45.0e-3  # seed 002 Movie S4: 45 g
@@ -67,7 +68,6 @@ FIN_MODULUS_PA = 3.0e9  # ASSUMPTION: PET film, E ~ 2.8-4 GPa (Mylar datasheets)
 FIN_SEGMENTS = 4  # pseudo-rigid-body chain: tip deflection within 4 % of F l^3 / (3 EI)
 FIN_LOSS_FACTOR = 0.01  # ASSUMPTION: tan(delta) of PET at a few Hz (hinge damping)
 _SWIMMER_HEAD_M = 60.0e-3  # ASSUMPTION: head 60 mm, so head + actuator + fin = 150 mm
-_SWIM_REFERENCE_HZ = 2.0  # tail-beat Hz for the fin's loss factor (simulate.SWIM_FREQUENCY_HZ)
 WATER_DENSITY_KG_M3 = 1.0e3  # water at 20 C
 WATER_VISCOSITY_PA_S = 1.0e-3  # water at 20 C
 SWIMMER_ACTUATOR_DIAMETER_M = 25.0e-3  # seed 002 Movie S8: the actuator is 25 mm across
@@ -135,7 +135,7 @@ def _add_defaults(
     """Class `bhsba` (contacts), `visual`, `collision`, `spine_hinge` (stops) and `bend` (motor)."""
     main = spec.add_default("bhsba", spec.default)
     main.geom.friction = _friction(friction)
-    main.geom.solref = [0.002, 1.0]
+    main.geom.solref = [_r(CONTACT_TIMECONST_S), 1.0]
     main.geom.condim = 3
     visual, collision = mjcf.add_role_defaults(spec, main)
     hinge = spec.add_default("spine_hinge", main)
@@ -253,7 +253,7 @@ def _home_angle(p: BhsbaParams) -> float:
 
 BLOCK_PROBE_RADIUS_M = 2.0e-3  # ASSUMPTION: rounded tip that presses on the force plate
 BLOCK_PLATE_HALF_M = (0.02, 2.0e-3, 0.02)  # ASSUMPTION: force plate (its size does not matter)
-BLOCK_PLATE_TIMECONST_S = 2.0e-3  # ASSUMPTION: plate contact solref (the rig's contact default)
+BLOCK_PLATE_TIMECONST_S = CONTACT_TIMECONST_S  # plate contact solref (the rig's default)
 
 
 def _add_force_plate(
@@ -365,7 +365,7 @@ def _add_ratchet_foot(link: mujoco.MjsBody, p: BhsbaParams, name: str, pos: list
         stiffness=[_r(k), 0.0, 0.0],
         springref=_r(-TOE_PRELOAD_RAD),
         damping=[_r(TOE_DAMPING), 0.0, 0.0],
-        solref_limit=[0.002, 1.0],
+        solref_limit=[_r(CONTACT_TIMECONST_S), 1.0],
     )
     foot.add_geom(
         name=f"{name}_toe",
@@ -540,7 +540,7 @@ def _add_fin_chain(tail: mujoco.MjsBody, sp: BhsbaParams, cls: _Classes) -> None
     seg = length / FIN_SEGMENTS
     mass = FIN_DENSITY_KG_M3 * seg * FIN_HEIGHT_M * FIN_THICKNESS_M
     # Kelvin-Voigt hinge damping c = k tan(delta) / omega at the tail-beat frequency.
-    omega = 2.0 * math.pi * _SWIM_REFERENCE_HZ
+    omega = 2.0 * math.pi * SWIM_FREQUENCY_HZ  # the fin's loss factor at the tail beat
     parent = tail
     for i, k in enumerate(fin_hinge_stiffnesses_nm_per_rad(length)):
         pos = 0.5 * sp.length_m if i == 0 else seg
@@ -694,6 +694,7 @@ def gripper_spec(p: BhsbaParams | None = None, obj: GraspObject = GraspObject())
         size=[_r(obj.radius_m), 0, 0],
         mass=_r(obj.mass_kg),
         friction=_friction(GRIPPER_FRICTION),
+        solref=[_r(CONTACT_TIMECONST_S), 1.0],  # as the fingers': MuJoCo mixes a pair's
         material="bhsba_actuator",
     )
     if p.has_spring:
@@ -726,7 +727,7 @@ def scene_xml(kind: str, slope_rad: float = 0.0) -> str:
         mu = HEEL_FRICTION if kind == "crawler" else FOOT_FRICTION
         floor = (
             f'    <geom name="floor" type="plane" size="2 2 0.05" material="grid" quat="{quat}"\n'
-            f'          friction="{_fmt(mu)} 0.005 0.0001" solref="0.002 1"/>\n'
+            f'          friction="{_fmt(mu)} 0.005 0.0001" solref="{_fmt(CONTACT_TIMECONST_S)} 1"/>\n'
         )
     return f"""<mujoco model="bhsba {kind} scene">
   <include file="{robot}"/>

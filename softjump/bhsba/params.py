@@ -24,6 +24,11 @@ from softjump.calibration import sba_analytic
 from softjump.constants import ATMOSPHERIC_PRESSURE_PA
 
 VARIANTS = ("sba", "h-sba", "bh-sba")
+# The seed's operating point, one place for every default that uses it.
+SEED_PRETENSION_M = 6.0e-3  # Delta x_I, seed 002 Fig. S6 caption (6 mm); issue 5's example
+SEED_PRESSURE_PA = 20.0e3  # seed 002 Movie S1 / S2 / S4: the BH-SBA's 20 kPa
+SEED_FREQUENCY_HZ = 3.2  # seed 002 Movie S1 / S4: 3.2 Hz average actuation frequency
+SWIM_FREQUENCY_HZ = 2.0  # ASSUMPTION: Table S2's swimmer timing is lost
 REQUIRED = (
     "bending_stiffness_n_m2",
     "axial_stiffness_n",
@@ -246,12 +251,12 @@ class BhsbaParams:
     anchor_distance_m: float = 23.33e-3  # L_1, S-8 text (Table S1: 23.3 mm)
     spring_stiffness_n_per_m: float = 1.29e3  # k, Table S1, Fig. S4/S5 captions
     stop_angle_rad: float = math.radians(60.0)  # theta_s, Table S1, S-8 text
-    pretension_m: float = 6.0e-3  # Delta x_I, Fig. S6 caption (6 mm); a user input
+    pretension_m: float = SEED_PRETENSION_M  # Delta x_I; a user input
     n_actuators: int = 2  # seed 002 S-2 (factor 2), Fig. S1A: two pneumatic actuators
     # Masses and damping, ASSUMPTIONS.
     spine_mass_kg: float = 4.0e-3  # ASSUMPTION: two PLA links, pin, spring (Fig. S1C)
     loss_factor: float = 0.2  # ASSUMPTION: tan(delta) of Ecoflex near 3 Hz (Kelvin-Voigt)
-    loss_reference_hz: float = 3.2  # seed 002 Movie S1/S4 actuation frequency, for tan(delta)
+    loss_reference_hz: float = SEED_FREQUENCY_HZ  # the frequency tan(delta) is quoted at
     stop_timeconst_s: float = 2.0e-3  # ASSUMPTION: MuJoCo limit solref, critically damped stop
     # Pneumatic supply: first-order line with a flow limit on the air mass (isothermal).
     supply_time_constant_s: float = 5.0e-3  # ASSUMPTION: solenoid valve and line lag

@@ -13,7 +13,15 @@ import numpy as np
 from softjump import validation
 from softjump.bhsba import analytic, model
 from softjump.bhsba.driver import SpineDriver
-from softjump.bhsba.params import GRIPPER_PRETENSION_M, BhsbaParams, gripper_params
+from softjump.bhsba.params import (
+    GRIPPER_PRETENSION_M,
+    SEED_FREQUENCY_HZ,
+    SEED_PRESSURE_PA,
+    SEED_PRETENSION_M,
+    SWIM_FREQUENCY_HZ,
+    BhsbaParams,
+    gripper_params,
+)
 from softjump.constants import GRAVITY_M_PER_S2
 
 SWING_TARGET_RAD = math.radians(60.0)  # seed 002 Movie S2: every variant swings -60 -> 60 deg
@@ -57,8 +65,8 @@ def check_pressure(pressure_pa: float, p: BhsbaParams) -> float:
 
 def swing(
     variant: str = "bh-sba",
-    pretension_m: float = 6.0e-3,
-    pressure_pa: float = 20.0e3,
+    pretension_m: float = SEED_PRETENSION_M,
+    pressure_pa: float = SEED_PRESSURE_PA,
     params: BhsbaParams | None = None,
     target_rad: float = SWING_TARGET_RAD,
     start: str | None = None,
@@ -213,8 +221,8 @@ def _hinge_inertia_kg_m2(m: mujoco.MjModel, body: str) -> float:
 
 def blocking_force(
     variant: str = "bh-sba",
-    pretension_m: float = 6.0e-3,
-    pressure_pa: float = 20.0e3,
+    pretension_m: float = SEED_PRETENSION_M,
+    pressure_pa: float = SEED_PRESSURE_PA,
     block_angle_rad: float = BLOCK_ANGLE_RAD,
     params: BhsbaParams | None = None,
     plate_timeconst_s: float = model.BLOCK_PLATE_TIMECONST_S,
@@ -418,9 +426,9 @@ class CrawlResult:
 
 def crawl(
     variant: str = "bh-sba",
-    pretension_m: float = 6.0e-3,
-    pressure_pa: float = 20.0e3,
-    frequency_hz: float = 3.2,
+    pretension_m: float = SEED_PRETENSION_M,
+    pressure_pa: float = SEED_PRESSURE_PA,
+    frequency_hz: float = SEED_FREQUENCY_HZ,
     slope_rad: float = 0.0,
     duration_s: float = 2.5,
     params: BhsbaParams | None = None,
@@ -619,11 +627,12 @@ def crawl_ensemble(
     )
 
 
-SWIM_PRESSURE_PA = 160.0e3  # seed 002 Movie S8
+SWIM_PRESSURE_PA = 160.0e3  # issue 5 ("160 kPa with Table S2's timing"); not in seed 002's text
 
 
 def swim_pressure_pa(p: BhsbaParams | None = None) -> float:
-    """The swimmer's supply: Movie S8's 160 kPa, capped at the SBA calibration's range.
+    """The swimmer's supply: issue 5's 160 kPa (seed 002's Movie S8 states none), capped at the
+    SBA calibration's range.
 
     The swimmer's own 45 mm x 25 mm actuator is not calibrated; it borrows the 70 mm SBA's
     map (the shipped analytic one reaches 160 kPa; the FEM one ends at 60 kPa). With 1 m of
@@ -634,7 +643,6 @@ def swim_pressure_pa(p: BhsbaParams | None = None) -> float:
     return min(SWIM_PRESSURE_PA, top)
 
 
-SWIM_FREQUENCY_HZ = 2.0  # ASSUMPTION: Table S2's swimmer timing is lost
 
 
 @dataclasses.dataclass(frozen=True)
@@ -651,7 +659,7 @@ class SwimResult:
 
 def swim(
     variant: str = "bh-sba",
-    pretension_m: float = 6.0e-3,
+    pretension_m: float = SEED_PRETENSION_M,
     pressure_pa: float | None = None,
     frequency_hz: float = SWIM_FREQUENCY_HZ,
     duration_s: float = 3.0,

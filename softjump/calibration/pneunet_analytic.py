@@ -69,7 +69,9 @@ class PneuNetSection:
     # ASSUMPTION (Table 2 lost): a 16 mm square section, typical of PneuNet fingers; a 1 mm
     # cruciform (seed 001 §4.1 casts the constraint layer in 1 mm cavities).
     outer_width_m: float = 16.0e-3  # ASSUMPTION
-    constraint_thickness_m: float = 1.0e-3  # seed 001 §4.1 (1 mm boss / cavity)
+    # Our reading of seed 001 §4.1's 1 mm boss / cavity (ASSUMPTION): each cast half of the
+    # transverse layer is 1 mm, so the joined layer could also be read as 2 mm (README).
+    constraint_thickness_m: float = 1.0e-3
     # ASSUMPTION: outer wall thickness. With this section the balance at k = 0.6 gives 63.3 deg
     # (two chambers) and 52.1 deg (one chamber) at 100 kPa, within 5% of the seed's FEM points
     # 66 / 50 deg (§2.2). The model's single/dual ratio is 0.82-0.85 for any square section

@@ -82,7 +82,7 @@ INPUTS = {
     "end_wall_m": 4.0e-3,  # ASSUMPTION: solid ends (base and tip), 70 mm = 2 x 4 + 8 x 8 - 2
     "channel_offset_m": 3.0e-3,  # chamber centroid to mid-plane, h/2 - roof - depth/2
     "density_kg_per_m3": 1.0e3,  # seed 002 Table S1 as read in seeds README (1e-9 t/mm^3)
-    "max_pressure_pa": 160.0e3,  # ASSUMPTION: range of the map, the seed's highest (Movie S8)
+    "max_pressure_pa": 160.0e3,  # ASSUMPTION: range of the map, issue 5's swimmer pressure
     # FITTED (models/bhsba/README.md "Spine coupling"): share of S-2's axial squeeze taken by the
     # chambers; the middle of the window 0.119-0.160 that seed 002's three spine statements
     # leave (Fig. S7 caption: 8 mm snaps at 30 kPa; Movie S2: H-SBA reaches 60 deg at 80 kPa).

@@ -9,7 +9,13 @@ from typing import Any
 from softjump import units, validation
 from softjump.bhsba import analytic, model, simulate
 from softjump.bhsba import design as bhsba_design
-from softjump.bhsba.params import GRIPPER_PRETENSION_M, VARIANTS, BhsbaParams
+from softjump.bhsba.params import (
+    GRIPPER_PRETENSION_M,
+    SEED_FREQUENCY_HZ,
+    SEED_PRETENSION_M,
+    VARIANTS,
+    BhsbaParams,
+)
 from softjump.cli import output
 
 
@@ -47,7 +53,9 @@ def register(subparsers) -> None:
 
     crawl = sub.add_parser("crawl", help="crawler speed on a (tilted) floor (seed Movie S4, S7)")
     _common(crawl, pressure_kpa=20.0)
-    crawl.add_argument("--frequency", type=float, default=3.2, metavar="HZ", help="gait, Hz")
+    crawl.add_argument(
+        "--frequency", type=float, default=SEED_FREQUENCY_HZ, metavar="HZ", help="gait, Hz"
+    )
     crawl.add_argument("--slope", type=float, default=0.0, metavar="DEG", help="floor tilt, deg")
     crawl.add_argument("--duration", type=float, default=2.5, metavar="S", help="simulated s")
     crawl.add_argument(
@@ -102,7 +110,8 @@ def register(subparsers) -> None:
 def _common(parser: argparse.ArgumentParser, pressure_kpa: float | None) -> None:
     parser.add_argument("--variant", choices=VARIANTS, default="bh-sba", help="actuator variant")
     parser.add_argument(
-        "--pretension", type=float, default=6.0, metavar="MM", help="spring Delta x_I, mm"
+        "--pretension", type=float, default=units.m_to_mm(SEED_PRETENSION_M), metavar="MM",
+        help="spring Delta x_I, mm",
     )
     parser.add_argument(
         "--pressure", type=float, default=pressure_kpa, metavar="KPA",

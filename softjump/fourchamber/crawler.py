@@ -69,7 +69,7 @@ class CrawlerParams:
     max_vacuum_pa: float = 40.0e3
     # ASSUMPTION: the vacuum line responds like the seed's pressure line (seed 001 §4.3,
     # 195 ms to setpoint, read as 95 % settling of a first-order lag).
-    vacuum_response_time_s: float = 0.195
+    vacuum_response_time_s: float = DEFAULT.response_time_s
     # ASSUMPTION: silicone cup on a rigid floor, the finger model's silicone friction.
     friction: float = model.FINGER_FRICTION[0]
     # ASSUMPTION (numerical): cup contact time constant, stiff enough that the pressed cup sinks
