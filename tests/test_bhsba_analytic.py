@@ -129,10 +129,12 @@ def test_calibration_closed_form_and_file():
         torque * inputs["length_m"] / ei, rel=1e-12
     )
     assert sba_analytic.chambers_per_face() == 8
-    # The stated chamber offset is the layout's: h/2 - roof - depth/2 from the mid-plane.
-    assert inputs["channel_offset_m"] == pytest.approx(
-        inputs["section_thickness_m"] / 2 - inputs["roof_m"] - inputs["channel_depth_m"] / 2,
-        rel=1e-12,
+    # The chamber offset is the layout's, h/2 - roof - depth/2 = 7 - 1 - 3 mm: a thicker roof
+    # moves the chambers toward the mid-plane and cuts the torque per pressure.
+    assert sba_analytic.channel_offset_m() == pytest.approx(3.0e-3, rel=1e-12)
+    thick_roof = dict(inputs, roof_m=2.0e-3)
+    assert sba_analytic.torque_per_pressure_nm_per_pa(thick_roof) == pytest.approx(
+        6e-3 * 16e-3 * 2.0e-3, rel=1e-12
     )
     assert sba_analytic.channel_volume_m3() == pytest.approx(8 * 2e-3 * 6e-3 * 16e-3, rel=1e-12)
     cal = calibration.load("bhsba", "sba", required=sba_analytic.REQUIRED)
@@ -168,7 +170,7 @@ def test_spine_map_is_the_virtual_work_of_s2_kinematics():
         float(sba_analytic.blocked_torque_nm(20e3)), rel=1e-12
     )
     plain = dict(sba_analytic.INPUTS, spine_coupling=0.0)
-    e = plain["channel_offset_m"]
+    e = sba_analytic.channel_offset_m(plain)
     np.testing.assert_allclose(sba_analytic.spine_lever_m(theta, plain), e / np.cos(theta / 2) ** 2)
     # The loaded file: the driver's volume (the map's T / p integrated over the angles) and the
     # bilinear map are the closed form's to the 2.5 deg grid's interpolation error (2e-3).

@@ -247,7 +247,7 @@ class BhsbaParams:
 
     variant: str = "bh-sba"  # "sba": actuators alone; "h-sba": on the spine; "bh-sba": + spring
     # Geometry, seed 002 Table S1 (issue 5) and S-8 text.
-    length_m: float = 70.0e-3  # L, spine = actuator length
+    length_m: float = sba_analytic.INPUTS["length_m"]  # L, spine = actuator length (70 mm)
     anchor_distance_m: float = 23.33e-3  # L_1, S-8 text (Table S1: 23.3 mm)
     spring_stiffness_n_per_m: float = 1.29e3  # k, Table S1, Fig. S4/S5 captions
     stop_angle_rad: float = math.radians(60.0)  # theta_s, Table S1, S-8 text

@@ -80,7 +80,6 @@ INPUTS = {
     "chamber_wall_m": 2.0e-3,  # ASSUMPTION: wall between neighbouring (interleaved) chambers
     "roof_m": 1.0e-3,  # ASSUMPTION: sealing layer over each face's chambers (cast Ecoflex)
     "end_wall_m": 4.0e-3,  # ASSUMPTION: solid ends (base and tip), 70 mm = 2 x 4 + 8 x 8 - 2
-    "channel_offset_m": 3.0e-3,  # chamber centroid to mid-plane, h/2 - roof - depth/2
     "density_kg_per_m3": 1.0e3,  # seed 002 Table S1 as read in seeds README (1e-9 t/mm^3)
     "max_pressure_pa": 160.0e3,  # ASSUMPTION: range of the map, issue 5's swimmer pressure
     # FITTED (models/bhsba/README.md "Spine coupling"): share of S-2's axial squeeze taken by the
@@ -104,9 +103,15 @@ def axial_stiffness_n(inputs: dict = INPUTS) -> float:
     return inputs["youngs_modulus_pa"] * inputs["section_width_m"] * inputs["section_thickness_m"]
 
 
+def channel_offset_m(inputs: dict = INPUTS) -> float:
+    """e: a face's chamber centroid to the mid-plane, h/2 - roof - depth/2 (m)."""
+    h, roof, depth = inputs["section_thickness_m"], inputs["roof_m"], inputs["channel_depth_m"]
+    return 0.5 * h - roof - 0.5 * depth
+
+
 def torque_per_pressure_nm_per_pa(inputs: dict = INPUTS) -> float:
     """Blocked torque per unit pressure, A_c e (m^3 = N m / Pa)."""
-    return chamber_area_m2(inputs) * inputs["channel_offset_m"]
+    return chamber_area_m2(inputs) * channel_offset_m(inputs)
 
 
 def chamber_area_m2(inputs: dict = INPUTS) -> float:
@@ -170,7 +175,7 @@ def spine_strain_rate(theta_rad: float | np.ndarray) -> np.ndarray:
 def spine_lever_m(theta_rad: float | np.ndarray, inputs: dict = INPUTS) -> np.ndarray:
     """T_p / (p A_c) on the spine: e sec^2(theta/2) - beta L d eps/dtheta (m)."""
     theta = np.asarray(theta_rad, dtype=float)
-    bend = inputs["channel_offset_m"] / np.cos(0.5 * theta) ** 2
+    bend = channel_offset_m(inputs) / np.cos(0.5 * theta) ** 2
     return bend - inputs["spine_coupling"] * inputs["length_m"] * spine_strain_rate(theta)
 
 
@@ -187,7 +192,7 @@ def spine_volume_change_m3(theta_rad: float | np.ndarray, inputs: dict = INPUTS)
     """Change of one face's chamber volume on the spine, A_c (2 e tan(theta/2) - beta L eps)
     (m^3): its theta-derivative is T_p / p (virtual work)."""
     theta = np.asarray(theta_rad, dtype=float)
-    bend = 2.0 * inputs["channel_offset_m"] * np.tan(0.5 * theta)
+    bend = 2.0 * channel_offset_m(inputs) * np.tan(0.5 * theta)
     squeeze = inputs["spine_coupling"] * inputs["length_m"] * spine_strain(theta)
     return chamber_area_m2(inputs) * (bend - squeeze)
 
