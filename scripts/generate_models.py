@@ -23,8 +23,11 @@ def generated(robot: str) -> dict[str, str]:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("robots", nargs="*", choices=ROBOTS, help="default: all")
+    parser.add_argument("robots", nargs="*", metavar="ROBOT", help=f"of {ROBOTS}; default: all")
     robots = parser.parse_args(argv).robots or ROBOTS
+    unknown = [r for r in robots if r not in ROBOTS]
+    if unknown:
+        parser.error(f"unknown robot {unknown[0]!r}; known: {ROBOTS}")
     for robot in robots:
         for relative, text in generated(robot).items():
             path = paths.models_dir() / robot / relative

@@ -11,6 +11,21 @@ _NUMBER = re.compile(
 _ATTRIBUTE = re.compile(r'(\w+)="([^"]*)"')
 
 
+# Torsional and rolling friction of every contact: MuJoCo's defaults (they act only at condim
+# 4 / 6; the robots' sliding coefficients are their own, each cited where it is set).
+SPIN_ROLL_FRICTION = (0.005, 0.0001)
+
+
+def friction(sliding: float) -> list[float]:
+    """A geom's friction triple: `sliding` and the shared torsional / rolling terms."""
+    return [float(sliding), *SPIN_ROLL_FRICTION]
+
+
+def friction_xml(sliding: str) -> str:
+    """The MJCF friction attribute value for a formatted sliding coefficient."""
+    return f"{sliding} {SPIN_ROLL_FRICTION[0]:g} {SPIN_ROLL_FRICTION[1]:g}"
+
+
 def significant(x: float, digits: int = 4) -> float:
     """`x` rounded to `digits` significant digits."""
     if x == 0.0 or not math.isfinite(x):

@@ -100,7 +100,7 @@ def _fmt(*values: float) -> str:
 
 
 def _friction(mu: float) -> list[float]:
-    return [_r(mu), 0.005, 0.0001]
+    return mjcf.friction(_r(mu))
 
 
 def _new_spec(name: str, p: BhsbaParams) -> mujoco.MjSpec:
@@ -727,7 +727,8 @@ def scene_xml(kind: str, slope_rad: float = 0.0) -> str:
         mu = HEEL_FRICTION if kind == "crawler" else FOOT_FRICTION
         floor = (
             f'    <geom name="floor" type="plane" size="2 2 0.05" material="grid" quat="{quat}"\n'
-            f'          friction="{_fmt(mu)} 0.005 0.0001" solref="{_fmt(CONTACT_TIMECONST_S)} 1"/>\n'
+            f'          friction="{mjcf.friction_xml(_fmt(mu))}" '
+            f'solref="{_fmt(CONTACT_TIMECONST_S)} 1"/>\n'
         )
     return f"""<mujoco model="bhsba {kind} scene">
   <include file="{robot}"/>

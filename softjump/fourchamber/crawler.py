@@ -289,7 +289,7 @@ def _add_cup(
         size=[_r(params.cup_outer_radius_m), _r(0.5 * params.cup_thickness_m), 0],
         pos=[0, 0, _r(-0.5 * params.cup_thickness_m)],
         mass=_r(0.75 * params.cup_mass_kg),
-        friction=[_r(params.friction), 0.005, 0.0001],
+        friction=mjcf.friction(_r(params.friction)),
         solref=[_r(params.cup_contact_timeconst_s), 1.0],
         contype=_ROBOT_CONTYPE,
         conaffinity=_ROBOT_CONAFFINITY,
@@ -335,7 +335,7 @@ def scene_xml(params: CrawlerParams = DEFAULT_CRAWLER, extra_worldbody: str = ""
   <worldbody>
     <light name="top" pos="0 0 1.5" dir="0 0 -1" directional="true"/>
     <geom name="floor" type="plane" size="2 2 0.05" material="grid" contype="{FLOOR_CONTYPE}"
-          conaffinity="{FLOOR_CONAFFINITY}" friction="{_r(params.friction)} 0.005 0.0001"
+          conaffinity="{FLOOR_CONAFFINITY}" friction="{mjcf.friction_xml(f"{_r(params.friction):g}")}"
           solref="{_r(params.cup_contact_timeconst_s)} 1"/>
     <camera name="side" pos="0.1 -0.45 0.12" xyaxes="1 0 0 0 0.26 0.97"/>
 {extra_worldbody}  </worldbody>

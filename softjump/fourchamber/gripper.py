@@ -171,7 +171,7 @@ def gripper_spec(
     world = spec.worldbody
     world.add_geom(
         name="table", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0.5, 0.5, 0.01],
-        material=f"{model.ROBOT}_table", friction=[params.table_friction, 0.005, 0.0001],
+        material=f"{model.ROBOT}_table", friction=mjcf.friction(params.table_friction),
     )  # fmt: skip
     world.add_light(
         name="top", pos=[0, 0, 1.0], dir=[0, 0, -1], type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL
@@ -281,7 +281,7 @@ def _add_socket(spec: mujoco.MjSpec, world, params: GripperParams) -> None:
 
 
 def _add_object_geoms(body, obj: GraspObject, prefix: str, base_at_origin: bool = False) -> None:
-    friction = [obj.friction, 0.005, 0.0001]
+    friction = mjcf.friction(obj.friction)
     common = {"friction": friction, "condim": 4, "material": f"{model.ROBOT}_prop"}
     if obj.kind == "sphere":
         body.add_geom(name=f"{prefix}_geom", type=mujoco.mjtGeom.mjGEOM_SPHERE,

@@ -39,7 +39,7 @@ ROBOT_FILE = "finger.xml"
 _UNIT_MODE_HZ = 60.0
 # ASSUMPTION: silicone-on-object friction (sliding, torsional, rolling), typical of cured
 # silicone on glass/plastic; models/fourchamber/README.md.
-FINGER_FRICTION = (1.0, 0.005, 0.0001)
+FINGER_FRICTION = (1.0, *mjcf.SPIN_ROLL_FRICTION)
 # ASSUMPTION: compliant fingertip (seed 001 §5.1): contact time constant and impedance giving a
 # few mm of indentation under grasp loads; the unit bodies use MuJoCo's default (stiff) contact.
 TIP_SOLREF = (0.01, 1.0)

@@ -52,7 +52,7 @@ def robot_spec(p: JumperParams = DEFAULT_PARAMS, snap: SnapModel | None = None) 
     spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
 
     main = spec.add_default("jumper", spec.default)
-    main.geom.friction = [_r(p.friction), 0.005, 0.0001]
+    main.geom.friction = mjcf.friction(_r(p.friction))
     main.geom.solref = [_r(p.contact_timeconst_s), _r(p.contact_dampratio)]
     main.geom.condim = 3
     visual, collision = mjcf.add_role_defaults(spec, main)
@@ -214,7 +214,7 @@ def surface_contact_xml() -> str:
     geoms is those values rather than an average with its 0.02 s default."""
     p = JumperParams()
     return (
-        f'friction="{_r(p.friction)} 0.005 0.0001" '
+        f'friction="{mjcf.friction_xml(f"{_r(p.friction):g}")}" '
         f'solref="{_r(p.contact_timeconst_s)} {_r(p.contact_dampratio)}"'
     )
 
