@@ -43,6 +43,7 @@ GENERATOR = "softjump.calibration.pneunet_analytic"
 SOLVER_VERSION = "pneunet-yeoh-moment-v1"
 
 # Keys every `fourchamber/unit` calibration carries (the FEM one too).
+REFERENCE_PRESSURE_PA = 100.0e3  # seed 001 §2.2: the FEM bend angles are quoted at 100 kPa
 REQUIRED = ("influence_k", "bend_angle_single_100kpa_rad", "bend_angle_dual_100kpa_rad")
 CURVE_COLUMNS = ("pressure_pa", "unit_angle_rad", "blocked_moment_nm")
 
@@ -221,7 +222,7 @@ def curve(section: PneuNetSection, mode: str, n_points: int = 21) -> dict[str, l
 
 def values(section: PneuNetSection = DEFAULT_SECTION) -> dict[str, float]:
     """Scalar calibration values: k and the actuator angles theta_t = n theta_u at 100 kPa."""
-    p = 100.0e3  # the seed's reference pressure, §2.2
+    p = REFERENCE_PRESSURE_PA
     return {
         "influence_k": section.influence_k,
         "n_units": float(section.n_units),

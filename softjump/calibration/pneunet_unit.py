@@ -224,7 +224,7 @@ def implied_k(
 
 def wall_stress_pa(
     refinement: float,
-    pressure_pa: float = 100.0e3,
+    pressure_pa: float = pneunet_analytic.REFERENCE_PRESSURE_PA,
     section: pneunet_analytic.PneuNetSection = SECTION,
 ) -> tuple[float, float]:
     """Mean von Mises stress (Pa) of the free unit's material on the pressurised (chambers 1/2)
@@ -265,7 +265,7 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
             f"FEM unit curve does not rise strictly with pressure: angles {angles.tolist()!r} rad"
         )
     k = implied_k(pressures, angles, section)
-    p_ref = 100.0e3  # the seed's reference pressure, §2.2
+    p_ref = pneunet_analytic.REFERENCE_PRESSURE_PA
     active, passive = wall_stress_pa(refinement, p_ref, section)
     # One chamber: the dual curve at p / sqrt(2) (module docstring).
     single = np.interp(pressures / math.sqrt(2.0), pressures, angles)

@@ -80,7 +80,7 @@ class CrawlerParams:
     cycle_s: float = 1.0
     switch_fraction: float = 0.1
     # ASSUMPTION: the arch pressure; the seed's actuator is characterised up to 100 kPa (§4.2).
-    arch_pressure_pa: float = 100.0e3
+    arch_pressure_pa: float = DEFAULT.max_pressure_pa
     # Steering share s of the side pair (module docstring). 1: the seed's step 6 literally,
     # only chambers 1 and 4 (or 2 and 3) in step 2. A gait choice, not a physical constant.
     steer_fraction: float = 1.0
