@@ -402,6 +402,18 @@ def _sorted_arrays(entry: dict[str, list]) -> dict[str, np.ndarray]:
 
 # --------------------------------------------------------------------------- viewer
 def open_viewer(path: str | os.PathLike) -> subprocess.Popen:
-    """Spawn the rerun viewer on an existing .rrd (the viewer runs on after this returns)."""
+    """Spawn the rerun viewer on an existing .rrd (the viewer runs on after this returns).
+
+    The viewer is a desktop window: without a display (DISPLAY / WAYLAND_DISPLAY, as on a
+    headless machine) it could not open, so that is an error here rather than a viewer that
+    dies after softjump reported it open.
+    """
     target = check_rrd(path)
+    if sys.platform.startswith("linux") and not (
+        os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+    ):
+        raise InputError(
+            f"no display to open the rerun viewer on (DISPLAY and WAYLAND_DISPLAY are unset); "
+            f"copy {str(target)!r} to a desktop and run `rerun {target.name}` there"
+        )
     return subprocess.Popen([sys.executable, "-m", "rerun", str(target)])

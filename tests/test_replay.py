@@ -235,10 +235,17 @@ def test_cli_record_json_and_replay(media, tmp_path, monkeypatch, capsys):
             launched.append(command)
 
     monkeypatch.setattr(subprocess, "Popen", FakePopen)
+    monkeypatch.setenv("DISPLAY", ":0")
     assert main(["replay", str(out)]) == 0
     assert launched == [[sys.executable, "-m", "rerun", str(out)]]
     assert main(["replay", str(tmp_path / "missing.rrd")]) == 2
     assert main(["replay", str(tmp_path)]) == 2
+    # Headless: the viewer could not open its window, so nothing is spawned.
+    monkeypatch.delenv("DISPLAY")
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    capsys.readouterr()
+    assert main(["replay", str(out)]) == 2
+    assert "no display" in capsys.readouterr().err
     assert len(launched) == 1
 
 

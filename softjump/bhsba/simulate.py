@@ -430,7 +430,7 @@ def crawl(
     pressure_pa: float = SEED_PRESSURE_PA,
     frequency_hz: float = SEED_FREQUENCY_HZ,
     slope_rad: float = 0.0,
-    duration_s: float = 2.5,
+    duration_s: float = 2.0,  # the README's crawl speeds are 2 s runs
     params: BhsbaParams | None = None,
     leg_rake_rad: float | None = None,
     feet: str = "directional",

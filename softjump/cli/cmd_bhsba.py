@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import math
 from typing import Any
 
 from softjump import units, validation
@@ -57,7 +58,10 @@ def register(subparsers) -> None:
         "--frequency", type=float, default=SEED_FREQUENCY_HZ, metavar="HZ", help="gait, Hz"
     )
     crawl.add_argument("--slope", type=float, default=0.0, metavar="DEG", help="floor tilt, deg")
-    crawl.add_argument("--duration", type=float, default=2.5, metavar="S", help="simulated s")
+    crawl.add_argument(
+        "--duration", type=float, default=2.0, metavar="S",
+        help="simulated s (2, as the README's speeds)",
+    )
     crawl.add_argument(
         "--feet", choices=model.FEET, default="directional",
         help="directional pads (default), raked rigid legs, or pawl toes (README Crawler)",
@@ -247,7 +251,28 @@ def _design(args) -> dict[str, Any]:
     else:
         pressure_pa = _pressure_pa(args, p, "--snap-pressure", args.snap_pressure)
         result = bhsba_design.design_snap_pressure(pressure_pa, p, crawler=args.crawler)
+    if not result.verified:
+        raise validation.InputError(_failed_check(result))
     return dataclasses.asdict(result)
+
+
+def _failed_check(d: bhsba_design.PretensionDesign) -> str:
+    """Why a design's MuJoCo check failed, in the edge's units."""
+    head = f"the design (--pretension {units.m_to_mm(d.pretension_m):.3f} mm) fails its MuJoCo check: "
+    if abs(d.simulated_rest_angle_rad - d.rest_angle_rad) >= math.radians(0.5):
+        return head + (
+            f"the rig settles at {units.rad_to_deg(d.simulated_rest_angle_rad):.1f} deg, not S-3's "
+            f"{units.rad_to_deg(d.rest_angle_rad):.1f} deg"
+        )
+    rig = d.target == "snap_pressure"
+    if d.snaps_below:
+        return head + (
+            "it already snaps " + ("at 0.95x of the target in the swing rig" if rig else
+                                   "at 0.95x in the standing crawler's gait")
+            + ": the flow-limited fill carries the spine over this weak a barrier dynamically, "
+            "so the quasi-static design is not the dynamic one"
+        )
+    return head + ("it does not snap at " + ("1.05x" if rig else "1.2x") + " of the target")
 
 
 def _payload(args) -> dict[str, Any]:
