@@ -154,12 +154,12 @@ def simulate_jump(
     with mujoco_warnings.captured() as warnings:
         for _ in range(math.ceil(max_time_s / (chunk * dt))):
             mujoco.mj_step(model, data, nstep=chunk)
-            if warnings or not np.all(np.isfinite(data.qpos)):
+            if warnings:  # MuJoCo warns on any bad qpos / qvel / qacc (and resets the state)
                 raise validation.InputError(
                     f"the jump's simulation went unstable at "
                     f"{units.pa_to_kpa(budget.pressure_pa):g} kPa (U_t {budget.total_energy_j:.4g} "
                     f"J from the {snap.source!r} shell calibration, timestep {dt:g} s): "
-                    f"MuJoCo: {warnings[0] if warnings else 'non-finite state'}"
+                    f"MuJoCo: {warnings[0]}"
                 )
             times.append(data.time - t0)
             points.append(data.site_xpos[site_id].copy())
