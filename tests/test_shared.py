@@ -150,3 +150,18 @@ def test_atomic_output_gets_the_usual_file_mode(tmp_path):
     mask = os.umask(0)
     os.umask(mask)
     assert target.stat().st_mode & 0o777 == 0o666 & ~mask
+
+
+def test_cli_table_shows_display_units_also_for_nested_values():
+    """`calibrate --check` nests `shipped` / `coarse` under a suffixed key: they take its unit
+    (kPa, deg), while the relative difference stays a plain ratio."""
+    from softjump.cli import output
+
+    report = {
+        "snap_pressure_pa": {"shipped": 28250.0, "relative_difference": 0.002},
+        "theta_1_rad": {"coarse": math.pi / 2},
+    }
+    rows = output.table(report)
+    assert any(r.split() == ["shipped", "28.25", "kPa"] for r in rows)
+    assert any(r.split() == ["relative_difference", "0.002"] for r in rows)
+    assert any(r.split() == ["coarse", "90", "deg"] for r in rows)

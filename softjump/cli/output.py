@@ -16,11 +16,13 @@ def add_json_flag(parser: argparse.ArgumentParser) -> None:
     )
 
 
-def table(result: dict[str, Any], prefix: str = "") -> list[str]:
+def table(result: dict[str, Any], prefix: str = "", parent: str = "") -> list[str]:
     """Rows `label  value unit` for the scalar entries of `result` (nested dicts indented).
 
     A label is the key without its SI suffix; where two keys would print the same label
-    (`speed_m_per_s`, `speed_bl_per_s`) both keep their full key.
+    (`speed_m_per_s`, `speed_bl_per_s`) both keep their full key. Unsuffixed numbers nested
+    under a suffixed key (`snap_pressure_pa: {shipped, coarse}`) take its unit, but for
+    `relative_*` ones, which are ratios.
     """
     labels = {k: units.display(k, 0.0)[0] for k, v in result.items() if not isinstance(v, dict)}
     counts = collections.Counter(labels.values())
@@ -30,7 +32,7 @@ def table(result: dict[str, Any], prefix: str = "") -> list[str]:
         if counts.get(label, 0) > 1:
             label = key
         if isinstance(value, dict):
-            nested = table(value, prefix + "  ")
+            nested = table(value, prefix + "  ", parent=key)
             if nested:  # a dict of arrays only (a trajectory) is for --json
                 rows.append(f"{prefix}{key}:")
                 rows.extend(nested)
@@ -38,6 +40,8 @@ def table(result: dict[str, Any], prefix: str = "") -> list[str]:
             rows.append(f"{prefix}{label:<34} {value}")
         elif isinstance(value, (int, float)):
             _, shown, unit = units.display(key, value)
+            if not unit and parent and not key.startswith("relative"):
+                _, shown, unit = units.display(parent, value)
             text = "n/a" if not math.isfinite(shown) else f"{shown:.4g}"
             rows.append(f"{prefix}{label:<34} {text} {unit}".rstrip())
         elif value is None:
