@@ -159,3 +159,23 @@ def test_held_straight_moment_is_p_times_s(mode, pressure_kpa):
     assert_allclose(
         torque / k, analytic.analytic_curves(P).angle_rad(mode, p) / P.n_units, rtol=5e-3
     )
+
+
+def test_a_finger_of_another_section_uses_its_own_moment_balance():
+    """ActuatorParams' section fields act: with 2 mm walls (shipped 1.5 mm) the committed
+    unit.json no longer fits, so the balance is recomputed for that section; the MuJoCo finger
+    then bends to its own closed form (0.2 %), well short of the shipped finger's 63.3 deg."""
+    import dataclasses
+
+    thick = dataclasses.replace(P, wall_thickness_m=2.0e-3)
+    spec, handles, mech = model.finger_spec(thick)
+    m = spec.compile()
+    d = mujoco.MjData(m)
+    m.opt.gravity[:] = 0.0
+    d.ctrl[:] = model.chamber_controls(np.array([100e3, 100e3, 0.0, 0.0]), mech, thick)
+    mujoco.mj_step(m, d, int(1.5 / m.opt.timestep))
+    bend = model.bend_of(m, d, handles)
+    closed = thick.n_units * pneunet_analytic.unit_angle_rad(thick.section(), "dual", 100e3)
+    assert_allclose(bend.angle_rad, closed, rtol=2e-3)
+    shipped = P.n_units * pneunet_analytic.unit_angle_rad(P.section(), "dual", 100e3)
+    assert bend.angle_rad < 0.8 * shipped

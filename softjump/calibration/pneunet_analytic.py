@@ -234,21 +234,47 @@ def values(section: PneuNetSection = DEFAULT_SECTION) -> dict[str, float]:
     }
 
 
+def _contents(section: PneuNetSection) -> dict:
+    section.check()
+    return {
+        "source": "analytic",
+        "generator": GENERATOR,
+        "solver_version": SOLVER_VERSION,
+        "inputs": dataclasses.asdict(section),
+        "values": values(section),
+        "curves": {
+            "single_chamber": curve(section, "single"),
+            "dual_chamber": curve(section, "dual"),
+        },
+        "notes": __doc__.strip(),
+    }
+
+
 def write(section: PneuNetSection = DEFAULT_SECTION, path=None) -> files.Calibration:
     """Write `models/fourchamber/calibration/unit.json` from the moment balance."""
-    section.check()
-    return files.write(
-        "fourchamber",
-        "unit",
-        source="analytic",
-        generator=GENERATOR,
-        solver_version=SOLVER_VERSION,
-        inputs=dataclasses.asdict(section),
-        values=values(section),
-        curves={"single_chamber": curve(section, "single"), "dual_chamber": curve(section, "dual")},
-        notes=__doc__.strip(),
-        path=path,
+    return files.write("fourchamber", "unit", **_contents(section), path=path)
+
+
+def in_memory(section: PneuNetSection) -> files.Calibration:
+    """The calibration `write` would write for `section`, not written (a finger whose section
+    differs from the committed file's: about 0.1 s)."""
+    c = _contents(section)
+    inputs = c["inputs"]
+    return files.Calibration(
+        robot="fourchamber",
+        name="unit",
+        inputs_sha256=files.inputs_hash(inputs, SOLVER_VERSION),
+        **c,
     )
+
+
+def same_section(inputs: dict, section: PneuNetSection) -> bool:
+    """Whether a calibration's recorded inputs are this section's (to 1e-12)."""
+    mine = dataclasses.asdict(section)
+    if set(inputs) != set(mine):
+        return False
+    return all(abs(float(inputs[k]) - float(mine[k])) <= 1e-12 * max(1.0, abs(mine[k]))
+               for k in mine)  # fmt: skip
 
 
 if __name__ == "__main__":

@@ -83,6 +83,10 @@ class FingerMechanics:
         cal = calibration or calibration_files.load(
             ROBOT, "unit", required=pneunet_analytic.REQUIRED
         )
+        # An analytic file for another section than this finger's is recomputed for this one
+        # (the moment balance is closed form), so every ActuatorParams section field acts.
+        if cal.source == "analytic" and not pneunet_analytic.same_section(cal.inputs, params.section()):
+            cal = pneunet_analytic.in_memory(params.section())
         # The file's curves are one unit's; they hold for this finger only if it was computed
         # for the same unit count and covers the finger's pressure range.
         if cal.values.get("n_units", params.n_units) != params.n_units:
