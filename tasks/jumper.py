@@ -151,6 +151,7 @@ class Jumper(base.Task):
         self._target = target
         self._params = params
         self._snap = SnapModel.load()
+        self._snap.require_matches(params)
         self._fixed_pillar = fixed_pillar
         self.pillar = fixed_pillar or model_lib.DEFAULT_PILLAR
         self.bottle = bottle_lib.Bottle()

@@ -145,3 +145,13 @@ def test_an_unstable_jump_is_an_error_not_a_hang(snap, tmp_path, monkeypatch):
     assert list(tmp_path.iterdir()) == []
     with pytest.raises(InputError, match="timestep_s"):
         simulate_jump(40e3, timestep_s=0.0)
+
+
+def test_a_body_change_the_shell_calibration_does_not_cover_is_refused(snap):
+    """The FEM file's p_c, V_1 and U_s belong to the body it was computed for: a thicker shell
+    must not jump on the old snap (the error names the field); non-shell inputs still vary."""
+    thick = dataclasses.replace(P, shell_thickness_m=1.5e-3)
+    with pytest.raises(InputError, match="shell_thickness_m = 0.0015"):
+        simulate_jump(40e3, params=thick, snap=snap)
+    lighter = dataclasses.replace(P, density_kg_m3=0.9e3)
+    assert simulate_jump(40e3, params=lighter, snap=snap).jumped

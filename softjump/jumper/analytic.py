@@ -40,6 +40,9 @@ class SnapModel:
     theta_1_rad: float
     theta_2_rad: float
     source: str = "seed"
+    # The body geometry and moduli a FEM calibration was computed for, (name, value) pairs;
+    # empty for the seed's values, which hold for the seed's body only.
+    calibrated_for: tuple[tuple[str, float], ...] = ()
 
     @classmethod
     def load(cls, path=None, name: str = "shell") -> SnapModel:
@@ -67,7 +70,27 @@ class SnapModel:
                 f"{cal.path}: snap_energy_j {values['snap_energy_j']!r} J exceeds p_c V_2 = "
                 f"{bound_j:.4g} J, the most a snap at p_c can release"
             )
-        return cls(**values, source=cal.source)
+        body = dict(cal.inputs.get("body", {}))
+        for key in ("shell_shear_modulus_pa", "cap_shear_modulus_pa"):
+            if key in cal.inputs:
+                body[key] = cal.inputs[key]
+        calibrated_for = tuple(
+            sorted((k, float(v)) for k, v in body.items() if isinstance(v, (int, float)))
+        )
+        return cls(**values, source=cal.source, calibrated_for=calibrated_for)
+
+    def require_matches(self, p: JumperParams) -> None:
+        """InputError if `p` changes the shell this calibration was computed for: its snap
+        (p_c, V_1, U_s, theta_1 / theta_2) would then belong to another body."""
+        for key, value in self.calibrated_for:
+            mine = getattr(p, key, None)
+            if mine is not None and abs(float(mine) - value) > 1e-9 * max(1.0, abs(value)):
+                raise validation.InputError(
+                    f"JumperParams.{key} = {mine!r} differs from the {value!r} the "
+                    f"{self.source!r} shell calibration was computed for; recompute it "
+                    "(`softjump calibrate --robot jumper` after changing jumper_shell.BODY) or "
+                    "pass a SnapModel for this shell"
+                )
 
     def energy(self, mode: str, pressure_pa: float | None, p: JumperParams) -> EnergyBudget:
         """The energy budget of a snap under `mode` (Eq. 4); preset needs p_c <= p_i <= p_max."""

@@ -126,6 +126,7 @@ def simulate_jump(
         validation.positive("timestep_s", timestep_s, "s")
     validation.positive("max_time_s", max_time_s, "s")
     snap = snap or SnapModel.load()
+    snap.require_matches(params)
     budget = snap.energy(mode, pressure_pa, params)
     model = scene_model(params, pillar, bottle, snap)
     model.opt.timestep = timestep_s or params.timestep_s
