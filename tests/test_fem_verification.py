@@ -195,6 +195,20 @@ def test_clamped_cap_snap_threshold_and_limit_pressure():
     np.testing.assert_allclose(fine.snap_pressure_pa, deep.snap_pressure_pa, rtol=0.02)
 
 
+def test_nearly_incompressible_cap_agrees_across_the_two_volumetric_formulations(monkeypatch):
+    """nu = 0.499 takes the mixed Q2/P0 element; its constant pressure per element softens a
+    thin wall's bending at 2 elements through the thickness (0.61 p_cl here), so the cap
+    benchmark uses 6 there. Then it agrees with the pointwise-J element (no locking at
+    kappa / mu = 500 in bending) within 1.5 %: two formulations, one limit point."""
+    from softjump.fem import model as fem_model
+
+    R, t, alpha, E = 1.0, 0.01, math.radians(15.0), 1.0e3
+    mixed = bm.clamped_cap(R, t, alpha, E, 0.499)
+    monkeypatch.setattr(fem_model, "MIXED_BULK_RATIO", 1.0e9)  # pointwise J everywhere
+    pointwise = bm.clamped_cap(R, t, alpha, E, 0.499, n_thick=2)
+    np.testing.assert_allclose(mixed.snap_pressure_pa, pointwise.snap_pressure_pa, rtol=0.015)
+
+
 def test_bad_geometry_and_moduli_raise_input_errors():
     with pytest.raises(InputError, match="thickness"):
         bm.clamped_cap(0.01, 0.02, 0.3, 1e6, 0.3)
@@ -247,6 +261,10 @@ def test_plane_stress_sheet_in_uniaxial_tension_matches_the_closed_form():
     top, bottom = np.argmax(y), np.argmin(y)
     width = 0.5 + u.reshape(-1, 2)[top, 1] - u.reshape(-1, 2)[bottom, 1]
     np.testing.assert_allclose(width / 0.5, lam**-0.5, rtol=1e-9)
+    # Cauchy stress: sigma_11 = mu (lambda^2 - 1/lambda), the others 0 (plane stress).
+    sig = m.cauchy_stress(u)  # components 11, 12, 21, 22, 33
+    np.testing.assert_allclose(sig[..., 0], MU * (lam**2 - 1 / lam), rtol=1e-8)
+    np.testing.assert_allclose(sig[..., 1:], 0.0, atol=1e-8 * MU)
 
 
 def test_plane_strain_beam_bends_as_euler_bernoulli_at_small_pressure():

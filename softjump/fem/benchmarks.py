@@ -22,6 +22,7 @@ import numpy as np
 import scipy.sparse.linalg as spla
 
 from softjump.fem import material, mesh
+from softjump.fem import model as model_lib
 from softjump.fem.model import Model
 from softjump.fem.solver import ConvergenceError, Solver
 from softjump.validation import InputError, in_range, positive
@@ -190,14 +191,17 @@ def clamped_cap(
     young_pa: float,
     poisson: float,
     n_arc: int = 40,
-    n_thick: int = 2,
+    n_thick: int | None = None,
     max_deflection_ratio: float = 3.0,
 ) -> CapResult:
     """Clamped spherical cap, pressure on its convex side: limit-point pressure by Riks.
 
     Mid-surface radius R, thickness T, half-angle alpha; the edge face is fully fixed; the path
     is followed until the apex has moved `max_deflection_ratio` times the cap rise or the
-    pressure falls after a maximum (snap_pressure_pa is then that maximum).
+    pressure falls after a maximum (snap_pressure_pa is then that maximum). `n_thick` None:
+    2 elements through the thickness for a compressible material (pointwise J), 6 for a nearly
+    incompressible one (mixed Q2/P0, whose constant pressure per element softens a thin wall's
+    bending at 2: README "Locking").
     """
     R = positive("cap radius", radius_m, "m")
     T = positive("cap thickness", thickness_m, "m")
@@ -208,6 +212,8 @@ def clamped_cap(
         )
     alpha = in_range("cap half-angle", half_angle_rad, 1e-3, math.pi / 2, "rad")
     mat = material.compressible_neo_hookean(young_pa, poisson)
+    if n_thick is None:
+        n_thick = 6 if mat.kappa_pa > model_lib.MIXED_BULK_RATIO * 2.0 * mat.c10_pa else 2
     b = mesh.MeshBuilder(2)
     b.block(
         "cap",

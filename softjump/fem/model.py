@@ -408,7 +408,11 @@ class Model:
         dev = b - (i1 / 3.0)[..., None, None] * np.eye(3)
         theta_q = np.where(self._mixed[:, None], self.element_jacobian(u)[:, None], jac)
         press = self._kappa[:, None] * (theta_q - 1.0)
-        sig = (2.0 * w1 * a / jac)[..., None, None] * dev + press[..., None, None] * np.eye(3)
+        shear = 2.0 * w1 * a / jac
+        # Plane-stress elements are exactly incompressible with sigma_33 = 0: their pressure is
+        # the reaction that cancels the deviatoric 33 part (kappa is 0 there).
+        press = np.where(self._pstress[:, None], -shear * dev[..., 2, 2], press)
+        sig = shear[..., None, None] * dev + press[..., None, None] * np.eye(3)
         return sig[..., _I, _J]
 
 
