@@ -16,19 +16,35 @@ from softjump.validation import InputError
 MU = 1.0e5  # Pa, any modulus: the closed forms scale with it
 
 
-def _ring(kind, order=2):
+def _ring(kind, order=2, bulk_ratio=200.0, plane_stress=False):
     b = mesh.MeshBuilder(order)
     b.block("a", mesh.polar((0, 0), 1.0, 1.3, 0, math.pi / 2), 3, 2, sides={"t0": "inner"})
     msh = b.build()
-    return msh, Model(msh, material.yeoh(1.0, 0.2, -0.01, bulk_ratio=200), kind)
+    mask = np.ones(len(msh.elements), bool) if plane_stress else None
+    mat = material.yeoh(1.0, 0.2, -0.01, bulk_ratio=bulk_ratio)
+    return msh, Model(msh, mat, kind, plane_stress=mask)
 
 
-@pytest.mark.parametrize("kind", ["axisymmetric", "plane_strain"])
-def test_tangent_and_volume_derivatives_match_finite_differences(kind):
-    msh, m = _ring(kind)
+# The three volumetric branches: mixed Q2/P0 (bulk 200 mu), pointwise J (bulk 10 mu, under the
+# mixed threshold of 50 mu) and exactly incompressible plane stress; near the reference and at
+# a 30 % radial stretch (large strain, the Yeoh terms' curvature active).
+@pytest.mark.parametrize(
+    "kind, bulk_ratio, plane_stress, stretch",
+    [
+        ("axisymmetric", 200.0, False, 0.0),
+        ("plane_strain", 200.0, False, 0.0),
+        ("axisymmetric", 10.0, False, 0.3),
+        ("plane_strain", 10.0, False, 0.3),
+        ("plane_strain", 200.0, True, 0.3),
+    ],
+)
+def test_tangent_and_volume_derivatives_match_finite_differences(
+    kind, bulk_ratio, plane_stress, stretch
+):
+    msh, m = _ring(kind, bulk_ratio=bulk_ratio, plane_stress=plane_stress)
     m.set_cavity(msh.chain("-inner"))
     rng = np.random.default_rng(0)
-    u = 0.005 * rng.standard_normal(m.n_dof)
+    u = 0.005 * rng.standard_normal(m.n_dof) + stretch * msh.nodes.reshape(-1)
     u.reshape(-1, 2)[:, 0] *= msh.nodes[:, 0] / 1.3  # u_r = 0 on the axis
     d = rng.standard_normal(m.n_dof)
     d.reshape(-1, 2)[:, 0] *= msh.nodes[:, 0] / 1.3
@@ -145,11 +161,16 @@ def test_mesh_convergence_of_the_thick_sphere():
 
 
 def test_incompressibility_is_kept_without_locking():
-    m = bm.sphere_model(1e-2, 2e-2, material.neo_hookean(MU), 4, 4)
+    # A locking element would be too stiff as kappa grows: at kappa = 1e5 mu (20x the default)
+    # the inflation pressure still matches the incompressible exact one as at 5000 mu (same
+    # mesh: -0.2 % at stretch 2), and the element volume ratios stay at 1 within p/kappa.
+    stiff = material.neo_hookean(MU, bulk_ratio=1.0e5)
+    m = bm.sphere_model(1e-2, 2e-2, stiff, 4, 4)
     node = int(m.mesh.chains["inner"][0])
-    bm.inflate(m, node, 1e-2, [2.0], MU)
-    # Stiff bulk (kappa = 5000 mu) but the pressure above matched the incompressible exact
-    # solution; here the element volume ratios stay at 1 within p/kappa.
+    ((lam, p),) = bm.inflate(m, node, 1e-2, [2.0], MU)
+    exact = bm.thick_sphere_pressure(MU, 1e-2, 2e-2, lam)
+    np.testing.assert_allclose(p, exact, rtol=5e-3)
+    m = bm.sphere_model(1e-2, 2e-2, material.neo_hookean(MU), 4, 4)
     m.set_cavity(m.mesh.chain("-inner"))
     s = Solver(m, 1e-2, MU)
     st = s.at_volume(s.initial(), s.V0 * 8.0)
