@@ -21,9 +21,9 @@ def friction(sliding: float) -> list[float]:
     return [float(sliding), *SPIN_ROLL_FRICTION]
 
 
-def friction_xml(sliding: str) -> str:
-    """The MJCF friction attribute value for a formatted sliding coefficient."""
-    return f"{sliding} {SPIN_ROLL_FRICTION[0]:g} {SPIN_ROLL_FRICTION[1]:g}"
+def friction_xml(sliding: float) -> str:
+    """The MJCF friction attribute value: `sliding` and the shared torsional / rolling terms."""
+    return " ".join(f"{x:g}" for x in friction(sliding))
 
 
 def significant(x: float, digits: int = 4) -> float:

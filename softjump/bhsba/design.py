@@ -19,10 +19,11 @@ from softjump import validation
 from softjump.bhsba import analytic, simulate
 from softjump.bhsba.params import BhsbaParams
 
-_MARGIN = 0.05  # the verification swings at (1 -+ 5 %) of the designed snap pressure
+SNAP_MARGIN = 0.05  # the verification swings at (1 -+ 5 %) of the designed snap pressure
+REST_TOLERANCE_RAD = math.radians(0.5)  # the rig must settle this close to S-3's rest angle
 # The standing crawler is checked in its gait at Movie S6's 2.63 Hz, at 0.95x and 1.2x of the
 # designed pressure: the fill's dynamics need a wider margin above (tests/test_bhsba_locomotion).
-_CRAWLER_BELOW, _CRAWLER_ABOVE, _CRAWLER_HZ, _CRAWLER_S = 0.95, 1.2, 2.63, 1.2
+CRAWLER_BELOW, CRAWLER_ABOVE, _CRAWLER_HZ, _CRAWLER_S = 0.95, 1.2, 2.63, 1.2
 _SCAN = 40  # pretensions scanned to find the rising branch of the snap pressure
 
 
@@ -105,8 +106,8 @@ def _verify(p: BhsbaParams, target: str, pressure_pa: float | None) -> Pretensio
     settled = simulate.settle(p, 0.02, duration_s=1.0)
     above = below = None
     if pressure_pa is not None and target == "snap_pressure":
-        above = simulate.swing(params=p, pressure_pa=(1.0 + _MARGIN) * pressure_pa).snapped
-        below = simulate.swing(params=p, pressure_pa=(1.0 - _MARGIN) * pressure_pa).snapped
+        above = simulate.swing(params=p, pressure_pa=(1.0 + SNAP_MARGIN) * pressure_pa).snapped
+        below = simulate.swing(params=p, pressure_pa=(1.0 - SNAP_MARGIN) * pressure_pa).snapped
     elif pressure_pa is not None:
 
         def gait_snaps(factor: float) -> bool:
@@ -117,8 +118,8 @@ def _verify(p: BhsbaParams, target: str, pressure_pa: float | None) -> Pretensio
             )
             return run.peak_angle_rad > 0.0
 
-        above, below = gait_snaps(_CRAWLER_ABOVE), gait_snaps(_CRAWLER_BELOW)
-    rest_ok = abs(settled - rest) < math.radians(0.5)
+        above, below = gait_snaps(CRAWLER_ABOVE), gait_snaps(CRAWLER_BELOW)
+    rest_ok = abs(settled - rest) < REST_TOLERANCE_RAD
     snap_ok = above is None or (above and not below)
     return PretensionDesign(
         target=target,

@@ -727,7 +727,7 @@ def scene_xml(kind: str, slope_rad: float = 0.0) -> str:
         mu = HEEL_FRICTION if kind == "crawler" else FOOT_FRICTION
         floor = (
             f'    <geom name="floor" type="plane" size="2 2 0.05" material="grid" quat="{quat}"\n'
-            f'          friction="{mjcf.friction_xml(_fmt(mu))}" '
+            f'          friction="{mjcf.friction_xml(_r(mu))}" '
             f'solref="{_fmt(CONTACT_TIMECONST_S)} 1"/>\n'
         )
     return f"""<mujoco model="bhsba {kind} scene">

@@ -643,8 +643,6 @@ def swim_pressure_pa(p: BhsbaParams | None = None) -> float:
     return min(SWIM_PRESSURE_PA, top)
 
 
-
-
 @dataclasses.dataclass(frozen=True)
 class SwimResult:
     variant: str

@@ -259,11 +259,10 @@ def in_memory(section: PneuNetSection) -> files.Calibration:
     """The calibration `write` would write for `section`, not written (a finger whose section
     differs from the committed file's: about 0.1 s)."""
     c = _contents(section)
-    inputs = c["inputs"]
     return files.Calibration(
         robot="fourchamber",
         name="unit",
-        inputs_sha256=files.inputs_hash(inputs, SOLVER_VERSION),
+        inputs_sha256=files.inputs_hash(c["inputs"], SOLVER_VERSION),
         **c,
     )
 
@@ -273,8 +272,9 @@ def same_section(inputs: dict, section: PneuNetSection) -> bool:
     mine = dataclasses.asdict(section)
     if set(inputs) != set(mine):
         return False
-    return all(abs(float(inputs[k]) - float(mine[k])) <= 1e-12 * max(1.0, abs(mine[k]))
-               for k in mine)  # fmt: skip
+    return all(
+        abs(float(inputs[k]) - float(mine[k])) <= 1e-12 * max(1.0, abs(mine[k])) for k in mine
+    )
 
 
 if __name__ == "__main__":

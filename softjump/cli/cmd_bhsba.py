@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import math
 from typing import Any
 
 from softjump import units, validation
@@ -259,20 +258,22 @@ def _design(args) -> dict[str, Any]:
 def _failed_check(d: bhsba_design.PretensionDesign) -> str:
     """Why a design's MuJoCo check failed, in the edge's units."""
     head = f"the design (--pretension {units.m_to_mm(d.pretension_m):.3f} mm) fails its MuJoCo check: "
-    if abs(d.simulated_rest_angle_rad - d.rest_angle_rad) >= math.radians(0.5):
+    if abs(d.simulated_rest_angle_rad - d.rest_angle_rad) >= bhsba_design.REST_TOLERANCE_RAD:
         return head + (
             f"the rig settles at {units.rad_to_deg(d.simulated_rest_angle_rad):.1f} deg, not S-3's "
             f"{units.rad_to_deg(d.rest_angle_rad):.1f} deg"
         )
     rig = d.target == "snap_pressure"
+    below = 1.0 - bhsba_design.SNAP_MARGIN if rig else bhsba_design.CRAWLER_BELOW
+    above = 1.0 + bhsba_design.SNAP_MARGIN if rig else bhsba_design.CRAWLER_ABOVE
+    where = "in the swing rig" if rig else "in the standing crawler's gait"
     if d.snaps_below:
         return head + (
-            "it already snaps " + ("at 0.95x of the target in the swing rig" if rig else
-                                   "at 0.95x in the standing crawler's gait")
-            + ": the flow-limited fill carries the spine over this weak a barrier dynamically, "
-            "so the quasi-static design is not the dynamic one"
+            f"it already snaps at {below:g}x of the target {where}: the flow-limited fill "
+            "carries the spine over this weak a barrier dynamically, so the quasi-static design "
+            "is not the dynamic one"
         )
-    return head + ("it does not snap at " + ("1.05x" if rig else "1.2x") + " of the target")
+    return head + f"it does not snap at {above:g}x of the target {where}"
 
 
 def _payload(args) -> dict[str, Any]:

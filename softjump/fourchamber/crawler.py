@@ -335,7 +335,7 @@ def scene_xml(params: CrawlerParams = DEFAULT_CRAWLER, extra_worldbody: str = ""
   <worldbody>
     <light name="top" pos="0 0 1.5" dir="0 0 -1" directional="true"/>
     <geom name="floor" type="plane" size="2 2 0.05" material="grid" contype="{FLOOR_CONTYPE}"
-          conaffinity="{FLOOR_CONAFFINITY}" friction="{mjcf.friction_xml(f"{_r(params.friction):g}")}"
+          conaffinity="{FLOOR_CONAFFINITY}" friction="{mjcf.friction_xml(_r(params.friction))}"
           solref="{_r(params.cup_contact_timeconst_s)} 1"/>
     <camera name="side" pos="0.1 -0.45 0.12" xyaxes="1 0 0 0 0.26 0.97"/>
 {extra_worldbody}  </worldbody>

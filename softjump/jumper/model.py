@@ -214,7 +214,7 @@ def surface_contact_xml() -> str:
     geoms is those values rather than an average with its 0.02 s default."""
     p = JumperParams()
     return (
-        f'friction="{mjcf.friction_xml(f"{_r(p.friction):g}")}" '
+        f'friction="{mjcf.friction_xml(_r(p.friction))}" '
         f'solref="{_r(p.contact_timeconst_s)} {_r(p.contact_dampratio)}"'
     )
 
