@@ -13,21 +13,20 @@ import math
 import time
 
 from softjump import jsonio
-from softjump.calibration import jumper_shell
-from softjump.fem import shapes
+from softjump.jumper import shell_calibration, shell_fem
 
 
 def run(levels: list[int]) -> dict:
     rows = []
     for level in levels:
-        jm = jumper_shell.model(level)
+        jm = shell_calibration.model(level)
         t0 = time.perf_counter()
-        snap = shapes.jumper_snap(jm)
+        snap = shell_fem.jumper_snap(jm)
         wall = time.perf_counter() - t0
         rows.append(
             {
                 "mesh_refinement": level,
-                "shipped": level == jumper_shell.SHIPPED_REFINEMENT,
+                "shipped": level == shell_calibration.SHIPPED_REFINEMENT,
                 "elements": len(jm.model.mesh.elements),
                 "unknowns": int(snap.n_dof),
                 "path_steps": int(snap.n_steps),

@@ -19,8 +19,8 @@ import dataclasses
 import math
 import sys
 
-from softjump.calibration import jumper_seed, jumper_shell
-from softjump.calibration.jumper_body import BODY
+from softjump.jumper import shell_calibration, shell_seed
+from softjump.jumper.body import BODY
 
 _READINGS_MM = (  # (rim fillet leg, foot fillet leg), mm
     (0.0, 0.0),
@@ -34,11 +34,11 @@ _READINGS_MM = (  # (rim fillet leg, foot fillet leg), mm
 
 def _row(rim_mm: float, foot_mm: float, refinement: int) -> str:
     body = dataclasses.replace(BODY, rim_fillet_m=rim_mm * 1e-3, foot_fillet_m=foot_mm * 1e-3)
-    result = jumper_shell.compute(refinement, body=body, scale=1.0)
+    result = shell_calibration.compute(refinement, body=body, scale=1.0)
     snap = result.snap
-    raw = jumper_shell.syringe_scaled(snap, 1.0)
-    k = jumper_shell.fit_pressure_scale(snap)
-    syr = jumper_shell.syringe_scaled(snap, k)
+    raw = shell_calibration.syringe_scaled(snap, 1.0)
+    k = shell_calibration.fit_pressure_scale(snap)
+    syr = shell_calibration.syringe_scaled(snap, k)
     cells = [
         f"{rim_mm:.1f} / {foot_mm:.1f}",
         f"{raw.snap_pressure_pa / 1e3:.2f}",
@@ -54,15 +54,15 @@ def _row(rim_mm: float, foot_mm: float, refinement: int) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--refinement", type=int, default=jumper_shell.CHECK_REFINEMENT)
+    parser.add_argument("--refinement", type=int, default=shell_calibration.CHECK_REFINEMENT)
     parser.add_argument("--fit", action="store_true", help="fit the shipped reading only")
     args = parser.parse_args(argv)
     if args.fit:
-        result = jumper_shell.compute(args.refinement, scale=1.0)
-        k = jumper_shell.fit_pressure_scale(result.snap)
+        result = shell_calibration.compute(args.refinement, scale=1.0)
+        k = shell_calibration.fit_pressure_scale(result.snap)
         print(f"pressure scale at refinement {args.refinement}: {k:.6f}")
         return 0
-    seed = jumper_seed.values()
+    seed = shell_seed.values()
     print(
         "| rim / foot fillet (mm) | syringe snap, unfitted (kPa) | scale mu_eff/mu |"
         " V_1 p-max / syringe (mL) | V_2 p-max / syringe (mL) | theta_1 / theta_2 (deg) |"

@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from softjump import calibration, jsonio, paths
-from softjump.calibration import jumper_shell
+from softjump.jumper import shell_calibration
 
 
 def _save(fig, path) -> None:
@@ -40,11 +40,11 @@ def _plt():
     return plt
 
 
-def jumper(result: jumper_shell.Result, out: Path) -> list[Path]:
+def jumper(result: shell_calibration.Result, out: Path) -> list[Path]:
     plt = _plt()
     v = result.values
     s = result.snap
-    seed = jumper_shell.SEED
+    seed = shell_calibration.SEED
     p_kpa, dv_ml = s.pressure_pa / 1e3, s.volume_change_m3 * 1e6
     pc, v1, v2 = (
         v["snap_pressure_pa"] / 1e3,
@@ -245,15 +245,15 @@ def sba(out: Path) -> list[Path]:
     axes[0].set_ylabel("tip angle (deg)")
     axes[0].set_title("free actuator")
     if "torque_map" in cal.curves:
-        from softjump.calibration import sba_analytic
+        from softjump.bhsba import actuator_analytic
 
-        angles, pressure, torque, _ = sba_analytic.torque_map_table(cal)
+        angles, pressure, torque, _ = actuator_analytic.torque_map_table(cal)
         pressure, torque = pressure / 1e3, torque * 1e3
         for a, row in zip(angles, torque, strict=True):
             line = axes[1].plot(pressure, row, "-o", ms=3, label=f"θ = {np.degrees(a):+.0f}°")
-            shipped_row = sba_analytic.spine_torque_nm(pressure * 1e3, a) * 1e3
+            shipped_row = actuator_analytic.spine_torque_nm(pressure * 1e3, a) * 1e3
             axes[1].plot(pressure, shipped_row, "--", color=line[0].get_color())
-        beta = sba_analytic.INPUTS["spine_coupling"]
+        beta = actuator_analytic.INPUTS["spine_coupling"]
         axes[1].plot([], [], "k-o", ms=3, label="solid: FEM (sba_fem.json)")
         axes[1].plot([], [], "k--", label=f"dashed: shipped sba.json (β = {beta:g})")
         axes[1].set_ylabel("pressure torque of one face, one actuator (mN m)")
@@ -274,14 +274,14 @@ def fourchamber(out: Path) -> list[Path]:
     k = 0.6, seed points) and fourchamber_unit.png (the unit's slice at 100 kPa, free)."""
     import dataclasses
 
-    from softjump.calibration import pneunet_analytic, pneunet_unit
-    from softjump.fem import shapes
+    from softjump.fem import beams
     from softjump.fem.solver import Solver
+    from softjump.fourchamber import unit_analytic, unit_fem
 
     plt = _plt()
-    unit = calibration.load("fourchamber", pneunet_unit.NAME, required=pneunet_unit.REQUIRED)
+    unit = calibration.load("fourchamber", unit_fem.NAME, required=unit_fem.REQUIRED)
     n = unit.value("n_units")
-    section = pneunet_unit.SECTION
+    section = unit_fem.SECTION
     fig, ax = plt.subplots(figsize=(7, 4.5))
     colours = {"dual_chamber": "tab:blue", "single_chamber": "tab:orange"}
     for key, label in (("dual_chamber", "two chambers"), ("single_chamber", "one chamber")):
@@ -297,7 +297,7 @@ def fourchamber(out: Path) -> list[Path]:
     for k, style in ((unit.value("influence_k"), "--"), (0.6, ":")):
         fitted = dataclasses.replace(section, influence_k=k)
         for mode, key in (("dual", "dual_chamber"), ("single", "single_chamber")):
-            c = pneunet_analytic.curve(fitted, mode, 21)
+            c = unit_analytic.curve(fitted, mode, 21)
             ax.plot(
                 np.array(c["pressure_pa"]) / 1e3,
                 n * np.degrees(c["unit_angle_rad"]),
@@ -317,7 +317,7 @@ def fourchamber(out: Path) -> list[Path]:
     _save(fig, files[0])
     plt.close(fig)
 
-    free = pneunet_unit.beam(pneunet_unit.SHIPPED_REFINEMENT)
+    free = unit_fem.beam(unit_fem.SHIPPED_REFINEMENT)
     solver = Solver(free.model, section.unit_length_m, 0.2 * section.c10_pa)
     state = solver.at_pressure(solver.initial(), section.max_pressure_pa)
     fig, ax = plt.subplots(figsize=(6, 6))
@@ -325,7 +325,7 @@ def fourchamber(out: Path) -> list[Path]:
     x1 = (free.model.mesh.nodes + state.u.reshape(-1, 2)) * 1e3
     ax.plot(x0[:, 0], x0[:, 1], ".", ms=1.5, color="0.7", label="unloaded")
     ax.plot(x1[:, 0], x1[:, 1], ".", ms=1.5, color="tab:red", label="100 kPa, chambers 1+2")
-    theta = math.degrees(abs(shapes.tip_rotation_rad(free, state.u)))
+    theta = math.degrees(abs(beams.tip_rotation_rad(free, state.u)))
     ax.set_title(f"One unit, mid-gap to mid-gap: {theta:.2f}° per unit ({n * theta:.1f}° for n)")
     ax.set_xlabel("x along the actuator (mm)")
     ax.set_ylabel("y across the section (mm)")
@@ -340,14 +340,14 @@ def fourchamber(out: Path) -> list[Path]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--refinement", type=int, default=jumper_shell.SHIPPED_REFINEMENT)
+    parser.add_argument("--refinement", type=int, default=shell_calibration.SHIPPED_REFINEMENT)
     parser.add_argument(
         "--out", default=str(paths.models_dir().parent / "docs" / "calibration")
     )
     args = parser.parse_args()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    written = jumper(jumper_shell.compute(args.refinement), out) + actuators(out)
+    written = jumper(shell_calibration.compute(args.refinement), out) + actuators(out)
     written += fourchamber(out)
     written += sba(out)
     for path in written:

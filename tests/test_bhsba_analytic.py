@@ -9,9 +9,8 @@ import numpy as np
 import pytest
 
 from softjump import calibration, validation
-from softjump.bhsba import analytic, simulate
+from softjump.bhsba import actuator_analytic, analytic, simulate
 from softjump.bhsba.params import BhsbaParams, SbaActuator, gripper_params
-from softjump.calibration import sba_analytic
 
 DEG = math.pi / 180.0
 
@@ -121,36 +120,36 @@ def test_s11_is_s10_without_the_actuators():
 def test_calibration_closed_form_and_file():
     """EI = E b h^3/12; theta_free = A_c e L p / EI with the interleaved chambers (e = 3 mm);
     sba.json holds exactly these values, and the FEM file the same geometry."""
-    inputs = sba_analytic.INPUTS
+    inputs = actuator_analytic.INPUTS
     ei = 35e3 * 0.020 * 0.014**3 / 12
-    assert sba_analytic.bending_stiffness_n_m2() == pytest.approx(ei, rel=1e-12)
+    assert actuator_analytic.bending_stiffness_n_m2() == pytest.approx(ei, rel=1e-12)
     torque = 6e-3 * 16e-3 * 3.0e-3 * 20e3
-    assert float(sba_analytic.free_angle_rad(20e3)) == pytest.approx(
+    assert float(actuator_analytic.free_angle_rad(20e3)) == pytest.approx(
         torque * inputs["length_m"] / ei, rel=1e-12
     )
-    assert sba_analytic.chambers_per_face() == 8
+    assert actuator_analytic.chambers_per_face() == 8
     # The chamber offset is the layout's, h/2 - roof - depth/2 = 7 - 1 - 3 mm: a thicker roof
     # moves the chambers toward the mid-plane and cuts the torque per pressure.
-    assert sba_analytic.channel_offset_m() == pytest.approx(3.0e-3, rel=1e-12)
+    assert actuator_analytic.channel_offset_m() == pytest.approx(3.0e-3, rel=1e-12)
     thick_roof = dict(inputs, roof_m=2.0e-3)
-    assert sba_analytic.torque_per_pressure_nm_per_pa(thick_roof) == pytest.approx(
+    assert actuator_analytic.torque_per_pressure_nm_per_pa(thick_roof) == pytest.approx(
         6e-3 * 16e-3 * 2.0e-3, rel=1e-12
     )
-    assert sba_analytic.channel_volume_m3() == pytest.approx(8 * 2e-3 * 6e-3 * 16e-3, rel=1e-12)
-    cal = calibration.load("bhsba", "sba", required=sba_analytic.REQUIRED)
+    assert actuator_analytic.channel_volume_m3() == pytest.approx(8 * 2e-3 * 6e-3 * 16e-3, rel=1e-12)
+    cal = calibration.load("bhsba", "sba", required=actuator_analytic.REQUIRED)
     assert cal.source == "analytic"
-    closed = sba_analytic.values()
+    closed = actuator_analytic.values()
     for key, value in closed.items():
         assert cal.value(key) == pytest.approx(value, rel=1e-12), key
-    fem = calibration.load("bhsba", "sba_fem", required=sba_analytic.REQUIRED)
+    fem = calibration.load("bhsba", "sba_fem", required=actuator_analytic.REQUIRED)
     for key in ("length_m", "section_width_m", "section_thickness_m", "mass_per_length_kg_per_m",
                 "channel_volume_m3"):
         assert fem.value(key) == pytest.approx(closed[key], rel=1e-9), key
-    assert set(sba_analytic.CURVES) <= set(cal.curves)
-    # The committed file is the generator's (`python -m softjump.calibration.sba_analytic`).
-    assert cal.solver_version == sba_analytic.SOLVER_VERSION
-    assert cal.inputs == sba_analytic.INPUTS
-    for name, curve in sba_analytic.curves().items():
+    assert set(actuator_analytic.CURVES) <= set(cal.curves)
+    # The committed file is the generator's (`python -m softjump.bhsba.actuator_analytic`).
+    assert cal.solver_version == actuator_analytic.SOLVER_VERSION
+    assert cal.inputs == actuator_analytic.INPUTS
+    for name, curve in actuator_analytic.curves().items():
         for key, column in curve.items():
             np.testing.assert_allclose(cal.curves[name][key], column, rtol=1e-12, err_msg=name)
 
@@ -162,26 +161,26 @@ def test_spine_map_is_the_virtual_work_of_s2_kinematics():
     theta = np.linspace(-1.4, 1.4, 57)
     h = 1e-6
     rate = (
-        sba_analytic.spine_volume_change_m3(theta + h) - sba_analytic.spine_volume_change_m3(theta - h)
+        actuator_analytic.spine_volume_change_m3(theta + h) - actuator_analytic.spine_volume_change_m3(theta - h)
     ) / (2 * h)
-    torque = sba_analytic.spine_torque_nm(50e3, theta)
+    torque = actuator_analytic.spine_torque_nm(50e3, theta)
     np.testing.assert_allclose(torque, 50e3 * rate, rtol=1e-6, atol=1e-12)
-    assert float(sba_analytic.spine_torque_nm(20e3, 0.0)) == pytest.approx(
-        float(sba_analytic.blocked_torque_nm(20e3)), rel=1e-12
+    assert float(actuator_analytic.spine_torque_nm(20e3, 0.0)) == pytest.approx(
+        float(actuator_analytic.blocked_torque_nm(20e3)), rel=1e-12
     )
-    plain = dict(sba_analytic.INPUTS, spine_coupling=0.0)
-    e = sba_analytic.channel_offset_m(plain)
-    np.testing.assert_allclose(sba_analytic.spine_lever_m(theta, plain), e / np.cos(theta / 2) ** 2)
+    plain = dict(actuator_analytic.INPUTS, spine_coupling=0.0)
+    e = actuator_analytic.channel_offset_m(plain)
+    np.testing.assert_allclose(actuator_analytic.spine_lever_m(theta, plain), e / np.cos(theta / 2) ** 2)
     # The loaded file: the driver's volume (the map's T / p integrated over the angles) and the
     # bilinear map are the closed form's to the 2.5 deg grid's interpolation error (2e-3).
     a = BhsbaParams().actuator
     grid = np.asarray(a.map_angles_rad)
     np.testing.assert_allclose(
-        a.volume_change_m3(grid), sba_analytic.spine_volume_change_m3(grid), rtol=2e-3, atol=1e-10
+        a.volume_change_m3(grid), actuator_analytic.spine_volume_change_m3(grid), rtol=2e-3, atol=1e-10
     )
     for t in (-1.0, -0.3, 0.4, 1.0):
         assert float(a.pressure_torque_nm(80e3, t)) == pytest.approx(
-            float(sba_analytic.spine_torque_nm(80e3, t)), rel=2e-3
+            float(actuator_analytic.spine_torque_nm(80e3, t)), rel=2e-3
         )
 
 
@@ -190,13 +189,13 @@ def test_a_shorter_spine_regenerates_the_squeeze_of_its_own_length():
     beta L is its own length's: the map is regenerated from the file's inputs (closed form at
     L = 45 mm), straight it is the same blocked torque, and the 70 mm spine keeps the file."""
     short = BhsbaParams().scaled(45e-3)
-    inputs = dict(sba_analytic.INPUTS, length_m=45e-3)
+    inputs = dict(actuator_analytic.INPUTS, length_m=45e-3)
     for theta in (-1.0, -0.4, 0.5, 1.0):
         assert float(short.actuator.pressure_torque_nm(80e3, theta)) == pytest.approx(
-            float(sba_analytic.spine_torque_nm(80e3, theta, inputs)), rel=2e-3
+            float(actuator_analytic.spine_torque_nm(80e3, theta, inputs)), rel=2e-3
         )
     assert float(short.actuator.pressure_torque_nm(50e3, 0.0)) == pytest.approx(
-        float(sba_analytic.blocked_torque_nm(50e3)), rel=1e-12
+        float(actuator_analytic.blocked_torque_nm(50e3)), rel=1e-12
     )
     assert BhsbaParams().actuator is SbaActuator.load("sba")
 
@@ -207,13 +206,13 @@ def test_spine_coupling_override_regenerates_the_analytic_map_only():
     a FEM map has no beta to change, and beta outside [0, 1] is refused, naming the value."""
     for beta in (0.0, 0.2):
         a = BhsbaParams(spine_coupling=beta).actuator
-        inputs = dict(sba_analytic.INPUTS, spine_coupling=beta)
+        inputs = dict(actuator_analytic.INPUTS, spine_coupling=beta)
         for theta in (-0.9, 0.6):
             assert float(a.pressure_torque_nm(40e3, theta)) == pytest.approx(
-                float(sba_analytic.spine_torque_nm(40e3, theta, inputs)), rel=2e-3
+                float(actuator_analytic.spine_torque_nm(40e3, theta, inputs)), rel=2e-3
             )
     assert BhsbaParams(spine_coupling=0.2).effective_spine_coupling == 0.2
-    assert BhsbaParams().effective_spine_coupling == sba_analytic.INPUTS["spine_coupling"]
+    assert BhsbaParams().effective_spine_coupling == actuator_analytic.INPUTS["spine_coupling"]
     with pytest.raises(validation.InputError, match="0.3"):
         BhsbaParams(actuator_calibration="sba_fem", spine_coupling=0.3)
     with pytest.raises(validation.InputError, match="-0.1"):
@@ -221,12 +220,12 @@ def test_spine_coupling_override_regenerates_the_analytic_map_only():
     with pytest.raises(validation.InputError, match="SBA"):
         BhsbaParams(variant="sba", spine_coupling=0.3)
     # The file's own beta gives the file's actuator; the 45 mm swimmer takes both changes.
-    shipped = sba_analytic.INPUTS["spine_coupling"]
+    shipped = actuator_analytic.INPUTS["spine_coupling"]
     assert BhsbaParams(spine_coupling=shipped).actuator is SbaActuator.load("sba")
     swimmer = BhsbaParams(spine_coupling=0.3).scaled(45e-3).actuator
-    both = dict(sba_analytic.INPUTS, spine_coupling=0.3, length_m=45e-3)
+    both = dict(actuator_analytic.INPUTS, spine_coupling=0.3, length_m=45e-3)
     assert float(swimmer.pressure_torque_nm(60e3, 0.8)) == pytest.approx(
-        float(sba_analytic.spine_torque_nm(60e3, 0.8, both)), rel=2e-3
+        float(actuator_analytic.spine_torque_nm(60e3, 0.8, both)), rel=2e-3
     )
 
 
@@ -236,18 +235,18 @@ def _coupling_window() -> tuple[float, float]:
     (the face beats S-2's dU/dtheta all along the climb from its rest state). Upper bound: Movie
     S2, the H-SBA reaches the 60 deg stop at 80 kPa (the face beats the actuators' elasticity
     from straight to the stop)."""
-    unsqueezed = dict(sba_analytic.INPUTS, spine_coupling=0.0)
-    area, length = sba_analytic.chamber_area_m2(), unsqueezed["length_m"]
+    unsqueezed = dict(actuator_analytic.INPUTS, spine_coupling=0.0)
+    area, length = actuator_analytic.chamber_area_m2(), unsqueezed["length_m"]
     bh = _p(8.0)
     climb = np.linspace(-analytic.rest_angle_rad(bh), -1e-4, 4001)
     need = analytic.joint_torque_nm(bh, climb) / (bh.n_actuators * area * 30e3)
-    squeeze = -length * sba_analytic.spine_strain_rate(climb)
-    low = float(np.max((need - sba_analytic.spine_lever_m(climb, unsqueezed)) / squeeze))
+    squeeze = -length * actuator_analytic.spine_strain_rate(climb)
+    low = float(np.max((need - actuator_analytic.spine_lever_m(climb, unsqueezed)) / squeeze))
     hs = BhsbaParams(variant="h-sba")
     bend = np.linspace(1e-4, hs.stop_angle_rad, 4001)
     need = analytic.actuator_torque_nm(hs, bend) / (hs.n_actuators * area * 80e3)
-    squeeze = length * sba_analytic.spine_strain_rate(bend)
-    high = float(np.min((sba_analytic.spine_lever_m(bend, unsqueezed) - need) / squeeze))
+    squeeze = length * actuator_analytic.spine_strain_rate(bend)
+    high = float(np.min((actuator_analytic.spine_lever_m(bend, unsqueezed) - need) / squeeze))
     return low, high
 
 
@@ -258,7 +257,7 @@ def test_spine_coupling_is_the_middle_of_the_seed_window():
     beta >= 0.109, inside it, so it is a check, not a second fit."""
     low, high = _coupling_window()
     assert 0.10 < low < high < 0.2
-    beta = sba_analytic.INPUTS["spine_coupling"]
+    beta = actuator_analytic.INPUTS["spine_coupling"]
     assert beta == pytest.approx(0.5 * (low + high), abs=0.005)
     assert analytic.snap_pressure_pa(_p(6.0)) < 20e3
     assert analytic.snap_pressure_pa(_p(8.0)) < 30e3

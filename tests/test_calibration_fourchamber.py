@@ -7,17 +7,18 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from softjump import calibration
-from softjump.calibration import files, pneunet_analytic, pneunet_unit, run
+from softjump import calibration, robots
+from softjump.calibration import files, run
+from softjump.fourchamber import unit_analytic, unit_fem
 
-S = pneunet_unit.SECTION
+S = unit_fem.SECTION
 P100 = np.array([0.0, 1.0e3, 50.0e3, 100.0e3])  # Pa
 
 
 @pytest.fixture(scope="module")
 def coarse():
     """The `--check` mesh (1 element per mm): the whole calibration, ~1 s."""
-    return pneunet_unit.compute(pneunet_unit.CHECK_REFINEMENT)
+    return unit_fem.compute(unit_fem.CHECK_REFINEMENT)
 
 
 def test_dual_chamber_bend_holds_its_sizing_target_on_the_check_mesh(coarse):
@@ -75,7 +76,7 @@ def test_wall_stress_against_the_seed(coarse):
 def test_mesh_convergence_of_the_unit_angle():
     """1, 2, 3 elements per mm: the 100 kPa angle changes by less each refinement and the
     shipped mesh (2) is within 1 % of the finer one."""
-    theta = [pneunet_unit.dual_curve(r, P100[[0, 3]])[0][-1] for r in (1, 2, 3)]
+    theta = [unit_fem.dual_curve(r, P100[[0, 3]])[0][-1] for r in (1, 2, 3)]
     d12, d23 = abs(theta[0] - theta[1]), abs(theta[1] - theta[2])
     assert d23 < d12
     assert_allclose(theta[1], theta[2], rtol=0.01)
@@ -84,14 +85,14 @@ def test_mesh_convergence_of_the_unit_angle():
 def test_one_unit_bends_as_a_unit_in_the_chain():
     """Seed §3 assumption 4 (every unit bends alike) and our boundary faces: three units in a
     row turn by 3x one unit's angle within 3 % at 100 kPa (measured: +1.6 %)."""
-    from softjump.fem import shapes
+    from softjump.fem import beams
     from softjump.fem.solver import Solver
 
-    one = pneunet_unit.dual_curve(1, P100[[0, 3]])[0][-1]
-    chain = pneunet_unit.chain_beam(1, 3)
+    one = unit_fem.dual_curve(1, P100[[0, 3]])[0][-1]
+    chain = unit_fem.chain_beam(1, 3)
     solver = Solver(chain.model, S.unit_length_m, 0.2 * S.c10_pa)
     states = solver.pressure_states(P100[[0, 3]])
-    assert_allclose(abs(shapes.tip_rotation_rad(chain, states[-1].u)) / 3, one, rtol=0.03)
+    assert_allclose(abs(beams.tip_rotation_rad(chain, states[-1].u)) / 3, one, rtol=0.03)
 
 
 def test_small_pressure_stiffness_against_euler_bernoulli_of_the_gap_cross():
@@ -100,7 +101,7 @@ def test_small_pressure_stiffness_against_euler_bernoulli_of_the_gap_cross():
     unit body, so K is below the Euler-Bernoulli stiffness of the cross alone over one gap,
     (3 mu I_web + 4 mu I_arm) / g (web: plane stress; transverse arm: plane strain), and
     above half of it (the cross dominates the compliance)."""
-    angles, moments = pneunet_unit.dual_curve(2, P100[[0, 1]])
+    angles, moments = unit_fem.dual_curve(2, P100[[0, 1]])
     k_fem = moments[-1] / angles[-1]
     mu = 2.0 * S.c10_pa
     t, span = S.constraint_thickness_m, S.gap_cruciform_span_m
@@ -110,20 +111,20 @@ def test_small_pressure_stiffness_against_euler_bernoulli_of_the_gap_cross():
 
 def test_shipped_file_is_this_fem_and_passes_check():
     """`softjump calibrate --check`: unit_fem.json is this FEM, current, coarse mesh within 5 %."""
-    shipped = calibration.load("fourchamber", pneunet_unit.NAME, required=pneunet_unit.REQUIRED)
-    assert shipped.source == "fem" and shipped.generator == pneunet_unit.GENERATOR
+    shipped = calibration.load("fourchamber", unit_fem.NAME, required=unit_fem.REQUIRED)
+    assert shipped.source == "fem" and shipped.generator == unit_fem.GENERATOR
     for name in ("single_chamber", "dual_chamber"):
-        assert set(shipped.curves[name]) >= set(pneunet_analytic.CURVE_COLUMNS)
-    report = run.check(only=("fourchamber",), progress=False)
+        assert set(shipped.curves[name]) >= set(unit_analytic.CURVE_COLUMNS)
+    report = run.check(robots.CALIBRATIONS, only=("fourchamber",), progress=False)
     assert report["stale"] is False
-    for key in pneunet_unit.REQUIRED:
+    for key in unit_fem.REQUIRED:
         assert report["fourchamber/unit_fem"][key]["relative_difference"] < run.CHECK_RTOL
 
 
 def test_bad_section_is_named():
     bad = dataclasses.replace(S, gap_cruciform_span_m=20e-3)
     with pytest.raises(files.CalibrationError, match="0.02"):
-        pneunet_unit.layout(bad)
+        unit_fem.layout(bad)
 
 
 @pytest.mark.parametrize(

@@ -10,18 +10,19 @@ import numpy as np
 import pytest
 
 from softjump import jsonio, paths
-from softjump.calibration import files, jumper_seed, jumper_shell
+from softjump.calibration import files
 from softjump.cli import main
-from softjump.fem import benchmarks, shapes
+from softjump.fem import benchmarks
+from softjump.jumper import shell_calibration, shell_fem, shell_seed
 
 
 @pytest.fixture(scope="module")
 def coarse():
-    return jumper_shell.compute(jumper_shell.CHECK_REFINEMENT)
+    return shell_calibration.compute(shell_calibration.CHECK_REFINEMENT)
 
 
 def test_result_has_every_required_value(coarse):
-    assert set(jumper_seed.REQUIRED) <= set(coarse.values)
+    assert set(shell_seed.REQUIRED) <= set(coarse.values)
     pv = coarse.curves["pv"]
     assert len(pv["pressure_pa"]) == len(pv["volume_change_m3"]) > 20
 
@@ -35,7 +36,7 @@ def test_snap_energy_is_the_area_between_path_and_p_c(coarse):
 
 
 def test_snap_inverts_the_shell_and_matches_the_seed_volumes(coarse):
-    v, seed = coarse.values, jumper_shell.SEED
+    v, seed = coarse.values, shell_calibration.SEED
     # Bar angles: below 90 deg (shell still inward) at the limit point, past 90 after the snap.
     assert v["theta_1_rad"] < math.pi / 2 < v["theta_2_rad"]
     # Seed 000 §3.2: 78 / 105 deg (their FEM). Not fitted: predicted on our reading of the lost
@@ -58,12 +59,12 @@ def test_snap_pressure_lies_below_the_clamped_shell_bound(coarse):
     # The film and tube hinge the shell's rim: it must snap below the same shell fully clamped
     # (Budiansky cap, E = 3 mu_eff, nu -> 0.5), and the volume limit comes after the pressure
     # limit.
-    b = jumper_shell.BODY
+    b = shell_calibration.BODY
     clamped = benchmarks.clamped_cap(
         b.shell_radius_m,
         b.shell_thickness_m,
         b.shell_polar_angle_rad,
-        3 * jumper_shell.PRESSURE_SCALE * jumper_shell.SHELL_SHEAR_MODULUS_PA,
+        3 * shell_calibration.PRESSURE_SCALE * shell_calibration.SHELL_SHEAR_MODULUS_PA,
         0.49,
         n_arc=24,
     )
@@ -79,18 +80,18 @@ def test_syringe_snap_lies_between_the_volume_and_pressure_limits(coarse):
     # jump equals the pressure drop times V_system/p0; the snap lies between the volume limit
     # (V_system -> 0) and the pressure limit (V_system -> infinity) and tends to each. The
     # stroke is the post-snap solve's constraint: the jump check shows the written state met it.
-    v, p0 = coarse.values, jumper_shell.AMBIENT_PRESSURE_PA
+    v, p0 = coarse.values, shell_calibration.AMBIENT_PRESSURE_PA
     assert v["volume_limit_pressure_pa"] < v["syringe_snap_pressure_pa"] <= v["snap_pressure_pa"]
     jump = v["syringe_post_snap_volume_change_m3"] - v["syringe_snap_volume_change_m3"]
     drop = v["syringe_snap_pressure_pa"] - v["syringe_post_snap_pressure_pa"]
-    assert jump == pytest.approx(drop * jumper_shell.SYRINGE_SYSTEM_VOLUME_M3 / p0, rel=1e-6)
+    assert jump == pytest.approx(drop * shell_calibration.SYRINGE_SYSTEM_VOLUME_M3 / p0, rel=1e-6)
     assert drop > 0
     # Pure volume control: first_volume_maximum is a parabola on the coarse Riks points, the
     # syringe snap is resolved with short steps; they agree within 5 %.
-    stiff = shapes.syringe_snap(coarse.snap, 1e-12, p0)
+    stiff = shell_fem.syringe_snap(coarse.snap, 1e-12, p0)
     assert stiff.snap_pressure_pa == pytest.approx(v["volume_limit_pressure_pa"], rel=0.05)
     assert stiff.post_snap_volume_change_m3 == pytest.approx(stiff.snap_volume_change_m3, 1e-6)
-    soft = shapes.syringe_snap(coarse.snap, 1e-3, p0)  # 1 L of air: pressure control
+    soft = shell_fem.syringe_snap(coarse.snap, 1e-3, p0)  # 1 L of air: pressure control
     assert soft.snap_pressure_pa == pytest.approx(v["snap_pressure_pa"], rel=0.01)
     # Released energy: the air's line flattens to p = p_c as V_system grows, so the syringe's
     # area tends to U_s (within 3 % at 1 L); a stiffer air column releases less.
@@ -99,13 +100,13 @@ def test_syringe_snap_lies_between_the_volume_and_pressure_limits(coarse):
 
 
 def test_the_fitted_scale_reproduces_the_seeds_syringe_snap(coarse):
-    # The one fitted quantity (jumper_shell.PRESSURE_SCALE, fitted at refinement 3): the snap
+    # The one fitted quantity (shell_calibration.PRESSURE_SCALE, fitted at refinement 3): the snap
     # under the seed's syringe control at 28 kPa (seed 000 §3.1). The coarse mesh is 1.6 %
     # softer than the shipped one (softjump/fem/README.md, mesh convergence): within 3 %.
     v = coarse.values
-    assert v["pressure_scale"] == jumper_shell.PRESSURE_SCALE
+    assert v["pressure_scale"] == shell_calibration.PRESSURE_SCALE
     assert v["syringe_snap_pressure_pa"] == pytest.approx(
-        jumper_shell.FIT_TARGET_PRESSURE_PA, rel=0.03
+        shell_calibration.FIT_TARGET_PRESSURE_PA, rel=0.03
     )
 
 
@@ -123,8 +124,8 @@ def test_the_path_scales_exactly_with_the_moduli(coarse):
     # a state (u, p_e, p) of the body with moduli k mu is a state (u, p_e / k, p / k) of the
     # body with mu, so the pressure scale changes no volume or angle. Residual of the unscaled
     # model at every 5th point of the scaled path, relative to the pressure load: < 1e-6.
-    k = jumper_shell.PRESSURE_SCALE
-    m1 = jumper_shell.model(jumper_shell.CHECK_REFINEMENT, scale=1.0).model
+    k = shell_calibration.PRESSURE_SCALE
+    m1 = shell_calibration.model(shell_calibration.CHECK_REFINEMENT, scale=1.0).model
     free = m1.free
     for q in coarse.snap.path.points[5::5]:
         fint, _ = m1.internal(q.u, tangent=False, pe=q.pe / k)
@@ -134,15 +135,15 @@ def test_the_path_scales_exactly_with_the_moduli(coarse):
 
 
 def test_shipped_file_is_the_fem_and_current(coarse):
-    cal = files.load("jumper", jumper_shell.NAME, required=jumper_seed.REQUIRED)
+    cal = files.load("jumper", shell_calibration.NAME, required=shell_seed.REQUIRED)
     assert cal.source == "fem"
     assert "pv" in cal.curves and len(cal.curves["pv"]["pressure_pa"]) > 20
     expected = files.inputs_hash(
-        jsonio.to_jsonable(jumper_shell.inputs(jumper_shell.SHIPPED_REFINEMENT)),
-        jumper_shell.SOLVER_VERSION,
+        jsonio.to_jsonable(shell_calibration.inputs(shell_calibration.SHIPPED_REFINEMENT)),
+        shell_calibration.SOLVER_VERSION,
     )
     assert cal.inputs_sha256 == expected, "shipped file is stale: run softjump calibrate"
-    for key in jumper_seed.REQUIRED:
+    for key in shell_seed.REQUIRED:
         assert coarse.values[key] == pytest.approx(cal.values[key], rel=0.05), key
     assert not paths.calibration_file("jumper", "shell_fem").exists()
 
@@ -250,10 +251,10 @@ def test_junction_fillets_remove_their_revolved_area_from_the_cavity():
     # The fillet readings (softjump/fem/README.md, junction table) are straight chamfers of
     # leg s: the cavity loses the revolved triangle at the foot and, at the rim, the region
     # between the film top, the chamfer and the shell's outer arc (Pappus; arc as a polygon).
-    b = jumper_shell.BODY
+    b = shell_calibration.BODY
     sr, sf = 0.5e-3, 0.6e-3
-    sharp = jumper_shell.model(1, b, 1.0).model
-    filleted = jumper_shell.model(
+    sharp = shell_calibration.model(1, b, 1.0).model
+    filleted = shell_calibration.model(
         1, dataclasses.replace(b, rim_fillet_m=sr, foot_fillet_m=sf), 1.0
     ).model
     v_sharp = sharp.volume(np.zeros(sharp.n_dof))

@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 
 from softjump import calibration, jsonio
-from softjump.calibration import sba_actuator, sba_analytic
-from softjump.fem import shapes
+from softjump.bhsba import actuator_analytic, actuator_fem
+from softjump.fem import beams
 
 DEG = math.pi / 180.0
-G = sba_analytic.INPUTS
-YOUNG_PA = 6.0 * sba_actuator.YEOH_PA[0]  # small-strain E = 6 C10 of the Yeoh rubber
+G = actuator_analytic.INPUTS
+YOUNG_PA = 6.0 * actuator_fem.YEOH_PA[0]  # small-strain E = 6 C10 of the Yeoh rubber
 
 
 def _section(bands):
@@ -25,7 +25,7 @@ def _section(bands):
 
 
 def _euler_bernoulli(pressure_pa):
-    """Plane sections through the interleaved section (sba_analytic's layout), E = 6 C10.
+    """Plane sections through the interleaved section (actuator_analytic's layout), E = 6 C10.
 
     Cut through a pressurised chamber, the solid carries p A_c at the chamber's centroid, i.e.
     the moment p A_c (y_c - y_chamber) about that zone's own centroid; elsewhere (free tip) no
@@ -34,7 +34,7 @@ def _euler_bernoulli(pressure_pa):
     """
     b, h, s = G["section_width_m"], G["section_thickness_m"], G["side_wall_m"]
     roof, depth, gap, length = G["roof_m"], G["channel_depth_m"], G["channel_gap_m"], G["length_m"]
-    n = sba_analytic.chambers_per_face()
+    n = actuator_analytic.chambers_per_face()
     _, i_solid, _ = _section([(0, h, b)])
     _, i_low, yc_low = _section([(0, roof, b), (roof, roof + depth, 2 * s), (roof + depth, h, b)])
     top = h - roof
@@ -51,15 +51,15 @@ def test_small_pressure_bending_is_euler_bernoulli_of_the_chambered_section():
     the 2 mm zones in a 14 mm deep beam relax them by Saint-Venant) but within 15 % of it."""
     p = 200.0
     theta_eb, moment_eb, ei_eb = _euler_bernoulli(p)
-    free = sba_actuator.beam(2)
-    sf = sba_actuator._solver(free)
-    theta = shapes.tip_rotation_rad(free, sf.at_pressure(sf.initial(), p).u)
+    free = actuator_fem.beam(2)
+    sf = actuator_fem._solver(free)
+    theta = beams.tip_rotation_rad(free, sf.at_pressure(sf.initial(), p).u)
     assert theta > 0.0  # the lower chambers bend it toward +y
     np.testing.assert_allclose(theta, theta_eb, rtol=0.06)
-    blocked = sba_actuator.beam(2)
+    blocked = actuator_fem.beam(2)
     blocked.model.fix(blocked.tip_nodes, (0,))
-    sb = sba_actuator._solver(blocked)
-    moment = abs(shapes.blocked_moment(blocked, sb, sb.at_pressure(sb.initial(), p)))
+    sb = actuator_fem._solver(blocked)
+    moment = abs(beams.blocked_moment(blocked, sb, sb.at_pressure(sb.initial(), p)))
     ei = moment / (theta / G["length_m"])
     assert 0.85 * ei_eb < ei <= ei_eb
     assert 0.85 * moment_eb < moment <= moment_eb
@@ -68,8 +68,8 @@ def test_small_pressure_bending_is_euler_bernoulli_of_the_chambered_section():
 def test_spine_held_torque_converges_with_the_mesh():
     """Pressure torque at 40 kPa, straight and bent to -60 deg: refinement 1 vs 2 within 3 %."""
     angles, pressures = (0.0, -60.0 * DEG), [0.0, 20e3, 40e3]
-    coarse = sba_actuator.spine_states(1, angles, pressures)
-    fine = sba_actuator.spine_states(2, angles, pressures)
+    coarse = actuator_fem.spine_states(1, angles, pressures)
+    fine = actuator_fem.spine_states(2, angles, pressures)
     for a in angles:
         tc = coarse[a].rows[0][1] - coarse[a].rows[-1][1]
         tf = fine[a].rows[0][1] - fine[a].rows[-1][1]
@@ -83,7 +83,7 @@ def test_spine_elastic_torque_is_odd_and_near_s2():
     from softjump.bhsba import analytic
     from softjump.bhsba.params import BhsbaParams
 
-    cal = calibration.load("bhsba", sba_actuator.NAME)
+    cal = calibration.load("bhsba", actuator_fem.NAME)
     curve = cal.curves["spine_elastic_torque"]
     angle, torque = np.array(curve["angle_rad"]), np.array(curve["torque_nm"])
     np.testing.assert_allclose(torque, -torque[::-1], atol=1e-9)
@@ -98,8 +98,8 @@ def test_spine_elastic_torque_is_odd_and_near_s2():
 
 
 def _map():
-    cal = calibration.load("bhsba", sba_actuator.NAME)
-    return (cal, *sba_analytic.torque_map_table(cal))
+    cal = calibration.load("bhsba", actuator_fem.NAME)
+    return (cal, *actuator_analytic.torque_map_table(cal))
 
 
 def test_fem_map_is_from_the_fem_and_monotonic():
@@ -107,7 +107,7 @@ def test_fem_map_is_from_the_fem_and_monotonic():
     pressure the face's torque falls as the spine bends it its own way (the spine's chord
     L cos(theta/2) squeezes the chambers' axial push: S-2's eps); p = 0 gives no torque."""
     cal, angles, pressure, torque, _ = _map()
-    assert cal.source == "fem" and cal.generator == sba_actuator.GENERATOR
+    assert cal.source == "fem" and cal.generator == actuator_fem.GENERATOR
     assert np.all(np.diff(cal.curves["blocked_torque"]["torque_nm"]) > 0.0)
     assert np.all(np.diff(cal.curves["free_bending"]["angle_rad"]) > 0.0)
     np.testing.assert_allclose(torque[:, 0], 0.0, atol=1e-12)
@@ -139,14 +139,14 @@ def test_map_ends_at_the_chambers_ballooning():
     assert last > 3.0 * first
     # The map's end: the last 10 kPa grid point under 0.9 x the first failed sweep's pressure.
     top, first = cal.value("max_pressure_pa"), cal.value("first_failure_pressure_pa")
-    assert top <= sba_actuator.BALLOON_MARGIN * first < top + sba_actuator.MAP_PRESSURE_STEP_PA
+    assert top <= actuator_fem.BALLOON_MARGIN * first < top + actuator_fem.MAP_PRESSURE_STEP_PA
 
 
 def test_free_sba_reaches_60_deg_below_the_seeds_38_kpa():
     """Movie S2: the SBA "needs to be pressurised at 38 kPa" to swing to 60 deg. Quasi-statically
     (no venting face, no inertia) the free FEM actuator must get there at or below 38 kPa, and
     within 30 % of it (the swing tests' tolerance)."""
-    cal = calibration.load("bhsba", sba_actuator.NAME)
+    cal = calibration.load("bhsba", actuator_fem.NAME)
     c = cal.curves["free_bending"]
     p60 = float(np.interp(60.0 * DEG, c["angle_rad"], c["pressure_pa"]))
     assert 0.7 * 38e3 < p60 <= 38e3
@@ -155,10 +155,10 @@ def test_free_sba_reaches_60_deg_below_the_seeds_38_kpa():
 def test_shipped_inputs_are_current():
     """The file's inputs hash is the one `softjump calibrate` would write now (cheap part of
     `--check`; the coarse recompute runs in `softjump calibrate --check`)."""
-    cal = calibration.load("bhsba", sba_actuator.NAME)
+    cal = calibration.load("bhsba", actuator_fem.NAME)
     expected = calibration.files.inputs_hash(
-        jsonio.to_jsonable(sba_actuator.inputs(sba_actuator.SHIPPED_REFINEMENT)),
-        sba_actuator.SOLVER_VERSION,
+        jsonio.to_jsonable(actuator_fem.inputs(actuator_fem.SHIPPED_REFINEMENT)),
+        actuator_fem.SOLVER_VERSION,
     )
     assert cal.inputs_sha256 == expected
 
@@ -178,14 +178,14 @@ def test_a_ragged_torque_map_is_refused_naming_the_file(tmp_path):
     names the file, not a numpy reshape error."""
     import json
 
-    shipped = calibration.load("bhsba", sba_actuator.NAME)
+    shipped = calibration.load("bhsba", actuator_fem.NAME)
     raw = json.loads(shipped.path.read_text())
     for column in raw["curves"]["torque_map"].values():
         del column[-1]
     bad = tmp_path / "ragged.json"
     bad.write_text(json.dumps(raw))
     with pytest.raises(calibration.CalibrationError, match="ragged.json.*every angle"):
-        sba_analytic.torque_map_table(calibration.load("bhsba", "ragged", path=bad))
+        actuator_analytic.torque_map_table(calibration.load("bhsba", "ragged", path=bad))
 
 
 @pytest.mark.parametrize("key", ["bending_stiffness_n_m2", "max_pressure_pa"])

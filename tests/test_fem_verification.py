@@ -293,21 +293,21 @@ def test_plane_strain_beam_bends_as_euler_bernoulli_at_small_pressure():
     # is uniform along it; free, its tip turns by theta = M int dx / (E' I(x)) (plane sections,
     # E' = 4 mu for incompressible plane strain, I(x) per unit depth of the solid or holed
     # section about its own centroid), within 4 % (the holes' local fields).
-    from softjump.fem import shapes
+    from softjump.fem import beams
 
     cols = [2e-3] + [1e-3, 1e-3] * 10 + [1e-3]
     rows = [4.8e-3, 0.1e-3, 0.1e-3]
     chamber = [0 < i < len(cols) - 1 and i % 2 == 1 for i in range(len(cols))]
     cells = ["s" * len(cols), "".join("c" if c else "s" for c in chamber), "s" * len(cols)]
     mat = material.neo_hookean(MU)
-    free = shapes.patterned_beam(cols, rows, cells, mat, 4.0, neutral_y_m=2.5e-3)
-    blocked = shapes.patterned_beam(cols, rows, cells, mat, 4.0, neutral_y_m=2.5e-3)
+    free = beams.patterned_beam(cols, rows, cells, mat, 4.0, neutral_y_m=2.5e-3)
+    blocked = beams.patterned_beam(cols, rows, cells, mat, 4.0, neutral_y_m=2.5e-3)
     blocked.model.fix(blocked.tip_nodes, (0,))
     p = 10.0
     sf = Solver(free.model, 1e-3, MU)
     sb = Solver(blocked.model, 1e-3, MU)
-    theta = abs(shapes.tip_rotation_rad(free, sf.at_pressure(sf.initial(), p).u))
-    moment = abs(shapes.blocked_moment(blocked, sb, sb.at_pressure(sb.initial(), p)))
+    theta = abs(beams.tip_rotation_rad(free, sf.at_pressure(sf.initial(), p).u))
+    moment = abs(beams.blocked_moment(blocked, sb, sb.at_pressure(sb.initial(), p)))
 
     def inertia(parts):  # [(y0, y1)] solid bands -> I about their centroid
         area = sum(b - a for a, b in parts)

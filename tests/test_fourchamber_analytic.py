@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from softjump.calibration import pneunet_analytic as pa
 from softjump.fourchamber import analytic
+from softjump.fourchamber import unit_analytic as pa
 from softjump.fourchamber.params import ActuatorParams
 from softjump.validation import InputError
 

@@ -9,8 +9,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from softjump import calibration, paths
-from softjump.calibration import pneunet_analytic
-from softjump.fourchamber import analytic, model
+from softjump.fourchamber import analytic, model, unit_analytic
 from softjump.fourchamber.params import ActuatorParams
 
 KPA = 1.0e3
@@ -77,20 +76,20 @@ def test_blocked_moment_is_the_balance_at_max_pressure(finger):
     """Held straight at p_max with two chambers, each unit's hinge carries p_max S_dual."""
     mech = finger[3]
     tau = model.chamber_controls([P.max_pressure_pa, P.max_pressure_pa, 0, 0], mech, P)
-    s_dual = pneunet_analytic.driving_moment_per_pa(P.section(), "dual")
+    s_dual = unit_analytic.driving_moment_per_pa(P.section(), "dual")
     assert_allclose(np.hypot(*tau), P.max_pressure_pa * s_dual, rtol=2e-3)
 
 
 def test_calibration_file_is_current():
     """The committed unit.json has the required form; if analytic, it is what the generator
     writes from DEFAULT_SECTION (a FEM file from `softjump calibrate` replaces it)."""
-    cal = calibration.load("fourchamber", "unit", required=pneunet_analytic.REQUIRED)
+    cal = calibration.load("fourchamber", "unit", required=unit_analytic.REQUIRED)
     for name in ("single_chamber", "dual_chamber"):
-        assert set(cal.curves[name]) >= set(pneunet_analytic.CURVE_COLUMNS)
+        assert set(cal.curves[name]) >= set(unit_analytic.CURVE_COLUMNS)
     if cal.source == "analytic":
-        expected = json.loads(json.dumps(pneunet_analytic.dataclasses.asdict(P.section())))
+        expected = json.loads(json.dumps(unit_analytic.dataclasses.asdict(P.section())))
         assert cal.inputs == expected
-        for key, value in pneunet_analytic.values(P.section()).items():
+        for key, value in unit_analytic.values(P.section()).items():
             assert_allclose(cal.value(key), value, rtol=1e-9)
 
 
@@ -110,10 +109,10 @@ def _calibration_with(tmp_path, scale, source="fem"):
     section = P.section()
     curves = {}
     for name, mode in (("single_chamber", "single"), ("dual_chamber", "dual")):
-        c = pneunet_analytic.curve(section, mode, 11)
+        c = unit_analytic.curve(section, mode, 11)
         c["unit_angle_rad"] = [scale(p) * a for p, a in zip(c["pressure_pa"], c["unit_angle_rad"])]
         curves[name] = c
-    values = dict(pneunet_analytic.values(section))
+    values = dict(unit_analytic.values(section))
     return calibration.write(
         "fourchamber", "unit", source=source, generator="test", solver_version="test",
         inputs={"scale": "test"}, values=values, curves=curves, path=tmp_path / "unit.json",
@@ -129,7 +128,7 @@ def test_finger_follows_whatever_calibration_it_loads(tmp_path):
     m = spec.compile()
     fem_finger = (m, mujoco.MjData(m), handles, mech)
     sim = settle(fem_finger, [100 * KPA, 100 * KPA, 0, 0])
-    expected = 0.8 * P.n_units * pneunet_analytic.unit_angle_rad(P.section(), "dual", 100 * KPA)
+    expected = 0.8 * P.n_units * unit_analytic.unit_angle_rad(P.section(), "dual", 100 * KPA)
     assert_allclose(sim.angle_rad, expected, rtol=3e-3)
 
 
@@ -152,7 +151,7 @@ def test_held_straight_moment_is_p_times_s(mode, pressure_kpa):
     pressures = np.array([p, p, 0, 0] if mode == "dual" else [p, 0, 0, 0])
     drive.apply(m, d, pressures)
     torque = np.hypot(*d.ctrl[[m.actuator(a).id for a in handles.actuators]])
-    s = pneunet_analytic.driving_moment_per_pa(P.section(), mode)
+    s = unit_analytic.driving_moment_per_pa(P.section(), mode)
     assert_allclose(torque, p * s, rtol=5e-3)
     # ... and the free bend is still the model's: stiffness and torque move together.
     k = m.jnt_stiffness[m.joint(handles.joints_x[0]).id]
@@ -175,7 +174,7 @@ def test_a_finger_of_another_section_uses_its_own_moment_balance():
     d.ctrl[:] = model.chamber_controls(np.array([100e3, 100e3, 0.0, 0.0]), mech, thick)
     mujoco.mj_step(m, d, int(1.5 / m.opt.timestep))
     bend = model.bend_of(m, d, handles)
-    closed = thick.n_units * pneunet_analytic.unit_angle_rad(thick.section(), "dual", 100e3)
+    closed = thick.n_units * unit_analytic.unit_angle_rad(thick.section(), "dual", 100e3)
     assert_allclose(bend.angle_rad, closed, rtol=2e-3)
-    shipped = P.n_units * pneunet_analytic.unit_angle_rad(P.section(), "dual", 100e3)
+    shipped = P.n_units * unit_analytic.unit_angle_rad(P.section(), "dual", 100e3)
     assert bend.angle_rad < 0.8 * shipped

@@ -5,24 +5,23 @@ from __future__ import annotations
 import pytest
 
 from softjump import calibration, jsonio
-from softjump.calibration import jumper_seed
-from softjump.jumper import SnapModel
+from softjump.jumper import SnapModel, shell_seed
 
 
 def test_shipped_seed_file_is_current():
-    shipped = calibration.load("jumper", jumper_seed.NAME, required=jumper_seed.REQUIRED)
+    shipped = calibration.load("jumper", shell_seed.NAME, required=shell_seed.REQUIRED)
     assert shipped.source == "seed"
     expected = calibration.files.inputs_hash(
-        jsonio.to_jsonable(jumper_seed._INPUTS), jumper_seed.SOLVER_VERSION
+        jsonio.to_jsonable(shell_seed._INPUTS), shell_seed.SOLVER_VERSION
     )
-    assert shipped.values == pytest.approx(jumper_seed.values())
-    assert shipped.inputs_sha256 == expected, "run python -m softjump.calibration.jumper_seed"
+    assert shipped.values == pytest.approx(shell_seed.values())
+    assert shipped.inputs_sha256 == expected, "run python -m softjump.jumper.shell_seed"
 
 
 def test_seed_snap_energy_is_the_parabolic_area():
-    """ASSUMPTION in jumper_seed: the path dips parabolically from p_c to the 22 kPa of seed 000
+    """ASSUMPTION in shell_seed: the path dips parabolically from p_c to the 22 kPa of seed 000
     §3.1 between 1.7 and 2.4 mL; the area under p_c is (2/3) (28 - 22) kPa * 0.7 mL = 2.8 mJ."""
-    snap = SnapModel.load(name=jumper_seed.NAME)
+    snap = SnapModel.load(name=shell_seed.NAME)
     assert snap.source == "seed"
     assert snap.snap_energy_j == pytest.approx(2.0 / 3.0 * 6e3 * 0.7e-6, rel=1e-9)
     assert snap.snap_pressure_pa == 28e3 and snap.snap_volume_change_m3 == 1.7e-6
@@ -30,7 +29,7 @@ def test_seed_snap_energy_is_the_parabolic_area():
 
 def test_the_robot_loads_the_fem_calibration_by_default():
     """Same loader, either source; the default is the FEM file (issue 3)."""
-    fem, seed = SnapModel.load(), SnapModel.load(name=jumper_seed.NAME)
+    fem, seed = SnapModel.load(), SnapModel.load(name=shell_seed.NAME)
     assert fem.source == "fem"
     assert fem.theta_2_rad > fem.theta_1_rad and fem.snap_energy_j > 0.0
     # The FEM's pressure maximum lies above its syringe snap, fitted to the seed's 28 kPa
@@ -45,7 +44,7 @@ def test_a_snap_energy_beyond_p_c_v_2_is_refused(tmp_path):
 
     from softjump import paths
 
-    for name in ("shell", jumper_seed.NAME):
+    for name in ("shell", shell_seed.NAME):
         snap = SnapModel.load(name=name)
         assert snap.snap_energy_j <= snap.snap_pressure_pa * snap.post_snap_volume_change_m3
     raw = json.loads(paths.calibration_file("jumper", "shell").read_text())

@@ -16,8 +16,8 @@ import numpy as np
 from scipy import optimize
 
 from softjump import validation
+from softjump.bhsba import actuator_analytic
 from softjump.bhsba.params import BhsbaParams
-from softjump.calibration import sba_analytic
 
 
 def curvature_per_m(p: BhsbaParams, theta_rad: float | np.ndarray) -> np.ndarray:
@@ -38,13 +38,13 @@ def strain(p: BhsbaParams, theta_rad: float | np.ndarray) -> np.ndarray:
     """Axial (compressive) strain of the actuator, 1 - theta / (2 tan(theta/2)) (S-2); 0 alone."""
     if not p.has_spine:
         return np.zeros_like(np.asarray(theta_rad, dtype=float))
-    return sba_analytic.spine_strain(theta_rad)
+    return actuator_analytic.spine_strain(theta_rad)
 
 
 def _dstrain(p: BhsbaParams, theta_rad: np.ndarray) -> np.ndarray:
     if not p.has_spine:
         return np.zeros_like(np.asarray(theta_rad, dtype=float))
-    return sba_analytic.spine_strain_rate(theta_rad)
+    return actuator_analytic.spine_strain_rate(theta_rad)
 
 
 def actuator_energy_j(p: BhsbaParams, theta_rad: float | np.ndarray) -> np.ndarray:

@@ -4,7 +4,7 @@ Seed: `../shared/seeds/002_ff9d69c7e7fbcbc5.txt` ("seed 002", the supplement). I
 S2 did not survive the text extraction; Table S1 values are those quoted in issue 5, Table S2's
 timing is replaced by a stated ASSUMPTION (`tasks/bhsba.py`). The soft bending actuator's
 mechanics (EI, EA, mass, pressure torque) are not here: they come from
-`models/bhsba/calibration/sba.json` (analytic, `softjump.calibration.sba_analytic`, with its
+`models/bhsba/calibration/sba.json` (analytic, `softjump.bhsba.actuator_analytic`, with its
 spine-held torque map; the FEM file `sba_fem.json` has the same keys, README "FEM map")
 through `SbaActuator.load`.
 `models/bhsba/README.md` lists every value with unit and source.
@@ -20,7 +20,7 @@ import math
 import numpy as np
 
 from softjump import calibration, pneumatics, validation
-from softjump.calibration import sba_analytic
+from softjump.bhsba import actuator_analytic
 from softjump.constants import ATMOSPHERIC_PRESSURE_PA
 
 VARIANTS = ("sba", "h-sba", "bh-sba")
@@ -188,7 +188,7 @@ def _load_actuator(name: str) -> SbaActuator:
     extra: dict = {}
     tmap = cal.curves.get("torque_map")
     if tmap:
-        angles, grid, table, _ = sba_analytic.torque_map_table(cal)
+        angles, grid, table, _ = actuator_analytic.torque_map_table(cal)
         if grid.shape != pressure.shape or not np.allclose(grid, pressure):
             raise calibration.CalibrationError(
                 f"{cal.path}: torque_map must be angles x the blocked_torque pressures"
@@ -235,7 +235,7 @@ def _actuator_on_spine_of(
     if cal.source != "analytic" or not a.map_angles_rad or inputs == cal.inputs:
         return a
     # The file's own grid, rebuilt by the generator's closed form with the changed inputs.
-    table = sba_analytic.spine_torque_nm(
+    table = actuator_analytic.spine_torque_nm(
         np.asarray(a.pressure_grid_pa)[None, :], np.asarray(a.map_angles_rad)[:, None], inputs
     )
     return dataclasses.replace(a, map_torque_nm=tuple(tuple(r) for r in table.tolist()))
@@ -247,7 +247,7 @@ class BhsbaParams:
 
     variant: str = "bh-sba"  # "sba": actuators alone; "h-sba": on the spine; "bh-sba": + spring
     # Geometry, seed 002 Table S1 (issue 5) and S-8 text.
-    length_m: float = sba_analytic.INPUTS["length_m"]  # L, spine = actuator length (70 mm)
+    length_m: float = actuator_analytic.INPUTS["length_m"]  # L, spine = actuator length (70 mm)
     anchor_distance_m: float = 23.33e-3  # L_1, S-8 text (Table S1: 23.3 mm)
     spring_stiffness_n_per_m: float = 1.29e3  # k, Table S1, Fig. S4/S5 captions
     stop_angle_rad: float = math.radians(60.0)  # theta_s, Table S1, S-8 text

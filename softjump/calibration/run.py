@@ -1,6 +1,7 @@
-"""`softjump calibrate`: run the FEM calibrations and write (or `--check`) the shipped files.
+"""`softjump calibrate`: run FEM calibrations and write (or `--check`) the shipped files.
 
-Each calibration module exposes `inputs(refinement)`, `compute(refinement)` and
+The calibrations to run come from the caller (the registry is `softjump.robots.CALIBRATIONS`,
+above the robots: nothing here imports a robot). Each calibration module exposes `inputs(refinement)`, `compute(refinement)` and
 `write(result, refinement)`. A file is replaced only after its new result is complete.
 `check()` recomputes every calibration on its coarse mesh and fails (CalibrationError) if a
 shipped file is not from this FEM, was computed from other inputs or solver version
@@ -9,7 +10,6 @@ shipped file is not from this FEM, was computed from other inputs or solver vers
 
 from __future__ import annotations
 
-import importlib
 import sys
 import time
 from typing import Any
@@ -18,24 +18,7 @@ from softjump import jsonio
 from softjump.calibration import files
 from softjump.validation import InputError
 
-# module, robot, name.
-CALIBRATIONS = (
-    ("softjump.calibration.jumper_shell", "jumper", "shell"),  # the robot's; seed: shell_seed
-    ("softjump.calibration.sba_actuator", "bhsba", "sba_fem"),  # sba.json: analytic
-    ("softjump.calibration.pneunet_unit", "fourchamber", "unit_fem"),  # unit.json: analytic
-)
 CHECK_RTOL = 0.05
-
-
-def _available() -> list[tuple[Any, str, str]]:
-    out = []
-    for module, robot, name in CALIBRATIONS:
-        try:
-            out.append((importlib.import_module(module), robot, name))
-        except ModuleNotFoundError as err:
-            if err.name != module:
-                raise
-    return out
 
 
 def _progress(i: int, n: int, label: str, stream=sys.stderr) -> None:
@@ -46,9 +29,11 @@ def _progress(i: int, n: int, label: str, stream=sys.stderr) -> None:
         stream.write("\n")
 
 
-def calibrate(only: tuple[str, ...] = (), progress: bool = True) -> dict[str, Any]:
-    """Compute and write every calibration (or those whose robot is in `only`)."""
-    todo = [c for c in _available() if not only or c[1] in only]
+def calibrate(
+    calibrations: tuple, only: tuple[str, ...] = (), progress: bool = True
+) -> dict[str, Any]:
+    """Compute and write every `(module, robot, name)` calibration (or those of robots in `only`)."""
+    todo = [c for c in calibrations if not only or c[1] in only]
     report: dict[str, Any] = {}
     failures = []
     for i, (mod, robot, name) in enumerate(todo):
@@ -74,10 +59,13 @@ def calibrate(only: tuple[str, ...] = (), progress: bool = True) -> dict[str, An
 
 
 def check(
-    only: tuple[str, ...] = (), progress: bool = True, rtol: float = CHECK_RTOL
+    calibrations: tuple,
+    only: tuple[str, ...] = (),
+    progress: bool = True,
+    rtol: float = CHECK_RTOL,
 ) -> dict[str, Any]:
     """Recompute on the coarse meshes; CalibrationError naming every stale file and value."""
-    todo = [c for c in _available() if not only or c[1] in only]
+    todo = [c for c in calibrations if not only or c[1] in only]
     report: dict[str, Any] = {}
     problems: list[str] = []
     for i, (mod, robot, name) in enumerate(todo):

@@ -89,21 +89,21 @@ def _cap(args: argparse.Namespace) -> dict:
 
 
 def _jumper(args: argparse.Namespace) -> dict:
-    from softjump.calibration import jumper_shell
+    from softjump.jumper import shell_calibration
 
-    level = jumper_shell.SHIPPED_REFINEMENT if args.refinement is None else args.refinement
+    level = shell_calibration.SHIPPED_REFINEMENT if args.refinement is None else args.refinement
     if level < 1 or level > 6:
         raise InputError(f"--refinement must be in [1, 6], got {args.refinement!r}")
-    result = jumper_shell.compute(level)
+    result = shell_calibration.compute(level)
     s = result.snap
     out = {k: v for k, v in result.values.items()}
     out.update(
         {
-            "seed_snap_pressure_pa": jumper_shell.SEED["snap_pressure_pa"],
-            "seed_snap_volume_change_m3": jumper_shell.SEED["snap_volume_change_m3"],
-            "seed_post_snap_volume_change_m3": jumper_shell.SEED["post_snap_volume_change_m3"],
-            "seed_theta_1_rad": jumper_shell.SEED["theta_1_rad"],
-            "seed_theta_2_rad": jumper_shell.SEED["theta_2_rad"],
+            "seed_snap_pressure_pa": shell_calibration.SEED["snap_pressure_pa"],
+            "seed_snap_volume_change_m3": shell_calibration.SEED["snap_volume_change_m3"],
+            "seed_post_snap_volume_change_m3": shell_calibration.SEED["post_snap_volume_change_m3"],
+            "seed_theta_1_rad": shell_calibration.SEED["theta_1_rad"],
+            "seed_theta_2_rad": shell_calibration.SEED["theta_2_rad"],
             "n_dof": s.n_dof,
             "n_steps": s.n_steps,
             "newton_iterations": s.newton_iterations,
@@ -117,17 +117,18 @@ def _jumper(args: argparse.Namespace) -> dict:
 
 
 def _calibrate(args: argparse.Namespace) -> dict:
+    from softjump import robots as registry
     from softjump.calibration import run
 
     robots = tuple(args.robot)
-    known = {robot for _, robot, _ in run.CALIBRATIONS}
+    known = {robot for _, robot, _ in registry.CALIBRATIONS}
     bad = [r for r in robots if r not in known]
     if bad:
         raise InputError(f"unknown robot {bad[0]!r} for calibrate; known: {sorted(known)}")
     if args.check:
-        report = run.check(robots)
+        report = run.check(registry.CALIBRATIONS, robots)
     else:
-        report = run.calibrate(robots)
+        report = run.calibrate(registry.CALIBRATIONS, robots)
     return _flatten(report)
 
 

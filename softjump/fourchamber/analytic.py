@@ -27,7 +27,8 @@ import math
 import numpy as np
 
 from softjump import validation
-from softjump.calibration import CalibrationError, pneunet_analytic
+from softjump.calibration import CalibrationError
+from softjump.fourchamber import unit_analytic
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 
 N_CHAMBERS = 4
@@ -114,8 +115,8 @@ class UnitCurves:
 def analytic_curves(params: ActuatorParams = DEFAULT, n_points: int = 41) -> UnitCurves:
     """The moment-balance curves for `params` (seed §3.1-3.2), up to max pressure."""
     section = params.section()
-    single = pneunet_analytic.curve(section, "single", n_points)
-    dual = pneunet_analytic.curve(section, "dual", n_points)
+    single = unit_analytic.curve(section, "single", n_points)
+    dual = unit_analytic.curve(section, "dual", n_points)
     return UnitCurves(
         pressure_pa=tuple(single["pressure_pa"]),
         single_unit_angle_rad=tuple(single["unit_angle_rad"]),

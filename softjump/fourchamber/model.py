@@ -28,8 +28,7 @@ import numpy as np
 
 from softjump import calibration as calibration_files
 from softjump import mjcf, paths
-from softjump.calibration import pneunet_analytic
-from softjump.fourchamber import analytic
+from softjump.fourchamber import analytic, unit_analytic
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 
 ROBOT = "fourchamber"
@@ -81,12 +80,12 @@ class FingerMechanics:
     def load(cls, params: ActuatorParams = DEFAULT, calibration=None) -> FingerMechanics:
         """From a `fourchamber/unit` calibration (default: the committed file)."""
         cal = calibration or calibration_files.load(
-            ROBOT, "unit", required=pneunet_analytic.REQUIRED
+            ROBOT, "unit", required=unit_analytic.REQUIRED
         )
         # An analytic file for another section than this finger's is recomputed for this one
         # (the moment balance is closed form), so every ActuatorParams section field acts.
-        if cal.source == "analytic" and not pneunet_analytic.same_section(cal.inputs, params.section()):
-            cal = pneunet_analytic.in_memory(params.section())
+        if cal.source == "analytic" and not unit_analytic.same_section(cal.inputs, params.section()):
+            cal = unit_analytic.in_memory(params.section())
         # The file's curves are one unit's; they hold for this finger only if it was computed
         # for the same unit count and covers the finger's pressure range.
         if cal.values.get("n_units", params.n_units) != params.n_units:

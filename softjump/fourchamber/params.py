@@ -1,7 +1,7 @@
 """Physical parameters of the four-chamber omnidirectional PneuNet actuator: one frozen dataclass.
 
 Seed: `../shared/seeds/001_32330e2d4f7554c5.txt` (cited "seed 001 §x"). The section geometry and
-material are defined once, in `softjump.calibration.pneunet_analytic.PneuNetSection` (the
+material are defined once, in `softjump.fourchamber.unit_analytic.PneuNetSection` (the
 calibration layer needs them and may not import this package); the fields below take their
 defaults from it, so there is one source of truth. `models/fourchamber/README.md` lists every
 value with unit and source.
@@ -12,8 +12,8 @@ from __future__ import annotations
 import dataclasses
 
 from softjump import pneumatics
-from softjump.calibration.pneunet_analytic import DEFAULT_SECTION as _S
-from softjump.calibration.pneunet_analytic import PneuNetSection
+from softjump.fourchamber.unit_analytic import DEFAULT_SECTION as _S
+from softjump.fourchamber.unit_analytic import PneuNetSection
 
 
 @dataclasses.dataclass(frozen=True)

@@ -12,12 +12,12 @@ import dataclasses
 from typing import Literal
 
 from softjump import calibration, validation
-from softjump.calibration import jumper_seed
+from softjump.jumper import shell_seed
 from softjump.jumper.params import JumperParams
 
 Mode = Literal["quasi_static", "preset"]
 MODES: tuple[str, ...] = ("quasi_static", "preset")
-REQUIRED_KEYS = jumper_seed.REQUIRED  # every jumper shell calibration has these, seed or FEM
+REQUIRED_KEYS = shell_seed.REQUIRED  # every jumper shell calibration has these, seed or FEM
 
 
 @dataclasses.dataclass(frozen=True)
@@ -88,7 +88,7 @@ class SnapModel:
                 raise validation.InputError(
                     f"JumperParams.{key} = {mine!r} differs from the {value!r} the "
                     f"{self.source!r} shell calibration was computed for; recompute it "
-                    "(`softjump calibrate --robot jumper` after changing jumper_shell.BODY) or "
+                    "(`softjump calibrate --robot jumper` after changing shell_calibration.BODY) or "
                     "pass a SnapModel for this shell"
                 )
 

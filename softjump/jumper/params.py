@@ -12,15 +12,15 @@ from __future__ import annotations
 import dataclasses
 import math
 
-from softjump.calibration.jumper_body import (
+from softjump.constants import ATMOSPHERIC_PRESSURE_PA
+from softjump.jumper.body import (
     BODY,
     CAP_SHEAR_MODULUS_PA,
     INCISION_L1_M,
     INCISION_L2_M,
     SHELL_SHEAR_MODULUS_PA,
 )
-from softjump.calibration.jumper_shell import SYRINGE_SYSTEM_VOLUME_M3
-from softjump.constants import ATMOSPHERIC_PRESSURE_PA
+from softjump.jumper.shell_calibration import SYRINGE_SYSTEM_VOLUME_M3
 
 
 @dataclasses.dataclass(frozen=True)

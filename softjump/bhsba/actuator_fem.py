@@ -4,7 +4,7 @@ Writes `models/bhsba/calibration/sba_fem.json` (`NAME`); the robots load the ana
 
 Model: the longitudinal section of one SBA (x along the 70 mm length, y through the 14 mm
 thickness), Ecoflex-50 Yeoh (seed 002 section 5: C10 = 0.019, C20 = 0.0009,
-C30 = -4.75e-6 MPa), chambers as `sba_analytic.INPUTS` lays them out (interleaved 2 x 6 mm
+C30 = -4.75e-6 MPa), chambers as `actuator_analytic.INPUTS` lays them out (interleaved 2 x 6 mm
 chambers of the two faces, 1 mm roofs, 2 mm walls and side walls, 4 mm end walls). Every cell
 carries the out-of-plane depth of the material the 3D actuator has there ("2.5D"): 20 mm
 where the section is solid, the two 2 mm side walls beside a chamber; the pressure acts over
@@ -39,13 +39,14 @@ from typing import Any
 import numpy as np
 import scipy.sparse.linalg as spla
 
-from softjump.calibration import files, sba_analytic
-from softjump.fem import SOLVER_VERSION, material, shapes
+from softjump.bhsba import actuator_analytic
+from softjump.calibration import files
+from softjump.fem import SOLVER_VERSION, beams, material
 from softjump.fem.material import DEFAULT_BULK_RATIO
 from softjump.fem.solver import ConvergenceError, Solver, State
 
-GENERATOR = "softjump.calibration.sba_actuator"
-REQUIRED = sba_analytic.REQUIRED
+GENERATOR = "softjump.bhsba.actuator_fem"
+REQUIRED = actuator_analytic.REQUIRED
 # Written beside the shipped analytic sba.json (models/bhsba/README.md "FEM map"): this
 # reading's map ends at 60 kPa (its 1 mm roofs balloon) and its section is 2.4x stiffer than the
 # seed's homogenised E = 35 kPa, both against the seed's operation (80, 90, 160 kPa; +-60 deg).
@@ -54,7 +55,7 @@ SHIPPED_REFINEMENT = 2
 CHECK_REFINEMENT = 1
 YEOH_PA = (0.019e6, 0.0009e6, -4.75e-6 * 1e6)  # seed 002 section 5, Ecoflex-50, MPa -> Pa
 GEOMETRY = {
-    k: sba_analytic.INPUTS[k]
+    k: actuator_analytic.INPUTS[k]
     for k in (
         "length_m",
         "section_width_m",
@@ -106,7 +107,7 @@ def layout(pressurised: str = "lower"):
     """
     g = GEOMETRY
     gap, wall, end = g["channel_gap_m"], g["chamber_wall_m"], g["end_wall_m"]
-    n = sba_analytic.chambers_per_face(sba_analytic.INPUTS)
+    n = actuator_analytic.chambers_per_face(actuator_analytic.INPUTS)
     columns = [end] + [gap, wall, gap, wall] * n
     columns[-1] = end
     h, depth, roof = g["section_thickness_m"], g["channel_depth_m"], g["roof_m"]
@@ -131,10 +132,10 @@ def layout(pressurised: str = "lower"):
     return columns, rows, table, chambers, b - 2 * side, thin
 
 
-def beam(refinement: int, pressurised: str = "lower") -> shapes.PatternedBeam:
+def beam(refinement: int, pressurised: str = "lower") -> beams.PatternedBeam:
     columns, rows, table, chambers, span, thin = layout(pressurised)
     mat = material.yeoh(*YEOH_PA)
-    return shapes.layered_beam(
+    return beams.layered_beam(
         columns,
         rows,
         table,
@@ -147,7 +148,7 @@ def beam(refinement: int, pressurised: str = "lower") -> shapes.PatternedBeam:
     )
 
 
-def _solver(b: shapes.PatternedBeam, max_iterations: int = 25) -> Solver:
+def _solver(b: beams.PatternedBeam, max_iterations: int = 25) -> Solver:
     return Solver(
         b.model, GEOMETRY["section_thickness_m"], 2 * YEOH_PA[0] / 10,
         max_iterations=max_iterations,
@@ -169,7 +170,7 @@ def free_bending(refinement: int) -> tuple[np.ndarray, np.ndarray, str]:
 
     def stop(path):
         p = path.pressure_pa
-        curled = abs(shapes.tip_rotation_rad(free, path.points[-1].u)) > FREE_ANGLE_LIMIT_RAD
+        curled = abs(beams.tip_rotation_rad(free, path.points[-1].u)) > FREE_ANGLE_LIMIT_RAD
         return p[-1] >= p_max or (len(p) > 2 and p[-1] < p[-2]) or curled
 
     why = "max pressure"
@@ -180,7 +181,7 @@ def free_bending(refinement: int) -> tuple[np.ndarray, np.ndarray, str]:
             raise
         path, why = err.path, f"no convergence beyond ({err})"
     p = path.pressure_pa
-    angle = np.array([shapes.tip_rotation_rad(free, q.u) for q in path.points])
+    angle = np.array([beams.tip_rotation_rad(free, q.u) for q in path.points])
     if len(p) > 2 and p[-1] < p[-2]:
         why = "pressure limit point"
     elif abs(angle[-1]) > FREE_ANGLE_LIMIT_RAD:
@@ -191,7 +192,7 @@ def free_bending(refinement: int) -> tuple[np.ndarray, np.ndarray, str]:
     return p[: last + 1], angle[: last + 1], why
 
 
-def _arc_positions(b: shapes.PatternedBeam, theta_rad: float) -> np.ndarray:
+def _arc_positions(b: beams.PatternedBeam, theta_rad: float) -> np.ndarray:
     """S-2's arc field at joint angle theta: where every node of the section goes (N, 2).
 
     The neutral axis y_n = h/2 becomes the arc of curvature kappa = 2 tan(theta/2) / L,
@@ -209,7 +210,7 @@ def _arc_positions(b: shapes.PatternedBeam, theta_rad: float) -> np.ndarray:
     return np.stack([(r - eta) * np.sin(alpha), yn + r - (r - eta) * np.cos(alpha)], axis=1)
 
 
-def spine_displacement(b: shapes.PatternedBeam, theta_rad: float) -> tuple[np.ndarray, np.ndarray]:
+def spine_displacement(b: beams.PatternedBeam, theta_rad: float) -> tuple[np.ndarray, np.ndarray]:
     """Displacement of every node on S-2's arc at theta (N, 2) and its theta-derivative."""
     h = 1e-6
     u = _arc_positions(b, theta_rad) - b.model.mesh.nodes
@@ -217,7 +218,7 @@ def spine_displacement(b: shapes.PatternedBeam, theta_rad: float) -> tuple[np.nd
     return u, du
 
 
-def spine_nodes(b: shapes.PatternedBeam) -> np.ndarray:
+def spine_nodes(b: beams.PatternedBeam) -> np.ndarray:
     """Nodes held on S-2's arc: the tip face (tied to the link) and the neutral axis y = h/2
     (the seed's uniform curvature; without it a spine-held actuator pushed by its chambers
     buckles between its tied ends, at ~33 kPa on the straight spine)."""
@@ -226,7 +227,7 @@ def spine_nodes(b: shapes.PatternedBeam) -> np.ndarray:
     return np.union1d(b.tip_nodes, axis)
 
 
-def _reaction(b: shapes.PatternedBeam, state: State) -> np.ndarray:
+def _reaction(b: beams.PatternedBeam, state: State) -> np.ndarray:
     m = b.model
     fint, _ = m.internal(state.u, False, state.pe)
     _, g, _ = m.volume(state.u, True)
@@ -234,7 +235,7 @@ def _reaction(b: shapes.PatternedBeam, state: State) -> np.ndarray:
 
 
 def joint_torque_nm(
-    b: shapes.PatternedBeam, held: np.ndarray, state: State, theta_rad: float
+    b: beams.PatternedBeam, held: np.ndarray, state: State, theta_rad: float
 ) -> float:
     """dPi/dtheta of one actuator on the spine (N m): sum over held nodes of r . du/dtheta."""
     _, du = spine_displacement(b, theta_rad)
@@ -334,12 +335,12 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
     free = beam(refinement)
     sf = _solver(free)
     small_f = sf.at_pressure(sf.initial(), SMALL_PRESSURE_PA, "small-pressure free bending")
-    theta_small = abs(shapes.tip_rotation_rad(free, small_f.u))
+    theta_small = abs(beams.tip_rotation_rad(free, small_f.u))
     blocked = beam(refinement)
     blocked.model.fix(blocked.tip_nodes, (0,))
     sb = _solver(blocked)
     small_b = sb.at_pressure(sb.initial(), SMALL_PRESSURE_PA, "small-pressure blocked")
-    m_small = abs(shapes.blocked_moment(blocked, sb, small_b))
+    m_small = abs(beams.blocked_moment(blocked, sb, small_b))
     ei = m_small / (theta_small / L)
     ea = axial_stiffness_n(refinement)
     # Free bending.
@@ -367,7 +368,7 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
         "length_m": L,
         "section_width_m": g["section_width_m"],
         "section_thickness_m": g["section_thickness_m"],
-        "mass_per_length_kg_per_m": sba_analytic.mass_per_length_kg_per_m(sba_analytic.INPUTS),
+        "mass_per_length_kg_per_m": actuator_analytic.mass_per_length_kg_per_m(actuator_analytic.INPUTS),
         "channel_volume_m3": sf.V0,
         "free_angle_at_20kpa_rad": float(np.interp(20.0e3, p_free, np.abs(ang_free))),
         "max_pressure_pa": end,
@@ -421,7 +422,7 @@ def write(
 ) -> files.Calibration:
     result = result or compute(refinement)
     return files.write(
-        sba_analytic.ROBOT,
+        actuator_analytic.ROBOT,
         NAME,
         source="fem",
         generator=GENERATOR,

@@ -1,7 +1,7 @@
 """The four-chamber PneuNet unit's calibration from softjump.fem (seed 001 §2.2, §3, §4.2).
 
 Writes `models/fourchamber/calibration/unit_fem.json` (source "fem"; registered in
-`softjump calibrate`), same keys as `pneunet_analytic` (`REQUIRED`, curves `single_chamber` /
+`softjump calibrate`), same keys as `unit_analytic` (`REQUIRED`, curves `single_chamber` /
 `dual_chamber` with `pressure_pa`, `unit_angle_rad`, `blocked_moment_nm`). The finger loads
 the analytic `unit.json` by default: this reading's unit is 6.7x softer against an external
 moment than the seed's gripper and crawler need (models/fourchamber/README.md "FEM reading of
@@ -26,7 +26,7 @@ mid-gap face's rotation; the blocked moment holds that face's axial displacement
 The one lost dimension sized to a seed number is `gap_cruciform_span_m`: the two-chamber bend
 at 100 kPa is the seed's FEM 66 deg (n = 7) on the shipped mesh (`size_gap_span`). The checks
 are then the FEM-implied influence coefficient k (least squares of the seed's balance
-p S = k M_res(theta_u), `pneunet_analytic`, over the FEM dual-chamber points, as the seed
+p S = k M_res(theta_u), `unit_analytic`, over the FEM dual-chamber points, as the seed
 fitted k on dual-chamber data, §4.2) against the seed's 0.6, and the one-chamber bend against
 the seed's FEM 50 deg.
 
@@ -51,13 +51,14 @@ from typing import Any
 import numpy as np
 from scipy import optimize
 
-from softjump.calibration import files, pneunet_analytic
-from softjump.fem import SOLVER_VERSION, material, shapes
+from softjump.calibration import files
+from softjump.fem import SOLVER_VERSION, beams, material
 from softjump.fem.material import DEFAULT_BULK_RATIO
 from softjump.fem.solver import Solver
+from softjump.fourchamber import unit_analytic
 
-GENERATOR = "softjump.calibration.pneunet_unit"
-REQUIRED = pneunet_analytic.REQUIRED
+GENERATOR = "softjump.fourchamber.unit_fem"
+REQUIRED = unit_analytic.REQUIRED
 NAME = "unit_fem"  # beside the shipped analytic unit.json (module docstring)
 # The FEM reading of the lost section (ASSUMPTIONS, models/fourchamber/README.md): uniform walls
 # (seed 001 §3.1 "uniform wall thickness") of the one surviving wall dimension, the 1 mm
@@ -65,7 +66,7 @@ NAME = "unit_fem"  # beside the shipped analytic unit.json (module docstring)
 # seed's FEM 66 deg (`size_gap_span`; full 16 mm arms give 11 deg). The shipped analytic section
 # keeps 1.5 mm walls: in this FEM it reaches at most 55 deg with any cross.
 SECTION = dataclasses.replace(
-    pneunet_analytic.DEFAULT_SECTION, wall_thickness_m=1.0e-3, gap_cruciform_span_m=6.91e-3
+    unit_analytic.DEFAULT_SECTION, wall_thickness_m=1.0e-3, gap_cruciform_span_m=6.91e-3
 )
 SHIPPED_REFINEMENT = 2  # elements per mm
 CHECK_REFINEMENT = 1
@@ -87,7 +88,7 @@ def inputs(refinement: int) -> dict[str, Any]:
 
 @dataclasses.dataclass(frozen=True)
 class Layout:
-    """The unit's longitudinal section as `shapes.layered_beam` takes it (SI)."""
+    """The unit's longitudinal section as `beams.layered_beam` takes it (SI)."""
 
     columns_m: list[float]
     rows_m: list[float]
@@ -98,7 +99,7 @@ class Layout:
     neutral_y_m: float
 
 
-def layout(section: pneunet_analytic.PneuNetSection = SECTION) -> Layout:
+def layout(section: unit_analytic.PneuNetSection = SECTION) -> Layout:
     """Cells, depths and plane-stress webs of one unit in the dual-chamber bending plane."""
     section.check()
     s = section
@@ -146,10 +147,10 @@ def layout(section: pneunet_analytic.PneuNetSection = SECTION) -> Layout:
     )
 
 
-def beam(refinement: float, section: pneunet_analytic.PneuNetSection = SECTION):
-    """The unit as a `shapes.PatternedBeam` (base mid-gap face clamped)."""
+def beam(refinement: float, section: unit_analytic.PneuNetSection = SECTION):
+    """The unit as a `beams.PatternedBeam` (base mid-gap face clamped)."""
     lay = layout(section)
-    return shapes.layered_beam(
+    return beams.layered_beam(
         lay.columns_m,
         lay.rows_m,
         lay.depth_m,
@@ -162,7 +163,7 @@ def beam(refinement: float, section: pneunet_analytic.PneuNetSection = SECTION):
     )
 
 
-def chain_beam(refinement: float, n_units: int, section: pneunet_analytic.PneuNetSection = SECTION):
+def chain_beam(refinement: float, n_units: int, section: unit_analytic.PneuNetSection = SECTION):
     """`n_units` units in a row (mid-gap to mid-gap, full gaps between them), all chambers 1+2
     at one pressure: checks that one unit with a clamped and a free mid-gap face bends as a
     unit inside the chain does (seed §3 assumption 4, every unit bends alike)."""
@@ -177,7 +178,7 @@ def chain_beam(refinement: float, n_units: int, section: pneunet_analytic.PneuNe
             thin += [(2 + 4 * k, j) for k in range(n_units)]
         else:  # in the gaps
             thin += [(4 * k, j) for k in range(n_units + 1)]
-    return shapes.layered_beam(
+    return beams.layered_beam(
         columns,
         lay.rows_m,
         depth,
@@ -193,39 +194,39 @@ def chain_beam(refinement: float, n_units: int, section: pneunet_analytic.PneuNe
 def dual_curve(
     refinement: float,
     pressures_pa: np.ndarray,
-    section: pneunet_analytic.PneuNetSection = SECTION,
+    section: unit_analytic.PneuNetSection = SECTION,
 ) -> tuple[np.ndarray, np.ndarray]:
     """FEM unit angle (rad) and blocked moment (N m) of one unit, chambers 1+2 at each pressure."""
     scale = 0.2 * section.c10_pa
     free = beam(refinement, section)
     solver = Solver(free.model, section.unit_length_m, scale)
     states = solver.pressure_states(pressures_pa, what="free four-chamber unit")
-    angles = np.array([abs(shapes.tip_rotation_rad(free, q.u)) for q in states])
+    angles = np.array([abs(beams.tip_rotation_rad(free, q.u)) for q in states])
     held = beam(refinement, section)
     held.model.fix(held.tip_nodes, (0,))
     solver = Solver(held.model, section.unit_length_m, scale)
     states = solver.pressure_states(pressures_pa, what="blocked four-chamber unit")
-    moments = np.array([abs(shapes.blocked_moment(held, solver, q)) for q in states])
+    moments = np.array([abs(beams.blocked_moment(held, solver, q)) for q in states])
     return angles, moments
 
 
 def implied_k(
     pressures_pa: np.ndarray,
     unit_angles_rad: np.ndarray,
-    section: pneunet_analytic.PneuNetSection = SECTION,
+    section: unit_analytic.PneuNetSection = SECTION,
 ) -> float:
     """Least-squares k of the seed's balance p S = k M_res(theta_u) over the dual points."""
-    s_dual = pneunet_analytic.driving_moment_per_pa(section, "dual")
+    s_dual = unit_analytic.driving_moment_per_pa(section, "dual")
     m_res = np.array(
-        [pneunet_analytic.resisting_moment_nm(section, "dual", a) for a in unit_angles_rad]
+        [unit_analytic.resisting_moment_nm(section, "dual", a) for a in unit_angles_rad]
     )
     return float(np.sum(pressures_pa * s_dual * m_res) / np.sum(m_res**2))
 
 
 def wall_stress_pa(
     refinement: float,
-    pressure_pa: float = pneunet_analytic.REFERENCE_PRESSURE_PA,
-    section: pneunet_analytic.PneuNetSection = SECTION,
+    pressure_pa: float = unit_analytic.REFERENCE_PRESSURE_PA,
+    section: unit_analytic.PneuNetSection = SECTION,
 ) -> tuple[float, float]:
     """Mean von Mises stress (Pa) of the free unit's material on the pressurised (chambers 1/2)
     and on the vented side of the transverse arm, end walls included, gaps excluded (the seed's
@@ -265,24 +266,24 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
             f"FEM unit curve does not rise strictly with pressure: angles {angles.tolist()!r} rad"
         )
     k = implied_k(pressures, angles, section)
-    p_ref = pneunet_analytic.REFERENCE_PRESSURE_PA
+    p_ref = unit_analytic.REFERENCE_PRESSURE_PA
     active, passive = wall_stress_pa(refinement, p_ref, section)
     # One chamber: the dual curve at p / sqrt(2) (module docstring).
     single = np.interp(pressures / math.sqrt(2.0), pressures, angles)
     single_moment = moments / math.sqrt(2.0)
     fitted = dataclasses.replace(section, influence_k=k)
     n = section.n_units
-    s_dual = pneunet_analytic.driving_moment_per_pa(section, "dual")
+    s_dual = unit_analytic.driving_moment_per_pa(section, "dual")
     values = {
         "influence_k": k,
         "n_units": float(n),
         "bend_angle_single_100kpa_rad": n * float(np.interp(p_ref, pressures, single)),
         "bend_angle_dual_100kpa_rad": n * float(np.interp(p_ref, pressures, angles)),
         "bend_angle_single_balance_100kpa_rad": n
-        * pneunet_analytic.unit_angle_rad(fitted, "single", p_ref),
+        * unit_analytic.unit_angle_rad(fitted, "single", p_ref),
         "bend_angle_dual_balance_100kpa_rad": n
-        * pneunet_analytic.unit_angle_rad(fitted, "dual", p_ref),
-        "driving_moment_single_m3": pneunet_analytic.driving_moment_per_pa(section, "single"),
+        * unit_analytic.unit_angle_rad(fitted, "dual", p_ref),
+        "driving_moment_single_m3": unit_analytic.driving_moment_per_pa(section, "single"),
         "driving_moment_dual_m3": s_dual,
         "blocked_efficiency_dual": float(moments[-1] / (pressures[-1] * s_dual)),
         "active_wall_stress_100kpa_pa": active,

@@ -39,7 +39,7 @@ from scipy import optimize
 
 from softjump.calibration import files
 
-GENERATOR = "softjump.calibration.pneunet_analytic"
+GENERATOR = "softjump.fourchamber.unit_analytic"
 SOLVER_VERSION = "pneunet-yeoh-moment-v1"
 
 # Keys every `fourchamber/unit` calibration carries (the FEM one too).
@@ -83,7 +83,7 @@ class PneuNetSection:
     # Span of each cruciform arm that remains in the inter-unit gaps (a centred cross of the
     # two 1 mm arms; the gaps cut everything outside it). The balance takes the constraint as
     # rigid and never reads it; the shipped section keeps the full arms (ASSUMPTION). The FEM
-    # reading (`pneunet_unit.SECTION`) cuts it back (README "FEM reading of the unit").
+    # reading (`unit_fem.SECTION`) cuts it back (README "FEM reading of the unit").
     gap_cruciform_span_m: float = 16.0e-3
     max_pressure_pa: float = 100.0e3  # seed 001 §2.2/§4.2: tests and FEM up to 100 kPa
 

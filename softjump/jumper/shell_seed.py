@@ -1,6 +1,6 @@
 """The jumper shell's calibration read off seed 000 (`shell_seed.json`), kept for comparison.
 
-The jumper loads the FEM calibration (`shell.json`, `softjump.calibration.jumper_shell`) by
+The jumper loads the FEM calibration (`shell.json`, `softjump.jumper.shell_calibration`) by
 default; `SnapModel.load(name=NAME)` loads this one.
 
 Values and their sections (`../shared/seeds/000_1f52223c87bac0ff.txt`):
@@ -19,7 +19,7 @@ import math
 
 from softjump.calibration import files
 
-GENERATOR = "softjump.calibration.jumper_seed"
+GENERATOR = "softjump.jumper.shell_seed"
 NAME = "shell_seed"
 SOLVER_VERSION = "seed-000-v1"
 

@@ -2,7 +2,7 @@
 
 Geometry (seed 000 section 2.2, reading in ../shared/seeds/README.md "Jumper") and materials
 (seed 000 section 2.1) are the inputs; `compute(refinement)` traces the p-V path by Riks and
-returns the values `softjump.calibration.jumper_seed.REQUIRED` names, plus the path. The T
+returns the values `softjump.jumper.shell_seed.REQUIRED` names, plus the path. The T
 incision is left out (seed 000 section 3.1: the curves with and without it are similar, Fig.
 S4). Modelling choices (ASSUMPTIONS): r_i is the shell's mid-surface radius; the film is the
 flat annulus z in [0, t_f] from the shell's rim face to the tube's foot, of the shell's
@@ -23,20 +23,21 @@ from typing import Any
 
 import numpy as np
 
-from softjump.calibration import files, jumper_seed
-from softjump.calibration.jumper_body import BODY, CAP_SHEAR_MODULUS_PA, SHELL_SHEAR_MODULUS_PA
-from softjump.calibration.jumper_seed import REQUIRED
+from softjump.calibration import files
 from softjump.constants import ATMOSPHERIC_PRESSURE_PA
-from softjump.fem import SOLVER_VERSION, material, shapes
+from softjump.fem import SOLVER_VERSION, material
 from softjump.fem.material import DEFAULT_BULK_RATIO
+from softjump.jumper import shell_fem, shell_seed
+from softjump.jumper.body import BODY, CAP_SHEAR_MODULUS_PA, SHELL_SHEAR_MODULUS_PA
+from softjump.jumper.shell_seed import REQUIRED
 from softjump.validation import positive
 
-GENERATOR = "softjump.calibration.jumper_shell"
+GENERATOR = "softjump.jumper.shell_calibration"
 SHIPPED_REFINEMENT = 3  # mesh of the shipped file (scripts/bench_fem.py times it)
 CHECK_REFINEMENT = 2  # coarse mesh of `softjump calibrate --check`
 
 # Seed values for comparison (the fit uses only FIT_TARGET_PRESSURE_PA): seed 000 §3.1, §3.2.
-SEED = {key: value for key, value in jumper_seed.values().items() if key != "snap_energy_j"}
+SEED = {key: value for key, value in shell_seed.values().items() if key != "snap_energy_j"}
 NAME = "shell"  # the jumper loads models/jumper/calibration/shell.json by default
 
 # Syringe-controlled snap (seed 000 section 3.1): the seed inflates with a syringe pump and
@@ -49,7 +50,7 @@ AMBIENT_PRESSURE_PA = ATMOSPHERIC_PRESSURE_PA
 # V_system = 0.7 mL * p0 / 6 kPa = 11.8 mL. Derived, not fitted; it sets the seed's loading
 # for the fit below and makes the post-snap pressure an independent prediction (the volume
 # jump is not: Eq. 3 ties it to the pressure drop).
-_SEED = jumper_seed.MEASURED
+_SEED = shell_seed.MEASURED
 SYRINGE_SYSTEM_VOLUME_M3 = (
     (_SEED["post_snap_volume_change_m3"] - _SEED["snap_volume_change_m3"])
     * AMBIENT_PRESSURE_PA
@@ -83,11 +84,11 @@ def inputs(refinement: int) -> dict[str, Any]:
 
 
 def model(
-    refinement: int, body: shapes.JumperBody = BODY, scale: float = PRESSURE_SCALE
-) -> shapes.JumperModel:
+    refinement: int, body: shell_fem.JumperBody = BODY, scale: float = PRESSURE_SCALE
+) -> shell_fem.JumperModel:
     """The FEM body with every shear modulus times `scale` (1: the seed's moduli)."""
     positive("pressure scale", scale)
-    return shapes.jumper_model(
+    return shell_fem.jumper_model(
         body,
         material.neo_hookean(scale * SHELL_SHEAR_MODULUS_PA),
         material.neo_hookean(scale * CAP_SHEAR_MODULUS_PA),
@@ -95,13 +96,13 @@ def model(
     )
 
 
-def syringe_scaled(snap: shapes.SnapResult, scale: float) -> shapes.SyringeSnap:
+def syringe_scaled(snap: shell_fem.SnapResult, scale: float) -> shell_fem.SyringeSnap:
     """The syringe snap of the body whose moduli are `scale` times those `snap` was traced with.
 
     The path scales exactly (p -> scale p at the same volumes), so the stroke
     dV + (p'/p0) V_system equals the unscaled path's with V_system * scale; pressures scale back.
     """
-    y = shapes.syringe_snap(snap, SYRINGE_SYSTEM_VOLUME_M3 * scale, AMBIENT_PRESSURE_PA)
+    y = shell_fem.syringe_snap(snap, SYRINGE_SYSTEM_VOLUME_M3 * scale, AMBIENT_PRESSURE_PA)
     return dataclasses.replace(
         y,
         system_volume_m3=SYRINGE_SYSTEM_VOLUME_M3,
@@ -112,7 +113,7 @@ def syringe_scaled(snap: shapes.SnapResult, scale: float) -> shapes.SyringeSnap:
 
 
 def fit_pressure_scale(
-    snap: shapes.SnapResult, target_pa: float = FIT_TARGET_PRESSURE_PA, tol: float = 1e-4
+    snap: shell_fem.SnapResult, target_pa: float = FIT_TARGET_PRESSURE_PA, tol: float = 1e-4
 ) -> float:
     """Scale of the moduli that puts the syringe snap of `snap`'s body at `target_pa` (secant)."""
     positive("target pressure", target_pa, "Pa")
@@ -135,18 +136,18 @@ def fit_pressure_scale(
 class Result:
     values: dict[str, float]
     curves: dict[str, dict[str, list[float]]]
-    snap: shapes.SnapResult
-    jumper_model: shapes.JumperModel
+    snap: shell_fem.SnapResult
+    jumper_model: shell_fem.JumperModel
 
 
 def compute(
     refinement: int = SHIPPED_REFINEMENT,
-    body: shapes.JumperBody = BODY,
+    body: shell_fem.JumperBody = BODY,
     scale: float = PRESSURE_SCALE,
 ) -> Result:
     """Run the FEM and collect the calibration values (SI)."""
     jm = model(refinement, body, scale)
-    snap = shapes.jumper_snap(jm)
+    snap = shell_fem.jumper_snap(jm)
     values = {
         "snap_pressure_pa": snap.snap_pressure_pa,
         "snap_volume_change_m3": snap.snap_volume_change_m3,
@@ -158,7 +159,7 @@ def compute(
         "initial_cavity_volume_m3": snap.initial_volume_m3,
         "pressure_scale": float(scale),
     }
-    syringe = shapes.syringe_snap(snap, SYRINGE_SYSTEM_VOLUME_M3, AMBIENT_PRESSURE_PA)
+    syringe = shell_fem.syringe_snap(snap, SYRINGE_SYSTEM_VOLUME_M3, AMBIENT_PRESSURE_PA)
     values["syringe_snap_pressure_pa"] = syringe.snap_pressure_pa
     values["syringe_snap_volume_change_m3"] = syringe.snap_volume_change_m3
     values["syringe_post_snap_pressure_pa"] = syringe.post_snap_pressure_pa

@@ -1,7 +1,7 @@
 """Closed-form calibration of the BH-SBA's soft bending actuator (SBA): EI, EA, pressure torque.
 
 Writes the shipped `models/bhsba/calibration/sba.json` (source "analytic"). The FEM
-(`sba_actuator`) writes `sba_fem.json` with the same keys beside it; it is not the default
+(`actuator_fem`) writes `sba_fem.json` with the same keys beside it; it is not the default
 (models/bhsba/README.md "FEM map": it ends at 60 kPa and is 2.4x stiffer than the seed's E).
 This module is the one source of truth for the actuator's geometry and material:
 `softjump.bhsba` reads them only through the calibration file.
@@ -41,7 +41,7 @@ Model (homogenised, linear elastic, as seed 002 S-2 "simplified through homogeni
   Movie S2 and Fig. S7 statements (models/bhsba/README.md "Spine coupling"; tested in
   tests/test_bhsba_analytic.py).
   Neglected: the walls' bending, strain stiffening, ballooning; the FEM calibration
-  (`sba_actuator`, `sba_fem.json`) resolves them.
+  (`actuator_fem`, `sba_fem.json`) resolves them.
 """
 
 from __future__ import annotations
@@ -52,7 +52,7 @@ from softjump.calibration import files
 
 _SMALL_RAD = 1e-3  # below it the series of theta / (2 tan(theta/2)) is used
 
-GENERATOR = "softjump.calibration.sba_analytic"
+GENERATOR = "softjump.bhsba.actuator_analytic"
 SOLVER_VERSION = "sba-analytic-v4"
 ROBOT = "bhsba"
 NAME = "sba"
