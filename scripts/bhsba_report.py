@@ -12,6 +12,7 @@ import sys
 
 from softjump.bhsba import analytic, model, simulate
 from softjump.bhsba.params import BhsbaParams
+from softjump.tasks import bhsba as bhsba_tasks
 
 DEG = 180.0 / math.pi
 THREE = (-1.0e-5, 0.0, 1.0e-5)  # 3-run ensembles (README tables)
@@ -194,7 +195,7 @@ def grip_section() -> None:
     print("## gripper")
     print(f"quasi-static snap at 2 mm: {analytic.snap_pressure_pa(gripper_params()) / 1e3:.1f} kPa")
     env = suite.load("bhsba", "grasp")
-    policy = sys.modules["softjump.tasks.bhsba"].POLICIES["grasp"](env)
+    policy = bhsba_tasks.POLICIES["grasp"](env)
     step = env.reset()
     start = env.physics.object_height()
     while not step.last():

@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 import re
 
+from softjump import paths
+
 _NUMBER = re.compile(
     r"(?<![\w.])-?\d+\.\d+(?:e[-+]?\d+)?(?![\w.])|(?<![\w.])-?\d+e[-+]?\d+(?![\w.])"
 )
@@ -60,10 +62,46 @@ def significant_all(values, digits: int = 4) -> list[float]:
 
 def common_assets() -> dict[str, bytes]:
     """`../common/*.xml` keyed as scenes include them, for compiling scene strings from memory."""
-    from softjump import paths
-
     common = paths.models_dir() / "common"
     return {f"../common/{p.name}": p.read_bytes() for p in sorted(common.glob("*.xml"))}
+
+
+def scene_assets(robot: str, files: dict[str, str | bytes] | None = None) -> dict[str, bytes]:
+    """Every file a scene string of `robot` includes when compiled from memory (dm_control style).
+
+    `../common/*.xml`, the robot's `models/<robot>/assets/*` keyed `assets/<name>`, and `files`
+    (robot files by name, committed bytes or generated text).
+    """
+    out = common_assets()
+    for mesh in sorted((paths.robot_dir(robot) / "assets").glob("*")):
+        out[f"assets/{mesh.name}"] = mesh.read_bytes()
+    for name, content in (files or {}).items():
+        out[name] = content.encode() if isinstance(content, str) else content
+    return out
+
+
+def scene_xml(
+    title: str,
+    robot_file: str,
+    worldbody: str,
+    *,
+    center: str = "0 0 0.05",
+    extent: float = 0.3,
+    assets: str = "",
+) -> str:
+    """A scene: the robot file, the shared `../common/*.xml`, and `worldbody` (indented 4)."""
+    asset_block = f"\n{assets.rstrip()}" if assets else ""
+    return f"""<mujoco model="{title}">
+  <include file="{robot_file}"/>
+{COMMON_INCLUDES}
+
+  <statistic center="{center}" extent="{extent:g}"/>{asset_block}
+
+  <worldbody>
+{worldbody.rstrip()}
+  </worldbody>
+</mujoco>
+"""
 
 
 def tidy_xml(text: str, digits: int = 4) -> str:

@@ -25,8 +25,15 @@ def models_dir() -> Path:
 
 
 def tasks_dir() -> Path:
-    """The folder holding the dm_control task modules `tasks/<domain>.py`."""
-    return _data_dir("tasks")
+    """The folder holding the dm_control task modules `tasks/<domain>.py`.
+
+    In the wheel that is the package `softjump/tasks` itself; in a checkout `softjump/tasks`
+    holds only its `__init__.py` and the modules sit in the top-level `tasks/`.
+    """
+    for candidate in (_PACKAGE_DIR / "tasks", _PACKAGE_DIR.parent / "tasks"):
+        if any(p.name != "__init__.py" for p in candidate.glob("*.py")):
+            return candidate
+    raise FileNotFoundError(f"softjump task modules not found beside {_PACKAGE_DIR}")
 
 
 def robot_dir(robot: str) -> Path:

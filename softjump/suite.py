@@ -1,46 +1,26 @@
 """softjump's dm_control tasks, loaded the way `dm_control.suite` loads its own.
 
-Every module `tasks/<domain>.py` that defines `SUITE = containers.TaggedTasks()` is a domain;
-adding a robot means adding a module there, never editing this loader.
+Each domain is a module `tasks/<domain>.py` (imported as `softjump.tasks.<domain>`) defining
+`SUITE = containers.TaggedTasks()`; `_DOMAINS` lists them, as dm_control's suite lists its own.
 """
 
 from __future__ import annotations
 
 import collections
-import importlib
 import inspect
-import sys
 import types
 from typing import Any
 
-from softjump import paths
+from softjump.tasks import bhsba, crawler, gripper, jumper
 from softjump.validation import InputError
 
-_PACKAGE = "softjump.tasks"
-
-
-def _tasks_package() -> None:
-    """Make `softjump.tasks` importable from wherever `paths.tasks_dir()` is."""
-    if _PACKAGE not in sys.modules:
-        package = types.ModuleType(_PACKAGE)
-        package.__path__ = [str(paths.tasks_dir())]
-        package.__package__ = _PACKAGE
-        sys.modules[_PACKAGE] = package
-
-
-def _find_domains() -> dict[str, types.ModuleType]:
-    _tasks_package()
-    domains = {}
-    for file in sorted(paths.tasks_dir().glob("*.py")):
-        if file.stem.startswith("_"):
-            continue
-        module = importlib.import_module(f"{_PACKAGE}.{file.stem}")
-        if hasattr(module, "SUITE"):
-            domains[file.stem] = module
-    return domains
-
-
-_DOMAINS = _find_domains()
+# The domains, listed explicitly (dm_control's suite does the same): name -> task module.
+_DOMAINS = {
+    "bhsba": bhsba,
+    "crawler": crawler,
+    "gripper": gripper,
+    "jumper": jumper,
+}
 
 
 def _get_tasks(tag: str | None) -> tuple[tuple[str, str], ...]:

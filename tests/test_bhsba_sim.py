@@ -14,6 +14,7 @@ from softjump import cli, constants, pneumatics, validation
 from softjump.bhsba import analytic, model, simulate
 from softjump.bhsba import driver as spine_driver
 from softjump.bhsba.params import BhsbaParams
+from softjump.tasks import bhsba as bhsba_tasks
 
 DEG = math.pi / 180.0
 # MJCF numbers carry 4 significant digits (house style): L_1/2 = 11.665 mm is written 11.67 mm.
@@ -392,12 +393,11 @@ def test_undamped_snap_conserves_energy():
 
 def test_pneumatic_grasp_lifts_the_egg_only_when_pressurised():
     """Movie S9: at 90 kPa the fingers snap closed and hold a 57 g egg-sized ball while lifting."""
-    import sys
 
     from softjump import suite
 
     env = suite.load("bhsba", "grasp")
-    policy = sys.modules["softjump.tasks.bhsba"].POLICIES["grasp"](env)
+    policy = bhsba_tasks.POLICIES["grasp"](env)
     time_step = env.reset()
     start = env.physics.object_height()
     while not time_step.last():
@@ -415,12 +415,11 @@ def test_the_swing_task_counts_one_arrival_per_half_period(variant):
     """`bhsba/swing` with each variant's seed gait (Movie S1 / S2 pressures): every half period
     of the square wave ends in an arrival at the far +-60 deg, so the 1.5 s episode pays
     floor(1.5 s x 2 f) arrivals, the first from the start state included."""
-    import sys
 
     from softjump import suite
 
     env = suite.load("bhsba", "swing", task_kwargs={"variant": variant})
-    tasks = sys.modules["softjump.tasks.bhsba"]
+    tasks = bhsba_tasks
     _, frequency_hz = tasks.SWING_GAITS[variant]
     policy = tasks.POLICIES["swing"](env)
     time_step, arrivals, targets = env.reset(), 0.0, []

@@ -26,10 +26,7 @@ ROBOT_FILE = "jumper.xml"
 
 
 _r = mjcf.significant  # 4 significant digits (house style: no exporter noise)
-
-
-def _rv(values) -> list[float]:
-    return mjcf.significant_all(values)
+_rv = mjcf.significant_all
 
 
 def _quat_y(angle_rad: float) -> list[float]:
@@ -220,20 +217,15 @@ def surface_contact_xml() -> str:
 
 
 def _scene_text(title: str, body: str, extra_assets: str = "") -> str:
-    return f"""<mujoco model="{title}">
-  <include file="jumper.xml"/>
-{mjcf.COMMON_INCLUDES}
-
-  <statistic center="0.05 0 0.05" extent="0.3"/>
-{extra_assets}
-  <worldbody>
-    <light name="top" pos="0 0 1.5" dir="0 0 -1" directional="true"/>
-    <geom name="floor" type="plane" size="1 1 0.05" material="grid"
-          {surface_contact_xml()}/>
-    <camera name="side" pos="0.06 -0.5 0.1" xyaxes="1 0 0 0 0.1 1"/>
-{body}  </worldbody>
-</mujoco>
-"""
+    floor = (
+        '    <light name="top" pos="0 0 1.5" dir="0 0 -1" directional="true"/>\n'
+        '    <geom name="floor" type="plane" size="1 1 0.05" material="grid"\n'
+        f"          {surface_contact_xml()}/>\n"
+        '    <camera name="side" pos="0.06 -0.5 0.1" xyaxes="1 0 0 0 0.1 1"/>\n'
+    )
+    return mjcf.scene_xml(
+        title, ROBOT_FILE, floor + body, center="0.05 0 0.05", extent=0.3, assets=extra_assets
+    )
 
 
 @dataclasses.dataclass(frozen=True)
@@ -304,11 +296,8 @@ def assets() -> dict[str, bytes]:
     """Files a scene XML string needs when compiled from memory (dm_control style)."""
     from softjump import paths
 
-    root = paths.robot_dir("jumper")
-    files = {ROBOT_FILE: (root / ROBOT_FILE).read_bytes(), **mjcf.common_assets()}
-    for mesh in (root / "assets").glob("*"):
-        files[f"assets/{mesh.name}"] = mesh.read_bytes()
-    return files
+    committed = (paths.robot_dir("jumper") / ROBOT_FILE).read_bytes()
+    return mjcf.scene_assets("jumper", {ROBOT_FILE: committed})
 
 
 def compile_scene(xml: str) -> mujoco.MjModel:
