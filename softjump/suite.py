@@ -43,6 +43,9 @@ ALL_TASKS = _get_tasks(tag=None)
 BENCHMARKING = _get_tasks("benchmarking")
 EASY = _get_tasks("easy")
 HARD = _get_tasks("hard")
+# Tasks whose reward tints the `self` / `effector` / `target` materials (models/common/
+# materials.xml) when `visualize_reward` is set, as dm_control's REWARD_VIZ: every one.
+REWARD_VIZ = ALL_TASKS
 TASKS_BY_DOMAIN = _tasks_by_domain(ALL_TASKS)
 
 

@@ -10,5 +10,14 @@
     <material name="glass" rgba=".6 .8 .9 .35"/>
     <material name="metal" rgba=".7 .7 .72 1"/>
     <material name="target" rgba=".2 .8 .3 .5"/>
+    <!-- dm_control's reward colours (suite.base._set_reward_colors blends default -> highlight). -->
+    <material name="target_default" rgba=".2 .8 .3 .5"/>
+    <material name="target_highlight" rgba=".1 1 .2 .8"/>
+    <material name="self" rgba=".7 .5 .3 1"/>
+    <material name="self_default" rgba=".7 .5 .3 1"/>
+    <material name="self_highlight" rgba="0 .5 .3 1"/>
+    <material name="effector" rgba=".7 .4 .2 1"/>
+    <material name="effector_default" rgba=".7 .4 .2 1"/>
+    <material name="effector_highlight" rgba="0 .5 .3 1"/>
   </asset>
 </mujoco>
