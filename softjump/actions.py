@@ -70,6 +70,10 @@ class ActionMap:
         self.last_clipped = clipped != a
         return self.low + (clipped - LOW) * (self.high - self.low) / (HIGH - LOW)
 
+    def rest(self) -> np.ndarray:
+        """The action that commands zero on every line (within its range): doing nothing."""
+        return self.to_normalised(np.zeros(len(self.names)))
+
     def to_normalised(self, physical) -> np.ndarray:
         """The normalised action that commands `physical` (SI; clipped to the ranges)."""
         p = np.clip(np.asarray(physical, dtype=float), self.low, self.high)

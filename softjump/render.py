@@ -75,8 +75,11 @@ def load_env(domain: str, task: str, seed: int, task_kwargs: dict[str, Any] | No
     return suite.load(domain, task, task_kwargs=kwargs)
 
 
-def neutral_action(action_spec) -> np.ndarray:
-    """Zero action, clipped into the spec's bounds when it has them."""
+def neutral_action(action_spec, action_map=None) -> np.ndarray:
+    """Doing nothing: zero on every line of a task's `action_map` (softjump.actions), else the
+    zero action clipped into the spec's bounds."""
+    if action_map is not None:
+        return action_map.rest().astype(action_spec.dtype)
     action = np.zeros(action_spec.shape, dtype=action_spec.dtype)
     if hasattr(action_spec, "minimum"):
         action = np.clip(action, action_spec.minimum, action_spec.maximum).astype(action_spec.dtype)
@@ -88,7 +91,7 @@ def scripted_policy(domain: str, task: str, env) -> Policy:
     factories = suite.policies(domain)
     if task in factories:
         return factories[task](env)
-    action = neutral_action(env.action_spec())
+    action = neutral_action(env.action_spec(), getattr(env.task, "action_map", None))
     return lambda time_step: action
 
 

@@ -12,9 +12,11 @@ from dm_control.rl import control
 from dm_control.suite import base
 from dm_control.utils import containers, rewards
 
+from softjump import actions, validation
 from softjump.jumper import JumperParams, SnapModel, design_pillar
 from softjump.jumper import bottle as bottle_lib
 from softjump.jumper import model as model_lib
+from softjump.jumper import snap as snap_lib
 from softjump.jumper.design import escape_start_x
 from softjump.jumper.params import DEFAULT_PARAMS
 from softjump.jumper.simulate import simulate_jump
@@ -54,18 +56,25 @@ def draw_pillar(random: np.random.RandomState) -> model_lib.Pillar:
             return model_lib.Pillar(distance_m, height_m)
 
 
+def fixed_pillar(distance_m, height_m) -> model_lib.Pillar | None:
+    """The pillar the `distance_m` / `height_m` kwargs fix (m), inside the task's ranges."""
+    if distance_m is None and height_m is None:
+        return None
+    default = model_lib.DEFAULT_PILLAR
+    distance = default.distance_m if distance_m is None else distance_m
+    height = default.height_m if height_m is None else height_m
+    distance = validation.in_range("distance_m", distance, *_PILLAR_DISTANCE_RANGE, "m")
+    height = validation.in_range("height_m", height, *_PILLAR_HEIGHT_RANGE, "m")
+    return model_lib.Pillar(distance, height)
+
+
 @SUITE.add("benchmarking")
 def pillar(
     time_limit=_TIME_LIMIT, random=None, environment_kwargs=None, distance_m=None, height_m=None
 ):
     """Jump onto the top of a pillar drawn per episode (or fixed by distance_m, height_m, in m)."""
+    fixed = fixed_pillar(distance_m, height_m)
     physics = Physics.from_xml_string(*get_model_and_assets("pillar"))
-    fixed = None
-    if distance_m is not None or height_m is not None:
-        fixed = model_lib.Pillar(
-            float(distance_m if distance_m is not None else model_lib.DEFAULT_PILLAR.distance_m),
-            float(height_m if height_m is not None else model_lib.DEFAULT_PILLAR.height_m),
-        )
     task = Jumper(target="pillar", random=random, fixed_pillar=fixed)
     return _environment(physics, task, time_limit, environment_kwargs)
 
@@ -79,6 +88,8 @@ def bottle_escape(time_limit=_TIME_LIMIT, random=None, environment_kwargs=None):
 
 
 def _environment(physics, task, time_limit, environment_kwargs):
+    validation.positive("time_limit", time_limit, "s")
+    physics.latch = snap_lib.Latch(task.snap_model, task.params)
     return control.Environment(
         physics,
         task,
@@ -89,7 +100,16 @@ def _environment(physics, task, time_limit, environment_kwargs):
 
 
 class Physics(mujoco.Physics):
-    """Physics of the jumper with named quantities."""
+    """Physics of the jumper with named quantities; it steps through the one snap path."""
+
+    latch: snap_lib.Latch | None = None
+
+    def step(self, nstep: int = 1) -> None:
+        """Advance `nstep` physics steps, snapping the shell when the chamber reaches p_c."""
+        if self.latch is None:
+            return super().step(nstep)
+        with self.check_invalid_state():
+            snap_lib.advance(self.model.ptr, self.data.ptr, self.latch, nstep)
 
     def chamber_pressure(self) -> float:
         """Gauge pressure in the actuator's cavity (Pa): the supply actuator's activation."""
@@ -137,7 +157,7 @@ class Physics(mujoco.Physics):
 
 
 class Jumper(base.Task):
-    """Snap when the chamber reaches p_c; reward coming to rest at the target."""
+    """Command the supply pressure; the shell snaps at p_c; reward coming to rest at the target."""
 
     def __init__(
         self,
@@ -149,34 +169,43 @@ class Jumper(base.Task):
         if target not in ("pillar", "bottle"):
             raise ValueError(f"target must be 'pillar' or 'bottle', got {target!r}")
         self._target = target
-        self._params = params
-        self._snap = SnapModel.load()
-        self._snap.require_matches(params)
+        self.params = params
+        self.snap_model = SnapModel.load()
+        self.snap_model.require_matches(params)
         self._fixed_pillar = fixed_pillar
         self.pillar = fixed_pillar or model_lib.DEFAULT_PILLAR
         self.bottle = bottle_lib.Bottle()
-        self.snapped = False
+        name = "jumper/pillar" if target == "pillar" else "jumper/bottle_escape"
+        self.action_map = actions.ActionMap(
+            name, ("supply_pressure_pa",), [0.0], [params.max_pressure_pa]
+        )
+        self.last_action_clipped = self.action_map.last_clipped
+        self._latch: snap_lib.Latch | None = None
         super().__init__(random=random)
 
+    @property
+    def snapped(self) -> bool:
+        """Whether the shell has snapped in this episode."""
+        return self._latch is not None and self._latch.snapped
+
     def initialize_episode(self, physics):
-        model_lib.reset_latch(physics.model.ptr, physics.data.ptr)
         physics.reset(keyframe_id=0)
-        self.snapped = False
         if self._target == "pillar":
             self.pillar = self._fixed_pillar or draw_pillar(self.random)
             _place_pillar(physics, self.pillar)
         else:
             physics.named.data.qpos["root"][0] = self.random.uniform(*_BOTTLE_START_RANGE)
+        snap_lib.settle(physics.model.ptr, physics.data.ptr, physics.latch)
+        self._latch = physics.latch
         super().initialize_episode(physics)
 
-    def after_step(self, physics):
-        if not self.snapped and physics.chamber_pressure() >= self._snap.snap_pressure_pa:
-            supply_pa = max(float(physics.data.ctrl[0]), self._snap.snap_pressure_pa)
-            budget = self._snap.energy("preset", supply_pa, self._params)
-            model_lib.release_latch(
-                physics.model.ptr, physics.data.ptr, budget.total_energy_j, self._snap
-            )
-            self.snapped = True
+    def action_spec(self, physics):
+        """[-1, 1]: 0 Pa to the supply's maximum (softjump.actions)."""
+        return self.action_map.spec()
+
+    def before_step(self, action, physics):
+        physics.data.ctrl[0] = self.action_map.to_physical(action)[0]
+        self.last_action_clipped = self.action_map.last_clipped
 
     def get_observation(self, physics):
         obs = collections.OrderedDict()
@@ -200,13 +229,13 @@ class Jumper(base.Task):
             over_top = rewards.tolerance(
                 c[0], bounds=(p.distance_m, p.distance_m + p.width_m), margin=_TOP_MARGIN
             )
-            rest_z = p.height_m + self._params.centroid_height_m
+            rest_z = p.height_m + self.params.centroid_height_m
             on_surface = rewards.tolerance(
                 c[2] - rest_z, bounds=(-_SURFACE_BAND, _SURFACE_BAND), margin=_TOP_MARGIN
             )
             return {"on_target": float(over_top * on_surface), "at_rest": float(at_rest)}
         outside_r = self.bottle.body_radius_m + self.bottle.wall_thickness_m
-        outside_r += self._params.tube_outer_radius_m
+        outside_r += self.params.tube_outer_radius_m
         outside = rewards.tolerance(
             float(np.hypot(c[0], c[1])), bounds=(outside_r, np.inf), margin=_OUTSIDE_MARGIN
         )
@@ -239,7 +268,7 @@ def _pillar_policy(env):
         if state.get("key") != key:
             state["key"] = key
             state["pressure"] = design_pillar(*key).pressure_pa
-        return np.array([state["pressure"]])
+        return task.action_map.to_normalised([state["pressure"]])
 
     return policy
 
@@ -254,7 +283,7 @@ def _bottle_policy(env):
             state["start"] = start
             pressures, starts = _escape_table()
             state["pressure"] = float(np.interp(start, starts[::-1], pressures[::-1]))
-        return np.array([state.get("pressure", 0.0)])
+        return env.task.action_map.to_normalised([state.get("pressure", 0.0)])
 
     return policy
 

@@ -30,7 +30,7 @@ def test_every_task_the_readme_lists_is_registered():
 def _episode_return(domain, task, scripted):
     env = suite.load(domain, task, task_kwargs={"random": 1})
     policy = suite.policies(domain)[task](env) if scripted else None
-    zero = np.zeros(env.action_spec().shape)
+    zero = env.task.action_map.rest()  # every line at zero (softjump.actions)
     time_step, total = env.reset(), 0.0
     for _ in range(10_000):  # the longest episode has 3000 control steps
         time_step = env.step(policy(time_step) if scripted else zero)

@@ -1,4 +1,7 @@
-"""One jump in MuJoCo: settle, snap (latch release with U_t), push-off, flight, landing, rest."""
+"""One jump in MuJoCo: settle, inflate, snap (latch release with U_t), push-off, flight, landing.
+
+The inflation and the snap go through `softjump.jumper.snap`, the path the tasks use too.
+"""
 
 from __future__ import annotations
 
@@ -12,14 +15,15 @@ import numpy as np
 from softjump import mujoco_warnings, units, validation
 from softjump.jumper import bottle as bottle_lib
 from softjump.jumper import model as model_lib
+from softjump.jumper import snap as snap_lib
 from softjump.jumper.analytic import EnergyBudget, SnapModel
 from softjump.jumper.params import DEFAULT_PARAMS, JumperParams
 
-_SETTLE_S = 0.01  # latched settling on the ground before the snap (s)
+_INFLATE_MAX_S = 0.2  # the line reaches p_c within this at any supported pressure (s)
 _AIRBORNE_MIN_S = 0.003  # a contact-free interval at least this long counts as flight (s)
 _REST_SPEED_M_PER_S = 0.005  # below this for _REST_HOLD_S the robot is at rest
 _REST_HOLD_S = 0.05
-_SAMPLE_S = 1.0e-4  # resolution of contact and trajectory sampling (s)
+_SAMPLE_S = snap_lib.CHECK_S  # resolution of contact and trajectory sampling (s)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -133,17 +137,26 @@ def simulate_jump(
     data = mujoco.MjData(model)
     mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
     data.qpos[0] = start_x_m
-    model_lib.reset_latch(model, data)
+    latch = snap_lib.Latch(snap, params, mode)
+    snap_lib.settle(model, data, latch)
     dt = model.opt.timestep
-    chunk = max(1, round(_SAMPLE_S / dt))
-    mujoco.mj_step(model, data, nstep=max(1, round(_SETTLE_S / dt)))
-    data.qvel[:] = 0.0
-    mujoco.mj_forward(model, data)
+    chunk = snap_lib.check_steps(model)
 
     frame_id = model.body("frame").id
     site_id = model.site("centroid").id
     start = data.site_xpos[site_id].copy()
-    model_lib.release_latch(model, data, budget.total_energy_j, snap)
+    if mode == "quasi_static":  # the syringe reaches p_c with the robot at rest
+        data.ctrl[0] = data.act[0] = snap.snap_pressure_pa
+    else:  # the pulse system's line fills toward the preset pressure
+        data.ctrl[0] = budget.pressure_pa
+    latch.fire_if_ready(model, data)
+    for _ in range(math.ceil(_INFLATE_MAX_S / (chunk * dt))):
+        if latch.snapped:
+            break
+        snap_lib.advance(model, data, latch, chunk)  # snaps, if at all, at the chunk's end
+    if not latch.snapped:
+        raise RuntimeError(f"no snap within {_INFLATE_MAX_S} s at {budget.pressure_pa:g} Pa")
+    budget = latch.budget
     t0 = data.time
 
     times, points, contacts, states = [], [], [], []
@@ -154,7 +167,7 @@ def simulate_jump(
     # warnings are captured, so instability ends in one error (no print, no MUJOCO_LOG.TXT).
     with mujoco_warnings.captured() as warnings:
         for _ in range(math.ceil(max_time_s / (chunk * dt))):
-            mujoco.mj_step(model, data, nstep=chunk)
+            snap_lib.advance(model, data, latch, chunk)
             if warnings:  # MuJoCo warns on any bad qpos / qvel / qacc (and resets the state)
                 raise validation.InputError(
                     f"the jump's simulation went unstable at "
