@@ -1,4 +1,5 @@
-"""`softjump jump`, `softjump design pillar|bottle` and `softjump demo`: the directional jumper."""
+"""`softjump jumper jump|design pillar|design bottle` (also as top-level `softjump jump|design`,
+the README's demo names) and `softjump demo`: the directional jumper."""
 
 from __future__ import annotations
 
@@ -13,7 +14,25 @@ _DEMO_SLOWDOWN = 8.0  # the flight lasts ~0.2 s: 8x slow motion shows it
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
-    jump = subparsers.add_parser("jump", help="one jump of the directional jumper on flat ground")
+    group = subparsers.add_parser("jumper", help="the directional jumper (seed 000)")
+    verbs = group.add_subparsers(dest="verb", metavar="VERB", required=True)
+    _add_jump_and_design(verbs)
+    _add_jump_and_design(subparsers, alias=True)
+
+    demo = subparsers.add_parser(
+        "demo", help="design the jump onto the 130 mm pillar and film it (mp4)"
+    )
+    demo.add_argument("--out", default="pillar.mp4", help="video file to write (.mp4)")
+    add_json_flag(demo)
+    demo.set_defaults(func=_demo)
+
+
+def _add_jump_and_design(subparsers: argparse._SubParsersAction, alias: bool = False) -> None:
+    """`jump` and `design` under `subparsers` (the `jumper` group, or top level as aliases)."""
+    suffix = " (= softjump jumper ...)" if alias else ""
+    jump = subparsers.add_parser(
+        "jump", help="one jump of the directional jumper on flat ground" + suffix
+    )
     how = jump.add_mutually_exclusive_group(required=True)
     how.add_argument("--pressure", type=float, metavar="KPA", help="preset pressure (kPa)")
     how.add_argument(
@@ -27,7 +46,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     add_json_flag(jump)
     jump.set_defaults(func=_jump)
 
-    design = subparsers.add_parser("design", help="inflation that reaches a target")
+    design = subparsers.add_parser("design", help="inflation that reaches a target" + suffix)
     targets = design.add_subparsers(dest="target", metavar="TARGET", required=True)
     pillar = targets.add_parser("pillar", help="land on a pillar top")
     pillar.add_argument("--distance", type=float, required=True, metavar="MM", help="l_p (mm)")
@@ -37,13 +56,6 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     bottle = targets.add_parser("bottle", help="jump out of the 130 mm bottle")
     add_json_flag(bottle)
     bottle.set_defaults(func=_design_bottle)
-
-    demo = subparsers.add_parser(
-        "demo", help="design the jump onto the 130 mm pillar and film it (mp4)"
-    )
-    demo.add_argument("--out", default="pillar.mp4", help="video file to write (.mp4)")
-    add_json_flag(demo)
-    demo.set_defaults(func=_demo)
 
 
 def _jump(args: argparse.Namespace) -> dict:
