@@ -6,9 +6,15 @@ each module computes one `models/<robot>/calibration/<name>.json` from our FEM.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
 from softjump.bhsba import actuator_fem
 from softjump.fourchamber import unit_fem
 from softjump.jumper import shell_calibration
+
+if TYPE_CHECKING:
+    from softjump.fit.problem import FitProblem
 
 ROBOTS = ("jumper", "fourchamber", "bhsba")
 
@@ -17,3 +23,7 @@ CALIBRATIONS = (
     (actuator_fem, "bhsba", "sba_fem"),  # the robot loads sba.json (analytic)
     (unit_fem, "fourchamber", "unit_fem"),  # the robot loads unit.json (analytic)
 )
+
+# `softjump fit ROBOT` / `softjump validate`: robot -> factory of its softjump.fit.FitProblem
+# (its unknowns and a model of each record in models/<robot>/data/).
+FIT_PROBLEMS: dict[str, Callable[[], FitProblem]] = {}

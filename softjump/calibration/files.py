@@ -4,7 +4,8 @@ Format (`format_version` 1):
   format: "softjump-calibration"
   format_version: 1
   robot, name: which file this is
-  source: "seed" (read off a seed paper), "analytic" (a closed-form model) or "fem" (softjump.fem)
+  source: "seed" (read off a seed paper), "analytic" (a closed-form model), "fem"
+    (softjump.fem) or "fit" (softjump.fit: unknowns fitted to measurement records)
   generator: the module that wrote it; solver_version: that module's version string
   inputs: the parameters it came from; inputs_sha256: hash of (inputs, solver_version)
   values: {key_with_si_unit: number}; curves: {name: {column: [numbers]}} (optional)
@@ -24,7 +25,7 @@ from softjump import jsonio, paths
 
 FORMAT = "softjump-calibration"
 FORMAT_VERSION = 1
-SOURCES = ("seed", "analytic", "fem")
+SOURCES = ("seed", "analytic", "fem", "fit")
 
 
 class CalibrationError(ValueError):

@@ -1,0 +1,448 @@
+"""Fit a robot's unknowns to its calibration records, write the result, check a shipped fit.
+
+The residual of a record is `(model - value) / tolerance_abs`; `fit` minimises half their sum
+of squares over the chosen unknowns in the unit box (log-scaled where `scale="log"`): first at
+a deterministic centred Latin hypercube of starts (the default point first), then
+`scipy.optimize.least_squares` ("trf", bounded) from the best few. Nothing is random but for a
+fixed-seed permutation, so the same machine gives the same fit bit for bit.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import sys
+import time
+from typing import Any
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from softjump import jsonio, paths
+from softjump.calibration import files
+from softjump.calibration.files import CalibrationError
+from softjump.fit.problem import FitProblem, Unknown, check_record, select_unknowns
+from softjump.records import Record, records_sha256
+from softjump.validation import InputError
+
+ENGINE_VERSION = "1"
+DEFAULT_STARTS = 3  # local least-squares runs, from the best global points
+DEFAULT_DIFF_STEP = 1e-4  # finite-difference step in the unit box
+DEFAULT_MAX_NFEV = 100  # residual evaluations per local run (Jacobian ones not counted)
+CHECK_RTOL = 0.01
+_PENALTY = 1.0e3  # normalised residual of a non-finite model value
+_BOUND_TOL = 1.0e-6  # unit-box distance from a bound that counts as on it
+_RANK_RTOL = 1.0e-8  # singular values below this times the largest are zero
+
+
+@dataclasses.dataclass
+class FitResult:
+    """A fit's values (every unknown; held ones at their default), 1-sigma and residuals."""
+
+    robot: str
+    fitted: tuple[str, ...]
+    values: dict[str, float]
+    uncertainties: dict[str, float | None]  # per fitted unknown, SI; None: not estimable
+    uncertainty_kind: dict[str, str]  # "jacobian", "one-sided" (on a bound) or "none"
+    residuals: list[dict[str, Any]]  # one per calibration record used
+    warnings: list[str]
+    n_simulations: int
+    wall_time_s: float
+    cost: float  # 0.5 * sum of squared normalised residuals
+    settings: dict[str, Any]
+    records_sha256: str
+    record_ids: tuple[str, ...]
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready dict (SI; sigmas as `<name>_sigma`)."""
+        out = dataclasses.asdict(self)
+        out["uncertainties"] = {f"{k}_sigma": v for k, v in self.uncertainties.items()}
+        return out
+
+
+def used_records(problem: FitProblem, records: list[Record]) -> list[Record]:
+    """The calibration records the problem computes (its conditions checked)."""
+    used = [r for r in records if r.role == "calibration" and problem.supports(r)]
+    for record in used:
+        check_record(problem, record)
+    return used
+
+
+class _Progress:
+    def __init__(self, enabled: bool, robot: str):
+        self.enabled, self.robot, self.shown = enabled, robot, False
+        self.last = ("", -math.inf)
+
+    def show(self, stage: str, n_sim: int, best: float) -> None:
+        now = time.monotonic()
+        if self.enabled and (stage != self.last[0] or now - self.last[1] > 0.2):
+            self.last = (stage, now)
+            sys.stderr.write(
+                f"\rfit {self.robot}: {stage:<16} {n_sim:>6} simulations, best cost {best:.4g}   "
+            )
+            sys.stderr.flush()
+            self.shown = True
+
+    def close(self) -> None:
+        if self.shown:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+
+
+class _Objective:
+    """Normalised residuals at a unit-box point; each point is simulated once."""
+
+    def __init__(self, problem: FitProblem, unknowns, records: list[Record], progress):
+        self.problem, self.unknowns, self.records = problem, unknowns, records
+        self.progress, self.stage = progress, "global"
+        self.base = {u.name: u.default for u in problem.unknowns}
+        self.cache: dict[tuple[float, ...], dict[str, float]] = {}
+        self.n_simulations, self.best = 0, math.inf
+
+    def values(self, x) -> dict[str, float]:
+        out = dict(self.base)
+        out.update({u.name: u.from_unit(xi) for u, xi in zip(self.unknowns, x, strict=True)})
+        return out
+
+    def model(self, x) -> dict[str, float]:
+        key = tuple(float(v) for v in x)
+        if key not in self.cache:
+            counter = getattr(self.problem, "simulation_count", None)
+            before = counter() if counter else 0
+            out = self.problem.predict(self.values(key), self.records)
+            missing = [r.id for r in self.records if r.id not in out]
+            if missing:
+                raise ValueError(f"{self.problem.robot} predict gave no value for {missing}")
+            self.n_simulations += counter() - before if counter else len(self.records)
+            self.cache[key] = {r.id: float(out[r.id]) for r in self.records}
+        return self.cache[key]
+
+    def __call__(self, x) -> np.ndarray:
+        model = self.model(x)
+        r = np.array([(model[rec.id] - rec.value) / rec.tolerance_abs() for rec in self.records])
+        r[~np.isfinite(r)] = _PENALTY
+        self.best = min(self.best, 0.5 * float(r @ r))
+        self.progress.show(self.stage, self.n_simulations, self.best)
+        return r
+
+
+def latin_hypercube(n: int, k: int, seed: int = 0) -> np.ndarray:
+    """n centred Latin-hypercube points in [0, 1]^k from a fixed-seed permutation."""
+    rng = np.random.default_rng(seed)
+    return np.column_stack([(rng.permutation(n) + 0.5) / n for _ in range(k)])
+
+
+def fit(
+    problem: FitProblem,
+    records: list[Record],
+    names: list[str] | None = None,
+    progress: bool = True,
+    global_points: int | None = None,
+    starts: int = DEFAULT_STARTS,
+    diff_step: float | None = None,
+    max_nfev: int = DEFAULT_MAX_NFEV,
+) -> FitResult:
+    """Fit `names` (all unknowns if None; the others at default) to the calibration records.
+
+    Args:
+        global_points: starts of the global stage (default: `problem.global_points`, else
+            4 k + 4 for k unknowns), the default point first.
+        starts: local least-squares runs from the best global points.
+        diff_step: finite-difference step in the unit box (default `problem.diff_step`, 1e-4).
+    """
+    t0 = time.perf_counter()
+    unknowns = select_unknowns(problem, names)
+    if not unknowns:
+        raise InputError("no parameter to fit (--params names none)")
+    used = used_records(problem, records)
+    if not used:
+        raise InputError(
+            f"no calibration record that {problem.robot} can compute among {len(records)} records"
+        )
+    k = len(unknowns)
+    n_global = int(global_points or getattr(problem, "global_points", 4 * k + 4))
+    step = float(diff_step or getattr(problem, "diff_step", DEFAULT_DIFF_STEP))
+    if n_global < 1 or starts < 1 or not 0 < step < 0.5 or max_nfev < 1:
+        raise InputError(
+            f"bad fit settings: global_points {n_global}, starts {starts}, "
+            f"diff_step {step}, max_nfev {max_nfev}"
+        )
+    settings = {
+        "fitted": [u.name for u in unknowns],
+        "global_points": n_global,
+        "starts": int(starts),
+        "diff_step": step,
+        "max_nfev": int(max_nfev),
+        "method": "trf",
+        "engine_version": ENGINE_VERSION,
+    }
+    bar = _Progress(progress, problem.robot)
+    objective = _Objective(problem, unknowns, used, bar)
+    try:
+        x, cost, jac = _minimise(objective, unknowns, n_global, starts, step, max_nfev)
+    finally:
+        bar.close()
+    warnings = [
+        f"calibration record {r.id!r} not used: {problem.robot} cannot compute it"
+        for r in records
+        if r.role == "calibration" and r not in used
+    ]
+    sigmas, kinds = _uncertainties(unknowns, x, jac, cost, len(used), warnings)
+    model = objective.model(x)
+    return FitResult(
+        robot=problem.robot,
+        fitted=tuple(settings["fitted"]),
+        values=objective.values(x),
+        uncertainties=sigmas,
+        uncertainty_kind=kinds,
+        residuals=[residual_row(r, model[r.id]) for r in used],
+        warnings=warnings,
+        n_simulations=objective.n_simulations,
+        wall_time_s=time.perf_counter() - t0,
+        cost=cost,
+        settings=settings,
+        records_sha256=records_sha256(used),
+        record_ids=tuple(r.id for r in used),
+    )
+
+
+def _minimise(objective, unknowns, n_global, starts, step, max_nfev):
+    """(x, cost, Jacobian at x) of the best local run from the best global points."""
+    default = np.array([u.to_unit(u.default) for u in unknowns])
+    points = np.vstack([default, latin_hypercube(n_global - 1, len(unknowns))])
+    costs = []
+    for i, point in enumerate(points):
+        objective.stage = f"global {i + 1}/{len(points)}"
+        r = objective(point)
+        costs.append(0.5 * float(r @ r))
+    order = sorted(range(len(points)), key=lambda i: (costs[i], i))[:starts]
+    best = None
+    for j, i in enumerate(order):
+        objective.stage = f"local {j + 1}/{len(order)}"
+        res = least_squares(
+            objective,
+            points[i],
+            bounds=(0.0, 1.0),
+            method="trf",
+            diff_step=step,
+            x_scale=1.0,
+            xtol=1e-10,
+            ftol=1e-10,
+            gtol=1e-10,
+            max_nfev=max_nfev,
+        )
+        x = np.clip(res.x, 0.0, 1.0)
+        r = objective(x)
+        cost = 0.5 * float(r @ r)
+        if best is None or cost < best[1]:
+            best = (x, cost)
+    x, cost = best
+    objective.stage = "jacobian"
+    return x, cost, _jacobian(objective, x, step)
+
+
+def _jacobian(objective, x: np.ndarray, step: float) -> np.ndarray:
+    """Central differences in the unit box, one-sided at a bound."""
+    columns = []
+    for i in range(len(x)):
+        hi, lo = x.copy(), x.copy()
+        hi[i] = min(x[i] + step, 1.0)
+        lo[i] = max(x[i] - step, 0.0)
+        columns.append((objective(hi) - objective(lo)) / (hi[i] - lo[i]))
+    return np.column_stack(columns)
+
+
+def _uncertainties(unknowns, x, jac, cost, m, warnings):
+    """1-sigma per unknown from (J^T J)^-1 scaled by the residual variance; warns as it goes."""
+    k = len(unknowns)
+    names = [u.name for u in unknowns]
+    s2 = 2.0 * cost / (m - k) if m > k else 1.0
+    singular = np.linalg.svd(jac, compute_uv=False) if jac.size else np.zeros(0)
+    tol = _RANK_RTOL * (singular.max() if singular.size else 0.0)
+    norms = np.linalg.norm(jac, axis=0)
+    lost = {i for i in range(k) if norms[i] <= tol or norms[i] == 0.0}
+    for i in sorted(lost):
+        warnings.append(
+            f"{names[i]} is not identifiable from the data: no calibration record "
+            "depends on it (zero Jacobian column)"
+        )
+    keep = [i for i in range(k) if i not in lost]
+    if keep:
+        _, s, vt = np.linalg.svd(jac[:, keep], full_matrices=True)
+        rank = int(np.sum(s > tol))
+        if rank < len(keep):
+            tied = sorted({keep[j] for v in vt[rank:] for j in np.flatnonzero(np.abs(v) > 0.1)})
+            warnings.append(
+                f"{', '.join(names[i] for i in tied)} are not separately "
+                f"identifiable from the data (Jacobian rank {rank} < {len(keep)})"
+            )
+            lost |= set(tied)
+            keep = [i for i in keep if i not in lost]
+    sigmas: dict[str, float | None] = {n: None for n in names}
+    kinds = {n: "none" for n in names}
+    if keep:
+        cov = s2 * np.linalg.inv(jac[:, keep].T @ jac[:, keep])
+        for j, i in enumerate(keep):
+            sigmas[names[i]] = float(math.sqrt(max(cov[j, j], 0.0)) * unknowns[i].derivative(x[i]))
+            kinds[names[i]] = "jacobian"
+    for i, u in enumerate(unknowns):
+        side = "lower" if x[i] <= _BOUND_TOL else "upper" if x[i] >= 1 - _BOUND_TOL else None
+        if side:
+            bound = u.low if side == "lower" else u.high
+            why = u.why_bounds or "no reason given"
+            warnings.append(
+                f"{u.name} is on its {side} bound {bound:g} ({why}): the data want "
+                f"a value outside [{u.low:g}, {u.high:g}]; its sigma is one-sided"
+            )
+            if sigmas[u.name] is not None:
+                kinds[u.name] = "one-sided"
+    return sigmas, kinds
+
+
+def residual_row(record: Record, model_value: float | None) -> dict[str, Any]:
+    """A record against its model value (SI, in the record's unit `unit`)."""
+    tol = record.tolerance_abs()
+    row: dict[str, Any] = {
+        "id": record.id,
+        "role": record.role,
+        "quantity": record.quantity,
+        "unit": record.unit,
+        "conditions": record.conditions,
+        "seed_value": record.value,
+        "model_value": model_value,
+        "relative_error": None,
+        "normalised_residual": None,
+        "tolerance": tol,
+        "pass": None,
+    }
+    if model_value is not None and math.isfinite(model_value):
+        if record.value != 0:
+            row["relative_error"] = (model_value - record.value) / abs(record.value)
+        row["normalised_residual"] = (model_value - record.value) / tol
+        row["pass"] = bool(abs(model_value - record.value) <= tol)
+    elif model_value is not None:
+        row["model_value"], row["pass"] = None, False
+    return row
+
+
+def fit_inputs(problem: FitProblem, used: list[Record], settings: dict) -> dict[str, Any]:
+    """The calibration file's inputs: unknowns, records hash, solver version and settings."""
+    return jsonio.to_jsonable(
+        {
+            "unknowns": [u.to_dict() for u in problem.unknowns],
+            "fitted": list(settings["fitted"]),
+            "records_sha256": records_sha256(used),
+            "record_ids": [r.id for r in used],
+            "solver_version": problem.solver_version,
+            "settings": settings,
+        }
+    )
+
+
+def default_path(problem: FitProblem):
+    """`models/<robot>/calibration/<fitted_name>.json`."""
+    return paths.calibration_file(problem.robot, problem.fitted_name)
+
+
+def write_fit(result: FitResult, problem: FitProblem, records: list[Record], path=None):
+    """Write the fit as calibration file `problem.fitted_name` (source "fit"); returns it."""
+    used = used_records(problem, records)
+    if records_sha256(used) != result.records_sha256:
+        raise CalibrationError(f"{problem.robot}: the result was fitted to other records")
+    values: dict[str, float] = dict(result.values)
+    for name, sigma in result.uncertainties.items():
+        if sigma is not None:
+            values[f"{name}_sigma"] = sigma
+    held = [u.name for u in problem.unknowns if u.name not in result.fitted]
+    notes = "\n".join(
+        [
+            (
+                f"Fitted {', '.join(result.fitted)} to the calibration records "
+                f"{', '.join(result.record_ids)} (softjump fit {problem.robot})."
+            ),
+            (
+                f"Held at default: {', '.join(held) or 'none'}. Cost {result.cost:.6g}, "
+                f"{result.n_simulations} simulations."
+            ),
+            *(f"Warning: {w}" for w in result.warnings),
+        ]
+    )
+    return files.write(
+        problem.robot,
+        problem.fitted_name,
+        source="fit",
+        generator="softjump.fit.engine",
+        solver_version=problem.solver_version,
+        inputs=fit_inputs(problem, used, result.settings),
+        values=values,
+        notes=notes,
+        path=path or default_path(problem),
+    )
+
+
+def check_fit(
+    problem: FitProblem,
+    records: list[Record],
+    rtol: float = CHECK_RTOL,
+    path=None,
+    progress: bool = False,
+) -> dict[str, Any]:
+    """Refit with the shipped file's settings; CalibrationError naming every mismatch.
+
+    A shipped file whose inputs (unknowns, records, solver version, settings) differ from
+    these is stale without a refit; else each refitted value must be within `rtol` of the
+    shipped one or within its shipped sigma.
+    """
+    shipped = files.load(problem.robot, problem.fitted_name, path=path or default_path(problem))
+    where = shipped.path
+    if shipped.source != "fit":
+        raise CalibrationError(f"{where}: source {shipped.source!r}, not from softjump fit")
+    settings = shipped.inputs.get("settings")
+    if not isinstance(settings, dict) or "fitted" not in settings:
+        raise CalibrationError(f"{where}: inputs carry no fit settings")
+    used = used_records(problem, records)
+    expected = fit_inputs(problem, used, settings)
+    if files.inputs_hash(expected, problem.solver_version) != shipped.inputs_sha256:
+        keys = sorted(
+            k
+            for k in set(expected) | set(shipped.inputs)
+            if expected.get(k) != shipped.inputs.get(k)
+        )
+        if shipped.solver_version != problem.solver_version:
+            keys.append("solver_version")
+        raise CalibrationError(
+            f"{where}: stale, its inputs differ in {keys}; rerun softjump fit {problem.robot}"
+        )
+    result = fit(
+        problem,
+        records,
+        names=list(settings["fitted"]),
+        progress=progress,
+        global_points=settings["global_points"],
+        starts=settings["starts"],
+        diff_step=settings["diff_step"],
+        max_nfev=settings["max_nfev"],
+    )
+    report: dict[str, Any] = {"path": str(where), "values": {}}
+    mismatches = []
+    for name in result.fitted:
+        old, new = shipped.values.get(name), result.values[name]
+        sigma = shipped.values.get(f"{name}_sigma")
+        report["values"][name] = {"shipped": old, "refit": new, "sigma": sigma}
+        if old is None:
+            mismatches.append(f"{name}: missing from the file")
+        elif not (abs(new - old) <= rtol * abs(old) or (sigma and abs(new - old) <= sigma)):
+            mismatches.append(
+                f"{name}: shipped {old:.6g}, refit {new:.6g} (rtol {rtol:g}, sigma {sigma})"
+            )
+    if mismatches:
+        raise CalibrationError(f"{where}: refit differs: " + "; ".join(mismatches))
+    report["ok"] = True
+    return report
+
+
+def unknown_table(unknowns: tuple[Unknown, ...]) -> list[dict[str, Any]]:
+    """The unknowns as rows (name, bounds, default, scale, why)."""
+    return [
+        {**u.to_dict(), "why_bounds": u.why_bounds, "why_unknown": u.why_unknown} for u in unknowns
+    ]
