@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING
 
 from softjump.bhsba import actuator_fem
 from softjump.fourchamber import unit_fem
+from softjump.jumper import fit as jumper_fit
 from softjump.jumper import shell_calibration
 
 if TYPE_CHECKING:
@@ -26,4 +27,4 @@ CALIBRATIONS = (
 
 # `softjump fit ROBOT` / `softjump validate`: robot -> factory of its softjump.fit.FitProblem
 # (its unknowns and a model of each record in models/<robot>/data/).
-FIT_PROBLEMS: dict[str, Callable[[], FitProblem]] = {}
+FIT_PROBLEMS: dict[str, Callable[[], FitProblem]] = {"jumper": jumper_fit.JumperFit}

@@ -13,6 +13,7 @@ from typing import Literal
 
 from softjump import calibration, validation
 from softjump.jumper import shell_seed
+from softjump.jumper import fitted as fitted_values
 from softjump.jumper.params import JumperParams
 
 Mode = Literal["quasi_static", "preset"]
@@ -45,13 +46,20 @@ class SnapModel:
     calibrated_for: tuple[tuple[str, float], ...] = ()
 
     @classmethod
-    def load(cls, path=None, name: str = "shell") -> SnapModel:
+    def load(cls, path=None, name: str = "shell", fitted: bool = True) -> SnapModel:
         """From `models/jumper/calibration/<name>.json` (or `path`).
 
-        "shell" (default) is the FEM calibration, "shell_seed" the seed's values.
+        "shell" (default) is the FEM calibration, "shell_seed" the seed's values. With `fitted`
+        (default) the FEM shell's U_s, V_1, theta_1 and theta_2 are replaced by the shipped fit
+        (`fit.json`, `softjump fit jumper`); source then reads "fem+fit".
         """
         cal = calibration.load("jumper", name, required=REQUIRED_KEYS, path=path)
         values = {key: cal.value(key) for key in REQUIRED_KEYS}
+        source = cal.source
+        fit = fitted_values.values() if fitted and name == "shell" and path is None else {}
+        if fit:
+            values.update({key: fit[key] for key in fitted_values.SHELL_KEYS})
+            source = f"{cal.source}+fit"
         if not values["theta_2_rad"] > values["theta_1_rad"]:
             raise calibration.CalibrationError(
                 f"{cal.path}: theta_2_rad ({values['theta_2_rad']}) must exceed theta_1_rad "
@@ -77,7 +85,7 @@ class SnapModel:
         calibrated_for = tuple(
             sorted((k, float(v)) for k, v in body.items() if isinstance(v, (int, float)))
         )
-        return cls(**values, source=cal.source, calibrated_for=calibrated_for)
+        return cls(**values, source=source, calibrated_for=calibrated_for)
 
     def require_matches(self, p: JumperParams) -> None:
         """InputError if `p` changes the shell this calibration was computed for: its snap

@@ -13,6 +13,12 @@ import dataclasses
 import math
 
 from softjump.constants import ATMOSPHERIC_PRESSURE_PA
+from softjump.jumper import fitted
+
+# Torsional damping c_s before the fit, seed 000 §3.2 prints "0.3 kg/s", not a torsional unit.
+# ASSUMPTION (our earlier reading): 0.3 in Adams' MMKS units, N mm s/rad, = 3.0e-4 N m s/rad.
+# The shipped value is fitted (`softjump fit jumper`, models/jumper/README.md "Fit").
+UNFITTED_BAR_DAMPING_NMS_PER_RAD = 0.3e-3
 from softjump.jumper.body import (
     BODY,
     CAP_SHEAR_MODULUS_PA,
@@ -42,9 +48,11 @@ class JumperParams:
     # Energy model, seed 000 §3.2, Eq. 4: U_a = c p_i V_1.
     ejection_coefficient_preset: float = 0.12
     ejection_coefficient_quasi_static: float = 0.07
-    # Torsional damping c_s, seed 000 §3.2 prints "0.3 kg/s", not a torsional unit. ASSUMPTION
-    # (our reading): 0.3 in Adams' MMKS units, N mm s/rad, = 3.0e-4 N m s/rad.
-    bar_damping_nms_per_rad: float = 0.3e-3
+    # Torsional damping c_s: FITTED (models/jumper/calibration/fit.json; the seed prints "0.3
+    # kg/s", a unit a torsional damper does not have), the unfitted reading without a fit file.
+    bar_damping_nms_per_rad: float = fitted.values().get(
+        "bar_damping_nms_per_rad", UNFITTED_BAR_DAMPING_NMS_PER_RAD
+    )
     # NUMERICAL ASSUMPTION: the bar's own inertia about the hinge (~2.1e-9 kg m^2) over c_s is a
     # 7 us time, below any affordable step; the motion is damping-dominated, so an armature of
     # 5e-9 kg m^2 lifts it to ~24 us and moves apex and range by ~5% from the no-armature limit
