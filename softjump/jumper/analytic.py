@@ -12,8 +12,8 @@ import dataclasses
 from typing import Literal
 
 from softjump import calibration, validation
-from softjump.jumper import shell_seed
 from softjump.jumper import fitted as fitted_values
+from softjump.jumper import shell_seed
 from softjump.jumper.params import JumperParams
 
 Mode = Literal["quasi_static", "preset"]
