@@ -1,0 +1,242 @@
+"""The fit engine, its file, `softjump fit|validate` and the validation page, on a closed form
+(softjump.fit.synthetic: a projectile's range and apex at several launch heights)."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from softjump import robots, validate
+from softjump.calibration import CalibrationError
+from softjump.cli import main
+from softjump.fit import engine, synthetic
+from softjump.records import parse_record, records_document
+
+TRUE = {"launch_speed_m_per_s": 7.0, "launch_angle_rad": 0.8}
+
+
+@pytest.fixture
+def registered(monkeypatch):
+    """The projectile registered as a robot (only inside these tests)."""
+    monkeypatch.setitem(robots.FIT_PROBLEMS, synthetic.ROBOT, synthetic.ProjectileProblem)
+
+
+def _data_file(tmp_path, records, name="projectile.json"):
+    path = tmp_path / name
+    path.write_text(json.dumps(records_document(synthetic.ROBOT, records)))
+    return path
+
+
+def _unsupported():
+    return parse_record(
+        {
+            "id": "projectile/energy",
+            "quantity": "energy_ratio",
+            "value": 0.5,
+            "tolerance": {"relative": 0.1, "by": "ours"},
+            "conditions": {},
+            "source": {"user": "test"},
+            "role": "check",
+        },
+        robot=synthetic.ROBOT,
+    )
+
+
+def test_fit_recovers_exact_parameters():
+    result = engine.fit(
+        synthetic.ProjectileProblem(), synthetic.synthetic_records(), progress=False
+    )
+    for name, value in TRUE.items():
+        assert result.values[name] == pytest.approx(value, rel=1e-6)
+    assert result.warnings == [] and all(r["pass"] for r in result.residuals)
+    assert len(result.residuals) == 8  # the calibration records; check ones are not fitted
+    assert result.n_simulations > 0 and result.wall_time_s > 0
+
+
+def test_fit_with_noise_is_within_its_uncertainty():
+    records = synthetic.synthetic_records(
+        noise=0.01, rng=np.random.default_rng(3), heights_m=(0.0, 0.3, 0.6, 1.0, 1.5, 2.0)
+    )
+    result = engine.fit(synthetic.ProjectileProblem(), records, progress=False)
+    for name, value in TRUE.items():
+        sigma = result.uncertainties[name]
+        assert sigma is not None and 0 < sigma < 0.05 * value
+        assert abs(result.values[name] - value) < 3 * sigma
+        assert result.uncertainty_kind[name] == "jacobian"
+
+
+def test_fit_is_reproducible_bit_for_bit():
+    records = synthetic.synthetic_records(noise=0.02, rng=np.random.default_rng(0))
+    a = engine.fit(synthetic.ProjectileProblem(), records, progress=False)
+    b = engine.fit(synthetic.ProjectileProblem(), records, progress=False)
+    assert a.values == b.values and a.uncertainties == b.uncertainties and a.cost == b.cost
+    assert a.n_simulations == b.n_simulations
+
+
+def test_a_parameter_on_its_bound_warns():
+    problem = synthetic.ProjectileProblem(speed_high_m_per_s=5.0)  # the data want 7 m/s
+    result = engine.fit(problem, synthetic.synthetic_records(), progress=False)
+    assert result.values["launch_speed_m_per_s"] == pytest.approx(5.0)
+    assert any("launch_speed_m_per_s is on its upper bound" in w for w in result.warnings)
+    assert result.uncertainty_kind["launch_speed_m_per_s"] == "one-sided"
+
+
+def test_a_parameter_no_record_depends_on_warns():
+    problem = synthetic.ProjectileProblem(extra=True)
+    result = engine.fit(problem, synthetic.synthetic_records(), progress=False)
+    assert result.uncertainties["spin_rad_per_s"] is None
+    assert any("spin_rad_per_s is not identifiable" in w for w in result.warnings)
+    assert result.values["launch_angle_rad"] == pytest.approx(0.8, rel=1e-6)
+
+
+def test_only_the_named_parameters_are_fitted():
+    problem = synthetic.ProjectileProblem()
+    records = synthetic.synthetic_records(angle_rad=0.6)  # the default angle
+    result = engine.fit(problem, records, names=["launch_speed_m_per_s"], progress=False)
+    assert result.fitted == ("launch_speed_m_per_s",) and result.values["launch_angle_rad"] == 0.6
+    assert result.values["launch_speed_m_per_s"] == pytest.approx(7.0, rel=1e-6)
+
+
+def test_write_and_check_round_trip(tmp_path):
+    problem, records = (
+        synthetic.ProjectileProblem(),
+        synthetic.synthetic_records(noise=0.01, rng=np.random.default_rng(1)),
+    )
+    path = tmp_path / "fit.json"
+    result = engine.fit(problem, records, progress=False)
+    cal = engine.write_fit(result, problem, records, path=path)
+    assert (
+        cal.source == "fit" and cal.values["launch_angle_rad"] == result.values["launch_angle_rad"]
+    )
+    assert cal.values["launch_angle_rad_sigma"] == result.uncertainties["launch_angle_rad"]
+    assert cal.inputs["records_sha256"] == result.records_sha256
+    assert engine.check_fit(problem, records, path=path)["ok"] is True
+    changed = [
+        *records[:-3],
+        parse_record({**records[-3].to_dict(), "value": 1.0}, robot=synthetic.ROBOT),
+        *records[-2:],
+    ]
+    with pytest.raises(
+        CalibrationError,
+        match=r"stale, its inputs differ in \['record_ids', "
+        r"'records_sha256'\]|stale, its inputs differ in \['records_sha256'\]",
+    ):
+        engine.check_fit(problem, changed, path=path)
+    raw = json.loads(path.read_text())
+    raw["values"]["launch_angle_rad"] = 0.7
+    path.write_text(json.dumps(raw))
+    with pytest.raises(CalibrationError, match="launch_angle_rad: shipped 0.7"):
+        engine.check_fit(problem, records, path=path)
+
+
+class _Interrupted(synthetic.ProjectileProblem):
+    def predict(self, values, records):
+        if self.predict_calls >= 5:
+            raise KeyboardInterrupt
+        return super().predict(values, records)
+
+
+def test_an_interrupted_fit_leaves_the_previous_file(tmp_path, registered, monkeypatch):
+    data = _data_file(tmp_path, synthetic.synthetic_records())
+    out = tmp_path / "fit.json"
+    assert main(["fit", "projectile", "--data", str(data), "--out", str(out), "--quiet"]) == 0
+    before = out.read_bytes()
+    monkeypatch.setitem(robots.FIT_PROBLEMS, synthetic.ROBOT, _Interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        main(["fit", "projectile", "--data", str(data), "--out", str(out), "--quiet"])
+    assert out.read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fit.json", "projectile.json"]
+
+
+def test_cli_fit_json_and_check(tmp_path, registered, capsys):
+    data = _data_file(tmp_path, synthetic.synthetic_records())
+    out = tmp_path / "fit.json"
+    argv = ["fit", "projectile", "--data", str(data), "--out", str(out), "--quiet"]
+    assert main([*argv, "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["values"]["launch_speed_m_per_s"] == pytest.approx(7.0, rel=1e-6)
+    assert report["path"] == str(out) and len(report["residuals"]) == 8
+    assert main([*argv, "--check", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["ok"] is True
+    assert main(argv) == 0
+    assert "launch_speed" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["fit", "nosuchrobot"], "unknown robot 'nosuchrobot'"),
+        (["fit", "bhsba"], "no fit problem for robot 'bhsba'"),
+        (["fit", "projectile", "--params", "mass_kg"], "unknown parameter 'mass_kg'"),
+        (["validate", "nosuchrobot"], "unknown robot 'nosuchrobot'"),
+    ],
+)
+def test_cli_bad_names_exit_2(registered, capsys, argv, message):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert message in err and len(err.strip().splitlines()) == 1
+
+
+def test_cli_bad_data_exits_2_naming_file_id_and_field(tmp_path, registered, capsys):
+    raw = records_document(synthetic.ROBOT, synthetic.synthetic_records()[:2])
+    raw["records"][1]["tolerance"] = {"relative": -0.1, "by": "ours"}
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(raw))
+    for command in ("fit", "validate"):
+        assert main([command, "projectile", "--data", str(path)]) == 2
+        err = capsys.readouterr().err.strip()
+        assert str(path) in err and raw["records"][1]["id"] in err
+        assert "'tolerance.relative'" in err and len(err.splitlines()) == 1
+
+
+def test_validate_lists_every_record_and_renders_the_page(tmp_path, registered, capsys):
+    problem, records = synthetic.ProjectileProblem(), synthetic.synthetic_records()
+    records.append(_unsupported())
+    fit_path = tmp_path / "fit.json"
+    engine.write_fit(engine.fit(problem, records, progress=False), problem, records, fit_path)
+    rows = validate.validate("projectile", records, fit_path=fit_path)
+    assert [r["id"] for r in rows] == [r.id for r in records]
+    by_id = {r["id"]: r for r in rows}
+    assert by_id["projectile/energy"]["model_value"] is None
+    assert by_id["projectile/energy"]["pass"] is None and by_id["projectile/energy"]["reason"]
+    assert all(r["pass"] for r in rows if r["id"] != "projectile/energy")  # checks predicted
+    summary = validate.summary(rows)
+    assert summary["check_total_count"] == 3 and summary["check_passed_count"] == 2
+    page = validate.render_page(["projectile"], {"projectile": records}, {"projectile": fit_path})
+    for record in records:
+        assert f"`{record.id}`" in page
+    assert "Calibration 8/8 passed, check 2/3 passed" in page and "### Findings" in page
+    assert "(validation/projectile_range_m.png)" in page
+    assert page == validate.render_page(
+        ["projectile"], {"projectile": records}, {"projectile": fit_path}
+    )
+    pytest.importorskip("matplotlib")
+    out = validate.write_page(
+        ["projectile"],
+        tmp_path / "validation.md",
+        {"projectile": records},
+        {"projectile": fit_path},
+    )
+    assert out.read_text() == page
+    assert (tmp_path / "validation" / "projectile_apex_height_m.png").stat().st_size > 0
+
+
+def test_cli_validate_json(tmp_path, registered, capsys):
+    data = _data_file(tmp_path, [*synthetic.synthetic_records(), _unsupported()])
+    assert main(["validate", "projectile", "--data", str(data), "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert len(out["records"]) == 11 and out["summary"]["projectile"]["not_computed_count"] == 1
+    assert {
+        "id",
+        "role",
+        "seed_value",
+        "model_value",
+        "relative_error",
+        "tolerance",
+        "pass",
+        "unit",
+    } <= set(out["records"][0])
+    assert main(["validate", "projectile", "--data", str(data)]) == 0
+    assert "projectile: calibration" in capsys.readouterr().out
