@@ -70,6 +70,9 @@ class Record:
     robot: str = ""
     path: str | None = None  # the file it came from
 
+    def __hash__(self) -> int:  # the dict fields are not hashable; id and file identify one
+        return hash((self.id, self.robot, self.path, self.value))
+
     @property
     def unit(self) -> str:
         """The quantity's SI suffix without its underscore (`"pa"`, `"ratio"`)."""

@@ -12,6 +12,7 @@ from softjump import robots, validate
 from softjump.calibration import CalibrationError
 from softjump.cli import main
 from softjump.fit import engine, synthetic
+from softjump.fit.problem import Unknown
 from softjump.records import parse_record, records_document
 
 TRUE = {"launch_speed_m_per_s": 7.0, "launch_angle_rad": 0.8}
@@ -240,3 +241,31 @@ def test_cli_validate_json(tmp_path, registered, capsys):
     } <= set(out["records"][0])
     assert main(["validate", "projectile", "--data", str(data)]) == 0
     assert "projectile: calibration" in capsys.readouterr().out
+
+
+class _Tied(synthetic.ProjectileProblem):
+    """A third unknown that only ever multiplies the speed: the pair is not separable."""
+
+    def __init__(self):
+        super().__init__()
+        self.unknowns += (Unknown("speed_factor_ratio", 0.5, 2.0, 1.0, "log", "any", "tied"),)
+
+    def predict(self, values, records):
+        values = {
+            **values,
+            "launch_speed_m_per_s": values["launch_speed_m_per_s"] * values["speed_factor_ratio"],
+        }
+        return super().predict(values, records)
+
+
+def test_parameters_only_the_product_of_which_matters_warn():
+    result = engine.fit(_Tied(), synthetic.synthetic_records(), progress=False)
+    assert result.uncertainties["launch_speed_m_per_s"] is None
+    assert result.uncertainties["speed_factor_ratio"] is None
+    assert result.uncertainties["launch_angle_rad"] is not None
+    assert any(
+        "launch_speed_m_per_s, speed_factor_ratio are not separately identifiable" in w
+        for w in result.warnings
+    )
+    product = result.values["launch_speed_m_per_s"] * result.values["speed_factor_ratio"]
+    assert product == pytest.approx(7.0, rel=1e-6)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 from typing import Any
 
 from softjump import units
@@ -88,13 +89,18 @@ def _fit(args: argparse.Namespace) -> dict | None:
     records = _records(args.robot, args.data)
     if args.check:
         return engine.check_fit(problem, records, path=args.out, progress=not args.quiet)
-    result = engine.fit(
-        problem,
-        records,
-        names=args.params,
-        progress=not args.quiet,
-        global_points=args.global_points,
-    )
+    try:
+        result = engine.fit(
+            problem,
+            records,
+            names=args.params,
+            progress=not args.quiet,
+            global_points=args.global_points,
+        )
+    except KeyboardInterrupt:
+        target = args.out or engine.default_path(problem)
+        print(f"softjump fit: interrupted; {target} not written", file=sys.stderr)
+        raise
     calibration = engine.write_fit(result, problem, records, path=args.out)
     out = {"path": str(calibration.path), **result.to_dict()}
     if args.json:
@@ -155,7 +161,12 @@ def _validate(args: argparse.Namespace) -> dict | None:
     reports = {r: validate.report(r, records.get(r)) for r in robots}
     if args.out:
         text = validate.render_page(robots, reports=reports)
-        page = validate.write_page_text(args.out, text, reports, plots=not args.no_plots)
+        try:
+            page = validate.write_page_text(args.out, text, reports, plots=not args.no_plots)
+        except ImportError as err:
+            raise InputError(
+                f"plots need matplotlib (pip install softjump[plots]), or pass --no-plots: {err}"
+            ) from None
     out = {
         "records": [row for r in robots for row in reports[r]["rows"]],
         "summary": {r: reports[r]["summary"] for r in robots},

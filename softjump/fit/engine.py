@@ -22,6 +22,7 @@ from softjump import jsonio, paths
 from softjump.calibration import files
 from softjump.calibration.files import CalibrationError
 from softjump.fit.problem import FitProblem, Unknown, check_record, select_unknowns
+from softjump.fit.stats import jacobian, latin_hypercube, uncertainties
 from softjump.records import Record, records_sha256
 from softjump.validation import InputError
 
@@ -31,8 +32,6 @@ DEFAULT_DIFF_STEP = 1e-4  # finite-difference step in the unit box
 DEFAULT_MAX_NFEV = 100  # residual evaluations per local run (Jacobian ones not counted)
 CHECK_RTOL = 0.01
 _PENALTY = 1.0e3  # normalised residual of a non-finite model value
-_BOUND_TOL = 1.0e-6  # unit-box distance from a bound that counts as on it
-_RANK_RTOL = 1.0e-8  # singular values below this times the largest are zero
 
 
 @dataclasses.dataclass
@@ -126,12 +125,6 @@ class _Objective:
         return r
 
 
-def latin_hypercube(n: int, k: int, seed: int = 0) -> np.ndarray:
-    """n centred Latin-hypercube points in [0, 1]^k from a fixed-seed permutation."""
-    rng = np.random.default_rng(seed)
-    return np.column_stack([(rng.permutation(n) + 0.5) / n for _ in range(k)])
-
-
 def fit(
     problem: FitProblem,
     records: list[Record],
@@ -187,8 +180,13 @@ def fit(
         for r in records
         if r.role == "calibration" and r not in used
     ]
-    sigmas, kinds = _uncertainties(unknowns, x, jac, cost, len(used), warnings)
+    sigmas, kinds = uncertainties(unknowns, x, jac, cost, len(used), warnings)
     model = objective.model(x)
+    warnings += [
+        f"record {r.id!r}: model value {model[r.id]!r} at the fit (not finite)"
+        for r in used
+        if not math.isfinite(model[r.id])
+    ]
     return FitResult(
         robot=problem.robot,
         fitted=tuple(settings["fitted"]),
@@ -238,65 +236,7 @@ def _minimise(objective, unknowns, n_global, starts, step, max_nfev):
             best = (x, cost)
     x, cost = best
     objective.stage = "jacobian"
-    return x, cost, _jacobian(objective, x, step)
-
-
-def _jacobian(objective, x: np.ndarray, step: float) -> np.ndarray:
-    """Central differences in the unit box, one-sided at a bound."""
-    columns = []
-    for i in range(len(x)):
-        hi, lo = x.copy(), x.copy()
-        hi[i] = min(x[i] + step, 1.0)
-        lo[i] = max(x[i] - step, 0.0)
-        columns.append((objective(hi) - objective(lo)) / (hi[i] - lo[i]))
-    return np.column_stack(columns)
-
-
-def _uncertainties(unknowns, x, jac, cost, m, warnings):
-    """1-sigma per unknown from (J^T J)^-1 scaled by the residual variance; warns as it goes."""
-    k = len(unknowns)
-    names = [u.name for u in unknowns]
-    s2 = 2.0 * cost / (m - k) if m > k else 1.0
-    singular = np.linalg.svd(jac, compute_uv=False) if jac.size else np.zeros(0)
-    tol = _RANK_RTOL * (singular.max() if singular.size else 0.0)
-    norms = np.linalg.norm(jac, axis=0)
-    lost = {i for i in range(k) if norms[i] <= tol or norms[i] == 0.0}
-    for i in sorted(lost):
-        warnings.append(
-            f"{names[i]} is not identifiable from the data: no calibration record "
-            "depends on it (zero Jacobian column)"
-        )
-    keep = [i for i in range(k) if i not in lost]
-    if keep:
-        _, s, vt = np.linalg.svd(jac[:, keep], full_matrices=True)
-        rank = int(np.sum(s > tol))
-        if rank < len(keep):
-            tied = sorted({keep[j] for v in vt[rank:] for j in np.flatnonzero(np.abs(v) > 0.1)})
-            warnings.append(
-                f"{', '.join(names[i] for i in tied)} are not separately "
-                f"identifiable from the data (Jacobian rank {rank} < {len(keep)})"
-            )
-            lost |= set(tied)
-            keep = [i for i in keep if i not in lost]
-    sigmas: dict[str, float | None] = {n: None for n in names}
-    kinds = {n: "none" for n in names}
-    if keep:
-        cov = s2 * np.linalg.inv(jac[:, keep].T @ jac[:, keep])
-        for j, i in enumerate(keep):
-            sigmas[names[i]] = float(math.sqrt(max(cov[j, j], 0.0)) * unknowns[i].derivative(x[i]))
-            kinds[names[i]] = "jacobian"
-    for i, u in enumerate(unknowns):
-        side = "lower" if x[i] <= _BOUND_TOL else "upper" if x[i] >= 1 - _BOUND_TOL else None
-        if side:
-            bound = u.low if side == "lower" else u.high
-            why = u.why_bounds or "no reason given"
-            warnings.append(
-                f"{u.name} is on its {side} bound {bound:g} ({why}): the data want "
-                f"a value outside [{u.low:g}, {u.high:g}]; its sigma is one-sided"
-            )
-            if sigmas[u.name] is not None:
-                kinds[u.name] = "one-sided"
-    return sigmas, kinds
+    return x, cost, jacobian(objective, x, step)
 
 
 def residual_row(record: Record, model_value: float | None) -> dict[str, Any]:
