@@ -34,16 +34,35 @@ _OPTIONAL = ("uncertainty", "note")
 
 
 class RecordError(InputError):
-    """A records file or record is malformed; the message names the file, record id and field."""
+    """A records file or record is malformed; the message names the file, record id and field.
 
-    def __init__(self, file: Any, record_id: str | None, field: str | None, problem: str):
+    `RecordError(file, record_id, field, problem)`, `RecordError.at(record, field, problem)`,
+    or `RecordError(message)` for a message already naming them.
+    """
+
+    def __init__(
+        self,
+        file: Any,
+        record_id: str | None = None,
+        field: str | None = None,
+        problem: str | None = None,
+    ):
+        if problem is None and record_id is None and field is None:  # a finished message
+            self.file, self.record_id, self.field = None, None, None
+            super().__init__(str(file))
+            return
         self.file, self.record_id, self.field = str(file), record_id, field
         where = [self.file]
         if record_id is not None:
             where.append(f"record {record_id!r}")
         if field is not None:
             where.append(f"field {field!r}")
-        super().__init__(f"{': '.join(where)}: {problem}")
+        super().__init__(f"{': '.join(where)}: {problem or 'invalid'}")
+
+    @classmethod
+    def at(cls, record: Record, field: str, problem: str) -> RecordError:
+        """The error for `field` of `record` (its file, or `<memory>`)."""
+        return cls(record.path or "<memory>", record.id, field, problem)
 
 
 def unit_suffix(key: str) -> str | None:
@@ -248,11 +267,11 @@ def load_records(path_or_paths: str | Path | Iterable[str | Path]) -> list[Recor
         try:
             raw = json.loads(file.read_text())
         except FileNotFoundError:
-            raise RecordError(file, None, None, "does not exist") from None
+            raise RecordError(file, problem="does not exist") from None
         except IsADirectoryError:
-            raise RecordError(file, None, None, "is a directory, not a records file") from None
+            raise RecordError(file, problem="is a directory, not a records file") from None
         except (json.JSONDecodeError, UnicodeDecodeError) as err:
-            raise RecordError(file, None, None, f"is not valid JSON: {err}") from None
+            raise RecordError(file, problem=f"is not valid JSON: {err}") from None
         for record in parse_records(raw, file):
             if record.id in seen:
                 raise RecordError(file, record.id, "id", f"duplicate (also in {seen[record.id]})")

@@ -211,6 +211,9 @@ def render_page(
             "",
         ]
         lines += _fitted_section(robot, rep["fitted"])
+        if not rep["rows"]:
+            lines += [f"No records yet (`models/{robot}/data/*.json`).", ""]
+            continue
         lines += [
             "| record | role | conditions | seed | model | error | tolerance | pass |",
             "| --- | --- | --- | --- | --- | --- | --- | --- |",
@@ -245,8 +248,10 @@ def write_plots(robot: str, rows: list[dict[str, Any]], folder: Path) -> list[Pa
     import matplotlib.pyplot as plt
 
     written = []
-    folder.mkdir(parents=True, exist_ok=True)
-    for group, rows_g in plot_groups(rows).items():
+    groups = plot_groups(rows)
+    if groups:
+        folder.mkdir(parents=True, exist_ok=True)
+    for group, rows_g in groups.items():
         quantities = list(dict.fromkeys(r["quantity"] for r in rows_g))
         fig, axes = plt.subplots(
             1, len(quantities), figsize=(4.2 * len(quantities), 4.0), squeeze=False

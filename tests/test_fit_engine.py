@@ -13,7 +13,7 @@ from softjump.calibration import CalibrationError
 from softjump.cli import main
 from softjump.fit import engine, synthetic
 from softjump.fit.problem import Unknown
-from softjump.records import parse_record, records_document
+from softjump.records import RecordError, parse_record, records_document
 
 TRUE = {"launch_speed_m_per_s": 7.0, "launch_angle_rad": 0.8}
 
@@ -269,3 +269,21 @@ def test_parameters_only_the_product_of_which_matters_warn():
     )
     product = result.values["launch_speed_m_per_s"] * result.values["speed_factor_ratio"]
     assert product == pytest.approx(7.0, rel=1e-6)
+
+
+def test_the_committed_validation_page_is_current():
+    """docs/validation.md is what `softjump validate --out docs/validation.md` writes now."""
+    page = validate.default_page()
+    assert page.read_text() == validate.render_page(list(robots.ROBOTS))
+
+
+def test_conditions_outside_the_model_fail_the_fit_and_are_listed_by_validate():
+    records = synthetic.synthetic_records()
+    low = parse_record(
+        {**records[0].to_dict(), "id": "projectile/below", "conditions": {"launch_height_m": -1.0}},
+        robot=synthetic.ROBOT,
+    )
+    with pytest.raises(RecordError, match="projectile/below.*conditions.launch_height_m"):
+        engine.fit(synthetic.ProjectileProblem(), [*records, low], progress=False)
+    rows = validate.validate("projectile", [low], problem=synthetic.ProjectileProblem())
+    assert rows[0]["pass"] is None and "conditions.launch_height_m" in rows[0]["reason"]

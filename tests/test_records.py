@@ -167,3 +167,13 @@ def test_records_round_trip_through_their_document(tmp_path):
     path = tmp_path / "again.json"
     path.write_text(json.dumps(rec.records_document("jumper", records)))
     assert records_sha256(load_records(path)) == records_sha256(records)
+
+
+def test_record_error_from_a_record_or_a_message(tmp_path):
+    (record,) = load_records(_write(tmp_path, [GOOD]))
+    err = RecordError.at(record, "conditions.pressure_pa", "above 200 kPa")
+    assert str(err) == (
+        f"{record.path}: record {GOOD['id']!r}: field 'conditions.pressure_pa': above 200 kPa"
+    )
+    assert isinstance(err, rec.InputError) and err.field == "conditions.pressure_pa"
+    assert str(RecordError("a finished message")) == "a finished message"

@@ -56,7 +56,7 @@ def _add_data_flag(parser: argparse.ArgumentParser) -> None:
 def _known_robots() -> list[str]:
     from softjump.robots import FIT_PROBLEMS, ROBOTS
 
-    return sorted(set(ROBOTS) | set(FIT_PROBLEMS))
+    return [*ROBOTS, *sorted(set(FIT_PROBLEMS) - set(ROBOTS))]  # the page's order
 
 
 def _check_robot(robot: str) -> str:

@@ -62,9 +62,7 @@ class ProjectileProblem:
         from softjump.records import RecordError
 
         if record.conditions.get("launch_height_m", 0.0) < 0:
-            raise RecordError(
-                record.path or "<memory>", record.id, "conditions.launch_height_m", "must be >= 0 m"
-            )
+            raise RecordError.at(record, "conditions.launch_height_m", "must be >= 0 m")
 
     def predict(self, values: dict[str, float], records: list[Record]) -> dict[str, float]:
         self.predict_calls += 1
