@@ -18,7 +18,7 @@ from softjump import jsonio, paths, units
 from softjump.calibration import files
 from softjump.fit.engine import residual_row
 from softjump.fit.problem import FitProblem, check_record
-from softjump.records import Record, RecordError, robot_records, unit_suffix
+from softjump.records import Record, RecordError, records_sha256, robot_records, unit_suffix
 from softjump.validation import InputError
 
 PAGE_HEADER = """# Validation
@@ -51,6 +51,15 @@ def _fit_file(problem: FitProblem, fit_path: str | Path | None) -> Path | None:
         return None
 
 
+def _own_records(robot: str) -> list[Record]:
+    try:
+        return robot_records(robot)
+    except RecordError:
+        raise
+    except ValueError as err:  # no models/<robot>/ folder
+        raise InputError(f"{err}; pass its records with --data FILE") from None
+
+
 def fitted_values(
     problem: FitProblem, fit_path: str | Path | None = None
 ) -> tuple[dict[str, float], files.Calibration | None]:
@@ -72,13 +81,7 @@ def validate(
     fit_path: str | Path | None = None,
 ) -> list[dict[str, Any]]:
     """One row per record (calibration and check) of `robot` (its own records if None)."""
-    if records is None:
-        try:
-            records = robot_records(robot)
-        except RecordError:
-            raise
-        except ValueError as err:  # no models/<robot>/ folder
-            raise InputError(f"{err}; pass its records with --data FILE") from None
+    records = _own_records(robot) if records is None else records
     problem = problem or _problem(robot)
     reasons: dict[str, str] = {}
     supported = []
@@ -122,11 +125,28 @@ def summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
 def report(robot, records=None, fit_path=None) -> dict[str, Any]:
     """Rows, summary, fitted parameters and findings of one robot (what the page shows)."""
     problem = _problem(robot)
+    records = _own_records(robot) if records is None else records
     rows = validate(robot, records, problem=problem, fit_path=fit_path)
     fitted = None
     if problem is not None:
         values, calibration = fitted_values(problem, fit_path)
-        fitted = {"unknowns": problem.unknowns, "values": values, "calibration": calibration}
+        label = stale = None
+        if calibration is not None:
+            own = _fit_file(problem, None)
+            label = (
+                f"models/{robot}/calibration/{own.name}"
+                if calibration.path == own
+                else (str(calibration.path))
+            )
+            used = [r for r in records if r.role == "calibration" and problem.supports(r)]
+            stale = calibration.inputs.get("records_sha256") != records_sha256(used)
+        fitted = {
+            "unknowns": problem.unknowns,
+            "values": values,
+            "calibration": calibration,
+            "label": label,
+            "stale": stale,
+        }
     findings = list(getattr(problem, "findings", list)()) if problem is not None else []
     return {"rows": rows, "summary": summary(rows), "fitted": fitted, "findings": findings}
 
@@ -165,11 +185,21 @@ def _fitted_section(robot: str, fitted: dict | None) -> list[str]:
     if cal is None:
         lines = ["No fitted file yet (`softjump fit`): the model runs at the defaults.", ""]
     else:
-        rel = f"models/{robot}/calibration/{cal.path.name}" if cal.path else cal.name
         lines = [
-            f"Fitted parameters (`{rel}`, fitted: {', '.join(cal.inputs.get('fitted', []))}):",
+            (
+                f"Fitted parameters (`{fitted['label']}`, fitted: "
+                f"{', '.join(cal.inputs.get('fitted', []))}):"
+            ),
             "",
         ]
+        if fitted["stale"]:
+            lines += [
+                (
+                    "**Stale**: the calibration records changed since this fit (rerun "
+                    f"`softjump fit {robot}`)."
+                ),
+                "",
+            ]
     lines += [
         "| parameter | value | 1-sigma | bounds | why unknown |",
         "| --- | --- | --- | --- | --- |",

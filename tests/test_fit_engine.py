@@ -287,3 +287,23 @@ def test_conditions_outside_the_model_fail_the_fit_and_are_listed_by_validate():
         engine.fit(synthetic.ProjectileProblem(), [*records, low], progress=False)
     rows = validate.validate("projectile", [low], problem=synthetic.ProjectileProblem())
     assert rows[0]["pass"] is None and "conditions.launch_height_m" in rows[0]["reason"]
+
+
+def test_validate_names_a_stale_fit_and_takes_a_fit_file(tmp_path, registered, capsys):
+    records = synthetic.synthetic_records()
+    data, fit_file = _data_file(tmp_path, records), tmp_path / "fit.json"
+    assert main(["fit", "projectile", "--data", str(data), "--out", str(fit_file), "--quiet"]) == 0
+    argv = ["validate", "projectile", "--data", str(data), "--fit", str(fit_file), "--json"]
+    capsys.readouterr()
+    assert main(argv) == 0
+    assert (
+        json.loads(capsys.readouterr().out)["summary"]["projectile"]["calibration_passed_count"]
+        == 8
+    )
+    changed = [
+        parse_record({**records[0].to_dict(), "value": 4.0}, robot="projectile"),
+        *records[1:],
+    ]
+    page = validate.render_page(["projectile"], {"projectile": changed}, {"projectile": fit_file})
+    assert "**Stale**" in page and str(fit_file) in page
+    assert main(["validate", "jumper", "bhsba", "--fit", str(fit_file)]) == 2

@@ -38,6 +38,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     validate.add_argument(
         "--out", metavar="FILE", help="also write the page (e.g. docs/validation.md) and plots"
     )
+    validate.add_argument(
+        "--fit", metavar="FILE", help="fitted file to validate (one ROBOT; default: shipped)"
+    )
     validate.add_argument("--no-plots", action="store_true", help="with --out: skip the plots")
     add_json_flag(validate)
     validate.set_defaults(func=_validate)
@@ -158,7 +161,9 @@ def _validate(args: argparse.Namespace) -> dict | None:
         for robot in sorted(set(records) - set(robots)):
             raise InputError(f"--data holds records for {robot!r}, not among {robots}")
     robots = robots or _known_robots()
-    reports = {r: validate.report(r, records.get(r)) for r in robots}
+    if args.fit and len(robots) != 1:
+        raise InputError(f"--fit needs exactly one ROBOT, got {robots}")
+    reports = {r: validate.report(r, records.get(r), args.fit) for r in robots}
     if args.out:
         text = validate.render_page(robots, reports=reports)
         try:

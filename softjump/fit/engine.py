@@ -131,17 +131,19 @@ def fit(
     names: list[str] | None = None,
     progress: bool = True,
     global_points: int | None = None,
-    starts: int = DEFAULT_STARTS,
+    starts: int | None = None,
     diff_step: float | None = None,
-    max_nfev: int = DEFAULT_MAX_NFEV,
+    max_nfev: int | None = None,
 ) -> FitResult:
     """Fit `names` (all unknowns if None; the others at default) to the calibration records.
 
+    Each setting left None is the problem's attribute of that name if it has one, else:
     Args:
-        global_points: starts of the global stage (default: `problem.global_points`, else
-            4 k + 4 for k unknowns), the default point first.
-        starts: local least-squares runs from the best global points.
-        diff_step: finite-difference step in the unit box (default `problem.diff_step`, 1e-4).
+        global_points: starts of the global stage, the default point first (4 k + 4 for k
+            unknowns).
+        starts: local least-squares runs from the best global points (3).
+        diff_step: finite-difference step in the unit box of the bounds (1e-4).
+        max_nfev: residual evaluations per local run, Jacobian ones not counted (100).
     """
     t0 = time.perf_counter()
     unknowns = select_unknowns(problem, names)
@@ -153,8 +155,26 @@ def fit(
             f"no calibration record that {problem.robot} can compute among {len(records)} records"
         )
     k = len(unknowns)
-    n_global = int(global_points or getattr(problem, "global_points", 4 * k + 4))
-    step = float(diff_step or getattr(problem, "diff_step", DEFAULT_DIFF_STEP))
+    given = {
+        "global_points": global_points,
+        "starts": starts,
+        "diff_step": diff_step,
+        "max_nfev": max_nfev,
+    }
+    fallback = {
+        "global_points": 4 * k + 4,
+        "starts": DEFAULT_STARTS,
+        "diff_step": DEFAULT_DIFF_STEP,
+        "max_nfev": DEFAULT_MAX_NFEV,
+    }
+    chosen = {
+        key: given[key] if given[key] is not None else getattr(problem, key, fallback[key])
+        for key in given
+    }
+    n_global, starts, max_nfev = (
+        int(chosen[key]) for key in ("global_points", "starts", "max_nfev")
+    )
+    step = float(chosen["diff_step"])
     if n_global < 1 or starts < 1 or not 0 < step < 0.5 or max_nfev < 1:
         raise InputError(
             f"bad fit settings: global_points {n_global}, starts {starts}, "
@@ -163,9 +183,9 @@ def fit(
     settings = {
         "fitted": [u.name for u in unknowns],
         "global_points": n_global,
-        "starts": int(starts),
+        "starts": starts,
         "diff_step": step,
-        "max_nfev": int(max_nfev),
+        "max_nfev": max_nfev,
         "method": "trf",
         "engine_version": ENGINE_VERSION,
     }

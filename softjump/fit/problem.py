@@ -3,8 +3,8 @@
 The registry is `softjump.robots.FIT_PROBLEMS` (robot name -> factory). A problem may also
 define `check_conditions(record)` (RecordError for conditions its model does not cover),
 `findings() -> list[str]` (for the validation page), `simulation_count() -> int` (cumulative
-simulations, if one predict call is not one simulation per record), `global_points` (int, the
-global stage's number of starts) and `diff_step` (finite-difference step in the unit box).
+simulations, if one predict call is not one simulation per record) and the fit settings it
+wants by default (`global_points`, `starts`, `diff_step`, `max_nfev`: `softjump.fit.engine.fit`).
 """
 
 from __future__ import annotations
