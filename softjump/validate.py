@@ -105,6 +105,9 @@ def validate(
     for record in records:
         row = {"robot": robot, **residual_row(record, model.get(record.id))}
         row["reason"] = reasons.get(record.id)
+        if row["reason"] is None and row["model_value"] is None:
+            got = model.get(record.id)
+            row["reason"] = f"the model gave {'no value' if got is None else repr(got)}"
         row["tolerance_by"] = record.tolerance.get("by")
         row["source"] = record.source
         rows.append(row)
