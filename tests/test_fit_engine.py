@@ -307,3 +307,20 @@ def test_validate_names_a_stale_fit_and_takes_a_fit_file(tmp_path, registered, c
     page = validate.render_page(["projectile"], {"projectile": changed}, {"projectile": fit_file})
     assert "**Stale**" in page and str(fit_file) in page
     assert main(["validate", "jumper", "bhsba", "--fit", str(fit_file)]) == 2
+
+
+def test_write_fit_refuses_other_records_and_bench_help_runs(tmp_path):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    problem, records = synthetic.ProjectileProblem(), synthetic.synthetic_records()
+    result = engine.fit(problem, records, progress=False)
+    with pytest.raises(CalibrationError, match="fitted to other records"):
+        engine.write_fit(result, problem, records[2:], path=tmp_path / "fit.json")
+    assert not (tmp_path / "fit.json").exists()
+    script = Path(__file__).resolve().parents[1] / "scripts" / "bench_fit.py"
+    done = subprocess.run(
+        [sys.executable, str(script), "--help"], check=False, capture_output=True, text=True
+    )
+    assert done.returncode == 0 and "--synthetic" in done.stdout
