@@ -89,6 +89,8 @@ def test_a_parameter_no_record_depends_on_warns():
     result = engine.fit(problem, synthetic.synthetic_records(), progress=False)
     assert result.uncertainties["spin_rad_per_s"] is None
     assert any("spin_rad_per_s is not identifiable" in w for w in result.warnings)
+    assert result.informed_by["spin_rad_per_s"] == []
+    assert "projectile/apex_height_m_0mm" in result.informed_by["launch_angle_rad"]
     assert result.values["launch_angle_rad"] == pytest.approx(0.8, rel=1e-6)
 
 

@@ -130,6 +130,8 @@ def _print_fit(out: dict[str, Any]) -> None:
         held = "" if name in out["fitted"] else "  (held at default)"
         spread = "" if sigma is None else f" +- {units.display(name, sigma)[1]:.3g}"
         print(f"  {label:<32} {shown:.5g}{spread} {unit}{held}")
+        if name in out["informed_by"]:
+            print(f"    set by: {', '.join(out['informed_by'][name]) or 'no record'}")
     _print_rows(out["residuals"])
     for warning in out["warnings"]:
         print(f"warning: {warning}")

@@ -22,7 +22,7 @@ from softjump import jsonio, paths
 from softjump.calibration import files
 from softjump.calibration.files import CalibrationError
 from softjump.fit.problem import FitProblem, Unknown, check_record, select_unknowns
-from softjump.fit.stats import jacobian, latin_hypercube, uncertainties
+from softjump.fit.stats import informed_by, jacobian, latin_hypercube, uncertainties
 from softjump.records import Record, records_sha256
 from softjump.validation import InputError
 
@@ -48,6 +48,7 @@ class FitResult:
     n_simulations: int
     wall_time_s: float
     cost: float  # 0.5 * sum of squared normalised residuals
+    informed_by: dict[str, list[str]]  # per fitted unknown, the records that determine it
     settings: dict[str, Any]
     records_sha256: str
     record_ids: tuple[str, ...]
@@ -218,6 +219,7 @@ def fit(
         n_simulations=objective.n_simulations,
         wall_time_s=time.perf_counter() - t0,
         cost=cost,
+        informed_by=informed_by(jac, list(settings["fitted"]), [r.id for r in used]),
         settings=settings,
         records_sha256=records_sha256(used),
         record_ids=tuple(r.id for r in used),
@@ -323,6 +325,10 @@ def write_fit(result: FitResult, problem: FitProblem, records: list[Record], pat
             (
                 f"Held at default: {', '.join(held) or 'none'}. Cost {result.cost:.6g}, "
                 f"{result.n_simulations} simulations."
+            ),
+            *(
+                f"{name} is set by: {', '.join(ids) or 'no record'}."
+                for name, ids in result.informed_by.items()
             ),
             *(f"Warning: {w}" for w in result.warnings),
         ]

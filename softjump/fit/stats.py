@@ -74,3 +74,15 @@ def uncertainties(unknowns, x, jac, cost, m, warnings):
             if sigmas[u.name] is not None:
                 kinds[u.name] = "one-sided"
     return sigmas, kinds
+
+
+def informed_by(jac: np.ndarray, names: list[str], ids: list[str], share: float = 0.1):
+    """Per unknown, the records whose normalised residual moves with it by at least `share` of
+    the most sensitive record's (|J_ij| >= share * max_j |J_ij|), most sensitive first."""
+    out: dict[str, list[str]] = {}
+    for i, name in enumerate(names):
+        column = np.abs(jac[:, i])
+        top = column.max() if column.size else 0.0
+        order = sorted(range(len(ids)), key=lambda j: (-column[j], j))
+        out[name] = [ids[j] for j in order if top > 0 and column[j] >= share * top]
+    return out
