@@ -148,6 +148,12 @@ def _print_rows(rows: list[dict[str, Any]]) -> None:
         )
 
 
+def _fit_state(report: dict[str, Any]) -> dict[str, Any]:
+    """Which fitted file the model ran with, and whether its records changed since."""
+    fitted = report["fitted"] or {}
+    return {"fit_file": fitted.get("label"), "fit_stale": fitted.get("stale")}
+
+
 def _validate(args: argparse.Namespace) -> dict | None:
     from softjump import validate
     from softjump.records import load_records
@@ -176,7 +182,7 @@ def _validate(args: argparse.Namespace) -> dict | None:
             ) from None
     out = {
         "records": [row for r in robots for row in reports[r]["rows"]],
-        "summary": {r: reports[r]["summary"] for r in robots},
+        "summary": {r: {**reports[r]["summary"], **_fit_state(reports[r])} for r in robots},
     }
     if args.out:
         out["page"] = str(page)
