@@ -21,7 +21,7 @@ from scipy.optimize import least_squares
 from softjump import jsonio, paths
 from softjump.calibration import files
 from softjump.calibration.files import CalibrationError
-from softjump.fit.problem import FitProblem, Unknown, check_record, select_unknowns
+from softjump.fit.problem import FitProblem, check_record, select_unknowns
 from softjump.fit.stats import informed_by, jacobian, latin_hypercube, uncertainties
 from softjump.records import Record, records_sha256
 from softjump.validation import InputError
@@ -405,10 +405,3 @@ def check_fit(
         raise CalibrationError(f"{where}: refit differs: " + "; ".join(mismatches))
     report["ok"] = True
     return report
-
-
-def unknown_table(unknowns: tuple[Unknown, ...]) -> list[dict[str, Any]]:
-    """The unknowns as rows (name, bounds, default, scale, why)."""
-    return [
-        {**u.to_dict(), "why_bounds": u.why_bounds, "why_unknown": u.why_unknown} for u in unknowns
-    ]
