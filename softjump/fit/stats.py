@@ -1,5 +1,5 @@
 """The fit's numerics: fixed-seed Latin-hypercube starts, a finite-difference Jacobian and
-1-sigma uncertainties from it (`(J^T J)^-1` scaled by the residual variance)."""
+1-sigma uncertainties from it (`(J^T J)^-1`, the tolerances as one sigma)."""
 
 from __future__ import annotations
 
@@ -30,10 +30,15 @@ def jacobian(objective, x: np.ndarray, step: float) -> np.ndarray:
 
 
 def uncertainties(unknowns, x, jac, cost, m, warnings):
-    """1-sigma per unknown from (J^T J)^-1 scaled by the residual variance; warns as it goes."""
+    """1-sigma per unknown from (J^T J)^-1; warns as it goes.
+
+    Residuals are normalised by each record's tolerance, taken as its one sigma: the covariance
+    is (J^T J)^-1, inflated by the reduced chi-square when the records scatter more than their
+    tolerances (never shrunk below them: a fit that meets its records exactly is not exact).
+    """
     k = len(unknowns)
     names = [u.name for u in unknowns]
-    s2 = 2.0 * cost / (m - k) if m > k else 1.0
+    s2 = max(1.0, 2.0 * cost / (m - k)) if m > k else 1.0
     singular = np.linalg.svd(jac, compute_uv=False) if jac.size else np.zeros(0)
     tol = RANK_RTOL * (singular.max() if singular.size else 0.0)
     norms = np.linalg.norm(jac, axis=0)
