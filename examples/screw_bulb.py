@@ -14,7 +14,7 @@ import math
 import sys
 
 from softjump import jsonio, suite
-from softjump.fourchamber import gripper
+from softjump.fourchamber import gripper, gripper_model
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -47,7 +47,7 @@ def main(argv: list[str] | None = None) -> int:
         "turn_rad": env.physics.bulb_turn(),
         "seated_depth_m": env.physics.seated_depth(),
         "seated_at_s": seated_at,
-        "thread_pitch_m": gripper.DEFAULT_GRIPPER.thread_pitch_m,
+        "thread_pitch_m": gripper_model.DEFAULT_GRIPPER.thread_pitch_m,
         "reward": time_step.reward,
     }))  # fmt: skip
     return 0 if seated_at is not None else 1

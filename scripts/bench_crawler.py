@@ -15,7 +15,8 @@ import time
 import mujoco
 
 from softjump import jsonio, suite
-from softjump.fourchamber import crawler, crawler_gait
+from softjump.fourchamber import crawler_drive, crawler_gait
+from softjump.fourchamber import crawler_model as crawler
 
 
 def _rate(fn, steps: int) -> float:
@@ -34,7 +35,7 @@ def bench(steps: int) -> dict[str, float]:
     controls = []
 
     def through(n):
-        drive = crawler_gait.CrawlerDrive(m, params)
+        drive = crawler_drive.CrawlerDrive(m, params)
         for k in range(n // n_sub):
             drive.step(gait.action(k * dt), dt, d)
             controls.append(d.ctrl.copy())

@@ -16,7 +16,7 @@ import time
 import mujoco
 
 from softjump import jsonio, suite
-from softjump.fourchamber import gripper
+from softjump.fourchamber import gripper, gripper_model
 
 
 def _rate(fn, steps: int) -> float:
@@ -26,12 +26,12 @@ def _rate(fn, steps: int) -> float:
 
 
 def bench(steps: int) -> dict[str, float]:
-    spec, handles, mech = gripper.gripper_spec()
+    spec, handles, mech = gripper_model.gripper_spec()
     m = spec.compile()
     d = mujoco.MjData(m)
     drive = gripper.GripperDrive(m, handles, mech)
     n_sub = round(gripper.CONTROL_DT_S / m.opt.timestep)
-    command = gripper.grasp_pressures(gripper.OBJECTS["ball"], 100.0e3)
+    command = gripper.grasp_pressures(gripper_model.OBJECTS["ball"], 100.0e3)
 
     def start():
         mujoco.mj_resetDataKeyframe(m, d, 0)

@@ -13,8 +13,9 @@ from dm_control.suite import base
 from dm_control.utils import containers, rewards
 from dm_env import specs
 
-from softjump.fourchamber import crawler as crawler_lib
+from softjump.fourchamber import crawler_drive as drive_lib
 from softjump.fourchamber import crawler_gait as gait_lib
+from softjump.fourchamber import crawler_model as crawler_lib
 from softjump.fourchamber.params import DEFAULT as _ACTUATOR
 
 SUITE = containers.TaggedTasks()
@@ -76,7 +77,7 @@ def crawl_to(time_limit=_CRAWL_TO_TIME_LIMIT, random=None, environment_kwargs=No
 class Physics(mujoco.Physics):
     """Physics of the crawler with named quantities; `drive` holds the pneumatic state."""
 
-    drive: gait_lib.CrawlerDrive | None = None
+    drive: drive_lib.CrawlerDrive | None = None
 
     def hub_position(self) -> np.ndarray:
         """Position of the central joint (m)."""
@@ -148,12 +149,12 @@ class Crawler(base.Task):
             dtype=float,
             minimum=np.zeros(len(maximum)),
             maximum=np.array(maximum),
-            name="\t".join(crawler_lib.ACTION_NAMES),
+            name="\t".join(drive_lib.ACTION_NAMES),
         )
 
     def initialize_episode(self, physics):
         physics.reset(keyframe_id=0)
-        physics.drive = gait_lib.CrawlerDrive(
+        physics.drive = drive_lib.CrawlerDrive(
             physics.model.ptr,
             _PARAMS,
             _ACTUATOR,

@@ -12,6 +12,7 @@ from dm_env import specs
 
 from softjump import paths
 from softjump.fourchamber import gripper as gripper_lib
+from softjump.fourchamber import gripper_model
 from softjump.fourchamber.params import DEFAULT
 
 SUITE = containers.TaggedTasks()
@@ -20,13 +21,13 @@ _CONTROL_TIMESTEP = gripper_lib.CONTROL_DT_S  # s (10 physics steps of 1 ms)
 _GRASP_TIME_LIMIT = 5.0  # s: close 1 s, lift 0.5 s, hold
 _SCREW_TIME_LIMIT = 30.0  # s: ~20 twist cycles of ~1 s (pneumatic response 195 ms, seed §4.3)
 _LIFT_HEIGHT = gripper_lib.LIFT_M  # m: object raised this far (with the palm) counts as held
-_SEATED_DEPTH = gripper_lib.DEFAULT_GRIPPER.seated_depth_m  # m: bulb travel to seated
+_SEATED_DEPTH = gripper_model.DEFAULT_GRIPPER.seated_depth_m  # m: bulb travel to seated
 _GRASP_PRESSURE = 100.0e3  # Pa: the seed's supply pressure (§5.1)
 _SCENES = {"grasp": "gripper_scene.xml", "screw": "screw_scene.xml"}
 
 
 def get_model_and_assets(scene: str):
-    """The scene XML string (generated whole by softjump.fourchamber.gripper) and no assets."""
+    """The scene XML string (generated whole by softjump.fourchamber.gripper_model) and no assets."""
     return paths.model_file("fourchamber", _SCENES[scene]).read_text(), {}
 
 
@@ -47,9 +48,9 @@ def grasp(
     The arm lifts the palm on a fixed schedule (close 1 s, lift 50 mm, hold); the actions are
     the 12 chamber pressures. `dynamics` / `hysteresis` switch the pneumatics parts off.
     """
-    names = tuple(objects or gripper_lib.OBJECTS)
+    names = tuple(objects or gripper_model.OBJECTS)
     for name in names:
-        gripper_lib.object_named(name)
+        gripper_model.object_named(name)
     physics = Physics.from_xml_string(*get_model_and_assets("grasp"))
     physics.configure(scene="grasp", dynamics=dynamics, hysteresis=hysteresis)
     return _env(physics, Gripper("grasp", names, random=random), time_limit, environment_kwargs)
@@ -70,12 +71,12 @@ class Physics(mujoco.Physics):
     """Gripper physics whose step runs the chamber lines (195 ms, hysteresis) into the fingers."""
 
     def configure(self, scene: str, dynamics: bool = True, hysteresis: bool = True) -> None:
-        _, handles, mech = gripper_lib.gripper_spec(scene=scene)
+        _, handles, mech = gripper_model.gripper_spec(scene=scene)
         self._handles, self._scene = handles, scene
         self._drive = gripper_lib.GripperDrive(
             self.model.ptr, handles, mech, dynamics=dynamics, hysteresis=hysteresis
         )
-        self._command = np.zeros(4 * gripper_lib.N_FINGERS)
+        self._command = np.zeros(4 * gripper_model.N_FINGERS)
         m = self.model.ptr
         self._lift = m.actuator(handles.lift_actuator).id
         joints = [m.joint(j) for f in handles.fingers for j in f.joints]
@@ -85,7 +86,7 @@ class Physics(mujoco.Physics):
         self.object_name = ""
 
     @property
-    def handles(self) -> gripper_lib.GripperHandles:
+    def handles(self) -> gripper_model.GripperHandles:
         return self._handles
 
     def set_command(self, command_pa: np.ndarray) -> None:
@@ -129,7 +130,7 @@ class Physics(mujoco.Physics):
         """Height the drawn object has risen above its resting height on the table (m)."""
         if not self.object_name:
             return 0.0
-        obj = gripper_lib.OBJECTS[self.object_name]
+        obj = gripper_model.OBJECTS[self.object_name]
         rest = 0.5 * obj.height_m if obj.kind != "disk" else obj.radius_m
         return float(self.named.data.xpos[self.object_name][2] - rest)
 
@@ -166,12 +167,14 @@ class Gripper(base.Task):
         if self._kind == "grasp":
             self.object_name = str(self.random.choice(self._objects))
             physics.object_name = self.object_name
-            obj = gripper_lib.OBJECTS[self.object_name]
+            obj = gripper_model.OBJECTS[self.object_name]
             # The flange setting for this object (disk: the inner circle), before placing it.
-            gripper_lib.set_finger_circle(m, physics.handles, gripper_lib.finger_circle_for(obj))
+            gripper_model.set_finger_circle(
+                m, physics.handles, gripper_model.finger_circle_for(obj)
+            )
             gripper_lib.place_object(m, d, self.object_name)
-            offset = gripper_lib.palm_height_for(obj) - gripper_lib.palm_height_for(
-                gripper_lib.OBJECTS["ball"]
+            offset = gripper_model.palm_height_for(obj) - gripper_model.palm_height_for(
+                gripper_model.OBJECTS["ball"]
             )
             physics.lift_offset_m = offset
             d.qpos[m.joint("palm_lift").qposadr[0]] = offset
@@ -180,7 +183,7 @@ class Gripper(base.Task):
         super().initialize_episode(physics)
 
     def action_spec(self, physics):
-        n = 4 * gripper_lib.N_FINGERS
+        n = 4 * gripper_model.N_FINGERS
         return specs.BoundedArray(
             (n,), np.float64, np.zeros(n), np.full(n, DEFAULT.max_pressure_pa), name="chamber_pa"
         )
@@ -224,7 +227,7 @@ def _grasp_policy(env):
     its plane, off its own chamber axes (the omnidirectional bend)."""
 
     def policy(time_step):
-        obj = gripper_lib.OBJECTS[env.task.object_name]
+        obj = gripper_model.OBJECTS[env.task.object_name]
         return gripper_lib.grasp_pressures(obj, _GRASP_PRESSURE)
 
     return policy

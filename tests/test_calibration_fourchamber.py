@@ -134,9 +134,9 @@ def test_bad_section_is_named():
 def test_a_unit_file_for_another_finger_is_refused(edit, message):
     """The curves are one unit's: a file computed for another unit count, or one that stops
     below the finger's 100 kPa, is refused by name (its values are not in the inputs hash)."""
-    from softjump.fourchamber import model
+    from softjump.fourchamber import finger
 
     shipped = files.load("fourchamber", "unit")
     other = dataclasses.replace(shipped, values={**shipped.values, **edit})
     with pytest.raises(calibration.CalibrationError, match=message):
-        model.FingerMechanics.load(calibration=other)
+        finger.FingerMechanics.load(calibration=other)

@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 
 from softjump.bhsba import model as bhsba_model
-from softjump.fourchamber import crawler, gripper
+from softjump.fourchamber import crawler_model as crawler
+from softjump.fourchamber import finger_model, gripper_model
 from softjump.jumper import JumperParams
 from softjump.jumper import bottle as bottle_lib
 from softjump.jumper import model as jumper_model
@@ -68,9 +69,7 @@ def test_crawler_cups_meet_the_floor_at_their_2_ms():
 
 def test_gripper_tips_meet_every_object_with_their_own_compliance():
     """README: tip pad solref 0.01 s, solimp (0.7, 0.95, 4 mm), whatever the object's."""
-    from softjump.fourchamber import model as finger_model
-
-    m = mujoco.MjModel.from_xml_string(gripper.scene_xml("grasp"), finger_model.assets())
+    m = mujoco.MjModel.from_xml_string(gripper_model.scene_xml("grasp"), finger_model.assets())
     tips = [m.geom(g).name for g in range(m.ngeom) if m.geom(g).name.endswith("tip_pad")]
     objects = ["ball_geom", "bulb_cap", "bulb_globe", "disk_geom", "glass_geom"]
     assert tips and objects

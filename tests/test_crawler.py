@@ -14,7 +14,8 @@ import pytest
 
 from softjump import suite
 from softjump.cli import main as cli_main
-from softjump.fourchamber import analytic, crawler, crawler_gait
+from softjump.fourchamber import analytic, crawler_drive, crawler_gait
+from softjump.fourchamber import crawler_model as crawler
 from softjump.fourchamber.params import DEFAULT as ACTUATOR
 from softjump.validation import InputError
 
@@ -35,14 +36,14 @@ def test_gait_follows_the_seed_sequence():
     for time_s, (lines, cups) in expected.items():
         np.testing.assert_allclose(gait.action(time_s), lines + cups)
     # (6) steering: chambers 1 and 4 turn left, 2 and 3 right.
-    np.testing.assert_allclose(crawler_gait.line_pressures_pa(p, "left", 1.0), [p, 0, 0, p])
-    np.testing.assert_allclose(crawler_gait.line_pressures_pa(p, "right", 1.0), [0, p, p, 0])
+    np.testing.assert_allclose(crawler_drive.line_pressures_pa(p, "left", 1.0), [p, 0, 0, p])
+    np.testing.assert_allclose(crawler_drive.line_pressures_pa(p, "right", 1.0), [0, p, p, 0])
 
 
 def test_lines_bend_both_actuators_the_same_way_in_the_robot_frame():
     """Lines 1+2 bend both tips down (arch); lines 1+4 bend both tips to the robot's right."""
     m = crawler.compile_scene()
-    drive = crawler_gait.CrawlerDrive(m, dynamics=False, hysteresis=False)
+    drive = crawler_drive.CrawlerDrive(m, dynamics=False, hysteresis=False)
     d = mujoco.MjData(m)
     for lines, direction in (([1e5, 1e5, 0, 0], [0, 0, -1]), ([1e5, 0, 0, 1e5], [0, -1, 0])):
         drive.lines.reset(0.0)
@@ -109,7 +110,7 @@ def test_full_weight_step_is_the_closed_form_of_the_simulated_bend():
     m = crawler.compile_scene()
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, m.key("home").id)
-    drive = crawler_gait.CrawlerDrive(m)
+    drive = crawler_drive.CrawlerDrive(m)
     gait = crawler_gait.Gait()
     dt = PARAMS.control_timestep_s
     n_sub = round(dt / m.opt.timestep)
@@ -172,7 +173,7 @@ def test_bad_input_is_named():
         crawler_gait.Gait(arch_pressure_pa=-1.0)
     with pytest.raises(InputError, match="cycles"):
         crawler_gait.run_gait(0)
-    drive = crawler_gait.CrawlerDrive(crawler.compile_scene())
+    drive = crawler_drive.CrawlerDrive(crawler.compile_scene())
     d = mujoco.MjData(crawler.compile_scene())
     with pytest.raises(InputError, match="nan"):
         drive.step([np.nan, 0, 0, 0, 0, 0], 0.01, d)
@@ -185,13 +186,13 @@ def test_bad_input_is_named():
 def test_cli_gait_json_and_exit_code():
     out = io.StringIO()
     with contextlib.redirect_stdout(out):
-        assert cli_main(["crawler", "gait", "--cycles", "2", "--json"]) == 0
+        assert cli_main(["fourchamber", "gait", "--cycles", "2", "--json"]) == 0
     result = json.loads(out.getvalue())
     assert result["cycles"] == 2
     assert len(result["step_length_per_cycle_m"]) == 2
     assert result["speed_m_per_s"] > 0.0
     with contextlib.redirect_stderr(io.StringIO()) as err:
-        assert cli_main(["crawler", "gait", "--cycles", "2", "--pressure", "-5"]) == 2
+        assert cli_main(["fourchamber", "gait", "--cycles", "2", "--pressure", "-5"]) == 2
     assert "got -5.0" in err.getvalue() and "kPa" in err.getvalue()  # in the user's units
 
 

@@ -1,4 +1,4 @@
-"""`softjump finger bend|pressures` and `softjump gripper payload` (seed 001)."""
+"""`softjump fourchamber bend|pressures|payload` (seed 001)."""
 
 import json
 import math
@@ -7,7 +7,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from softjump.cli import main
-from softjump.fourchamber import analytic, model
+from softjump.fourchamber import analytic, finger
 
 
 def run(capsys, *argv):
@@ -17,10 +17,10 @@ def run(capsys, *argv):
 
 
 def test_bend_worked_example(capsys):
-    code, out, _ = run(capsys, "finger", "bend", "--pressures", "100", "60", "0", "20", "--json")
+    code, out, _ = run(capsys, "fourchamber", "bend", "--pressures", "100", "60", "0", "20", "--json")
     assert code == 0
     result = json.loads(out)
-    curves = model.FingerMechanics.load().curves
+    curves = finger.FingerMechanics.load().curves
     ref = analytic.bend_from_pressures([100e3, 60e3, 0, 20e3], curves=curves)
     assert_allclose(result["model"]["angle_rad"], ref.angle_rad, rtol=1e-12)
     assert_allclose(result["simulation"]["angle_rad"], ref.angle_rad, rtol=2e-3)
@@ -32,7 +32,7 @@ def test_bend_worked_example(capsys):
 
 def test_pressures_round_trip(capsys):
     code, out, _ = run(
-        capsys, "finger", "pressures", "--direction", "60", "--angle", "40", "--json"
+        capsys, "fourchamber", "pressures", "--direction", "60", "--angle", "40", "--json"
     )
     assert code == 0
     result = json.loads(out)
@@ -44,11 +44,11 @@ def test_pressures_round_trip(capsys):
 @pytest.mark.parametrize(
     "argv, quoted",
     [
-        (("finger", "bend", "--pressures", "-5", "0", "0", "0"), "-5"),
-        (("finger", "bend", "--pressures", "nan", "0", "0", "0"), "nan"),
-        (("finger", "pressures", "--direction", "90", "--angle", "80"), "reaches 0 to"),
-        (("gripper", "payload", "--object", "teapot"), "teapot"),
-        (("gripper", "payload", "--object", "ball", "--pressure", "-1"), "-1"),
+        (("fourchamber", "bend", "--pressures", "-5", "0", "0", "0"), "-5"),
+        (("fourchamber", "bend", "--pressures", "nan", "0", "0", "0"), "nan"),
+        (("fourchamber", "pressures", "--direction", "90", "--angle", "80"), "reaches 0 to"),
+        (("fourchamber", "payload", "--object", "teapot"), "teapot"),
+        (("fourchamber", "payload", "--object", "ball", "--pressure", "-1"), "-1"),
     ],
 )
 def test_bad_input_exits_2(capsys, argv, quoted):
@@ -59,7 +59,7 @@ def test_bad_input_exits_2(capsys, argv, quoted):
 
 def test_payload_ball_at_100_kpa(capsys):
     """Found by simulation: the gripper holds at least the tennis ball's own 58 g."""
-    code, out, _ = run(capsys, "gripper", "payload", "--object", "ball", "--json")
+    code, out, _ = run(capsys, "fourchamber", "payload", "--object", "ball", "--json")
     assert code == 0
     result = json.loads(out)
     assert result["holds_own_mass"]

@@ -9,7 +9,8 @@ import pytest
 from numpy.testing import assert_allclose
 
 from softjump import calibration, paths
-from softjump.fourchamber import analytic, model, unit_analytic
+from softjump.fourchamber import analytic, finger_model, unit_analytic
+from softjump.fourchamber import finger as finger_lib
 from softjump.fourchamber.params import ActuatorParams
 
 KPA = 1.0e3
@@ -18,7 +19,7 @@ P = ActuatorParams()
 
 @pytest.fixture(scope="module")
 def finger():
-    spec, handles, mech = model.finger_spec(P)
+    spec, handles, mech = finger_model.finger_spec(P)
     m = spec.compile()
     return m, mujoco.MjData(m), handles, mech
 
@@ -27,10 +28,10 @@ def settle(finger, pressures_pa, gravity=False, seconds=1.5):
     m, d, handles, mech = finger
     m.opt.gravity[:] = (0, 0, -9.81) if gravity else (0, 0, 0)
     mujoco.mj_resetData(m, d)
-    d.ctrl[:] = model.chamber_controls(pressures_pa, mech, P)
+    d.ctrl[:] = finger_lib.chamber_controls(pressures_pa, mech, P)
     for _ in range(int(seconds / m.opt.timestep)):
         mujoco.mj_step(m, d)
-    return model.bend_of(m, d, handles)
+    return finger_lib.bend_of(m, d, handles)
 
 
 @pytest.mark.parametrize(
@@ -75,7 +76,7 @@ def test_weight_sags_a_hanging_finger_a_little(finger):
 def test_blocked_moment_is_the_balance_at_max_pressure(finger):
     """Held straight at p_max with two chambers, each unit's hinge carries p_max S_dual."""
     mech = finger[3]
-    tau = model.chamber_controls([P.max_pressure_pa, P.max_pressure_pa, 0, 0], mech, P)
+    tau = finger_lib.chamber_controls([P.max_pressure_pa, P.max_pressure_pa, 0, 0], mech, P)
     s_dual = unit_analytic.driving_moment_per_pa(P.section(), "dual")
     assert_allclose(np.hypot(*tau), P.max_pressure_pa * s_dual, rtol=2e-3)
 
@@ -122,9 +123,9 @@ def _calibration_with(tmp_path, scale, source="fem"):
 def test_finger_follows_whatever_calibration_it_loads(tmp_path):
     """A FEM file in the same form replaces the analytic one: the finger bends by its curves."""
     cal = _calibration_with(tmp_path, lambda p: 0.8)
-    mech = model.FingerMechanics.load(P, cal)
+    mech = finger_lib.FingerMechanics.load(P, cal)
     assert mech.source == "fem"
-    spec, handles, mech = model.finger_spec(P, cal)
+    spec, handles, mech = finger_model.finger_spec(P, cal)
     m = spec.compile()
     fem_finger = (m, mujoco.MjData(m), handles, mech)
     sim = settle(fem_finger, [100 * KPA, 100 * KPA, 0, 0])
@@ -135,7 +136,7 @@ def test_finger_follows_whatever_calibration_it_loads(tmp_path):
 def test_non_monotonic_calibration_is_rejected(tmp_path):
     cal = _calibration_with(tmp_path, lambda p: 1.0 if p < 50e3 else 0.2)
     with pytest.raises(calibration.CalibrationError, match="rise strictly"):
-        model.FingerMechanics.load(P, cal)
+        finger_lib.FingerMechanics.load(P, cal)
 
 
 @pytest.mark.parametrize("mode", ["single", "dual"])
@@ -143,10 +144,10 @@ def test_non_monotonic_calibration_is_rejected(tmp_path):
 def test_held_straight_moment_is_p_times_s(mode, pressure_kpa):
     """With the pressure-dependent secant stiffness, the moment a unit exerts when held straight
     (the motor torque at q = 0) is the balance's driving moment p S (seed §3.1-3.2)."""
-    spec, handles, mech = model.finger_spec(P)
+    spec, handles, mech = finger_model.finger_spec(P)
     m = spec.compile()  # its own model: FingerDrive writes the hinge stiffness
     d = mujoco.MjData(m)
-    drive = model.FingerDrive(m, handles, mech, P)
+    drive = finger_lib.FingerDrive(m, handles, mech, P)
     p = pressure_kpa * KPA
     pressures = np.array([p, p, 0, 0] if mode == "dual" else [p, 0, 0, 0])
     drive.apply(m, d, pressures)
@@ -167,13 +168,13 @@ def test_a_finger_of_another_section_uses_its_own_moment_balance():
     import dataclasses
 
     thick = dataclasses.replace(P, wall_thickness_m=2.0e-3)
-    spec, handles, mech = model.finger_spec(thick)
+    spec, handles, mech = finger_model.finger_spec(thick)
     m = spec.compile()
     d = mujoco.MjData(m)
     m.opt.gravity[:] = 0.0
-    d.ctrl[:] = model.chamber_controls(np.array([100e3, 100e3, 0.0, 0.0]), mech, thick)
+    d.ctrl[:] = finger_lib.chamber_controls(np.array([100e3, 100e3, 0.0, 0.0]), mech, thick)
     mujoco.mj_step(m, d, int(1.5 / m.opt.timestep))
-    bend = model.bend_of(m, d, handles)
+    bend = finger_lib.bend_of(m, d, handles)
     closed = thick.n_units * unit_analytic.unit_angle_rad(thick.section(), "dual", 100e3)
     assert_allclose(bend.angle_rad, closed, rtol=2e-3)
     shipped = P.n_units * unit_analytic.unit_angle_rad(P.section(), "dual", 100e3)

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from softjump.fourchamber import simulate
+from softjump.fourchamber import finger_rig
 from softjump.fourchamber.supply import ChamberSupply
 from softjump.validation import InputError
 
@@ -16,14 +16,14 @@ def test_response_time_is_195_ms_over_40_to_100_kpa(pressure_pa):
     A calibration round trip, not a prediction: the line's time constant is set from the seed's
     195 ms (`ActuatorParams.response_time_s`); this checks the simulated step response (supply
     discretisation, hysteresis off) returns it at every pressure, as a linear lag must."""
-    assert_allclose(simulate.response_time_s(pressure_pa), 0.195, atol=0.002)
+    assert_allclose(finger_rig.response_time_s(pressure_pa), 0.195, atol=0.002)
 
 
 @pytest.mark.parametrize("mode, width", [("single", 0.03), ("dual", 0.05)])
 def test_hysteresis_loop_width_in_simulation(mode, width):
     """Seed §4.3 protocol (20 kPa steps every 0.5 s, up then down), simulated finger: the
     deflation angle exceeds the inflation angle by ~3 % (one chamber) / ~5 % (two) of full scale."""
-    loop = simulate.hysteresis_loop(mode)
+    loop = finger_rig.hysteresis_loop(mode)
     inner = loop["width"][1:-1]  # 20-80 kPa: both branches measured at a held pressure
     assert np.all(inner > 0.0)  # deflation above inflation, as the seed observed
     assert_allclose(inner.mean(), width, atol=0.005)
@@ -49,8 +49,8 @@ def test_bend_follows_the_pressure_response():
     p = [100e3, 100e3, 0, 0]
 
     def time_to_90_percent(make_supply):
-        final = simulate.Finger().run(p, 1.5, supply=make_supply()).angle_rad
-        finger, supply = simulate.Finger(), make_supply()
+        final = finger_rig.Finger().run(p, 1.5, supply=make_supply()).angle_rad
+        finger, supply = finger_rig.Finger(), make_supply()
         t, dt = 0.0, 0.005
         bend = finger.run(p, dt, supply=supply)
         while bend.angle_rad < 0.9 * final:

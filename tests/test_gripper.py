@@ -9,7 +9,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from softjump import paths, suite
-from softjump.fourchamber import analytic, gripper, model
+from softjump.fourchamber import analytic, finger_model, gripper, gripper_model
 from softjump.fourchamber.params import DEFAULT as P
 from softjump.validation import InputError
 
@@ -23,7 +23,7 @@ KPA = 1.0e3
 # bending toward its plane (flange at the 32 mm circle).
 @pytest.mark.parametrize("name", ["bulb", "disk", "glass", "ball"])
 def test_holds_each_seed_object_at_100_kpa(name):
-    obj = gripper.OBJECTS[name]
+    obj = gripper_model.OBJECTS[name]
     for factor in (1.0, 1.1):
         result = gripper.run_grasp(name, 100 * KPA, factor * obj.mass_kg)
         assert result.held, (factor, result)
@@ -36,9 +36,9 @@ def test_glass_payload_is_below_the_friction_limit():
     """The glass hangs on friction alone: the payload is at most mu N / g with N the fingers'
     total squeeze (finger friction 1.0 governs: MuJoCo takes the larger), and not far below
     it: the bent fingers unbend a little under the load, so N falls as the load grows."""
-    obj = gripper.OBJECTS["glass"]
+    obj = gripper_model.OBJECTS["glass"]
     own = gripper.run_grasp("glass", 100 * KPA)
-    mu = max(model.FINGER_FRICTION[0], obj.friction)
+    mu = max(finger_model.FINGER_FRICTION[0], obj.friction)
     limit_kg = mu * own.squeeze_n / 9.81
     payload, _ = gripper.payload_kg("glass", 100 * KPA, tolerance_kg=0.004)
     assert obj.mass_kg < payload < limit_kg + 0.004
@@ -52,7 +52,7 @@ def test_disk_needs_the_inner_finger_circle():
     reach = analytic.reachable_angle_rad(math.pi / 2, P)  # the pads' sideways reach
     # The reach is the dual-chamber bend at the 100 kPa maximum: the seed's FEM 66 deg, within 5%.
     assert math.degrees(reach) == pytest.approx(66.0, rel=0.05)
-    params = gripper.DEFAULT_GRIPPER
+    params = gripper_model.DEFAULT_GRIPPER
     outer = dataclasses.replace(params, disk_finger_circle_radius_m=params.finger_circle_radius_m)
     assert not gripper.run_grasp("disk", 100 * KPA, params=outer).held
     inner = gripper.run_grasp("disk", 100 * KPA, params=params)
@@ -75,7 +75,7 @@ def test_thread_couples_turn_and_advance():
         ts = env.step(policy(ts))
     turn, depth = env.physics.bulb_turn(), env.physics.seated_depth()
     assert turn < -math.radians(60)  # clockwise seen from above: screwing in
-    pitch = gripper.DEFAULT_GRIPPER.thread_pitch_m
+    pitch = gripper_model.DEFAULT_GRIPPER.thread_pitch_m
     assert_allclose(depth, -turn / (2 * math.pi) * pitch, rtol=0.01)
 
 
@@ -96,7 +96,7 @@ def test_scripted_gait_seats_the_bulb():
     assert seated_at is not None and seated_at < env.physics.data.time <= 30.0
     assert ts.reward > 0.99
     assert env.physics.seated_depth() == pytest.approx(
-        gripper.DEFAULT_GRIPPER.seated_depth_m, abs=2e-4
+        gripper_model.DEFAULT_GRIPPER.seated_depth_m, abs=2e-4
     )
 
 

@@ -67,8 +67,8 @@ def test_below_snap_pressure_quotes_both_pressures(capsys):
         (["design", "pillar", "--distance", "80", "--height", "450"], "out of reach"),
         (["design", "pillar", "--distance", "0", "--height", "130"], "height 130 mm"),
         (["jump", "--pressure", "28.24"], "p_c = 28.24"),  # p_c 28.2469 kPa, not "28.2"
-        (["crawler", "gait", "--pressure", "150"], "[0, 100] (in kPa), got 150"),
-        (["crawler", "gait", "--steer-fraction", "0.5"], "needs --steer"),
+        (["fourchamber", "gait", "--pressure", "150"], "[0, 100] (in kPa), got 150"),
+        (["fourchamber", "gait", "--steer-fraction", "0.5"], "needs --steer"),
         (["bhsba", "payload", "--stretch", "25"], "[0, 20] (in mm), got 25"),
         (["bhsba", "design", "--rest-angle", "50", "--crawler"], "--crawler"),
         (["bhsba", "design", "--snap-pressure", "5"], "fails its MuJoCo check"),

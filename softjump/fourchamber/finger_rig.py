@@ -1,4 +1,4 @@
-"""Simulations of one free finger: settled bend under pressures, step response, hysteresis loop."""
+"""The finger rig: one free finger's settled bend, step response and hysteresis loop, simulated."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import mujoco
 import numpy as np
 
 from softjump.constants import GRAVITY_M_PER_S2
-from softjump.fourchamber import analytic, model
+from softjump.fourchamber import analytic, finger, finger_model
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 from softjump.fourchamber.supply import ChamberSupply
 from softjump.validation import InputError
@@ -24,10 +24,10 @@ class Finger:
     calibration: object = None
 
     def __post_init__(self) -> None:
-        spec, self.handles, self.mechanics = model.finger_spec(self.params, self.calibration)
+        spec, self.handles, self.mechanics = finger_model.finger_spec(self.params, self.calibration)
         self.model = spec.compile()
         self.data = mujoco.MjData(self.model)
-        self.drive = model.FingerDrive(self.model, self.handles, self.mechanics, self.params)
+        self.drive = finger.FingerDrive(self.model, self.handles, self.mechanics, self.params)
 
     def run(
         self,
@@ -53,7 +53,7 @@ class Finger:
                 felt = supply.step(command_pa, CONTROL_DT_S)
             self.drive.apply(m, d, felt)
             mujoco.mj_step(m, d, n_sub)
-        return model.bend_of(m, d, self.handles)
+        return finger.bend_of(m, d, self.handles)
 
 
 def settled_bend(
@@ -72,14 +72,14 @@ def hysteresis_loop(
     Returns pressures and the simulated bend angles on inflation and deflation, and the loop
     width (deflation - inflation) / max angle at each pressure.
     """
-    finger = Finger(params)
+    rig = Finger(params)
     supply = ChamberSupply(params)
     levels = np.arange(0.0, params.max_pressure_pa + 1.0, step_pa)
     chambers = [1, 1, 0, 0] if mode == "dual" else [1, 0, 0, 0]
     angles = []
     sequence = list(levels) + list(levels[-2::-1])
     for i, level in enumerate(sequence):
-        bend = finger.run(np.array(chambers) * level, dwell_s, supply=supply, reset=i == 0)
+        bend = rig.run(np.array(chambers) * level, dwell_s, supply=supply, reset=i == 0)
         angles.append(bend.angle_rad)
     up = np.array(angles[: len(levels)])
     down = np.array(angles[len(levels) - 1 :][::-1])

@@ -1,7 +1,7 @@
-"""The inchworm crawler of seed 001 §5.2: two four-chamber actuators, a central joint, two suckers.
+"""MjSpec builder of the inchworm crawler of seed 001 §5.2: two actuators, a joint, two suckers.
 
 Build (`crawler_spec`): a rigid central connector (the seed's "central joint") on a free joint;
-one actuator (`model.add_finger`) on each side, growing forward and backward; under each tip a
+one actuator (`finger_model.add_finger`) on each side, growing forward and backward; under each tip a
 rigid stem and a suction cup on its bellows (free pitch, compliant roll, rigid yaw) whose vacuum
 drives a MuJoCo adhesion actuator: force = vacuum (Pa) x the cup's inner area (m^2), pressing
 the cup on the floor and so raising the friction it can hold.
@@ -13,7 +13,7 @@ curves it to the right. The front actuator's chambers sit in these places with t
 numbers; the rear actuator, turned 180 deg about the vertical, has its chambers 2, 1, 4, 3 there
 (`REAR_CHAMBER_OF_LINE`).
 
-The pneumatics, the gait and its measurement live in `crawler_gait`.
+The pneumatics live in `crawler_drive`, the gait and its measurement in `crawler_gait`.
 """
 
 from __future__ import annotations
@@ -26,8 +26,11 @@ import mujoco
 import numpy as np
 
 from softjump import mjcf, validation
-from softjump.fourchamber import analytic, model
+from softjump.fourchamber import analytic, finger_model
+from softjump.fourchamber.finger import ROBOT, FingerMechanics
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
+from softjump.mjcf import significant as _r
+from softjump.mjcf import significant_all as _rv
 
 ROBOT_FILE = "crawler.xml"
 SCENE_FILE = "crawler_scene.xml"
@@ -36,11 +39,9 @@ LINES = 4
 # Line i (0-based) feeds this chamber (0-based) of the rear actuator (module docstring).
 REAR_CHAMBER_OF_LINE = (1, 0, 3, 2)
 STEER_CHOICES = ("left", "right")
-# Action layout of the crawler: four line pressures (Pa), then front and rear vacuum (Pa).
-ACTION_NAMES = ("line_1", "line_2", "line_3", "line_4", "front_vacuum", "rear_vacuum")
 
 # Contact bits: robot geoms touch the floor (and props) but never each other.
-_ROBOT_CONTYPE, _ROBOT_CONAFFINITY = model.FINGER_CONTYPE, model.FINGER_CONAFFINITY
+_ROBOT_CONTYPE, _ROBOT_CONAFFINITY = finger_model.FINGER_CONTYPE, finger_model.FINGER_CONAFFINITY
 FLOOR_CONTYPE, FLOOR_CONAFFINITY = 1, 2
 
 
@@ -71,7 +72,7 @@ class CrawlerParams:
     # 195 ms to setpoint, read as 95 % settling of a first-order lag).
     vacuum_response_time_s: float = DEFAULT.response_time_s
     # ASSUMPTION: silicone cup on a rigid floor, the finger model's silicone friction.
-    friction: float = model.FINGER_FRICTION[0]
+    friction: float = finger_model.FINGER_FRICTION[0]
     # ASSUMPTION (numerical): cup contact time constant, stiff enough that the pressed cup sinks
     # < 0.5 mm under full vacuum, and >= 2 time steps.
     cup_contact_timeconst_s: float = 0.002
@@ -128,15 +129,6 @@ class CrawlerParams:
 DEFAULT_CRAWLER = CrawlerParams()
 
 
-# --------------------------------------------------------------------------- model
-def _r(x: float) -> float:
-    return float(f"{x:.4g}") if x != 0.0 else 0.0
-
-
-def _rv(values) -> list[float]:
-    return [_r(float(v)) for v in values]
-
-
 def _mat_quat(columns: np.ndarray) -> list[float]:
     quat = np.zeros(4)
     mujoco.mju_mat2Quat(quat, np.ascontiguousarray(columns, dtype=float).ravel())
@@ -154,11 +146,11 @@ _BASE_AXES = {
 def crawler_spec(
     params: CrawlerParams = DEFAULT_CRAWLER,
     actuator: ActuatorParams = DEFAULT,
-    mechanics: model.FingerMechanics | None = None,
+    mechanics: FingerMechanics | None = None,
 ) -> mujoco.MjSpec:
     """The crawler alone (no floor): hub, two actuators, two suckers, actuators and sensors."""
-    mech = mechanics or model.FingerMechanics.load(actuator)
-    spec = model.new_spec("crawler")
+    mech = mechanics or FingerMechanics.load(actuator)
+    spec = finger_model.new_spec("crawler")
     spec.option.timestep = _r(params.timestep_s)
     # Elliptic cones and a high impratio keep a held cup from creeping under sub-limit loads.
     spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
@@ -194,7 +186,7 @@ def crawler_spec(
     handles = {}
     for side, sign in (("front", 1.0), ("rear", -1.0)):
         axes = _BASE_AXES[side]
-        h = model.add_finger(
+        h = finger_model.add_finger(
             hub,
             actuator,
             prefix=f"{side}_",
@@ -207,7 +199,7 @@ def crawler_spec(
         _add_cup(tip, side, axes, actuator, params)
     _adapt_finger_geoms(spec)
     for side in SIDES:
-        model.add_finger_actuation(spec, handles[side], mech)
+        finger_model.add_finger_actuation(spec, handles[side], mech)
     for side in SIDES:
         act = spec.add_actuator(
             name=f"{side}_suction",
@@ -326,40 +318,29 @@ def robot_xml(params: CrawlerParams = DEFAULT_CRAWLER) -> str:
 
 def scene_xml(params: CrawlerParams = DEFAULT_CRAWLER, extra_worldbody: str = "") -> str:
     """The crawler on a floor (`models/fourchamber/crawler_scene.xml` when no extras)."""
-    return f"""<mujoco model="crawler scene">
-  <include file="{ROBOT_FILE}"/>
-{mjcf.COMMON_INCLUDES}
-
-  <statistic center="0 0 0.02" extent="0.25"/>
-
-  <worldbody>
-    <light name="top" pos="0 0 1.5" dir="0 0 -1" directional="true"/>
+    floor = f"""    <light name="top" pos="0 0 1.5" dir="0 0 -1" directional="true"/>
     <geom name="floor" type="plane" size="2 2 0.05" material="grid" contype="{FLOOR_CONTYPE}"
           conaffinity="{FLOOR_CONAFFINITY}" friction="{mjcf.friction_xml(_r(params.friction))}"
           solref="{_r(params.cup_contact_timeconst_s)} 1"/>
     <camera name="side" pos="0.1 -0.45 0.12" xyaxes="1 0 0 0 0.26 0.97"/>
-{extra_worldbody}  </worldbody>
-</mujoco>
 """
+    return mjcf.scene_xml(
+        "crawler scene", ROBOT_FILE, floor + extra_worldbody, center="0 0 0.02", extent=0.25
+    )
 
 
-def crawler_generated_files() -> dict[str, str]:
-    """Generated files of the crawler under `models/fourchamber/` (path -> text)."""
+def generated_files() -> dict[str, str]:
+    """The crawler's generated files under `models/fourchamber/` (path -> text)."""
     return {ROBOT_FILE: robot_xml(), SCENE_FILE: scene_xml()}
 
 
 def assets(params: CrawlerParams = DEFAULT_CRAWLER) -> dict[str, bytes]:
-    """Files a crawler scene string includes, generated in memory (no file read needed)."""
-    from softjump import paths
-
-    files = {ROBOT_FILE: robot_xml(params).encode()}
-    for name in ("visual.xml", "skybox.xml", "materials.xml"):
-        files[f"../common/{name}"] = (paths.models_dir() / "common" / name).read_bytes()
-    return files
+    """Files a crawler scene string includes, the robot generated in memory (no file read)."""
+    return mjcf.scene_assets(ROBOT, {ROBOT_FILE: robot_xml(params)})
 
 
 def actuator_bend(mjmodel: mujoco.MjModel, data: mujoco.MjData, side: str) -> analytic.Bend:
-    """(phi, theta_t) of one actuator now: its tip axis in its base frame (as `model.bend_of`)."""
+    """(phi, theta_t) of one actuator now: its tip axis in its base frame (as `finger.bend_of`)."""
     base = data.xmat[mjmodel.body(f"{side}_base").id].reshape(3, 3)
     tip = data.site_xmat[mjmodel.site(f"{side}_tip_site").id].reshape(3, 3)
     axis = base.T @ tip[:, 2]

@@ -1,22 +1,27 @@
-"""`softjump finger bend|pressures` and `softjump gripper payload`: the four-chamber actuator (seed 001)."""
+"""`softjump fourchamber bend|pressures|payload|gait`: the four-chamber actuator (seed 001).
+
+`bend` and `pressures` are the finger's model (and its simulation), `payload` the three-finger
+gripper's largest held mass, `gait` the inchworm crawler's gait, simulated and measured.
+"""
 
 from __future__ import annotations
 
+import argparse
 import math
 from typing import Any
 
 from softjump import units, validation
 from softjump.cli import output
-from softjump.fourchamber import analytic, gripper, model, simulate
+from softjump.fourchamber import analytic, crawler_gait, finger, finger_rig, gripper, gripper_model
 from softjump.fourchamber.params import DEFAULT
 
 
 def register(subparsers) -> None:
-    """Add `softjump finger` and `softjump gripper`."""
-    finger = subparsers.add_parser(
-        "finger", help="four-chamber omnidirectional actuator (seed 001)"
+    """Add `softjump fourchamber` and its verbs."""
+    parser = subparsers.add_parser(
+        "fourchamber", help="four-chamber omnidirectional actuator: finger, gripper, crawler"
     )
-    sub = finger.add_subparsers(dest="finger_command", metavar="SUBCOMMAND", required=True)
+    sub = parser.add_subparsers(dest="fourchamber_command", metavar="SUBCOMMAND", required=True)
     bend = sub.add_parser("bend", help="bending direction and angle for four chamber pressures")
     bend.add_argument(
         "--pressures", type=float, nargs=4, required=True, metavar="KPA",
@@ -31,15 +36,46 @@ def register(subparsers) -> None:
     output.add_json_flag(pressures)
     pressures.set_defaults(func=_pressures)
 
-    grip = subparsers.add_parser("gripper", help="three-finger gripper (seed 001 §5.1)")
-    gsub = grip.add_subparsers(dest="gripper_command", metavar="SUBCOMMAND", required=True)
-    payload = gsub.add_parser("payload", help="largest mass held 2 s without slipping (simulated)")
+    payload = sub.add_parser(
+        "payload", help="gripper: largest mass held 2 s without slipping (simulated)"
+    )
     payload.add_argument("--pressure", type=float, default=100.0, metavar="KPA", help="supply, kPa")
     payload.add_argument(
-        "--object", required=True, metavar="NAME", help=f"one of {sorted(gripper.OBJECTS)}"
+        "--object", required=True, metavar="NAME", help=f"one of {sorted(gripper_model.OBJECTS)}"
     )
     output.add_json_flag(payload)
     payload.set_defaults(func=_payload)
+
+    gait = sub.add_parser(
+        "gait", help="crawler: simulate the seed's crawling sequence; speed, step, heading change"
+    )
+    gait.add_argument("--cycles", type=int, default=10, help="gait cycles of ~1 s (default 10)")
+    gait.add_argument(
+        "--steer",
+        choices=("left", "right"),
+        default=None,
+        help="steering cycles: inflate chambers 1+4 (left) or 2+3 (right) in step 2",
+    )
+    gait.add_argument(
+        "--pressure",
+        type=float,
+        default=None,
+        metavar="KPA",
+        help="chamber pressure of step 2 (kPa, default 100)",
+    )
+    gait.add_argument(
+        "--steer-fraction",
+        type=float,
+        default=None,
+        metavar="S",
+        help="share of the side pair when steering, 0-1 (default 1: side pair only)",
+    )
+    gait.add_argument("--no-hysteresis", action="store_true", help="switch chamber hysteresis off")
+    gait.add_argument(
+        "--no-dynamics", action="store_true", help="pressures follow commands instantly"
+    )
+    output.add_json_flag(gait)
+    gait.set_defaults(func=_gait)
 
 
 def _pressures_pa(values_kpa) -> list[float]:
@@ -52,7 +88,7 @@ def _pressures_pa(values_kpa) -> list[float]:
 
 def _bend(args) -> dict[str, Any]:
     p = _pressures_pa(args.pressures)
-    mech = model.FingerMechanics.load(DEFAULT)
+    mech = finger.FingerMechanics.load(DEFAULT)
     ref = analytic.bend_from_pressures(p, DEFAULT, mech.curves)
     result: dict[str, Any] = {
         "pressures_pa": p,
@@ -73,8 +109,8 @@ def _bend(args) -> dict[str, Any]:
             "direction_rad": balance.direction_rad, "angle_rad": balance.angle_rad,
         }  # fmt: skip
     if not args.no_sim:
-        free = simulate.settled_bend(p)
-        hanging = simulate.settled_bend(p, gravity=True)
+        free = finger_rig.settled_bend(p)
+        hanging = finger_rig.settled_bend(p, gravity=True)
         result["simulation"] = {"direction_rad": free.direction_rad, "angle_rad": free.angle_rad}
         result["simulation_hanging"] = {
             "direction_rad": hanging.direction_rad, "angle_rad": hanging.angle_rad,
@@ -88,7 +124,7 @@ def _bend(args) -> dict[str, Any]:
 def _pressures(args) -> dict[str, Any]:
     phi = units.deg_to_rad(validation.in_range("--direction", args.direction, -360.0, 360.0, "deg"))
     theta = units.deg_to_rad(validation.non_negative("--angle", args.angle, "deg"))
-    curves = model.FingerMechanics.load(DEFAULT).curves
+    curves = finger.FingerMechanics.load(DEFAULT).curves
     pressures = analytic.pressures_for_bend(phi, theta, DEFAULT, curves)
     back = analytic.bend_from_pressures(pressures, DEFAULT, curves)
     return {
@@ -102,7 +138,7 @@ def _pressures(args) -> dict[str, Any]:
 
 
 def _payload(args) -> dict[str, Any]:
-    obj = gripper.object_named(args.object)
+    obj = gripper_model.object_named(args.object)
     max_kpa = units.pa_to_kpa(DEFAULT.max_pressure_pa)
     pressure_pa = units.kpa_to_pa(
         validation.in_range("--pressure", args.pressure, 0.0, max_kpa, "kPa")
@@ -114,10 +150,31 @@ def _payload(args) -> dict[str, Any]:
         "pressure_pa": pressure_pa,
         "payload_kg": mass,
         "object_mass_kg": obj.mass_kg,
-        "finger_circle_radius_m": gripper.finger_circle_for(obj),
+        "finger_circle_radius_m": gripper_model.finger_circle_for(obj),
         "holds_own_mass": own.held,
         "hold_s": gripper.HOLD_S,
         "lift_m": gripper.LIFT_M,
         "slip_tolerance_m": gripper.SLIP_TOLERANCE_M,
         "trials": [{"mass_kg": t.mass_kg, "held": t.held, "slip_m": t.slip_m} for t in trials],
     }
+
+
+def _gait(args: argparse.Namespace) -> dict:
+    if args.steer_fraction is not None and args.steer is None:
+        raise validation.InputError(
+            f"--steer-fraction {args.steer_fraction!r} needs --steer left|right"
+        )
+    pressure = None
+    if args.pressure is not None:  # checked here in the user's kPa
+        max_kpa = units.pa_to_kpa(DEFAULT.max_pressure_pa)
+        pressure_kpa = validation.in_range("--pressure", args.pressure, 0.0, max_kpa, "kPa")
+        pressure = units.kpa_to_pa(pressure_kpa)
+    result = crawler_gait.run_gait(
+        cycles=args.cycles,
+        steer=args.steer,
+        arch_pressure_pa=pressure,
+        steer_fraction=args.steer_fraction,
+        dynamics=not args.no_dynamics,
+        hysteresis=not args.no_hysteresis,
+    )
+    return result.to_dict()
