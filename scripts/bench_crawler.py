@@ -67,7 +67,7 @@ def bench_task(steps: int) -> float:
     n_control = max(steps // env._n_sub_steps, 1)
     start = time.perf_counter()
     for _ in range(n_control):
-        env.step(gait.action(env.physics.data.time))
+        env.step(env.task.action_map.to_normalised(gait.action(env.physics.data.time)))
     return n_control * env._n_sub_steps / (time.perf_counter() - start)
 
 

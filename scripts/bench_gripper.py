@@ -54,10 +54,11 @@ def bench(steps: int) -> dict[str, float]:
     soft_sps = _rate(through, steps)
     env = suite.load("gripper", "grasp", task_kwargs={"random": 0, "objects": ("ball",)})
     env.reset()
+    action = env.task.action_map.to_normalised(command)  # the task's [-1, 1] actions
     n_control = max(steps // env._n_sub_steps, 1)
     t0 = time.perf_counter()
     for _ in range(n_control):
-        if env.step(command).last():
+        if env.step(action).last():
             env.reset()
     task_sps = n_control * env._n_sub_steps / (time.perf_counter() - t0)
     return {

@@ -11,8 +11,8 @@ from dm_control import mujoco
 from dm_control.rl import control
 from dm_control.suite import base
 from dm_control.utils import containers, rewards
-from dm_env import specs
 
+from softjump import actions, validation
 from softjump.fourchamber import crawler_drive as drive_lib
 from softjump.fourchamber import crawler_gait as gait_lib
 from softjump.fourchamber import crawler_model as crawler_lib
@@ -24,16 +24,23 @@ _PARAMS = crawler_lib.DEFAULT_CRAWLER
 _CONTROL_TIMESTEP = _PARAMS.control_timestep_s  # s
 _CRAWL_TIME_LIMIT = 10.0  # s, ten gait cycles
 _CRAWL_TO_TIME_LIMIT = 25.0  # s
-_TARGET_HEADING_RANGE = (-math.pi / 3.0, math.pi / 3.0)  # rad from the start heading
 _TARGET_DISTANCE_RANGE = (0.08, 0.20)  # m from the start position
 _TARGET_RADIUS = 0.02  # m: inside it the position term is 1
 _TARGET_MARGIN = 0.10  # m
 _HEADING_TOLERANCE = math.radians(15.0)  # rad
 _HEADING_MARGIN = math.radians(45.0)  # rad
+# rad from the start heading, either side: at least _HEADING_TOLERANCE off, so that facing the
+# target is part of every episode (inside the tolerance the facing term would start at 1).
+_TARGET_HEADING_RANGE = (_HEADING_TOLERANCE, math.pi / 3.0)
 # Scripted crawl_to policy (a controller, not physics).
 _AIM_DEADBAND = math.radians(10.0)  # rad: forward cycles inside it
 _STEER_FRACTION = 0.9  # side-pair share of its steering cycles (turns ~11-20 deg each)
 _AIM_AT_HEADING = 0.05  # m: nearer than this, aim at the target heading, not the bearing
+# `crawl` starts from the home pose turned and shifted a little, drawn per episode: heading in
+# +- this (rad), hub position in +- _START_OFFSET (m) in x and y.
+_START_HEADING = math.radians(5.0)
+_START_OFFSET = 0.005
+_TASKS = {False: "crawler/crawl", True: "crawler/crawl_to"}
 _TARGET_MARKER = (
     '    <site name="target" type="cylinder" size="0.02 0.0005" pos="0.1 0 0.0005" '
     'material="target"/>\n'
@@ -49,6 +56,7 @@ def get_model_and_assets(target: bool = False) -> tuple[str, dict[str, bytes]]:
 @SUITE.add("benchmarking")
 def crawl(time_limit=_CRAWL_TIME_LIMIT, random=None, environment_kwargs=None):
     """Crawl forward (+x) as fast as the gait allows."""
+    validation.task_kwargs(_TASKS[False], time_limit, random, environment_kwargs)
     physics = Physics.from_xml_string(*get_model_and_assets())
     task = Crawler(target=False, random=random)
     return control.Environment(
@@ -63,6 +71,7 @@ def crawl(time_limit=_CRAWL_TIME_LIMIT, random=None, environment_kwargs=None):
 @SUITE.add("benchmarking")
 def crawl_to(time_limit=_CRAWL_TO_TIME_LIMIT, random=None, environment_kwargs=None):
     """Reach a point at a heading and distance drawn per episode, facing along that heading."""
+    validation.task_kwargs(_TASKS[True], time_limit, random, environment_kwargs)
     physics = Physics.from_xml_string(*get_model_and_assets(target=True))
     task = Crawler(target=True, random=random)
     return control.Environment(
@@ -127,13 +136,27 @@ class Physics(mujoco.Physics):
 
 
 class Crawler(base.Task):
-    """Actions: line pressures 1-4 and the two cup vacuums (Pa), through the pneumatics."""
+    """Actions: line pressures 1-4 and the two cup vacuums, through the pneumatics.
+
+    Each element is normalised to [-1, 1] (`softjump.actions`): `action_map` maps it onto its
+    line's 0 Pa to maximum pressure (lines) or maximum vacuum (cups). A finite action outside
+    [-1, 1] is clipped; `last_action_clipped` (bool, one per element) says which elements of
+    the last action were. The observations keep the felt pressures in Pa.
+    """
 
     def __init__(self, target: bool, random=None, dynamics: bool = True, hysteresis: bool = True):
         self._target = target
         self._dynamics, self._hysteresis = dynamics, hysteresis
         self.target_heading = 0.0
         self.target_distance = float(np.mean(_TARGET_DISTANCE_RANGE))
+        lines = crawler_lib.LINES
+        self.action_map = actions.ActionMap(
+            task=_TASKS[target],
+            names=drive_lib.ACTION_NAMES,
+            low=np.zeros(lines + 2),
+            high=[_ACTUATOR.max_pressure_pa] * lines + [_PARAMS.max_vacuum_pa] * 2,
+        )
+        self.last_action_clipped = np.zeros(lines + 2, dtype=bool)
         super().__init__(random=random)
 
     @property
@@ -143,14 +166,7 @@ class Crawler(base.Task):
         )
 
     def action_spec(self, physics):
-        maximum = [_ACTUATOR.max_pressure_pa] * crawler_lib.LINES + [_PARAMS.max_vacuum_pa] * 2
-        return specs.BoundedArray(
-            shape=(len(maximum),),
-            dtype=float,
-            minimum=np.zeros(len(maximum)),
-            maximum=np.array(maximum),
-            name="\t".join(drive_lib.ACTION_NAMES),
-        )
+        return self.action_map.spec()
 
     def initialize_episode(self, physics):
         physics.reset(keyframe_id=0)
@@ -162,14 +178,24 @@ class Crawler(base.Task):
             hysteresis=self._hysteresis,
         )
         if self._target:
-            self.target_heading = float(self.random.uniform(*_TARGET_HEADING_RANGE))
+            u = self.random.uniform(-1.0, 1.0)  # one draw: side and size of the heading
+            low, high = _TARGET_HEADING_RANGE
+            self.target_heading = float(math.copysign(low + abs(u) * (high - low), u))
             self.target_distance = float(self.random.uniform(*_TARGET_DISTANCE_RANGE))
             sid = physics.model.name2id("target", "site")
             physics.model.site_pos[sid][:2] = self.target_point
+        else:
+            yaw = self.random.uniform(-_START_HEADING, _START_HEADING)
+            physics.data.qpos[:2] = self.random.uniform(-_START_OFFSET, _START_OFFSET, 2)
+            physics.data.qpos[3:7] = [math.cos(0.5 * yaw), 0.0, 0.0, math.sin(0.5 * yaw)]
+            physics.forward()
+        self.last_action_clipped = np.zeros_like(self.last_action_clipped)
         super().initialize_episode(physics)
 
     def before_step(self, action, physics):
-        physics.drive.step(action, _CONTROL_TIMESTEP, physics.data.ptr)
+        command = self.action_map.to_physical(action)
+        self.last_action_clipped = self.action_map.last_clipped.copy()
+        physics.drive.step(command, _CONTROL_TIMESTEP, physics.data.ptr)
 
     def get_observation(self, physics):
         obs = collections.OrderedDict()
@@ -226,7 +252,7 @@ def _wrap(angle_rad: float) -> float:
 def _crawl_policy(env):
     """The seed's gait (steps 1-5) at the default arch pressure."""
     gait = gait_lib.Gait(params=_PARAMS)
-    return lambda time_step: gait.action(env.physics.data.time)
+    return lambda time_step: env.task.action_map.to_normalised(gait.action(env.physics.data.time))
 
 
 def _crawl_to_policy(env):
@@ -247,7 +273,8 @@ def _crawl_to_policy(env):
         if cycle != state["cycle"]:
             state["cycle"] = cycle
             state["mode"] = _choose(env.task, env.physics)
-        return hold if state["mode"] == "hold" else gaits[state["mode"]].action(t)
+        command = hold if state["mode"] == "hold" else gaits[state["mode"]].action(t)
+        return env.task.action_map.to_normalised(command)
 
     return policy
 

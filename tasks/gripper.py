@@ -8,9 +8,8 @@ from dm_control import mujoco
 from dm_control.rl import control
 from dm_control.suite import base
 from dm_control.utils import containers, rewards
-from dm_env import specs
 
-from softjump import paths
+from softjump import actions, paths, validation
 from softjump.fourchamber import gripper as gripper_lib
 from softjump.fourchamber import gripper_model
 from softjump.fourchamber.params import DEFAULT
@@ -24,6 +23,10 @@ _LIFT_HEIGHT = gripper_lib.LIFT_M  # m: object raised this far (with the palm) c
 _SEATED_DEPTH = gripper_model.DEFAULT_GRIPPER.seated_depth_m  # m: bulb travel to seated
 _GRASP_PRESSURE = 100.0e3  # Pa: the seed's supply pressure (§5.1)
 _SCENES = {"grasp": "gripper_scene.xml", "screw": "screw_scene.xml"}
+_TASKS = {"grasp": "gripper/grasp", "screw": "gripper/screw_bulb"}
+# The bulb's start angle on its thread, drawn per episode in +- this (rad; a quarter of the
+# scripted gait's ~0.38 rad per cycle), with the advance the thread couples to it.
+_START_TURN = 0.1
 
 
 def get_model_and_assets(scene: str):
@@ -46,10 +49,22 @@ def grasp(
     """Close on the object drawn for the episode (bulb, disk, glass, ball), lift and hold it.
 
     The arm lifts the palm on a fixed schedule (close 1 s, lift 50 mm, hold); the actions are
-    the 12 chamber pressures. `dynamics` / `hysteresis` switch the pneumatics parts off.
+    the 12 chamber pressures. `dynamics` / `hysteresis` switch the pneumatics parts off;
+    `objects` (names) restricts the draw.
     """
+    validation.task_kwargs(_TASKS["grasp"], time_limit, random, environment_kwargs, dynamics=dynamics,
+                  hysteresis=hysteresis)  # fmt: skip
+    if objects is not None and (
+        isinstance(objects, str) or not isinstance(objects, (list, tuple)) or not objects
+    ):
+        raise validation.InputError(
+            f"{_TASKS['grasp']}: objects must be a non-empty list of names of "
+            f"{sorted(gripper_model.OBJECTS)}, got {objects!r}"
+        )
     names = tuple(objects or gripper_model.OBJECTS)
     for name in names:
+        if not isinstance(name, str):
+            raise validation.InputError(f"{_TASKS['grasp']}: objects: {name!r} is not a name")
         gripper_model.object_named(name)
     physics = Physics.from_xml_string(*get_model_and_assets("grasp"))
     physics.configure(scene="grasp", dynamics=dynamics, hysteresis=hysteresis)
@@ -62,6 +77,8 @@ def screw_bulb(
     hysteresis=True,
 ):  # fmt: skip
     """Turn the bulb into its E27 socket (thread pitch 3.63 mm); reward for seated depth."""
+    validation.task_kwargs(_TASKS["screw"], time_limit, random, environment_kwargs, dynamics=dynamics,
+                  hysteresis=hysteresis)  # fmt: skip
     physics = Physics.from_xml_string(*get_model_and_assets("screw"))
     physics.configure(scene="screw", dynamics=dynamics, hysteresis=hysteresis)
     return _env(physics, Gripper("screw", (), random=random), time_limit, environment_kwargs)
@@ -153,11 +170,28 @@ class Physics(mujoco.Physics):
 
 
 class Gripper(base.Task):
-    """One task class; `kind` "grasp" (object drawn from `objects`) or "screw"."""
+    """One task class; `kind` "grasp" (object drawn from `objects`) or "screw".
+
+    Actions are normalised to [-1, 1] per chamber line (`softjump.actions`): `action_map` maps
+    element 4 f + c - 1 onto finger f's chamber c, 0 Pa to the maximum pressure. A finite action
+    outside [-1, 1] is clipped; `last_action_clipped` (bool, one per element) says which
+    elements of the last action were.
+    """
 
     def __init__(self, kind: str, objects: tuple[str, ...], random=None):
         self._kind, self._objects = kind, objects
         self.object_name = ""
+        n = 4 * gripper_model.N_FINGERS
+        self.action_map = actions.ActionMap(
+            task=_TASKS[kind],
+            names=tuple(
+                f"finger_{f}_chamber_{c}_pa" for f in range(gripper_model.N_FINGERS)
+                for c in range(1, 5)
+            ),
+            low=np.zeros(n),
+            high=np.full(n, DEFAULT.max_pressure_pa),
+        )  # fmt: skip
+        self.last_action_clipped = np.zeros(n, dtype=bool)
         super().__init__(random=random)
 
     def initialize_episode(self, physics):
@@ -179,17 +213,21 @@ class Gripper(base.Task):
             physics.lift_offset_m = offset
             d.qpos[m.joint("palm_lift").qposadr[0]] = offset
             d.ctrl[m.actuator("palm_lift").id] = offset
+        else:  # the bulb starts a little up or down its thread (turn and advance coupled)
+            turn = self.random.uniform(-_START_TURN, _START_TURN)
+            pitch = gripper_model.DEFAULT_GRIPPER.thread_pitch_m
+            d.qpos[m.joint(physics.handles.screw_hinge).qposadr[0]] = turn
+            d.qpos[m.joint(physics.handles.screw_slide).qposadr[0]] = turn * pitch / (2 * np.pi)
+        self.last_action_clipped = np.zeros_like(self.last_action_clipped)
         mujoco_lib.mj_forward(m, d)
         super().initialize_episode(physics)
 
     def action_spec(self, physics):
-        n = 4 * gripper_model.N_FINGERS
-        return specs.BoundedArray(
-            (n,), np.float64, np.zeros(n), np.full(n, DEFAULT.max_pressure_pa), name="chamber_pa"
-        )
+        return self.action_map.spec()
 
     def before_step(self, action, physics):
-        physics.set_command(np.clip(action, 0.0, DEFAULT.max_pressure_pa))
+        physics.set_command(self.action_map.to_physical(action))
+        self.last_action_clipped = self.action_map.last_clipped.copy()
 
     def get_observation(self, physics):
         obs = {
@@ -228,7 +266,7 @@ def _grasp_policy(env):
 
     def policy(time_step):
         obj = gripper_model.OBJECTS[env.task.object_name]
-        return gripper_lib.grasp_pressures(obj, _GRASP_PRESSURE)
+        return env.task.action_map.to_normalised(gripper_lib.grasp_pressures(obj, _GRASP_PRESSURE))
 
     return policy
 
@@ -238,7 +276,7 @@ def _screw_policy(env):
     gait = gripper_lib.ScrewGait()
 
     def policy(time_step):
-        return gait.pressures_pa(env.physics.data.time)
+        return env.task.action_map.to_normalised(gait.pressures_pa(env.physics.data.time))
 
     return policy
 

@@ -13,6 +13,15 @@
     <material name="fourchamber_prop" rgba="0.8 0.75 0.3 1"/>
     <material name="fourchamber_glass" rgba="0.6 0.8 0.9 0.5"/>
     <material name="fourchamber_metal" rgba="0.7 0.7 0.72 1"/>
+    <material name="target" rgba="0.2 0.8 0.3 0.5"/>
+    <material name="target_default" rgba="0.2 0.8 0.3 0.5"/>
+    <material name="target_highlight" rgba="0.1 1 0.2 0.8"/>
+    <material name="self" rgba="0.7 0.5 0.3 1"/>
+    <material name="self_default" rgba="0.7 0.5 0.3 1"/>
+    <material name="self_highlight" rgba="0 0.5 0.3 1"/>
+    <material name="effector" rgba="0.7 0.4 0.2 1"/>
+    <material name="effector_default" rgba="0.7 0.4 0.2 1"/>
+    <material name="effector_highlight" rgba="0 0.5 0.3 1"/>
   </asset>
 
   <worldbody>
@@ -22,7 +31,7 @@
     <light name="top" pos="0 0 1" type="directional"/>
     <body name="palm" pos="0 0 0.136">
       <joint name="palm_lift" type="slide" range="-0.05 0.15" damping="32.57"/>
-      <geom name="palm_plate" size="0.056 0.004" pos="0 0 0.004" type="cylinder" contype="2" mass="0.06" material="fourchamber_silicone_dark"/>
+      <geom name="palm_plate" size="0.056 0.004" pos="0 0 0.004" type="cylinder" contype="2" mass="0.06" material="self"/>
       <body name="finger0_base" pos="0 0.044 0" quat="0 1 0 0">
         <geom name="finger0_connector" size="0.008 0.008 0.00325" pos="0 0 0.00325" type="box" contype="2" mass="0.00178" material="fourchamber_silicone_dark"/>
         <body name="finger0_unit_0" pos="0 0 0.00975">

@@ -14,11 +14,12 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import xml.etree.ElementTree as ET
 
 import mujoco
 import numpy as np
 
-from softjump import mjcf, validation
+from softjump import mjcf, paths, validation
 from softjump.fourchamber import finger_model
 from softjump.fourchamber.finger import ROBOT, FingerHandles, FingerMechanics
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
@@ -166,6 +167,7 @@ def gripper_spec(
         ("metal", (0.7, 0.7, 0.72, 1)),
     ):
         spec.add_material(name=f"{ROBOT}_{name}", rgba=list(rgba))
+    _add_reward_materials(spec)
     world = spec.worldbody
     world.add_geom(
         name="table", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0.5, 0.5, 0.01],
@@ -190,7 +192,7 @@ def gripper_spec(
     palm.add_geom(
         name="palm_plate", type=mujoco.mjtGeom.mjGEOM_CYLINDER,
         size=[_r(params.finger_circle_radius_m + 0.012), 0.004, 0], pos=[0, 0, 0.004],
-        mass=params.palm_mass_kg, material=f"{ROBOT}_silicone_dark",
+        mass=params.palm_mass_kg, material="self",
         contype=finger_model.FINGER_CONTYPE, conaffinity=finger_model.FINGER_CONAFFINITY,
     )  # fmt: skip
     fingers = []
@@ -246,6 +248,17 @@ def gripper_spec(
         screw_slide="screw_advance",
     )  # fmt: skip
     return spec, handles, mech
+
+
+def _add_reward_materials(spec: mujoco.MjSpec) -> None:
+    """dm_control's reward colours (`self`, `effector`, `target`, each with `_default` and
+    `_highlight`), as `models/common/materials.xml` defines them: the scene is generated whole,
+    not through the common includes. The palm wears `self` (tinted by reward)."""
+    root = ET.parse(paths.models_dir() / "common" / "materials.xml").getroot()
+    for material in root.iter("material"):
+        name = material.get("name")
+        if name.split("_")[0] in ("self", "effector", "target"):
+            spec.add_material(name=name, rgba=[float(x) for x in material.get("rgba").split()])
 
 
 def _add_socket(spec: mujoco.MjSpec, world, params: GripperParams) -> None:
