@@ -30,7 +30,7 @@ _START_TURN = 0.1
 
 
 def get_model_and_assets(scene: str):
-    """The scene XML string (generated whole by softjump.fourchamber.gripper_model) and no assets."""
+    """The scene XML string (generated whole by `fourchamber.gripper_model`) and no assets."""
     return paths.model_file("fourchamber", _SCENES[scene]).read_text(), {}
 
 
@@ -49,11 +49,14 @@ def grasp(
     """Close on the object drawn for the episode (bulb, disk, glass, ball), lift and hold it.
 
     The arm lifts the palm on a fixed schedule (close 1 s, lift 50 mm, hold); the actions are
-    the 12 chamber pressures. `dynamics` / `hysteresis` switch the pneumatics parts off;
+    the 12 chamber pressures, each in [-1, 1] for 0-100 kPa (`Gripper`). `dynamics` /
+    `hysteresis` switch the pneumatics parts off;
     `objects` (names) restricts the draw.
     """
-    validation.task_kwargs(_TASKS["grasp"], time_limit, random, environment_kwargs, dynamics=dynamics,
-                  hysteresis=hysteresis)  # fmt: skip
+    validation.task_kwargs(
+        _TASKS["grasp"], time_limit, random, environment_kwargs, dynamics=dynamics,
+        hysteresis=hysteresis,
+    )  # fmt: skip
     if objects is not None and (
         isinstance(objects, str) or not isinstance(objects, (list, tuple)) or not objects
     ):
@@ -77,8 +80,10 @@ def screw_bulb(
     hysteresis=True,
 ):  # fmt: skip
     """Turn the bulb into its E27 socket (thread pitch 3.63 mm); reward for seated depth."""
-    validation.task_kwargs(_TASKS["screw"], time_limit, random, environment_kwargs, dynamics=dynamics,
-                  hysteresis=hysteresis)  # fmt: skip
+    validation.task_kwargs(
+        _TASKS["screw"], time_limit, random, environment_kwargs, dynamics=dynamics,
+        hysteresis=hysteresis,
+    )  # fmt: skip
     physics = Physics.from_xml_string(*get_model_and_assets("screw"))
     physics.configure(scene="screw", dynamics=dynamics, hysteresis=hysteresis)
     return _env(physics, Gripper("screw", (), random=random), time_limit, environment_kwargs)

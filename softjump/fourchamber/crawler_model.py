@@ -1,8 +1,8 @@
 """MjSpec builder of the inchworm crawler of seed 001 §5.2: two actuators, a joint, two suckers.
 
 Build (`crawler_spec`): a rigid central connector (the seed's "central joint") on a free joint;
-one actuator (`finger_model.add_finger`) on each side, growing forward and backward; under each tip a
-rigid stem and a suction cup on its bellows (free pitch, compliant roll, rigid yaw) whose vacuum
+one actuator (`finger_model.add_finger`) on each side, growing forward and backward; under each
+tip a rigid stem and a suction cup on its bellows (free pitch, compliant roll, rigid yaw) whose vacuum
 drives a MuJoCo adhesion actuator: force = vacuum (Pa) x the cup's inner area (m^2), pressing
 the cup on the floor and so raising the friction it can hold.
 
