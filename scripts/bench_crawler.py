@@ -15,7 +15,8 @@ import time
 import mujoco
 
 from softjump import jsonio, suite
-from softjump.fourchamber import crawler, crawler_gait
+from softjump.fourchamber import crawler_drive, crawler_gait
+from softjump.fourchamber import crawler_model as crawler
 
 
 def _rate(fn, steps: int) -> float:
@@ -34,7 +35,7 @@ def bench(steps: int) -> dict[str, float]:
     controls = []
 
     def through(n):
-        drive = crawler_gait.CrawlerDrive(m, params)
+        drive = crawler_drive.CrawlerDrive(m, params)
         for k in range(n // n_sub):
             drive.step(gait.action(k * dt), dt, d)
             controls.append(d.ctrl.copy())
@@ -66,7 +67,7 @@ def bench_task(steps: int) -> float:
     n_control = max(steps // env._n_sub_steps, 1)
     start = time.perf_counter()
     for _ in range(n_control):
-        env.step(gait.action(env.physics.data.time))
+        env.step(env.task.action_map.to_normalised(gait.action(env.physics.data.time)))
     return n_control * env._n_sub_steps / (time.perf_counter() - start)
 
 

@@ -16,7 +16,7 @@ import time
 import mujoco
 
 from softjump import jsonio, suite
-from softjump.fourchamber import gripper
+from softjump.fourchamber import gripper, gripper_model
 
 
 def _rate(fn, steps: int) -> float:
@@ -26,12 +26,12 @@ def _rate(fn, steps: int) -> float:
 
 
 def bench(steps: int) -> dict[str, float]:
-    spec, handles, mech = gripper.gripper_spec()
+    spec, handles, mech = gripper_model.gripper_spec()
     m = spec.compile()
     d = mujoco.MjData(m)
     drive = gripper.GripperDrive(m, handles, mech)
     n_sub = round(gripper.CONTROL_DT_S / m.opt.timestep)
-    command = gripper.grasp_pressures(gripper.OBJECTS["ball"], 100.0e3)
+    command = gripper.grasp_pressures(gripper_model.OBJECTS["ball"], 100.0e3)
 
     def start():
         mujoco.mj_resetDataKeyframe(m, d, 0)
@@ -54,10 +54,11 @@ def bench(steps: int) -> dict[str, float]:
     soft_sps = _rate(through, steps)
     env = suite.load("gripper", "grasp", task_kwargs={"random": 0, "objects": ("ball",)})
     env.reset()
+    action = env.task.action_map.to_normalised(command)  # the task's [-1, 1] actions
     n_control = max(steps // env._n_sub_steps, 1)
     t0 = time.perf_counter()
     for _ in range(n_control):
-        if env.step(command).last():
+        if env.step(action).last():
             env.reset()
     task_sps = n_control * env._n_sub_steps / (time.perf_counter() - t0)
     return {

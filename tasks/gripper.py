@@ -8,10 +8,10 @@ from dm_control import mujoco
 from dm_control.rl import control
 from dm_control.suite import base
 from dm_control.utils import containers, rewards
-from dm_env import specs
 
-from softjump import paths
+from softjump import actions, paths, validation
 from softjump.fourchamber import gripper as gripper_lib
+from softjump.fourchamber import gripper_model
 from softjump.fourchamber.params import DEFAULT
 
 SUITE = containers.TaggedTasks()
@@ -20,13 +20,17 @@ _CONTROL_TIMESTEP = gripper_lib.CONTROL_DT_S  # s (10 physics steps of 1 ms)
 _GRASP_TIME_LIMIT = 5.0  # s: close 1 s, lift 0.5 s, hold
 _SCREW_TIME_LIMIT = 30.0  # s: ~20 twist cycles of ~1 s (pneumatic response 195 ms, seed §4.3)
 _LIFT_HEIGHT = gripper_lib.LIFT_M  # m: object raised this far (with the palm) counts as held
-_SEATED_DEPTH = gripper_lib.DEFAULT_GRIPPER.seated_depth_m  # m: bulb travel to seated
+_SEATED_DEPTH = gripper_model.DEFAULT_GRIPPER.seated_depth_m  # m: bulb travel to seated
 _GRASP_PRESSURE = 100.0e3  # Pa: the seed's supply pressure (§5.1)
 _SCENES = {"grasp": "gripper_scene.xml", "screw": "screw_scene.xml"}
+_TASKS = {"grasp": "gripper/grasp", "screw": "gripper/screw_bulb"}
+# The bulb's start angle on its thread, drawn per episode in +- this (rad; a quarter of the
+# scripted gait's ~0.38 rad per cycle), with the advance the thread couples to it.
+_START_TURN = 0.1
 
 
 def get_model_and_assets(scene: str):
-    """The scene XML string (generated whole by softjump.fourchamber.gripper) and no assets."""
+    """The scene XML string (generated whole by `fourchamber.gripper_model`) and no assets."""
     return paths.model_file("fourchamber", _SCENES[scene]).read_text(), {}
 
 
@@ -45,11 +49,26 @@ def grasp(
     """Close on the object drawn for the episode (bulb, disk, glass, ball), lift and hold it.
 
     The arm lifts the palm on a fixed schedule (close 1 s, lift 50 mm, hold); the actions are
-    the 12 chamber pressures. `dynamics` / `hysteresis` switch the pneumatics parts off.
+    the 12 chamber pressures, each in [-1, 1] for 0-100 kPa (`Gripper`). `dynamics` /
+    `hysteresis` switch the pneumatics parts off;
+    `objects` (names) restricts the draw.
     """
-    names = tuple(objects or gripper_lib.OBJECTS)
+    validation.task_kwargs(
+        _TASKS["grasp"], time_limit, random, environment_kwargs, dynamics=dynamics,
+        hysteresis=hysteresis,
+    )  # fmt: skip
+    if objects is not None and (
+        isinstance(objects, str) or not isinstance(objects, (list, tuple)) or not objects
+    ):
+        raise validation.InputError(
+            f"{_TASKS['grasp']}: objects must be a non-empty list of names of "
+            f"{sorted(gripper_model.OBJECTS)}, got {objects!r}"
+        )
+    names = tuple(objects or gripper_model.OBJECTS)
     for name in names:
-        gripper_lib.object_named(name)
+        if not isinstance(name, str):
+            raise validation.InputError(f"{_TASKS['grasp']}: objects: {name!r} is not a name")
+        gripper_model.object_named(name)
     physics = Physics.from_xml_string(*get_model_and_assets("grasp"))
     physics.configure(scene="grasp", dynamics=dynamics, hysteresis=hysteresis)
     return _env(physics, Gripper("grasp", names, random=random), time_limit, environment_kwargs)
@@ -61,6 +80,10 @@ def screw_bulb(
     hysteresis=True,
 ):  # fmt: skip
     """Turn the bulb into its E27 socket (thread pitch 3.63 mm); reward for seated depth."""
+    validation.task_kwargs(
+        _TASKS["screw"], time_limit, random, environment_kwargs, dynamics=dynamics,
+        hysteresis=hysteresis,
+    )  # fmt: skip
     physics = Physics.from_xml_string(*get_model_and_assets("screw"))
     physics.configure(scene="screw", dynamics=dynamics, hysteresis=hysteresis)
     return _env(physics, Gripper("screw", (), random=random), time_limit, environment_kwargs)
@@ -70,12 +93,12 @@ class Physics(mujoco.Physics):
     """Gripper physics whose step runs the chamber lines (195 ms, hysteresis) into the fingers."""
 
     def configure(self, scene: str, dynamics: bool = True, hysteresis: bool = True) -> None:
-        _, handles, mech = gripper_lib.gripper_spec(scene=scene)
+        _, handles, mech = gripper_model.gripper_spec(scene=scene)
         self._handles, self._scene = handles, scene
         self._drive = gripper_lib.GripperDrive(
             self.model.ptr, handles, mech, dynamics=dynamics, hysteresis=hysteresis
         )
-        self._command = np.zeros(4 * gripper_lib.N_FINGERS)
+        self._command = np.zeros(4 * gripper_model.N_FINGERS)
         m = self.model.ptr
         self._lift = m.actuator(handles.lift_actuator).id
         joints = [m.joint(j) for f in handles.fingers for j in f.joints]
@@ -85,7 +108,7 @@ class Physics(mujoco.Physics):
         self.object_name = ""
 
     @property
-    def handles(self) -> gripper_lib.GripperHandles:
+    def handles(self) -> gripper_model.GripperHandles:
         return self._handles
 
     def set_command(self, command_pa: np.ndarray) -> None:
@@ -129,7 +152,7 @@ class Physics(mujoco.Physics):
         """Height the drawn object has risen above its resting height on the table (m)."""
         if not self.object_name:
             return 0.0
-        obj = gripper_lib.OBJECTS[self.object_name]
+        obj = gripper_model.OBJECTS[self.object_name]
         rest = 0.5 * obj.height_m if obj.kind != "disk" else obj.radius_m
         return float(self.named.data.xpos[self.object_name][2] - rest)
 
@@ -152,11 +175,28 @@ class Physics(mujoco.Physics):
 
 
 class Gripper(base.Task):
-    """One task class; `kind` "grasp" (object drawn from `objects`) or "screw"."""
+    """One task class; `kind` "grasp" (object drawn from `objects`) or "screw".
+
+    Actions are normalised to [-1, 1] per chamber line (`softjump.actions`): `action_map` maps
+    element 4 f + c - 1 onto finger f's chamber c, 0 Pa to the maximum pressure. A finite action
+    outside [-1, 1] is clipped; `last_action_clipped` (bool, one per element) says which
+    elements of the last action were.
+    """
 
     def __init__(self, kind: str, objects: tuple[str, ...], random=None):
         self._kind, self._objects = kind, objects
         self.object_name = ""
+        n = 4 * gripper_model.N_FINGERS
+        self.action_map = actions.ActionMap(
+            task=_TASKS[kind],
+            names=tuple(
+                f"finger_{f}_chamber_{c}_pa" for f in range(gripper_model.N_FINGERS)
+                for c in range(1, 5)
+            ),
+            low=np.zeros(n),
+            high=np.full(n, DEFAULT.max_pressure_pa),
+        )  # fmt: skip
+        self.last_action_clipped = np.zeros(n, dtype=bool)
         super().__init__(random=random)
 
     def initialize_episode(self, physics):
@@ -166,27 +206,33 @@ class Gripper(base.Task):
         if self._kind == "grasp":
             self.object_name = str(self.random.choice(self._objects))
             physics.object_name = self.object_name
-            obj = gripper_lib.OBJECTS[self.object_name]
+            obj = gripper_model.OBJECTS[self.object_name]
             # The flange setting for this object (disk: the inner circle), before placing it.
-            gripper_lib.set_finger_circle(m, physics.handles, gripper_lib.finger_circle_for(obj))
+            gripper_model.set_finger_circle(
+                m, physics.handles, gripper_model.finger_circle_for(obj)
+            )
             gripper_lib.place_object(m, d, self.object_name)
-            offset = gripper_lib.palm_height_for(obj) - gripper_lib.palm_height_for(
-                gripper_lib.OBJECTS["ball"]
+            offset = gripper_model.palm_height_for(obj) - gripper_model.palm_height_for(
+                gripper_model.OBJECTS["ball"]
             )
             physics.lift_offset_m = offset
             d.qpos[m.joint("palm_lift").qposadr[0]] = offset
             d.ctrl[m.actuator("palm_lift").id] = offset
+        else:  # the bulb starts a little up or down its thread (turn and advance coupled)
+            turn = self.random.uniform(-_START_TURN, _START_TURN)
+            pitch = gripper_model.DEFAULT_GRIPPER.thread_pitch_m
+            d.qpos[m.joint(physics.handles.screw_hinge).qposadr[0]] = turn
+            d.qpos[m.joint(physics.handles.screw_slide).qposadr[0]] = turn * pitch / (2 * np.pi)
+        self.last_action_clipped = np.zeros_like(self.last_action_clipped)
         mujoco_lib.mj_forward(m, d)
         super().initialize_episode(physics)
 
     def action_spec(self, physics):
-        n = 4 * gripper_lib.N_FINGERS
-        return specs.BoundedArray(
-            (n,), np.float64, np.zeros(n), np.full(n, DEFAULT.max_pressure_pa), name="chamber_pa"
-        )
+        return self.action_map.spec()
 
     def before_step(self, action, physics):
-        physics.set_command(np.clip(action, 0.0, DEFAULT.max_pressure_pa))
+        physics.set_command(self.action_map.to_physical(action))
+        self.last_action_clipped = self.action_map.last_clipped.copy()
 
     def get_observation(self, physics):
         obs = {
@@ -224,8 +270,8 @@ def _grasp_policy(env):
     its plane, off its own chamber axes (the omnidirectional bend)."""
 
     def policy(time_step):
-        obj = gripper_lib.OBJECTS[env.task.object_name]
-        return gripper_lib.grasp_pressures(obj, _GRASP_PRESSURE)
+        obj = gripper_model.OBJECTS[env.task.object_name]
+        return env.task.action_map.to_normalised(gripper_lib.grasp_pressures(obj, _GRASP_PRESSURE))
 
     return policy
 
@@ -235,7 +281,7 @@ def _screw_policy(env):
     gait = gripper_lib.ScrewGait()
 
     def policy(time_step):
-        return gait.pressures_pa(env.physics.data.time)
+        return env.task.action_map.to_normalised(gait.pressures_pa(env.physics.data.time))
 
     return policy
 
