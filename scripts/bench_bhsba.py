@@ -17,8 +17,8 @@ import mujoco
 import numpy as np
 
 from softjump import jsonio, suite
+from softjump.bhsba import crawl, model, swimmer_model
 from softjump.bhsba import driver as spine_driver
-from softjump.bhsba import model, simulate
 from softjump.bhsba.params import BhsbaParams
 
 
@@ -33,10 +33,10 @@ def bench(kind: str, steps: int) -> dict[str, float]:
     m = model.compile_model(kind, p)
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, 0)
-    joint = {"spine_hinge": p} if kind != "swimmer" else {"spine_hinge": model.swimmer_params(p)}
+    joint = {"spine_hinge": p} if kind != "swimmer" else {"spine_hinge": swimmer_model.swimmer_params(p)}
     driver = spine_driver.SpineDriver(m, joint, {"spine_hinge": "spine_bend"})
     if kind == "crawler":  # the directional pads re-decide their friction every step
-        driver.before_physics_step = simulate.DirectionalFeet(m).update
+        driver.before_physics_step = crawl.DirectionalFeet(m).update
     command = np.array([20e3, 0.0])
 
     def raw(n):

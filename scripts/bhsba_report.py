@@ -10,7 +10,7 @@ import argparse
 import math
 import sys
 
-from softjump.bhsba import analytic, model, simulate
+from softjump.bhsba import analytic, crawl, crawler_model, model, swim, swimmer_model, swing
 from softjump.bhsba.params import BhsbaParams
 from softjump.tasks import bhsba as bhsba_tasks
 
@@ -27,7 +27,7 @@ def swing_section() -> None:
     print("## quasi-static (rig / standing crawler), rest angle, barrier")
     for dx in (3.1, 5.0, 6.0, 7.0, 7.2, 8.0, 8.4):
         p = BhsbaParams(pretension_m=dx * 1e-3)
-        crawler = simulate.crawler_snap_pressure_pa(p) if dx <= 8.0 else math.nan
+        crawler = crawl.crawler_snap_pressure_pa(p) if dx <= 8.0 else math.nan
         print(
             f"{dx} mm: rest {analytic.rest_angle_rad(p) * DEG:.1f} deg, barrier "
             f"{analytic.energy_barrier_j(p) * 1e3:.2f} mJ, snap {analytic.snap_pressure_pa(p) / 1e3:.1f}"
@@ -38,7 +38,7 @@ def swing_section() -> None:
     cases += [("bh-sba", dx, 30e3) for dx in (3.1, 7.0, 8.0)]
     cases += [("sba", 0.0, 38e3), ("h-sba", 0.0, 80e3), ("sba", 0.0, 30e3), ("h-sba", 0.0, 30e3)]
     for variant, dx, pressure in cases:
-        r = simulate.swing(variant=variant, pretension_m=(dx or 6.0) * 1e-3, pressure_pa=pressure)
+        r = swing.swing(variant=variant, pretension_m=(dx or 6.0) * 1e-3, pressure_pa=pressure)
         print(
             f"{variant} {dx} mm {pressure / 1e3:g} kPa: {_ms(r.swing_time_s)} "
             f"({_ms(r.time_before_snap_s)} / {_ms(r.time_after_snap_s)}), "
@@ -47,7 +47,7 @@ def swing_section() -> None:
         )
     print("## Fig. S6: dynamic blocking force at 28 deg (6 mm)")
     for pressure in (20e3, 30e3, 40e3, 60e3, 80e3):
-        r = simulate.blocking_force(pressure_pa=pressure)
+        r = swing.blocking_force(pressure_pa=pressure)
         print(
             f"{pressure / 1e3:g} kPa: static {r.static_force_n:.3f} N, settled "
             f"{r.settled_force_n:.3f} N, contact after {_ms(r.time_to_contact_s)} at "
@@ -56,7 +56,7 @@ def swing_section() -> None:
         )
     print("## Table S4 / Movie S3: 40 kPa step")
     for dx in (7.2, 8.0, 8.4):
-        r = simulate.swing(pretension_m=dx * 1e-3, pressure_pa=40e3, instantaneous=True)
+        r = swing.swing(pretension_m=dx * 1e-3, pressure_pa=40e3, instantaneous=True)
         print(
             f"{dx} mm: snapped {r.snapped}, {_ms(r.time_before_snap_s)} / "
             f"{_ms(r.time_after_snap_s)}, end {r.end_angle_rad * DEG:.1f} deg"
@@ -64,7 +64,7 @@ def swing_section() -> None:
 
 
 def _ensemble(offsets, **kw) -> str:
-    e = simulate.crawl_ensemble(offsets_rad=offsets, duration_s=2.0, **kw)
+    e = crawl.crawl_ensemble(offsets_rad=offsets, duration_s=2.0, **kw)
     lo, hi = min(e.speeds_m_per_s), max(e.speeds_m_per_s)
     return (
         f"{e.mean_m_per_s * 1e3:.1f} +- {e.std_m_per_s * 1e3:.1f} mm/s ({lo * 1e3:.0f}-"
@@ -84,7 +84,7 @@ def table_section() -> None:
         for variant in ("bh-sba", "sba", "h-sba"):
             kw = {"variant": variant, "pressure_pa": pressure, "frequency_hz": freq}
             print(
-                f"{variant} {pressure / 1e3:g} kPa {freq} Hz: {_ensemble(simulate.CRAWL_OFFSETS_RAD, **kw)}"
+                f"{variant} {pressure / 1e3:g} kPa {freq} Hz: {_ensemble(crawl.CRAWL_OFFSETS_RAD, **kw)}"
             )
     print("## the tests' 5-run ensembles, 20 kPa 3.2 Hz")
     for variant in ("sba", "h-sba"):
@@ -95,14 +95,14 @@ def table_section() -> None:
             f"{dx} mm: {_ensemble(THREE, pretension_m=dx * 1e-3, pressure_pa=30e3, frequency_hz=2.63)}"
         )
     print("## BH-SBA 6 mm at 3.2 Hz against pressure, 3-run")
-    snap = simulate.crawler_snap_pressure_pa(BhsbaParams())
+    snap = crawl.crawler_snap_pressure_pa(BhsbaParams())
     for pressure in (1.2 * snap, 30e3, 40e3, 45e3, 50e3, 60e3):
         print(f"{pressure / 1e3:.1f} kPa: {_ensemble(THREE, pressure_pa=pressure)}")
 
 
 def pads_section() -> None:
     print("## pads' frictions, 20 kPa 3.2 Hz, 3-run (grip / slide / floor)")
-    saved = (model.FOOT_GRIP_FRICTION, model.FOOT_SLIDE_FRICTION, model.HEEL_FRICTION)
+    saved = (crawler_model.FOOT_GRIP_FRICTION, crawler_model.FOOT_SLIDE_FRICTION, crawler_model.HEEL_FRICTION)
     try:
         for grip, slide, floor in (
             (0.8, 0.2, 0.2),
@@ -111,7 +111,7 @@ def pads_section() -> None:
             (0.8, 0.3, 0.2),
             (0.8, 0.1, 0.1),
         ):
-            model.FOOT_GRIP_FRICTION, model.FOOT_SLIDE_FRICTION, model.HEEL_FRICTION = (
+            crawler_model.FOOT_GRIP_FRICTION, crawler_model.FOOT_SLIDE_FRICTION, crawler_model.HEEL_FRICTION = (
                 grip,
                 slide,
                 floor,
@@ -119,7 +119,7 @@ def pads_section() -> None:
             row = [_ensemble(THREE, variant=v) for v in ("sba", "h-sba")]
             print(f"{grip} / {slide} ({floor}): SBA {row[0]}; H-SBA {row[1]}")
     finally:
-        model.FOOT_GRIP_FRICTION, model.FOOT_SLIDE_FRICTION, model.HEEL_FRICTION = saved
+        crawler_model.FOOT_GRIP_FRICTION, crawler_model.FOOT_SLIDE_FRICTION, crawler_model.HEEL_FRICTION = saved
     print("## slope (20 kPa, 3.2 Hz, 3-run)")
     for slope in (5.0, 10.0):
         for variant in ("bh-sba", "sba", "h-sba"):
@@ -136,39 +136,39 @@ def pads_section() -> None:
     print(f"BH-SBA 5 mm 30 kPa duty 1: {_ensemble(THREE, pretension_m=5e-3, pressure_pa=30e3)}")
     print("## rigid raked legs, 7-run")
     for variant in ("h-sba", "sba"):
-        print(f"{variant}: {_ensemble(simulate.CRAWL_OFFSETS_RAD, variant=variant, feet='rigid')}")
+        print(f"{variant}: {_ensemble(crawl.CRAWL_OFFSETS_RAD, variant=variant, feet='rigid')}")
 
 
 def swim_section() -> None:
     print("## swimmer (3 s)")
     for variant in ("bh-sba", "sba", "h-sba"):
-        r = simulate.swim(variant=variant)
+        r = swim.swim(variant=variant)
         print(
             f"{variant}: {r.speed_m_per_s * 1e3:.1f} mm/s, tail +-{r.tail_amplitude_rad * DEG:.0f} deg"
         )
     print("## fin plates and modulus (BH-SBA, 2 s)")
-    saved = (model.FIN_SEGMENTS, model.FIN_MODULUS_PA)
+    saved = (swimmer_model.FIN_SEGMENTS, swimmer_model.FIN_MODULUS_PA)
     try:
         for n in (4, 8, 16):
-            model.FIN_SEGMENTS = n
-            print(f"{n} plates: {simulate.swim(duration_s=2.0).speed_m_per_s * 1e3:.1f} mm/s")
-        model.FIN_SEGMENTS = saved[0]
+            swimmer_model.FIN_SEGMENTS = n
+            print(f"{n} plates: {swim.swim(duration_s=2.0).speed_m_per_s * 1e3:.1f} mm/s")
+        swimmer_model.FIN_SEGMENTS = saved[0]
         for scale in (0.5, 2.0, 100.0):
-            model.FIN_MODULUS_PA = scale * saved[1]
-            speed = simulate.swim(duration_s=2.0).speed_m_per_s
+            swimmer_model.FIN_MODULUS_PA = scale * saved[1]
+            speed = swim.swim(duration_s=2.0).speed_m_per_s
             print(f"E x {scale}: {speed * 1e3:.1f} mm/s")
     finally:
-        model.FIN_SEGMENTS, model.FIN_MODULUS_PA = saved
+        swimmer_model.FIN_SEGMENTS, swimmer_model.FIN_MODULUS_PA = saved
     print("## what the fin model's choices do (BH-SBA, 2 s)")
-    zero, compile_model = model.zero_fin_virtual_mass, model.compile_model
+    zero, compile_model = swimmer_model.zero_fin_virtual_mass, model.compile_model
     try:
-        model.zero_fin_virtual_mass = lambda m: None  # keep MuJoCo's per-plate added mass
+        swimmer_model.zero_fin_virtual_mass = lambda m: None  # keep MuJoCo's per-plate added mass
         for n in (4, 8):
-            model.FIN_SEGMENTS = n
+            swimmer_model.FIN_SEGMENTS = n
             print(
-                f"virtual mass kept, {n} plates: {simulate.swim(duration_s=2.0).speed_m_per_s * 1e3:.1f} mm/s"
+                f"virtual mass kept, {n} plates: {swim.swim(duration_s=2.0).speed_m_per_s * 1e3:.1f} mm/s"
             )
-        model.FIN_SEGMENTS, model.zero_fin_virtual_mass = saved[0], zero
+        swimmer_model.FIN_SEGMENTS, swimmer_model.zero_fin_virtual_mass = saved[0], zero
 
         def no_kutta(kind, *args, **kwargs):
             m = compile_model(kind, *args, **kwargs)
@@ -179,10 +179,10 @@ def swim_section() -> None:
 
         model.compile_model = no_kutta
         print(
-            f"Kutta lift off on the plates: {simulate.swim(duration_s=2.0).speed_m_per_s * 1e3:.1f} mm/s"
+            f"Kutta lift off on the plates: {swim.swim(duration_s=2.0).speed_m_per_s * 1e3:.1f} mm/s"
         )
     finally:
-        model.FIN_SEGMENTS, model.zero_fin_virtual_mass = saved[0], zero
+        swimmer_model.FIN_SEGMENTS, swimmer_model.zero_fin_virtual_mass = saved[0], zero
         model.compile_model = compile_model
 
 
@@ -211,8 +211,8 @@ def coupling_section() -> None:
     for beta in (0.0, 0.12, 0.14, 0.145, 0.15, 0.2, 1.0):
         bh = BhsbaParams(spine_coupling=beta)
         hs = BhsbaParams(variant="h-sba", spine_coupling=beta)
-        r = simulate.swing(params=bh, pressure_pa=20e3)
-        h = simulate.swing(params=hs, pressure_pa=80e3)
+        r = swing.swing(params=bh, pressure_pa=20e3)
+        h = swing.swing(params=hs, pressure_pa=80e3)
         print(
             f"beta {beta:g}: snap 6 mm {analytic.snap_pressure_pa(bh) / 1e3:.1f} kPa, 8 mm "
             f"{analytic.snap_pressure_pa(BhsbaParams(pretension_m=8e-3, spine_coupling=beta)) / 1e3:.1f}"
@@ -221,10 +221,10 @@ def coupling_section() -> None:
         )
     print("## damping and tube (BH-SBA 6 mm, 20 kPa)")
     for loss in (0.0, 0.05, 0.1, 0.2, 0.3):
-        r = simulate.swing(params=BhsbaParams(loss_factor=loss), pressure_pa=20e3)
+        r = swing.swing(params=BhsbaParams(loss_factor=loss), pressure_pa=20e3)
         print(f"loss factor {loss:g}: {_ms(r.swing_time_s)}")
     for tube in (0.25, 0.5, 1.0, 2.0):
-        r = simulate.swing(params=BhsbaParams(tube_length_m=tube), pressure_pa=20e3)
+        r = swing.swing(params=BhsbaParams(tube_length_m=tube), pressure_pa=20e3)
         print(f"tube {tube:g} m: {_ms(r.swing_time_s)}")
 
 

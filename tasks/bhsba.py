@@ -15,15 +15,20 @@ from dm_env import specs
 
 from softjump.bhsba import driver as spine_driver
 from softjump.bhsba import model as model_lib
-from softjump.bhsba import simulate
+from softjump.bhsba import swimmer_model
+from softjump.bhsba.crawl import DirectionalFeet
+from softjump.bhsba.experiment import alternating_command
+from softjump.bhsba.gripper_model import GRIPPER_LIFT_RANGE_M
 from softjump.bhsba.params import (
     GRIPPER_PRETENSION_M,
     SEED_FREQUENCY_HZ,
     SEED_PRESSURE_PA,
     SEED_PRETENSION_M,
+    SWIM_FREQUENCY_HZ,
     BhsbaParams,
     gripper_params,
 )
+from softjump.bhsba.swim import swim_pressure_pa
 
 SUITE = containers.TaggedTasks()
 
@@ -55,9 +60,7 @@ GRASP_LIFT_M = 0.05  # ASSUMPTION: lift stroke
 
 def get_model_and_assets(kind: str, p: BhsbaParams | None = None, slope_rad: float = 0.0):
     """The scene XML string and the files it includes."""
-    assets = dict(model_lib._common_assets())
-    assets[model_lib.ROBOT_FILES[kind]] = model_lib.robot_xml(kind, p).encode()
-    return model_lib.scene_xml(kind, slope_rad), assets
+    return model_lib.model_and_assets(kind, p, slope_rad)
 
 
 def _env(physics, task, time_limit, environment_kwargs):
@@ -107,8 +110,8 @@ def swim(
     """Swim head first (-x) in still water (MuJoCo ellipsoid fluid model)."""
     p = BhsbaParams(variant=variant, pretension_m=pretension_m)
     physics = Physics.from_xml_string(*get_model_and_assets("swimmer", p))
-    model_lib.zero_fin_virtual_mass(physics.model.ptr)  # the plate chain's continuum limit
-    physics.configure({"spine_hinge": model_lib.swimmer_params(p)}, {"spine_hinge": "spine_bend"})
+    swimmer_model.zero_fin_virtual_mass(physics.model.ptr)  # the plate chain's continuum limit
+    physics.configure({"spine_hinge": swimmer_model.swimmer_params(p)}, {"spine_hinge": "spine_bend"})
     return _env(physics, Bhsba("swim", random=random), time_limit, environment_kwargs)
 
 
@@ -136,9 +139,9 @@ class Physics(mujoco.Physics):
         self._command = np.zeros(2 * len(joints))
 
     def configure_feet(self, slope_rad: float) -> None:
-        """The crawler's directional pads (`simulate.DirectionalFeet`), gripping up the floor."""
+        """The crawler's directional pads (`crawl.DirectionalFeet`), gripping up the floor."""
         along = np.array([math.cos(slope_rad), 0.0, math.sin(slope_rad)])
-        pads = simulate.DirectionalFeet(self.model.ptr, along=along)
+        pads = DirectionalFeet(self.model.ptr, along=along)
         self._driver.before_physics_step = pads.update
 
     def set_command(self, command_pa: np.ndarray) -> None:
@@ -211,7 +214,7 @@ class Bhsba(base.Task):
         n = len(physics.channel_pressures())
         high = physics._driver.max_pressure_pa
         grasping = self._kind == "grasp"
-        low_extra, high_extra = ([0.0], [model_lib.GRIPPER_LIFT_RANGE_M]) if grasping else ([], [])
+        low_extra, high_extra = ([0.0], [GRIPPER_LIFT_RANGE_M]) if grasping else ([], [])
         return specs.BoundedArray(
             (n + len(low_extra),), np.float64, [0.0] * n + low_extra, [high] * n + high_extra,
             name="pressure_pa" if self._kind != "grasp" else "pressure_pa_then_lift_m",
@@ -255,10 +258,10 @@ def _alternating(pressure_pa: float | None, frequency_hz: float):
     """The gait's policy factory; pressure None: the swimmer's (read when the policy is made)."""
 
     def factory(env):
-        pressure = simulate.swim_pressure_pa() if pressure_pa is None else pressure_pa
+        pressure = swim_pressure_pa() if pressure_pa is None else pressure_pa
 
         def policy(time_step):
-            return simulate.alternating_command(env.physics.data.time, pressure, frequency_hz)
+            return alternating_command(env.physics.data.time, pressure, frequency_hz)
 
         return policy
 
@@ -284,6 +287,6 @@ def _swing_policy(env):
 POLICIES = {
     "swing": _swing_policy,
     "crawl": _alternating(CRAWL_PRESSURE_PA, CRAWL_FREQUENCY_HZ),
-    "swim": _alternating(None, simulate.SWIM_FREQUENCY_HZ),  # 160 kPa capped (simulate)
+    "swim": _alternating(None, SWIM_FREQUENCY_HZ),  # 160 kPa capped (swim.swim_pressure_pa)
     "grasp": _grasp_policy,
 }

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from softjump import calibration, validation
-from softjump.bhsba import actuator_analytic, analytic, simulate
+from softjump.bhsba import actuator_analytic, analytic, experiment, grip
 from softjump.bhsba.params import BhsbaParams, SbaActuator, gripper_params
 
 DEG = math.pi / 180.0
@@ -114,7 +114,7 @@ def test_s11_is_s10_without_the_actuators():
             spring_only, rel=1e-12
         )
     with pytest.raises(validation.InputError, match="slack"):
-        simulate.payload(1e-3)
+        grip.payload(1e-3)
 
 
 def test_calibration_closed_form_and_file():
@@ -269,6 +269,6 @@ def test_bad_inputs_say_why():
     with pytest.raises(validation.InputError, match="variant"):
         BhsbaParams(variant="spine")
     with pytest.raises(validation.InputError, match="-1000"):
-        simulate.check_pressure(-1000.0, _p(6.0))
+        experiment.check_pressure(-1000.0, _p(6.0))
     with pytest.raises(validation.InputError, match="nan"):
-        simulate.check_pressure(float("nan"), _p(6.0))
+        experiment.check_pressure(float("nan"), _p(6.0))

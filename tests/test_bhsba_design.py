@@ -8,7 +8,7 @@ import math
 import pytest
 
 from softjump import cli, validation
-from softjump.bhsba import analytic, design, simulate
+from softjump.bhsba import analytic, crawl, design
 from softjump.bhsba.params import BhsbaParams
 
 DEG = math.pi / 180.0
@@ -44,7 +44,7 @@ def test_snap_pressure_design_snaps_just_above_and_not_below_in_mujoco():
     assert crawler.snaps_above and not crawler.snaps_below and crawler.verified
     assert crawler.pretension_m < rig.pretension_m
     assert crawler.snap_pressure_pa < 20e3
-    again = simulate.crawler_snap_pressure_pa(BhsbaParams(pretension_m=crawler.pretension_m))
+    again = crawl.crawler_snap_pressure_pa(BhsbaParams(pretension_m=crawler.pretension_m))
     assert again == pytest.approx(20e3, rel=1e-3)
 
 

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from softjump import cli, validation
-from softjump.bhsba import analytic, model, simulate
+from softjump.bhsba import analytic, crawl, crawler_model, model, swim, swimmer_model
 from softjump.bhsba import driver as spine_driver
 from softjump.bhsba.params import BhsbaParams
 
@@ -27,7 +27,7 @@ def _slide_on_incline(slope_rad: float, duration_s: float = 0.3) -> float:
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, 0)
     driver = spine_driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
-    pads = simulate.DirectionalFeet(m)
+    pads = crawl.DirectionalFeet(m)
     driver.before_physics_step = pads.update
     driver.step(m, d, np.zeros(2), round(0.3 / m.opt.timestep))  # stand
     assert set(d.contact.geom.flatten().tolist()) == {m.geom("floor").id, *pads.pad_ids}
@@ -44,7 +44,7 @@ def test_directional_pads_hold_on_an_incline_up_to_their_friction_angle():
     tan = 0.75 mu_slide and slides at 1.3 mu_slide; facing uphill (downhill is backward) it
     holds at 0.85 mu_grip and slides at 1.15 mu_grip. Holding: < 0.5 mm in 0.3 s (MuJoCo's soft
     contacts creep ~1 mm/s); sliding: > 3 mm."""
-    slide, grip = model.FOOT_SLIDE_FRICTION, model.FOOT_GRIP_FRICTION
+    slide, grip = crawler_model.FOOT_SLIDE_FRICTION, crawler_model.FOOT_GRIP_FRICTION
     assert abs(_slide_on_incline(-math.atan(0.75 * slide))) < 5e-4  # faces downhill, holds
     assert _slide_on_incline(-math.atan(1.3 * slide)) > 3e-3  # slides forward, downhill
     assert abs(_slide_on_incline(math.atan(0.85 * grip))) < 5e-4  # faces uphill, grips
@@ -57,10 +57,10 @@ def test_quasi_static_stroke_moves_the_anchored_gait_closed_form(amplitude_deg):
     the front ones while they close, so the body advances f (4 l sin(A/2) + 2 r A) (closed form,
     `anchored_gait_speed_m_per_s`, rolling tips included); within 3 %."""
     amplitude = amplitude_deg * DEG
-    result = simulate.crawl(
+    result = crawl.crawl(
         "h-sba", frequency_hz=1.0, duration_s=2.0, prescribed_amplitude_rad=amplitude
     )
-    expected = simulate.anchored_gait_speed_m_per_s(amplitude, 1.0)
+    expected = crawl.anchored_gait_speed_m_per_s(amplitude, 1.0)
     assert result.speed_m_per_s == pytest.approx(expected, rel=0.03)
     assert result.stroke_rad == pytest.approx(2.0 * amplitude, rel=0.02)
 
@@ -70,15 +70,15 @@ def test_mirrored_pads_mirror_the_gait():
     that grip forward instead carry the same (dynamic, 3.2 Hz, partly airborne) servoed gait
     backward at the same speed (1e-6): all the travel comes from the pads."""
     kwargs = {"frequency_hz": 3.2, "duration_s": 1.0, "prescribed_amplitude_rad": 45.0 * DEG}
-    forward = simulate.crawl("h-sba", **kwargs)
-    backward = simulate.crawl("h-sba", pad_direction=-1, **kwargs)
+    forward = crawl.crawl("h-sba", **kwargs)
+    backward = crawl.crawl("h-sba", pad_direction=-1, **kwargs)
     assert forward.speed_m_per_s > 0.05 and forward.lift_off_fraction > 0.0
     assert backward.speed_m_per_s == pytest.approx(-forward.speed_m_per_s, rel=1e-6)
 
 
 def test_fore_aft_symmetric_crawler_goes_nowhere():
     """Unraked rigid legs with one friction: fore-aft symmetric, so its mean speed is 0."""
-    result = simulate.crawl(
+    result = crawl.crawl(
         "bh-sba", 6e-3, 30e3, 3.2, duration_s=1.5, leg_rake_rad=0.0, feet="rigid"
     )
     assert result.lift_off_fraction > 0.05  # it does snap and hop
@@ -93,24 +93,24 @@ def test_weight_loaded_arch_matches_the_closed_form(monkeypatch):
     from scipy import optimize
 
     for name in ("HEEL_FRICTION", "FOOT_SLIDE_FRICTION", "FOOT_GRIP_FRICTION"):
-        monkeypatch.setattr(model, name, 0.01)
+        monkeypatch.setattr(crawler_model, name, 0.01)
     p = BhsbaParams(pretension_m=6e-3)
     rest = analytic.rest_angle_rad(p)
 
     def net(theta):
         return float(
-            analytic.joint_torque_nm(p, theta) + simulate.crawler_weight_torque_nm(p, theta)
+            analytic.joint_torque_nm(p, theta) + crawl.crawler_weight_torque_nm(p, theta)
         )
 
     loaded = optimize.brentq(net, 0.5 * rest, p.stop_angle_rad)
     m = model.compile_model("crawler", p)
     d = mujoco.MjData(m)
     phi = 0.5 * rest  # stand arched at the unloaded rest angle, feet on the floor
-    hinge_z = 0.5 * p.length_m * math.sin(phi) + model.LEG_LENGTH_M * math.cos(phi)
+    hinge_z = 0.5 * p.length_m * math.sin(phi) + crawler_model.LEG_LENGTH_M * math.cos(phi)
     d.qpos[:8] = [
         0,
         0,
-        hinge_z + model.CRAWLER_LEG_RADIUS_M + 1e-4,
+        hinge_z + crawler_model.CRAWLER_LEG_RADIUS_M + 1e-4,
         math.cos(-0.5 * phi),
         0,
         math.sin(-0.5 * phi),
@@ -131,10 +131,10 @@ def test_crawler_snaps_above_the_weight_loaded_barrier_and_lifts_off(pretension_
     planar state, feet down); 1.2x snaps past it, the body lifts off (Movie S5: fore and hind
     legs leave the floor) and it crawls at least twice as fast."""
     p = BhsbaParams(pretension_m=pretension_mm * 1e-3)
-    snap = simulate.crawler_snap_pressure_pa(p)
+    snap = crawl.crawler_snap_pressure_pa(p)
     assert snap > analytic.snap_pressure_pa(p) + 3e3
-    below = simulate.crawl(params=p, pressure_pa=0.95 * snap, frequency_hz=2.63, duration_s=1.2)
-    above = simulate.crawl(params=p, pressure_pa=1.2 * snap, frequency_hz=2.63, duration_s=1.2)
+    below = crawl.crawl(params=p, pressure_pa=0.95 * snap, frequency_hz=2.63, duration_s=1.2)
+    above = crawl.crawl(params=p, pressure_pa=1.2 * snap, frequency_hz=2.63, duration_s=1.2)
     assert below.peak_angle_rad < 0.0 and below.lift_off_fraction < 0.05
     assert above.peak_angle_rad > 15.0 * DEG and above.lift_off_fraction > 0.1
     assert above.speed_m_per_s > 2.0 * below.speed_m_per_s > 0.0
@@ -145,7 +145,7 @@ _SEED_SOFT_CRAWL = {"sba": 83.3e-3, "h-sba": 37.1e-3}
 
 
 def _soft_ensemble(variant):
-    return simulate.crawl_ensemble(
+    return crawl.crawl_ensemble(
         offsets_rad=(-1e-4, -1e-5, 1e-6, 1e-5, 1e-4), variant=variant, duration_s=2.0
     )
 
@@ -185,7 +185,7 @@ def test_h_sba_crawls_slower_than_the_sba_as_in_the_seed():
 )
 def test_bh_sba_crawler_is_the_fastest_at_the_seed_speed():
     """Within 30 % of 174.4 mm/s, and faster than the simulated SBA and H-SBA crawlers."""
-    ens = simulate.crawl_ensemble(offsets_rad=(-1e-5, 1e-5), variant="bh-sba", duration_s=2.0)
+    ens = crawl.crawl_ensemble(offsets_rad=(-1e-5, 1e-5), variant="bh-sba", duration_s=2.0)
     assert ens.mean_m_per_s == pytest.approx(174.4e-3, rel=0.3)
     assert ens.mean_m_per_s > max(_soft_ensemble(v).mean_m_per_s for v in ("sba", "h-sba"))
 
@@ -198,9 +198,9 @@ def test_feet_options_build_and_unknown_feet_are_refused():
     mujoco.mj_step(m, d, round(0.1 / m.opt.timestep))
     assert np.all(np.isfinite(d.qpos)) and m.njnt == 6  # root, spine, four toes
     with pytest.raises(validation.InputError, match="'claws'"):
-        model.crawler_xml(BhsbaParams(), feet="claws")
+        crawler_model.crawler_xml(BhsbaParams(), feet="claws")
     with pytest.raises(validation.InputError, match="0.3"):
-        simulate.crawl(start_offset_rad=0.3)
+        crawl.crawl(start_offset_rad=0.3)
 
 
 def test_cli_crawl_json_on_a_slope(capsys):
@@ -221,21 +221,19 @@ def test_cli_crawl_json_on_a_slope(capsys):
 
 def test_fin_plate_chain_matches_the_cantilever():
     """The fin's lumped hinges reproduce a cantilever's tip deflection F L^3 / (3 EI) to 4 %."""
-    length = model.fin_length_m(model.swimmer_params())
-    stiff = model.fin_hinge_stiffnesses_nm_per_rad(length)
+    length = swimmer_model.fin_length_m(swimmer_model.swimmer_params())
+    stiff = swimmer_model.fin_hinge_stiffnesses_nm_per_rad(length)
     seg = length / len(stiff)
     force = 1e-3  # N at the tip, small-angle
     tip = sum(force * (length - i * seg) ** 2 / k for i, k in enumerate(stiff))
-    beam = force * length**3 / (3.0 * model.fin_bending_stiffness_n_m2())
+    beam = force * length**3 / (3.0 * swimmer_model.fin_bending_stiffness_n_m2())
     assert tip == pytest.approx(beam, rel=0.04)
 
 
 def _fin_virtual_masses_kg(segments: int, monkeypatch) -> list[float]:
     """MuJoCo's ellipsoid virtual mass of each fin plate normal to it (raw compiled MJCF)."""
-    monkeypatch.setattr(model, "FIN_SEGMENTS", segments)
-    assets = dict(model._common_assets())
-    assets["swimmer.xml"] = model.swimmer_xml().encode()
-    m = mujoco.MjModel.from_xml_string(model.scene_xml("swimmer"), assets)
+    monkeypatch.setattr(swimmer_model, "FIN_SEGMENTS", segments)
+    m = mujoco.MjModel.from_xml_string(*model.model_and_assets("swimmer"))
     fins = [g for g in range(m.ngeom) if m.geom(g).name.startswith("fin_")]
     return [float(m.opt.density * m.geom_fluid[g, 7]) for g in fins]  # stored per density
 
@@ -249,7 +247,7 @@ def _elliptic_disk_added_mass_kg(a_m: float, b_m: float) -> float:
         4.0
         / 3.0
         * math.pi
-        * model.WATER_DENSITY_KG_M3
+        * swimmer_model.WATER_DENSITY_KG_M3
         * a_m**2
         * b_m
         / ellipe(1.0 - (a_m / b_m) ** 2)
@@ -262,15 +260,15 @@ def test_fin_virtual_mass_of_the_plate_chain_vanishes_as_one_over_n(monkeypatch)
     sum nearly halves from 4 to 8 plates and its continuum limit is zero; `compile_model`
     applies that limit, while the actuator ellipsoids (25 mm, Movie S8) and the head keep
     theirs."""
-    chord = model.fin_length_m(model.swimmer_params())
+    chord = swimmer_model.fin_length_m(swimmer_model.swimmer_params())
     sums = {}
     for n in (4, 8):
         plates = _fin_virtual_masses_kg(n, monkeypatch)
-        disk = _elliptic_disk_added_mass_kg(0.5 * chord / n, 0.5 * model.FIN_HEIGHT_M)
+        disk = _elliptic_disk_added_mass_kg(0.5 * chord / n, 0.5 * swimmer_model.FIN_HEIGHT_M)
         assert plates == pytest.approx([disk] * n, rel=0.03)
         sums[n] = sum(plates)
     assert sums[8] < 0.55 * sums[4]
-    monkeypatch.setattr(model, "FIN_SEGMENTS", 4)
+    monkeypatch.setattr(swimmer_model, "FIN_SEGMENTS", 4)
     m = model.compile_model("swimmer")
     fluid = {m.geom(g).name: m.geom_fluid[g] for g in range(m.ngeom) if m.geom_fluid[g, 0] > 0}
     assert {"head_shell", "head_actuator_fluid", "tail_actuator_fluid"} <= set(fluid)
@@ -282,19 +280,19 @@ def test_flexible_fin_swims_head_first_and_faster_than_a_rigid_one(monkeypatch):
     """Movie S8's 0.25 mm film fin, flexible (E t^3/12), swims head first (> 0.1 BL/s); the
     same fin 100x stiffer (a rigid flapping plate) still swims by its Kutta lift, but slower
     (< 0.9x; measured 0.62x): the flexible fin's pitch lag tilts its lift forward."""
-    flexible = simulate.swim("bh-sba", duration_s=2.0)
-    assert flexible.speed_m_per_s > 0.1 * model.SWIMMER_LENGTH_M
-    monkeypatch.setattr(model, "FIN_MODULUS_PA", 100.0 * model.FIN_MODULUS_PA)
-    rigid = simulate.swim("bh-sba", duration_s=2.0)
+    flexible = swim.swim("bh-sba", duration_s=2.0)
+    assert flexible.speed_m_per_s > 0.1 * swimmer_model.SWIMMER_LENGTH_M
+    monkeypatch.setattr(swimmer_model, "FIN_MODULUS_PA", 100.0 * swimmer_model.FIN_MODULUS_PA)
+    rigid = swim.swim("bh-sba", duration_s=2.0)
     assert 0.0 < rigid.speed_m_per_s < 0.9 * flexible.speed_m_per_s
 
 
 def test_swim_speed_converges_in_fin_segments(monkeypatch):
     """Doubling the fin's plates (4 -> 8) changes the swimming speed by < 3 % (measured 0.9 %,
     89.7 -> 90.5 mm/s; with MuJoCo's per-plate virtual mass kept: 77.0 -> 84.2 mm/s)."""
-    coarse = simulate.swim("bh-sba", duration_s=2.0).speed_m_per_s
-    monkeypatch.setattr(model, "FIN_SEGMENTS", 2 * model.FIN_SEGMENTS)
-    fine = simulate.swim("bh-sba", duration_s=2.0).speed_m_per_s
+    coarse = swim.swim("bh-sba", duration_s=2.0).speed_m_per_s
+    monkeypatch.setattr(swimmer_model, "FIN_SEGMENTS", 2 * swimmer_model.FIN_SEGMENTS)
+    fine = swim.swim("bh-sba", duration_s=2.0).speed_m_per_s
     assert fine == pytest.approx(coarse, rel=0.03)
 
 

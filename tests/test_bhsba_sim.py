@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from softjump import cli, constants, pneumatics, validation
-from softjump.bhsba import analytic, model, simulate
+from softjump.bhsba import analytic, model, swing
 from softjump.bhsba import driver as spine_driver
 from softjump.bhsba.params import BhsbaParams
 from softjump.tasks import bhsba as bhsba_tasks
@@ -40,7 +40,7 @@ def test_spring_tendon_is_the_seed_spring():
 def test_simulated_rest_angle_matches_s3(dx_mm):
     """Released near the planar state, the rig comes to rest at S-3's theta_eq (< theta_s)."""
     p = BhsbaParams(pretension_m=dx_mm * 1e-3)
-    theta = simulate.settle(p, 0.02, duration_s=1.0)
+    theta = swing.settle(p, 0.02, duration_s=1.0)
     assert theta == pytest.approx(analytic.equilibrium_angle_rad(p), abs=0.2 * DEG)
 
 
@@ -50,8 +50,8 @@ def test_snap_pressure_matches_the_barrier_of_the_energy_model():
     supply loads it nearly quasi-statically)."""
     p = BhsbaParams()
     snap = analytic.snap_pressure_pa(p)
-    assert not simulate.swing(params=p, pressure_pa=0.95 * snap).snapped
-    above = simulate.swing(params=p, pressure_pa=1.10 * snap)
+    assert not swing.swing(params=p, pressure_pa=0.95 * snap).snapped
+    above = swing.swing(params=p, pressure_pa=1.10 * snap)
     # It snaps through and lands in the far rest state (S-3's theta_eq, or the stop).
     assert above.snapped
     assert above.peak_angle_rad >= analytic.rest_angle_rad(p) - 1.0 * DEG
@@ -107,7 +107,7 @@ def test_fem_map_snaps_the_bh_sba_at_the_seeds_20_kpa_but_short_of_the_stop():
     EI (40.4 deg), short of the 60 deg stop the seed reaches."""
     p = BhsbaParams(actuator_calibration="sba_fem")
     assert analytic.snap_pressure_pa(p) < 20e3
-    result = simulate.swing(params=p, pressure_pa=20e3)
+    result = swing.swing(params=p, pressure_pa=20e3)
     assert result.snapped and not result.reached_target
     assert result.peak_angle_rad == pytest.approx(analytic.rest_angle_rad(p), abs=2.0 * DEG)
 
@@ -140,8 +140,8 @@ def test_swing_time_converges_in_timestep():
         (BhsbaParams(variant="sba"), 38e3, "swing_time_s"),
         (BhsbaParams(), 30e3, "time_before_snap_s"),
     ):
-        coarse = simulate.swing(params=p, pressure_pa=pressure)
-        fine = simulate.swing(params=dataclasses.replace(p, timestep_s=5e-5), pressure_pa=pressure)
+        coarse = swing.swing(params=p, pressure_pa=pressure)
+        fine = swing.swing(params=dataclasses.replace(p, timestep_s=5e-5), pressure_pa=pressure)
         assert getattr(fine, key) == pytest.approx(getattr(coarse, key), rel=0.01)
 
 
@@ -216,7 +216,7 @@ _BH_SBA_20KPA = "snaps at 20 kPa but slowly: 0.173 s against 0.13 (quasi-static 
     ],
 )
 def test_seed_swing_times(variant, pressure_pa, seed_s):
-    result = simulate.swing(variant=variant, pretension_m=6e-3, pressure_pa=pressure_pa)
+    result = swing.swing(variant=variant, pretension_m=6e-3, pressure_pa=pressure_pa)
     assert result.swing_time_s is not None
     assert result.swing_time_s == pytest.approx(seed_s, rel=0.3)
 
@@ -228,17 +228,17 @@ def test_bh_sba_snaps_to_its_stop_at_the_seeds_20_kpa():
     p = BhsbaParams(pretension_m=6e-3)
     snap = analytic.snap_pressure_pa(p)
     assert snap < 20e3
-    result = simulate.swing(params=p, pressure_pa=20e3)
+    result = swing.swing(params=p, pressure_pa=20e3)
     assert result.snapped and result.reached_target
     assert result.energy_input_j > analytic.energy_barrier_j(p)
-    assert not simulate.swing(params=p, pressure_pa=0.9 * snap).snapped
+    assert not swing.swing(params=p, pressure_pa=0.9 * snap).snapped
 
 
 @pytest.mark.parametrize("pretension_mm", [3.1, 6.0, 7.0, 8.0])
 def test_fig_s7_pretensions_all_swing_at_30_kpa(pretension_mm):
     """Seed 002 Fig. S7 caption: BH-SBAs with Delta x_I = 3.1, 6, 7 and 8 mm all swing when
     pressurised at 30 kPa with ~3 L/min (the sba-analytic-v3 map needed 41.3 kPa at 8 mm)."""
-    result = simulate.swing(pretension_m=pretension_mm * 1e-3, pressure_pa=30e3)
+    result = swing.swing(pretension_m=pretension_mm * 1e-3, pressure_pa=30e3)
     assert result.snapped and result.reached_target
 
 
@@ -247,7 +247,7 @@ def test_movie_s3_locked_at_the_stop_snaps_under_40_kpa_step(pretension_mm):
     """Seed 002 Movie S3 / Fig. S7: with Delta x_I = 7.2, 8 and 8.4 mm all BH-SBAs rest at the
     60 deg stop and are actuated by a 40 kPa instantaneous pressure (the seed's FEM): each
     starts at -60 deg and snaps to +60 deg."""
-    result = simulate.swing(pretension_m=pretension_mm * 1e-3, pressure_pa=40e3, instantaneous=True)
+    result = swing.swing(pretension_m=pretension_mm * 1e-3, pressure_pa=40e3, instantaneous=True)
     assert result.start_angle_rad == pytest.approx(-60.0 * DEG, abs=0.5 * DEG)
     assert result.snapped and result.reached_target
 
@@ -255,11 +255,11 @@ def test_movie_s3_locked_at_the_stop_snaps_under_40_kpa_step(pretension_mm):
 def test_flow_limited_swing_times_grow_with_the_supplied_air():
     """The supply sets the soft variants' swings: the H-SBA (80 kPa) takes longer than the SBA
     (38 kPa), and twice the tube's volume lengthens both (more air to move through 3 L/min)."""
-    base = {v: simulate.swing(variant=v, pressure_pa=s).swing_time_s for v, s, _ in _SEED_SWINGS[1:]}
+    base = {v: swing.swing(variant=v, pressure_pa=s).swing_time_s for v, s, _ in _SEED_SWINGS[1:]}
     assert base["h-sba"] > base["sba"]
     for variant, pressure_pa, _ in _SEED_SWINGS[1:]:
         long_tube = BhsbaParams(variant=variant, tube_length_m=2.0)
-        slower = simulate.swing(params=long_tube, pressure_pa=pressure_pa).swing_time_s
+        slower = swing.swing(params=long_tube, pressure_pa=pressure_pa).swing_time_s
         # The flow-limited fill moves (p / p0)(V_tube + V_face) through Q: the 2 m tube takes
         # (25.1 + 3.1) / (12.6 + 3.1) = 1.8x the air; the motion's own time does not scale,
         # so 1.2x is a floor (README: SBA 0.122 -> 0.172 s, 1.41x).
@@ -271,7 +271,7 @@ def test_flow_limited_swing_times_grow_with_the_supplied_air():
 )
 def test_bh_sba_is_the_fastest_swing():
     times = {
-        v: simulate.swing(variant=v, pretension_m=6e-3, pressure_pa=s).swing_time_s
+        v: swing.swing(variant=v, pretension_m=6e-3, pressure_pa=s).swing_time_s
         for v, s, _ in _SEED_SWINGS
     }
     assert times["bh-sba"] is not None and times["bh-sba"] < min(times["sba"], times["h-sba"])
@@ -316,7 +316,7 @@ def test_force_plate_reproduces_the_static_blocking_force_s10():
     """Seed 002 S-10 (Fig. S4): the unpressurised BH-SBA released past the planar state comes to
     rest on a force plate at 28 deg (Fig. S6's angle), pressing it with T / ((L/2) cos theta)."""
     p = BhsbaParams(pretension_m=6e-3)
-    m = model.compile_model("swing", p, block_angle_rad=simulate.BLOCK_ANGLE_RAD)
+    m = model.compile_model("swing", p, block_angle_rad=swing.BLOCK_ANGLE_RAD)
     d = mujoco.MjData(m)
     d.qpos[0] = 20.0 * DEG
     driver = spine_driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
@@ -325,7 +325,7 @@ def test_force_plate_reproduces_the_static_blocking_force_s10():
     assert d.ncon == 1
     mujoco.mj_contactForce(m, d, 0, wrench)
     theta = float(d.qpos[0])
-    assert theta == pytest.approx(simulate.BLOCK_ANGLE_RAD, abs=0.2 * DEG)
+    assert theta == pytest.approx(swing.BLOCK_ANGLE_RAD, abs=0.2 * DEG)
     assert wrench[0] == pytest.approx(float(analytic.blocking_force_n(p, theta)), rel=0.01)
 
 
@@ -338,7 +338,7 @@ def test_dynamic_blocking_force_what_the_plate_does_not_decide(capsys):
     impulse rise from 20 to 40 kPa; at 15 kPa, below the 19.1 kPa snap, the plate is never
     reached. CLI `bhsba block`."""
     runs = {
-        (pressure, tc): simulate.blocking_force(pressure_pa=pressure, plate_timeconst_s=tc)
+        (pressure, tc): swing.blocking_force(pressure_pa=pressure, plate_timeconst_s=tc)
         for pressure in (20e3, 40e3)
         for tc in (1e-3, 4e-3)
     }
@@ -352,7 +352,7 @@ def test_dynamic_blocking_force_what_the_plate_does_not_decide(capsys):
     low, high = runs[20e3, 1e-3], runs[40e3, 1e-3]
     assert high.settled_force_n > low.settled_force_n
     assert high.impact_impulse_n_s > low.impact_impulse_n_s
-    short = simulate.blocking_force(pressure_pa=15e3)
+    short = swing.blocking_force(pressure_pa=15e3)
     assert not short.reached_plate and short.settled_force_n is None
     assert cli.main(["bhsba", "block", "--pressure", "20", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)

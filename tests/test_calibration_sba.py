@@ -165,12 +165,12 @@ def test_shipped_inputs_are_current():
 
 def test_models_refuse_pressures_beyond_the_shipped_map():
     from softjump import validation
-    from softjump.bhsba import simulate
+    from softjump.bhsba import experiment
     from softjump.bhsba.params import BhsbaParams
 
     top = calibration.load("bhsba", "sba").value("max_pressure_pa")
     with pytest.raises(validation.InputError, match=f"<= {top:g} Pa.*got {top + 10e3!r}"):
-        simulate.check_pressure(top + 10e3, BhsbaParams())
+        experiment.check_pressure(top + 10e3, BhsbaParams())
 
 
 def test_a_ragged_torque_map_is_refused_naming_the_file(tmp_path):

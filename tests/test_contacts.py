@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 from softjump.bhsba import model as bhsba_model
+from softjump.bhsba import rig_parts
 from softjump.fourchamber import crawler, gripper
 from softjump.jumper import JumperParams
 from softjump.jumper import bottle as bottle_lib
@@ -84,4 +85,4 @@ def test_gripper_tips_meet_every_object_with_their_own_compliance():
 def test_bhsba_ball_meets_the_fingers_at_the_rigs_contact():
     m = bhsba_model.compile_model("gripper")
     solref, _, _ = _effective(m, "left_pad", "object")
-    assert solref[0] == pytest.approx(bhsba_model.CONTACT_TIMECONST_S)
+    assert solref[0] == pytest.approx(rig_parts.CONTACT_TIMECONST_S)

@@ -5,6 +5,7 @@
   <include file="../common/materials.xml"/>
 
   <statistic center="0 0 0.05" extent="0.3"/>
+
   <worldbody>
     <light name="top" pos="0 0 1.5" dir="0 0 -1" directional="true"/>
     <geom name="floor" type="plane" size="2 2 0.05" material="grid" quat="1 0 -0 0"

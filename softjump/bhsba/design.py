@@ -2,7 +2,7 @@
 
 The forward models are the seed's energy model (S-2, S-3: the rest angle grows with Delta x_I)
 and the quasi-static snap through the calibrated map (`analytic.snap_pressure_pa`, or the
-standing crawler's `simulate.crawler_snap_pressure_pa`); both rise monotonically with the
+standing crawler's `crawl.crawler_snap_pressure_pa`); both rise monotonically with the
 pretension, so each inverse is one bracketed root. The design is then checked in simulation:
 the swing rig settles at the designed rest angle, and the flow-limited swing snaps just above
 the designed pressure and not just below it.
@@ -16,7 +16,7 @@ import math
 from scipy import optimize
 
 from softjump import validation
-from softjump.bhsba import analytic, simulate
+from softjump.bhsba import analytic, crawl, swing
 from softjump.bhsba.params import BhsbaParams
 
 SNAP_MARGIN = 0.05  # the verification swings at (1 -+ 5 %) of the designed snap pressure
@@ -79,7 +79,7 @@ def pretension_for_snap_pressure_m(
     the root on the branch that rises with the pretension); InputError if none does."""
     p = p or BhsbaParams()
     validation.pressure_pa(pressure_pa, p.actuator.max_pressure_pa)
-    snap = simulate.crawler_snap_pressure_pa if crawler else analytic.snap_pressure_pa
+    snap = crawl.crawler_snap_pressure_pa if crawler else analytic.snap_pressure_pa
     low, high = _bracket(p)
     grid = [low + (high - low) * i / _SCAN for i in range(_SCAN + 1)]
     need = [snap(_with(p, dx)) for dx in grid]
@@ -103,16 +103,16 @@ def pretension_for_snap_pressure_m(
 
 def _verify(p: BhsbaParams, target: str, pressure_pa: float | None) -> PretensionDesign:
     rest = analytic.rest_angle_rad(p)
-    settled = simulate.settle(p, 0.02, duration_s=1.0)
+    settled = swing.settle(p, 0.02, duration_s=1.0)
     above = below = None
     if pressure_pa is not None and target == "snap_pressure":
-        above = simulate.swing(params=p, pressure_pa=(1.0 + SNAP_MARGIN) * pressure_pa).snapped
-        below = simulate.swing(params=p, pressure_pa=(1.0 - SNAP_MARGIN) * pressure_pa).snapped
+        above = swing.swing(params=p, pressure_pa=(1.0 + SNAP_MARGIN) * pressure_pa).snapped
+        below = swing.swing(params=p, pressure_pa=(1.0 - SNAP_MARGIN) * pressure_pa).snapped
     elif pressure_pa is not None:
 
         def gait_snaps(factor: float) -> bool:
             top = p.actuator.max_pressure_pa
-            run = simulate.crawl(
+            run = crawl.crawl(
                 params=p, pressure_pa=min(factor * pressure_pa, top), frequency_hz=_CRAWLER_HZ,
                 duration_s=_CRAWLER_S,
             )
@@ -127,7 +127,7 @@ def _verify(p: BhsbaParams, target: str, pressure_pa: float | None) -> Pretensio
         rest_angle_rad=rest,
         energy_barrier_j=analytic.energy_barrier_j(p),
         snap_pressure_pa=analytic.snap_pressure_pa(p),
-        crawler_snap_pressure_pa=simulate.crawler_snap_pressure_pa(p),
+        crawler_snap_pressure_pa=crawl.crawler_snap_pressure_pa(p),
         simulated_rest_angle_rad=settled,
         snaps_above=above,
         snaps_below=below,

@@ -6,7 +6,7 @@ stretching, nonlinear in theta), a Kelvin-Voigt damping torque tau_r * d2U/dthet
 T_p(p, theta), with each face's pressure from its air mass (`softjump.pneumatics.
 isothermal_fill_step`: tube + chambers whose volume follows the bend by virtual work, fed
 through the supply's flow limit). The spring and the stops are MuJoCo's own (tendon, joint
-limit). The experiments that use it are in `softjump.bhsba.simulate`.
+limit). The experiments that use it are `softjump.bhsba.swing`, `crawl`, `swim`.
 """
 
 from __future__ import annotations

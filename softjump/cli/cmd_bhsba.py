@@ -7,8 +7,12 @@ import dataclasses
 from typing import Any
 
 from softjump import units, validation
-from softjump.bhsba import analytic, model, simulate
+from softjump.bhsba import analytic, crawler_model, experiment
+from softjump.bhsba import crawl as crawl_lib
 from softjump.bhsba import design as bhsba_design
+from softjump.bhsba import grip as grip_lib
+from softjump.bhsba import swim as swim_lib
+from softjump.bhsba import swing as swing_lib
 from softjump.bhsba.params import (
     GRIPPER_PRETENSION_M,
     SEED_FREQUENCY_HZ,
@@ -46,7 +50,7 @@ def register(subparsers) -> None:
     )
     _common(block, pressure_kpa=20.0)
     block.add_argument(
-        "--angle", type=float, default=units.rad_to_deg(simulate.BLOCK_ANGLE_RAD), metavar="DEG",
+        "--angle", type=float, default=units.rad_to_deg(swing_lib.BLOCK_ANGLE_RAD), metavar="DEG",
         help="joint angle where the tip meets the plate, deg (seed Fig. S6: ~28)",
     )
     block.set_defaults(func=_block)
@@ -62,7 +66,7 @@ def register(subparsers) -> None:
         help="simulated s (2, as the README's speeds)",
     )
     crawl.add_argument(
-        "--feet", choices=model.FEET, default="directional",
+        "--feet", choices=crawler_model.FEET, default="directional",
         help="directional pads (default), raked rigid legs, or pawl toes (README Crawler)",
     )
     crawl.add_argument(
@@ -74,7 +78,7 @@ def register(subparsers) -> None:
     swim = sub.add_parser("swim", help="fish-like swimmer in water (seed Movie S8)")
     _common(swim, pressure_kpa=None)
     swim.add_argument(
-        "--frequency", type=float, default=simulate.SWIM_FREQUENCY_HZ, metavar="HZ",
+        "--frequency", type=float, default=swim_lib.SWIM_FREQUENCY_HZ, metavar="HZ",
         help="tail beat, Hz (ASSUMPTION: the seed's is lost)",
     )
     swim.add_argument("--duration", type=float, default=3.0, metavar="S", help="simulated s")
@@ -147,7 +151,7 @@ def _pressure_pa(
     max_kpa = units.pa_to_kpa(p.actuator.max_pressure_pa)
     kpa = args.pressure if value_kpa is None else value_kpa
     pressure_kpa = validation.in_range(flag, kpa, 0.0, max_kpa, "kPa")
-    return simulate.check_pressure(units.kpa_to_pa(pressure_kpa), p)
+    return experiment.check_pressure(units.kpa_to_pa(pressure_kpa), p)
 
 
 def _angle_rad(flag: str, value_deg: float, low_deg: float, top_rad: float) -> float:
@@ -179,7 +183,7 @@ def _swing(args) -> dict[str, Any]:
         p = dataclasses.replace(p, tube_length_m=units.mm_to_m(tube_mm))
     pressure_pa = _pressure_pa(args, p)
     analytic_part = _analytic(p)
-    result = simulate.swing(
+    result = swing_lib.swing(
         params=p, pressure_pa=pressure_pa, start=args.start, instantaneous=args.instantaneous
     )
     out = result.summary()
@@ -198,8 +202,8 @@ def _swing(args) -> dict[str, Any]:
 def _block(args) -> dict[str, Any]:
     p = _params(args)
     pressure_pa = _pressure_pa(args, p)
-    angle_rad = _angle_rad("--angle", args.angle, 0.0, simulate.max_block_angle_rad(p))
-    result = simulate.blocking_force(pressure_pa=pressure_pa, block_angle_rad=angle_rad, params=p)
+    angle_rad = _angle_rad("--angle", args.angle, 0.0, swing_lib.max_block_angle_rad(p))
+    result = swing_lib.blocking_force(pressure_pa=pressure_pa, block_angle_rad=angle_rad, params=p)
     return {**dataclasses.asdict(result), "spine_coupling": p.effective_spine_coupling}
 
 
@@ -212,27 +216,27 @@ def _crawl(args) -> dict[str, Any]:
         "params": p, "pressure_pa": pressure_pa, "frequency_hz": args.frequency,
         "slope_rad": slope_rad, "duration_s": args.duration, "feet": args.feet,
     }
-    result = simulate.crawl(**kwargs)
+    result = crawl_lib.crawl(**kwargs)
     out = dict(result.__dict__)
     out["spine_coupling"] = p.effective_spine_coupling
     out["feet"] = args.feet
     speed = result.speed_m_per_s
     if args.ensemble:
-        ens = simulate.crawl_ensemble(**kwargs)
+        ens = crawl_lib.crawl_ensemble(**kwargs)
         out["ensemble"] = dataclasses.asdict(ens)
         speed = ens.mean_m_per_s
     out["climbs"] = (speed > 0.0) if slope_rad > 0.0 else None
     # The standing crawler's quasi-static snap (S-2 plus the weight; BH-SBA only).
-    out["crawler_snap_pressure_pa"] = simulate.crawler_snap_pressure_pa(p) if p.has_spring else None
+    out["crawler_snap_pressure_pa"] = crawl_lib.crawler_snap_pressure_pa(p) if p.has_spring else None
     return out
 
 
 def _swim(args) -> dict[str, Any]:
     p = _params(args)
     if args.pressure is None:
-        args.pressure = units.pa_to_kpa(simulate.swim_pressure_pa(p))
+        args.pressure = units.pa_to_kpa(swim_lib.swim_pressure_pa(p))
     pressure_pa = _pressure_pa(args, p)
-    result = simulate.swim(
+    result = swim_lib.swim(
         pressure_pa=pressure_pa, frequency_hz=args.frequency, duration_s=args.duration, params=p
     )
     return {**result.__dict__, "spine_coupling": p.effective_spine_coupling}
@@ -277,7 +281,7 @@ def _failed_check(d: bhsba_design.PretensionDesign) -> str:
 
 
 def _payload(args) -> dict[str, Any]:
-    top_mm = units.m_to_mm(simulate.MAX_STRETCH_M)
+    top_mm = units.m_to_mm(grip_lib.MAX_STRETCH_M)
     stretch_m = units.mm_to_m(validation.in_range("--stretch", args.stretch, 0.0, top_mm, "mm"))
     pretension_m = units.mm_to_m(validation.finite("--pretension", args.pretension, "mm"))
-    return simulate.payload(stretch_m, pretension_m)
+    return grip_lib.payload(stretch_m, pretension_m)
