@@ -66,7 +66,7 @@ def bench(kind: str, steps: int) -> dict[str, float]:
 def bench_task(steps: int) -> float:
     env = suite.load("bhsba", "crawl")
     env.reset()
-    action = np.array([20e3, 0.0])
+    action = env.task.action_map.to_normalised([20e3, 0.0])  # 20 kPa on the positive face
     n_control = max(steps // env._n_sub_steps, 1)
     start = time.perf_counter()
     for _ in range(n_control):

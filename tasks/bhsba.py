@@ -11,8 +11,8 @@ from dm_control import mujoco
 from dm_control.rl import control
 from dm_control.suite import base
 from dm_control.utils import containers, rewards
-from dm_env import specs
 
+from softjump import actions, validation
 from softjump.bhsba import driver as spine_driver
 from softjump.bhsba import model as model_lib
 from softjump.bhsba import swimmer_model
@@ -25,6 +25,7 @@ from softjump.bhsba.params import (
     SEED_PRESSURE_PA,
     SEED_PRETENSION_M,
     SWIM_FREQUENCY_HZ,
+    VARIANTS,
     BhsbaParams,
     gripper_params,
 )
@@ -41,6 +42,10 @@ _SWING_TOLERANCE = 0.05  # rad: within this of a stop counts as arrived
 _CRAWL_SPEED = 0.1  # m/s: full reward at or above (seed Movie S4 speeds are 37-174 mm/s)
 _SWIM_SPEED = 0.1  # m/s
 _LIFT_HEIGHT = 0.03  # m: object raised this far counts as held
+_MAX_SLOPE = 0.5  # rad: the crawler's floor tilt, as `crawl.crawl` takes it
+# Initial state: each spine joint starts this far at most (uniform, `self.random`) from its
+# home angle (the negative rest state, or straight): ASSUMPTION, a mounting tolerance.
+_START_ANGLE_SPREAD = 0.01  # rad
 # POLICIES: Table S2's timing is lost; ASSUMPTION: 50 % alternation of the two faces.
 CRAWL_PRESSURE_PA = SEED_PRESSURE_PA  # seed 002 Movie S4
 CRAWL_FREQUENCY_HZ = SEED_FREQUENCY_HZ  # seed 002 Movie S4
@@ -63,7 +68,27 @@ def get_model_and_assets(kind: str, p: BhsbaParams | None = None, slope_rad: flo
     return model_lib.model_and_assets(kind, p, slope_rad)
 
 
+def _params(task: str, variant: str, pretension_m: float) -> BhsbaParams:
+    """The variant's parameters; InputError naming the bad keyword and value."""
+    if variant not in VARIANTS:
+        raise validation.InputError(
+            f"bhsba/{task}: variant must be one of {VARIANTS}, got {variant!r}"
+        )
+    validation.non_negative("pretension_m", pretension_m, "m")
+    return BhsbaParams(variant=variant, pretension_m=pretension_m)
+
+
+def _action_map(task: str, physics: Physics, joints: tuple[str, ...]) -> actions.ActionMap:
+    """Both faces of every spine (0 Pa to the supply maximum), then the grasp's lift stage."""
+    names = [f"{j}_{face}_face_pa" for j in joints for face in ("positive", "negative")]
+    high = [physics.max_pressure_pa()] * len(names)
+    if task == "grasp":
+        names, high = [*names, "lift_m"], [*high, GRIPPER_LIFT_RANGE_M]
+    return actions.ActionMap(f"bhsba/{task}", tuple(names), np.zeros(len(names)), high)
+
+
 def _env(physics, task, time_limit, environment_kwargs):
+    validation.positive("time_limit", time_limit, "s")
     return control.Environment(
         physics, task, time_limit=time_limit, control_timestep=_CONTROL_TIMESTEP,
         **(environment_kwargs or {}),
@@ -80,12 +105,14 @@ def swing(
     The target is the stop opposite the start (+-theta_s; the SBA, which has no stops, the
     same +-60 deg, Movie S2's swing angle); reaching it (within _SWING_TOLERANCE, or past it)
     pays 1 for that control step and flips the target, so the return counts swings and resting
-    on a stop, or near one at the rest angle, earns nothing. The target's sign is observed.
+    on a stop, or near one at the rest angle, earns nothing. The signed angle from the spine
+    to the target stop is observed (`target_offset`; its sign is the target's).
     """
-    p = BhsbaParams(variant=variant, pretension_m=pretension_m)
+    p = _params("swing", variant, pretension_m)
     physics = Physics.from_xml_string(*get_model_and_assets("swing", p))
     physics.configure({"spine_hinge": p}, {"spine_hinge": "spine_bend"})
-    task = Bhsba("swing", random=random, stop_rad=p.stop_angle_rad, variant=variant)
+    task = Bhsba("swing", _action_map("swing", physics, ("spine",)), random=random,
+                 stop_rad=p.stop_angle_rad, variant=variant)
     return _env(physics, task, time_limit, environment_kwargs)
 
 
@@ -95,11 +122,13 @@ def crawl(
     pretension_m=SEED_PRETENSION_M, slope_rad=0.0,
 ):
     """Crawl forward (+x) on a floor tilted by slope_rad; `variant` sba, h-sba or bh-sba."""
-    p = BhsbaParams(variant=variant, pretension_m=pretension_m)
+    p = _params("crawl", variant, pretension_m)
+    validation.in_range("slope_rad", slope_rad, -_MAX_SLOPE, _MAX_SLOPE, "rad")
     physics = Physics.from_xml_string(*get_model_and_assets("crawler", p, slope_rad))
     physics.configure({"spine_hinge": p}, {"spine_hinge": "spine_bend"})
     physics.configure_feet(slope_rad)
-    return _env(physics, Bhsba("crawl", random=random), time_limit, environment_kwargs)
+    task = Bhsba("crawl", _action_map("crawl", physics, ("spine",)), random=random)
+    return _env(physics, task, time_limit, environment_kwargs)
 
 
 @SUITE.add("benchmarking")
@@ -108,11 +137,13 @@ def swim(
     pretension_m=SEED_PRETENSION_M,
 ):
     """Swim head first (-x) in still water (MuJoCo ellipsoid fluid model)."""
-    p = BhsbaParams(variant=variant, pretension_m=pretension_m)
+    p = _params("swim", variant, pretension_m)
     physics = Physics.from_xml_string(*get_model_and_assets("swimmer", p))
     swimmer_model.zero_fin_virtual_mass(physics.model.ptr)  # the plate chain's continuum limit
-    physics.configure({"spine_hinge": swimmer_model.swimmer_params(p)}, {"spine_hinge": "spine_bend"})
-    return _env(physics, Bhsba("swim", random=random), time_limit, environment_kwargs)
+    sp = swimmer_model.swimmer_params(p)
+    physics.configure({"spine_hinge": sp}, {"spine_hinge": "spine_bend"})
+    task = Bhsba("swim", _action_map("swim", physics, ("spine",)), random=random)
+    return _env(physics, task, time_limit, environment_kwargs)
 
 
 @SUITE.add()
@@ -121,13 +152,15 @@ def grasp(
     pretension_m=GRIPPER_PRETENSION_M,
 ):
     """Close two BH-SBA fingers on an egg-sized ball pneumatically and lift it."""
+    validation.non_negative("pretension_m", pretension_m, "m")
     p = gripper_params(pretension_m)
     physics = Physics.from_xml_string(*get_model_and_assets("gripper", p))
     physics.configure(
         {"left_hinge": p, "right_hinge": p},
         {"left_hinge": "left_bend", "right_hinge": "right_bend"},
     )
-    return _env(physics, Bhsba("grasp", random=random), time_limit, environment_kwargs)
+    task = Bhsba("grasp", _action_map("grasp", physics, ("left", "right")), random=random)
+    return _env(physics, task, time_limit, environment_kwargs)
 
 
 class Physics(mujoco.Physics):
@@ -155,9 +188,21 @@ class Physics(mujoco.Physics):
         m, d = self.model.ptr, self.data.ptr
         self._driver.step(m, d, self._command, nstep)
 
+    def max_pressure_pa(self) -> float:
+        """The supply's largest command, every face (Pa)."""
+        return float(self._driver.max_pressure_pa)
+
+    def commanded_pressures(self) -> np.ndarray:
+        """Command of every face, what the supply fills toward (Pa)."""
+        return self._command.copy()
+
     def channel_pressures(self) -> np.ndarray:
         """Felt pressures of every face (Pa)."""
         return self._driver.pressures_pa()
+
+    def spine_joints(self) -> tuple[str, ...]:
+        """The spine joints' names, in the faces' order."""
+        return tuple(self._joints)
 
     def spine_angles(self) -> np.ndarray:
         """Spine joint angles (rad)."""
@@ -178,24 +223,40 @@ class Physics(mujoco.Physics):
 
 
 class Bhsba(base.Task):
-    """One task class; `kind` selects swing, crawl, swim or grasp."""
+    """One task class; `kind` selects swing, crawl, swim or grasp.
+
+    Actions are normalised to [-1, 1] per element (`action_map`, `softjump.actions`): each
+    face's command from 0 Pa to the supply maximum, the grasp's lift stage from 0 to its
+    stroke. `last_action_clipped` (bool, one per element) marks the elements of the last
+    action that lay outside [-1, 1] and were clipped to it.
+    """
 
     def __init__(
-        self, kind: str, random=None, stop_rad: float = math.pi / 3, variant: str = "bh-sba"
+        self, kind: str, action_map: actions.ActionMap, random=None,
+        stop_rad: float = math.pi / 3, variant: str = "bh-sba",
     ):
         self._kind = kind
         self._stop_rad = stop_rad
         self.variant = variant
+        self.action_map = action_map
+        self.last_action_clipped = np.zeros(len(action_map.names), dtype=bool)
+        self._start = np.zeros(1)
+        self._target_sign = 1.0  # the start state lies on the negative side: +1 is the far stop
+        self._arrived = 0.0
         super().__init__(random=random)
 
     def initialize_episode(self, physics):
-        mujoco_lib.mj_resetDataKeyframe(physics.model.ptr, physics.data.ptr, 0)
-        mujoco_lib.mj_forward(physics.model.ptr, physics.data.ptr)
+        m, d = physics.model.ptr, physics.data.ptr
+        mujoco_lib.mj_resetDataKeyframe(m, d, 0)
+        for joint in physics.spine_joints():
+            physics.named.data.qpos[joint] += self.random.uniform(
+                -_START_ANGLE_SPREAD, _START_ANGLE_SPREAD
+            )
+        mujoco_lib.mj_forward(m, d)
         physics.reset_supply()
+        self.last_action_clipped = np.zeros(len(self.action_map.names), dtype=bool)
         self._start = self._position(physics)
-        if self._kind == "swing":
-            self._target_sign = 1.0 if physics.spine_angles()[0] <= 0.0 else -1.0
-            self._arrived = 0.0
+        self._target_sign, self._arrived = 1.0, 0.0
         super().initialize_episode(physics)
 
     def after_step(self, physics):
@@ -204,6 +265,7 @@ class Bhsba(base.Task):
             self._arrived = rewards.tolerance(short, (-math.inf, _SWING_TOLERANCE))
             if self._arrived > 0.0:
                 self._target_sign = -self._target_sign
+        super().after_step(physics)  # the reward colours (`visualize_reward`)
 
     def _position(self, physics) -> np.ndarray:
         if self._kind == "grasp":
@@ -211,21 +273,15 @@ class Bhsba(base.Task):
         return np.zeros(3)
 
     def action_spec(self, physics):
-        n = len(physics.channel_pressures())
-        high = physics._driver.max_pressure_pa
-        grasping = self._kind == "grasp"
-        low_extra, high_extra = ([0.0], [GRIPPER_LIFT_RANGE_M]) if grasping else ([], [])
-        return specs.BoundedArray(
-            (n + len(low_extra),), np.float64, [0.0] * n + low_extra, [high] * n + high_extra,
-            name="pressure_pa" if self._kind != "grasp" else "pressure_pa_then_lift_m",
-        )
+        return self.action_map.spec()
 
     def before_step(self, action, physics):
-        action = np.asarray(action, dtype=float)
+        command = self.action_map.to_physical(action)
+        self.last_action_clipped = self.action_map.last_clipped.copy()
         n = len(physics.channel_pressures())
-        physics.set_command(action[:n])
+        physics.set_command(command[:n])
         if self._kind == "grasp":
-            physics.named.data.ctrl["lift"] = action[n]
+            physics.named.data.ctrl["lift"] = command[n]
 
     def get_observation(self, physics):
         obs = collections.OrderedDict()
@@ -235,7 +291,11 @@ class Bhsba(base.Task):
             obs["object_height"] = np.array([physics.object_height()])
         elif self._kind == "swing":
             obs["angular_velocity"] = np.array([physics.named.data.qvel["spine_hinge"][0]])
-            obs["target_stop"] = np.array([self._target_sign])  # +1: the positive stop
+            # Signed angle from the spine to the target stop (rad): its sign is the target's.
+            angle = physics.spine_angles()[0]
+            obs["target_offset"] = np.array([self._target_sign * self._stop_rad - angle])
+        elif self._kind == "swim":
+            obs["velocity"] = physics.centroid_velocity()[:2]  # in the water plane (no gravity)
         else:
             obs["velocity"] = physics.centroid_velocity()
         return obs
@@ -259,9 +319,10 @@ def _alternating(pressure_pa: float | None, frequency_hz: float):
 
     def factory(env):
         pressure = swim_pressure_pa() if pressure_pa is None else pressure_pa
+        to_action = env.task.action_map.to_normalised
 
         def policy(time_step):
-            return alternating_command(env.physics.data.time, pressure, frequency_hz)
+            return to_action(alternating_command(env.physics.data.time, pressure, frequency_hz))
 
         return policy
 
@@ -273,7 +334,7 @@ def _grasp_policy(env):
         t = env.physics.data.time
         close = [GRASP_PRESSURE_PA, 0.0]  # held: the pressure adds to the spring's grip
         lift = GRASP_LIFT_M if t >= GRASP_CLOSE_S else 0.0
-        return np.array(close + close + [lift])
+        return env.task.action_map.to_normalised(close + close + [lift])
 
     return policy
 

@@ -406,7 +406,7 @@ def test_pneumatic_grasp_lifts_the_egg_only_when_pressurised():
     assert env.physics.object_height() - start > 0.03
     env.reset()
     for _ in range(600):
-        time_step = env.step(np.array([0.0, 0.0, 0.0, 0.0, 0.05]))
+        time_step = env.step(env.task.action_map.to_normalised([0.0, 0.0, 0.0, 0.0, 0.05]))
     assert abs(env.physics.object_height() - start) < 0.005
 
 
@@ -426,6 +426,6 @@ def test_the_swing_task_counts_one_arrival_per_half_period(variant):
     while not time_step.last():
         time_step = env.step(policy(time_step))
         arrivals += time_step.reward
-        targets.append(float(time_step.observation["target_stop"][0]))
+        targets.append(math.copysign(1.0, time_step.observation["target_offset"][0]))
     assert arrivals == math.floor(1.5 * 2.0 * frequency_hz)
     assert targets[-1] == (-1.0) ** arrivals  # the observed target flips at each arrival

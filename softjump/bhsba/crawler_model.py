@@ -1,4 +1,4 @@
-"""MJCF of the BH-SBA crawler: the actuator as the body, four legs (directional, rigid or ratchet feet)."""
+"""MJCF of the BH-SBA crawler: the actuator as its body, on four legs (three kinds of feet)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The gripper's payload (seed 002 S-11, Movie S9): the motor-stretched spring's grip, closed form."""
+"""The gripper's payload (seed 002 S-11, Movie S9): the motor-stretched spring's grip."""
 
 from __future__ import annotations
 
