@@ -64,7 +64,7 @@ def bench(kind: str, steps: int) -> dict[str, float]:
 
 
 def bench_task(steps: int) -> float:
-    env = suite.load("bhsba", "crawl")
+    env = suite.load("bhsba", "crawl", task_kwargs={"random": 0})
     env.reset()
     action = env.task.action_map.to_normalised([20e3, 0.0])  # 20 kPa on the positive face
     n_control = max(steps // env._n_sub_steps, 1)

@@ -194,7 +194,7 @@ def grip_section() -> None:
 
     print("## gripper")
     print(f"quasi-static snap at 2 mm: {analytic.snap_pressure_pa(gripper_params()) / 1e3:.1f} kPa")
-    env = suite.load("bhsba", "grasp")
+    env = suite.load("bhsba", "grasp", task_kwargs={"random": 0})  # seeded start
     policy = bhsba_tasks.POLICIES["grasp"](env)
     step = env.reset()
     start = env.physics.object_height()

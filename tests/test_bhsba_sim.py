@@ -396,7 +396,7 @@ def test_pneumatic_grasp_lifts_the_egg_only_when_pressurised():
 
     from softjump import suite
 
-    env = suite.load("bhsba", "grasp")
+    env = suite.load("bhsba", "grasp", task_kwargs={"random": 0})
     policy = bhsba_tasks.POLICIES["grasp"](env)
     time_step = env.reset()
     start = env.physics.object_height()
@@ -418,7 +418,7 @@ def test_the_swing_task_counts_one_arrival_per_half_period(variant):
 
     from softjump import suite
 
-    env = suite.load("bhsba", "swing", task_kwargs={"variant": variant})
+    env = suite.load("bhsba", "swing", task_kwargs={"variant": variant, "random": 0})
     tasks = bhsba_tasks
     _, frequency_hz = tasks.SWING_GAITS[variant]
     policy = tasks.POLICIES["swing"](env)
