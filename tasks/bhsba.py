@@ -15,21 +15,16 @@ from dm_control.utils import containers, rewards
 from softjump import actions, validation
 from softjump.bhsba import driver as spine_driver
 from softjump.bhsba import model as model_lib
-from softjump.bhsba import swimmer_model
+from softjump.bhsba import policies, swimmer_model
 from softjump.bhsba.crawl import DirectionalFeet
-from softjump.bhsba.experiment import alternating_command
 from softjump.bhsba.gripper_model import GRIPPER_LIFT_RANGE_M
 from softjump.bhsba.params import (
     GRIPPER_PRETENSION_M,
-    SEED_FREQUENCY_HZ,
-    SEED_PRESSURE_PA,
     SEED_PRETENSION_M,
-    SWIM_FREQUENCY_HZ,
     VARIANTS,
     BhsbaParams,
     gripper_params,
 )
-from softjump.bhsba.swim import swim_pressure_pa
 
 SUITE = containers.TaggedTasks()
 
@@ -46,21 +41,6 @@ _MAX_SLOPE = 0.5  # rad: the crawler's floor tilt, as `crawl.crawl` takes it
 # Initial state: each spine joint starts this far at most (uniform, `self.random`) from its
 # home angle (the negative rest state, or straight): ASSUMPTION, a mounting tolerance.
 _START_ANGLE_SPREAD = 0.01  # rad
-# POLICIES: Table S2's timing is lost; ASSUMPTION: 50 % alternation of the two faces.
-CRAWL_PRESSURE_PA = SEED_PRESSURE_PA  # seed 002 Movie S4
-CRAWL_FREQUENCY_HZ = SEED_FREQUENCY_HZ  # seed 002 Movie S4
-# Swing gait per variant, (pressure Pa, frequency Hz): seed 002 Movie S1 (BH-SBA, 20 kPa,
-# 3.2 Hz) and Movie S2's pressures for 60 deg (SBA 38, H-SBA 80 kPa); the soft variants'
-# frequencies are ASSUMPTIONS: 3.2 Hz for the SBA (Movie S2: 0.16 s a swing), 1.6 Hz for the
-# H-SBA (Movie S2: 0.27 s a swing, inside a 0.31 s half period).
-SWING_GAITS = {
-    "bh-sba": (SEED_PRESSURE_PA, SEED_FREQUENCY_HZ),
-    "sba": (38.0e3, SEED_FREQUENCY_HZ),
-    "h-sba": (80.0e3, 1.6),
-}
-GRASP_PRESSURE_PA = 90.0e3  # seed 002 Movie S9
-GRASP_CLOSE_S = 0.4  # ASSUMPTION: close for 0.4 s, then lift
-GRASP_LIFT_M = 0.05  # ASSUMPTION: lift stroke
 
 
 def get_model_and_assets(kind: str, p: BhsbaParams | None = None, slope_rad: float = 0.0):
@@ -314,40 +294,6 @@ class Bhsba(base.Task):
         )
 
 
-def _alternating(pressure_pa: float | None, frequency_hz: float):
-    """The gait's policy factory; pressure None: the swimmer's (read when the policy is made)."""
-
-    def factory(env):
-        pressure = swim_pressure_pa() if pressure_pa is None else pressure_pa
-        to_action = env.task.action_map.to_normalised
-
-        def policy(time_step):
-            return to_action(alternating_command(env.physics.data.time, pressure, frequency_hz))
-
-        return policy
-
-    return factory
-
-
-def _grasp_policy(env):
-    def policy(time_step):
-        t = env.physics.data.time
-        close = [GRASP_PRESSURE_PA, 0.0]  # held: the pressure adds to the spring's grip
-        lift = GRASP_LIFT_M if t >= GRASP_CLOSE_S else 0.0
-        return env.task.action_map.to_normalised(close + close + [lift])
-
-    return policy
-
-
-def _swing_policy(env):
-    """The variant's swing gait (SWING_GAITS), faces alternating from the positive one."""
-    pressure_pa, frequency_hz = SWING_GAITS[env.task.variant]
-    return _alternating(pressure_pa, frequency_hz)(env)
-
-
-POLICIES = {
-    "swing": _swing_policy,
-    "crawl": _alternating(CRAWL_PRESSURE_PA, CRAWL_FREQUENCY_HZ),
-    "swim": _alternating(None, SWIM_FREQUENCY_HZ),  # 160 kPa capped (swim.swim_pressure_pa)
-    "grasp": _grasp_policy,
-}
+# The seed's gaits and the grasp's timing (softjump.bhsba.policies), as dm_control's scripts.
+POLICIES = policies.POLICIES
+SWING_GAITS = policies.SWING_GAITS

@@ -4,6 +4,7 @@
 (joint-torque driver), MJCF: `rig_parts` (shared parts), `swing_model`, `crawler_model`,
 `swimmer_model`, `gripper_model` (one builder per rig), `model` (scenes, dispatch, compile);
 experiments: `swing` (swing, blocking force), `crawl`, `swim`, `grip` (payload), `experiment`
-(shared checks, the gait's command), `design` (pretension). The actuator's mechanics come from
+(shared checks, the gait's command), `design` (pretension), `policies` (the tasks'
+scripted policies). The actuator's mechanics come from
 `models/bhsba/calibration/sba.json`.
 """
