@@ -39,3 +39,18 @@ def cli_under_file_limit():
         )
 
     return run
+
+
+@pytest.fixture
+def reseal_calibration():
+    """Write a calibration file's JSON `raw` (edited by a test) to `path` with fresh content
+    hashes, as `softjump.calibration.write` would: for testing a loader's own checks behind
+    the tamper check. Returns the path."""
+    from softjump import calibration
+
+    def reseal(raw: dict, path):
+        fields = ("source", "generator", "solver_version", "inputs", "values", "curves", "notes")
+        calibration.write(raw["robot"], raw["name"], **{k: raw[k] for k in fields}, path=path)
+        return path
+
+    return reseal

@@ -173,7 +173,7 @@ def test_models_refuse_pressures_beyond_the_shipped_map():
         simulate.check_pressure(top + 10e3, BhsbaParams())
 
 
-def test_a_ragged_torque_map_is_refused_naming_the_file(tmp_path):
+def test_a_ragged_torque_map_is_refused_naming_the_file(tmp_path, reseal_calibration):
     """A corrupt calibration (a torque_map missing its last row) is a CalibrationError that
     names the file, not a numpy reshape error."""
     import json
@@ -182,16 +182,17 @@ def test_a_ragged_torque_map_is_refused_naming_the_file(tmp_path):
     raw = json.loads(shipped.path.read_text())
     for column in raw["curves"]["torque_map"].values():
         del column[-1]
-    bad = tmp_path / "ragged.json"
-    bad.write_text(json.dumps(raw))
+    bad = reseal_calibration(raw, tmp_path / "ragged.json")
     with pytest.raises(calibration.CalibrationError, match="ragged.json.*every angle"):
         actuator_analytic.torque_map_table(calibration.load("bhsba", "ragged", path=bad))
 
 
 @pytest.mark.parametrize("key", ["bending_stiffness_n_m2", "max_pressure_pa"])
-def test_a_non_positive_calibration_value_is_refused(tmp_path, monkeypatch, key):
-    """Values are not in the inputs hash, so a hand-edited stiffness or pressure range would
-    change every answer silently: the loader refuses a non-positive one, naming it."""
+def test_a_non_positive_calibration_value_is_refused(
+    tmp_path, monkeypatch, reseal_calibration, key
+):
+    """A stiffness or pressure range written as 0 (with matching content hashes) would change
+    every answer: the loader refuses a non-positive one, naming it."""
     import json
 
     from softjump import paths
@@ -199,8 +200,7 @@ def test_a_non_positive_calibration_value_is_refused(tmp_path, monkeypatch, key)
 
     raw = json.loads(paths.calibration_file("bhsba", "sba").read_text())
     raw["values"][key] = 0.0
-    bad = tmp_path / "sba.json"
-    bad.write_text(json.dumps(raw))
+    bad = reseal_calibration(raw, tmp_path / "sba.json")
     monkeypatch.setattr(paths, "calibration_file", lambda robot, name: bad)
     with pytest.raises(calibration.CalibrationError, match=f"{key} = 0.0 must be > 0"):
         params._load_actuator.__wrapped__("sba")

@@ -37,7 +37,7 @@ def test_the_robot_loads_the_fem_calibration_by_default():
     assert fem.snap_pressure_pa == pytest.approx(seed.snap_pressure_pa, rel=0.05)
 
 
-def test_a_snap_energy_beyond_p_c_v_2_is_refused(tmp_path):
+def test_a_snap_energy_beyond_p_c_v_2_is_refused(tmp_path, reseal_calibration):
     """U_s = p_c (V_2 - V_1) + E_1 - E_2 <= p_c V_2 (E_1 <= p_c V_1 on the rising path, E_2 >=
     0); both shipped files keep it (16.2 <= 58.7 mJ, 2.8 <= 67.2 mJ), a 1 J edit does not."""
     import json
@@ -49,7 +49,6 @@ def test_a_snap_energy_beyond_p_c_v_2_is_refused(tmp_path):
         assert snap.snap_energy_j <= snap.snap_pressure_pa * snap.post_snap_volume_change_m3
     raw = json.loads(paths.calibration_file("jumper", "shell").read_text())
     raw["values"]["snap_energy_j"] = 1.0
-    bad = tmp_path / "shell.json"
-    bad.write_text(json.dumps(raw))
+    bad = reseal_calibration(raw, tmp_path / "shell.json")
     with pytest.raises(calibration.CalibrationError, match="exceeds p_c V_2"):
         SnapModel.load(path=bad)

@@ -68,6 +68,13 @@ REQUIRED = (
     "max_pressure_pa",
 )
 CURVES = ("free_bending", "blocked_torque")  # the analytic file adds "torque_map"
+# What the robot's loader reads (softjump.bhsba.params): name -> (columns, least points). The
+# torque map and (FEM files) the free bending curve are read when present; then they need these.
+REQUIRED_CURVES = {"blocked_torque": (("pressure_pa", "torque_nm"), 2)}
+OPTIONAL_CURVES = {
+    "torque_map": (("angle_rad", "pressure_pa", "torque_nm"), 4),  # >= 2 angles x 2 pressures
+    "free_bending": (("pressure_pa", "angle_rad"), 2),
+}
 
 INPUTS = {
     "youngs_modulus_pa": 35.0e3,  # seed 002 Table S1 (via issue 5): E of Ecoflex-50, homogenised

@@ -173,7 +173,11 @@ class _MapInterpolator:
 
 @functools.lru_cache(maxsize=4)
 def _load_actuator(name: str) -> SbaActuator:
-    cal = calibration.load("bhsba", name, required=REQUIRED)
+    cal = calibration.load(
+        "bhsba", name, required=REQUIRED, required_curves=actuator_analytic.REQUIRED_CURVES
+    )
+    present = {k: v for k, v in actuator_analytic.OPTIONAL_CURVES.items() if k in cal.curves}
+    calibration.require_curves(cal, present)
     for key in REQUIRED:  # every one is a size, a stiffness, a mass or a pressure
         if not cal.value(key) > 0.0:
             raise calibration.CalibrationError(f"{cal.path}: {key} = {cal.value(key)!r} must be > 0")

@@ -4,6 +4,6 @@
 came from a seed table or from `softjump.fem`.
 """
 
-from softjump.calibration.files import Calibration, CalibrationError, load, write
+from softjump.calibration.files import Calibration, CalibrationError, load, require_curves, write
 
-__all__ = ["Calibration", "CalibrationError", "load", "write"]
+__all__ = ["Calibration", "CalibrationError", "load", "require_curves", "write"]

@@ -80,8 +80,10 @@ class FingerMechanics:
     def load(cls, params: ActuatorParams = DEFAULT, calibration=None) -> FingerMechanics:
         """From a `fourchamber/unit` calibration (default: the committed file)."""
         cal = calibration or calibration_files.load(
-            ROBOT, "unit", required=unit_analytic.REQUIRED
-        )
+            ROBOT, "unit", required=unit_analytic.REQUIRED,
+            required_curves=unit_analytic.REQUIRED_CURVES,
+        )  # fmt: skip
+        calibration_files.require_curves(cal, unit_analytic.REQUIRED_CURVES)
         # An analytic file for another section than this finger's is recomputed for this one
         # (the moment balance is closed form), so every ActuatorParams section field acts.
         if cal.source == "analytic" and not unit_analytic.same_section(cal.inputs, params.section()):

@@ -46,6 +46,8 @@ SOLVER_VERSION = "pneunet-yeoh-moment-v1"
 REFERENCE_PRESSURE_PA = 100.0e3  # seed 001 §2.2: the FEM bend angles are quoted at 100 kPa
 REQUIRED = ("influence_k", "bend_angle_single_100kpa_rad", "bend_angle_dual_100kpa_rad")
 CURVE_COLUMNS = ("pressure_pa", "unit_angle_rad", "blocked_moment_nm")
+# What FingerMechanics.load reads: name -> (columns, least points) (interpolated tables).
+REQUIRED_CURVES = {name: (CURVE_COLUMNS, 2) for name in ("single_chamber", "dual_chamber")}
 
 _STRIPS = 24  # strips per wall across the bending direction (quadrature of the section integral)
 

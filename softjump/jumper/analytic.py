@@ -18,6 +18,7 @@ from softjump.jumper.params import JumperParams
 Mode = Literal["quasi_static", "preset"]
 MODES: tuple[str, ...] = ("quasi_static", "preset")
 REQUIRED_KEYS = shell_seed.REQUIRED  # every jumper shell calibration has these, seed or FEM
+REQUIRED_CURVES: dict = {}  # the snap model reads values only (the FEM file's `pv` is for plots)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -50,7 +51,9 @@ class SnapModel:
 
         "shell" (default) is the FEM calibration, "shell_seed" the seed's values.
         """
-        cal = calibration.load("jumper", name, required=REQUIRED_KEYS, path=path)
+        cal = calibration.load(
+            "jumper", name, required=REQUIRED_KEYS, path=path, required_curves=REQUIRED_CURVES
+        )
         values = {key: cal.value(key) for key in REQUIRED_KEYS}
         if not values["theta_2_rad"] > values["theta_1_rad"]:
             raise calibration.CalibrationError(
