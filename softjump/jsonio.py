@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 
+from softjump import interrupts
 from softjump.validation import InputError
 
 
@@ -49,7 +50,12 @@ def dumps(value: Any, indent: int | None = None) -> str:
 
 @contextlib.contextmanager
 def atomic_path(path: str | os.PathLike, make_parents: bool = False) -> Iterator[Path]:
-    """Yield a temporary path beside `path`; rename it onto `path` only if the block succeeds."""
+    """Yield a temporary path beside `path`; rename it onto `path` only if the block succeeds.
+
+    The temporary is removed on any exception, Ctrl-C (KeyboardInterrupt) and SIGTERM (which
+    raises `softjump.interrupts.Terminated` inside the block, unless the program has its own
+    handler).
+    """
     target = Path(path)
     if target.is_dir():
         raise InputError(f"output path {str(target)!r} is a directory")
@@ -57,18 +63,19 @@ def atomic_path(path: str | os.PathLike, make_parents: bool = False) -> Iterator
         target.parent.mkdir(parents=True, exist_ok=True)
     elif not target.parent.is_dir():
         raise InputError(f"output folder {str(target.parent)!r} does not exist")
-    fd, tmp_name = tempfile.mkstemp(
-        prefix=f".{target.stem}.", suffix=f".partial{target.suffix}", dir=target.parent
-    )
-    os.close(fd)
-    tmp = Path(tmp_name)
-    try:
-        yield tmp
-        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes 0600; give the usual file mode
-        os.replace(tmp, target)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+    with interrupts.raising():
+        fd, tmp_name = tempfile.mkstemp(
+            prefix=f".{target.stem}.", suffix=f".partial{target.suffix}", dir=target.parent
+        )
+        tmp = Path(tmp_name)
+        try:
+            os.close(fd)
+            yield tmp
+            os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes 0600; give the usual file mode
+            os.replace(tmp, target)
+        finally:
+            if tmp.exists():
+                tmp.unlink()
 
 
 def write_text_atomic(path: str | os.PathLike, text: str, make_parents: bool = False) -> Path:

@@ -51,10 +51,15 @@ def check_fps(fps: float, max_hz: float = _MAX_FPS) -> float:
     return in_range("fps", fps, 1.0, max_hz, "Hz")
 
 
+MAX_SEED = 2**32  # exclusive: numpy's RandomState, which the tasks' `random` builds, takes less
+
+
 def check_seed(seed: int) -> int:
-    """A non-negative integer seed; InputError otherwise."""
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise InputError(f"seed must be an integer >= 0, got {seed!r}")
+    """An integer seed in [0, 2**32); InputError otherwise."""
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not (
+        0 <= seed < MAX_SEED
+    ):
+        raise InputError(f"seed must be an integer in [0, 2**32 = {MAX_SEED}), got {seed!r}")
     return int(seed)
 
 
@@ -238,6 +243,14 @@ def _renderer(model, width: int, height: int) -> Iterator[Any]:
 
             gl_context.GLContext = EglContext
         renderer = mujoco.Renderer(model, height=height, width=width)
+    except Exception as err:  # noqa: BLE001 (OpenGL, EGL and MuJoCo each raise their own)
+        backend = os.environ.get("MUJOCO_GL")
+        setting = f"MUJOCO_GL={backend!r}" if backend is not None else "MUJOCO_GL unset"
+        reason = " ".join(str(err).split()) or type(err).__name__
+        raise InputError(
+            f"cannot render with {setting}: {type(err).__name__}: {reason}; use MUJOCO_GL=egl "
+            "(headless) or glfw (a display)"
+        ) from None
     finally:
         if swap:
             gl_context.GLContext = original

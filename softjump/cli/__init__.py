@@ -10,9 +10,10 @@ import argparse
 import importlib
 import os
 import pkgutil
+import signal
 import sys
 
-from softjump import __version__
+from softjump import __version__, interrupts
 from softjump.calibration import CalibrationError
 from softjump.cli import output
 from softjump.validation import InputError
@@ -32,19 +33,69 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    try:
-        result = args.func(args)
-    except (InputError, CalibrationError) as err:
-        print(f"softjump {args.command}: error: {err}", file=sys.stderr)
-        return 2
-    except OSError as err:  # an output path that cannot be written
-        print(f"softjump {args.command}: error: {err}", file=sys.stderr)
-        return 2
+    """Run one command; exit status 0, 2 (bad input, a file or stdout that cannot be written),
+    130 (SIGINT) or 143 (SIGTERM); every failure is one line on stderr, no traceback."""
+    command = ["softjump"]  # the command's name for messages, once parsed
+    with interrupts.raising((signal.SIGINT, signal.SIGTERM)):
+        try:
+            return _run(argv, command)
+        except BaseException as err:
+            signum = interrupts.received()
+            if signum is None and isinstance(err, KeyboardInterrupt):
+                signum = signal.SIGINT
+            if signum is not None:  # whatever the cleanup raised on the way out
+                name = interrupts.NAMES[signum]
+                print(f"{' '.join(command)}: stopped by {name}", file=sys.stderr)
+                return interrupts.exit_code(signum)
+            if isinstance(err, (InputError, CalibrationError, OSError)):
+                # OSError: an output path that cannot be written
+                print(f"{' '.join(command)}: error: {_one_line(err)}", file=sys.stderr)
+                return 2
+            raise
+
+
+def _run(argv: list[str] | None, command: list[str]) -> int:
+    _check_mujoco_gl()
+    args = build_parser().parse_args(argv)
+    command.append(args.command)
+    result = args.func(args)
     if result is not None:
         try:
             output.emit(result, as_json=getattr(args, "json", False))
+            sys.stdout.flush()
         except BrokenPipeError:  # `softjump ... | head`: the reader left, nothing to report
-            sys.stdout = open(os.devnull, "w")  # noqa: SIM115 (interpreter closes it at exit)
+            _stdout_to_devnull()
+        except OSError as err:  # a full disk or /dev/full behind `>`
+            _stdout_to_devnull()
+            raise InputError(f"cannot write the result to stdout: {err}") from None
     return 0
+
+
+def _stdout_to_devnull() -> None:
+    """Point stdout at /dev/null, so the interpreter's own flush at exit fails no more."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError, AttributeError):  # not a real file (a test's capture)
+        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 (interpreter closes it at exit)
+
+
+def _one_line(err: BaseException) -> str:
+    return " ".join(str(err).split("\n")).strip() or type(err).__name__
+
+
+def _check_mujoco_gl() -> None:
+    """InputError naming MUJOCO_GL if MuJoCo or dm_control refuses its value: both read it on
+    import and raise RuntimeError, before any command could say what is wrong."""
+    value = os.environ.get("MUJOCO_GL")
+    if value is None:
+        return
+    try:
+        import dm_control._render  # noqa: F401
+        import mujoco  # noqa: F401
+    except RuntimeError as err:
+        raise InputError(
+            f"environment variable MUJOCO_GL={value!r} is not a usable rendering backend "
+            f"({_one_line(err)}); use egl (headless), osmesa or glfw, or unset it"
+        ) from None

@@ -113,8 +113,8 @@ def register(subparsers) -> None:
 def _common(parser: argparse.ArgumentParser, pressure_kpa: float | None) -> None:
     parser.add_argument("--variant", choices=VARIANTS, default="bh-sba", help="actuator variant")
     parser.add_argument(
-        "--pretension", type=float, default=units.m_to_mm(SEED_PRETENSION_M), metavar="MM",
-        help="spring Delta x_I, mm",
+        "--pretension", type=float, default=None, metavar="MM",
+        help=f"spring Delta x_I, mm (bh-sba only; default {units.m_to_mm(SEED_PRETENSION_M):g})",
     )
     parser.add_argument(
         "--pressure", type=float, default=pressure_kpa, metavar="KPA",
@@ -133,8 +133,28 @@ def _spine_coupling_flag(parser: argparse.ArgumentParser) -> None:
     )
 
 
+def _refuse_flags_the_variant_lacks(args) -> None:
+    """InputError for a flag that does not apply to `--variant` (it would be dropped)."""
+    variant = args.variant
+    if args.pretension is not None and variant != "bh-sba":
+        raise validation.InputError(
+            f"--pretension applies to --variant bh-sba only: {variant!r} has no spring"
+        )
+    if args.spine_coupling is not None and variant == "sba":
+        raise validation.InputError(
+            "--spine-coupling applies to --variant h-sba and bh-sba only: 'sba' has no spine"
+        )
+    if getattr(args, "start", None) == "rest" and variant != "bh-sba":
+        raise validation.InputError(
+            f"--start rest applies to --variant bh-sba only: {variant!r} has no rest state "
+            "off zero (use --start held)"
+        )
+
+
 def _params(args) -> BhsbaParams:
-    pretension_m = units.mm_to_m(validation.finite("--pretension", args.pretension, "mm"))
+    _refuse_flags_the_variant_lacks(args)
+    pretension_mm = units.m_to_mm(SEED_PRETENSION_M) if args.pretension is None else args.pretension
+    pretension_m = units.mm_to_m(validation.finite("--pretension", pretension_mm, "mm"))
     return BhsbaParams(
         variant=args.variant, pretension_m=pretension_m, spine_coupling=args.spine_coupling
     )
