@@ -1,47 +1,8 @@
-"""Closed-form calibration of the BH-SBA's soft bending actuator (SBA): EI, EA, pressure torque.
-
-Writes the shipped `models/bhsba/calibration/sba.json` (source "analytic"). The FEM
-(`actuator_fem`) writes `sba_fem.json` with the same keys beside it; it is not the default
-(models/bhsba/README.md "FEM map": it ends at 60 kPa and is 2.4x stiffer than the seed's E).
-This module is the one source of truth for the actuator's geometry and material:
-`softjump.bhsba` reads them only through the calibration file.
-
-Seed: `../shared/seeds/002_ff9d69c7e7fbcbc5.txt` ("seed 002"). Its Table S1 did not survive the text
-extraction; the values below are Table S1 as quoted in issue 5 (E, L, channel, section) and the
-seeds README's reading (density 1e-9 t/mm^3 = 1000 kg/m^3).
-
-Model (homogenised, linear elastic, as seed 002 S-2 "simplified through homogenization"):
-- Section: a solid b x h rectangle (b = 20 mm wide, h = 14 mm thick in the bending direction;
-  ASSUMPTION on which side is which: two 20 mm actuators beside a spine make the 60 mm wide
-  crawler of Movie S4). EI = E b h^3 / 12, EA = E b h.
-- Channels (our reading of the lost Table S1 section, every dimension an ASSUMPTION but the
-  2 x 6 mm channel; models/bhsba/README.md): Fig. S1B's "patterned channel" as PneuNet
-  chambers 2 mm along the length and 6 mm deep through the thickness, spanning the width less
-  two 2 mm side walls (w_c = 16 mm). A two-way 14 mm section cannot stack two 6 mm chambers
-  with walls >= 1 mm (6 + 6 leaves 2 mm for two roofs and a strain layer), so the two faces'
-  chambers interleave along the length: two identical cast halves (1 mm sealing roof, 6 mm
-  chambers, 2 mm walls) bonded face to face, offset by half a pitch, so each half's chamber
-  mouths are closed by the other half's walls. Pitch: chamber 2, wall 2, chamber of the other
-  face 2, wall 2 mm; 4 mm end walls; 8 chambers per face. Each chamber reaches the mid-plane;
-  its centroid sits e = h/2 - roof - depth/2 = 3 mm from it.
-- Pressure torque: cutting the beam through a pressurised chamber, the fluid pushes on the
-  chamber's end wall with p A_c (A_c = w_c x depth) at its centroid; the solid must carry that
-  as a tension p A_c and a moment p A_c e about the neutral axis. Blocked torque
-  T_b(p) = A_c e p; free angle theta_free(p) = A_c e L p / EI (uniform curvature, linear).
-- On the spine (sba-analytic-v4), the torque is the pressure's virtual work through S-2's
-  strain field (the small-strain sum its energy uses: fibre strain kappa y - eps over the
-  length L, kappa = 2 tan(theta/2) / L, eps = 1 - theta / (2 tan(theta/2))): a face's chambers
-  at y = e gain A_c e L dkappa/dtheta per radian from the bend and lose A_c beta L d eps/dtheta
-  from the axial squeeze, so T_p(p, theta) = p A_c (e sec^2(theta/2) - beta L d eps/dtheta) and
-  the face volume V_0 + A_c (2 e tan(theta/2) - beta L eps). (The exact length of that fibre on
-  S-2's arc, (R + e) theta, would give the bend lever e at every angle; models/bhsba/README.md
-  "Spine coupling" says what that changes.) beta is
-  the share of S-2's squeeze that shortens the chambers (1: the whole actuator's shortening
-  is chamber gap). It is the file's one FITTED input (`spine_coupling`), fitted to seed 002's
-  Movie S2 and Fig. S7 statements (models/bhsba/README.md "Spine coupling"; tested in
-  tests/test_bhsba_analytic.py).
-  Neglected: the walls' bending, strain stiffening, ballooning; the FEM calibration
-  (`actuator_fem`, `sba_fem.json`) resolves them.
+"""Closed-form calibration of the BH-SBA's soft bending actuator (`sba.json`, the robots'
+default): EI, EA and the pressure torque, on the spine with one fitted input (the spine coupling
+beta); the one source of truth for the actuator's geometry and material, which `softjump.bhsba`
+reads only through the file. Model and assumptions: models/bhsba/README.md, "Calibration:
+sba.json".
 """
 
 from __future__ import annotations
@@ -56,6 +17,8 @@ GENERATOR = "softjump.bhsba.actuator_analytic"
 SOLVER_VERSION = "sba-analytic-v4"
 ROBOT = "bhsba"
 NAME = "sba"
+# The file's notes: a fixed pointer to the derivation (prose there is not data here).
+NOTES = "See models/bhsba/README.md, 'Calibration: sba.json'"
 
 # Keys every SBA calibration carries (the FEM one must write them too).
 REQUIRED = (
@@ -283,7 +246,7 @@ def write(path=None) -> files.Calibration:
         inputs=INPUTS,
         values=values(),
         curves=curves(),
-        notes=__doc__.strip(),
+        notes=NOTES,
         path=path,
     )
 

@@ -1,33 +1,7 @@
-"""The BH-SBA soft bending actuator's calibration from softjump.fem (2.5D longitudinal section).
-
-Writes `models/bhsba/calibration/sba_fem.json` (`NAME`); the robots load the analytic `sba.json`.
-
-Model: the longitudinal section of one SBA (x along the 70 mm length, y through the 14 mm
-thickness), Ecoflex-50 Yeoh (seed 002 section 5: C10 = 0.019, C20 = 0.0009,
-C30 = -4.75e-6 MPa), chambers as `actuator_analytic.INPUTS` lays them out (interleaved 2 x 6 mm
-chambers of the two faces, 1 mm roofs, 2 mm walls and side walls, 4 mm end walls). Every cell
-carries the out-of-plane depth of the material the 3D actuator has there ("2.5D"): 20 mm
-where the section is solid, the two 2 mm side walls beside a chamber; the pressure acts over
-the chamber's 16 mm span. Every cell is a plane-stress plate (sigma_zz = 0, exactly
-incompressible): a 20 mm wide beam bends with free lateral faces (its Searle parameter
-b^2 / (R h) < 0.5 at these curvatures). The pressurised face's chambers lie below the
-mid-plane (y < h/2), so pressure bends the actuator toward +y (counter-clockwise, +theta).
-- free_bending: tip rotation against pressure, base clamped, tip free (Riks; ends at
-  max_pressure_pa, at a pressure limit point, or where the tip passes 180 deg: the curled
-  actuator would touch itself and the FEM has no contact).
-- torque_map (one actuator, one face): the actuator held on seed 002 S-2's kinematics (links
-  of L/2 on its axis, joint at mid-length; uniform curvature 2 tan(theta/2) / L, axial strain
-  eps): base face clamped, tip face moved rigidly with the second link, and the neutral axis
-  y = h/2 held on S-2's arc (`spine_nodes`; without it the straight spine-held actuator buckles
-  between its tied ends near 33 kPa). The joint torque is the generalised reaction
-  T(p, theta) = dPi/dtheta (Pi = stored energy - p V; envelope theorem: the held nodes'
-  reactions times their d u / d theta); the pressure torque is
-  T_p(p, theta) = T(0, theta) - T(p, theta) (positive: the face drives +theta). 9 angles in
-  [-60, 60] deg, 10 kPa steps; the map ends below the first failed sweep (`map_end_pa`).
-- blocked_torque: T_p(p, 0), the actuator held straight on the spine.
-- spine_elastic_torque: T(0, theta), to set beside S-2's EI/EA terms.
-- bending_stiffness_n_m2: EI = M_blocked / kappa_free at small pressure (tip x held for M),
-  axial_stiffness_n: EA from a small axial stretch (linear).
+"""The BH-SBA soft bending actuator's calibration from softjump.fem (`sba_fem.json`): a 2.5D
+longitudinal section gives the free bending curve, the spine-held torque map and the
+stiffnesses, beside the analytic `sba.json` the robots load (it ends at 60 kPa and is 2.4x
+stiffer than the seed's E). Model: models/bhsba/README.md, "Calibration: sba_fem.json".
 """
 
 from __future__ import annotations
@@ -51,6 +25,8 @@ REQUIRED = actuator_analytic.REQUIRED
 # reading's map ends at 60 kPa (its 1 mm roofs balloon) and its section is 2.4x stiffer than the
 # seed's homogenised E = 35 kPa, both against the seed's operation (80, 90, 160 kPa; +-60 deg).
 NAME = "sba_fem"
+# The file's notes: a fixed pointer to the derivation (prose there is not data here).
+NOTES = "See models/bhsba/README.md, 'Calibration: sba_fem.json'"
 SHIPPED_REFINEMENT = 2
 CHECK_REFINEMENT = 1
 YEOH_PA = (0.019e6, 0.0009e6, -4.75e-6 * 1e6)  # seed 002 section 5, Ecoflex-50, MPa -> Pa
@@ -430,7 +406,7 @@ def write(
         inputs=inputs(refinement),
         values=result.values,
         curves=result.curves,
-        notes=__doc__.strip() + ("\nEnds: " + result.ended if result.ended else ""),
+        notes=NOTES + ("\nEnds: " + result.ended if result.ended else ""),  # where the FEM stopped
         path=path,
     )
 

@@ -1,33 +1,8 @@
-"""The four-chamber PneuNet unit's Yeoh moment balance (seed 001 §3.1-3.2), and its calibration file.
-
-This module is the one source of truth for the actuator's cross-section and material
-(`PneuNetSection`): the calibration layer needs them to write `models/fourchamber/calibration/
-unit.json`, and nothing below the robot may import `softjump.fourchamber`. The robot's
-`ActuatorParams` takes its defaults from `DEFAULT_SECTION`; a FEM generator (in this layer,
-calling `softjump.fem`) takes the same object as its input.
-
-Derivation (seed 001 §3, equations lost; our reading of the text, see models/fourchamber/README.md):
-- One PneuNet unit of pitch l (the seed's "unit thickness", 6.5 mm) bends by a central angle
-  theta_u about a neutral axis through the section centroid (the cruciform constraint layer,
-  rigid for the driving moment). A wall fibre at distance d from that axis, on the pressurised
-  side, is stretched along the actuator axis by lambda = 1 + d theta_u / l (Eq. 5: elongation
-  along the centreline taken as the axial elongation).
-- Yeoh, incompressible, no strain across the width (plane strain: lambda_2 = 1, lambda_3 =
-  1/lambda): W = C10 (I1-3) + C20 (I1-3)^2 with I1 - 3 = lambda^2 + lambda^-2 - 2, nominal stress
-  s = dW/dlambda = 2 (lambda - lambda^-3) [C10 + 2 C20 (I1-3)] (Eqs. 1-2).
-- Driving moment: the gauge pressure on the chamber's front and rear faces, p * integral(d dA)
-  over the pressurised chamber faces.
-- Resisting moment: integral(s(lambda(d)) d dA) over the walls of the inflated chamber(s) on
-  the tension side (d > 0): the outer ("top") wall, the outer side wall and the halves of the
-  cruciform arms that bound the chamber. The non-inflated chambers are neglected (seed
-  assumption 1; §2.2 FEM: their stress is ~10x lower).
-  The front/back (end) walls of a unit lie across the axis: a section cut through the chamber
-  carries no axial stress in them, and their plate-bending resistance is below 1e-4 of the wall
-  term for this geometry, so their moment is taken as zero (our reading; k absorbs the rest).
-- Balance: p * S = k * M_res(theta_u), k = 0.6 (seed 001 §4.2), solved for theta_u; the
-  actuator's angle is theta_t = n theta_u with n = 7 (seed 001 §3, assumption 4).
-Dual-chamber (two adjacent chambers at one pressure, phi = 0, +-90, 180 deg) and single-chamber
-(phi = +-45, +-135 deg) cases are the same integral over different active chambers.
+"""The four-chamber PneuNet unit's Yeoh moment balance (seed 001 §3.1-3.2) and its calibration
+file `unit.json`, which the finger loads: the one source of truth for the actuator's
+cross-section and material (`PneuNetSection`; the robot's `ActuatorParams` and the FEM generator
+take it), since nothing below the robot may import `softjump.fourchamber`. Derivation:
+models/fourchamber/README.md, "Calibration: unit.json".
 """
 
 from __future__ import annotations
@@ -41,6 +16,8 @@ from softjump.calibration import files
 
 GENERATOR = "softjump.fourchamber.unit_analytic"
 SOLVER_VERSION = "pneunet-yeoh-moment-v1"
+# The file's notes: a fixed pointer to the derivation (prose there is not data here).
+NOTES = "See models/fourchamber/README.md, 'Calibration: unit.json'"
 
 # Keys every `fourchamber/unit` calibration carries (the FEM one too).
 REFERENCE_PRESSURE_PA = 100.0e3  # seed 001 §2.2: the FEM bend angles are quoted at 100 kPa
@@ -248,7 +225,7 @@ def _contents(section: PneuNetSection) -> dict:
             "single_chamber": curve(section, "single"),
             "dual_chamber": curve(section, "dual"),
         },
-        "notes": __doc__.strip(),
+        "notes": NOTES,
     }
 
 

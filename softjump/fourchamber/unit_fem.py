@@ -1,45 +1,8 @@
-"""The four-chamber PneuNet unit's calibration from softjump.fem (seed 001 §2.2, §3, §4.2).
-
-Writes `models/fourchamber/calibration/unit_fem.json` (source "fem"; registered in
-`softjump calibrate`), same keys as `unit_analytic` (`REQUIRED`, curves `single_chamber` /
-`dual_chamber` with `pressure_pa`, `unit_angle_rad`, `blocked_moment_nm`). The finger loads
-the analytic `unit.json` by default: this reading's unit is 6.7x softer against an external
-moment than the seed's gripper and crawler need (models/fourchamber/README.md "FEM reading of
-the unit"); `model.FingerMechanics.load(calibration=files.load("fourchamber", "unit_fem"))`
-drives a finger with it.
-
-FEM model ("2.5D" plane strain, our reading of the 3D unit; softjump/fem/README.md section
-"Four-chamber unit"): the longitudinal section of one unit in the two-chamber bending plane
-(phi = 90 deg), from mid-gap to mid-gap. Across the section, bottom up: the outer wall of
-chambers 3/4, chambers 3/4 (vented), the cruciform's transverse arm, chambers 1/2
-(pressurised), their outer wall; along the axis half a gap, an end wall, the chamber, an end
-wall, half a gap. Each cell carries the out-of-plane depth of the material the 3D section has
-there: outer walls, end walls and the transverse arm span the width W; beside the chambers the
-longitudinal arm and the two side walls remain (t_c + 2 t_w, thin plates in the plane, plane
-stress); in the gaps only a centred cross of the two arms, each `gap_cruciform_span_m` long,
-joins the units (the longitudinal arm as a thin plate, the transverse arm as a plate of that
-width). Walls are plane strain (their width is held by the end walls). Yeoh C10 = 0.16,
-C20 = 0.02 MPa (seed 001 §2.2); geometry: `SECTION` below, the analytic section with uniform
-1 mm walls and the cross cut back in the gaps. The base mid-gap face is clamped; the unit angle is the tip
-mid-gap face's rotation; the blocked moment holds that face's axial displacements.
-
-The one lost dimension sized to a seed number is `gap_cruciform_span_m`: the two-chamber bend
-at 100 kPa is the seed's FEM 66 deg (n = 7) on the shipped mesh (`size_gap_span`). The checks
-are then the FEM-implied influence coefficient k (least squares of the seed's balance
-p S = k M_res(theta_u), `unit_analytic`, over the FEM dual-chamber points, as the seed
-fitted k on dual-chamber data, §4.2) against the seed's 0.6, and the one-chamber bend against
-the seed's FEM 50 deg.
-
-One chamber (phi = 45 deg) is a 3D bend about the section's diagonal, outside this slice. Its
-curve comes from the FEM dual curve by load superposition: chamber 1's pressure load is half
-of the 1+2 load plus half of the 1+4 load (loads add), the two dual loads are 90 deg apart,
-and a section with four-fold symmetry bends alike in every direction (its second moment is
-isotropic), so in the linear range the single-chamber unit responds as the dual-chamber unit
-does to 1/sqrt(2) of the pressure: theta_s(p) = theta_d(p / sqrt 2), M_s(p) = M_d(p) / sqrt 2.
-The seed's own route (the balance with the FEM-implied k) is reported beside it
-(`bend_angle_single_balance_100kpa_rad`): the balance neglects the passive neighbours' walls
-on the tension side (seed assumption 1), so it breaks this superposition even at small
-pressure (its single/dual ratio is 0.84, superposition's 0.71, the seed FEM's 0.76).
+"""The four-chamber PneuNet unit's calibration from softjump.fem (`unit_fem.json`, registered
+in `softjump calibrate`): a 2.5D plane-strain section of one unit, with the keys of
+`unit_analytic`, kept beside the analytic file the finger loads to show what a FEM reading of
+the lost geometry gives (6.7x softer against external moments than the seed's robots need).
+Model, sizing and checks: models/fourchamber/README.md, "Calibration: unit_fem.json".
 """
 
 from __future__ import annotations
@@ -59,7 +22,9 @@ from softjump.fourchamber import unit_analytic
 
 GENERATOR = "softjump.fourchamber.unit_fem"
 REQUIRED = unit_analytic.REQUIRED
-NAME = "unit_fem"  # beside the shipped analytic unit.json (module docstring)
+NAME = "unit_fem"  # beside the shipped analytic unit.json (models/fourchamber/README.md)
+# The file's notes: a fixed pointer to the derivation (prose there is not data here).
+NOTES = "See models/fourchamber/README.md, 'Calibration: unit_fem.json'"
 # The FEM reading of the lost section (ASSUMPTIONS, models/fourchamber/README.md): uniform walls
 # (seed 001 §3.1 "uniform wall thickness") of the one surviving wall dimension, the 1 mm
 # constraint (§4.1); the cross left in the gaps SIZED so the two-chamber bend at 100 kPa is the
@@ -268,7 +233,8 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
     k = implied_k(pressures, angles, section)
     p_ref = unit_analytic.REFERENCE_PRESSURE_PA
     active, passive = wall_stress_pa(refinement, p_ref, section)
-    # One chamber: the dual curve at p / sqrt(2) (module docstring).
+    # One chamber: the dual curve at p / sqrt(2) (models/fourchamber/README.md, "Calibration:
+    # unit_fem.json").
     single = np.interp(pressures / math.sqrt(2.0), pressures, angles)
     single_moment = moments / math.sqrt(2.0)
     fitted = dataclasses.replace(section, influence_k=k)
@@ -339,6 +305,6 @@ def write(
         inputs=inputs(refinement),
         values=result.values,
         curves=result.curves,
-        notes=__doc__.strip(),
+        notes=NOTES,
         path=path,
     )

@@ -1,19 +1,8 @@
-"""The jumper shell's calibration from softjump.fem: the axisymmetric body under internal pressure.
-
-Geometry (seed 000 section 2.2, reading in ../shared/seeds/README.md "Jumper") and materials
-(seed 000 section 2.1) are the inputs; `compute(refinement)` traces the p-V path by Riks and
-returns the values `softjump.jumper.shell_seed.REQUIRED` names, plus the path. The T
-incision is left out (seed 000 section 3.1: the curves with and without it are similar, Fig.
-S4). Modelling choices (ASSUMPTIONS): r_i is the shell's mid-surface radius; the film is the
-flat annulus z in [0, t_f] from the shell's rim face to the tube's foot, of the shell's
-material, with sharp corners (fillets tried, softjump/fem/README.md); bar angles are measured
-between the rim -> pole chord and the tube axis.
-
-One fitted quantity: PRESSURE_SCALE multiplies every shear modulus (an effective modulus). The
-stated geometry snaps at half the seed's measured 28 kPa (the junction's compliance, whose
-shape the lost Fig. 1A held); the scale is set so the snap under the seed's own control
-(syringe, Eq. 3) is 28 kPa. An incompressible body's path scales exactly with mu, so volumes
-and angles are untouched predictions; pressures and energies carry the scale.
+"""The jumper shell's FEM calibration (`shell.json`, the jumper's default): the axisymmetric
+body's p-V path under internal pressure, traced by Riks, gives the snap the jumper's spring
+stores (p_c, V_1, U_s, theta_1 / theta_2), with one fitted effective modulus that puts the snap
+under the seed's syringe at its 28 kPa. Derivation, assumptions and the meaning of each value:
+models/jumper/README.md, "Calibration: shell.json".
 """
 
 from __future__ import annotations
@@ -181,17 +170,8 @@ def compute(
     return Result(values, curves, snap, jm)
 
 
-NOTES = (
-    __doc__.strip() + "\n\npressure_scale is the fitted mu_eff / mu (inputs, values)."
-    " snap_pressure_pa is the first pressure maximum of the path (the snap under pressure"
-    " control); volume_limit_* is the first volume maximum after it (the snap under volume"
-    " control). syringe_* is the snap under the seed's syringe inflation (Eq. 3, V_system"
-    " from its section 3.1 numbers): the first maximum of dV + (p/p0) V_system and the state"
-    " with the same stroke on the inverted branch; syringe_snap_energy_j is the energy the"
-    " structure releases there (the area between the air's line and the path)."
-    " snap_energy_j = p_c (V_2 - V_1) - (E_2 - E_1), the area between the path and"
-    " p = p_c; snap_energy_trapezoid_j is the same area by trapezoids on the traced path."
-)
+# The file's notes: a fixed pointer to the derivation (prose there is not data here).
+NOTES = "See models/jumper/README.md, 'Calibration: shell.json'"
 
 
 def write(

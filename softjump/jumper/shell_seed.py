@@ -1,16 +1,6 @@
-"""The jumper shell's calibration read off seed 000 (`shell_seed.json`), kept for comparison.
-
-The jumper loads the FEM calibration (`shell.json`, `softjump.jumper.shell_calibration`) by
-default; `SnapModel.load(name=NAME)` loads this one.
-
-Values and their sections (`../shared/seeds/000_1f52223c87bac0ff.txt`):
-- p_c = 28 kPa: section 3.1, snapping pressure under 0.1 mL/s syringe inflation.
-- volume change 1.7 mL at the limit point, 2.4 mL after snapping: section 3.1.
-- theta_1 = 78 deg, theta_2 = 105 deg: section 3.2, bar angles before/after snapping (FEM).
-- U_s: the printed 0.54 J is inconsistent (seeds README). ASSUMPTION: the equilibrium path
-  between the limit point (1.7 mL, 28 kPa) and the post-snap state (2.4 mL, 28 kPa) is a
-  parabola whose minimum is the 22 kPa the pressure dropped to in the experiment (section 3.1);
-  the area between it and p = p_c is U_s = (2/3) * 6 kPa * 0.7 mL = 2.8 mJ.
+"""The jumper shell's calibration read off seed 000 (`shell_seed.json`), kept beside the FEM
+file for comparison (`SnapModel.load(name=NAME)` loads it). Values, their seed sections and the
+U_s assumption: models/jumper/README.md, "Calibration: shell_seed.json".
 """
 
 from __future__ import annotations
@@ -22,6 +12,8 @@ from softjump.calibration import files
 GENERATOR = "softjump.jumper.shell_seed"
 NAME = "shell_seed"
 SOLVER_VERSION = "seed-000-v1"
+# The file's notes: a fixed pointer to the derivation (prose there is not data here).
+NOTES = "See models/jumper/README.md, 'Calibration: shell_seed.json'"
 
 # Keys every jumper shell calibration carries (the FEM one too).
 REQUIRED = (
@@ -68,7 +60,7 @@ def write(path=None) -> files.Calibration:
         solver_version=SOLVER_VERSION,
         inputs=_INPUTS,
         values=values(),
-        notes=__doc__.strip(),
+        notes=NOTES,
         path=path,
     )
 
