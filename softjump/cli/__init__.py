@@ -92,8 +92,12 @@ def _check_mujoco_gl() -> None:
     if value is None:
         return
     try:
-        import dm_control._render  # noqa: F401
         import mujoco  # noqa: F401
+
+        try:
+            import dm_control._render  # noqa: F401
+        except ImportError:  # a known backend whose library is missing: told where it renders
+            pass
     except RuntimeError as err:
         raise InputError(
             f"environment variable MUJOCO_GL={value!r} is not a usable rendering backend "
