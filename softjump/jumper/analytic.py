@@ -19,6 +19,7 @@ from softjump.jumper.params import JumperParams
 Mode = Literal["quasi_static", "preset"]
 MODES: tuple[str, ...] = ("quasi_static", "preset")
 REQUIRED_KEYS = shell_seed.REQUIRED  # every jumper shell calibration has these, seed or FEM
+REQUIRED_CURVES: dict = {}  # the snap model reads values only (the FEM file's `pv` is for plots)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -53,7 +54,9 @@ class SnapModel:
         (default) the FEM shell's U_s, V_1, theta_1 and theta_2 are replaced by the shipped fit
         (`fit.json`, `softjump fit jumper`); source then reads "fem+fit".
         """
-        cal = calibration.load("jumper", name, required=REQUIRED_KEYS, path=path)
+        cal = calibration.load(
+            "jumper", name, required=REQUIRED_KEYS, path=path, required_curves=REQUIRED_CURVES
+        )
         values = {key: cal.value(key) for key in REQUIRED_KEYS}
         source = cal.source
         fit = fitted_values.values() if fitted and name == "shell" and path is None else {}
