@@ -15,7 +15,7 @@
         <geom group="3"/>
       </default>
       <default class="bar_hinge">
-        <joint range="1.2 2.546" armature="5e-09" damping="0.0003"/>
+        <joint range="1.311 2.383" armature="5e-09" damping="6.283e-05"/>
       </default>
       <default class="supply_pressure">
         <general ctrlrange="0 200000"/>
@@ -39,9 +39,9 @@
       <geom name="part_f" class="visual" size="0.00866 0.00866 0.005" pos="0 0 -0.00465" type="ellipsoid" mass="0" material="jumper_cap"/>
       <site name="centroid" size="0.001" group="4"/>
       <camera name="tracking" quat="0.793 0.6092 0 0" pos="0 -0.3 0.08" mode="trackcom"/>
-      <body name="active_bar" pos="-0.00866 0 -0.00415" quat="0.9872 0 0.1595 0">
+      <body name="active_bar" pos="-0.00866 0 -0.00415" quat="0.9945 0 0.1045 0">
         <inertial pos="0 0 0.003" mass="0.0001727" diaginertia="5.181e-10 5.181e-10 2.159e-11"/>
-        <joint name="bar_hinge" class="bar_hinge" springref="1.996" axis="0 1 0"/>
+        <joint name="bar_hinge" class="bar_hinge" springref="1.833" axis="0 1 0"/>
         <geom name="bar_collision" class="collision" size="0.0005 0.003" pos="0 0 0.003" type="capsule" mass="0"/>
         <geom name="part_b" class="visual" size="0.0005 0.003464 0.003" pos="0 0 0.003" type="box" mass="0" material="jumper_active"/>
         <site name="bar_tip" size="0.0005" pos="0 0 0.006" group="4"/>
@@ -50,7 +50,7 @@
   </worldbody>
 
   <equality>
-    <joint name="latch" joint1="bar_hinge" polycoef="1.25 0 0 0 0" solref="0.0002"/>
+    <joint name="latch" joint1="bar_hinge" polycoef="1.361 0 0 0 0" solref="0.0002"/>
   </equality>
 
   <actuator>
@@ -64,6 +64,6 @@
   </sensor>
 
   <keyframe>
-    <key name="home" qpos="0 0 0.00465 1 0 0 0 1.25"/>
+    <key name="home" qpos="0 0 0.00465 1 0 0 0 1.361"/>
   </keyframe>
 </mujoco>

@@ -137,12 +137,10 @@ class JumperFit:
     fitted_name = fitted.NAME
     solver_version = SOLVER_VERSION
     # Fit settings (softjump.fit.engine): the residuals are smooth in the unknowns, so a small
-    # global stage and one least-squares run suffice; 1e-3 of the unit box steps over the
-    # simulation's 0.1 ms sampling of the flight.
+    # global stage and one least-squares run suffice.
     global_points = 8
     starts = 1
-    diff_step = 1.0e-3
-    max_nfev = 40
+    max_nfev = 100
     _QUANTITIES = (
         "snap_pressure_pa",
         "post_snap_pressure_pa",
