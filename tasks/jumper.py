@@ -25,12 +25,18 @@ SUITE = containers.TaggedTasks()
 
 _CONTROL_TIMESTEP = 0.002  # s
 _TIME_LIMIT = 1.5  # s
-_PILLAR_DISTANCE_RANGE = (0.04, 0.09)  # m, includes the seed's 50, 70, 80 mm (seed 000 §3.3)
-_PILLAR_HEIGHT_RANGE = (0.04, 0.14)  # m, includes the seed's 50, 90, 130 mm
-# The draw keeps h_p <= 1.75 l_p: nearer, taller pillars lie beyond the jump's steepest flight
-# (design scan, models/jumper/README.md "Reach"; the seed's h_p / l_p are 1.0, 1.29, 1.63).
-_PILLAR_MAX_HEIGHT_PER_DISTANCE = 1.75
-_BOTTLE_START_RANGE = (-0.046, -0.040)  # m from the bottle axis, on the floor
+# A fixed pillar (the distance_m / height_m kwargs) may lie anywhere in these ranges (m); the
+# seed's 50, 70, 80 mm and 50, 90, 130 mm pillars (seed 000 §3.3) are inside.
+_PILLAR_DISTANCE_RANGE = (0.04, 0.09)  # m
+_PILLAR_HEIGHT_RANGE = (0.04, 0.14)  # m
+# The per-episode draw covers the box the fitted jumper's design lands on, verified cell by cell
+# (models/jumper/README.md "Reach": l_p 60-80 mm by h_p 60-120 mm; lower pillars are overshot
+# even at p_c, nearer taller ones slide off; the seed's (70, 90) mm is inside).
+_DRAW_DISTANCE_RANGE = (0.06, 0.08)  # m
+_DRAW_HEIGHT_RANGE = (0.06, 0.12)  # m
+# m from the bottle axis, on the floor: the starts from which some preset pressure of the
+# fitted jumper threads the neck (78 kPa from -46.4 mm to 198 kPa from -43.3 mm, _escape_table).
+_BOTTLE_START_RANGE = (-0.046, -0.0435)
 _REST_SPEED = 0.01  # m/s: at rest below this
 _REST_MARGIN = 0.1  # m/s
 _TOP_MARGIN = 0.02  # m: reward falls off over this distance beyond the pillar's top face
@@ -48,12 +54,10 @@ def get_model_and_assets(scene: str = "pillar") -> tuple[str, dict[str, bytes]]:
 
 
 def draw_pillar(random: np.random.RandomState) -> model_lib.Pillar:
-    """A pillar uniform over the task's range, within the reachable h_p <= 1.75 l_p."""
-    while True:
-        distance_m = float(random.uniform(*_PILLAR_DISTANCE_RANGE))
-        height_m = float(random.uniform(*_PILLAR_HEIGHT_RANGE))
-        if height_m <= _PILLAR_MAX_HEIGHT_PER_DISTANCE * distance_m:
-            return model_lib.Pillar(distance_m, height_m)
+    """A pillar uniform over the box the design reaches (README "Reach")."""
+    distance_m = float(random.uniform(*_DRAW_DISTANCE_RANGE))
+    height_m = float(random.uniform(*_DRAW_HEIGHT_RANGE))
+    return model_lib.Pillar(distance_m, height_m)
 
 
 def fixed_pillar(distance_m, height_m) -> model_lib.Pillar | None:

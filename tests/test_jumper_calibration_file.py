@@ -27,11 +27,19 @@ def test_seed_snap_energy_is_the_parabolic_area():
     assert snap.snap_pressure_pa == 28e3 and snap.snap_volume_change_m3 == 1.7e-6
 
 
-def test_the_robot_loads_the_fem_calibration_by_default():
-    """Same loader, either source; the default is the FEM file (issue 3)."""
-    fem, seed = SnapModel.load(), SnapModel.load(name=shell_seed.NAME)
+def test_the_robot_loads_the_fem_calibration_with_the_fit_by_default():
+    """Same loader, either source; the default is the FEM file with the shipped fit's U_s, V_1,
+    theta_1 and theta_2 (issue 12); `fitted=False` gives the FEM file alone."""
+    from softjump.jumper import fitted
+
+    fem, seed = SnapModel.load(fitted=False), SnapModel.load(name=shell_seed.NAME)
     assert fem.source == "fem"
     assert fem.theta_2_rad > fem.theta_1_rad and fem.snap_energy_j > 0.0
+    shipped = SnapModel.load()
+    assert shipped.source == "fem+fit"
+    for key in fitted.SHELL_KEYS:
+        assert getattr(shipped, key) == fitted.values()[key]
+    assert shipped.snap_pressure_pa == fem.snap_pressure_pa  # the FEM's, not fitted
     # The FEM's pressure maximum lies above its syringe snap, fitted to the seed's 28 kPa
     # (softjump/fem/README.md): within 5 % of the seed's p_c.
     assert fem.snap_pressure_pa == pytest.approx(seed.snap_pressure_pa, rel=0.05)

@@ -35,7 +35,9 @@ def test_spring_holds_all_of_u_t_at_theta_1(snap):
     model_lib.release_latch(model, data, budget.total_energy_j, snap)
     stiffness = model.jnt_stiffness[model.joint("bar_hinge").id]
     k = snap.spring_stiffness_nm_per_rad(budget.total_energy_j)
-    np.testing.assert_allclose(stiffness, k, rtol=3e-3)  # keyframe angles: 4 digits in the MJCF
+    # The MJCF keeps theta_1 and theta_2 to 4 digits: up to 2 x 5e-4 rad on the stroke, squared.
+    stroke = abs(snap.theta_1_rad - snap.theta_2_rad)
+    np.testing.assert_allclose(stiffness, k, rtol=2.0 * 1.0e-3 / stroke)
     np.testing.assert_allclose(budget.ejection_energy_j, 0.12 * 40e3 * snap.snap_volume_change_m3)
     quasi = snap.energy("quasi_static", None, P)
     np.testing.assert_allclose(
@@ -70,12 +72,13 @@ def test_latch_release_conserves_energy_without_damping(snap):
     model_lib.reset_latch(model, data)
     budget = snap.energy("preset", 50e3, P)
     model_lib.release_latch(model, data, budget.total_energy_j, snap)
-    totals = []
+    totals, swing = [], []
     for _ in range(50):
         mujoco.mj_step(model, data, nstep=50)
         mujoco.mj_energyVel(model, data)
         totals.append(data.energy[1] + model_lib.spring_energy_j(model, data))
-    assert data.qpos[7] > snap.theta_1_rad + 0.2  # the bar really swung
+        swing.append(data.qpos[7])
+    assert max(swing) > snap.theta_1_rad + 0.2  # the bar really swung
     np.testing.assert_allclose(totals, budget.total_energy_j, rtol=2e-3)
 
 

@@ -69,19 +69,20 @@ def test_scripted_bottle_policy_gets_out():
     assert np.hypot(*last.observation["centroid_position"][:2]) > 0.06
 
 
+@pytest.mark.slow
 def test_pillar_draws_stay_in_the_reachable_region():
-    """The task draws h_p <= 1.75 l_p (models/jumper/README.md "Reach"), and the design lands
-    the robot on pillars along that edge (the nearest, the middle and the 70 mm draw)."""
+    """The task draws l_p 60-80 mm by h_p 60-120 mm (models/jumper/README.md "Reach"), and the
+    design lands the robot on the box's corners and on the first drawn pillars."""
     from softjump.jumper import design_pillar
 
     tasks = suite.domain_module("jumper")
     random = np.random.RandomState(0)
-    for _ in range(2000):
-        pillar = tasks.draw_pillar(random)
-        assert 0.04 <= pillar.distance_m <= 0.09 and 0.04 <= pillar.height_m <= 0.14
-        assert pillar.height_m <= 1.75 * pillar.distance_m
-    for distance_m in (0.04, 0.055, 0.07):
-        assert design_pillar(distance_m, 1.75 * distance_m).verified
+    pillars = [tasks.draw_pillar(random) for _ in range(2000)]
+    for pillar in pillars:
+        assert 0.06 <= pillar.distance_m <= 0.08 and 0.06 <= pillar.height_m <= 0.12
+    corners = [(0.06, 0.06), (0.06, 0.12), (0.08, 0.06), (0.08, 0.12)]
+    for distance_m, height_m in corners + [(p.distance_m, p.height_m) for p in pillars[:2]]:
+        assert design_pillar(distance_m, height_m).verified
 
 
 def test_the_task_and_simulate_jump_share_one_snap_path():

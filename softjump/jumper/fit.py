@@ -228,6 +228,33 @@ class JumperFit:
                 )
         return out
 
+    def findings(self) -> list[str]:
+        """What the validation page says beside the table: gaps, and the withheld predictions."""
+        values = fitted.values() or {u.name: u.default for u in self.unknowns}
+        p = self.predictions(values)
+        deg = math.degrees
+        pillar_50 = p["pillar_50_50_pressure_pa"]
+        return [
+            ("The (50, 50) mm pillar (seed: reached, inflation withheld) falls between the "
+            "quasi-static jump (C passes below (60.6, 60.6) mm) and the lowest preset one, at "
+            "p_c (above it): no inflation lands there. c = 0.07 / 0.12 are the ends of what "
+            "is physically a dependence on the filling rate; a model of the pulse line's flow "
+            "would close the gap (models/jumper/README.md, Findings)."),
+            ("The volume after the syringe snap, 2.0 mL against 2.4, is our axisymmetric FEM's: "
+            "the shell without the incision, which is bistable (README, 'Why our shell is "
+            "bistable'); the jump does not use it."),
+            ("U_s = 0.54 J as printed is inconsistent with a 2 g robot jumping 0.1 m (seeds "
+            "README); the fit takes U_s from the energy split instead (0.79 mJ)."),
+            "Predictions of withheld results (quasi-static inflation): tilt before take-off "
+            f"{deg(p['quasi_static_tilt_before_takeoff_rad']):.1f} deg, launch "
+            f"{deg(p['quasi_static_launch_angle_rad']):.1f} deg from the ground, "
+            f"{p['quasi_static_snap_to_takeoff_s'] * 1e3:.1f} ms from the snap to the launch; "
+            "pillar (80, 130) mm at "
+            f"{p['pillar_80_130_pressure_pa'] / 1e3:.1f} kPa; pillar (50, 50) mm: "
+            + ("none" if math.isnan(pillar_50) else f"{pillar_50 / 1e3:.1f} kPa")
+            + ".",
+        ]
+
     def predictions(self, values: dict[str, float]) -> dict[str, float]:
         """The seed's [withheld] jumper results as our model predicts them (no record)."""
         snap, p = shell(values), params(values)
