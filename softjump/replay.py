@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from softjump import jsonio, render
+from softjump import episode, jsonio
 from softjump.validation import InputError
 
 _APPLICATION_ID = "softjump"
@@ -231,18 +231,18 @@ def record_rerun(
     """
     import rerun as rr
 
-    target = render.check_suffix(out_path, ".rrd", "recording output")
-    duration_s = render.check_duration_s(duration_s)
-    fps = render.check_fps(fps, render.MAX_SAMPLE_RATE_HZ)
-    env = render.load_env(domain, task, seed, task_kwargs)
+    target = episode.check_suffix(out_path, ".rrd", "recording output")
+    duration_s = episode.check_duration_s(duration_s)
+    fps = episode.check_fps(fps, episode.MAX_SAMPLE_RATE_HZ)
+    env = episode.load_env(domain, task, seed, task_kwargs)
     control_hz = 1.0 / env.control_timestep()
     if fps > control_hz * (1 + 1e-9):
         raise InputError(
             f"fps must be <= {control_hz:g} Hz (the task's control rate: no new state between "
             f"control steps), got {fps!r}"
         )
-    policy = render.scripted_policy(domain, task, env)
-    clip_s = render.episode_duration_s(env, duration_s)
+    policy = episode.scripted_policy(domain, task, env)
+    clip_s = episode.episode_duration_s(env, duration_s)
 
     times_s: list[float] = []
     poses: list[tuple[np.ndarray, np.ndarray]] = []
@@ -267,7 +267,7 @@ def record_rerun(
         for key, value in values.items():
             channels.setdefault(key, []).append((t_s, value))
 
-    result = render.run_episode(env, policy, clip_s, fps, on_frame)
+    result = episode.run_episode(env, policy, clip_s, fps, on_frame)
     model = state["model"]
     times = np.asarray(times_s)
     xpos = np.stack([p for p, _ in poses])  # (frames, nbody, 3)
@@ -308,7 +308,7 @@ def check_rrd(path: str | os.PathLike) -> Path:
     """`path` as a Path if it is an existing .rrd holding a recording; InputError otherwise."""
     from rerun.chunk import RrdReader
 
-    target = render.check_suffix(path, ".rrd", "recording")
+    target = episode.check_suffix(path, ".rrd", "recording")
     if not target.is_file():
         raise InputError(f"recording {str(path)!r} does not exist")
     try:

@@ -13,6 +13,7 @@ from softjump.bhsba import actuator_fem
 from softjump.fourchamber import unit_fem
 from softjump.jumper import fit as jumper_fit
 from softjump.jumper import shell_calibration
+from softjump.validation import InputError
 
 if TYPE_CHECKING:
     from softjump.fit.problem import FitProblem
@@ -28,3 +29,12 @@ CALIBRATIONS = (
 # `softjump fit ROBOT` / `softjump validate`: robot -> factory of its softjump.fit.FitProblem
 # (its unknowns and a model of each record in models/<robot>/data/).
 FIT_PROBLEMS: dict[str, Callable[[], FitProblem]] = {"jumper": jumper_fit.JumperFit}
+
+
+def fit_problem(robot: str) -> FitProblem:
+    """The registered fit problem of `robot`; InputError naming the robots that have one."""
+    if robot not in FIT_PROBLEMS:
+        raise InputError(
+            f"no fit problem for robot {robot!r}; robots with one: {sorted(FIT_PROBLEMS)}"
+        )
+    return FIT_PROBLEMS[robot]()

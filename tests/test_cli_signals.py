@@ -120,9 +120,9 @@ def test_a_seed_outside_the_numpy_range_is_refused(capsys, tmp_path, seed):
 
 
 def test_the_largest_seed_is_accepted():
-    from softjump import render
+    from softjump import episode
 
-    assert render.check_seed(2**32 - 1) == 2**32 - 1
+    assert episode.check_seed(2**32 - 1) == 2**32 - 1
 
 
 @pytest.mark.parametrize(

@@ -102,7 +102,7 @@ def test_only_the_named_parameters_are_fitted():
     assert result.values["launch_speed_m_per_s"] == pytest.approx(7.0, rel=1e-6)
 
 
-def test_write_and_check_round_trip(tmp_path):
+def test_write_and_check_round_trip(tmp_path, reseal_calibration):
     problem, records = (
         synthetic.ProjectileProblem(),
         synthetic.synthetic_records(noise=0.01, rng=np.random.default_rng(1)),
@@ -129,9 +129,12 @@ def test_write_and_check_round_trip(tmp_path):
         engine.check_fit(problem, changed, path=path)
     raw = json.loads(path.read_text())
     raw["values"]["launch_angle_rad"] = 0.7
-    path.write_text(json.dumps(raw))
-    with pytest.raises(CalibrationError, match="launch_angle_rad: shipped 0.7"):
+    path.write_text(json.dumps(raw))  # a hand edit: refused by the file's content hash
+    with pytest.raises(CalibrationError, match="values/launch_angle_rad does not match"):
         engine.check_fit(problem, records, path=path)
+    resealed = reseal_calibration(raw, path)  # hashes made to fit: the refit still disagrees
+    with pytest.raises(CalibrationError, match="launch_angle_rad: shipped 0.7"):
+        engine.check_fit(problem, records, path=resealed)
 
 
 class _Interrupted(synthetic.ProjectileProblem):
@@ -147,8 +150,8 @@ def test_an_interrupted_fit_leaves_the_previous_file(tmp_path, registered, monke
     assert main(["fit", "projectile", "--data", str(data), "--out", str(out), "--quiet"]) == 0
     before = out.read_bytes()
     monkeypatch.setitem(robots.FIT_PROBLEMS, synthetic.ROBOT, _Interrupted)
-    with pytest.raises(KeyboardInterrupt):
-        main(["fit", "projectile", "--data", str(data), "--out", str(out), "--quiet"])
+    # Ctrl-C: the CLI exits 130 with one line (softjump.interrupts), the old file untouched.
+    assert main(["fit", "projectile", "--data", str(data), "--out", str(out), "--quiet"]) == 130
     assert out.read_bytes() == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["fit.json", "projectile.json"]
 
@@ -273,6 +276,7 @@ def test_parameters_only_the_product_of_which_matters_warn():
     assert product == pytest.approx(7.0, rel=1e-6)
 
 
+@pytest.mark.slow
 def test_the_committed_validation_page_is_current():
     """docs/validation.md is what `softjump validate --out docs/validation.md` writes now."""
     page = validate.default_page()

@@ -83,9 +83,10 @@ def _records(robot: str, data: list[str]):
 
 def _fit(args: argparse.Namespace) -> dict | None:
     from softjump.fit import engine
-    from softjump.fit.problem import get_problem, select_unknowns
+    from softjump.fit.problem import select_unknowns
+    from softjump.robots import fit_problem
 
-    problem = get_problem(_check_robot(args.robot))
+    problem = fit_problem(_check_robot(args.robot))
     select_unknowns(problem, args.params)  # unknown names fail before any simulation
     if args.global_points is not None and args.global_points < 1:
         raise InputError(f"--global-points must be >= 1, got {args.global_points!r}")

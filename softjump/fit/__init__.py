@@ -6,6 +6,6 @@ rest. `synthetic.ProjectileProblem` is a closed-form example (tests, `scripts/be
 """
 
 from softjump.fit.engine import FitResult, check_fit, fit, write_fit
-from softjump.fit.problem import FitProblem, Unknown, get_problem
+from softjump.fit.problem import FitProblem, Unknown
 
-__all__ = ["FitProblem", "FitResult", "Unknown", "check_fit", "fit", "get_problem", "write_fit"]
+__all__ = ["FitProblem", "FitResult", "Unknown", "check_fit", "fit", "write_fit"]

@@ -1,6 +1,6 @@
 """What a robot declares to be fitted: its unknowns and a model of each record (`FitProblem`).
 
-The registry is `softjump.robots.FIT_PROBLEMS` (robot name -> factory). A problem may also
+The registry is `softjump.robots.FIT_PROBLEMS` (robot name -> factory; `robots.fit_problem`). A problem may also
 define `check_conditions(record)` (RecordError for conditions its model does not cover),
 `findings() -> list[str]` (for the validation page), `simulation_count() -> int` (cumulative
 simulations, if one predict call is not one simulation per record) and the fit settings it
@@ -92,17 +92,6 @@ class FitProblem(Protocol):
     def predict(self, values: dict[str, float], records: list[Record]) -> dict[str, float]:
         """Record id -> model value (the record's SI unit) with the unknowns at `values`."""
         ...
-
-
-def get_problem(robot: str) -> FitProblem:
-    """The registered problem of `robot`; InputError naming the robots that have one."""
-    from softjump.robots import FIT_PROBLEMS  # the registry sits above the robots
-
-    if robot not in FIT_PROBLEMS:
-        raise InputError(
-            f"no fit problem for robot {robot!r}; robots with one: {sorted(FIT_PROBLEMS)}"
-        )
-    return FIT_PROBLEMS[robot]()
 
 
 def select_unknowns(problem: FitProblem, names: list[str] | None) -> tuple[Unknown, ...]:

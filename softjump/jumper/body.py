@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import math
 
-from softjump.jumper import shell_fem
+from softjump.jumper import shell_mesh
 
-BODY = shell_fem.JumperBody(
+BODY = shell_mesh.JumperBody(
     tube_thickness_m=1.0e-3,  # t_o, seed 000 §2.2
     tube_inner_radius_m=10.6e-3,  # r_o, seed 000 §2.2
     tube_height_m=9.3e-3,  # h_o, seed 000 §2.2

@@ -16,7 +16,7 @@ from softjump.calibration import files
 from softjump.constants import ATMOSPHERIC_PRESSURE_PA
 from softjump.fem import SOLVER_VERSION, material
 from softjump.fem.material import DEFAULT_BULK_RATIO
-from softjump.jumper import shell_fem, shell_seed
+from softjump.jumper import shell_fem, shell_mesh, shell_seed
 from softjump.jumper.body import BODY, CAP_SHEAR_MODULUS_PA, SHELL_SHEAR_MODULUS_PA
 from softjump.jumper.shell_seed import REQUIRED
 from softjump.validation import positive
@@ -73,11 +73,11 @@ def inputs(refinement: int) -> dict[str, Any]:
 
 
 def model(
-    refinement: int, body: shell_fem.JumperBody = BODY, scale: float = PRESSURE_SCALE
-) -> shell_fem.JumperModel:
+    refinement: int, body: shell_mesh.JumperBody = BODY, scale: float = PRESSURE_SCALE
+) -> shell_mesh.JumperModel:
     """The FEM body with every shear modulus times `scale` (1: the seed's moduli)."""
     positive("pressure scale", scale)
-    return shell_fem.jumper_model(
+    return shell_mesh.jumper_model(
         body,
         material.neo_hookean(scale * SHELL_SHEAR_MODULUS_PA),
         material.neo_hookean(scale * CAP_SHEAR_MODULUS_PA),
@@ -126,12 +126,12 @@ class Result:
     values: dict[str, float]
     curves: dict[str, dict[str, list[float]]]
     snap: shell_fem.SnapResult
-    jumper_model: shell_fem.JumperModel
+    jumper_model: shell_mesh.JumperModel
 
 
 def compute(
     refinement: int = SHIPPED_REFINEMENT,
-    body: shell_fem.JumperBody = BODY,
+    body: shell_mesh.JumperBody = BODY,
     scale: float = PRESSURE_SCALE,
 ) -> Result:
     """Run the FEM and collect the calibration values (SI)."""
