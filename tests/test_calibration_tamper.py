@@ -14,13 +14,13 @@ import pytest
 from softjump import calibration, paths
 from softjump.bhsba import params as bhsba_params
 from softjump.cli import main
-from softjump.fourchamber import model as fourchamber_model
+from softjump.fourchamber import finger as fourchamber_finger
 from softjump.jumper import SnapModel
 
 # A command that loads each robot's file first (and stops there on an error).
 CLI = {
     "jumper": ["jump", "--pressure", "40", "--json"],
-    "fourchamber": ["finger", "pressures", "--direction", "30", "--angle", "45", "--json"],
+    "fourchamber": ["fourchamber", "pressures", "--direction", "30", "--angle", "45", "--json"],
     "bhsba": ["bhsba", "swing", "--variant", "sba", "--json"],
 }
 FILE = {"jumper": "shell", "fourchamber": "unit", "bhsba": "sba"}
@@ -31,7 +31,7 @@ def _load(robot):
     if robot == "jumper":
         return SnapModel.load()
     if robot == "fourchamber":
-        return fourchamber_model.FingerMechanics.load()
+        return fourchamber_finger.FingerMechanics.load()
     return bhsba_params.BhsbaParams(variant="sba").actuator
 
 
