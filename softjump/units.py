@@ -69,3 +69,23 @@ def display(key: str, value: float) -> tuple[str, float, str]:
             unit, factor = _DISPLAY[suffix]
             return key[: -len(suffix)], float(value) * factor, unit
     return key, value, ""
+
+
+# Display unit of a CLI flag -> (display value -> SI, SI -> display value): the same
+# conversions the flags use, so a sweep given in kPa runs exactly what `--pressure` runs.
+_FLAG_UNITS = {
+    "kPa": (kpa_to_pa, pa_to_kpa),
+    "mm": (mm_to_m, m_to_mm),
+    "deg": (deg_to_rad, rad_to_deg),
+    "Hz": (float, float),
+}
+
+
+def to_si(value: float, display_unit: str) -> float:
+    """SI value of `value` given in a CLI flag's display unit (kPa, mm, deg, Hz)."""
+    return _FLAG_UNITS[display_unit][0](value)
+
+
+def from_si(value: float, display_unit: str) -> float:
+    """`value` (SI) in a CLI flag's display unit (kPa, mm, deg, Hz)."""
+    return _FLAG_UNITS[display_unit][1](value)
