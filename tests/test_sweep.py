@@ -1,0 +1,213 @@
+"""`softjump sweep`: deterministic tables on any worker count, the robots' own numbers, bad input
+exits 2 naming the value, atomic output, Ctrl-C keeps a named partial file, Ray gives the same."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+import pytest
+
+from softjump import experiments, sweep
+from softjump.cli import main
+from softjump.jumper import simulate_jump
+from softjump.sweep import table
+
+PRESSURES_KPA = "40:100:4"  # 40, 60, 80, 100 kPa
+
+
+@pytest.fixture(scope="module")
+def four_jumps() -> list[dict]:
+    return sweep.run("jumper", "jump", [f"pressure={PRESSURES_KPA}"], workers=1).rows
+
+
+def test_one_and_two_workers_give_the_same_table(four_jumps):
+    two = sweep.run("jumper", "jump", [f"pressure={PRESSURES_KPA}"], workers=2).rows
+    assert [r["index"] for r in two] == [0, 1, 2, 3]
+    assert two == four_jumps
+
+
+def test_rows_are_simulate_jump_called_directly(four_jumps):
+    assert [r["pressure_pa"] for r in four_jumps] == [40e3, 60e3, 80e3, 100e3]
+    for row in four_jumps:
+        direct = experiments.flatten(simulate_jump(row["pressure_pa"]).summary())
+        assert row["error"] is None
+        for key, value in direct.items():
+            column = f"result_{key}" if key in ("pressure_pa", "mode") else key
+            assert row[column] == value, key  # the same numbers, not close ones
+    apex = [r["apex_height_m"] for r in four_jumps]
+    assert apex == sorted(apex) and apex[0] < apex[-1]  # higher with pressure (README)
+
+
+# Each experiment's row against its own CLI command's --json (flattened), same inputs.
+CLI_CASES = [
+    ("jumper", "jump", ["pressure=40"], ["jump", "--pressure", "40"]),
+    ("bhsba", "swing", ["pressure=20", "variant=bh-sba"], ["bhsba", "swing", "--pressure", "20"]),
+    (
+        "fourchamber",
+        "bend",
+        ["chamber_1_pressure=60", "chamber_3_pressure=20"],
+        ["finger", "bend", "--pressures", "60", "0", "20", "0"],
+    ),
+    ("bhsba", "crawl", ["slope=2"], ["bhsba", "crawl", "--slope", "2"]),
+]
+
+
+@pytest.mark.parametrize(("robot", "name", "params", "argv"), CLI_CASES, ids=lambda c: str(c))
+def test_a_row_holds_every_scalar_its_command_prints(robot, name, params, argv, capsys):
+    [row] = sweep.run(robot, name, params, workers=1).rows
+    assert main([*argv, "--json"]) == 0
+    printed = experiments.flatten(json.loads(capsys.readouterr().out))
+    inputs = experiments.EXPERIMENTS[(robot, name)].params
+    assert printed, "the command printed no scalar"
+    for key, value in printed.items():
+        column = f"result_{key}" if key in inputs else key
+        assert row[column] == value, key
+
+
+def test_grid_is_the_product_in_flag_units_with_defaults():
+    exp = experiments.get("bhsba", "crawl")
+    points = sweep.grid.build(exp, ["pressure=10,30", "slope=-5:5:3"])
+    assert len(points) == 6
+    assert [p["pressure_pa"] for p in points] == [10e3] * 3 + [30e3] * 3
+    assert points[0]["slope_rad"] == pytest.approx(-0.0872664626)  # 5 deg
+    assert points[1]["slope_rad"] == 0.0
+    assert {p["frequency_hz"] for p in points} == {3.2}  # the command's default
+    assert {p["variant"] for p in points} == {"bh-sba"}
+
+
+def test_list_file_gives_the_same_rows_as_params(tmp_path, four_jumps):
+    listed = tmp_path / "points.csv"
+    listed.write_text("pressure\n40\n60\n80\n100\n")
+    rows = sweep.run("jumper", "jump", list_file=listed, workers=2).rows
+    assert rows == four_jumps
+
+
+def test_parquet_and_csv_read_back(tmp_path, four_jumps):
+    out = tmp_path / "jump.parquet"
+    main(["sweep", "jumper", "jump", f"--param=pressure={PRESSURES_KPA}", "--out", str(out)])
+    assert table.read(out) == four_jumps
+    csv_out = tmp_path / "jump.csv"
+    main(["sweep", "jumper", "jump", f"--param=pressure={PRESSURES_KPA}", "--out", str(csv_out)])
+    back = table.read(csv_out)
+    assert [float(r["apex_height_m"]) for r in back] == [r["apex_height_m"] for r in four_jumps]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["jump.csv", "jump.parquet"]
+
+
+def test_a_refused_run_is_a_row_with_its_error():
+    rows = sweep.run("jumper", "jump", ["pressure=20,40"], workers=2).rows
+    assert "below the snapping pressure" in rows[0]["error"]
+    assert rows[0]["apex_height_m"] is None
+    assert rows[1]["error"] is None and rows[1]["apex_height_m"] > 0.0
+
+
+BAD = [
+    (["robotx", "jump", "--param", "pressure=40"], "'robotx'"),
+    (["jumper", "hop", "--param", "pressure=40"], "'hop'"),
+    (["jumper", "jump", "--param", "psi=40"], "'psi'"),
+    (["jumper", "jump"], "grid is empty"),
+    (["jumper", "jump", "--param", "pressure=40:100"], "'pressure=40:100'"),
+    (["jumper", "jump", "--param", "pressure=40:x:3"], "'x'"),
+    (["jumper", "jump", "--param", "pressure=40:100:0"], "'0'"),
+    (["jumper", "jump", "--param", "pressure=250"], "'250'"),
+    (["jumper", "jump", "--param", "mode=slow"], "'slow'"),
+    (["jumper", "jump", "--param", "pressure=40:100:20001"], "20001 runs"),
+    (["jumper", "jump", "--param", "pressure=40", "--workers", "0"], "got 0"),
+    (["jumper", "jump", "--param", "pressure=40", "--workers", "999"], "got 999"),
+    (["jumper", "jump", "--param", "pressure=40", "--ray", "127.0.0.1:9"], "'127.0.0.1:9'"),
+    (["jumper", "jump", "--param", "pressure=40", "--out", "/no/such/dir/x.parquet"], "/no/such"),
+    (["jumper", "jump", "--param", "pressure=40", "--out", "x.xlsx"], "'x.xlsx'"),
+    (["jumper", "jump", "--param", "pressure=40", "--backend", "warp"], "warp"),
+]
+
+
+@pytest.mark.parametrize(("argv", "named"), BAD, ids=[" ".join(a) for a, _ in BAD])
+def test_bad_input_exits_2_naming_the_value(argv, named, capsys):
+    assert main(["sweep", *argv, "--no-progress"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and named in err[0], err
+
+
+def test_a_large_grid_runs_with_yes_only(monkeypatch):
+    monkeypatch.setattr(sweep.grid, "MAX_RUNS", 3)
+    exp = experiments.get("jumper", "jump")
+    with pytest.raises(sweep.grid.InputError, match="4 runs"):
+        sweep.grid.build(exp, [f"pressure={PRESSURES_KPA}"])
+    assert len(sweep.grid.build(exp, [f"pressure={PRESSURES_KPA}"], allow_large=True)) == 4
+
+
+def test_a_failed_write_leaves_no_file(tmp_path, cli_under_file_limit):
+    out = tmp_path / "jump.csv"
+    argv = ["sweep", "jumper", "jump", "--param=pressure=40:100:2", "--no-progress"]
+    done = cli_under_file_limit([*argv, "--out", str(out)], limit_bytes=200)
+    assert done.returncode == 2, done.stderr
+    assert "error" in done.stderr
+    assert list(tmp_path.iterdir()) == []  # neither the table nor its temporary file
+
+
+def _sweep_process(argv: list[str], cwd) -> subprocess.Popen:
+    code = "import sys; from softjump.cli import main; sys.exit(main(sys.argv[1:]))"
+    return subprocess.Popen(
+        [sys.executable, "-c", code, *argv],
+        cwd=cwd,
+        stderr=subprocess.PIPE,
+        stdout=subprocess.DEVNULL,
+        text=True,
+    )
+
+
+def test_ctrl_c_keeps_the_finished_rows_in_a_named_partial_file(tmp_path):
+    out = tmp_path / "jump.parquet"
+    argv = ["sweep", "jumper", "jump", "--param=pressure=40:160:60", "--workers=1"]
+    proc = _sweep_process([*argv, "--out", str(out)], tmp_path)
+    seen: list[str] = []
+    reader = threading.Thread(target=lambda: seen.extend(iter(lambda: proc.stderr.read(1), "")))
+    reader.start()
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and not re.search(r"\b([3-9]|\d\d)/60\b", "".join(seen)):
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGINT)
+    rc = proc.wait(timeout=60)
+    reader.join(timeout=10)
+    stderr = "".join(seen)
+    partial = tmp_path / "jump.partial.csv"
+    assert rc == 130, stderr
+    assert str(partial) in stderr
+    assert not out.exists()
+    rows = table.read(partial)
+    assert 3 <= len(rows) < 60
+    assert [int(r["index"]) for r in rows] == list(range(len(rows)))  # one worker: in order
+    assert [p.name for p in tmp_path.iterdir()] == ["jump.partial.csv"]
+
+
+@pytest.fixture
+def local_ray():
+    ray = pytest.importorskip("ray")
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    yield ray
+    ray.shutdown()
+
+
+def test_ray_gives_the_same_table(local_ray, four_jumps):
+    result = sweep.run("jumper", "jump", [f"pressure={PRESSURES_KPA}"], backend="ray")
+    assert local_ray.is_initialized()  # the sweep used the test's cluster, left it running
+    assert result.rows == four_jumps
+
+
+def test_unknown_backend_is_named():
+    with pytest.raises(sweep.InputError, match="'gpu'"):
+        sweep.run("jumper", "jump", ["pressure=40"], backend="gpu")
+
+
+@pytest.mark.skipif(os.cpu_count() is None, reason="needs os.cpu_count()")
+def test_workers_default_is_every_core(capsys):
+    assert main(["sweep", "jumper", "jump", "--param=pressure=60", "--no-progress", "--json"]) == 0
+    printed = json.loads(capsys.readouterr().out)
+    assert printed["workers"] == os.cpu_count()
+    assert printed["runs"] == 1 and printed["rows"][0]["pressure_pa"] == 60e3
