@@ -70,7 +70,9 @@ class SoftjumpEnv(gymnasium.Env):
         self.metadata = {**self.metadata, "render_fps": round(1.0 / self.dm_env.control_timestep())}
         self._action_spec = self.dm_env.action_spec()
         self.action_space = _box(self._action_spec, np.dtype(self._action_spec.dtype))
-        self.dm_env.reset()  # some tasks set up what they observe per episode
+        # The last dm_env TimeStep (for suite.policies); some tasks set up what they observe
+        # per episode, so the spec is read after a first reset.
+        self.time_step = self.dm_env.reset()
         obs_spec = self.dm_env.observation_spec()
         self._obs_keys = list(obs_spec)
         if flatten_observations:
@@ -95,12 +97,12 @@ class SoftjumpEnv(gymnasium.Env):
         super().reset(seed=seed)
         if seed is not None:
             self.dm_env.task._random = np.random.RandomState(seed)
-        time_step = self.dm_env.reset()
+        time_step = self.time_step = self.dm_env.reset()
         return self._observation(time_step.observation), {}
 
     def step(self, action):
         action = np.asarray(action, dtype=self._action_spec.dtype).reshape(self._action_spec.shape)
-        time_step = self.dm_env.step(action)
+        time_step = self.time_step = self.dm_env.step(action)
         reward = float(time_step.reward or 0.0)
         last = time_step.last()
         terminated = bool(last and time_step.discount == 0.0)
