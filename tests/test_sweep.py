@@ -211,3 +211,21 @@ def test_workers_default_is_every_core(capsys):
     printed = json.loads(capsys.readouterr().out)
     assert printed["workers"] == os.cpu_count()
     assert printed["runs"] == 1 and printed["rows"][0]["pressure_pa"] == 60e3
+
+
+@pytest.mark.slow  # ~23 s: Ray's start-up on 2 shared cores
+def test_cli_ray_without_address_starts_and_stops_a_local_ray(tmp_path, four_jumps):
+    ray = pytest.importorskip("ray")
+    out = tmp_path / "jump.parquet"
+    argv = ["sweep", "jumper", "jump", f"--param=pressure={PRESSURES_KPA}", "--ray"]
+    assert main([*argv, "--workers", "2", "--no-progress", "--out", str(out)]) == 0
+    assert not ray.is_initialized()  # the sweep shut down the Ray it started
+    assert table.read(out) == four_jumps
+
+
+def test_the_committed_plot_table_is_a_fresh_sweep():
+    from pathlib import Path
+
+    committed = Path(__file__).resolve().parents[1] / "docs" / "sweep_jump.parquet"
+    fresh = sweep.run("jumper", "jump", ["pressure=40:160:16"], workers=2).rows
+    assert table.read(committed) == fresh  # rerun: python scripts/plot_sweep.py --run
