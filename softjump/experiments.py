@@ -14,6 +14,7 @@ from collections.abc import Callable
 from typing import Any, NamedTuple
 
 from softjump import jsonio, validation
+from softjump.bhsba.params import SEED_FREQUENCY_HZ, SEED_PRESSURE_PA, SEED_PRETENSION_M, VARIANTS
 
 
 class Param(NamedTuple):
@@ -210,9 +211,9 @@ _PYTHON_DRIVER = (
     "its pneumatic driver is Python code stepped with every physics step (softjump/bhsba/driver.py)"
 )
 _BHSBA_COMMON = {
-    "variant": Param("", "bh-sba", ("sba", "h-sba", "bh-sba"), "variant"),
-    "pretension_m": Param("m", 6.0e-3, None, "pretension", "mm"),
-    "pressure_pa": Param("Pa", 20.0e3, _bhsba_max_pressure_pa, "pressure", "kPa"),
+    "variant": Param("", "bh-sba", VARIANTS, "variant"),
+    "pretension_m": Param("m", SEED_PRETENSION_M, None, "pretension", "mm"),
+    "pressure_pa": Param("Pa", SEED_PRESSURE_PA, _bhsba_max_pressure_pa, "pressure", "kPa"),
 }
 _CHAMBER = Param("Pa", 0.0, _finger_max_pressure_pa, "", "kPa")
 
@@ -245,7 +246,7 @@ EXPERIMENTS: dict[tuple[str, str], Experiment] = {
         "softjump bhsba crawl",
         {
             **_BHSBA_COMMON,
-            "frequency_hz": Param("Hz", 3.2, (0.1, 20.0), "frequency", "Hz"),
+            "frequency_hz": Param("Hz", SEED_FREQUENCY_HZ, (0.1, 20.0), "frequency", "Hz"),
             "slope_rad": Param("rad", 0.0, (-0.5, 0.5), "slope", "deg"),
         },
         _crawl,
