@@ -41,7 +41,7 @@ def bench(robot: str, experiment: str, params: list[str], runs: int, repeats: in
     import ray as ray_lib
 
     start = time.perf_counter()
-    ray_lib.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    ray_lib.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False)
     startup = time.perf_counter() - start
     try:
         sweep.run(robot, experiment, params, backend="ray")  # warm the workers

@@ -189,7 +189,7 @@ def test_ctrl_c_keeps_the_finished_rows_in_a_named_partial_file(tmp_path):
 @pytest.fixture
 def local_ray():
     ray = pytest.importorskip("ray")
-    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    ray.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False)
     yield ray
     ray.shutdown()
 

@@ -108,7 +108,8 @@ def run_ray(
         elif address != "auto":
             _check_reachable(address)
         try:
-            ray.init(address=address, **kwargs)
+            # "local": a new Ray of our own, never another user's `ray start` on this machine
+            ray.init(address=address or "local", **kwargs)
         except (ConnectionError, RuntimeError, TimeoutError, ValueError) as err:
             first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
             raise InputError(f"--ray {address!r}: cannot connect: {first}") from None
