@@ -229,3 +229,15 @@ def test_the_committed_plot_table_is_a_fresh_sweep():
     committed = Path(__file__).resolve().parents[1] / "docs" / "sweep_jump.parquet"
     fresh = sweep.run("jumper", "jump", ["pressure=40:160:16"], workers=2).rows
     assert table.read(committed) == fresh  # rerun: python scripts/plot_sweep.py --run
+
+
+@pytest.mark.parametrize(
+    ("text", "named"),
+    [("pressure\n", "has no rows"), ("psi\n40\n", "'psi'"), ("pressure\n40\nabc\n", "'abc'")],
+)
+def test_bad_list_files_exit_2_naming_the_value(tmp_path, capsys, text, named):
+    listed = tmp_path / "points.csv"
+    listed.write_text(text)
+    assert main(["sweep", "jumper", "jump", "--list", str(listed), "--no-progress"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and named in err[0], err
