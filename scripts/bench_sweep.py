@@ -1,7 +1,8 @@
 """Throughput of `softjump sweep`: runs per second on 1 and 2 local workers, and Ray's overhead.
 
 A 16-run jump-pressure sweep (40-160 kPa, `softjump sweep jumper jump --param
-pressure=40:160:16`) on 1 and 2 threads (goal: ratio >= 1.8 on 2 cores), then on a local Ray
+pressure=40:160:16`) on 1 and 2 threads (goal: ratio >= 1.8 on 2 cores), on 2 spawned
+processes (`--backend processes`, start-up included), then on a local Ray
 with 2 CPUs: its start-up and its sweep time against the 2-thread sweep. Each timing is the
 best of --repeats; the load average is printed beside it (the cores are shared: compare ratios
 within one run). `--swing` adds a BH-SBA swing sweep, whose driver steps from Python.
@@ -36,6 +37,8 @@ def bench(robot: str, experiment: str, params: list[str], runs: int, repeats: in
     print(f"{robot} {experiment}, {runs} runs ({' '.join(params)}); load {os.getloadavg()[0]:.2f}")
     _line("  local, 1 worker", runs, one)
     _line("  local, 2 workers", runs, two, f"ratio 2/1 workers {one / two:.2f}")
+    spawned = _best_wall_s(robot, experiment, params, repeats, workers=2, backend="processes")
+    _line("  processes, 2 workers", runs, spawned, f"ratio to 1 thread {one / spawned:.2f}")
     if not ray:
         return
     import ray as ray_lib

@@ -33,6 +33,13 @@ def test_one_and_two_workers_give_the_same_table(four_jumps):
     assert two == four_jumps
 
 
+def test_processes_give_the_same_table(four_jumps):
+    rows = sweep.run(
+        "jumper", "jump", [f"pressure={PRESSURES_KPA}"], workers=2, backend="processes"
+    )
+    assert rows.rows == four_jumps
+
+
 def test_rows_are_simulate_jump_called_directly(four_jumps):
     assert [r["pressure_pa"] for r in four_jumps] == [40e3, 60e3, 80e3, 100e3]
     for row in four_jumps:
@@ -162,9 +169,10 @@ def _sweep_process(argv: list[str], cwd) -> subprocess.Popen:
     )
 
 
-def test_ctrl_c_keeps_the_finished_rows_in_a_named_partial_file(tmp_path):
+@pytest.mark.parametrize("how", [["--workers=1"], ["--workers=2", "--backend=processes"]])
+def test_ctrl_c_keeps_the_finished_rows_in_a_named_partial_file(tmp_path, how):
     out = tmp_path / "jump.parquet"
-    argv = ["sweep", "jumper", "jump", "--param=pressure=40:160:60", "--workers=1"]
+    argv = ["sweep", "jumper", "jump", "--param=pressure=40:160:60", *how]
     proc = _sweep_process([*argv, "--out", str(out)], tmp_path)
     seen: list[str] = []
     reader = threading.Thread(target=lambda: seen.extend(iter(lambda: proc.stderr.read(1), "")))
@@ -182,7 +190,10 @@ def test_ctrl_c_keeps_the_finished_rows_in_a_named_partial_file(tmp_path):
     assert not out.exists()
     rows = table.read(partial)
     assert 3 <= len(rows) < 60
-    assert [int(r["index"]) for r in rows] == list(range(len(rows)))  # one worker: in order
+    indices = [int(r["index"]) for r in rows]
+    assert indices == sorted(set(indices))  # grid order, each run once
+    if how == ["--workers=1"]:
+        assert indices == list(range(len(rows)))  # one worker: the first runs
     assert [p.name for p in tmp_path.iterdir()] == ["jump.partial.csv"]
 
 

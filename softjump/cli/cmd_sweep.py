@@ -56,11 +56,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     sweep.add_argument(
         "--workers", type=int, default=None, metavar="N",
-        help=f"local threads, 1 to os.cpu_count() (here {os.cpu_count()}; default all)",
+        help=f"local threads or processes, 1 to os.cpu_count() (here {os.cpu_count()}; "
+        "default all)",
     )  # fmt: skip
     sweep.add_argument(
-        "--backend", choices=("local", "ray", "warp"), default=None,
-        help="local threads (default); ray (as --ray); warp: MuJoCo Warp on a CUDA device "
+        "--backend", choices=("local", "processes", "ray", "warp"), default=None,
+        help="local threads (default); processes: local spawned processes (for a Python "
+        "control loop that holds the GIL); ray (as --ray); warp: MuJoCo Warp on a CUDA device "
         "(refused where there is none, and for robots with Python-side control)",
     )  # fmt: skip
     sweep.add_argument(
@@ -106,7 +108,7 @@ def _sweep(args: argparse.Namespace) -> dict | None:
         "robot": args.robot,
         "experiment": args.experiment,
         "backend": backend,
-        "workers": workers if backend == "local" else None,
+        "workers": workers if backend in ("local", "processes") else None,
         "runs": len(result.rows),
         "failed_runs": result.failed,
         "columns": len(table.columns(result.rows)),

@@ -19,7 +19,7 @@ from softjump.sweep import backends, grid, table
 from softjump.sweep.backends import Interrupted
 from softjump.validation import InputError
 
-BACKENDS = ("local", "ray", "warp")
+BACKENDS = ("local", "processes", "ray", "warp")
 
 __all__ = ["BACKENDS", "Interrupted", "SweepResult", "partial_path", "run"]
 
@@ -74,7 +74,7 @@ def run(
     exp = experiments.get(robot, experiment)
     if backend not in BACKENDS:
         raise InputError(f"--backend must be one of {list(BACKENDS)}, got {backend!r}")
-    if backend == "local":
+    if backend in ("local", "processes"):
         backends.check_workers(workers)
     if out is not None:
         table.check_out(out)
@@ -90,7 +90,8 @@ def run(
         if backend == "ray":
             rows = backends.run_ray(robot, experiment, points, ray_address, workers, advance)
         else:
-            rows = backends.run_local(robot, experiment, points, workers, advance)
+            processes = backend == "processes"
+            rows = backends.run_local(robot, experiment, points, workers, advance, processes)
     except Interrupted as stop:
         table.write(stop.rows, partial_path(robot, experiment, out))
         raise

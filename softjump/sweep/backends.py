@@ -1,4 +1,4 @@
-"""Where a sweep's runs execute: local threads (default), a Ray cluster, or (refused) MuJoCo Warp.
+"""Where a sweep's runs execute: local threads (default) or processes, Ray, or (refused) Warp.
 
 Each run builds its own MjModel copy and MjData (the robots' public functions do), and MuJoCo
 releases the GIL inside `mj_step`, so threads run the C physics in parallel. Rows come back
@@ -8,7 +8,9 @@ keyed by grid index: the table does not depend on the number of workers or their
 from __future__ import annotations
 
 import concurrent.futures
+import multiprocessing
 import os
+import signal
 import socket
 from collections.abc import Callable
 from typing import Any
@@ -34,13 +36,29 @@ def check_workers(workers: int) -> int:
     return workers
 
 
+def _ignore_sigint() -> None:
+    """In a worker process: Ctrl-C is the parent's to handle (it keeps the finished rows)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def run_local(
-    robot: str, experiment: str, points: list[dict], workers: int, progress: Progress
+    robot: str,
+    experiment: str,
+    points: list[dict],
+    workers: int,
+    progress: Progress,
+    processes: bool = False,
 ) -> list[dict]:
-    """Every point on a pool of `workers` threads; rows in grid order."""
+    """Every point on a pool of `workers` threads (or spawned processes, for experiments whose
+    Python control loop holds the GIL); rows in grid order."""
     check_workers(workers)
     rows: list[dict | None] = [None] * len(points)
-    pool = concurrent.futures.ThreadPoolExecutor(workers, thread_name_prefix="softjump-sweep")
+    if processes:
+        pool = concurrent.futures.ProcessPoolExecutor(
+            workers, mp_context=multiprocessing.get_context("spawn"), initializer=_ignore_sigint
+        )
+    else:
+        pool = concurrent.futures.ThreadPoolExecutor(workers, thread_name_prefix="softjump-sweep")
     futures = {
         pool.submit(experiments.run_point, robot, experiment, i, p): i for i, p in enumerate(points)
     }
