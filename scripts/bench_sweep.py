@@ -5,27 +5,43 @@ pressure=40:160:16`) on 1 and 2 threads (goal: ratio >= 1.8 on 2 cores), on 2 sp
 processes (`--backend processes`, start-up included), then on a local Ray
 with 2 CPUs: its start-up and its sweep time against the 2-thread sweep. Each timing is the
 best of --repeats; the load average is printed beside it (the cores are shared: compare ratios
-within one run). `--swing` adds a BH-SBA swing sweep, whose driver steps from Python.
+within one run; "cores" is the CPU time the sweep got per wall second, which shows a starved
+run). `--swing` adds a BH-SBA swing sweep, whose driver steps from Python.
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import resource
 import time
+
+_CORES = []  # CPU seconds per wall second of the best repeat of the last _best_wall_s
+
+
+def _cpu_s() -> float:
+    """CPU time of this process and its reaped children (the processes backend's workers)."""
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
 
 
 def _best_wall_s(robot: str, experiment: str, params: list[str], repeats: int, **kwargs) -> float:
     from softjump import sweep
 
-    best = float("inf")
+    best, cores = float("inf"), 0.0
     for _ in range(repeats):
-        best = min(best, sweep.run(robot, experiment, params, **kwargs).wall_s)
+        cpu = _cpu_s()
+        wall = sweep.run(robot, experiment, params, **kwargs).wall_s
+        if wall < best:
+            best, cores = wall, (_cpu_s() - cpu) / wall
+    _CORES[:] = [cores]
     return best
 
 
 def _line(label: str, runs: int, wall_s: float, note: str = "") -> None:
-    print(f"{label:<34} {runs / wall_s:8.2f} runs/s  {wall_s:7.2f} s  {note}")
+    cores = f"{_CORES[0]:.2f} cores" if _CORES else ""
+    print(f"{label:<26} {runs / wall_s:7.2f} runs/s {wall_s:7.2f} s {cores:>10}  {note}")
 
 
 def bench(robot: str, experiment: str, params: list[str], runs: int, repeats: int, ray: bool):
@@ -43,6 +59,7 @@ def bench(robot: str, experiment: str, params: list[str], runs: int, repeats: in
         return
     import ray as ray_lib
 
+    _CORES.clear()  # Ray's workers are not this process's children
     start = time.perf_counter()
     ray_lib.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False)
     startup = time.perf_counter() - start
