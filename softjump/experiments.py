@@ -1,7 +1,7 @@
 """The experiments a sweep can run: `(robot, experiment) -> Experiment`, each a robot's public API.
 
 Every `run(**si_params)` calls the functions its CLI command calls (`softjump jump`, `softjump
-design pillar`, `softjump bhsba swing|crawl`, `softjump finger bend`) and returns the dict that
+design pillar`, `softjump bhsba swing|crawl`, `softjump fourchamber bend`) and returns the dict that
 command's `--json` prints; `flatten` turns it into one table row of scalars.
 """
 
@@ -118,13 +118,13 @@ def _bhsba_analytic(p) -> dict[str, Any]:
 
 def _swing(variant: str, pretension_m: float, pressure_pa: float) -> dict:
     """`softjump bhsba swing --variant V --pretension MM --pressure KPA --json`."""
-    from softjump.bhsba import simulate
+    from softjump.bhsba import experiment, swing
     from softjump.bhsba.params import BhsbaParams
 
     p = BhsbaParams(variant=variant, pretension_m=pretension_m, spine_coupling=None)
-    pressure_pa = simulate.check_pressure(pressure_pa, p)
+    pressure_pa = experiment.check_pressure(pressure_pa, p)
     analytic_part = _bhsba_analytic(p)
-    result = simulate.swing(params=p, pressure_pa=pressure_pa)
+    result = swing.swing(params=p, pressure_pa=pressure_pa)
     out = result.summary()
     out["angle_swept_rad"] = result.end_angle_rad - result.start_angle_rad
     out["analytic"] = analytic_part
@@ -143,12 +143,12 @@ def _crawl(
 ) -> dict:
     """`softjump bhsba crawl --variant V --pretension MM --pressure KPA --frequency HZ --slope
     DEG --json` (2 s, directional feet: the command's defaults)."""
-    from softjump.bhsba import simulate
+    from softjump.bhsba import crawl, experiment
     from softjump.bhsba.params import BhsbaParams
 
     p = BhsbaParams(variant=variant, pretension_m=pretension_m, spine_coupling=None)
-    pressure_pa = simulate.check_pressure(pressure_pa, p)
-    result = simulate.crawl(
+    pressure_pa = experiment.check_pressure(pressure_pa, p)
+    result = crawl.crawl(
         params=p, pressure_pa=pressure_pa, frequency_hz=frequency_hz, slope_rad=slope_rad,
         duration_s=2.0, feet="directional",
     )  # fmt: skip
@@ -156,7 +156,7 @@ def _crawl(
     out["spine_coupling"] = p.effective_spine_coupling
     out["feet"] = "directional"
     out["climbs"] = (result.speed_m_per_s > 0.0) if slope_rad > 0.0 else None
-    out["crawler_snap_pressure_pa"] = simulate.crawler_snap_pressure_pa(p) if p.has_spring else None
+    out["crawler_snap_pressure_pa"] = crawl.crawler_snap_pressure_pa(p) if p.has_spring else None
     return out
 
 
@@ -176,12 +176,12 @@ def _bend(
     chamber_3_pressure_pa: float,
     chamber_4_pressure_pa: float,
 ) -> dict:
-    """`softjump finger bend --pressures KPA KPA KPA KPA --json` (model and simulation)."""
-    from softjump.fourchamber import analytic, model, simulate
+    """`softjump fourchamber bend --pressures KPA KPA KPA KPA --json` (model and simulation)."""
+    from softjump.fourchamber import analytic, finger, finger_rig
     from softjump.fourchamber.params import DEFAULT
 
     p = [chamber_1_pressure_pa, chamber_2_pressure_pa, chamber_3_pressure_pa, chamber_4_pressure_pa]
-    mech = model.FingerMechanics.load(DEFAULT)
+    mech = finger.FingerMechanics.load(DEFAULT)
     ref = analytic.bend_from_pressures(p, DEFAULT, mech.curves)
     result: dict[str, Any] = {
         "pressures_pa": p,
@@ -193,8 +193,8 @@ def _bend(
         result["moment_balance"] = {
             "direction_rad": balance.direction_rad, "angle_rad": balance.angle_rad,
         }  # fmt: skip
-    free = simulate.settled_bend(p)
-    hanging = simulate.settled_bend(p, gravity=True)
+    free = finger_rig.settled_bend(p)
+    hanging = finger_rig.settled_bend(p, gravity=True)
     result["simulation"] = {"direction_rad": free.direction_rad, "angle_rad": free.angle_rad}
     result["simulation_hanging"] = {
         "direction_rad": hanging.direction_rad, "angle_rad": hanging.angle_rad,
@@ -226,7 +226,7 @@ EXPERIMENTS: dict[tuple[str, str], Experiment] = {
             "mode": Param("", "preset", ("preset", "quasi_static"), "mode"),
         },
         _jump,
-        warp_blocker="the latch is released from Python at the snap (jumper/model.release_latch)",
+        warp_blocker="the latch is released from Python at the snap (jumper/snap.advance)",
     ),
     ("jumper", "design_pillar"): Experiment(
         "design_pillar",
@@ -254,7 +254,7 @@ EXPERIMENTS: dict[tuple[str, str], Experiment] = {
     ),
     ("fourchamber", "bend"): Experiment(
         "bend",
-        "softjump finger bend",
+        "softjump fourchamber bend",
         {
             f"chamber_{i}_pressure_pa": _CHAMBER._replace(flag=f"chamber_{i}_pressure")
             for i in range(1, 5)

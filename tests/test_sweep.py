@@ -60,7 +60,7 @@ CLI_CASES = [
         "fourchamber",
         "bend",
         ["chamber_1_pressure=60", "chamber_3_pressure=20"],
-        ["finger", "bend", "--pressures", "60", "0", "20", "0"],
+        ["fourchamber", "bend", "--pressures", "60", "0", "20", "0"],
     ),
     ("bhsba", "crawl", ["slope=2"], ["bhsba", "crawl", "--slope", "2"]),
 ]
