@@ -100,20 +100,6 @@ def _bhsba_max_pressure_pa() -> tuple[float, float]:
     return (0.0, BhsbaParams().actuator.max_pressure_pa)
 
 
-def _bhsba_analytic(p) -> dict[str, Any]:
-    from softjump.bhsba import analytic
-
-    if not p.has_spring:
-        return {}
-    analytic.require_bistable(p)
-    return {
-        "equilibrium_angle_rad": analytic.equilibrium_angle_rad(p),
-        "rest_angle_rad": analytic.rest_angle_rad(p),
-        "energy_barrier_j": analytic.energy_barrier_j(p),
-        "critical_pretension_m": analytic.critical_pretension_m(p),
-        "quasi_static_snap_pressure_pa": analytic.snap_pressure_pa(p),
-        "saves_energy_s6": analytic.saves_energy(p),
-    }
 
 
 def _swing(variant: str, pretension_m: float, pressure_pa: float) -> dict:
@@ -122,20 +108,7 @@ def _swing(variant: str, pretension_m: float, pressure_pa: float) -> dict:
     from softjump.bhsba.params import BhsbaParams
 
     p = BhsbaParams(variant=variant, pretension_m=pretension_m, spine_coupling=None)
-    pressure_pa = experiment.check_pressure(pressure_pa, p)
-    analytic_part = _bhsba_analytic(p)
-    result = swing.swing(params=p, pressure_pa=pressure_pa)
-    out = result.summary()
-    out["angle_swept_rad"] = result.end_angle_rad - result.start_angle_rad
-    out["analytic"] = analytic_part
-    out["spine_coupling"] = p.effective_spine_coupling
-    out["supply"] = {
-        "flow_m3_per_s": p.supply_flow_m3_per_s,
-        "tube_volume_m3": p.dead_volume_m3,
-        "chamber_volume_m3": p.chamber_volume_m3,
-        "straight_face_volume_rate_m3_per_rad": p.face_volume_rate_m3_per_rad,
-    }
-    return out
+    return swing.swing_report(p, experiment.check_pressure(pressure_pa, p))
 
 
 def _crawl(
@@ -177,32 +150,10 @@ def _bend(
     chamber_4_pressure_pa: float,
 ) -> dict:
     """`softjump fourchamber bend --pressures KPA KPA KPA KPA --json` (model and simulation)."""
-    from softjump.fourchamber import analytic, finger, finger_rig
-    from softjump.fourchamber.params import DEFAULT
+    from softjump.fourchamber import finger_rig
 
     p = [chamber_1_pressure_pa, chamber_2_pressure_pa, chamber_3_pressure_pa, chamber_4_pressure_pa]
-    mech = finger.FingerMechanics.load(DEFAULT)
-    ref = analytic.bend_from_pressures(p, DEFAULT, mech.curves)
-    result: dict[str, Any] = {
-        "pressures_pa": p,
-        "curves_source": mech.source,
-        "model": {"direction_rad": ref.direction_rad, "angle_rad": ref.angle_rad},
-    }
-    if mech.source != "analytic":
-        balance = analytic.bend_from_pressures(p)
-        result["moment_balance"] = {
-            "direction_rad": balance.direction_rad, "angle_rad": balance.angle_rad,
-        }  # fmt: skip
-    free = finger_rig.settled_bend(p)
-    hanging = finger_rig.settled_bend(p, gravity=True)
-    result["simulation"] = {"direction_rad": free.direction_rad, "angle_rad": free.angle_rad}
-    result["simulation_hanging"] = {
-        "direction_rad": hanging.direction_rad, "angle_rad": hanging.angle_rad,
-    }  # fmt: skip
-    result["angle_error_rel"] = (
-        (free.angle_rad - ref.angle_rad) / ref.angle_rad if ref.angle_rad else 0.0
-    )
-    return result
+    return finger_rig.bend_report(p)
 
 
 # --- the registry -----------------------------------------------------------------------------

@@ -261,3 +261,18 @@ def snap_pressure_pa(p: BhsbaParams) -> float:
         return pressure_for_torque_pa(p, snap_torque_nm(p))
     theta = np.linspace(-rest_angle_rad(p), 0.0, 241)
     return lowest_climbing_pressure_pa(p, theta, joint_torque_nm(p, theta))
+
+
+def summary(p: BhsbaParams) -> dict:
+    """The energy model's numbers for a spring variant (S-3, S-4, S-6), SI-suffixed; {} without one."""
+    if not p.has_spring:
+        return {}
+    require_bistable(p)
+    return {
+        "equilibrium_angle_rad": equilibrium_angle_rad(p),
+        "rest_angle_rad": rest_angle_rad(p),
+        "energy_barrier_j": energy_barrier_j(p),
+        "critical_pretension_m": critical_pretension_m(p),
+        "quasi_static_snap_pressure_pa": snap_pressure_pa(p),
+        "saves_energy_s6": saves_energy(p),
+    }

@@ -300,3 +300,20 @@ def settle(p: BhsbaParams, start_rad: float, duration_s: float = 1.5) -> float:
     driver = SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
     driver.step(m, d, np.zeros(2), round(duration_s / m.opt.timestep))
     return float(d.qpos[0])
+
+
+def swing_report(p: BhsbaParams, pressure_pa: float, **swing_options) -> dict:
+    """`softjump bhsba swing --json`: the swing's summary, the energy model and the supply."""
+    analytic_part = analytic.summary(p)
+    result = swing(params=p, pressure_pa=pressure_pa, **swing_options)
+    out = result.summary()
+    out["angle_swept_rad"] = result.end_angle_rad - result.start_angle_rad
+    out["analytic"] = analytic_part
+    out["spine_coupling"] = p.effective_spine_coupling
+    out["supply"] = {
+        "flow_m3_per_s": p.supply_flow_m3_per_s,
+        "tube_volume_m3": p.dead_volume_m3,
+        "chamber_volume_m3": p.chamber_volume_m3,
+        "straight_face_volume_rate_m3_per_rad": p.face_volume_rate_m3_per_rad,
+    }
+    return out

@@ -7,8 +7,8 @@ import dataclasses
 from typing import Any
 
 from softjump import units, validation
-from softjump.bhsba import analytic, crawler_model, experiment
 from softjump.bhsba import crawl as crawl_lib
+from softjump.bhsba import crawler_model, experiment
 from softjump.bhsba import design as bhsba_design
 from softjump.bhsba import grip as grip_lib
 from softjump.bhsba import swim as swim_lib
@@ -182,18 +182,6 @@ def _angle_rad(flag: str, value_deg: float, low_deg: float, top_rad: float) -> f
     return min(units.deg_to_rad(angle_deg), top_rad)
 
 
-def _analytic(p: BhsbaParams) -> dict[str, Any]:
-    if not p.has_spring:
-        return {}
-    analytic.require_bistable(p)
-    return {
-        "equilibrium_angle_rad": analytic.equilibrium_angle_rad(p),
-        "rest_angle_rad": analytic.rest_angle_rad(p),
-        "energy_barrier_j": analytic.energy_barrier_j(p),
-        "critical_pretension_m": analytic.critical_pretension_m(p),
-        "quasi_static_snap_pressure_pa": analytic.snap_pressure_pa(p),
-        "saves_energy_s6": analytic.saves_energy(p),
-    }
 
 
 def _swing(args) -> dict[str, Any]:
@@ -202,21 +190,9 @@ def _swing(args) -> dict[str, Any]:
         tube_mm = validation.in_range("--tube-length", args.tube_length, 0.0, 1.0e4, "mm")
         p = dataclasses.replace(p, tube_length_m=units.mm_to_m(tube_mm))
     pressure_pa = _pressure_pa(args, p)
-    analytic_part = _analytic(p)
-    result = swing_lib.swing(
-        params=p, pressure_pa=pressure_pa, start=args.start, instantaneous=args.instantaneous
+    return swing_lib.swing_report(
+        p, pressure_pa, start=args.start, instantaneous=args.instantaneous
     )
-    out = result.summary()
-    out["angle_swept_rad"] = result.end_angle_rad - result.start_angle_rad
-    out["analytic"] = analytic_part
-    out["spine_coupling"] = p.effective_spine_coupling
-    out["supply"] = {
-        "flow_m3_per_s": p.supply_flow_m3_per_s,
-        "tube_volume_m3": p.dead_volume_m3,
-        "chamber_volume_m3": p.chamber_volume_m3,
-        "straight_face_volume_rate_m3_per_rad": p.face_volume_rate_m3_per_rad,
-    }
-    return out
 
 
 def _block(args) -> dict[str, Any]:

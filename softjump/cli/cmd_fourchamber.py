@@ -87,38 +87,7 @@ def _pressures_pa(values_kpa) -> list[float]:
 
 
 def _bend(args) -> dict[str, Any]:
-    p = _pressures_pa(args.pressures)
-    mech = finger.FingerMechanics.load(DEFAULT)
-    ref = analytic.bend_from_pressures(p, DEFAULT, mech.curves)
-    result: dict[str, Any] = {
-        "pressures_pa": p,
-        "curves_source": mech.source,
-        "model": {"direction_rad": ref.direction_rad, "angle_rad": ref.angle_rad},
-        "terms": [
-            {
-                "chambers": list(t.chambers),
-                "pressure_pa": t.pressure_pa,
-                "direction_rad": t.direction_rad,
-            }
-            for t in analytic.decompose(p)
-        ],
-    }
-    if mech.source != "analytic":  # the unit curves came from the FEM: show the balance too
-        balance = analytic.bend_from_pressures(p)
-        result["moment_balance"] = {
-            "direction_rad": balance.direction_rad, "angle_rad": balance.angle_rad,
-        }  # fmt: skip
-    if not args.no_sim:
-        free = finger_rig.settled_bend(p)
-        hanging = finger_rig.settled_bend(p, gravity=True)
-        result["simulation"] = {"direction_rad": free.direction_rad, "angle_rad": free.angle_rad}
-        result["simulation_hanging"] = {
-            "direction_rad": hanging.direction_rad, "angle_rad": hanging.angle_rad,
-        }  # fmt: skip
-        result["angle_error_rel"] = (
-            (free.angle_rad - ref.angle_rad) / ref.angle_rad if ref.angle_rad else 0.0
-        )
-    return result
+    return finger_rig.bend_report(_pressures_pa(args.pressures), simulate=not args.no_sim)
 
 
 def _pressures(args) -> dict[str, Any]:

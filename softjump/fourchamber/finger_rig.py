@@ -100,3 +100,42 @@ def response_time_s(pressure_pa: float, params: ActuatorParams = DEFAULT, fracti
         if t > 60.0:
             raise InputError(f"the line never reaches {fraction!r} of {pressure_pa!r} Pa in 60 s")
     return t + dt
+
+
+def bend_report(pressures_pa, simulate: bool = True, params: ActuatorParams = DEFAULT) -> dict:
+    """`softjump fourchamber bend --json`: the superposition model's bend and its terms, the
+    moment balance where the unit curves are the FEM's, and the simulated bend (free, hanging)."""
+    from softjump.fourchamber.finger import FingerMechanics
+
+    p = [float(x) for x in pressures_pa]
+    mech = FingerMechanics.load(params)
+    ref = analytic.bend_from_pressures(p, params, mech.curves)
+    result: dict = {
+        "pressures_pa": p,
+        "curves_source": mech.source,
+        "model": {"direction_rad": ref.direction_rad, "angle_rad": ref.angle_rad},
+        "terms": [
+            {
+                "chambers": list(t.chambers),
+                "pressure_pa": t.pressure_pa,
+                "direction_rad": t.direction_rad,
+            }
+            for t in analytic.decompose(p)
+        ],
+    }
+    if mech.source != "analytic":  # the unit curves came from the FEM: show the balance too
+        balance = analytic.bend_from_pressures(p)
+        result["moment_balance"] = {
+            "direction_rad": balance.direction_rad, "angle_rad": balance.angle_rad,
+        }  # fmt: skip
+    if simulate:
+        free = settled_bend(p, params)
+        hanging = settled_bend(p, params, gravity=True)
+        result["simulation"] = {"direction_rad": free.direction_rad, "angle_rad": free.angle_rad}
+        result["simulation_hanging"] = {
+            "direction_rad": hanging.direction_rad, "angle_rad": hanging.angle_rad,
+        }  # fmt: skip
+        result["angle_error_rel"] = (
+            (free.angle_rad - ref.angle_rad) / ref.angle_rad if ref.angle_rad else 0.0
+        )
+    return result
