@@ -11,11 +11,16 @@ faces: the origin must lie on every symmetry plane the cavity is cut by. The var
 from __future__ import annotations
 
 
-def volume_density(u):
-    """Integrand of V over the cavity's walls (m^3 per m^2 of reference surface)."""
+def volume_density(u, dims: tuple[int, ...] = (0, 1, 2)):
+    """Integrand of V over the cavity's walls (m^3 per m^2 of reference surface).
+
+    `dims` are the coordinates the divergence theorem uses: (0, 1) for a plane-strain slice,
+    whose cavity ends on the planes z = const (held in z) then add nothing.
+    """
     import ngsolve as ng
 
     n = ng.specialcf.normal(3)
     F = ng.Id(3) + ng.Grad(u).Trace()
-    x = ng.CoefficientFunction((ng.x, ng.y, ng.z)) + u
-    return -1.0 / 3.0 * ng.InnerProduct(x, ng.Cof(F) * n)
+    xs = [ng.x, ng.y, ng.z]
+    x = ng.CoefficientFunction(tuple((xs[i] + u[i]) if i in dims else 0.0 for i in range(3)))
+    return -1.0 / len(dims) * ng.InnerProduct(x, ng.Cof(F) * n)

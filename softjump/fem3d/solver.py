@@ -46,9 +46,10 @@ class Model:
         mesh: ngsolve.Mesh (lengths in m).
         regions: {material region name: materials.Yeoh}; every region must be listed.
         fixed: {"x"|"y"|"z": boundary-name regex} held at zero displacement in that component.
-        cavity: boundary-name regex of the cavity walls (None: no pressure load).
+        cavity_walls: boundary-name regex of the cavity walls (None: no pressure load).
         n_scalars: extra global unknowns available to `add_energy` callbacks.
         order: polynomial order of u (q is order - 1).
+        cavity_dims: coordinates of the volume's divergence form (`cavity.volume_density`).
     """
 
     def __init__(
@@ -59,6 +60,7 @@ class Model:
         cavity_walls: str | None,
         n_scalars: int = 0,
         order: int = 2,
+        cavity_dims: tuple[int, ...] = (0, 1, 2),
     ) -> None:
         ng = require()
         self.ng = ng
@@ -76,6 +78,7 @@ class Model:
         self.scalars = trial[3:]
         self.gf = ng.GridFunction(self.fes)
         self.cavity_walls = cavity_walls
+        self.cavity_dims = tuple(cavity_dims)
         self.energies: list = []  # (callable(model) -> CF, measure)
         self.residuals: list = []  # (callable(model, test) -> CF, measure)
         self.stroke = ng.Parameter(0.0)
@@ -126,7 +129,7 @@ class Model:
         ng = self.ng
         return float(
             ng.Integrate(
-                cavity.volume_density(self.displacement()),
+                cavity.volume_density(self.displacement(), self.cavity_dims),
                 self.mesh,
                 ng.BND,
                 definedon=self.mesh.Boundaries(self.cavity_walls),
@@ -168,7 +171,7 @@ class Model:
         e = self._internal()
         if self.cavity_walls is not None:
             ds = ng.ds(definedon=self.mesh.Boundaries(self.cavity_walls))
-            vd = cavity.volume_density(self.u)
+            vd = cavity.volume_density(self.u, self.cavity_dims)
             if control in ("pressure", "syringe"):
                 per_area = 1.0 / self.cavity_area
                 e = e - self.lam * (vd - self.stroke * per_area) * ds
