@@ -15,6 +15,7 @@ class Progress:
         self.enabled = enabled
         self.stream = stream if stream is not None else sys.stderr
         self.t0 = time.perf_counter()
+        self.done = 0.0
 
     def update(self, done: float, note: str = "") -> None:
         """Redraw the bar at `done` of `total`."""
@@ -25,6 +26,11 @@ class Progress:
         elapsed = time.perf_counter() - self.t0
         self.stream.write(f"\r[{bar:<20}] {100 * frac:5.1f}% {self.label} {note:<30} {elapsed:6.1f} s")
         self.stream.flush()
+
+    def step(self, note: str = "") -> None:
+        """One more unit of work done."""
+        self.done += 1.0
+        self.update(self.done, note)
 
     def close(self, note: str = "done") -> None:
         """Draw the full bar and end the line."""

@@ -1,0 +1,300 @@
+"""The four-chamber PneuNet unit in 3D (softjump.fem3d): bends, moment-angle map, k.
+
+Writes `models/fourchamber/calibration/unit_fem3d.json` (source "fem"; `softjump calibrate`),
+the same keys and curves as `unit.json` / `unit_fem.json` (`pneunet_analytic.REQUIRED`; curves
+`single_chamber` / `dual_chamber` with `pressure_pa`, `unit_angle_rad`, `blocked_moment_nm`)
+plus the moment-angle relation under an external load (`moment_angle_dual_100kpa`,
+`moment_angle_dual_50kpa`): the map a finger needs to hold an object. No robot loads it by
+default (softjump/fem/README.md, "3D FEM").
+
+Model (seed 001 §2: a square prism, a cruciform constraint layer at the centroid splitting it
+into four chambers, gaps in the strain layer between adjacent chambers; Table 2 lost, so the
+dimensions are `SECTION`, each stated below and in models/fourchamber/README.md):
+- One half unit, z from the chamber's mid-plane (z = 0, a mirror plane: u_z = 0) to the
+  mid-gap plane (z = l/2). In a chain whose units bend alike (seed §3 assumption 4) the mid-gap
+  plane is a mirror plane too: that face (the constraint layer's cross, all that crosses the
+  gap) stays plane, frictionless, its plane z = d + s_x x + s_y y free (`constraints.plane_face`).
+  The unit angle is theta_u = 2 atan(|s|); n = 7 units bend the finger by 7 theta_u.
+- The end wall's gap face may reach its mirror image (the neighbour's end wall) but not cross
+  it: penalty contact across the gap (`constraints.mirror_contact`).
+- Rigid motion in the section's plane is removed by multipliers on the mid-plane face's mean
+  u_x, u_y and twist (no stiffness added). Two chambers (phi = 90 deg) use the x = 0 mirror
+  plane (half the section); one chamber (phi = 45 deg) the whole section.
+- The blocked moment holds s at zero; the moment-angle map holds s at set values: the moment
+  per unit is dPi_half / d alpha (alpha = atan s, the half unit's end rotation; the unit is two
+  mirrored halves, theta_u = 2 alpha), the reaction of the held s times (1 + s^2).
+- Yeoh C10 = 0.16 MPa, C20 = 0.02 MPa (seed 001 §2.2), mixed P2/P1, kappa = 1000 mu.
+Nothing is fitted: the bends at 100 kPa are compared with the seed FEM's 50 / 66 deg.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any
+
+import numpy as np
+
+from softjump.calibration import files, pneunet_analytic
+from softjump.fem3d import SOLVER_VERSION, constraints, geometry, materials, solver
+from softjump.fem3d.progress import Progress
+
+GENERATOR = "softjump.fourchamber.unit_fem3d"
+NAME = "unit_fem3d"
+REQUIRED = pneunet_analytic.REQUIRED
+# Our reading of the lost Table 2 (ASSUMPTIONS, none sized to a result; models/fourchamber/
+# README.md "3D FEM reading"): the analytic section's 16 mm square and 1 mm cruciform (seed
+# §4.1's 1 mm cavities); uniform 1 mm outer and end walls (seed §3.1 "uniform wall thickness",
+# the constraint's 1 mm); pitch l = 6.5 mm (§3.1) = 1 mm end wall + 3 mm chamber + 1 mm end
+# wall + 1.5 mm gap; the constraint layer continuous through the gaps (full 16 mm arms: §2
+# puts the gaps in the strain layer, "the outer walls", and the cruciform "embedded at the
+# centroid" partitions the whole prism).
+SECTION = dataclasses.replace(
+    pneunet_analytic.DEFAULT_SECTION, wall_thickness_m=1.0e-3, gap_cruciform_span_m=16.0e-3
+)
+SHIPPED_REFINEMENT = 2  # elements per mm (maxh = 1 mm / refinement)
+CHECK_REFINEMENT = 1
+CURVE_PRESSURES_PA = tuple(np.linspace(0.0, 100.0e3, 9))  # 12.5 kPa steps to 100 kPa (§2.2)
+SEED_DUAL_100KPA_RAD = math.radians(66.0)  # seed 001 §2.2 FEM, chambers 1 + 2, 100 kPa
+SEED_SINGLE_100KPA_RAD = math.radians(50.0)  # seed 001 §2.2 FEM, chamber 1, 100 kPa
+MOMENT_FRACTIONS = (0.0, 0.25, 0.5, 0.75, 1.0, 1.25)  # held angle / free angle, moment map
+
+# chamber i (1..4) in the quadrant with these signs (pneunet_analytic._QUADRANT_SIGNS)
+_QUADRANTS = ((-1, -1), (1, -1), (1, 1), (-1, 1))
+_D, _SX, _SY, _MX, _MY, _TW = range(6)  # the model's global scalars
+
+
+def inputs(refinement: float = SHIPPED_REFINEMENT) -> dict[str, Any]:
+    """Everything the file is computed from (hashed into inputs_sha256)."""
+    return {
+        "section": dataclasses.asdict(SECTION),
+        "bulk_ratio": materials.DEFAULT_BULK_RATIO,
+        "element": "P2/P1 mixed u-p tetrahedra (NGSolve), half unit, mid-gap mirror plane",
+        "elements_per_mm": refinement,
+        "curve_pressures_pa": list(CURVE_PRESSURES_PA),
+        "moment_fractions": list(MOMENT_FRACTIONS),
+        "plane_penalty_ratio": constraints.PLANE_PENALTY_RATIO,
+        "contact_penalty_ratio": constraints.CONTACT_PENALTY_RATIO,
+    }
+
+
+def shape(section: pneunet_analytic.PneuNetSection = SECTION, half_section: bool = False):
+    """OCC solid of the half unit; faces mid, gapface, end, outer, cross_side, chamber_1..4."""
+    o = geometry.occ()
+    w = 0.5 * section.outer_width_m
+    tc = 0.5 * section.constraint_thickness_m
+    tw = section.wall_thickness_m
+    lc = 0.5 * section.chamber_length_m
+    te = section.end_wall_thickness_m
+    half = 0.5 * section.unit_length_m
+    s = 0.5 * section.gap_cruciform_span_m
+    body = o.Box(o.Pnt(-w, -w, 0.0), o.Pnt(w, w, lc + te))
+    body.faces.name = "outer"
+    body.faces.Min(o.Z).name = "mid"
+    body.faces.Max(o.Z).name = "gapface"
+    for i, (sx, sy) in enumerate(_QUADRANTS):
+        xs = sorted((sx * tc, sx * (w - tw)))
+        ys = sorted((sy * tc, sy * (w - tw)))
+        chamber = o.Box(o.Pnt(xs[0], ys[0], -1.0), o.Pnt(xs[1], ys[1], lc))
+        chamber.faces.name = f"chamber_{i + 1}"
+        body = body - chamber
+    cross = o.Box(o.Pnt(-s, -tc, lc + te), o.Pnt(s, tc, half)) + o.Box(
+        o.Pnt(-tc, -s, lc + te), o.Pnt(tc, s, half)
+    )
+    cross.faces.name = "cross_side"
+    cross.faces.Max(o.Z).name = "end"
+    solid = o.Glue([body, cross])
+    if half_section:
+        solid = geometry.cut_symmetry(solid, "x")
+    solid.solids.name = "rubber"
+    return solid
+
+
+def model(
+    refinement: float,
+    chambers: tuple[int, ...],
+    section: pneunet_analytic.PneuNetSection = SECTION,
+) -> solver.Model:
+    """The half-unit model with `chambers` pressurised (dual 1+2 uses the x = 0 mirror)."""
+    dual = tuple(sorted(chambers)) == (1, 2)
+    mesh = geometry.mesh(shape(section, dual), 1.0e-3 / refinement, curve_order=1)
+    mat = materials.Yeoh(section.c10_pa, section.c20_pa)
+    fixed = {"z": "mid"}
+    if dual:
+        fixed["x"] = "sym_x"
+    walls = "|".join(f"chamber_{c}" for c in chambers)
+    m = solver.Model(mesh, {"rubber": mat}, fixed, walls, n_scalars=6)
+    mu, length = mat.shear_modulus_pa, section.unit_length_m
+    constraints.plane_face(m, "end", _D, _SX, _SY, mu, length)
+    constraints.mirror_contact(m, "gapface", _D, _SX, _SY, mu, length)
+    constraints.mean_zero(m, "mid", 1, _MY)
+    if not dual:
+        constraints.mean_zero(m, "mid", 0, _MX)
+        constraints.mean_twist_zero(m, "mid", _TW)
+    m.set_scalar(_D, 0.5 * section.unit_length_m)
+    m.dual = dual
+    return m
+
+
+def _held(m: solver.Model, tilt_held: bool) -> tuple[int, ...]:
+    held = [_SX, _MX, _TW] if m.dual else []
+    if tilt_held:
+        held += [_SX, _SY]
+    return tuple(sorted(set(held)))
+
+
+def unit_angle_rad(m: solver.Model) -> float:
+    """theta_u = 2 atan |s| of the current state."""
+    return 2.0 * math.atan(math.hypot(m.scalar(_SX), m.scalar(_SY)))
+
+
+def unit_moment_nm(m: solver.Model) -> float:
+    """Moment (N m) the held mid-gap plane carries per unit, whole section."""
+    rx, ry = m.reaction("pressure", _SX), m.reaction("pressure", _SY)
+    s2 = m.scalar(_SX) ** 2 + m.scalar(_SY) ** 2
+    return (2.0 if m.dual else 1.0) * math.hypot(rx, ry) * (1.0 + s2)
+
+
+def pressure_curve(
+    refinement: float, chambers: tuple[int, ...], blocked: bool, progress: Progress | None = None
+) -> tuple[np.ndarray, np.ndarray, solver.Model]:
+    """(unit angle rad or blocked moment N m, pressures Pa, model) along CURVE_PRESSURES_PA."""
+    m = model(refinement, chambers)
+    held = _held(m, blocked)
+    out = [0.0]
+    for k, p in enumerate(CURVE_PRESSURES_PA[1:]):
+        m.march("pressure", [p], held_scalars=held)
+        out.append(unit_moment_nm(m) if blocked else unit_angle_rad(m))
+        if progress is not None:
+            progress.step(f"{p / 1e3:.1f} kPa")
+    return np.array(out), np.array(CURVE_PRESSURES_PA), m
+
+
+def moment_angle(
+    m: solver.Model, free_angle_rad: float, progress: Progress | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Hold the dual unit at fractions of its free angle (current pressure): (theta_u, M)."""
+    s_free = m.scalar(_SY)
+    held = _held(m, True)
+    angles, moments = [], []
+    above = sorted(f for f in MOMENT_FRACTIONS if f >= 1.0)
+    below = sorted((f for f in MOMENT_FRACTIONS if f < 1.0), reverse=True)
+    for f in above + below:
+        target = math.tan(0.5 * f * free_angle_rad) * math.copysign(1.0, s_free)
+        current = m.scalar(_SY)
+        steps = max(1, math.ceil(abs(target - current) / (0.25 * abs(s_free) + 1e-12)))
+        for j in range(1, steps + 1):
+            m.set_scalar(_SY, current + (target - current) * j / steps)
+            m.newton("pressure", held)
+        angles.append(unit_angle_rad(m))
+        moments.append(unit_moment_nm(m) * (1.0 if f <= 1.0 else -1.0))
+        if progress is not None:
+            progress.step(f"held {f:.2f} theta_free")
+    order = np.argsort(angles)
+    return np.array(angles)[order], np.array(moments)[order]
+
+
+def implied_k(pressures_pa: np.ndarray, unit_angles_rad: np.ndarray) -> float:
+    """Least-squares k of the seed's balance p S = k M_res(theta_u) over the dual points."""
+    s_dual = pneunet_analytic.driving_moment_per_pa(SECTION, "dual")
+    m_res = np.array(
+        [pneunet_analytic.resisting_moment_nm(SECTION, "dual", a) for a in unit_angles_rad]
+    )
+    return float(np.sum(pressures_pa * s_dual * m_res) / np.sum(m_res**2))
+
+
+@dataclasses.dataclass
+class Result:
+    values: dict[str, float]
+    curves: dict[str, dict[str, list[float]]]
+    n_dof: dict[str, int]
+
+
+def compute(refinement: float = SHIPPED_REFINEMENT, progress: bool = True) -> Result:
+    """Free and blocked curves (one and two chambers), the moment-angle map, k."""
+    SECTION.check()
+    n_steps = 4 * (len(CURVE_PRESSURES_PA) - 1) + 2 * len(MOMENT_FRACTIONS)
+    bar = Progress(n_steps, "four-chamber unit (3D)", progress)
+    dual_a, p, m_dual = pressure_curve(refinement, (1, 2), False, bar)
+    # moment-angle map at 100 kPa from the free state, then at 50 kPa
+    ma_100 = moment_angle(m_dual, float(dual_a[-1]), bar)
+    dual_m, _, _ = pressure_curve(refinement, (1, 2), True, bar)
+    m50 = model(refinement, (1, 2))
+    i50 = int(np.argmin(np.abs(p - 50.0e3)))
+    m50.march("pressure", list(p[1 : i50 + 1]), held_scalars=_held(m50, False))
+    ma_50 = moment_angle(m50, float(dual_a[i50]), bar)
+    single_a, _, m_single = pressure_curve(refinement, (1,), False, bar)
+    phi = math.degrees(math.atan2(m_single.scalar(_SY), m_single.scalar(_SX)))
+    single_m, _, _ = pressure_curve(refinement, (1,), True, bar)
+    bar.close()
+    n = SECTION.n_units
+    k = implied_k(p[1:], dual_a[1:])
+    fitted = dataclasses.replace(SECTION, influence_k=k)
+    p_ref = pneunet_analytic.REFERENCE_PRESSURE_PA
+    s_dual = pneunet_analytic.driving_moment_per_pa(SECTION, "dual")
+    k_free = ma_100[1]
+    hinge = float(-(np.diff(ma_100[1])[-1]) / np.diff(ma_100[0])[-1]) if len(k_free) > 1 else 0.0
+    values = {
+        "influence_k": k,
+        "n_units": float(n),
+        "bend_angle_single_100kpa_rad": n * float(np.interp(p_ref, p, single_a)),
+        "bend_angle_dual_100kpa_rad": n * float(np.interp(p_ref, p, dual_a)),
+        "bend_angle_single_balance_100kpa_rad": n
+        * pneunet_analytic.unit_angle_rad(fitted, "single", p_ref),
+        "bend_angle_dual_balance_100kpa_rad": n
+        * pneunet_analytic.unit_angle_rad(fitted, "dual", p_ref),
+        "single_bend_direction_rad": math.radians(abs(phi)),
+        "driving_moment_single_m3": pneunet_analytic.driving_moment_per_pa(SECTION, "single"),
+        "driving_moment_dual_m3": s_dual,
+        "blocked_moment_dual_100kpa_nm": float(dual_m[-1]),
+        "blocked_moment_single_100kpa_nm": float(single_m[-1]),
+        "blocked_efficiency_dual": float(dual_m[-1] / (p_ref * s_dual)),
+        "hinge_stiffness_dual_100kpa_nm_per_rad": float(dual_m[-1] / dual_a[-1]),
+        "tangent_stiffness_at_free_dual_100kpa_nm_per_rad": hinge,
+        "max_pressure_pa": SECTION.max_pressure_pa,
+    }
+    curves = {
+        "single_chamber": {
+            "pressure_pa": p.tolist(),
+            "unit_angle_rad": single_a.tolist(),
+            "blocked_moment_nm": single_m.tolist(),
+        },
+        "dual_chamber": {
+            "pressure_pa": p.tolist(),
+            "unit_angle_rad": dual_a.tolist(),
+            "blocked_moment_nm": dual_m.tolist(),
+        },
+        "moment_angle_dual_100kpa": {
+            "unit_angle_rad": ma_100[0].tolist(),
+            "moment_nm": ma_100[1].tolist(),
+        },
+        "moment_angle_dual_50kpa": {
+            "unit_angle_rad": ma_50[0].tolist(),
+            "moment_nm": ma_50[1].tolist(),
+        },
+    }
+    return Result(values, curves, {"dual": m_dual.n_dof, "single": m_single.n_dof})
+
+
+def write(result: Result | None = None, refinement: float = SHIPPED_REFINEMENT, path=None):
+    """Write unit_fem3d.json (atomically, via softjump.calibration.write)."""
+    result = result or compute(refinement)
+    return files.write(
+        "fourchamber",
+        NAME,
+        source="fem",
+        generator=GENERATOR,
+        solver_version=SOLVER_VERSION,
+        inputs=inputs(refinement),
+        values=result.values,
+        curves=result.curves,
+        notes=(
+            "3D FEM of one PneuNet unit (softjump.fem3d, NGSolve): half unit between the "
+            "chamber's and the gap's mirror planes, Yeoh C10 0.16 / C20 0.02 MPa (seed 001 "
+            "§2.2), section softjump.fourchamber.unit_fem3d.SECTION (ASSUMPTIONS: 16 mm square, "
+            "1 mm cruciform continuous through the gaps, 1 mm walls, 1.5 mm gaps); nothing "
+            "fitted. influence_k: the seed's balance fitted to these FEM dual points. "
+            "Moment-angle curves: moment per unit (N m) against unit angle (rad), chambers 1+2."
+        ),
+        path=path,
+    )

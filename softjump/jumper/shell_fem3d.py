@@ -1,0 +1,443 @@
+"""The jumper's body in 3D with the T-incision (softjump.fem3d): p-V path, snap, U_s, angles.
+
+Writes `models/jumper/calibration/shell_fem3d.json` (source "fem"; `softjump calibrate`). No
+robot loads it by default (softjump/fem/README.md, "3D FEM").
+
+Body: seed 000 §2.2 as `softjump.calibration.jumper_body.BODY` reads it (the 2D module's
+axisymmetric body: tube, cap, film, inward spherical shell; sharp junction corners), revolved.
+Materials: neo-Hookean, mu = 2 MPa shell / tube / film, 0.5 MPa cap (seed 000 §2.1), times the
+2D calibration's fitted pressure scale `jumper_shell.PRESSURE_SCALE` (1.968; it stands for the
+unresolved junction stiffness, softjump/fem/README.md "Jumper shell"), so that the 3D path is
+comparable with the shipped `shell.json` (p_c 28.25 kPa). Mixed P2/P1, kappa = 1000 mu.
+
+T-incision (seed 000 §2.1-2.2: a through-thickness T, both branches meeting at the shell's
+centre, l_1 = l_2 = 4 mm; the body is symmetric about the vertical branch): half model y >= 0.
+- The vertical branch (l_1, along the meridian from the pole toward +x, in the symmetry plane
+  y = 0) is a slit whose two faces are mirror images: on that strip of the plane the symmetry
+  condition u_y = 0 is replaced by contact with the mirror, y + u_y >= 0 (penalty).
+- The horizontal branch (l_2, through the pole along y; l_2 / 2 in the half model) is cut out
+  of the shell as a thin slot of width `SLIT_WIDTH_M` (ASSUMPTION: 0.1 mm, the blade's kerf);
+  each face may reach the slot's mid-plane x = 0 but not cross it (contact with the mirror of
+  the other face, a closed-slit reading: exact while the slot's two sides move symmetrically).
+- "The incision keeps closed before snapping" (§2.2): the cavity stays sealed along the whole
+  quasi-static path (the leak through the opening cut during the snap is the air ejection the
+  seed's U_a, Eq. 4, accounts for separately).
+Control: the mean downward displacement of the shell's concave face (`solver` displacement
+control), which passes the pressure maximum and the volume limit of the folding path.
+Supports: multipliers on the tube foot's mean u_x, u_z and its mean rotation about y (a free
+body, as the 2D model's one z support). Without incision the same code makes a 90 deg wedge
+(two symmetry planes) for the comparison with the 2D axisymmetric path.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any
+
+import numpy as np
+
+from softjump.calibration import files, jumper_body, jumper_shell
+from softjump.fem3d import SOLVER_VERSION, constraints, geometry, materials, solver
+from softjump.fem3d.progress import Progress
+
+GENERATOR = "softjump.jumper.shell_fem3d"
+NAME = "shell_fem3d"
+REQUIRED = (
+    "snap_pressure_pa",
+    "snap_volume_change_m3",
+    "post_snap_volume_change_m3",
+    "snap_energy_j",
+    "theta_1_rad",
+    "theta_2_rad",
+)
+SLIT_WIDTH_M = 0.1e-3  # ASSUMPTION: kerf of the horizontal branch's cut
+SHIPPED_REFINEMENT = 2
+CHECK_REFINEMENT = 1
+BULK_RATIO = materials.DEFAULT_BULK_RATIO
+# Seed 000 §2.2 / §3.1 numbers this file is compared with (also in jumper_seed)
+SEED_SNAP_PRESSURE_PA = 28.0e3
+SEED_V1_M3 = 1.7e-6
+SEED_V2_M3 = 2.4e-6
+SEED_ENERGY_RATIO = 4.263  # U_a / U_s under quasi-static inflation (seeds README, restored)
+SEED_QUASI_STATIC_C = 0.07  # U_a = c p_c V_1, c under quasi-static inflation (seed 000 Eq. 4)
+
+
+def inputs(refinement: int = SHIPPED_REFINEMENT, incision: bool = True) -> dict[str, Any]:
+    """Everything the file is computed from (hashed into inputs_sha256)."""
+    return {
+        "body": dataclasses.asdict(jumper_body.BODY),
+        "incision_l1_m": jumper_body.INCISION_L1_M,
+        "incision_l2_m": jumper_body.INCISION_L2_M,
+        "incision": incision,
+        "slit_width_m": SLIT_WIDTH_M,
+        "shell_shear_modulus_pa": jumper_body.SHELL_SHEAR_MODULUS_PA,
+        "cap_shear_modulus_pa": jumper_body.CAP_SHEAR_MODULUS_PA,
+        "pressure_scale": jumper_shell.PRESSURE_SCALE,
+        "bulk_ratio": BULK_RATIO,
+        "element": "P2/P1 mixed u-p tetrahedra (NGSolve), half model (90 deg wedge uncut)",
+        "mesh_refinement": refinement,
+        "contact_penalty_ratio": constraints.CONTACT_PENALTY_RATIO,
+    }
+
+
+def _maxh(refinement: float) -> tuple[float, float, float]:
+    """(global, shell, film) maximum element sizes, m."""
+    b = jumper_body.BODY
+    return (
+        2.0e-3 / refinement,
+        b.shell_thickness_m / refinement,
+        b.film_thickness_m / max(1.0, refinement - 0.5),
+    )
+
+
+def shape(incision: bool = True, refinement: float = SHIPPED_REFINEMENT):
+    """OCC solid: the body revolved by 180 deg (cut) or 90 deg (uncut), faces named."""
+    o = geometry.occ()
+    b = jumper_body.BODY
+    R, th, ti = b.shell_radius_m, b.shell_polar_angle_rad, b.shell_thickness_m
+    tf, ro, to = b.film_thickness_m, b.tube_inner_radius_m, b.tube_thickness_m
+    ho, tc = b.tube_height_m, b.cap_thickness_m
+    zc = tf - (R + ti / 2) * math.cos(th)  # as softjump.fem.shapes.jumper_model
+
+    def pt(r, phi):
+        return (r * math.sin(phi), zc + r * math.cos(phi))
+
+    def plane():
+        return o.WorkPlane(o.Axes((0, 0, 0), n=-o.Y, h=o.X))
+
+    centre = o.Pnt(0.0, 0.0, zc)
+
+    def cone(phi):
+        h = 2.0 * R
+        c = o.Cone(o.gp_Ax2(centre, o.Z), 0.0, h * math.tan(phi), h, 2.0 * math.pi)
+        c.faces.name = "cone"
+        return c
+
+    def sphere_shell():
+        outer = geometry.name_faces(o.Sphere(centre, R + ti / 2), "shell_outer")
+        inner = geometry.name_faces(o.Sphere(centre, R - ti / 2), "shell_inner")
+        return outer - inner
+
+    # ASSUMPTION as the 2D model: the shell's rim face is the radial cone at polar angle theta;
+    # the vertical branch ends at polar angle l_1 / r_i (arc length on the mid-surface).
+    phi1 = jumper_body.INCISION_L1_M / R
+    inner_piece = sphere_shell() * cone(phi1)
+    outer_piece = sphere_shell() * cone(th) - cone(phi1)
+    ai, ao = pt(R - ti / 2, th), pt(R + ti / 2, th)
+    wp = plane()
+    wp.MoveTo(*ai).LineTo(ro, 0.0, name="film_bottom").LineTo(ro, tf, name="film_tube")
+    wp.LineTo(*ao, name="film_top").LineTo(*ai, name="rim")
+    axis = o.Axis((0, 0, 0), o.Z)
+    film = wp.Face().Revolve(axis, 360.0)
+    wp = plane()
+    wp.MoveTo(ro, 0.0).LineTo(ro + to, 0.0, name="foot").LineTo(ro + to, ho, name="tube_outer")
+    wp.LineTo(ro, ho, name="cap_tube").LineTo(ro, tf, name="tube_inner")
+    wp.LineTo(ro, 0.0, name="film_tube")
+    tube = wp.Face().Revolve(axis, 360.0)
+    cap = geometry.name_faces(o.Cylinder(o.Pnt(0, 0, ho), o.Z, ro + to, tc), "cap_outer")
+    cap.faces.Min(o.Z).name = "cap_bottom"
+    cap.faces.Max(o.Z).name = "cap_top"
+    for solid, name in ((inner_piece, "shell"), (outer_piece, "shell"), (film, "shell")):
+        solid.solids.name = name
+    tube.solids.name = "shell"
+    cap.solids.name = "cap"
+    parts = [inner_piece, outer_piece, film, tube, cap]
+    axes = "y" if incision else "xy"
+    parts = [geometry.cut_symmetry(part, axes) for part in parts]
+    if incision:
+        for f in parts[0].faces:
+            if f.name == "sym_y" and f.center.x > 0.0:
+                f.name = "branch"  # the vertical branch's slit face, y = 0, x > 0
+        # horizontal branch: a slot through the shell near the pole, |x| < w/2, y < y_end
+        y_end = (R + ti) * math.sin(0.5 * jumper_body.INCISION_L2_M / R)
+        w = 0.5 * SLIT_WIDTH_M
+        slot = o.Box(o.Pnt(-w, -1e-3, zc + R - 2 * ti), o.Pnt(w, y_end, zc + R + 2 * ti))
+        slot.faces.name = "slot"
+        parts[0] = parts[0] - slot
+        for f in parts[0].faces:
+            if f.name == "slot":
+                if abs(abs(f.center.x) - w) < 1e-3 * w:
+                    f.name = "slit_minus" if f.center.x < 0.0 else "slit_plus"
+                else:
+                    f.name = "slot_end"
+        parts[0].solids.name = "shell"
+    body = o.Glue(parts)
+    for f in body.faces:
+        if f.name == "cap_bottom" and math.hypot(f.center.x, f.center.y) > 0.9 * ro:
+            f.name = "cap_tube"
+    gmax, hshell, hfilm = _maxh(refinement)
+    for f in body.faces:
+        if f.name in ("shell_outer", "shell_inner"):
+            f.maxh = hshell
+        if f.name in ("film_top", "film_bottom"):
+            f.maxh = hfilm
+        if f.name in ("slit_minus", "slit_plus", "slot_end"):
+            f.maxh = min(hshell, 4.0 * SLIT_WIDTH_M)
+    return body, gmax
+
+
+def model(refinement: float = SHIPPED_REFINEMENT, incision: bool = True) -> solver.Model:
+    """The cut half body (or the uncut 90 deg wedge) with its supports, contact and control."""
+    body, gmax = shape(incision, refinement)
+    mesh = geometry.mesh(body, gmax)
+    scale = jumper_shell.PRESSURE_SCALE
+    shell = materials.neo_hookean(jumper_body.SHELL_SHEAR_MODULUS_PA * scale, BULK_RATIO)
+    cap = materials.neo_hookean(jumper_body.CAP_SHEAR_MODULUS_PA * scale, BULK_RATIO)
+    fixed = {"y": "sym_y"}
+    if not incision:
+        fixed["x"] = "sym_x"
+    walls = "shell_outer|film_top|tube_inner|cap_bottom"
+    m = solver.Model(mesh, {"shell": shell, "cap": cap}, fixed, walls, n_scalars=3)
+    mu, length = shell.shear_modulus_pa, jumper_body.BODY.shell_radius_m
+    constraints.mean_zero(m, "foot", 2, 0)
+    if incision:
+        constraints.mean_zero(m, "foot", 0, 1)
+        ng = m.ng
+        m.add_energy(
+            lambda mm: mm.scalars[2] * (ng.z * mm.u[0] - ng.x * mm.u[2]),
+            ng.ds(definedon=mesh.Boundaries("foot")),
+        )
+        constraints.half_space_contact(m, "branch", 1, 1.0, mu, length)
+        constraints.half_space_contact(m, "slit_plus", 0, 1.0, mu, length)
+        constraints.half_space_contact(m, "slit_minus", 0, -1.0, mu, length)
+    m.held_scalars = () if incision else (1, 2)
+    m.set_displacement_control(2, "shell_inner", sign=-1.0)
+    m.incision = incision
+    return m
+
+
+@dataclasses.dataclass
+class PathPoint:
+    """One equilibrium on the traced path (half-model quantities scaled to the whole body)."""
+
+    deflection_m: float  # control: mean downward displacement of the shell's concave face
+    pressure_pa: float
+    volume_change_m3: float
+    energy_j: float
+    theta_f_rad: float  # bar angle of the side x > 0 (the vertical branch's side)
+    theta_b_rad: float  # bar angle of the side x < 0 (uncut wedge: same as theta_f)
+    branch_opening_m: float  # largest opening of the vertical branch (0 uncut)
+    slit_closure_m: float  # smallest width of the horizontal slot (its kerf uncut)
+
+
+def _probe_points(incision: bool):
+    b = jumper_body.BODY
+    R, th, tf, ti = b.shell_radius_m, b.shell_polar_angle_rad, b.film_thickness_m, b.shell_thickness_m
+    zc = tf - (R + ti / 2) * math.cos(th)
+    eps = 1.0e-7
+    rim = (R * math.sin(th), eps, zc + R * math.cos(th))
+    pole_off = 0.5 * SLIT_WIDTH_M + 0.15e-3 if incision else 0.0
+    phi = pole_off / R
+    pole_f = (R * math.sin(phi), eps, zc + R * math.cos(phi))
+    return rim, pole_f, zc
+
+
+def _point_u(m: solver.Model, p):
+    mip = m.mesh(*p)
+    return np.array(m.displacement()(mip))
+
+
+def bar_angles(m: solver.Model) -> tuple[float, float]:
+    """Bar angles (rad) from +z of the rim -> pole chords on the sides x > 0 and x < 0."""
+    rim, pole, _ = _probe_points(m.incision)
+    out = []
+    sides = (1.0, -1.0) if m.incision else (1.0,)
+    for sgn in sides:
+        r0 = np.array([sgn * rim[0], rim[1], rim[2]])
+        p0 = np.array([sgn * pole[0], pole[1], pole[2]])
+        a = r0 + _point_u(m, r0)
+        b = p0 + _point_u(m, p0)
+        bar = b - a
+        radial = sgn * bar[0]  # toward the axis is negative
+        out.append(
+            math.atan2(-radial, bar[2]) if radial < 0 else math.pi - math.atan2(radial, bar[2])
+        )
+    return (out[0], out[1]) if m.incision else (out[0], out[0])
+
+
+def _openings(m: solver.Model) -> tuple[float, float]:
+    if not m.incision:
+        return 0.0, SLIT_WIDTH_M
+    ng = m.ng
+    u = m.displacement()
+    mesh = m.mesh
+    branch = ng.Integrate(
+        ng.IfPos(u[1], u[1], 0.0) ** 4, mesh, ng.BND, definedon=mesh.Boundaries("branch")
+    )
+    area = ng.Integrate(1.0, mesh, ng.BND, definedon=mesh.Boundaries("branch"))
+    opening = (branch / area) ** 0.25  # an L4 mean: near the largest opening
+    xp = ng.Integrate(ng.x + u[0], mesh, ng.BND, definedon=mesh.Boundaries("slit_plus"))
+    xm = ng.Integrate(ng.x + u[0], mesh, ng.BND, definedon=mesh.Boundaries("slit_minus"))
+    ap = ng.Integrate(1.0, mesh, ng.BND, definedon=mesh.Boundaries("slit_plus"))
+    return float(opening), float(xp / ap - xm / ap)
+
+
+def trace(
+    refinement: float = SHIPPED_REFINEMENT,
+    incision: bool = True,
+    max_deflection_m: float = 6.0e-3,
+    first_step_m: float = 0.2e-3,
+    max_step_m: float = 0.4e-3,
+    progress: bool = True,
+    m: solver.Model | None = None,
+) -> tuple[list[PathPoint], solver.Model]:
+    """The p-V path under mean-deflection control until p is back at p_c after the snap."""
+    m = m or model(refinement, incision)
+    factor = 2.0 if incision else 4.0  # half body / quarter wedge -> whole body
+    v0 = m.volume()
+    bar = Progress(max_deflection_m, "jumper shell (3D)" + (" cut" if incision else ""), progress)
+
+    def point(delta):
+        tf, tb = bar_angles(m)
+        bo, sc = _openings(m)
+        return PathPoint(
+            delta,
+            m.pressure(),
+            factor * (m.volume() - v0),
+            factor * m.stored_energy(),
+            tf,
+            tb,
+            bo,
+            sc,
+        )
+
+    path = [point(0.0)]
+    delta, step = 0.0, first_step_m
+    saved = m.gf.vec.CreateVector()
+    p_max, passed = 0.0, False
+    while delta < max_deflection_m:
+        saved.data = m.gf.vec
+        try:
+            st = m.solve("displacement", delta + step, held_scalars=m.held_scalars)
+        except solver.ConvergenceError:
+            m.gf.vec.data = saved
+            step *= 0.5
+            if step < first_step_m / 32.0:
+                raise solver.ConvergenceError(
+                    f"jumper path stalled at deflection {delta * 1e3:.3f} mm, "
+                    f"pressure {m.pressure():.1f} Pa"
+                ) from None
+            continue
+        delta += step
+        path.append(point(delta))
+        bar.update(delta, f"p {st.pressure_pa / 1e3:.2f} kPa")
+        if st.iterations <= 4:
+            step = min(max_step_m, 1.5 * step)
+        p_max = max(p_max, st.pressure_pa)
+        if st.pressure_pa < 0.9 * p_max:
+            passed = True
+        if passed and st.pressure_pa >= p_max:
+            break
+    bar.close()
+    return path, m
+
+
+def snap(path: list[PathPoint]) -> dict[str, float]:
+    """p_c, V_1, V_2, U_s (Eq. 1 on the path, and by energies), angles, monostability."""
+    p = np.array([q.pressure_pa for q in path])
+    v = np.array([q.volume_change_m3 for q in path])
+    e = np.array([q.energy_j for q in path])
+    i1 = int(np.argmax(p[: _first_drop(p) + 1]))
+    p_c = float(p[i1])
+    after = np.arange(i1 + 1, len(p))
+    back = [i for i in after if p[i] >= p_c and p[i - 1] < p_c]
+    out = {
+        "snap_pressure_pa": p_c,
+        "snap_volume_change_m3": float(v[i1]),
+        "theta_1_rad": path[i1].theta_f_rad,
+        "theta_1_b_rad": path[i1].theta_b_rad,
+        "branch_opening_at_snap_m": path[i1].branch_opening_m,
+        "slit_width_at_snap_m": path[i1].slit_closure_m,
+        "min_pressure_after_snap_pa": float(p[i1:].min()),
+        "volume_limit_m3": float(v[i1:].max()) if len(v) > i1 else math.nan,
+    }
+    out["monostable_at_zero_pressure"] = float(out["min_pressure_after_snap_pa"] > 0.0)
+    if back:
+        i2 = back[0]
+        w = (p_c - p[i2 - 1]) / (p[i2] - p[i2 - 1])
+        v2 = float(v[i2 - 1] + w * (v[i2] - v[i2 - 1]))
+        e2 = float(e[i2 - 1] + w * (e[i2] - e[i2 - 1]))
+        out["post_snap_volume_change_m3"] = v2
+        out["snap_energy_j"] = p_c * (v2 - float(v[i1])) - (e2 - float(e[i1]))
+        seg_p = np.concatenate([p[i1:i2], [p_c]])
+        seg_v = np.concatenate([v[i1:i2], [v2]])
+        out["snap_energy_trapezoid_j"] = float(np.trapezoid(p_c - seg_p, seg_v))
+        th = lambda a: float(path[i2 - 1].__dict__[a] + w * (path[i2].__dict__[a] - path[i2 - 1].__dict__[a]))  # noqa: E731
+        out["theta_2_rad"] = th("theta_f_rad")
+        out["theta_2_b_rad"] = th("theta_b_rad")
+        out["branch_opening_after_snap_m"] = th("branch_opening_m")
+    return out
+
+
+def _first_drop(p: np.ndarray) -> int:
+    """Index past the first pressure maximum (the whole path if p never falls by 1 %)."""
+    top = 0
+    for i in range(1, len(p)):
+        if p[i] > p[top]:
+            top = i
+        elif p[i] < 0.99 * p[top]:
+            return i
+    return len(p) - 1
+
+
+@dataclasses.dataclass
+class Result:
+    values: dict[str, float]
+    curves: dict[str, dict[str, list[float]]]
+    n_dof: int
+    newton_iterations: int
+    wall_time_s: float
+
+
+def compute(refinement: float = SHIPPED_REFINEMENT, incision: bool = True, progress: bool = True):
+    """Trace the path, read the snap; CalibrationError if the path does not come back to p_c."""
+    path, m = trace(refinement, incision, progress=progress)
+    values = snap(path)
+    missing = [k for k in REQUIRED if not math.isfinite(values.get(k, math.nan))]
+    if missing:
+        raise files.CalibrationError(
+            f"3D jumper path (refinement {refinement}) ended before the snap was read: "
+            f"{missing} missing (last pressure {path[-1].pressure_pa:.1f} Pa)"
+        )
+    p_c, v1 = values["snap_pressure_pa"], values["snap_volume_change_m3"]
+    values["initial_cavity_volume_m3"] = 0.0  # placeholder, replaced below
+    values["air_energy_quasi_static_j"] = SEED_QUASI_STATIC_C * p_c * v1
+    values["energy_ratio_air_to_snap"] = values["air_energy_quasi_static_j"] / values[
+        "snap_energy_j"
+    ]
+    values["pressure_scale"] = jumper_shell.PRESSURE_SCALE
+    values.pop("initial_cavity_volume_m3")
+    curves = {
+        "pv": {
+            "deflection_m": [q.deflection_m for q in path],
+            "pressure_pa": [q.pressure_pa for q in path],
+            "volume_change_m3": [q.volume_change_m3 for q in path],
+            "theta_f_rad": [q.theta_f_rad for q in path],
+            "theta_b_rad": [q.theta_b_rad for q in path],
+        }
+    }
+    return Result(values, curves, m.n_dof, m.newton_iterations, m.wall_time_s)
+
+
+def write(result: Result | None = None, refinement: float = SHIPPED_REFINEMENT, path=None):
+    """Write shell_fem3d.json (atomically, via softjump.calibration.write)."""
+    result = result or compute(refinement)
+    return files.write(
+        "jumper",
+        NAME,
+        source="fem",
+        generator=GENERATOR,
+        solver_version=SOLVER_VERSION,
+        inputs=inputs(refinement),
+        values=result.values,
+        curves=result.curves,
+        notes=(
+            "3D FEM (softjump.fem3d, NGSolve) of the jumper body with the T-incision, half "
+            "model symmetric about the vertical branch; seed 000 §2.2 geometry, neo-Hookean "
+            "2.0 / 0.5 MPa times the 2D calibration's pressure scale 1.968. Incision: a "
+            "through-cut that stays closed (contact with the mirror faces), cavity sealed on "
+            "the quasi-static path. Energies by Eq. 1 on the traced path."
+        ),
+        path=path,
+    )
