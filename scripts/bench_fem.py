@@ -1,7 +1,10 @@
 """Benchmark softjump.fem on the jumper shell: unknowns, Newton iterations and wall time of the
-whole p-V path on three meshes, and how the time grows with the number of unknowns.
+whole p-V path on three meshes, and how the time grows with the number of unknowns; with
+--fem3d, each 3D calibration (softjump.fem3d) at its shipped mesh: unknowns, wall time, peak
+memory (each in its own process), and the 2D jumper path beside its 3D wedge counterpart.
 
     .venv/bin/python scripts/bench_fem.py [--levels 2 3 4] [--json]
+    .venv/bin/python scripts/bench_fem.py --fem3d [--only unit jumper sba wedge] [--json]
 
 Single process (numpy/scipy may use their own threads; set OMP_NUM_THREADS=1 for one core).
 """
@@ -9,7 +12,10 @@ Single process (numpy/scipy may use their own threads; set OMP_NUM_THREADS=1 for
 from __future__ import annotations
 
 import argparse
+import json
 import math
+import subprocess
+import sys
 import time
 
 from softjump import jsonio
@@ -47,11 +53,89 @@ def run(levels: list[int]) -> dict:
     return {"meshes": rows, "time_per_iteration_exponent_in_unknowns": slope}
 
 
+# One 3D job per process, so ru_maxrss is that job's peak memory.
+_JOB = """
+import json, resource, sys, time
+job = sys.argv[1]
+t0 = time.perf_counter()
+if job == "unit":
+    from softjump.fourchamber import unit_fem3d as mod
+    r = mod.compute(mod.SHIPPED_REFINEMENT, progress=False)
+    out = {"unknowns": r.n_dof["dual"] + r.n_dof["single"], "unknowns_dual": r.n_dof["dual"],
+           "unknowns_single": r.n_dof["single"], **r.values}
+elif job == "jumper":
+    from softjump.jumper import shell_fem3d as mod
+    r = mod.compute(mod.SHIPPED_REFINEMENT, progress=False)
+    out = {"unknowns": r.n_dof, "newton_iterations": r.newton_iterations, **r.values}
+elif job == "wedge":
+    from softjump.jumper import shell_fem3d as mod
+    path, m = mod.trace(mod.SHIPPED_REFINEMENT, incision=False, progress=False)
+    out = {"unknowns": m.n_dof, "newton_iterations": m.newton_iterations, **mod.snap(path)}
+else:
+    from softjump.bhsba import actuator_fem3d as mod
+    r = mod.compute(mod.SHIPPED_REFINEMENT, progress=False)
+    out = {"unknowns": r.n_dof, **r.values}
+out["wall_time_s"] = time.perf_counter() - t0
+out["peak_memory_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+print(json.dumps(out))
+"""
+
+
+def run_3d(jobs: list[str]) -> dict:
+    """Each 3D job in a subprocess; the 2D jumper path (shell.json) beside the 3D wedge."""
+    out = {}
+    for job in jobs:
+        proc = subprocess.run(
+            [sys.executable, "-c", _JOB, job], capture_output=True, text=True, check=False
+        )
+        if proc.returncode != 0:
+            out[job] = {"error": proc.stderr.strip().splitlines()[-1]}
+            continue
+        out[job] = json.loads(proc.stdout.strip().splitlines()[-1])
+    if "wedge" in out and "error" not in out["wedge"]:
+        from softjump.calibration import files
+
+        two_d = files.load("jumper", "shell").values
+        out["wedge_vs_2d"] = {
+            key: {"2d": two_d[key], "3d": out["wedge"].get(key)}
+            for key in (
+                "snap_pressure_pa",
+                "snap_volume_change_m3",
+                "post_snap_volume_change_m3",
+                "snap_energy_j",
+                "theta_1_rad",
+                "theta_2_rad",
+            )
+        }
+    return out
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--levels", type=int, nargs="+", default=[2, 3, 4])
+    parser.add_argument("--fem3d", action="store_true", help="the 3D calibrations instead")
+    parser.add_argument(
+        "--only", nargs="+", default=["unit", "jumper", "sba", "wedge"], help="3D jobs"
+    )
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
+    if args.fem3d:
+        result = run_3d(args.only)
+        if args.json:
+            print(jsonio.dumps(result))
+            return
+        print(f"{'3D job':>7} {'unknowns':>9} {'wall s':>8} {'peak MB':>8}")
+        for job in args.only:
+            r = result[job]
+            if "error" in r:
+                print(f"{job:>7} failed: {r['error']}")
+                continue
+            print(
+                f"{job:>7} {r['unknowns']:>9} {r['wall_time_s']:>8.1f} {r['peak_memory_mb']:>8.0f}"
+            )
+        for key, pair in result.get("wedge_vs_2d", {}).items():
+            print(f"  {key:<28} 2D {pair['2d']:.5g}   3D wedge {pair['3d']}")
+        return
     result = run(args.levels)
     if args.json:
         print(jsonio.dumps(result))

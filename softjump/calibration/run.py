@@ -10,6 +10,7 @@ shipped file is not from this FEM, was computed from other inputs or solver vers
 from __future__ import annotations
 
 import importlib
+import importlib.util
 import sys
 import time
 from typing import Any
@@ -23,13 +24,32 @@ CALIBRATIONS = (
     ("softjump.calibration.jumper_shell", "jumper", "shell"),  # the robot's; seed: shell_seed
     ("softjump.calibration.sba_actuator", "bhsba", "sba_fem"),  # sba.json: analytic
     ("softjump.calibration.pneunet_unit", "fourchamber", "unit_fem"),  # unit.json: analytic
+    # 3D FEM (softjump.fem3d, extra softjump[fem3d]); no robot loads them by default
+    ("softjump.fourchamber.unit_fem3d", "fourchamber", "unit_fem3d"),
+    ("softjump.jumper.shell_fem3d", "jumper", "shell_fem3d"),
+    ("softjump.bhsba.actuator_fem3d", "bhsba", "sba_fem3d"),
+)
+NEEDS_NGSOLVE = (
+    "softjump.fourchamber.unit_fem3d",
+    "softjump.jumper.shell_fem3d",
+    "softjump.bhsba.actuator_fem3d",
 )
 CHECK_RTOL = 0.05
 
 
+def skipped() -> list[str]:
+    """robot/name of the 3D calibrations left out because NGSolve is not installed."""
+    if importlib.util.find_spec("ngsolve") is not None:
+        return []
+    return [f"{robot}/{name}" for module, robot, name in CALIBRATIONS if module in NEEDS_NGSOLVE]
+
+
 def _available() -> list[tuple[Any, str, str]]:
     out = []
+    left_out = set(skipped())
     for module, robot, name in CALIBRATIONS:
+        if f"{robot}/{name}" in left_out:
+            continue
         try:
             out.append((importlib.import_module(module), robot, name))
         except ModuleNotFoundError as err:
@@ -118,4 +138,6 @@ def check(
     if problems:
         raise files.CalibrationError("stale calibration files:\n  " + "\n  ".join(problems))
     report["stale"] = False
+    if skipped():
+        report["skipped_without_ngsolve"] = ", ".join(skipped())
     return report

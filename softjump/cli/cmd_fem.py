@@ -1,4 +1,7 @@
-"""`softjump fem cap|jumper` (FEM benchmarks and the jumper shell) and `softjump calibrate`."""
+"""`softjump fem cap|jumper|unit|sba` (FEM benchmarks, the robots' bodies) and `softjump calibrate`.
+
+`fem jumper` is the 2D axisymmetric shell (softjump.fem); `fem jumper --incision`, `fem unit` and
+`fem sba` are the 3D models (softjump.fem3d, the optional extra softjump[fem3d])."""
 
 from __future__ import annotations
 
@@ -29,8 +32,23 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         "--refinement", type=int, default=None, help="mesh level (default: shipped)"
     )
     jumper.add_argument("--curve", action="store_true", help="include the p-V path in --json")
+    jumper.add_argument(
+        "--incision", action="store_true", help="3D half body with the T-incision (fem3d)"
+    )
     add_json_flag(jumper)
     jumper.set_defaults(func=_jumper)
+
+    unit = jobs.add_parser("unit", help="3D four-chamber PneuNet unit (seed 001, fem3d)")
+    unit.add_argument("--refinement", type=float, default=None, help="elements per mm")
+    unit.add_argument("--curve", action="store_true", help="include the curves in --json")
+    add_json_flag(unit)
+    unit.set_defaults(func=_unit)
+
+    sba = jobs.add_parser("sba", help="3D BH-SBA actuator: pressure-angle map (seed 002, fem3d)")
+    sba.add_argument("--refinement", type=float, default=None, help="mesh level")
+    sba.add_argument("--curve", action="store_true", help="include the curves in --json")
+    add_json_flag(sba)
+    sba.set_defaults(func=_sba)
 
     calibrate = subparsers.add_parser(
         "calibrate", help="recompute the FEM calibration files next to the models"
@@ -88,8 +106,71 @@ def _cap(args: argparse.Namespace) -> dict:
     }
 
 
+def _refinement_3d(args: argparse.Namespace, shipped: float, high: float = 4.0) -> float:
+    if args.refinement is None:
+        return shipped
+    value = args.refinement
+    if not (math.isfinite(value) and 1.0 <= value <= high):
+        raise InputError(f"--refinement must be in [1, {high:g}] for the 3D FEM, got {value!r}")
+    return value
+
+
+def _jumper_3d(args: argparse.Namespace) -> dict:
+    from softjump.jumper import shell_fem3d
+
+    level = _refinement_3d(args, shell_fem3d.SHIPPED_REFINEMENT)
+    result = shell_fem3d.compute(level)
+    out = dict(result.values)
+    out.update(
+        {
+            "seed_snap_pressure_pa": shell_fem3d.SEED_SNAP_PRESSURE_PA,
+            "seed_snap_volume_change_m3": shell_fem3d.SEED_V1_M3,
+            "seed_post_snap_volume_change_m3": shell_fem3d.SEED_V2_M3,
+            "n_dof": result.n_dof,
+            "newton_iterations": result.newton_iterations,
+            "wall_time_s": result.wall_time_s,
+            "mesh_refinement": level,
+        }
+    )
+    if args.curve:
+        out["pv"] = result.curves["pv"]
+    return out
+
+
+def _unit(args: argparse.Namespace) -> dict:
+    from softjump.fourchamber import unit_fem3d
+
+    level = _refinement_3d(args, unit_fem3d.SHIPPED_REFINEMENT)
+    result = unit_fem3d.compute(level)
+    out = dict(result.values)
+    out["seed_fem_bend_single_100kpa_rad"] = unit_fem3d.SEED_SINGLE_100KPA_RAD
+    out["seed_fem_bend_dual_100kpa_rad"] = unit_fem3d.SEED_DUAL_100KPA_RAD
+    out["n_dof_dual"] = result.n_dof["dual"]
+    out["n_dof_single"] = result.n_dof["single"]
+    out["mesh_refinement"] = level
+    if args.curve:
+        out.update(result.curves)
+    return out
+
+
+def _sba(args: argparse.Namespace) -> dict:
+    from softjump.bhsba import actuator_fem3d
+
+    level = _refinement_3d(args, actuator_fem3d.SHIPPED_REFINEMENT)
+    result = actuator_fem3d.compute(level)
+    out = dict(result.values)
+    out["n_dof"] = result.n_dof
+    out["mesh_refinement"] = level
+    if args.curve:
+        out.update(result.curves)
+    return out
+
+
 def _jumper(args: argparse.Namespace) -> dict:
     from softjump.calibration import jumper_shell
+
+    if args.incision:
+        return _jumper_3d(args)
 
     level = jumper_shell.SHIPPED_REFINEMENT if args.refinement is None else args.refinement
     if level < 1 or level > 6:

@@ -33,8 +33,10 @@ def half_space(axis: str, keep_positive: bool = True, name: str | None = None):
         hi[i] = 0.0
     box = o.Box(o.Pnt(*lo), o.Pnt(*hi))
     if name is not None:
-        face = box.faces.Min(getattr(o, axis.upper())) if keep_positive else box.faces.Max(
-            getattr(o, axis.upper())
+        face = (
+            box.faces.Min(getattr(o, axis.upper()))
+            if keep_positive
+            else box.faces.Max(getattr(o, axis.upper()))
         )
         face.name = name
     return box

@@ -35,7 +35,9 @@ class Yeoh:
 
     def scaled(self, factor: float) -> Yeoh:
         """Every modulus times `factor` (the path of an incompressible body scales exactly)."""
-        return Yeoh(self.c10_pa * factor, self.c20_pa * factor, self.c30_pa * factor, self.bulk_ratio)
+        return Yeoh(
+            self.c10_pa * factor, self.c20_pa * factor, self.c30_pa * factor, self.bulk_ratio
+        )
 
 
 def neo_hookean(shear_modulus_pa: float, bulk_ratio: float = DEFAULT_BULK_RATIO) -> Yeoh:

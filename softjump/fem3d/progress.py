@@ -24,7 +24,9 @@ class Progress:
         frac = min(max(done / self.total, 0.0), 1.0)
         bar = "#" * int(20 * frac)
         elapsed = time.perf_counter() - self.t0
-        self.stream.write(f"\r[{bar:<20}] {100 * frac:5.1f}% {self.label} {note:<30} {elapsed:6.1f} s")
+        self.stream.write(
+            f"\r[{bar:<20}] {100 * frac:5.1f}% {self.label} {note:<30} {elapsed:6.1f} s"
+        )
         self.stream.flush()
 
     def step(self, note: str = "") -> None:

@@ -147,7 +147,9 @@ class Model:
         q = self.gf.components[1]
         return float(
             sum(
-                ng.Integrate(materials.energy_density(m, F, q), self.mesh, definedon=self.mesh.Materials(r))
+                ng.Integrate(
+                    materials.energy_density(m, F, q), self.mesh, definedon=self.mesh.Materials(r)
+                )
                 for r, m in self.regions.items()
             )
         )
@@ -178,12 +180,8 @@ class Model:
                 e = e - 0.5 * self.compliance * self.lam * self.lam * per_area * ds
                 a += ng.Variation(e)
             elif control == "displacement":
-                a += ng.Variation(e)
-                v = self.fes.TestFunction()
-                a += -self.lam * vd.Diff(self.u, v[0]) * ds
-                comp, bnd, area = self.displacement_boundary
-                w = self.u[comp] if comp >= 0 else -self.u[-comp - 1]
-                a += v[2] * (w - self.delta) / area * ng.ds(definedon=self.mesh.Boundaries(bnd))
+                # bordered on the pressure-control form (symmetric): see `_newton_bordered`
+                return self._form("pressure")
             else:
                 raise InputError(f"unknown control {control!r}")
         else:
@@ -197,7 +195,15 @@ class Model:
         area = ng.Integrate(1.0, self.mesh, definedon=self.mesh.Boundaries(boundary))
         comp = component if sign > 0 else -component - 1
         self.displacement_boundary = (comp, boundary, area)
-        self._forms.pop("displacement", None)
+        v = self.fes.TestFunction()[0]
+        h = ng.LinearForm(self.fes)
+        h += (
+            (v[component] if sign > 0 else -v[component])
+            / area
+            * ng.ds(definedon=self.mesh.Boundaries(boundary))
+        )
+        h.Assemble()
+        self._h = h.vec
 
     def mean_displacement(self) -> float:
         """sign * mean(u[component]) over the displacement-control boundary (m)."""
@@ -210,6 +216,8 @@ class Model:
     # --- Newton ---
     def newton(self, control: str, held_scalars=(), maxit: int = 25, rtol: float = 1e-8) -> int:
         """Newton iterations in place; returns the count; ConvergenceError on failure."""
+        if control == "displacement":
+            return self._newton_bordered(held_scalars, maxit, rtol)
         ng = self.ng
         a = self._form(control)
         free = ng.BitArray(self.fes.FreeDofs())
@@ -241,6 +249,60 @@ class Model:
                 break
         self.wall_time_s += time.perf_counter() - t0
         raise ConvergenceError(f"Newton ({control} control) did not converge in {it} iterations")
+
+    def _newton_bordered(self, held_scalars, maxit: int, rtol: float) -> int:
+        """Displacement control: u, p with mean(w(u)) = delta, bordered on K (two solves).
+
+        R(u, p) = R_int(u) - p dV/du is linear in p, so dV/du = R(u, p) - R(u, p + 1) exactly.
+        Newton: du = a + dp b with K a = -R, K b = dV/du, and dp from h . (u + du) = delta.
+        K, the tangent at fixed pressure, is symmetric: NGSolve's sparse LDL^T factorises it;
+        it is singular only exactly at a pressure maximum, which the steps never hit.
+        """
+        ng = self.ng
+        a = self._form("pressure")
+        free = ng.BitArray(self.fes.FreeDofs())
+        free.Clear(self.dofs_lam)
+        for i in held_scalars:
+            free.Clear(self.dofs_scalars[i])
+        res = self.gf.vec.CreateVector()
+        res1 = self.gf.vec.CreateVector()
+        dv = self.gf.vec.CreateVector()
+        da = self.gf.vec.CreateVector()
+        db = self.gf.vec.CreateVector()
+        tol = (rtol**2) * self.energy_scale
+        target = self.delta.Get()
+        t0 = time.perf_counter()
+        p_scale = 1.0e3 * max(1.0, abs(self.pressure()))
+        for it in range(1, maxit + 1):
+            p = self.pressure()
+            a.AssembleLinearization(self.gf.vec)
+            a.Apply(self.gf.vec, res)
+            self.gf.vec[self.dofs_lam] = p + p_scale
+            a.Apply(self.gf.vec, res1)
+            self.gf.vec[self.dofs_lam] = p
+            dv.data = (1.0 / p_scale) * (res - res1)
+            inv = a.mat.Inverse(free, inverse="sparsecholesky")
+            da.data = -1.0 * (inv * res)
+            db.data = inv * dv
+            hb = ng.InnerProduct(self._h, db)
+            gap = target - ng.InnerProduct(self._h, self.gf.vec) - ng.InnerProduct(self._h, da)
+            if not math.isfinite(hb) or abs(hb) < 1e-300:
+                break
+            dp = gap / hb
+            da.data += dp * db
+            err = abs(ng.InnerProduct(da, res))
+            if not math.isfinite(err):
+                break
+            self.gf.vec.data += da
+            self.gf.vec[self.dofs_lam] = p + dp
+            self.newton_iterations += 1
+            if err < tol and abs(gap) < 1e-9 * self.length_scale:
+                self.wall_time_s += time.perf_counter() - t0
+                return it
+            if err > 1e6 * self.energy_scale:
+                break
+        self.wall_time_s += time.perf_counter() - t0
+        raise ConvergenceError(f"Newton (displacement control) did not converge in {it} iterations")
 
     def reaction(self, control: str, scalar: int) -> float:
         """Residual of a held global scalar: the generalised force conjugate to it."""

@@ -52,12 +52,12 @@ REQUIRED = pneunet_analytic.REQUIRED
 SECTION = dataclasses.replace(
     pneunet_analytic.DEFAULT_SECTION, wall_thickness_m=1.0e-3, gap_cruciform_span_m=16.0e-3
 )
-SHIPPED_REFINEMENT = 2  # elements per mm (maxh = 1 mm / refinement)
+SHIPPED_REFINEMENT = 1.5  # elements per mm (maxh = 1 mm / refinement); 1 -> 1.5: +0.5 % bend
 CHECK_REFINEMENT = 1
-CURVE_PRESSURES_PA = tuple(np.linspace(0.0, 100.0e3, 9))  # 12.5 kPa steps to 100 kPa (§2.2)
+CURVE_PRESSURES_PA = tuple(np.linspace(0.0, 100.0e3, 5))  # 25 kPa steps to 100 kPa (§2.2)
 SEED_DUAL_100KPA_RAD = math.radians(66.0)  # seed 001 §2.2 FEM, chambers 1 + 2, 100 kPa
 SEED_SINGLE_100KPA_RAD = math.radians(50.0)  # seed 001 §2.2 FEM, chamber 1, 100 kPa
-MOMENT_FRACTIONS = (0.0, 0.25, 0.5, 0.75, 1.0, 1.25)  # held angle / free angle, moment map
+MOMENT_FRACTIONS = (0.0, 0.5, 1.0, 1.25)  # held angle / free angle, moment map
 
 # chamber i (1..4) in the quadrant with these signs (pneunet_analytic._QUADRANT_SIGNS)
 _QUADRANTS = ((-1, -1), (1, -1), (1, 1), (-1, 1))
@@ -149,10 +149,20 @@ def unit_angle_rad(m: solver.Model) -> float:
 
 
 def unit_moment_nm(m: solver.Model) -> float:
-    """Moment (N m) the held mid-gap plane carries per unit, whole section."""
-    rx, ry = m.reaction("pressure", _SX), m.reaction("pressure", _SY)
+    """Moment (N m) the held mid-gap plane carries per unit, whole section.
+
+    Two chambers: the signed moment about x, positive where it holds the bend back (the
+    x = 0 half model's s_x is not a freedom and its residual is not a moment). One chamber:
+    the magnitude of the moment vector.
+    """
     s2 = m.scalar(_SX) ** 2 + m.scalar(_SY) ** 2
-    return (2.0 if m.dual else 1.0) * math.hypot(rx, ry) * (1.0 + s2)
+    ry = m.reaction("pressure", _SY)
+    if m.dual:
+        # chambers 1 + 2 (y < 0) tilt the mid-gap plane to s_y < 0, so dPi/ds_y > 0 below the
+        # free angle: the moment needed to hold the unit back (negative past the free angle)
+        return 2.0 * ry * (1.0 + s2)
+    rx = m.reaction("pressure", _SX)
+    return math.hypot(rx, ry) * (1.0 + s2)
 
 
 def pressure_curve(
@@ -187,7 +197,7 @@ def moment_angle(
             m.set_scalar(_SY, current + (target - current) * j / steps)
             m.newton("pressure", held)
         angles.append(unit_angle_rad(m))
-        moments.append(unit_moment_nm(m) * (1.0 if f <= 1.0 else -1.0))
+        moments.append(unit_moment_nm(m))
         if progress is not None:
             progress.step(f"held {f:.2f} theta_free")
     order = np.argsort(angles)

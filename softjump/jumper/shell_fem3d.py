@@ -223,7 +223,12 @@ class PathPoint:
 
 def _probe_points(incision: bool):
     b = jumper_body.BODY
-    R, th, tf, ti = b.shell_radius_m, b.shell_polar_angle_rad, b.film_thickness_m, b.shell_thickness_m
+    R, th, tf, ti = (
+        b.shell_radius_m,
+        b.shell_polar_angle_rad,
+        b.film_thickness_m,
+        b.shell_thickness_m,
+    )
     zc = tf - (R + ti / 2) * math.cos(th)
     eps = 1.0e-7
     rim = (R * math.sin(th), eps, zc + R * math.cos(th))
@@ -363,10 +368,14 @@ def snap(path: list[PathPoint]) -> dict[str, float]:
         seg_p = np.concatenate([p[i1:i2], [p_c]])
         seg_v = np.concatenate([v[i1:i2], [v2]])
         out["snap_energy_trapezoid_j"] = float(np.trapezoid(p_c - seg_p, seg_v))
-        th = lambda a: float(path[i2 - 1].__dict__[a] + w * (path[i2].__dict__[a] - path[i2 - 1].__dict__[a]))  # noqa: E731
-        out["theta_2_rad"] = th("theta_f_rad")
-        out["theta_2_b_rad"] = th("theta_b_rad")
-        out["branch_opening_after_snap_m"] = th("branch_opening_m")
+
+        def at_v2(field: str) -> float:
+            a, b = getattr(path[i2 - 1], field), getattr(path[i2], field)
+            return float(a + w * (b - a))
+
+        out["theta_2_rad"] = at_v2("theta_f_rad")
+        out["theta_2_b_rad"] = at_v2("theta_b_rad")
+        out["branch_opening_after_snap_m"] = at_v2("branch_opening_m")
     return out
 
 
@@ -403,9 +412,9 @@ def compute(refinement: float = SHIPPED_REFINEMENT, incision: bool = True, progr
     p_c, v1 = values["snap_pressure_pa"], values["snap_volume_change_m3"]
     values["initial_cavity_volume_m3"] = 0.0  # placeholder, replaced below
     values["air_energy_quasi_static_j"] = SEED_QUASI_STATIC_C * p_c * v1
-    values["energy_ratio_air_to_snap"] = values["air_energy_quasi_static_j"] / values[
-        "snap_energy_j"
-    ]
+    values["energy_ratio_air_to_snap"] = (
+        values["air_energy_quasi_static_j"] / values["snap_energy_j"]
+    )
     values["pressure_scale"] = jumper_shell.PRESSURE_SCALE
     values.pop("initial_cavity_volume_m3")
     curves = {

@@ -1,0 +1,242 @@
+"""The BH-SBA's soft bending actuator in 3D (softjump.fem3d): pressure-angle map, chord squeeze.
+
+Writes `models/bhsba/calibration/sba_fem3d.json` (source "fem"; `softjump calibrate`). No robot
+loads it by default (softjump/fem/README.md, "3D FEM").
+
+Section: Table S1 as `softjump.calibration.sba_analytic.INPUTS` reads it (models/bhsba/README.md):
+20 mm wide, 14 mm thick, 70 mm long; each face's 2 x 6 mm chambers (2 mm along the length,
+6 mm deep, 16 mm span between 2 mm side walls) under a 1 mm roof, the two faces' chambers
+interleaved along the length (offset by half the 8 mm pitch), 2 mm walls, 4 mm solid ends.
+Ecoflex-50 Yeoh C10 0.019, C20 0.0009, C30 -4.75e-6 MPa (seed 002 §5), mixed P2/P1.
+
+Model: the chambered length is periodic with pitch 8 mm, and the mid-planes of a face A chamber
+(z = 0) and of the next face B chamber (z = 4 mm) are mirror planes when the actuator bends
+uniformly. So one half pitch between them, half the width (x >= 0 mirror), represents the
+chambered 62 mm: z = 0 held in z, z = 4 mm held plane (z = d + s_y y, `constraints.plane_face`).
+With N = 62 / 4 = 15.5 half pitches (ASSUMPTION: the 4 mm solid ends neither bend nor stretch,
+a stiffening error of 2 x 4 / 70), the bend is theta = 2 N atan(s_y) / 2 = N alpha, and the
+torque about the actuator's axis T = dPi_actuator / d theta = dPi_half-pitch / d alpha (per
+actuator, both halves of the width). Face A's chamber is pressurised.
+- Free bending (nothing held): theta(p) for p up to the seed's 160 kPa or the first failure.
+- Held map: theta held and the centroid axis (y = 0) shortened by a prescribed strain; with the
+  spine's chord squeeze eps(theta) = 1 - theta / (2 tan(theta / 2)) (seed S-2, as
+  `sba_analytic.spine_strain`) and without it (eps = 0): T(p, theta) at theta = -60 .. 60 deg.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any
+
+import numpy as np
+
+from softjump.calibration import files, sba_analytic
+from softjump.fem3d import SOLVER_VERSION, constraints, geometry, materials, solver
+from softjump.fem3d.progress import Progress
+
+GENERATOR = "softjump.bhsba.actuator_fem3d"
+NAME = "sba_fem3d"
+MATERIAL = materials.Yeoh(0.019e6, 0.0009e6, -4.75e-6 * 1e6)  # Ecoflex-50, seed 002 §5 (Pa)
+SHIPPED_REFINEMENT = 2  # elements per mm (maxh = 1 mm / refinement)
+CHECK_REFINEMENT = 1
+FREE_PRESSURES_PA = tuple(np.linspace(0.0, 160.0e3, 9))  # 20 kPa steps to the swimmer's 160
+MAP_PRESSURES_PA = (20.0e3, 40.0e3, 60.0e3, 80.0e3)
+MAP_ANGLES_RAD = tuple(math.radians(a) for a in (-60.0, -30.0, 0.0, 30.0, 60.0))
+SEED_PRESSURES_PA = (80.0e3, 90.0e3, 160.0e3)  # H-SBA swing, gripper, swimmer (seed 002)
+REQUIRED = ("free_angle_at_20kpa_rad", "free_angle_at_40kpa_rad", "blocked_torque_at_20kpa_nm")
+_D, _SX, _SY, _MY = range(4)
+
+
+def geometry_inputs() -> dict[str, float]:
+    """The section dimensions used (m), from sba_analytic.INPUTS."""
+    keys = (
+        "length_m",
+        "section_width_m",
+        "section_thickness_m",
+        "channel_gap_m",
+        "channel_depth_m",
+        "side_wall_m",
+        "chamber_wall_m",
+        "roof_m",
+        "end_wall_m",
+    )
+    return {k: sba_analytic.INPUTS[k] for k in keys}
+
+
+def inputs(refinement: float = SHIPPED_REFINEMENT) -> dict[str, Any]:
+    """Everything the file is computed from (hashed into inputs_sha256)."""
+    return {
+        "section": geometry_inputs(),
+        "material": dataclasses.asdict(MATERIAL),
+        "element": "P2/P1 mixed u-p tetrahedra (NGSolve), half pitch x half width, mirror planes",
+        "elements_per_mm": refinement,
+        "free_pressures_pa": list(FREE_PRESSURES_PA),
+        "map_pressures_pa": list(MAP_PRESSURES_PA),
+        "map_angles_rad": list(MAP_ANGLES_RAD),
+        "plane_penalty_ratio": constraints.PLANE_PENALTY_RATIO,
+    }
+
+
+def half_pitches() -> float:
+    """N: half pitches along the chambered length (62 mm / 4 mm)."""
+    g = geometry_inputs()
+    pitch = 2.0 * (g["channel_gap_m"] + g["chamber_wall_m"])
+    return (g["length_m"] - 2.0 * g["end_wall_m"] - g["chamber_wall_m"] + g["channel_gap_m"]) / (
+        0.5 * pitch
+    )
+
+
+def shape():
+    """Half pitch, half width: faces mid (z = 0), end (z = pitch / 2), sym_x, chamber_a/b."""
+    o = geometry.occ()
+    g = geometry_inputs()
+    w, h = 0.5 * g["section_width_m"], 0.5 * g["section_thickness_m"]
+    half = 0.5 * (g["channel_gap_m"] + g["chamber_wall_m"])
+    gap, depth, roof, side = g["channel_gap_m"], g["channel_depth_m"], g["roof_m"], g["side_wall_m"]
+    body = o.Box(o.Pnt(-w, -h, 0.0), o.Pnt(w, h, half))
+    body.faces.name = "outer"
+    body.faces.Min(o.Z).name = "mid"
+    body.faces.Max(o.Z).name = "end"
+    a = o.Box(o.Pnt(-(w - side), h - roof - depth, -1.0), o.Pnt(w - side, h - roof, 0.5 * gap))
+    a.faces.name = "chamber_a"
+    b = o.Box(
+        o.Pnt(-(w - side), -(h - roof), half - 0.5 * gap),
+        o.Pnt(w - side, -(h - roof - depth), half + 1.0),
+    )
+    b.faces.name = "chamber_b"
+    solid = geometry.cut_symmetry(body - a - b, "x")
+    solid.solids.name = "rubber"
+    return solid
+
+
+def model(refinement: float) -> solver.Model:
+    """Face A pressurised; mid held in z, end held plane, x = 0 mirror, mean u_y held."""
+    mesh = geometry.mesh(shape(), 1.0e-3 / refinement, curve_order=1)
+    m = solver.Model(mesh, {"rubber": MATERIAL}, {"z": "mid", "x": "sym_x"}, "chamber_a", 4)
+    g = geometry_inputs()
+    constraints.plane_face(m, "end", _D, _SX, _SY, MATERIAL.shear_modulus_pa, g["length_m"])
+    constraints.mean_zero(m, "mid", 1, _MY)
+    m.half_length = 0.5 * (g["channel_gap_m"] + g["chamber_wall_m"])
+    m.set_scalar(_D, m.half_length)
+    return m
+
+
+def bend_angle_rad(m: solver.Model) -> float:
+    """Actuator bend theta = N atan(s_y), positive toward the pressurised face's convex side."""
+    return -half_pitches() * math.atan(m.scalar(_SY))
+
+
+def torque_nm(m: solver.Model) -> float:
+    """T = dPi / d theta per actuator (N m) at a held tilt: positive drives +theta."""
+    s = m.scalar(_SY)
+    return 2.0 * m.reaction("pressure", _SY) * (1.0 + s * s)
+
+
+def free_curve(refinement: float, bar: Progress | None = None):
+    """(pressures reached Pa, angles rad, first failure Pa or nan, model)."""
+    m = model(refinement)
+    ps, th = [0.0], [0.0]
+    failure = math.nan
+    for p in FREE_PRESSURES_PA[1:]:
+        try:
+            m.march("pressure", [p], held_scalars=(_SX,))
+        except solver.ConvergenceError:
+            failure = p
+            break
+        ps.append(p)
+        th.append(bend_angle_rad(m))
+        if bar is not None:
+            bar.step(f"free {p / 1e3:.0f} kPa")
+    return np.array(ps), np.array(th), failure, m
+
+
+def held_torque(refinement: float, squeeze: bool, bar: Progress | None = None):
+    """T(p, theta) (N m) on MAP_ANGLES_RAD x MAP_PRESSURES_PA (nan where it fails)."""
+    out = np.full((len(MAP_ANGLES_RAD), len(MAP_PRESSURES_PA) + 1), math.nan)
+    n = half_pitches()
+    for i, theta in enumerate(MAP_ANGLES_RAD):
+        m = model(refinement)
+        held = (_SX, _SY, _D)
+        eps = float(sba_analytic.spine_strain(theta)) if squeeze else 0.0
+        steps = 3
+        for j in range(1, steps + 1):
+            m.set_scalar(_SY, -math.tan(theta / n * j / steps))
+            m.set_scalar(_D, m.half_length * (1.0 - eps * j / steps))
+            m.newton("pressure", held)
+        out[i, 0] = torque_nm(m)
+        for k, p in enumerate(MAP_PRESSURES_PA):
+            try:
+                m.march("pressure", [p], held_scalars=held)
+            except solver.ConvergenceError:
+                break
+            out[i, k + 1] = torque_nm(m)
+        if bar is not None:
+            bar.step(f"held {math.degrees(theta):.0f} deg")
+    return out
+
+
+@dataclasses.dataclass
+class Result:
+    values: dict[str, float]
+    curves: dict[str, dict[str, list[float]]]
+    n_dof: int
+
+
+def compute(refinement: float = SHIPPED_REFINEMENT, progress: bool = True) -> Result:
+    """Free bending curve, the held torque map with and without the chord squeeze."""
+    bar = Progress(len(FREE_PRESSURES_PA) - 1 + 2 * len(MAP_ANGLES_RAD), "SBA (3D)", progress)
+    ps, th, failure, m = free_curve(refinement, bar)
+    plain = held_torque(refinement, False, bar)
+    squeezed = held_torque(refinement, True, bar)
+    bar.close()
+    i0 = MAP_ANGLES_RAD.index(0.0)
+    values = {
+        "free_angle_at_20kpa_rad": float(np.interp(20e3, ps, th)),
+        "free_angle_at_40kpa_rad": float(np.interp(40e3, ps, th)) if ps[-1] >= 40e3 else math.nan,
+        "free_angle_at_last_pressure_rad": float(th[-1]),
+        "free_last_pressure_pa": float(ps[-1]),
+        "first_failure_pressure_pa": failure if math.isfinite(failure) else -1.0,
+        "blocked_torque_at_20kpa_nm": float(plain[i0, 1] - plain[i0, 0]),
+        "half_pitches": half_pitches(),
+    }
+    for p in SEED_PRESSURES_PA:
+        values[f"free_angle_at_{p / 1e3:.0f}kpa_rad"] = (
+            float(np.interp(p, ps, th)) if ps[-1] >= p else -1.0
+        )
+    values = {k: v for k, v in values.items() if math.isfinite(v)}
+    grid_a, grid_p = np.meshgrid(MAP_ANGLES_RAD, (0.0,) + MAP_PRESSURES_PA, indexing="ij")
+    ok = np.isfinite(plain) & np.isfinite(squeezed)
+    curves = {
+        "free_bending": {"pressure_pa": ps.tolist(), "angle_rad": th.tolist()},
+        "torque_map": {
+            "angle_rad": grid_a[ok].tolist(),
+            "pressure_pa": grid_p[ok].tolist(),
+            "torque_nm": plain[ok].tolist(),
+            "torque_squeezed_nm": squeezed[ok].tolist(),
+        },
+    }
+    return Result(values, curves, m.n_dof)
+
+
+def write(result: Result | None = None, refinement: float = SHIPPED_REFINEMENT, path=None):
+    """Write sba_fem3d.json (atomically, via softjump.calibration.write)."""
+    result = result or compute(refinement)
+    return files.write(
+        "bhsba",
+        NAME,
+        source="fem",
+        generator=GENERATOR,
+        solver_version=SOLVER_VERSION,
+        inputs=inputs(refinement),
+        values=result.values,
+        curves=result.curves,
+        notes=(
+            "3D FEM (softjump.fem3d, NGSolve) of the soft bending actuator's periodic half "
+            "pitch (Table S1 section as sba_analytic.INPUTS, Ecoflex-50 Yeoh, seed 002 §5); "
+            "free bend and the spine-held torque with / without S-2's chord squeeze. "
+            "first_failure_pressure_pa = -1: no failure up to 160 kPa; free_angle_at_X = -1: "
+            "not reached."
+        ),
+        path=path,
+    )
