@@ -9,9 +9,9 @@ import pytest
 
 pytest.importorskip("ngsolve")
 
-from softjump.fem import benchmarks as closed  # noqa: E402
-from softjump.fem3d import benchmarks as bm  # noqa: E402
-from softjump.fem3d import materials  # noqa: E402
+from softjump.fem import benchmarks as closed
+from softjump.fem3d import benchmarks as bm
+from softjump.fem3d import materials
 
 MU = 1.0e6  # Pa; the closed forms scale with it
 A, B = 1.0e-3, 2.0e-3  # m: thick sphere / tube, B / A = 2 (as the 2D verification)

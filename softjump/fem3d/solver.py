@@ -250,7 +250,30 @@ class Model:
         self.wall_time_s += time.perf_counter() - t0
         raise ConvergenceError(f"Newton ({control} control) did not converge in {it} iterations")
 
-    def _newton_bordered(self, held_scalars, maxit: int, rtol: float) -> int:
+    def newton_arclength(
+        self,
+        origin: tuple[float, float],
+        tangent: tuple[float, float],
+        ds: float,
+        scales: tuple[float, float],
+        held_scalars=(),
+        maxit: int = 25,
+        rtol: float = 1e-8,
+    ) -> int:
+        """Riks step in the (mean displacement w, pressure p) plane from `origin`.
+
+        The constraint t_w (w - w0) / w_s + t_p (p - p0) / p_s = ds (the normal plane through
+        the point ds along the unit tangent t) passes limit points in p and in w alike.
+        """
+        (w0, p0), (tw, tp), (ws, ps) = origin, tangent, scales
+
+        def dp_of(hu_a: float, hb: float, p: float) -> float:
+            rhs = ds - tw * (hu_a - w0) / ws - tp * (p - p0) / ps
+            return rhs / (tw * hb / ws + tp / ps)
+
+        return self._newton_bordered(held_scalars, maxit, rtol, dp_of)
+
+    def _newton_bordered(self, held_scalars, maxit: int, rtol: float, dp_of=None) -> int:
         """Displacement control: u, p with mean(w(u)) = delta, bordered on K (two solves).
 
         R(u, p) = R_int(u) - p dV/du is linear in p, so dV/du = R(u, p) - R(u, p + 1) exactly.
@@ -285,10 +308,11 @@ class Model:
             da.data = -1.0 * (inv * res)
             db.data = inv * dv
             hb = ng.InnerProduct(self._h, db)
-            gap = target - ng.InnerProduct(self._h, self.gf.vec) - ng.InnerProduct(self._h, da)
+            hu_a = ng.InnerProduct(self._h, self.gf.vec) + ng.InnerProduct(self._h, da)
             if not math.isfinite(hb) or abs(hb) < 1e-300:
                 break
-            dp = gap / hb
+            dp = (target - hu_a) / hb if dp_of is None else dp_of(hu_a, hb, p)
+            gap = 0.0 if dp_of is not None else target - hu_a
             da.data += dp * db
             err = abs(ng.InnerProduct(da, res))
             if not math.isfinite(err):

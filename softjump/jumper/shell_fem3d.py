@@ -281,13 +281,20 @@ def _openings(m: solver.Model) -> tuple[float, float]:
 def trace(
     refinement: float = SHIPPED_REFINEMENT,
     incision: bool = True,
-    max_deflection_m: float = 6.0e-3,
+    max_deflection_m: float = 8.0e-3,
     first_step_m: float = 0.2e-3,
-    max_step_m: float = 0.4e-3,
+    first_step_arc: float = 0.3,
+    max_step_arc: float = 0.6,
+    max_steps: int = 120,
     progress: bool = True,
     m: solver.Model | None = None,
 ) -> tuple[list[PathPoint], solver.Model]:
-    """The p-V path under mean-deflection control until p is back at p_c after the snap."""
+    """The p-V path until p is back at p_c after the snap (Riks in deflection and pressure).
+
+    The first step prescribes the mean deflection; then each step is a Riks step of arc
+    length ds in the (deflection / 1 mm, pressure / 10 kPa) plane, with a secant predictor,
+    ds grown after easy steps and halved on failure.
+    """
     m = m or model(refinement, incision)
     factor = 2.0 if incision else 4.0  # half body / quarter wedge -> whole body
     v0 = m.volume()
@@ -308,31 +315,53 @@ def trace(
         )
 
     path = [point(0.0)]
-    delta, step = 0.0, first_step_m
+    m.solve("displacement", first_step_m, held_scalars=m.held_scalars)
+    path.append(point(first_step_m))
+    # Riks in (mean deflection, pressure), scaled by 1 mm and 10 kPa (ASSUMPTION: solver choice)
+    scales = (1.0e-3, 1.0e4)
+    ds, ds_max = first_step_arc, max_step_arc
+    prev = m.gf.vec.CreateVector()
+    prev.data = m.gf.vec
+    older = m.gf.vec.CreateVector()
+    older[:] = 0.0  # the unloaded state
     saved = m.gf.vec.CreateVector()
-    p_max, passed = 0.0, False
-    while delta < max_deflection_m:
+    w_prev, p_prev = path[-1].deflection_m, path[-1].pressure_pa
+    w_old, p_old = 0.0, 0.0
+    ds_prev = math.hypot(w_prev / scales[0], p_prev / scales[1])
+    p_max, passed, n_steps = p_prev, False, 0
+    while path[-1].deflection_m < max_deflection_m and n_steps < max_steps:
+        tw, tp = (w_prev - w_old) / scales[0], (p_prev - p_old) / scales[1]
+        norm = math.hypot(tw, tp)
+        tw, tp = tw / norm, tp / norm
         saved.data = m.gf.vec
+        m.gf.vec.data += (ds / ds_prev) * (prev - older)  # secant predictor
         try:
-            st = m.solve("displacement", delta + step, held_scalars=m.held_scalars)
+            its = m.newton_arclength((w_prev, p_prev), (tw, tp), ds, scales, m.held_scalars)
         except solver.ConvergenceError:
             m.gf.vec.data = saved
-            step *= 0.5
-            if step < first_step_m / 32.0:
+            ds *= 0.5
+            if ds < first_step_arc / 64.0:
                 raise solver.ConvergenceError(
-                    f"jumper path stalled at deflection {delta * 1e3:.3f} mm, "
-                    f"pressure {m.pressure():.1f} Pa"
+                    f"jumper path stalled at deflection {w_prev * 1e3:.3f} mm, "
+                    f"pressure {p_prev:.1f} Pa"
                 ) from None
             continue
-        delta += step
-        path.append(point(delta))
-        bar.update(delta, f"p {st.pressure_pa / 1e3:.2f} kPa")
-        if st.iterations <= 4:
-            step = min(max_step_m, 1.5 * step)
-        p_max = max(p_max, st.pressure_pa)
-        if st.pressure_pa < 0.9 * p_max:
+        n_steps += 1
+        older.data = saved
+        prev.data = m.gf.vec
+        w_old, p_old = w_prev, p_prev
+        w_prev, p_prev = m.mean_displacement(), m.pressure()
+        ds_prev = ds
+        path.append(point(w_prev))
+        bar.update(w_prev, f"p {p_prev / 1e3:.2f} kPa")
+        if its <= 4:
+            ds = min(ds_max, 1.5 * ds)
+        elif its > 8:
+            ds *= 0.7
+        p_max = max(p_max, p_prev)
+        if p_prev < 0.9 * p_max:
             passed = True
-        if passed and st.pressure_pa >= p_max:
+        if passed and p_prev >= p_max:
             break
     bar.close()
     return path, m
