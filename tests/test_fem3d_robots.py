@@ -14,11 +14,11 @@ from softjump.cli import main
 
 ngsolve = pytest.importorskip("ngsolve")
 
-from softjump.bhsba import actuator_fem3d  # noqa: E402
-from softjump.fem3d import materials  # noqa: E402
-from softjump.fem3d.progress import Progress  # noqa: E402
-from softjump.fourchamber import unit_fem3d  # noqa: E402
-from softjump.jumper import shell_fem3d  # noqa: E402
+from softjump.bhsba import actuator_fem3d
+from softjump.fem3d import materials
+from softjump.fem3d.progress import Progress
+from softjump.fourchamber import unit_fem3d
+from softjump.jumper import shell_fem3d
 
 SHIPPED_3D = [
     (unit_fem3d, "fourchamber"),
