@@ -29,6 +29,7 @@ def _save(fig, path) -> None:
     with jsonio.atomic_path(path) as tmp:
         fig.savefig(tmp, dpi=120, format="png")
 
+
 def _plt():
     try:
         import matplotlib
@@ -233,15 +234,26 @@ def sba(out: Path) -> list[Path]:
     shipped = calibration.load("bhsba", "sba")
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     c = cal.curves["free_bending"]
-    axes[0].plot(np.array(c["pressure_pa"]) / 1e3, np.degrees(c["angle_rad"]), "-",
-                 color="tab:red", label=f"free bending ({cal.source}, sba_fem.json)")
+    axes[0].plot(
+        np.array(c["pressure_pa"]) / 1e3,
+        np.degrees(c["angle_rad"]),
+        "-",
+        color="tab:red",
+        label=f"free bending ({cal.source}, sba_fem.json)",
+    )
     c = shipped.curves["free_bending"]
-    axes[0].plot(np.array(c["pressure_pa"]) / 1e3, np.degrees(c["angle_rad"]), "--",
-                 color="tab:blue", label=f"free bending (shipped sba.json, {shipped.source})")
+    axes[0].plot(
+        np.array(c["pressure_pa"]) / 1e3,
+        np.degrees(c["angle_rad"]),
+        "--",
+        color="tab:blue",
+        label=f"free bending (shipped sba.json, {shipped.source})",
+    )
     axes[0].set_ylim(0, 200)
     axes[0].plot([38], [60], "*", ms=12, color="k", label="seed 002 Movie S2: SBA 60° at 38 kPa")
-    axes[0].axvline(cal.value("max_pressure_pa") / 1e3, ls=":", color="grey",
-                    label="end of the spine-held map")
+    axes[0].axvline(
+        cal.value("max_pressure_pa") / 1e3, ls=":", color="grey", label="end of the spine-held map"
+    )
     axes[0].set_ylabel("tip angle (deg)")
     axes[0].set_title("free actuator")
     if "torque_map" in cal.curves:
@@ -341,9 +353,7 @@ def fourchamber(out: Path) -> list[Path]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--refinement", type=int, default=jumper_shell.SHIPPED_REFINEMENT)
-    parser.add_argument(
-        "--out", default=str(paths.models_dir().parent / "docs" / "calibration")
-    )
+    parser.add_argument("--out", default=str(paths.models_dir().parent / "docs" / "calibration"))
     args = parser.parse_args()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

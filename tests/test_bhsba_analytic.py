@@ -28,8 +28,11 @@ def test_blocking_force_is_linear_in_pretension(theta_deg):
     force = np.array([float(analytic.blocking_force_n(_p(x), theta)) for x in dx])
     slope = np.diff(force) / np.diff(dx * 1e-3)
     p = _p(6.0)
-    closed = p.spring_stiffness_n_per_m * p.anchor_distance_m * math.sin(theta / 2) / (
-        p.length_m * math.cos(theta)
+    closed = (
+        p.spring_stiffness_n_per_m
+        * p.anchor_distance_m
+        * math.sin(theta / 2)
+        / (p.length_m * math.cos(theta))
     )
     np.testing.assert_allclose(slope, closed, rtol=1e-9)
 
@@ -95,7 +98,8 @@ def test_critical_pretension_separates_mono_from_bistable():
     for factor, sign in ((0.9, 1.0), (1.1, -1.0)):
         q = dataclasses.replace(p, pretension_m=crit * factor)
         curvature = (
-            analytic.total_energy_j(q, h) - 2 * analytic.total_energy_j(q, 0.0)
+            analytic.total_energy_j(q, h)
+            - 2 * analytic.total_energy_j(q, 0.0)
             + analytic.total_energy_j(q, -h)
         ) / h**2
         assert math.copysign(1.0, float(curvature)) == sign
@@ -143,8 +147,13 @@ def test_calibration_closed_form_and_file():
     for key, value in closed.items():
         assert cal.value(key) == pytest.approx(value, rel=1e-12), key
     fem = calibration.load("bhsba", "sba_fem", required=sba_analytic.REQUIRED)
-    for key in ("length_m", "section_width_m", "section_thickness_m", "mass_per_length_kg_per_m",
-                "channel_volume_m3"):
+    for key in (
+        "length_m",
+        "section_width_m",
+        "section_thickness_m",
+        "mass_per_length_kg_per_m",
+        "channel_volume_m3",
+    ):
         assert fem.value(key) == pytest.approx(closed[key], rel=1e-9), key
     assert set(sba_analytic.CURVES) <= set(cal.curves)
     # The committed file is the generator's (`python -m softjump.calibration.sba_analytic`).
@@ -162,7 +171,8 @@ def test_spine_map_is_the_virtual_work_of_s2_kinematics():
     theta = np.linspace(-1.4, 1.4, 57)
     h = 1e-6
     rate = (
-        sba_analytic.spine_volume_change_m3(theta + h) - sba_analytic.spine_volume_change_m3(theta - h)
+        sba_analytic.spine_volume_change_m3(theta + h)
+        - sba_analytic.spine_volume_change_m3(theta - h)
     ) / (2 * h)
     torque = sba_analytic.spine_torque_nm(50e3, theta)
     np.testing.assert_allclose(torque, 50e3 * rate, rtol=1e-6, atol=1e-12)

@@ -70,7 +70,8 @@ def test_driver_elastic_torque_and_stiffness_are_s2s():
             assert torque == pytest.approx(float(analytic.actuator_torque_nm(p, theta)), abs=1e-12)
             h = 1e-6
             numeric = (
-                analytic.actuator_torque_nm(p, theta + h) - analytic.actuator_torque_nm(p, theta - h)
+                analytic.actuator_torque_nm(p, theta + h)
+                - analytic.actuator_torque_nm(p, theta - h)
             ) / (2 * h)
             assert stiffness == pytest.approx(float(numeric), rel=1e-6)
 
@@ -254,7 +255,9 @@ def test_movie_s3_locked_at_the_stop_snaps_under_40_kpa_step(pretension_mm):
 def test_flow_limited_swing_times_grow_with_the_supplied_air():
     """The supply sets the soft variants' swings: the H-SBA (80 kPa) takes longer than the SBA
     (38 kPa), and twice the tube's volume lengthens both (more air to move through 3 L/min)."""
-    base = {v: simulate.swing(variant=v, pressure_pa=s).swing_time_s for v, s, _ in _SEED_SWINGS[1:]}
+    base = {
+        v: simulate.swing(variant=v, pressure_pa=s).swing_time_s for v, s, _ in _SEED_SWINGS[1:]
+    }
     assert base["h-sba"] > base["sba"]
     for variant, pressure_pa, _ in _SEED_SWINGS[1:]:
         long_tube = BhsbaParams(variant=variant, tube_length_m=2.0)
@@ -266,7 +269,9 @@ def test_flow_limited_swing_times_grow_with_the_supplied_air():
 
 
 @pytest.mark.xfail(
-    strict=True, raises=AssertionError, reason="BH-SBA 0.173 s at 20 kPa, SBA 0.122 s (H-SBA 0.280 s)"
+    strict=True,
+    raises=AssertionError,
+    reason="BH-SBA 0.173 s at 20 kPa, SBA 0.122 s (H-SBA 0.280 s)",
 )
 def test_bh_sba_is_the_fastest_swing():
     times = {
@@ -364,8 +369,9 @@ def test_dynamic_blocking_force_what_the_plate_does_not_decide(capsys):
 
 def test_undamped_snap_conserves_energy():
     """No damping, pressure step: kinetic energy = pressure work - (U(theta) - U(theta_0)) (S-2)."""
-    p = dataclasses.replace(BhsbaParams(), loss_factor=0.0, supply_time_constant_s=0.0,
-                            supply_flow_m3_per_s=math.inf)
+    p = dataclasses.replace(
+        BhsbaParams(), loss_factor=0.0, supply_time_constant_s=0.0, supply_flow_m3_per_s=math.inf
+    )
     pressure = 40e3
     m = model.compile_model("swing", p)
     d = mujoco.MjData(m)

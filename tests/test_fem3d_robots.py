@@ -37,9 +37,9 @@ def test_progress_bar_reaches_the_end_on_its_stream():
 
 
 def test_bad_refinement_exits_2_naming_the_value(capsys):
-    assert main(["fem", "unit", "--refinement", "0.5", "--json"]) == 2
+    assert main(["fem", "unit", "--refinement", "0.25", "--json"]) == 2
     err = capsys.readouterr().err
-    assert "0.5" in err and "--refinement" in err and len(err.strip().splitlines()) == 1
+    assert "0.25" in err and "--refinement" in err and len(err.strip().splitlines()) == 1
 
 
 def test_3d_calibrations_are_registered():

@@ -72,8 +72,23 @@ def test_below_snap_pressure_quotes_both_pressures(capsys):
         (["bhsba", "payload", "--stretch", "25"], "[0, 20] (in mm), got 25"),
         (["bhsba", "design", "--rest-angle", "50", "--crawler"], "--crawler"),
         (["bhsba", "design", "--snap-pressure", "5"], "fails its MuJoCo check"),
-        (["fem", "cap", "--radius", "10", "--thickness", "1", "--half-angle", "0.001",
-          "--young", "100", "--poisson", "0.3"], "--half-angle"),
+        (
+            [
+                "fem",
+                "cap",
+                "--radius",
+                "10",
+                "--thickness",
+                "1",
+                "--half-angle",
+                "0.001",
+                "--young",
+                "100",
+                "--poisson",
+                "0.3",
+            ],
+            "--half-angle",
+        ),
     ],
 )
 def test_bad_input_exits_2_naming_the_value(capsys, argv, message):

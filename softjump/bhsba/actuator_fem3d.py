@@ -40,11 +40,13 @@ NAME = "sba_fem3d"
 MATERIAL = materials.Yeoh(0.019e6, 0.0009e6, -4.75e-6 * 1e6)  # Ecoflex-50, seed 002 §5 (Pa)
 SHIPPED_REFINEMENT = 2  # elements per mm (maxh = 1 mm / refinement)
 CHECK_REFINEMENT = 1
-FREE_PRESSURES_PA = tuple(np.linspace(0.0, 160.0e3, 9))  # 20 kPa steps to the swimmer's 160
-MAP_PRESSURES_PA = (20.0e3, 40.0e3, 60.0e3, 80.0e3)
+# 4 kPa steps toward the swimmer's 160 kPa; the sweep stops at the first failure (the chambers
+# balloon near 20 kPa in this reading, softjump/fem/README.md "3D FEM")
+FREE_PRESSURES_PA = tuple(np.arange(0.0, 160.0e3 + 1.0, 4.0e3))
+MAP_PRESSURES_PA = (4.0e3, 8.0e3, 12.0e3, 16.0e3)
 MAP_ANGLES_RAD = tuple(math.radians(a) for a in (-60.0, -30.0, 0.0, 30.0, 60.0))
 SEED_PRESSURES_PA = (80.0e3, 90.0e3, 160.0e3)  # H-SBA swing, gripper, swimmer (seed 002)
-REQUIRED = ("free_angle_at_20kpa_rad", "free_angle_at_40kpa_rad", "blocked_torque_at_20kpa_nm")
+REQUIRED = ("free_angle_at_8kpa_rad", "free_angle_at_16kpa_rad", "blocked_torque_at_8kpa_nm")
 _D, _SX, _SY, _MY = range(4)
 
 
@@ -136,11 +138,12 @@ def torque_nm(m: solver.Model) -> float:
 def free_curve(refinement: float, bar: Progress | None = None):
     """(pressures reached Pa, angles rad, first failure Pa or nan, model)."""
     m = model(refinement)
+    m.reference_volume = m.volume()
     ps, th = [0.0], [0.0]
     failure = math.nan
     for p in FREE_PRESSURES_PA[1:]:
         try:
-            m.march("pressure", [p], held_scalars=(_SX,))
+            m.march("pressure", [p], held_scalars=(_SX,), min_fraction=1.0 / 8.0)
         except solver.ConvergenceError:
             failure = p
             break
@@ -167,7 +170,7 @@ def held_torque(refinement: float, squeeze: bool, bar: Progress | None = None):
         out[i, 0] = torque_nm(m)
         for k, p in enumerate(MAP_PRESSURES_PA):
             try:
-                m.march("pressure", [p], held_scalars=held)
+                m.march("pressure", [p], held_scalars=held, min_fraction=1.0 / 8.0)
             except solver.ConvergenceError:
                 break
             out[i, k + 1] = torque_nm(m)
@@ -187,19 +190,29 @@ def compute(refinement: float = SHIPPED_REFINEMENT, progress: bool = True) -> Re
     """Free bending curve, the held torque map with and without the chord squeeze."""
     bar = Progress(len(FREE_PRESSURES_PA) - 1 + 2 * len(MAP_ANGLES_RAD), "SBA (3D)", progress)
     ps, th, failure, m = free_curve(refinement, bar)
+    vol_ratio = m.volume() / m.reference_volume
     plain = held_torque(refinement, False, bar)
     squeezed = held_torque(refinement, True, bar)
     bar.close()
     i0 = MAP_ANGLES_RAD.index(0.0)
+    i8 = 1 + MAP_PRESSURES_PA.index(8.0e3)
     values = {
-        "free_angle_at_20kpa_rad": float(np.interp(20e3, ps, th)),
-        "free_angle_at_40kpa_rad": float(np.interp(40e3, ps, th)) if ps[-1] >= 40e3 else math.nan,
+        "free_angle_at_8kpa_rad": float(np.interp(8e3, ps, th)),
+        "free_angle_at_16kpa_rad": float(np.interp(16e3, ps, th)) if ps[-1] >= 16e3 else math.nan,
         "free_angle_at_last_pressure_rad": float(th[-1]),
-        "free_last_pressure_pa": float(ps[-1]),
+        "max_pressure_pa": float(ps[-1]),
         "first_failure_pressure_pa": failure if math.isfinite(failure) else -1.0,
-        "blocked_torque_at_20kpa_nm": float(plain[i0, 1] - plain[i0, 0]),
+        "blocked_torque_at_8kpa_nm": float(plain[i0, i8] - plain[i0, 0]),
+        "chamber_volume_ratio_at_last_pressure": float(vol_ratio),
         "half_pitches": half_pitches(),
     }
+    for k, theta in enumerate(MAP_ANGLES_RAD):
+        deg = round(math.degrees(theta))
+        tag = f"m{abs(deg)}" if deg < 0 else f"{deg}"
+        values[f"pressure_torque_8kpa_at_{tag}deg_nm"] = float(plain[k, i8] - plain[k, 0])
+        values[f"pressure_torque_8kpa_squeezed_at_{tag}deg_nm"] = float(
+            squeezed[k, i8] - squeezed[k, 0]
+        )
     for p in SEED_PRESSURES_PA:
         values[f"free_angle_at_{p / 1e3:.0f}kpa_rad"] = (
             float(np.interp(p, ps, th)) if ps[-1] >= p else -1.0

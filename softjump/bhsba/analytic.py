@@ -85,8 +85,10 @@ def spring_torque_nm(p: BhsbaParams, theta_rad: float | np.ndarray) -> np.ndarra
     theta = np.asarray(theta_rad, dtype=float)
     if not p.has_spring:
         return np.zeros_like(theta)
-    return -p.spring_stiffness_n_per_m * spring_extension_m(p, theta) * (
-        0.5 * p.anchor_distance_m * np.sin(0.5 * theta)
+    return (
+        -p.spring_stiffness_n_per_m
+        * spring_extension_m(p, theta)
+        * (0.5 * p.anchor_distance_m * np.sin(0.5 * theta))
     )
 
 
@@ -106,8 +108,11 @@ def critical_pretension_m(p: BhsbaParams) -> float:
     Near 0, U_actuator ~ n EI theta^2 / (2L) (the strain is O(theta^2), its energy O(theta^4)) and
     U_spring'' (0) = -k Delta x_I L_1 / 4, so Delta x_crit = 4 n EI / (k L_1 L).
     """
-    return 4.0 * p.n_actuators * p.bending_stiffness_n_m2 / (
-        p.spring_stiffness_n_per_m * p.anchor_distance_m * p.length_m
+    return (
+        4.0
+        * p.n_actuators
+        * p.bending_stiffness_n_m2
+        / (p.spring_stiffness_n_per_m * p.anchor_distance_m * p.length_m)
     )
 
 
@@ -184,8 +189,11 @@ def indentation_force_n(p: BhsbaParams, indentation_m: float | np.ndarray) -> np
     """F_indent(delta) of the bare linkage (S-8), spring extension held at Delta x_II."""
     delta = np.asarray(indentation_m, dtype=float)
     u = (-2.0 * delta + p.length_m * math.sin(p.stop_angle_rad)) / p.length_m
-    num = p.spring_stiffness_n_per_m * rest_extension_m(p) * p.anchor_distance_m * np.sin(
-        0.5 * np.arcsin(u)
+    num = (
+        p.spring_stiffness_n_per_m
+        * rest_extension_m(p)
+        * p.anchor_distance_m
+        * np.sin(0.5 * np.arcsin(u))
     )
     return num / (p.length_m * np.sqrt(1.0 - u**2))
 
@@ -215,7 +223,9 @@ def snap_torque_nm(p: BhsbaParams) -> float:
     i = int(np.argmax(torque))
     lo, hi = theta[max(i - 1, 0)], theta[min(i + 1, theta.size - 1)]
     res = optimize.minimize_scalar(
-        lambda t: -float(joint_torque_nm(p, t)), bounds=(lo, hi), method="bounded",
+        lambda t: -float(joint_torque_nm(p, t)),
+        bounds=(lo, hi),
+        method="bounded",
         options={"xatol": 1e-10},
     )
     return float(max(-res.fun, torque[i]))

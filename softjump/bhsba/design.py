@@ -113,7 +113,9 @@ def _verify(p: BhsbaParams, target: str, pressure_pa: float | None) -> Pretensio
         def gait_snaps(factor: float) -> bool:
             top = p.actuator.max_pressure_pa
             run = simulate.crawl(
-                params=p, pressure_pa=min(factor * pressure_pa, top), frequency_hz=_CRAWLER_HZ,
+                params=p,
+                pressure_pa=min(factor * pressure_pa, top),
+                frequency_hz=_CRAWLER_HZ,
                 duration_s=_CRAWLER_S,
             )
             return run.peak_angle_rad > 0.0

@@ -197,15 +197,22 @@ class SpineDriver:
         else:
             target = command + (self.pressure_pa - command) * math.exp(-dt_s / tau)
         self.pressure_pa = pneumatics.isothermal_fill_step(
-            self.pressure_pa, target, old, volume, self.flow_m3_per_s, dt_s,
+            self.pressure_pa,
+            target,
+            old,
+            volume,
+            self.flow_m3_per_s,
+            dt_s,
             self.atmospheric_pressure_pa,
         )
         self._volume_m3 = volume
 
     def check_command(self, command_pa: np.ndarray) -> np.ndarray:
         command = np.asarray(command_pa, dtype=float)
-        if np.any(~np.isfinite(command)) or np.any(command < 0.0) or np.any(
-            command > self.max_pressure_pa
+        if (
+            np.any(~np.isfinite(command))
+            or np.any(command < 0.0)
+            or np.any(command > self.max_pressure_pa)
         ):
             raise validation.InputError(
                 f"pressure commands must be in [0, {self.max_pressure_pa:g}] Pa, got {command!r}"

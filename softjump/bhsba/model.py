@@ -503,8 +503,9 @@ def fin_length_m(sp: BhsbaParams) -> float:
     return SWIMMER_LENGTH_M - sp.length_m - _SWIMMER_HEAD_M
 
 
-def _add_actuator_fluid(body: mujoco.MjsBody, sp: BhsbaParams, cls: _Classes, name: str,
-                        sign: float) -> None:
+def _add_actuator_fluid(
+    body: mujoco.MjsBody, sp: BhsbaParams, cls: _Classes, name: str, sign: float
+) -> None:
     """The wetted actuator half of a link as a 25 mm ellipsoid (Movie S8), fluid forces only."""
     r = 0.5 * SWIMMER_ACTUATOR_DIAMETER_M
     body.add_geom(

@@ -125,8 +125,10 @@ class SbaActuator:
         slope = self.straight_torque_nm() / self.max_pressure_pa
         if not self.map_angles_rad:
             return _VolumeCurve([-1.0, 1.0], [slope, slope])
-        rate = [float(self._map(self.max_pressure_pa, t)) / self.max_pressure_pa
-                for t in self.map_angles_rad]
+        rate = [
+            float(self._map(self.max_pressure_pa, t)) / self.max_pressure_pa
+            for t in self.map_angles_rad
+        ]
         return _VolumeCurve(list(self.map_angles_rad), rate)
 
 
@@ -176,7 +178,9 @@ def _load_actuator(name: str) -> SbaActuator:
     cal = calibration.load("bhsba", name, required=REQUIRED)
     for key in REQUIRED:  # every one is a size, a stiffness, a mass or a pressure
         if not cal.value(key) > 0.0:
-            raise calibration.CalibrationError(f"{cal.path}: {key} = {cal.value(key)!r} must be > 0")
+            raise calibration.CalibrationError(
+                f"{cal.path}: {key} = {cal.value(key)!r} must be > 0"
+            )
     curve = cal.curves.get("blocked_torque")
     if not curve or "pressure_pa" not in curve or "torque_nm" not in curve:
         raise calibration.CalibrationError(f"{cal.path}: curve 'blocked_torque' missing")
@@ -358,8 +362,11 @@ class BhsbaParams:
         toward the face's own bend (m^3): the spine-held map's, or the free bend's (SBA)."""
         a = self.actuator
         if not self.has_spine:
-            return self.n_actuators * a.straight_torque_nm() / a.max_pressure_pa * np.asarray(
-                theta_rad
+            return (
+                self.n_actuators
+                * a.straight_torque_nm()
+                / a.max_pressure_pa
+                * np.asarray(theta_rad)
             )
         return self.n_actuators * a.volume_change_m3(theta_rad)
 
@@ -375,8 +382,10 @@ class BhsbaParams:
         """One line feeding the same face of all actuators: flow limit as a pressure rate at the
         straight volume (the constant-volume reading; `driver.SpineDriver` uses the air mass)."""
         volume = self.chamber_volume_m3
-        rate = self.atmospheric_pressure_pa * self.supply_flow_m3_per_s / (
-            volume + self.dead_volume_m3
+        rate = (
+            self.atmospheric_pressure_pa
+            * self.supply_flow_m3_per_s
+            / (volume + self.dead_volume_m3)
         )
         return pneumatics.SupplyParams(
             time_constant_s=self.supply_time_constant_s, max_rate_pa_per_s=rate

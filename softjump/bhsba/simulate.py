@@ -52,9 +52,7 @@ class SwingResult:
 
     def summary(self) -> dict:
         return {
-            k: v
-            for k, v in dataclasses.asdict(self).items()
-            if k not in ("time_s", "angle_rad")
+            k: v for k, v in dataclasses.asdict(self).items() if k not in ("time_s", "angle_rad")
         }
 
 
@@ -267,8 +265,14 @@ def blocking_force(
             k_contact, impact = k, omega
     static = static_blocking_force_n(p, pressure_pa, block_angle_rad)
     none = dict.fromkeys(
-        ("time_to_contact_s", "impact_speed_rad_per_s", "impact_momentum_n_s",
-         "impact_impulse_n_s", "peak_force_n", "settled_force_n"),
+        (
+            "time_to_contact_s",
+            "impact_speed_rad_per_s",
+            "impact_momentum_n_s",
+            "impact_impulse_n_s",
+            "peak_force_n",
+            "settled_force_n",
+        ),
     )
     out = {}
     if k_contact is not None:
@@ -276,13 +280,15 @@ def blocking_force(
         after = speed[k_contact:]
         stopped = np.flatnonzero(np.abs(after) <= _BLOCK_STOPPED * abs(impact))
         end = k_contact + (int(stopped[0]) + 1 if stopped.size else after.size)
-        tail = force[-round(_BLOCK_SETTLE_S / dt):]
+        tail = force[-round(_BLOCK_SETTLE_S / dt) :]
         settled = static > 0.0 and float(tail.std()) <= _BLOCK_SETTLED_SPREAD * float(tail.mean())
         out = {
             "time_to_contact_s": (k_contact + 1) * dt,
             "impact_speed_rad_per_s": impact,
             "impact_momentum_n_s": _hinge_inertia_kg_m2(m, "swing_link") * impact / arm,
-            "impact_impulse_n_s": float(np.sum(force[k_contact:end] - other[k_contact:end] / arm) * dt),
+            "impact_impulse_n_s": float(
+                np.sum(force[k_contact:end] - other[k_contact:end] / arm) * dt
+            ),
             "peak_force_n": float(force.max()),
             "settled_force_n": float(tail.mean()) if settled else None,
         }
@@ -543,7 +549,9 @@ def _servo_target_rad(time_s: float, amplitude_rad: float, frequency_hz: float) 
 
 
 def anchored_gait_speed_m_per_s(
-    amplitude_rad: float, frequency_hz: float, leg_length_m: float = model.LEG_LENGTH_M,
+    amplitude_rad: float,
+    frequency_hz: float,
+    leg_length_m: float = model.LEG_LENGTH_M,
     foot_radius_m: float = model.CRAWLER_LEG_RADIUS_M,
 ) -> float:
     """Quasi-static speed of the crawler whose feet anchor in turn (closed form).

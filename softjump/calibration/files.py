@@ -111,8 +111,10 @@ def _from_dict(raw: Any, file: Path, required: tuple[str, ...]) -> Calibration:
         if not isinstance(columns, dict) or not columns:
             raise CalibrationError(f"{file}: curve {curve_name!r} is not an object of columns")
         for column, numbers in columns.items():
-            if not isinstance(numbers, list) or not numbers or not all(
-                _is_finite_number(x) for x in numbers
+            if (
+                not isinstance(numbers, list)
+                or not numbers
+                or not all(_is_finite_number(x) for x in numbers)
             ):
                 raise CalibrationError(
                     f"{file}: curve {curve_name!r} column {column!r} is not a non-empty list of "

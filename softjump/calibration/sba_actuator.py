@@ -149,7 +149,9 @@ def beam(refinement: int, pressurised: str = "lower") -> shapes.PatternedBeam:
 
 def _solver(b: shapes.PatternedBeam, max_iterations: int = 25) -> Solver:
     return Solver(
-        b.model, GEOMETRY["section_thickness_m"], 2 * YEOH_PA[0] / 10,
+        b.model,
+        GEOMETRY["section_thickness_m"],
+        2 * YEOH_PA[0] / 10,
         max_iterations=max_iterations,
     )
 

@@ -146,8 +146,8 @@ def blocked_torque_nm(pressure_pa: float | np.ndarray, inputs: dict = INPUTS) ->
 
 def free_angle_rad(pressure_pa: float | np.ndarray, inputs: dict = INPUTS) -> np.ndarray:
     """Unloaded bending angle, T_b L / EI (uniform curvature over the length L)."""
-    return blocked_torque_nm(pressure_pa, inputs) * inputs["length_m"] / bending_stiffness_n_m2(
-        inputs
+    return (
+        blocked_torque_nm(pressure_pa, inputs) * inputs["length_m"] / bending_stiffness_n_m2(inputs)
     )
 
 
@@ -183,8 +183,10 @@ def spine_torque_nm(
     pressure_pa: float | np.ndarray, theta_rad: float | np.ndarray, inputs: dict = INPUTS
 ) -> np.ndarray:
     """T_p(p, theta): one face of one actuator on the spine, toward that face's bend (N m)."""
-    return chamber_area_m2(inputs) * np.asarray(pressure_pa, dtype=float) * spine_lever_m(
-        theta_rad, inputs
+    return (
+        chamber_area_m2(inputs)
+        * np.asarray(pressure_pa, dtype=float)
+        * spine_lever_m(theta_rad, inputs)
     )
 
 

@@ -29,7 +29,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
     jumper = jobs.add_parser("jumper", help="p-V path and snap of the jumper shell (seed 000)")
     jumper.add_argument(
-        "--refinement", type=int, default=None, help="mesh level (default: shipped)"
+        "--refinement", type=float, default=None, help="mesh level (default: shipped)"
     )
     jumper.add_argument("--curve", action="store_true", help="include the p-V path in --json")
     jumper.add_argument(
@@ -110,8 +110,8 @@ def _refinement_3d(args: argparse.Namespace, shipped: float, high: float = 4.0) 
     if args.refinement is None:
         return shipped
     value = args.refinement
-    if not (math.isfinite(value) and 1.0 <= value <= high):
-        raise InputError(f"--refinement must be in [1, {high:g}] for the 3D FEM, got {value!r}")
+    if not (math.isfinite(value) and 0.5 <= value <= high):
+        raise InputError(f"--refinement must be in [0.5, {high:g}] for the 3D FEM, got {value!r}")
     return value
 
 
@@ -173,8 +173,9 @@ def _jumper(args: argparse.Namespace) -> dict:
         return _jumper_3d(args)
 
     level = jumper_shell.SHIPPED_REFINEMENT if args.refinement is None else args.refinement
-    if level < 1 or level > 6:
+    if level != int(level) or level < 1 or level > 6:
         raise InputError(f"--refinement must be in [1, 6], got {args.refinement!r}")
+    level = int(level)
     result = jumper_shell.compute(level)
     s = result.snap
     out = {k: v for k, v in result.values.items()}

@@ -85,7 +85,9 @@ class FingerMechanics:
         )
         # An analytic file for another section than this finger's is recomputed for this one
         # (the moment balance is closed form), so every ActuatorParams section field acts.
-        if cal.source == "analytic" and not pneunet_analytic.same_section(cal.inputs, params.section()):
+        if cal.source == "analytic" and not pneunet_analytic.same_section(
+            cal.inputs, params.section()
+        ):
             cal = pneunet_analytic.in_memory(params.section())
         # The file's curves are one unit's; they hold for this finger only if it was computed
         # for the same unit count and covers the finger's pressure range.

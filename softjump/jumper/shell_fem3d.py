@@ -52,8 +52,8 @@ REQUIRED = (
     "theta_2_rad",
 )
 SLIT_WIDTH_M = 0.1e-3  # ASSUMPTION: kerf of the horizontal branch's cut
-SHIPPED_REFINEMENT = 2
-CHECK_REFINEMENT = 1
+SHIPPED_REFINEMENT = 1.0  # shell maxh = t_i / refinement (one P2 element through the shell)
+CHECK_REFINEMENT = 0.75
 BULK_RATIO = materials.DEFAULT_BULK_RATIO
 # Seed 000 §2.2 / §3.1 numbers this file is compared with (also in jumper_seed)
 SEED_SNAP_PRESSURE_PA = 28.0e3
