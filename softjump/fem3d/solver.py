@@ -273,7 +273,38 @@ class Model:
 
         return self._newton_bordered(held_scalars, maxit, rtol, dp_of)
 
-    def _newton_bordered(self, held_scalars, maxit: int, rtol: float, dp_of=None) -> int:
+    def arclength_weights(self, length_m: float, pressure_pa: float):
+        """Diagonal weights of the Riks norm: 1/(n L^2) on the n displacement dofs (an RMS),
+        1/P^2 on the pressure, 0 on the pressure field q and the global scalars."""
+        w = self.gf.vec.CreateVector()
+        arr = w.FV().NumPy()
+        arr[:] = 0.0
+        n_u = self.fes.components[0].ndof
+        arr[:n_u] = 1.0 / (n_u * length_m**2)
+        arr[self.dofs_lam] = 1.0 / pressure_pa**2
+        return w
+
+    def newton_riks(self, x_pred, tangent, weights, held_scalars=(), maxit: int = 25, rtol=1e-8):
+        """Riks step on the whole state: the solution on the hyperplane through the predictor
+        x_pred normal to `tangent` in the weighted norm (robust where a projection of the path
+        onto a few variables has a cusp). Starts from the current state."""
+        ng = self.ng
+        wt = tangent.CreateVector()
+        wt.FV().NumPy()[:] = tangent.FV().NumPy() * weights.FV().NumPy()
+        lam = self.dofs_lam
+        diff = tangent.CreateVector()
+
+        def dp_of_state(da, db):
+            diff.data = self.gf.vec + da - x_pred
+            num = ng.InnerProduct(wt, diff)
+            den = ng.InnerProduct(wt, db) + wt[lam]
+            return -num / den
+
+        return self._newton_bordered(held_scalars, maxit, rtol, None, dp_of_state)
+
+    def _newton_bordered(
+        self, held_scalars, maxit: int, rtol: float, dp_of=None, dp_of_state=None
+    ) -> int:
         """Displacement control: u, p with mean(w(u)) = delta, bordered on K (two solves).
 
         R(u, p) = R_int(u) - p dV/du is linear in p, so dV/du = R(u, p) - R(u, p + 1) exactly.
@@ -311,8 +342,12 @@ class Model:
             hu_a = ng.InnerProduct(self._h, self.gf.vec) + ng.InnerProduct(self._h, da)
             if not math.isfinite(hb) or abs(hb) < 1e-300:
                 break
-            dp = (target - hu_a) / hb if dp_of is None else dp_of(hu_a, hb, p)
-            gap = 0.0 if dp_of is not None else target - hu_a
+            if dp_of_state is not None:
+                dp = dp_of_state(da, db)
+                gap = 0.0
+            else:
+                dp = (target - hu_a) / hb if dp_of is None else dp_of(hu_a, hb, p)
+                gap = 0.0 if dp_of is not None else target - hu_a
             da.data += dp * db
             err = abs(ng.InnerProduct(da, res))
             if not math.isfinite(err):

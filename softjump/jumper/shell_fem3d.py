@@ -283,8 +283,8 @@ def trace(
     incision: bool = True,
     max_deflection_m: float = 8.0e-3,
     first_step_m: float = 0.2e-3,
-    first_step_arc: float = 0.3,
-    max_step_arc: float = 0.6,
+    first_step_arc: float = 1.0,
+    max_step_arc: float = 3.0,
     max_steps: int = 120,
     progress: bool = True,
     m: solver.Model | None = None,
@@ -292,8 +292,8 @@ def trace(
     """The p-V path until p is back at p_c after the snap (Riks in deflection and pressure).
 
     The first step prescribes the mean deflection; then each step is a Riks step of arc
-    length ds in the (deflection / 1 mm, pressure / 10 kPa) plane, with a secant predictor,
-    ds grown after easy steps and halved on failure.
+    length ds on the whole state (`solver.Model.newton_riks`; displacements / 1 mm, pressure
+    / 10 kPa), with a secant predictor, ds grown after easy steps and halved on failure.
     """
     m = m or model(refinement, incision)
     factor = 2.0 if incision else 4.0  # half body / quarter wedge -> whole body
@@ -317,51 +317,61 @@ def trace(
     path = [point(0.0)]
     m.solve("displacement", first_step_m, held_scalars=m.held_scalars)
     path.append(point(first_step_m))
-    # Riks in (mean deflection, pressure), scaled by 1 mm and 10 kPa (ASSUMPTION: solver choice)
-    scales = (1.0e-3, 1.0e4)
-    ds, ds_max = first_step_arc, max_step_arc
+    # Riks on the whole state (displacements / 1 mm, pressure / 10 kPa; ASSUMPTION: solver
+    # choice), secant predictor; a step that turns the path back (secants at > 90 deg) is
+    # refused and retried shorter.
+    weights = m.arclength_weights(1.0e-3, 1.0e4)
     prev = m.gf.vec.CreateVector()
     prev.data = m.gf.vec
     older = m.gf.vec.CreateVector()
     older[:] = 0.0  # the unloaded state
-    saved = m.gf.vec.CreateVector()
-    w_prev, p_prev = path[-1].deflection_m, path[-1].pressure_pa
-    w_old, p_old = 0.0, 0.0
-    ds_prev = math.hypot(w_prev / scales[0], p_prev / scales[1])
-    p_max, passed, n_steps = p_prev, False, 0
+    tangent = m.gf.vec.CreateVector()
+    new_t = m.gf.vec.CreateVector()
+    x_pred = m.gf.vec.CreateVector()
+
+    def wnorm(v) -> float:
+        a = v.FV().NumPy()
+        return float(np.sqrt(np.sum(a * a * weights.FV().NumPy())))
+
+    def wdot(a, b) -> float:
+        return float(np.sum(a.FV().NumPy() * b.FV().NumPy() * weights.FV().NumPy()))
+
+    ds0 = wnorm(prev)  # the first (displacement-controlled) step's length
+    ds, ds_max = first_step_arc * ds0, max_step_arc * ds0
+    p_max, passed, n_steps = m.pressure(), False, 0
     while path[-1].deflection_m < max_deflection_m and n_steps < max_steps:
-        tw, tp = (w_prev - w_old) / scales[0], (p_prev - p_old) / scales[1]
-        norm = math.hypot(tw, tp)
-        tw, tp = tw / norm, tp / norm
-        saved.data = m.gf.vec
-        m.gf.vec.data += (ds / ds_prev) * (prev - older)  # secant predictor
+        tangent.data = prev - older
+        tangent.data *= 1.0 / wnorm(tangent)
+        x_pred.data = prev + ds * tangent
+        m.gf.vec.data = x_pred
         try:
-            its = m.newton_arclength((w_prev, p_prev), (tw, tp), ds, scales, m.held_scalars)
+            its = m.newton_riks(x_pred, tangent, weights, m.held_scalars)
+            new_t.data = m.gf.vec - prev
+            if wdot(new_t, tangent) <= 0.0:
+                raise solver.ConvergenceError("the step turned the path back")
         except solver.ConvergenceError:
-            m.gf.vec.data = saved
+            m.gf.vec.data = prev
             ds *= 0.5
-            if ds < first_step_arc / 64.0:
+            if ds < first_step_arc * ds0 / 64.0:
                 raise solver.ConvergenceError(
-                    f"jumper path stalled at deflection {w_prev * 1e3:.3f} mm, "
-                    f"pressure {p_prev:.1f} Pa"
+                    f"jumper path stalled at deflection {path[-1].deflection_m * 1e3:.3f} mm, "
+                    f"pressure {path[-1].pressure_pa:.1f} Pa"
                 ) from None
             continue
         n_steps += 1
-        older.data = saved
+        older.data = prev
         prev.data = m.gf.vec
-        w_old, p_old = w_prev, p_prev
-        w_prev, p_prev = m.mean_displacement(), m.pressure()
-        ds_prev = ds
-        path.append(point(w_prev))
-        bar.update(w_prev, f"p {p_prev / 1e3:.2f} kPa")
+        w_now, p_now = m.mean_displacement(), m.pressure()
+        path.append(point(w_now))
+        bar.update(w_now, f"p {p_now / 1e3:.2f} kPa")
         if its <= 4:
             ds = min(ds_max, 1.5 * ds)
         elif its > 8:
             ds *= 0.7
-        p_max = max(p_max, p_prev)
-        if p_prev < 0.9 * p_max:
+        p_max = max(p_max, p_now)
+        if p_now < 0.9 * p_max:
             passed = True
-        if passed and p_prev >= p_max:
+        if passed and p_now >= p_max:
             break
     bar.close()
     return path, m
