@@ -9,10 +9,10 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
-from softjump.bhsba import actuator_fem
-from softjump.fourchamber import unit_fem
+from softjump.bhsba import actuator_fem, actuator_fem3d
+from softjump.fourchamber import unit_fem, unit_fem3d
 from softjump.jumper import fit as jumper_fit
-from softjump.jumper import shell_calibration
+from softjump.jumper import shell_calibration, shell_fem3d
 from softjump.validation import InputError
 
 if TYPE_CHECKING:
@@ -24,6 +24,10 @@ CALIBRATIONS = (
     (shell_calibration, "jumper", "shell"),  # the robot's default; seed values: shell_seed
     (actuator_fem, "bhsba", "sba_fem"),  # the robot loads sba.json (analytic)
     (unit_fem, "fourchamber", "unit_fem"),  # the robot loads unit.json (analytic)
+    # 3D FEM (softjump.fem3d on NGSolve, extra softjump[fem3d]); no robot loads them by default
+    (unit_fem3d, "fourchamber", "unit_fem3d"),
+    (shell_fem3d, "jumper", "shell_fem3d"),
+    (actuator_fem3d, "bhsba", "sba_fem3d"),
 )
 
 # `softjump fit ROBOT` / `softjump validate`: robot -> factory of its softjump.fit.FitProblem

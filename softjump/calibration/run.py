@@ -10,6 +10,7 @@ shipped file is not from this FEM, was computed from other inputs or solver vers
 
 from __future__ import annotations
 
+import importlib.util
 import sys
 import time
 from typing import Any
@@ -19,6 +20,18 @@ from softjump.calibration import files
 from softjump.validation import InputError
 
 CHECK_RTOL = 0.05
+
+
+def usable(module) -> bool:
+    """False for a calibration whose optional engine (`module.REQUIRES`, e.g. the 3D FEM's
+    "ngsolve", extra softjump[fem3d]) is not installed: it is skipped and reported."""
+    need = getattr(module, "REQUIRES", None)
+    return need is None or importlib.util.find_spec(need) is not None
+
+
+def skipped(calibrations: tuple) -> list[str]:
+    """robot/name of the calibrations `usable` leaves out."""
+    return [f"{robot}/{name}" for module, robot, name in calibrations if not usable(module)]
 
 
 def _progress(i: int, n: int, label: str, stream=sys.stderr) -> None:
@@ -33,7 +46,7 @@ def calibrate(
     calibrations: tuple, only: tuple[str, ...] = (), progress: bool = True
 ) -> dict[str, Any]:
     """Compute and write every `(module, robot, name)` calibration (or those of robots in `only`)."""
-    todo = [c for c in calibrations if not only or c[1] in only]
+    todo = [c for c in calibrations if (not only or c[1] in only) and usable(c[0])]
     report: dict[str, Any] = {}
     failures = []
     for i, (mod, robot, name) in enumerate(todo):
@@ -65,7 +78,7 @@ def check(
     rtol: float = CHECK_RTOL,
 ) -> dict[str, Any]:
     """Recompute on the coarse meshes; CalibrationError naming every stale file and value."""
-    todo = [c for c in calibrations if not only or c[1] in only]
+    todo = [c for c in calibrations if (not only or c[1] in only) and usable(c[0])]
     report: dict[str, Any] = {}
     problems: list[str] = []
     for i, (mod, robot, name) in enumerate(todo):
@@ -105,5 +118,7 @@ def check(
         _progress(len(todo), len(todo), "done")
     if problems:
         raise files.CalibrationError("stale calibration files:\n  " + "\n  ".join(problems))
+    if skipped(calibrations):
+        report["skipped_without_engine"] = ", ".join(skipped(calibrations))
     report["stale"] = False
     return report
