@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from softjump import calibration, robots
+from softjump import calibration
 from softjump.calibration import files, run
 from softjump.fourchamber import unit_analytic, unit_fem
 
@@ -115,7 +115,7 @@ def test_shipped_file_is_this_fem_and_passes_check():
     assert shipped.source == "fem" and shipped.generator == unit_fem.GENERATOR
     for name in ("single_chamber", "dual_chamber"):
         assert set(shipped.curves[name]) >= set(unit_analytic.CURVE_COLUMNS)
-    report = run.check(robots.CALIBRATIONS, only=("fourchamber",), progress=False)
+    report = run.check(((unit_fem, "fourchamber", "unit_fem"),), progress=False)
     assert report["stale"] is False
     for key in unit_fem.REQUIRED:
         assert report["fourchamber/unit_fem"][key]["relative_difference"] < run.CHECK_RTOL

@@ -8,7 +8,7 @@ import shutil
 import numpy as np
 import pytest
 
-from softjump import paths, robots
+from softjump import paths
 from softjump.bhsba import actuator_fem
 from softjump.calibration import CalibrationError, run
 
@@ -50,7 +50,7 @@ def test_failed_calibration_leaves_the_shipped_file_untouched(monkeypatch, tmp_p
     )
     before = _digest("bhsba", actuator_fem.NAME)
     with pytest.raises(CalibrationError, match="balloon"):
-        run.calibrate(robots.CALIBRATIONS, ("bhsba",), progress=False)
+        run.calibrate(((actuator_fem, "bhsba", "sba_fem"),), progress=False)
     assert _digest("bhsba", actuator_fem.NAME) == before
 
 
@@ -67,7 +67,7 @@ def test_map_end_is_below_the_first_failed_sweep():
 def test_check_passes_for_the_shipped_sba_file():
     """`softjump calibrate --check` for bhsba: the FEM file (sba_fem.json) is current (inputs hash) and
     its required values agree with the coarse-mesh recompute within CHECK_RTOL (~45 s)."""
-    report = run.check(robots.CALIBRATIONS, ("bhsba",), progress=False)
+    report = run.check(((actuator_fem, "bhsba", "sba_fem"),), progress=False)
     entry = report[f"bhsba/{actuator_fem.NAME}"]
     assert report["stale"] is False and entry["source"] == "fem"
     for key in actuator_fem.REQUIRED:

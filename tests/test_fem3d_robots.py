@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from softjump import jsonio, paths
-from softjump.calibration import files, run
+from softjump.calibration import files
 from softjump.cli import main
 
 ngsolve = pytest.importorskip("ngsolve")
@@ -43,7 +43,13 @@ def test_bad_refinement_exits_2_naming_the_value(capsys):
 
 
 def test_3d_calibrations_are_registered():
-    names = {(robot, name) for module, robot, name in run.CALIBRATIONS if "fem3d" in module}
+    from softjump import robots
+
+    names = {
+        (robot, name)
+        for module, robot, name in robots.CALIBRATIONS
+        if "fem3d" in module.__name__
+    }
     assert names == {
         ("fourchamber", "unit_fem3d"),
         ("jumper", "shell_fem3d"),
