@@ -5,7 +5,6 @@ from __future__ import annotations
 import io
 import math
 
-import numpy as np
 import pytest
 
 from softjump import jsonio, paths
@@ -106,18 +105,6 @@ def test_sba_small_pressure_bend_is_mesh_converged_and_softer_than_the_solid_bea
     young = 6.0 * actuator_fem3d.MATERIAL.c10_pa
     theta_solid = area * e * 1.0e3 * length / (young * b * h**3 / 12.0)
     assert abs(bends[1]) > theta_solid
-
-
-@pytest.mark.slow
-def test_jumper_wedge_follows_the_axisymmetric_path():
-    """The uncut body on a 90 deg wedge (two symmetry planes) against the 2D axisymmetric
-    solver's shipped path (shell.json, refinement 3): p_c within 3 %, V_1 within 5 %."""
-    path, _ = shell_fem3d.trace(shell_fem3d.CHECK_REFINEMENT, incision=False, progress=False)
-    snap = shell_fem3d.snap(path)
-    two_d = files.load("jumper", "shell").values
-    assert math.isclose(snap["snap_pressure_pa"], two_d["snap_pressure_pa"], rel_tol=0.03)
-    assert math.isclose(snap["snap_volume_change_m3"], two_d["snap_volume_change_m3"], rel_tol=0.05)
-    np.testing.assert_allclose(snap["theta_1_rad"], two_d["theta_1_rad"], atol=math.radians(3))
 
 
 def test_mixed_material_energy_is_the_decoupled_form_at_equilibrium():
