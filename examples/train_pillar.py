@@ -3,7 +3,7 @@
 The policy sees the episode's pillar (distance l_p, height h_p) and holds one supply command
 u = tanh(w . [1, l_p / 0.1 m, h_p / 0.1 m]) for the whole episode, mapped onto the action
 space (so it works whatever bounds the task's action spec has). CEM samples weights, scores
-each on the same training seeds (episodes run two at a time in a Gymnasium async vector env),
+each on the same training seeds, drawn anew each iteration (episodes run two at a time in a Gymnasium async vector env),
 and refits a Gaussian to the best. At the end the learned policy and the scripted one
 (`softjump.suite.policies("jumper")["pillar"]`, which designs the inflation per pillar) are
 scored on held-out seeds. Not part of CI: ~1 min per iteration on 2 cores. Usage:
@@ -81,12 +81,13 @@ def main(argv: list[str] | None = None) -> None:
     envs = gymnasium.make_vec(
         ENV_ID, num_envs=2, vectorization_mode="async", flatten_observations=False
     )
-    train_seeds = list(range(args.seeds))
     mean, std = np.zeros(3), np.full(3, 1.0)
     start = time.perf_counter()
     try:
         for it in range(args.iterations):
             candidates = [mean + std * rng.standard_normal(3) for _ in range(args.population)]
+            # Fresh training pillars each iteration (seeds < 1000; held-out ones are >= 1000).
+            train_seeds = [int(s) for s in rng.integers(0, 1000, args.seeds)]
             scores = returns(envs, candidates, train_seeds)
             elite = np.argsort(scores)[-max(2, args.population // 3) :]
             mean = np.mean([candidates[i] for i in elite], axis=0)
