@@ -169,7 +169,14 @@ def _sweep_process(argv: list[str], cwd) -> subprocess.Popen:
     )
 
 
-@pytest.mark.parametrize("how", [["--workers=1"], ["--workers=2", "--backend=processes"]])
+@pytest.mark.parametrize(
+    "how",
+    [
+        ["--workers=1"],
+        # Spawning two interpreters: 9 s on quiet cores, 28 s on busy ones.
+        pytest.param(["--workers=2", "--backend=processes"], marks=pytest.mark.slow),
+    ],
+)
 def test_ctrl_c_keeps_the_finished_rows_in_a_named_partial_file(tmp_path, how):
     out = tmp_path / "jump.parquet"
     argv = ["sweep", "jumper", "jump", "--param=pressure=40:160:60", *how]
