@@ -1,5 +1,6 @@
-"""`softjump jumper jump|design pillar|design bottle` (also as top-level `softjump jump|design`,
-the README's demo names) and `softjump demo`: the directional jumper."""
+"""`softjump jumper jump|hop|design pillar|design bottle [--into]` (`jump` and `design` also as
+top-level `softjump jump|design`, the README's demo names) and `softjump demo`: the directional
+jumper."""
 
 from __future__ import annotations
 
@@ -17,6 +18,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     group = subparsers.add_parser("jumper", help="the directional jumper (seed 000)")
     verbs = group.add_subparsers(dest="verb", metavar="VERB", required=True)
     _add_jump_and_design(verbs)
+    _add_hop(verbs)
     _add_jump_and_design(subparsers, alias=True)
 
     demo = subparsers.add_parser(
@@ -53,7 +55,12 @@ def _add_jump_and_design(subparsers: argparse._SubParsersAction, alias: bool = F
     pillar.add_argument("--height", type=float, required=True, metavar="MM", help="h_p (mm)")
     add_json_flag(pillar)
     pillar.set_defaults(func=_design_pillar)
-    bottle = targets.add_parser("bottle", help="jump out of the 130 mm bottle")
+    bottle = targets.add_parser("bottle", help="jump out of (or --into) the 130 mm bottle")
+    bottle.add_argument(
+        "--into",
+        action="store_true",
+        help="jump from the floor outside into the bottle (default: out of it)",
+    )
     add_json_flag(bottle)
     bottle.set_defaults(func=_design_bottle)
 
@@ -100,7 +107,81 @@ def _design_pillar(args: argparse.Namespace) -> dict:
 def _design_bottle(args: argparse.Namespace) -> dict:
     from softjump.jumper import design_bottle
 
+    if args.into:
+        from softjump.jumper.design import design_bottle_into
+
+        return design_bottle_into().summary()
     return design_bottle().summary()
+
+
+def _add_hop(verbs: argparse._SubParsersAction) -> None:
+    from softjump.jumper import hop, terrain
+
+    hop_parser = verbs.add_parser(
+        "hop", help="continuous jumping over a terrain: N snaps of the semi-open cycle"
+    )
+    hop_parser.add_argument(
+        "--pressure",
+        default=str(units.pa_to_kpa(hop.DEFAULT_PRESSURE_PA)),
+        metavar="KPA",
+        help=f"preset pressure of every snap (kPa, default {units.pa_to_kpa(hop.DEFAULT_PRESSURE_PA):g})",
+    )
+    hop_parser.add_argument(
+        "--jumps", default="5", metavar="N", help=f"number of snaps, 1-{hop.MAX_JUMPS} (default 5)"
+    )
+    hop_parser.add_argument(
+        "--terrain", default="flat", metavar="NAME", help=f"one of {', '.join(terrain.NAMES)}"
+    )
+    hop_parser.add_argument(
+        "--seed", default="0", metavar="S", help="terrain draw, an integer in [0, 2**32)"
+    )
+    add_json_flag(hop_parser)
+    hop_parser.set_defaults(func=_hop)
+
+
+def _integer(name: str, text: str) -> int:
+    try:
+        return int(text)
+    except (TypeError, ValueError):
+        raise validation.InputError(f"{name} must be an integer, got {text!r}") from None
+
+
+def _hop(args: argparse.Namespace) -> dict:
+    from softjump.jumper import JumperParams, SnapModel, hop, terrain
+
+    terrain.check_name(args.terrain, "--terrain")
+    jumps = _integer("--jumps", args.jumps)
+    if not 1 <= jumps <= hop.MAX_JUMPS:
+        raise validation.InputError(f"--jumps must be in [1, {hop.MAX_JUMPS}], got {jumps!r}")
+    pressure_kpa = validation.finite("--pressure", args.pressure, "kPa")
+    snap = SnapModel.load()
+    low_kpa = units.pa_to_kpa(snap.snap_pressure_pa) * (1.0 + hop.PRESSURE_MARGIN)
+    high_kpa = units.pa_to_kpa(JumperParams().max_pressure_pa)
+    validation.in_range("--pressure", pressure_kpa, round(low_kpa, 2), high_kpa, "kPa")
+    seed = _integer("--seed", args.seed)
+    if not 0 <= seed < 2**32:
+        raise validation.InputError(f"--seed must be in [0, 2**32), got {seed!r}")
+    result = hop.hop(units.kpa_to_pa(pressure_kpa), jumps, args.terrain, seed, snap=snap)
+    out = result.summary()
+    rows = out.pop("jumps")
+    intervals = out.pop("time_between_snaps_s")
+    for k, row in enumerate(rows):
+        landing = row["landing_m"]
+        out[f"jump_{k + 1}"] = {
+            "snap_time_s": row["snap_time_s"],
+            "time_since_last_snap_s": None if k == 0 else float(intervals[k - 1]),
+            "supply_pressure_pa": row["supply_pressure_pa"],
+            "start_x_m": float(row["start_m"][0]),
+            "start_z_m": float(row["start_m"][2]),
+            "jumped": row["jumped"],
+            "apex_z_m": row["apex_z_m"],
+            "landing_x_m": None if landing is None else float(landing[0]),
+            "landing_z_m": None if landing is None else float(landing[2]),
+            "rest_x_m": float(row["rest_m"][0]),
+            "rest_tilt_rad": row["rest_tilt_rad"],
+            "attitude": row["attitude"],
+        }
+    return out
 
 
 def _demo(args: argparse.Namespace) -> dict:

@@ -240,3 +240,84 @@ def design_bottle(
         f"no inflation up to {params.max_pressure_pa:g} Pa gets the jumper out of the bottle "
         f"(depth {bottle.depth_m:g} m, opening {bottle.opening_diameter_m:g} m)"
     )
+
+
+def _outer_radius_m(bottle: Bottle, z_m: float) -> float:
+    """Outer radius of the bottle's wall at height z_m (0 above the rim)."""
+    if z_m > bottle.depth_m:
+        return 0.0
+    r, z = bottle.inner_profile().T
+    return float(np.interp(z_m, z, r)) + bottle.wall_thickness_m
+
+
+def enter_start_x(result: JumpResult, bottle: Bottle, p: JumperParams) -> float | None:
+    """Start offset (negative: outside, behind the bottle) from which this flat jump's descent
+    threads the neck while its rise clears the wall; None if it cannot."""
+    if not result.jumped:
+        return None
+    clearance = p.tube_outer_radius_m + _NECK_MARGIN_M
+    if result.apex_height_m < bottle.depth_m + clearance:
+        return None
+    _, c = result.flight()
+    apex = int(np.argmax(c[:, 2]))
+    x_rel = c[:, 0] - result.start_point_m[0]
+    fall = slice(apex, None)
+    z_fall, x_fall = c[fall, 2], x_rel[fall]
+    band = (z_fall >= bottle.neck_bottom_m) & (z_fall <= bottle.depth_m + clearance)
+    if not band.any() or z_fall[-1] > bottle.neck_bottom_m:
+        return None
+    x_lo, x_hi = x_fall[band].min(), x_fall[band].max()
+    if x_hi - x_lo > 2.0 * (bottle.neck_radius_m - clearance):
+        return None  # falls too slantwise to pass the neck
+    start = -0.5 * (x_lo + x_hi)
+    if start > -(bottle.body_radius_m + bottle.wall_thickness_m + clearance):
+        return None  # the start would be inside the bottle's footprint
+    for x, z in zip(x_rel[: apex + 1] + start, c[: apex + 1, 2]):  # the rise clears the wall
+        if abs(x) < _outer_radius_m(bottle, z) + clearance:
+            return None
+    return float(start)
+
+
+def inside(result: JumpResult, bottle: Bottle) -> bool:
+    """At rest on the bottle's floor, inside its body."""
+    rest = result.rest_point_m
+    if rest is None:
+        return False
+    return bool(
+        np.hypot(rest[0], rest[1]) < bottle.body_radius_m and rest[2] < _OUTSIDE_MAX_HEIGHT_M
+    )
+
+
+def design_bottle_into(
+    bottle: Bottle | None = None,
+    *,
+    params: JumperParams = DEFAULT_PARAMS,
+    snap: SnapModel | None = None,
+) -> Design:
+    """The cheapest preset pressure (and start spot outside) that lands the jumper inside."""
+    return _design_bottle_into(bottle or Bottle(), params, snap or SnapModel.load())
+
+
+@functools.lru_cache(maxsize=4)
+def _design_bottle_into(bottle: Bottle, params: JumperParams, snap: SnapModel) -> Design:
+    pressures = np.arange(snap.snap_pressure_pa, params.max_pressure_pa + 1.0, _GRID_STEP_PA)
+    for pressure in pressures:
+        flat = simulate_jump(float(pressure), params=params, snap=snap)
+        start = enter_start_x(flat, bottle, params)
+        if start is None:
+            continue
+        result = simulate_jump(
+            float(pressure),
+            params=params,
+            snap=snap,
+            bottle=bottle,
+            start_x_m=start,
+            until="rest",
+            max_time_s=2.0,
+        )
+        if inside(result, bottle):
+            return Design("bottle_into", "preset", float(pressure), True, result, start_x_m=start)
+    raise validation.InputError(
+        f"no preset pressure up to {_kpa(params.max_pressure_pa)} lands the jumper inside the "
+        f"bottle (depth {_mm(bottle.depth_m)}, opening {_mm(bottle.opening_diameter_m)})"
+    )

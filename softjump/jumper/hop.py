@@ -34,6 +34,9 @@ from softjump.jumper.analytic import SnapModel
 from softjump.jumper.params import DEFAULT_PARAMS, JumperParams
 
 DEFAULT_PRESSURE_PA = 40.0e3  # inside seed 000 §3.2's 30-50 kPa preset range
+# The lowest preset is p_c (1 + this): the line then passes p_c in 6.9 tau = 35 ms, not only
+# asymptotically (snap.SNAP_RTOL).
+PRESSURE_MARGIN = 1.0e-3
 MAX_JUMPS = 20  # a run's limit (each jump is ~0.5 s simulated, ~5 s of CPU)
 SHELL_RETURN_S = 0.02  # ASSUMPTION: the shell's return after re-arming ("promptly", §2.2), s
 RETURN_TOL_RAD = 0.01  # the bar counts as back at theta_1 within this (rad)
@@ -45,6 +48,7 @@ DWELL_S = 0.5  # ASSUMPTION: re-arm anyway this long after landing (s): sand cre
 STUCK_TILT_RAD = math.radians(60.0)  # ASSUMPTION: beyond this the bar cannot push off ground
 UPRIGHT_TILT_RAD = math.radians(30.0)  # attitude labels: upright below, "side" up to 120 deg
 _UPSIDE_DOWN_TILT_RAD = math.radians(120.0)
+MIN_RISE_M = 0.005  # ASSUMPTION: a snap is a jump if C also rises this far above its start (m)
 _AIRBORNE_MIN_S = 0.003  # no robot contact for this long counts as flight (simulate.py's value)
 _NO_FLIGHT_S = 0.2  # no flight within this of the snap: the snap did not lift the robot (s)
 _FLIGHT_MAX_S = 2.0  # a flight longer than this is not a hop (s)
@@ -170,7 +174,7 @@ def check_inputs(
         raise validation.InputError(f"jumps must be in [1, {MAX_JUMPS}], got {jumps!r}")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed < 2**32:
         raise validation.InputError(f"seed must be an integer in [0, 2**32), got {seed!r}")
-    low = snap.snap_pressure_pa * (1.0 + 1e-3)  # above p_c: the line must pass it in time
+    low = snap.snap_pressure_pa * (1.0 + PRESSURE_MARGIN)
     validation.in_range("pressure", pressure_pa, low, p.max_pressure_pa, "Pa")
 
 
@@ -321,7 +325,7 @@ def _one_cycle(k, pressure_pa, model, data, latch, robot, snap) -> Jump:
         supply_pressure_pa=float(budget.pressure_pa),
         total_energy_j=float(budget.total_energy_j),
         start_m=start,
-        jumped=landing is not None,
+        jumped=landing is not None and apex - float(start[2]) >= MIN_RISE_M,
         apex_z_m=apex,
         landing_m=landing,
         rearm_time_s=rearm,

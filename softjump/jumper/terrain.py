@@ -80,18 +80,18 @@ class Sand:
     solimp: tuple[float, float, float] = (0.3, 0.95, 0.01)  # impedance rises over 10 mm
     friction: float = 0.4  # dry sand on silicone, lower than on rigid ground
     burial_depth_m: float = 0.005  # `buried`: sand above the robot's cap
-    grain_radius_m: float = 0.002  # `buried`: loose grains of the covering layer
-    grain_density_kg_m3: float = 1600.0  # bulk density of dry sand
+    density_kg_m3: float = 1600.0  # bulk density of dry sand
     cover_half_width_m: float = 0.02  # `buried`: the covering layer spans +-20 mm
+    clods_per_side: int = 3  # `buried`: the layer is n x n loose clods
 
 
 STONES, COBBLESTONES, TRENCH, SAND = Stones(), Cobblestones(), Trench(), Sand()
 
 
-def check_name(name: str) -> str:
+def check_name(name: str, label: str = "terrain") -> str:
     """`name` if it is a terrain, else InputError naming it and the terrains."""
     if name not in NAMES:
-        raise validation.InputError(f"terrain must be one of {', '.join(NAMES)}, got {name!r}")
+        raise validation.InputError(f"{label} must be one of {', '.join(NAMES)}, got {name!r}")
     return name
 
 
@@ -130,7 +130,7 @@ def _priority_contact(
 
 def _stones_xml(rng: np.random.Generator, s: Stones) -> str:
     contact = model_lib.surface_contact_xml()
-    mean_area = math.pi * float(np.mean(np.square(s.radius_range_m)))
+    mean_area = math.pi * float(np.mean(s.radius_range_m)) ** 2  # E[pi a b], a, b independent
     count = int(s.cover_fraction * _STRIP_LENGTH_M * _STRIP_WIDTH_M / mean_area)
     lines = []
     for i in range(count):
@@ -192,27 +192,31 @@ def _sand_contact(s: Sand) -> str:
 
 
 def _buried_xml(s: Sand, top_m: float) -> str:
-    """Sand floor and a layer of loose grains (free spheres) over the robot's cap."""
+    """Sand floor and the covering layer as loose clods (free boxes) lying on the robot's cap.
+
+    The clods collide with the robot and the ground but not with each other (contype 2,
+    conaffinity 1): a grain-by-grain layer of 2 mm spheres cost ~48 CPU s per simulated second,
+    the clods keep the layer's mass and thickness at a small fraction of that.
+    """
     lines = [_plane(_sand_contact(s))]
-    d = 2.0 * s.grain_radius_m
-    layers = max(1, round(s.burial_depth_m / d))
-    n = int(2 * s.cover_half_width_m / d)
-    k = 0
-    for layer in range(layers):
-        z = top_m + s.grain_radius_m * 1.01 + layer * d
-        for i in range(n):
-            for j in range(n):
-                x = -s.cover_half_width_m + (i + 0.5) * d
-                y = -s.cover_half_width_m + (j + 0.5) * d
-                lines.append(
-                    f'    <body name="grain_{k}" pos="{_r(x)} {_r(y)} {_r(z)}">\n'
-                    f'      <freejoint name="grain_{k}_root"/>\n'
-                    f'      <geom name="grain_{k}_geom" type="sphere" size="{_r(s.grain_radius_m)}"'
-                    f' density="{_r(s.grain_density_kg_m3)}" material="prop" condim="3"'
-                    f" {_sand_contact(s)}/>\n"
-                    "    </body>\n"
-                )
-                k += 1
+    n = s.clods_per_side
+    side = 2.0 * s.cover_half_width_m / n
+    half = (0.5 * side * 0.98, 0.5 * side * 0.98, 0.5 * s.burial_depth_m)
+    z = top_m + half[2] * 1.01
+    for i in range(n):
+        for j in range(n):
+            k = i * n + j
+            x = -s.cover_half_width_m + (i + 0.5) * side
+            y = -s.cover_half_width_m + (j + 0.5) * side
+            lines.append(
+                f'    <body name="clod_{k}" pos="{_r(x)} {_r(y)} {_r(z)}">\n'
+                f'      <freejoint name="clod_{k}_root"/>\n'
+                f'      <geom name="clod_{k}_geom" type="box" '
+                f'size="{_r(half[0])} {_r(half[1])} {_r(half[2])}" '
+                f'density="{_r(s.density_kg_m3)}" material="prop" condim="3" contype="2" '
+                f'conaffinity="1" {_sand_contact(s)}/>\n'
+                "    </body>\n"
+            )
     return "".join(lines)
 
 

@@ -1,0 +1,144 @@
+"""Continuous jumping (softjump.jumper.hop), the terrains, and the into-the-bottle design."""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from softjump.cli import main
+from softjump.jumper import SnapModel, hop, simulate_jump, terrain
+from softjump.jumper.bottle import Bottle
+from softjump.jumper.design import design_bottle_into
+from softjump.jumper.params import DEFAULT_PARAMS
+
+_P = hop.DEFAULT_PRESSURE_PA
+
+
+@pytest.fixture(scope="module")
+def flat_run() -> hop.HopResult:
+    return hop.hop(_P, 5, "flat", 0)
+
+
+def test_refill_time_is_the_line_lag_to_p_c():
+    # First-order line from 0 to p_c under preset p_i: -tau ln(1 - p_c/p_i), tau = 5 ms
+    # (JumperParams.pulse_time_constant_s); at 40 kPa and p_c = 28.25 kPa: 6.12 ms.
+    snap = SnapModel.load()
+    expected = -5.0e-3 * math.log(1.0 - snap.snap_pressure_pa / 40.0e3)
+    assert hop.refill_time_s(40.0e3, snap) == pytest.approx(expected, rel=1e-12)
+    assert expected == pytest.approx(6.12e-3, abs=0.01e-3)
+
+
+def test_each_of_five_jumps_is_a_snap_of_the_same_cycle(flat_run):
+    snap = SnapModel.load()
+    assert len(flat_run.jumps) == 5
+    # Eq. 4: every snap's budget is the preset's, U_t = U_s + 0.12 p_i V_1.
+    u_t = snap.snap_energy_j + 0.12 * _P * snap.snap_volume_change_m3
+    for jump in flat_run.jumps:
+        assert jump.supply_pressure_pa == _P
+        assert jump.total_energy_j == pytest.approx(u_t, rel=1e-12)
+    # The first snap comes one refill after the supply opens (checked every CHECK_S = 0.1 ms).
+    first = flat_run.jumps[0]
+    assert first.snap_time_s - first.command_time_s == pytest.approx(
+        flat_run.refill_time_s, abs=2 * 1e-4
+    )
+    # Between snaps: the vent, the shell's return (SHELL_RETURN_S) and a refill at least.
+    intervals = flat_run.snap_intervals_s()
+    assert intervals.shape == (4,)
+    assert np.all(intervals >= hop.SHELL_RETURN_S + flat_run.refill_time_s)
+
+
+def test_first_jump_on_flat_is_the_single_jump(flat_run):
+    # The cycle's first snap is simulate_jump's jump: the same landing within 1 mm.
+    single = simulate_jump(_P)
+    first = flat_run.jumps[0]
+    assert first.jumped
+    assert first.landing_m[0] == pytest.approx(single.landing_point_m[0], abs=1e-3)
+    assert first.apex_z_m == pytest.approx(single.apex_height_m, abs=1e-3)
+
+
+def test_flat_progress_and_the_upside_down_landing_is_reported_stuck(flat_run):
+    # Forward progress: at least 90 % of the single jump's landing range (the robot settles a
+    # few mm back from its touch-down point).
+    assert flat_run.distance_m >= 0.9 * simulate_jump(_P).landing_range_m
+    # At 40 kPa the fitted jumper spins ~200 deg in flight and rests on its cap (tilt pi within
+    # 5 deg); beyond STUCK_TILT_RAD (60 deg, ASSUMPTION) for the rest of the run: stuck.
+    assert flat_run.jumps[0].rest_tilt_rad == pytest.approx(math.pi, abs=math.radians(5))
+    assert flat_run.stuck_from == 0
+    assert not any(j.jumped for j in flat_run.jumps[1:])  # a snap on its back lifts < 5 mm
+
+
+def test_stones_progress():
+    run = hop.hop(_P, 2, "stones", 0)
+    # Stones of 4-12 mm (ASSUMPTION) do not stop it: the first jump still makes >= 80 % of
+    # the flat jump's range.
+    assert run.distance_m >= 0.8 * simulate_jump(_P).landing_range_m
+
+
+def test_terrains_are_seeded_and_named():
+    assert terrain.scene_xml("stones", 1) == terrain.scene_xml("stones", 1)
+    assert terrain.scene_xml("stones", 1) != terrain.scene_xml("stones", 2)
+    for name in terrain.NAMES:
+        model = hop.terrain_model(name, 0)
+        for i in range(model.ngeom):
+            assert mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, i), (name, i)
+        assert model.ncam >= 2
+    # The stone count follows the stated cover fraction: N = f A / E[pi a b], semi-axes a, b
+    # independent and uniform; the few cleared from the start's 25 mm disc (~1 %) aside.
+    s = terrain.STONES
+    mean_a = 0.5 * sum(s.radius_range_m)
+    drawn = terrain.scene_xml("stones", 0).count('name="stone_')
+    expected = s.cover_fraction * 1.6 * 0.2 / (math.pi * mean_a**2)
+    assert drawn == pytest.approx(expected, rel=0.05)
+
+
+def test_cobblestones_are_slipperier_than_the_robot():
+    # priority="1": the domes' friction (0.3, ASSUMPTION) is the pair's, not max(0.3, 0.8).
+    model = hop.terrain_model("cobblestones", 0)
+    gid = next(i for i in range(model.ngeom) if model.geom(i).name.startswith("cobble_"))
+    assert model.geom_priority[gid] > model.geom_priority[model.geom("frame_collision").id]
+    assert model.geom_friction[gid][0] == pytest.approx(terrain.COBBLESTONES.friction)
+    assert DEFAULT_PARAMS.friction > terrain.COBBLESTONES.friction
+
+
+def test_the_into_design_comes_to_rest_inside_the_bottle():
+    design = design_bottle_into()
+    bottle = Bottle()
+    assert design.verified
+    # Starts outside the bottle's footprint (body radius 60 mm + 3 mm wall + r_out 11.6 mm).
+    assert design.start_x_m < -(bottle.body_radius_m + bottle.wall_thickness_m + 0.0116)
+    rest = design.jump.rest_point_m
+    assert np.hypot(rest[0], rest[1]) < bottle.body_radius_m
+    assert rest[2] < bottle.shoulder_bottom_m
+    # The descent clears the rim: the apex is above the 130 mm depth (seed 000 §3.4).
+    assert design.jump.apex_height_m > bottle.depth_m
+
+
+@pytest.mark.parametrize(
+    "argv, named",
+    [
+        (["--terrain", "mud"], "'mud'"),
+        (["--jumps", "0"], "got 0"),
+        (["--jumps", "21"], "got 21"),
+        (["--jumps", "two"], "'two'"),
+        (["--pressure", "20"], "got 20"),
+        (["--pressure", "201"], "got 201"),
+        (["--pressure", "nan"], "nan"),
+        (["--seed", "-1"], "got -1"),
+        (["--seed", str(2**32)], f"got {2**32}"),
+    ],
+)
+def test_bad_hop_input_exits_2_naming_the_value(capsys, argv, named):
+    assert main(["jumper", "hop", *argv]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err
+    assert named in err
+
+
+def test_hop_api_rejects_bad_values():
+    with pytest.raises(ValueError, match="jumps must be in"):
+        hop.hop(_P, hop.MAX_JUMPS + 1)
+    with pytest.raises(ValueError, match="seed must be"):
+        hop.hop(_P, 1, "flat", 2**32)
