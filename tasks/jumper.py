@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import collections
-import functools
 
 import mujoco as mujoco_lib
 import numpy as np
@@ -13,13 +12,11 @@ from dm_control.suite import base
 from dm_control.utils import containers, rewards
 
 from softjump import actions, validation
-from softjump.jumper import JumperParams, SnapModel, design_pillar
+from softjump.jumper import JumperParams, SnapModel, policies
 from softjump.jumper import bottle as bottle_lib
 from softjump.jumper import model as model_lib
 from softjump.jumper import snap as snap_lib
-from softjump.jumper.design import escape_start_x
 from softjump.jumper.params import DEFAULT_PARAMS
-from softjump.jumper.simulate import simulate_jump
 
 SUITE = containers.TaggedTasks()
 
@@ -35,8 +32,12 @@ _PILLAR_HEIGHT_RANGE = (0.04, 0.14)  # m
 _DRAW_DISTANCE_RANGE = (0.06, 0.08)  # m
 _DRAW_HEIGHT_RANGE = (0.06, 0.12)  # m
 # m from the bottle axis, on the floor: the starts from which some preset pressure of the
-# fitted jumper threads the neck (78 kPa from -46.4 mm to 198 kPa from -43.3 mm, _escape_table).
+# fitted jumper threads the neck (78 kPa from -46.4 mm to 198 kPa from -43.3 mm, escape_table).
 _BOTTLE_START_RANGE = (-0.046, -0.0435)
+# m on the floor outside, behind the bottle: the into design's start (design_bottle_into:
+# 53.25 kPa from -222.5 mm; tests/test_jumper_hop.py checks it) +- 1 mm.
+_ENTER_START_RANGE = (-0.2235, -0.2215)
+_TARGETS = {"pillar": "pillar", "bottle": "bottle_escape", "bottle_enter": "bottle_enter"}
 _REST_SPEED = 0.01  # m/s: at rest below this
 _REST_MARGIN = 0.1  # m/s
 _TOP_MARGIN = 0.02  # m: reward falls off over this distance beyond the pillar's top face
@@ -88,6 +89,14 @@ def bottle_escape(time_limit=_TIME_LIMIT, random=None, environment_kwargs=None):
     """Start on the floor of the 130 mm bottle; come to rest outside it."""
     physics = Physics.from_xml_string(*get_model_and_assets("bottle"))
     task = Jumper(target="bottle", random=random)
+    return _environment(physics, task, time_limit, environment_kwargs)
+
+
+@SUITE.add("benchmarking")
+def bottle_enter(time_limit=_TIME_LIMIT, random=None, environment_kwargs=None):
+    """Start on the floor outside the 130 mm bottle; come to rest inside it (seed Fig. 5A)."""
+    physics = Physics.from_xml_string(*get_model_and_assets("bottle"))
+    task = Jumper(target="bottle_enter", random=random)
     return _environment(physics, task, time_limit, environment_kwargs)
 
 
@@ -170,8 +179,8 @@ class Jumper(base.Task):
         params: JumperParams = DEFAULT_PARAMS,
         fixed_pillar: model_lib.Pillar | None = None,
     ):
-        if target not in ("pillar", "bottle"):
-            raise ValueError(f"target must be 'pillar' or 'bottle', got {target!r}")
+        if target not in _TARGETS:
+            raise ValueError(f"target must be one of {list(_TARGETS)}, got {target!r}")
         self._target = target
         self.params = params
         self.snap_model = SnapModel.load()
@@ -179,7 +188,7 @@ class Jumper(base.Task):
         self._fixed_pillar = fixed_pillar
         self.pillar = fixed_pillar or model_lib.DEFAULT_PILLAR
         self.bottle = bottle_lib.Bottle()
-        name = "jumper/pillar" if target == "pillar" else "jumper/bottle_escape"
+        name = "jumper/" + _TARGETS[target]
         self.action_map = actions.ActionMap(
             name, ("supply_pressure_pa",), [0.0], [params.max_pressure_pa]
         )
@@ -198,7 +207,8 @@ class Jumper(base.Task):
             self.pillar = self._fixed_pillar or draw_pillar(self.random)
             _place_pillar(physics, self.pillar)
         else:
-            physics.named.data.qpos["root"][0] = self.random.uniform(*_BOTTLE_START_RANGE)
+            starts = _BOTTLE_START_RANGE if self._target == "bottle" else _ENTER_START_RANGE
+            physics.named.data.qpos["root"][0] = self.random.uniform(*starts)
         snap_lib.settle(physics.model.ptr, physics.data.ptr, physics.latch)
         self._latch = physics.latch
         super().initialize_episode(physics)
@@ -238,6 +248,16 @@ class Jumper(base.Task):
                 c[2] - rest_z, bounds=(-_SURFACE_BAND, _SURFACE_BAND), margin=_TOP_MARGIN
             )
             return {"on_target": float(over_top * on_surface), "at_rest": float(at_rest)}
+        if self._target == "bottle_enter":
+            b = self.bottle
+            inner_r = b.body_radius_m - self.params.tube_outer_radius_m
+            within = rewards.tolerance(
+                float(np.hypot(c[0], c[1])), bounds=(0.0, inner_r), margin=_OUTSIDE_MARGIN
+            )
+            low = rewards.tolerance(
+                c[2], bounds=(-np.inf, b.shoulder_bottom_m), margin=_OUTSIDE_MARGIN
+            )
+            return {"on_target": float(within * low), "at_rest": float(at_rest)}
         outside_r = self.bottle.body_radius_m + self.bottle.wall_thickness_m
         outside_r += self.params.tube_outer_radius_m
         outside = rewards.tolerance(
@@ -262,51 +282,8 @@ def _place_pillar(physics, pillar: model_lib.Pillar) -> None:
     physics.forward()
 
 
-def _pillar_policy(env):
-    """Command the designed pressure for the episode's pillar (seed 000 §3.3 strategy)."""
-    state = {}
-
-    def policy(time_step):
-        task = env.task
-        key = (task.pillar.distance_m, task.pillar.height_m)
-        if state.get("key") != key:
-            state["key"] = key
-            state["pressure"] = design_pillar(*key).pressure_pa
-        return task.action_map.to_normalised([state["pressure"]])
-
-    return policy
-
-
-def _bottle_policy(env):
-    """The pressure whose jump threads the neck from the episode's start spot."""
-    state = {}
-
-    def policy(time_step):
-        start = float(env.physics.named.data.qpos["root"][0])
-        if not env.task.snapped and state.get("start") != start:
-            state["start"] = start
-            pressures, starts = _escape_table()
-            state["pressure"] = float(np.interp(start, starts[::-1], pressures[::-1]))
-        return env.task.action_map.to_normalised([state.get("pressure", 0.0)])
-
-    return policy
-
-
-@functools.lru_cache(maxsize=1)
-def _escape_table() -> tuple[np.ndarray, np.ndarray]:
-    """(pressure_pa, start_x_m) for the preset pressures whose flat jump can thread the neck."""
-    params, bottle = JumperParams(), bottle_lib.Bottle()
-    snap = SnapModel.load()
-    rows = []
-    for pressure in np.arange(snap.snap_pressure_pa, params.max_pressure_pa + 1.0, 5.0e3):
-        start = escape_start_x(simulate_jump(float(pressure), snap=snap), bottle, params)
-        if start is not None:
-            rows.append((float(pressure), start))
-    if not rows:
-        return np.array([params.max_pressure_pa]), np.array([0.0])
-    table = np.array(rows)
-    order = np.argsort(table[:, 1])[::-1]  # start offsets descending for np.interp on reversed
-    return table[order, 0], table[order, 1]
-
-
-POLICIES = {"pillar": _pillar_policy, "bottle_escape": _bottle_policy}
+POLICIES = {
+    "pillar": policies.pillar,
+    "bottle_escape": policies.bottle_escape,
+    "bottle_enter": policies.bottle_enter,
+}

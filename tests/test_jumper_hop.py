@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 
 import mujoco
@@ -13,6 +14,7 @@ from softjump.jumper import SnapModel, hop, simulate_jump, terrain
 from softjump.jumper.bottle import Bottle
 from softjump.jumper.design import design_bottle_into
 from softjump.jumper.params import DEFAULT_PARAMS
+from softjump.tasks import jumper as jumper_tasks
 
 _P = hop.DEFAULT_PRESSURE_PA
 
@@ -114,6 +116,17 @@ def test_the_into_design_comes_to_rest_inside_the_bottle():
     assert rest[2] < bottle.shoulder_bottom_m
     # The descent clears the rim: the apex is above the 130 mm depth (seed 000 §3.4).
     assert design.jump.apex_height_m > bottle.depth_m
+    # The bottle_enter task draws its start within 1 mm of the design's.
+    low, high = jumper_tasks._ENTER_START_RANGE
+    assert 0.5 * (low + high) == pytest.approx(design.start_x_m, abs=1e-4)
+    assert high - low == pytest.approx(2e-3)
+
+
+def test_design_bottle_into_cli(capsys):
+    assert main(["design", "bottle", "--into", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["target"] == "bottle_into" and out["verified"] is True
+    assert out["pressure_pa"] == pytest.approx(design_bottle_into().pressure_pa)
 
 
 @pytest.mark.parametrize(

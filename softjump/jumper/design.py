@@ -321,3 +321,20 @@ def _design_bottle_into(bottle: Bottle, params: JumperParams, snap: SnapModel) -
         f"no preset pressure up to {_kpa(params.max_pressure_pa)} lands the jumper inside the "
         f"bottle (depth {_mm(bottle.depth_m)}, opening {_mm(bottle.opening_diameter_m)})"
     )
+
+
+@functools.lru_cache(maxsize=1)
+def escape_table() -> tuple[np.ndarray, np.ndarray]:
+    """(pressure_pa, start_x_m) for the preset pressures whose flat jump can thread the neck."""
+    params, bottle = JumperParams(), Bottle()
+    snap = SnapModel.load()
+    rows = []
+    for pressure in np.arange(snap.snap_pressure_pa, params.max_pressure_pa + 1.0, 5.0e3):
+        start = escape_start_x(simulate_jump(float(pressure), snap=snap), bottle, params)
+        if start is not None:
+            rows.append((float(pressure), start))
+    if not rows:
+        return np.array([params.max_pressure_pa]), np.array([0.0])
+    table = np.array(rows)
+    order = np.argsort(table[:, 1])[::-1]  # start offsets descending for np.interp on reversed
+    return table[order, 0], table[order, 1]
