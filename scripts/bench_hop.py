@@ -1,0 +1,98 @@
+"""Speed of continuous jumping: `softjump.jumper.hop` against raw `mujoco.mj_step` on the same scene.
+
+For each terrain: steps per second of one `hop` run (5 snaps at the default 40 kPa: chunked
+stepping through `snap.advance`, robot-contact checks every 0.1 ms, the cycle's bookkeeping)
+and of one bare `mj_step(nstep=N)` call on the same compiled scene from the same snapped state;
+their ratio; and each terrain's CPU seconds per simulated second (sand's cost against flat's).
+Also the distance made good, whether it got stuck, and each jump's landing and attitude, the
+numbers in `models/jumper/README.md` ("Continuous jumping"). CPU time (process time) is used,
+not wall time, so a run on shared cores reads the same; ratios, not absolute figures, compare.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import time
+
+
+def raw_steps_per_s(name: str, n_steps: int) -> float:
+    """Bare mj_step on the terrain's scene, from a 40 kPa snap (released latch) at home."""
+    import mujoco
+
+    from softjump.jumper import SnapModel, hop
+    from softjump.jumper import model as model_lib
+    from softjump.jumper.params import DEFAULT_PARAMS
+
+    snap = SnapModel.load()
+    model = hop.terrain_model(name, 0)
+    model.opt.timestep = DEFAULT_PARAMS.timestep_s
+    data = mujoco.MjData(model)
+    mujoco.mj_resetDataKeyframe(model, data, 0)
+    budget = snap.energy("preset", hop.DEFAULT_PRESSURE_PA, DEFAULT_PARAMS)
+    model_lib.release_latch(model, data, budget.total_energy_j, snap)
+    start = time.process_time()
+    mujoco.mj_step(model, data, nstep=n_steps)
+    return n_steps / (time.process_time() - start)
+
+
+def hop_run(name: str, jumps: int, seed: int) -> dict:
+    from softjump.jumper import hop, snap
+    from softjump.jumper.params import DEFAULT_PARAMS
+
+    hop.terrain_model(name, seed)  # compile once, outside the timing
+    start = time.process_time()
+    result = hop.hop(hop.DEFAULT_PRESSURE_PA, jumps, name, seed)
+    cpu = time.process_time() - start
+    simulated = result.end_time_s + snap.SETTLE_S
+    steps = round(simulated / DEFAULT_PARAMS.timestep_s)
+    return {"result": result, "cpu_s": cpu, "simulated_s": simulated, "steps": steps}
+
+
+def main(argv: list[str] | None = None) -> None:
+    from softjump.jumper import terrain
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument(
+        "--terrains", default=",".join(terrain.NAMES), help="comma-separated terrain names"
+    )
+    parser.add_argument("--jumps", type=int, default=5, help="snaps per run (default 5)")
+    parser.add_argument("--seed", type=int, default=0, help="terrain seed (default 0)")
+    parser.add_argument(
+        "--raw-steps",
+        type=int,
+        default=0,
+        help="steps of the bare mj_step baseline (default: as many as the hop run took)",
+    )
+    args = parser.parse_args(argv)
+    flat_cost = None
+    for name in args.terrains.split(","):
+        run = hop_run(name, args.jumps, args.seed)
+        r = run["result"]
+        hop_rate = run["steps"] / run["cpu_s"]
+        raw_rate = raw_steps_per_s(name, args.raw_steps or run["steps"])
+        cost = run["cpu_s"] / run["simulated_s"]
+        flat_cost = cost if name == "flat" else flat_cost
+        relative = f" ({cost / flat_cost:.2f}x flat)" if flat_cost else ""
+        stuck = "no" if r.stuck_from is None else f"from jump {r.stuck_from + 1}"
+        print(
+            f"{name}: distance made good {r.distance_m * 1e3:.1f} mm in {args.jumps} snaps, "
+            f"{r.end_time_s:.3f} s, mean speed {r.mean_speed_m_per_s * 1e3:.1f} mm/s, "
+            f"stuck {stuck}"
+        )
+        print(
+            f"  hop {hop_rate:,.0f} steps/s, raw mj_step {raw_rate:,.0f} steps/s, ratio "
+            f"{hop_rate / raw_rate:.2f}; {cost:.2f} CPU s per simulated s{relative}"
+        )
+        for j in r.jumps:
+            landing = "-" if j.landing_m is None else f"{j.landing_m[0] * 1e3:.0f}"
+            print(
+                f"  jump {j.index + 1}: snap {j.snap_time_s:.3f} s, jumped {j.jumped}, apex "
+                f"{j.apex_z_m * 1e3:.0f} mm, landing x {landing} mm, rest x "
+                f"{j.rest_m[0] * 1e3:.0f} mm, tilt {math.degrees(j.rest_tilt_rad):.0f} deg "
+                f"({j.attitude})"
+            )
+
+
+if __name__ == "__main__":
+    main()
