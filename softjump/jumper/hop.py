@@ -202,6 +202,131 @@ class _Robot:
         return float(np.linalg.norm(self.data.qvel[:3]))
 
 
+class Cycle:
+    """The semi-open cycle as a state machine over 0.1 ms chunks: fill -> fly -> return -> fill.
+
+    `step(preset_pa, nstep)` advances `nstep` physics steps (whole chunks of `snap.check_steps`)
+    under the supply preset `preset_pa` (Pa; read when a fill starts, so a task's action sets the
+    next jump's preset). `hop` and the dm_control hop tasks both step through it.
+    """
+
+    def __init__(self, model, data, latch: snap_lib.Latch, snap: SnapModel):
+        self.model, self.data, self.latch, self.snap = model, data, latch, snap
+        self.robot = _Robot(model, data)
+        self.chunk = snap_lib.check_steps(model)
+        self.hinge = model.joint("bar_hinge").qposadr[0]
+        self.jumps: list[Jump] = []
+        self.phase = "fill"
+        self.preset_pa = 0.0
+        self._phase_start = float(data.time)
+        self._fill_start = float(data.time)
+        self._flight: dict = {}
+
+    def step(self, preset_pa: float, nstep: int) -> None:
+        done = 0
+        while done < nstep:
+            n = min(self.chunk, nstep - done)
+            self._chunk(preset_pa, n)
+            done += n
+
+    def _chunk(self, preset_pa: float, n: int) -> None:
+        data, model = self.data, self.model
+        if self.phase == "fill":
+            data.ctrl[0] = self.preset_pa = preset_pa  # the supply opens toward the preset
+            snap_lib.advance(model, data, self.latch, n)
+            if self.latch.snapped:
+                data.ctrl[0] = 0.0  # the incision is open: the supply closes, the chamber vents
+                self.phase = "fly"
+                start = self.robot.centroid()
+                self._flight = {
+                    "start": start,
+                    "apex": float(start[2]),
+                    "takeoff": None,
+                    "landing": None,
+                    "landing_t": None,
+                    "airborne": None,
+                    "still": None,
+                }
+            return
+        snap_lib.advance(model, data, self.latch, n)
+        if self.phase == "fly":
+            self._fly()
+        else:  # "return": the latch holds; the bar swings back to theta_1
+            back = abs(float(data.qpos[self.hinge]) - self.snap.theta_1_rad) < RETURN_TOL_RAD
+            if back and data.time - self._phase_start >= SHELL_RETURN_S:
+                self.phase, self._fill_start = "fill", float(data.time)
+
+    def _fly(self) -> None:
+        f, robot, t = self._flight, self.robot, float(self.data.time)
+        t_snap = self.latch.snap_time_s
+        touching = robot.in_contact()
+        if f["takeoff"] is None:
+            if touching:
+                f["airborne"] = None
+            elif f["airborne"] is None:
+                f["airborne"] = t
+            elif t - f["airborne"] >= _AIRBORNE_MIN_S:
+                f["takeoff"] = f["airborne"]
+        elif f["landing"] is None:
+            f["apex"] = max(f["apex"], float(robot.centroid()[2]))
+            if touching:
+                f["landing"], f["landing_t"] = robot.centroid(), t
+        settled_since = f["landing_t"]
+        if f["takeoff"] is None and t - t_snap > _NO_FLIGHT_S:
+            settled_since = t_snap + _NO_FLIGHT_S  # it did not fly: wait where it is
+        if f["takeoff"] is not None and f["landing"] is None and t - t_snap > _FLIGHT_MAX_S:
+            settled_since = t_snap + _FLIGHT_MAX_S
+        if settled_since is None:
+            return
+        if robot.speed() < REST_SPEED_M_PER_S:
+            f["still"] = t if f["still"] is None else f["still"]
+        else:
+            f["still"] = None
+        at_rest = f["still"] is not None and t - f["still"] >= REST_HOLD_S
+        vented = float(self.data.act[0]) <= VENTED_FRACTION * self.snap.snap_pressure_pa
+        if vented and (at_rest or t - settled_since >= DWELL_S):
+            self._rearm(at_rest)
+
+    def _rearm(self, at_rest: bool) -> None:
+        f, budget = self._flight, self.latch.budget
+        self.jumps.append(
+            Jump(
+                index=len(self.jumps),
+                command_time_s=self._fill_start,
+                snap_time_s=float(self.latch.snap_time_s),
+                supply_pressure_pa=float(budget.pressure_pa),
+                total_energy_j=float(budget.total_energy_j),
+                start_m=f["start"],
+                jumped=f["landing"] is not None and f["apex"] - f["start"][2] >= MIN_RISE_M,
+                apex_z_m=f["apex"],
+                landing_m=f["landing"],
+                rearm_time_s=float(self.data.time),
+                rest_m=self.robot.centroid(),
+                rest_tilt_rad=self.robot.tilt(),
+                at_rest=at_rest,
+            )
+        )
+        self.latch.reset(self.model, self.data)  # the shell turns back inward
+        self.phase, self._phase_start = "return", float(self.data.time)
+
+    def stuck_from(self) -> int | None:
+        """First jump of the run of rests beyond STUCK_TILT_RAD that lasts to the end."""
+        first = None
+        for j in reversed(self.jumps):
+            if j.rest_tilt_rad <= STUCK_TILT_RAD:
+                break
+            first = j.index
+        return first
+
+
+def start(model, data, snap: SnapModel, params: JumperParams = DEFAULT_PARAMS) -> Cycle:
+    """Home pose, settled latched and unpressurised on the ground: a fresh cycle."""
+    mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
+    latch = snap_lib.Latch(snap, params, "preset")
+    snap_lib.settle(model, data, latch)
+    return Cycle(model, data, latch, snap)
+
+
 def hop(
     pressure_pa: float = DEFAULT_PRESSURE_PA,
     jumps: int = 5,
@@ -218,118 +343,29 @@ def hop(
     model = terrain_model(terrain, seed, params, snap)
     model.opt.timestep = params.timestep_s
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
-    latch = snap_lib.Latch(snap, params, "preset")
-    snap_lib.settle(model, data, latch)
-    robot = _Robot(model, data)
-    start = robot.centroid()
-    t_start = data.time
-    records = []
+    cycle = start(model, data, snap, params)
+    begin, t_start = cycle.robot.centroid(), float(data.time)
+    per_jump = _INFLATE_MAX_S + _FLIGHT_MAX_S + DWELL_S + _RETURN_MAX_S
+    limit = t_start + jumps * per_jump
     with mujoco_warnings.captured() as warnings:
-        for k in range(jumps):
-            records.append(_one_cycle(k, pressure_pa, model, data, latch, robot, snap))
+        while len(cycle.jumps) < jumps and data.time < limit:
+            cycle.step(pressure_pa, cycle.chunk)
             if warnings:
                 raise validation.InputError(
                     f"the hop went unstable on {terrain!r} at "
-                    f"{units.pa_to_kpa(pressure_pa):g} kPa, jump {k}: MuJoCo: {warnings[0]}"
+                    f"{units.pa_to_kpa(pressure_pa):g} kPa, jump {len(cycle.jumps)}: MuJoCo: "
+                    f"{warnings[0]}"
                 )
-    stuck_from = None
-    for j in reversed(records):
-        if j.rest_tilt_rad <= STUCK_TILT_RAD:
-            break
-        stuck_from = j.index
+    if len(cycle.jumps) < jumps:
+        raise RuntimeError(f"{len(cycle.jumps)} of {jumps} cycles within {limit - t_start:g} s")
     return HopResult(
         terrain=terrain,
         seed=int(seed),
         pressure_pa=float(pressure_pa),
-        jumps=tuple(records),
-        start_m=start,
-        end_m=robot.centroid(),
+        jumps=tuple(cycle.jumps),
+        start_m=begin,
+        end_m=cycle.robot.centroid(),
         end_time_s=float(data.time - t_start),
         refill_time_s=refill_time_s(pressure_pa, snap, params),
-        stuck_from=stuck_from,
-    )
-
-
-def _shell_return(model, data, latch, snap) -> None:
-    """Hold the supply closed while the shell (the bar) returns to theta_1: SHELL_RETURN_S at
-    least, and until the bar is within RETURN_TOL_RAD of theta_1 (the refill must not snap a
-    half-returned shell: the spring would take U_t over a shorter stroke)."""
-    chunk = snap_lib.check_steps(model)
-    hinge = model.joint("bar_hinge").qposadr[0]
-    t0 = float(data.time)
-    for _ in range(math.ceil(_RETURN_MAX_S / (chunk * model.opt.timestep))):
-        back = abs(float(data.qpos[hinge]) - snap.theta_1_rad) < RETURN_TOL_RAD
-        if back and data.time - t0 >= SHELL_RETURN_S:
-            return
-        snap_lib.advance(model, data, latch, chunk)
-
-
-def _one_cycle(k, pressure_pa, model, data, latch, robot, snap) -> Jump:
-    """Refill, snap, vent, fly, land, come to rest, re-arm."""
-    chunk = snap_lib.check_steps(model)
-    chunk_s = chunk * model.opt.timestep
-    command_time = float(data.time)
-    data.ctrl[0] = pressure_pa  # the supply opens toward the preset
-    for _ in range(math.ceil(_INFLATE_MAX_S / chunk_s)):
-        snap_lib.advance(model, data, latch, chunk)
-        if latch.snapped:
-            break
-    if not latch.snapped:
-        raise RuntimeError(f"no snap within {_INFLATE_MAX_S} s at {pressure_pa:g} Pa")
-    budget, t_snap = latch.budget, latch.snap_time_s
-    data.ctrl[0] = 0.0  # the incision is open: the supply closes and the chamber vents
-    start = robot.centroid()
-    takeoff = landing_t = landing = None
-    airborne_since = still_since = None
-    apex = float(start[2])
-    vented = VENTED_FRACTION * snap.snap_pressure_pa
-    steps = math.ceil((_FLIGHT_MAX_S + DWELL_S + _NO_FLIGHT_S) / chunk_s)
-    at_rest = False
-    for _ in range(steps):
-        snap_lib.advance(model, data, latch, chunk)
-        t = float(data.time)
-        touching = robot.in_contact()
-        if takeoff is None:
-            if touching:
-                airborne_since = None
-            elif airborne_since is None:
-                airborne_since = t
-            elif t - airborne_since >= _AIRBORNE_MIN_S:
-                takeoff = airborne_since
-        elif landing is None:
-            apex = max(apex, float(robot.centroid()[2]))
-            if touching:
-                landing, landing_t = robot.centroid(), t
-        settled_since = landing_t if landing is not None else None
-        if takeoff is None and t - t_snap > _NO_FLIGHT_S:
-            settled_since = t_snap + _NO_FLIGHT_S  # it did not fly: wait where it is
-        if settled_since is None:
-            continue
-        ready = float(data.act[0]) <= vented
-        if robot.speed() < REST_SPEED_M_PER_S:
-            still_since = t if still_since is None else still_since
-        else:
-            still_since = None
-        at_rest = still_since is not None and t - still_since >= REST_HOLD_S
-        if ready and (at_rest or t - settled_since >= DWELL_S):
-            break
-    rest, tilt = robot.centroid(), robot.tilt()
-    rearm = float(data.time)
-    latch.reset(model, data)  # the shell turns back inward: the latch holds theta_1 again
-    _shell_return(model, data, latch, snap)
-    return Jump(
-        index=k,
-        command_time_s=command_time,
-        snap_time_s=float(t_snap),
-        supply_pressure_pa=float(budget.pressure_pa),
-        total_energy_j=float(budget.total_energy_j),
-        start_m=start,
-        jumped=landing is not None and apex - float(start[2]) >= MIN_RISE_M,
-        apex_z_m=apex,
-        landing_m=landing,
-        rearm_time_s=rearm,
-        rest_m=rest,
-        rest_tilt_rad=tilt,
-        at_rest=at_rest,
+        stuck_from=cycle.stuck_from(),
     )
