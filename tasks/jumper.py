@@ -14,8 +14,10 @@ from dm_control.utils import containers, rewards
 from softjump import actions, validation
 from softjump.jumper import JumperParams, SnapModel, policies
 from softjump.jumper import bottle as bottle_lib
+from softjump.jumper import hop as hop_lib
 from softjump.jumper import model as model_lib
 from softjump.jumper import snap as snap_lib
+from softjump.jumper import terrain as terrain_lib
 from softjump.jumper.params import DEFAULT_PARAMS
 
 SUITE = containers.TaggedTasks()
@@ -37,7 +39,19 @@ _BOTTLE_START_RANGE = (-0.046, -0.0435)
 # m on the floor outside, behind the bottle: the into design's start (design_bottle_into:
 # 53.25 kPa from -222.5 mm; tests/test_jumper_hop.py checks it) +- 1 mm.
 _ENTER_START_RANGE = (-0.2235, -0.2215)
-_TARGETS = {"pillar": "pillar", "bottle": "bottle_escape", "bottle_enter": "bottle_enter"}
+_TARGETS = {
+    "pillar": "pillar",
+    "bottle": "bottle_escape",
+    "bottle_enter": "bottle_enter",
+    "hop": "hop",
+    "escape_sand": "escape_sand",
+}
+_HOP_TARGETS = ("hop", "escape_sand")  # continuous jumping: the action is the next preset
+_HOP_TIME_LIMIT = 2.0  # s: a 40 kPa cycle on flat lasts 0.45 s (models/jumper/README.md)
+_SAND_TIME_LIMIT = 1.0  # s: the 40 kPa cycle breaks out at its second snap (0.26 s), lands by 0.6
+_GOAL_RANGE = (0.1, 0.3)  # m ahead of the start, ASSUMPTION: one or two jumps at 30-60 kPa
+_START_JITTER = 0.001  # m: the robot's start along x, +- (randomised initial state)
+_FREE_MARGIN = 0.02  # m: the escape reward rises over this beyond the sand layer's edge
 _REST_SPEED = 0.01  # m/s: at rest below this
 _REST_MARGIN = 0.1  # m/s
 _TOP_MARGIN = 0.02  # m: reward falls off over this distance beyond the pillar's top face
@@ -50,6 +64,8 @@ def get_model_and_assets(scene: str = "pillar") -> tuple[str, dict[str, bytes]]:
     xml = {
         "pillar": model_lib.pillar_scene_xml,
         "bottle": model_lib.bottle_scene_xml,
+        "stones": lambda: terrain_lib.scene_xml("stones", 0),
+        "buried": lambda: terrain_lib.scene_xml("buried", 0),
     }[scene]()
     return xml, model_lib.assets()
 
@@ -100,6 +116,22 @@ def bottle_enter(time_limit=_TIME_LIMIT, random=None, environment_kwargs=None):
     return _environment(physics, task, time_limit, environment_kwargs)
 
 
+@SUITE.add("benchmarking")
+def hop(time_limit=_HOP_TIME_LIMIT, random=None, environment_kwargs=None):
+    """Jump after jump across a bed of stones drawn per episode to a goal 0.1-0.3 m ahead."""
+    physics = Physics.from_xml_string(*get_model_and_assets("stones"))
+    task = Jumper(target="hop", random=random)
+    return _environment(physics, task, time_limit, environment_kwargs)
+
+
+@SUITE.add("benchmarking")
+def escape_sand(time_limit=_SAND_TIME_LIMIT, random=None, environment_kwargs=None):
+    """Start buried under 5 mm of sand; jump until clear of the layer (seed Fig. 5D)."""
+    physics = Physics.from_xml_string(*get_model_and_assets("buried"))
+    task = Jumper(target="escape_sand", random=random)
+    return _environment(physics, task, time_limit, environment_kwargs)
+
+
 def _environment(physics, task, time_limit, environment_kwargs):
     validation.positive("time_limit", time_limit, "s")
     physics.latch = snap_lib.Latch(task.snap_model, task.params)
@@ -116,11 +148,16 @@ class Physics(mujoco.Physics):
     """Physics of the jumper with named quantities; it steps through the one snap path."""
 
     latch: snap_lib.Latch | None = None
+    cycle: hop_lib.Cycle | None = None  # the hop tasks step the semi-open cycle
+    preset_pa: float = 0.0  # the hop tasks' next preset
 
     def step(self, nstep: int = 1) -> None:
         """Advance `nstep` physics steps, snapping the shell when the chamber reaches p_c."""
         if self.latch is None:
             return super().step(nstep)
+        if self.cycle is not None:
+            with self.check_invalid_state():
+                return self.cycle.step(self.preset_pa, nstep)
         with self.check_invalid_state():
             snap_lib.advance(self.model.ptr, self.data.ptr, self.latch, nstep)
 
@@ -206,11 +243,21 @@ class Jumper(base.Task):
         if self._target == "pillar":
             self.pillar = self._fixed_pillar or draw_pillar(self.random)
             _place_pillar(physics, self.pillar)
+        elif self._target in _HOP_TARGETS:
+            if self._target == "hop":
+                terrain_lib.redraw_stones(physics.model.ptr, self.random)
+                self.goal_m = float(self.random.uniform(*_GOAL_RANGE))
+            physics.named.data.qpos["root"][0] = self.random.uniform(-1, 1) * _START_JITTER
         else:
             starts = _BOTTLE_START_RANGE if self._target == "bottle" else _ENTER_START_RANGE
             physics.named.data.qpos["root"][0] = self.random.uniform(*starts)
         snap_lib.settle(physics.model.ptr, physics.data.ptr, physics.latch)
         self._latch = physics.latch
+        if self._target in _HOP_TARGETS:
+            physics.preset_pa = 0.0
+            physics.cycle = hop_lib.Cycle(
+                physics.model.ptr, physics.data.ptr, physics.latch, self.snap_model
+            )
         super().initialize_episode(physics)
 
     def action_spec(self, physics):
@@ -218,7 +265,10 @@ class Jumper(base.Task):
         return self.action_map.spec()
 
     def before_step(self, action, physics):
-        physics.data.ctrl[0] = self.action_map.to_physical(action)[0]
+        if self._target in _HOP_TARGETS:  # the preset of the next fill (hop.Cycle)
+            physics.preset_pa = float(self.action_map.to_physical(action)[0])
+        else:
+            physics.data.ctrl[0] = self.action_map.to_physical(action)[0]
         self.last_action_clipped = self.action_map.last_clipped
 
     def get_observation(self, physics):
@@ -231,6 +281,8 @@ class Jumper(base.Task):
         obs["snapped"] = np.array([float(self.snapped)])
         if self._target == "pillar":
             obs["pillar"] = np.array([self.pillar.distance_m, self.pillar.height_m])
+        if self._target == "hop":
+            obs["goal"] = np.array([self.goal_m])
         obs.update({f"reward_{k}": np.array([v]) for k, v in self.reward_terms(physics).items()})
         return obs
 
@@ -248,6 +300,17 @@ class Jumper(base.Task):
                 c[2] - rest_z, bounds=(-_SURFACE_BAND, _SURFACE_BAND), margin=_TOP_MARGIN
             )
             return {"on_target": float(over_top * on_surface), "at_rest": float(at_rest)}
+        if self._target == "hop":  # progress toward the goal, 0 at the start, 1 beyond it
+            progress = rewards.tolerance(
+                c[0], (self.goal_m, np.inf), self.goal_m, "linear", value_at_margin=0.0
+            )
+            return {"progress": float(progress)}
+        if self._target == "escape_sand":  # clear of the layer's edge, rising over 20 mm
+            edge = terrain_lib.SAND.cover_half_width_m + self.params.tube_outer_radius_m
+            free = rewards.tolerance(
+                float(np.hypot(c[0], c[1])), (edge, np.inf), _FREE_MARGIN, "linear", 0.0
+            )
+            return {"free": float(free)}
         if self._target == "bottle_enter":
             b = self.bottle
             inner_r = b.body_radius_m - self.params.tube_outer_radius_m
@@ -266,8 +329,7 @@ class Jumper(base.Task):
         return {"on_target": float(outside), "at_rest": float(at_rest)}
 
     def get_reward(self, physics):
-        terms = self.reward_terms(physics)
-        return terms["on_target"] * terms["at_rest"]
+        return float(np.prod(list(self.reward_terms(physics).values())))
 
 
 def _place_pillar(physics, pillar: model_lib.Pillar) -> None:
@@ -286,4 +348,6 @@ POLICIES = {
     "pillar": policies.pillar,
     "bottle_escape": policies.bottle_escape,
     "bottle_enter": policies.bottle_enter,
+    "hop": policies.hop,
+    "escape_sand": policies.escape_sand,
 }

@@ -23,7 +23,7 @@ def _readme_tasks() -> set[tuple[str, str]]:
 
 def test_every_task_the_readme_lists_is_registered():
     assert set(suite.ALL_TASKS) == _readme_tasks()
-    assert len(suite.ALL_TASKS) == 11
+    assert len(suite.ALL_TASKS) == 13
     assert set(suite.BENCHMARKING) <= set(suite.ALL_TASKS)
 
 

@@ -3,9 +3,13 @@ strategy, design the inflation, then command it (seed 000 §3.3-3.4)."""
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
+from softjump.jumper import hop as hop_lib
 from softjump.jumper.design import design_bottle_into, design_pillar, escape_table
+from softjump.jumper.simulate import simulate_jump
 
 
 def pillar(env):
@@ -42,3 +46,29 @@ def bottle_enter(env):
     """The into design's pressure (its start is the episode's, within 1 mm)."""
     pressure = design_bottle_into().pressure_pa
     return lambda time_step: env.task.action_map.to_normalised([pressure])
+
+
+_HOP_GRID_PA = (30e3, 35e3, 40e3, 45e3, 50e3, 60e3, 70e3)  # presets the hop policy chooses from
+_SETTLE_BACK_M = 0.02  # C rests up to ~6 mm behind its touch-down (README); 20 mm kept in hand
+
+
+@functools.lru_cache(maxsize=1)
+def _landing_ranges() -> tuple[tuple[float, float], ...]:
+    return tuple((p, simulate_jump(p).landing_range_m) for p in _HOP_GRID_PA)
+
+
+def hop(env):
+    """The lowest preset whose single flat jump lands beyond the episode's goal."""
+
+    def policy(time_step):
+        goal = env.task.goal_m + _SETTLE_BACK_M
+        ranges = _landing_ranges()
+        pressure = next((p for p, r in ranges if r >= goal), ranges[-1][0])
+        return env.task.action_map.to_normalised([pressure])
+
+    return policy
+
+
+def escape_sand(env):
+    """The default 40 kPa, snap after snap, until the robot is out (the cycle re-arms)."""
+    return lambda time_step: env.task.action_map.to_normalised([hop_lib.DEFAULT_PRESSURE_PA])

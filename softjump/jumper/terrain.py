@@ -260,3 +260,26 @@ def ground_height_m(name: str) -> float:
     """Height of the nominal ground surface under the start (m): 0 on every terrain."""
     check_name(name)
     return 0.0
+
+
+def redraw_stones(model, random: np.random.RandomState, s: Stones = STONES) -> None:
+    """Draw the compiled stones scene's `stone_*` geoms anew in place (a per-episode terrain):
+    sizes, positions and yaw from `random`, the same distribution as `worldbody_xml`."""
+    import mujoco
+
+    for gid in range(model.ngeom):
+        if not (mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, gid) or "").startswith("stone_"):
+            continue
+        while True:
+            a, b = random.uniform(*s.radius_range_m, size=2)
+            x = random.uniform(_STRIP_START_M, _STRIP_START_M + _STRIP_LENGTH_M)
+            y = random.uniform(-0.5 * _STRIP_WIDTH_M, 0.5 * _STRIP_WIDTH_M)
+            if math.hypot(x, y) >= _START_CLEAR_M + max(a, b):
+                break
+        c = s.height_fraction * min(a, b)
+        yaw = random.uniform(0.0, math.pi)
+        model.geom_size[gid] = [a, b, c]
+        model.geom_pos[gid] = [x, y, (0.5 - s.sink_fraction) * 2.0 * c]
+        model.geom_quat[gid] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
+        model.geom_rbound[gid] = max(a, b, c)
+        model.geom_aabb[gid] = [0.0, 0.0, 0.0, a, b, c]
