@@ -225,6 +225,7 @@ class Jumper(base.Task):
         self._fixed_pillar = fixed_pillar
         self.pillar = fixed_pillar or model_lib.DEFAULT_PILLAR
         self.bottle = bottle_lib.Bottle()
+        self.goal_m = 0.5 * sum(_GOAL_RANGE)  # the hop task draws it per episode
         name = "jumper/" + _TARGETS[target]
         self.action_map = actions.ActionMap(
             name, ("supply_pressure_pa",), [0.0], [params.max_pressure_pa]
