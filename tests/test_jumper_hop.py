@@ -155,3 +155,33 @@ def test_hop_api_rejects_bad_values():
         hop.hop(_P, hop.MAX_JUMPS + 1)
     with pytest.raises(ValueError, match="seed must be"):
         hop.hop(_P, 1, "flat", 2**32)
+
+
+def test_the_hop_task_action_is_the_next_jumps_preset():
+    # [-1, 1] -> 0-200 kPa (softjump.actions): 0.5 commands 150 kPa (linear map), and the
+    # cycle's first snap carries exactly that preset in its latch budget.
+    from softjump import suite
+
+    env = suite.load("jumper", "hop", task_kwargs={"random": 3})
+    env.reset()
+    for _ in range(20):  # 40 ms: the refill to p_c at 150 kPa takes 1.0 ms (closed form)
+        env.step([0.5])
+    budget = env.physics.cycle.latch.budget
+    assert budget.pressure_pa == pytest.approx(150.0e3, rel=1e-12)
+    assert hop.refill_time_s(150.0e3, SnapModel.load()) < 2e-3
+
+
+def test_bench_hop_help_runs_nothing():
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parents[1] / "scripts" / "bench_hop.py"
+    out = subprocess.run(
+        [sys.executable, str(script), "--help"],
+        check=False,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert out.returncode == 0 and "--terrains" in out.stdout
