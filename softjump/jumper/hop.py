@@ -11,8 +11,9 @@ its snap energy U_t and its contacts are the fitted jumper's.
 Cycle times (ASSUMPTIONS with units, `models/jumper/README.md` "Continuous jumping"):
 - vent: the chamber empties through the open incision with the line's own 5 ms time constant
   (the model has one first-order pressure state; the seed gives no vent time);
-- shell return: at re-arm the latch equality pulls the bar back to theta_1; the supply stays
-  closed for `SHELL_RETURN_S` and until the bar is back (the seed: "promptly");
+- shell return: at re-arm the latch equality holds the bar and its target moves linearly to
+  theta_1 over `SHELL_RETURN_S`; the supply stays closed until then and until the bar is back
+  (the seed: "promptly");
 - refill: from vented to p_c along the line's lag, t = -tau ln(1 - p_c / p_i) (closed form,
   6.1 ms at 40 kPa), not an assumption beyond the line's tau.
 """
@@ -26,7 +27,7 @@ import math
 import mujoco
 import numpy as np
 
-from softjump import mujoco_warnings, units, validation
+from softjump import mjcf, mujoco_warnings, units, validation
 from softjump.jumper import model as model_lib
 from softjump.jumper import snap as snap_lib
 from softjump.jumper import terrain as terrain_lib
@@ -215,6 +216,12 @@ class Cycle:
         self.robot = _Robot(model, data)
         self.chunk = snap_lib.check_steps(model)
         self.hinge = model.joint("bar_hinge").qposadr[0]
+        # The latch equality's target: theta_1 as the MJCF writes it (4 digits, model.py); the
+        # return ramps it from the bar's rest angle, so a fresh cycle restores it.
+        self.latch_eq = model.equality("latch").id
+        self.theta_1_mjcf = mjcf.significant(snap.theta_1_rad)
+        model.eq_data[self.latch_eq][0] = self.theta_1_mjcf
+        self._theta_rest = self.theta_1_mjcf
         self.jumps: list[Jump] = []
         self.phase = "fill"
         self.preset_pa = 0.0
@@ -251,9 +258,13 @@ class Cycle:
         snap_lib.advance(model, data, self.latch, n)
         if self.phase == "fly":
             self._fly()
-        else:  # "return": the latch holds; the bar swings back to theta_1
+        else:  # "return": the latch's target ramps the bar back to theta_1 over SHELL_RETURN_S
+            frac = min(1.0, (data.time - self._phase_start) / SHELL_RETURN_S)
+            target = self._theta_rest + frac * (self.theta_1_mjcf - self._theta_rest)
+            model.eq_data[self.latch_eq][0] = target
             back = abs(float(data.qpos[self.hinge]) - self.snap.theta_1_rad) < RETURN_TOL_RAD
-            if back and data.time - self._phase_start >= SHELL_RETURN_S:
+            if back and frac >= 1.0:
+                model.eq_data[self.latch_eq][0] = self.theta_1_mjcf
                 self.phase, self._fill_start = "fill", float(data.time)
 
     def _fly(self) -> None:
@@ -306,7 +317,12 @@ class Cycle:
                 at_rest=at_rest,
             )
         )
-        self.latch.reset(self.model, self.data)  # the shell turns back inward
+        # The shell turns back inward: the latch holds the bar where it rests, and its target
+        # moves to theta_1 over SHELL_RETURN_S (a step to theta_1 would swing the bar back in
+        # ~1 ms through the 0.2 ms latch constraint and kick the robot off sand).
+        self._theta_rest = float(self.data.qpos[self.hinge])
+        self.model.eq_data[self.latch_eq][0] = self._theta_rest
+        self.latch.reset(self.model, self.data)
         self.phase, self._phase_start = "return", float(self.data.time)
 
     def stuck_from(self) -> int | None:
