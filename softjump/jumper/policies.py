@@ -7,7 +7,6 @@ import functools
 
 import numpy as np
 
-from softjump.jumper import hop as hop_lib
 from softjump.jumper.design import design_bottle_into, design_pillar, escape_table
 from softjump.jumper.simulate import simulate_jump
 
@@ -69,6 +68,12 @@ def hop(env):
     return policy
 
 
+# The first snap under the clods never flies (C rises 4 mm at 40-150 kPa); the second, at
+# 150 kPa, rises 93 mm and rests upright 77 mm out, clear of the layer; at 40 and 60 kPa it
+# tips over inside it (models/jumper/README.md, "Continuous jumping").
+_ESCAPE_PRESSURE_PA = 150.0e3
+
+
 def escape_sand(env):
-    """The default 40 kPa, snap after snap, until the robot is out (the cycle re-arms)."""
-    return lambda time_step: env.task.action_map.to_normalised([hop_lib.DEFAULT_PRESSURE_PA])
+    """150 kPa, snap after snap (the cycle re-arms), until the robot is out of the layer."""
+    return lambda time_step: env.task.action_map.to_normalised([_ESCAPE_PRESSURE_PA])
