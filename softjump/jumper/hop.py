@@ -82,7 +82,7 @@ class Jump:
 
     def summary(self) -> dict:
         return {
-            "index": self.index,
+            "jump": self.index + 1,  # 1-based, as `jump_1` in the CLI
             "snap_time_s": self.snap_time_s,
             "supply_pressure_pa": self.supply_pressure_pa,
             "total_energy_j": self.total_energy_j,
@@ -134,7 +134,7 @@ class HopResult:
             "distance_made_good_m": self.distance_m,
             "mean_speed_m_per_s": self.mean_speed_m_per_s,
             "stuck": self.stuck_from is not None,
-            "stuck_from_jump": self.stuck_from,
+            "stuck_from_jump": None if self.stuck_from is None else self.stuck_from + 1,  # 1-based
             "stuck_tilt_rad": STUCK_TILT_RAD,
         }
 
