@@ -185,3 +185,13 @@ def test_bench_hop_help_runs_nothing():
         timeout=60,
     )
     assert out.returncode == 0 and "--terrains" in out.stdout
+
+
+def test_the_shell_return_does_not_kick_the_robot():
+    # The latch target ramps to theta_1 over SHELL_RETURN_S (20 ms, ASSUMPTION): on soft sand
+    # C at the next snap stays within MIN_RISE_M (5 mm) of where the robot came to rest (a step
+    # to theta_1 threw it 43 mm up and 130 deg over before this snap).
+    run = hop.hop(_P, 2, "sand", 0)
+    rest, start = run.jumps[0].rest_m, run.jumps[1].start_m
+    assert abs(start[2] - rest[2]) < hop.MIN_RISE_M
+    assert np.hypot(*(start[:2] - rest[:2])) < hop.MIN_RISE_M
