@@ -1,0 +1,387 @@
+"""Continuous jumping: the semi-open cycle of seed 000 §2.2 / §3.4 as a model, jump after jump.
+
+One cycle: the supply fills the chamber toward the preset pressure (the pulse line's first-order
+lag, `JumperParams.pulse_time_constant_s`); at p_c the shell snaps through `snap.advance`, the
+one snap path; the incision opens and the air escapes (the supply valve closes and the chamber
+vents); the shell "promptly regain[s] its initial inward state" (§2.2) and the latch re-arms
+(`snap.Latch.reset`) once the robot has landed and is near rest (or after a dwell); the supply
+then refills and the next snap fires. Nothing here changes the jump's physics: the robot,
+its snap energy U_t and its contacts are the fitted jumper's.
+
+Cycle times (ASSUMPTIONS with units, `models/jumper/README.md` "Continuous jumping"):
+- vent: the chamber empties through the open incision with the line's own 5 ms time constant
+  (the model has one first-order pressure state; the seed gives no vent time);
+- shell return: at re-arm the latch equality holds the bar and its target moves linearly to
+  theta_1 over `SHELL_RETURN_S`; the supply stays closed until then and until the bar is back
+  (the seed: "promptly");
+- refill: from vented to p_c along the line's lag, t = -tau ln(1 - p_c / p_i) (closed form,
+  6.1 ms at 40 kPa), not an assumption beyond the line's tau.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+
+import mujoco
+import numpy as np
+
+from softjump import mjcf, mujoco_warnings, units, validation
+from softjump.jumper import model as model_lib
+from softjump.jumper import snap as snap_lib
+from softjump.jumper import terrain as terrain_lib
+from softjump.jumper.analytic import SnapModel
+from softjump.jumper.params import DEFAULT_PARAMS, JumperParams
+
+DEFAULT_PRESSURE_PA = 40.0e3  # inside seed 000 §3.2's 30-50 kPa preset range
+# The lowest preset is p_c (1 + this): the line then passes p_c in 6.9 tau = 35 ms, not only
+# asymptotically (snap.SNAP_RTOL).
+PRESSURE_MARGIN = 1.0e-3
+MAX_JUMPS = 20  # a run's limit (each jump is ~0.5 s simulated, ~5 s of CPU)
+SHELL_RETURN_S = 0.02  # ASSUMPTION: the shell's return after re-arming ("promptly", §2.2), s
+RETURN_TOL_RAD = 0.01  # the bar counts as back at theta_1 within this (rad)
+_RETURN_MAX_S = 0.2  # the latch equality (0.2 ms time constant) returns the bar well within (s)
+VENTED_FRACTION = 1.0e-3  # ASSUMPTION: re-arm only once the chamber is below this x p_c
+REST_SPEED_M_PER_S = 0.01  # ASSUMPTION: near rest below this frame speed ...
+REST_HOLD_S = 0.02  # ... held this long (s)
+DWELL_S = 0.5  # ASSUMPTION: re-arm anyway this long after landing (s): sand creeps, stones rock
+STUCK_TILT_RAD = math.radians(60.0)  # ASSUMPTION: beyond this the bar cannot push off ground
+UPRIGHT_TILT_RAD = math.radians(30.0)  # attitude labels: upright below, "side" up to 120 deg
+_UPSIDE_DOWN_TILT_RAD = math.radians(120.0)
+MIN_RISE_M = 0.005  # ASSUMPTION: a snap is a jump if C also rises this far above its start (m)
+_AIRBORNE_MIN_S = 0.003  # no robot contact for this long counts as flight (simulate.py's value)
+_NO_FLIGHT_S = 0.2  # no flight within this of the snap: the snap did not lift the robot (s)
+_FLIGHT_MAX_S = 2.0  # a flight longer than this is not a hop (s)
+_INFLATE_MAX_S = 0.2  # the line reaches p_c within this at any supported pressure (s)
+
+
+@dataclasses.dataclass(frozen=True)
+class Jump:
+    """One jump of the cycle; positions are the tube centroid C (m), times data.time (s)."""
+
+    index: int
+    command_time_s: float  # the supply opened toward the preset pressure
+    snap_time_s: float
+    supply_pressure_pa: float  # the latch budget's pressure: the preset of this snap
+    total_energy_j: float  # U_t of this snap
+    start_m: np.ndarray  # C at the snap
+    jumped: bool
+    apex_z_m: float
+    landing_m: np.ndarray | None  # C at the first touch-down after the flight
+    rearm_time_s: float
+    rest_m: np.ndarray  # C when the latch re-armed
+    rest_tilt_rad: float  # tube axis from vertical at re-arm
+    at_rest: bool  # re-armed at rest (False: after the dwell)
+
+    @property
+    def attitude(self) -> str:
+        if self.rest_tilt_rad < UPRIGHT_TILT_RAD:
+            return "upright"
+        return "side" if self.rest_tilt_rad < _UPSIDE_DOWN_TILT_RAD else "upside_down"
+
+    def summary(self) -> dict:
+        return {
+            "jump": self.index + 1,  # 1-based, as `jump_1` in the CLI
+            "snap_time_s": self.snap_time_s,
+            "supply_pressure_pa": self.supply_pressure_pa,
+            "total_energy_j": self.total_energy_j,
+            "start_m": self.start_m,
+            "jumped": self.jumped,
+            "apex_z_m": self.apex_z_m,
+            "landing_m": self.landing_m,
+            "rest_m": self.rest_m,
+            "rest_tilt_rad": self.rest_tilt_rad,
+            "attitude": self.attitude,
+            "rearm_time_s": self.rearm_time_s,
+            "rearmed_at_rest": self.at_rest,
+        }
+
+
+@dataclasses.dataclass(frozen=True)
+class HopResult:
+    terrain: str
+    seed: int
+    pressure_pa: float
+    jumps: tuple[Jump, ...]
+    start_m: np.ndarray  # C before the first inflation
+    end_m: np.ndarray
+    end_time_s: float
+    refill_time_s: float  # closed form, the line's lag from vented to p_c
+    stuck_from: int | None  # first jump of the tilted run that lasts to the end, or None
+
+    @property
+    def distance_m(self) -> float:
+        """Distance made good along +x (toward the goal), m."""
+        return float(self.end_m[0] - self.start_m[0])
+
+    @property
+    def mean_speed_m_per_s(self) -> float:
+        return self.distance_m / self.end_time_s if self.end_time_s > 0 else 0.0
+
+    def snap_intervals_s(self) -> np.ndarray:
+        return np.diff([j.snap_time_s for j in self.jumps])
+
+    def summary(self) -> dict:
+        return {
+            "terrain": self.terrain,
+            "seed": self.seed,
+            "pressure_pa": self.pressure_pa,
+            "jumps": [j.summary() for j in self.jumps],
+            "time_between_snaps_s": self.snap_intervals_s(),
+            "refill_time_s": self.refill_time_s,
+            "shell_return_s": SHELL_RETURN_S,
+            "distance_made_good_m": self.distance_m,
+            "mean_speed_m_per_s": self.mean_speed_m_per_s,
+            "stuck": self.stuck_from is not None,
+            "stuck_from_jump": None if self.stuck_from is None else self.stuck_from + 1,  # 1-based
+            "stuck_tilt_rad": STUCK_TILT_RAD,
+        }
+
+
+def refill_time_s(pressure_pa: float, snap: SnapModel, p: JumperParams = DEFAULT_PARAMS) -> float:
+    """Line lag from an empty chamber to p_c under preset p_i: -tau ln(1 - p_c/p_i) (s)."""
+    return -p.pulse_time_constant_s * math.log(1.0 - snap.snap_pressure_pa / pressure_pa)
+
+
+@functools.lru_cache(maxsize=16)
+def _compiled(name: str, seed: int, params: JumperParams, snap: SnapModel) -> mujoco.MjModel:
+    files = model_lib.assets()
+    files[model_lib.ROBOT_FILE] = model_lib.robot_xml(params, snap).encode()
+    return mujoco.MjModel.from_xml_string(terrain_lib.scene_xml(name, seed), files)
+
+
+def terrain_model(
+    name: str, seed: int = 0, params: JumperParams = DEFAULT_PARAMS, snap: SnapModel | None = None
+) -> mujoco.MjModel:
+    """The compiled scene of the jumper on terrain `name` (a fresh copy)."""
+    terrain_lib.check_name(name)
+    return _compiled(name, int(seed), params, snap or SnapModel.load()).__copy__()
+
+
+def check_inputs(
+    pressure_pa: float,
+    jumps: int,
+    terrain: str,
+    seed: int,
+    snap: SnapModel,
+    p: JumperParams = DEFAULT_PARAMS,
+) -> None:
+    """InputError naming the first bad value (SI: Pa)."""
+    terrain_lib.check_name(terrain)
+    if isinstance(jumps, bool) or not isinstance(jumps, (int, np.integer)):
+        raise validation.InputError(f"jumps must be an integer, got {jumps!r}")
+    if not 1 <= jumps <= MAX_JUMPS:
+        raise validation.InputError(f"jumps must be in [1, {MAX_JUMPS}], got {jumps!r}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed < 2**32:
+        raise validation.InputError(f"seed must be an integer in [0, 2**32), got {seed!r}")
+    low = snap.snap_pressure_pa * (1.0 + PRESSURE_MARGIN)
+    validation.in_range("pressure", pressure_pa, low, p.max_pressure_pa, "Pa")
+
+
+class _Robot:
+    """Per-step readings of one run: robot contacts, C, tilt, frame speed."""
+
+    def __init__(self, model: mujoco.MjModel, data: mujoco.MjData):
+        self.model, self.data = model, data
+        self.geoms = np.array([model.geom("frame_collision").id, model.geom("bar_collision").id])
+        self.site = model.site("centroid").id
+        self.frame = model.body("frame").id
+
+    def in_contact(self) -> bool:
+        n = self.data.ncon
+        return n > 0 and bool(np.isin(self.data.contact.geom[:n], self.geoms).any())
+
+    def centroid(self) -> np.ndarray:
+        return self.data.site_xpos[self.site].copy()
+
+    def tilt(self) -> float:
+        axis_z = float(self.data.xmat[self.frame][8])
+        return math.acos(max(-1.0, min(1.0, axis_z)))
+
+    def speed(self) -> float:
+        return float(np.linalg.norm(self.data.qvel[:3]))
+
+
+class Cycle:
+    """The semi-open cycle as a state machine over 0.1 ms chunks: fill -> fly -> return -> fill.
+
+    `step(preset_pa, nstep)` advances `nstep` physics steps (whole chunks of `snap.check_steps`)
+    under the supply preset `preset_pa` (Pa; read when a fill starts, so a task's action sets the
+    next jump's preset). `hop` and the dm_control hop tasks both step through it.
+    """
+
+    def __init__(self, model, data, latch: snap_lib.Latch, snap: SnapModel):
+        self.model, self.data, self.latch, self.snap = model, data, latch, snap
+        self.robot = _Robot(model, data)
+        self.chunk = snap_lib.check_steps(model)
+        self.hinge = model.joint("bar_hinge").qposadr[0]
+        # The latch equality's target: theta_1 as the MJCF writes it (4 digits, model.py); the
+        # return ramps it from the bar's rest angle, so a fresh cycle restores it.
+        self.latch_eq = model.equality("latch").id
+        self.theta_1_mjcf = mjcf.significant(snap.theta_1_rad)
+        model.eq_data[self.latch_eq][0] = self.theta_1_mjcf
+        self._theta_rest = self.theta_1_mjcf
+        self.jumps: list[Jump] = []
+        self.phase = "fill"
+        self.preset_pa = 0.0
+        self._phase_start = float(data.time)
+        self._fill_start = float(data.time)
+        self._flight: dict = {}
+
+    def step(self, preset_pa: float, nstep: int) -> None:
+        done = 0
+        while done < nstep:
+            n = min(self.chunk, nstep - done)
+            self._chunk(preset_pa, n)
+            done += n
+
+    def _chunk(self, preset_pa: float, n: int) -> None:
+        data, model = self.data, self.model
+        if self.phase == "fill":
+            data.ctrl[0] = self.preset_pa = preset_pa  # the supply opens toward the preset
+            snap_lib.advance(model, data, self.latch, n)
+            if self.latch.snapped:
+                data.ctrl[0] = 0.0  # the incision is open: the supply closes, the chamber vents
+                self.phase = "fly"
+                start = self.robot.centroid()
+                self._flight = {
+                    "start": start,
+                    "apex": float(start[2]),
+                    "takeoff": None,
+                    "landing": None,
+                    "landing_t": None,
+                    "airborne": None,
+                    "still": None,
+                }
+            return
+        snap_lib.advance(model, data, self.latch, n)
+        if self.phase == "fly":
+            self._fly()
+        else:  # "return": the latch's target ramps the bar back to theta_1 over SHELL_RETURN_S
+            frac = min(1.0, (data.time - self._phase_start) / SHELL_RETURN_S)
+            target = self._theta_rest + frac * (self.theta_1_mjcf - self._theta_rest)
+            model.eq_data[self.latch_eq][0] = target
+            back = abs(float(data.qpos[self.hinge]) - self.snap.theta_1_rad) < RETURN_TOL_RAD
+            if back and frac >= 1.0:
+                model.eq_data[self.latch_eq][0] = self.theta_1_mjcf
+                self.phase, self._fill_start = "fill", float(data.time)
+
+    def _fly(self) -> None:
+        f, robot, t = self._flight, self.robot, float(self.data.time)
+        t_snap = self.latch.snap_time_s
+        touching = robot.in_contact()
+        if f["takeoff"] is None:
+            if touching:
+                f["airborne"] = None
+            elif f["airborne"] is None:
+                f["airborne"] = t
+            elif t - f["airborne"] >= _AIRBORNE_MIN_S:
+                f["takeoff"] = f["airborne"]
+        elif f["landing"] is None:
+            f["apex"] = max(f["apex"], float(robot.centroid()[2]))
+            if touching:
+                f["landing"], f["landing_t"] = robot.centroid(), t
+        settled_since = f["landing_t"]
+        if f["takeoff"] is None and t - t_snap > _NO_FLIGHT_S:
+            settled_since = t_snap + _NO_FLIGHT_S  # it did not fly: wait where it is
+        if f["takeoff"] is not None and f["landing"] is None and t - t_snap > _FLIGHT_MAX_S:
+            settled_since = t_snap + _FLIGHT_MAX_S
+        if settled_since is None:
+            return
+        if robot.speed() < REST_SPEED_M_PER_S:
+            f["still"] = t if f["still"] is None else f["still"]
+        else:
+            f["still"] = None
+        at_rest = f["still"] is not None and t - f["still"] >= REST_HOLD_S
+        vented = float(self.data.act[0]) <= VENTED_FRACTION * self.snap.snap_pressure_pa
+        if vented and (at_rest or t - settled_since >= DWELL_S):
+            self._rearm(at_rest)
+
+    def _rearm(self, at_rest: bool) -> None:
+        f, budget = self._flight, self.latch.budget
+        self.jumps.append(
+            Jump(
+                index=len(self.jumps),
+                command_time_s=self._fill_start,
+                snap_time_s=float(self.latch.snap_time_s),
+                supply_pressure_pa=float(budget.pressure_pa),
+                total_energy_j=float(budget.total_energy_j),
+                start_m=f["start"],
+                jumped=f["landing"] is not None and f["apex"] - f["start"][2] >= MIN_RISE_M,
+                apex_z_m=f["apex"],
+                landing_m=f["landing"],
+                rearm_time_s=float(self.data.time),
+                rest_m=self.robot.centroid(),
+                rest_tilt_rad=self.robot.tilt(),
+                at_rest=at_rest,
+            )
+        )
+        # The shell turns back inward: the latch holds the bar where it rests, and its target
+        # moves to theta_1 over SHELL_RETURN_S (a step to theta_1 would swing the bar back in
+        # ~1 ms through the 0.2 ms latch constraint and kick the robot off sand).
+        self._theta_rest = float(self.data.qpos[self.hinge])
+        self.model.eq_data[self.latch_eq][0] = self._theta_rest
+        self.latch.reset(self.model, self.data)
+        self.phase, self._phase_start = "return", float(self.data.time)
+
+    def stuck_from(self) -> int | None:
+        """First jump of the run of rests beyond STUCK_TILT_RAD that lasts to the end."""
+        first = None
+        for j in reversed(self.jumps):
+            if j.rest_tilt_rad <= STUCK_TILT_RAD:
+                break
+            first = j.index
+        return first
+
+
+def start(model, data, snap: SnapModel, params: JumperParams = DEFAULT_PARAMS) -> Cycle:
+    """Home pose, settled latched and unpressurised on the ground: a fresh cycle."""
+    mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
+    latch = snap_lib.Latch(snap, params, "preset")
+    snap_lib.settle(model, data, latch)
+    return Cycle(model, data, latch, snap)
+
+
+def hop(
+    pressure_pa: float = DEFAULT_PRESSURE_PA,
+    jumps: int = 5,
+    terrain: str = "flat",
+    seed: int = 0,
+    *,
+    params: JumperParams = DEFAULT_PARAMS,
+    snap: SnapModel | None = None,
+) -> HopResult:
+    """`jumps` snaps of the semi-open cycle at preset `pressure_pa` (Pa) on `terrain`."""
+    snap = snap or SnapModel.load()
+    check_inputs(pressure_pa, jumps, terrain, seed, snap, params)
+    snap.require_matches(params)
+    model = terrain_model(terrain, seed, params, snap)
+    model.opt.timestep = params.timestep_s
+    data = mujoco.MjData(model)
+    cycle = start(model, data, snap, params)
+    begin, t_start = cycle.robot.centroid(), float(data.time)
+    per_jump = _INFLATE_MAX_S + _FLIGHT_MAX_S + DWELL_S + _RETURN_MAX_S
+    limit = t_start + jumps * per_jump
+    with mujoco_warnings.captured() as warnings:
+        while len(cycle.jumps) < jumps and data.time < limit:
+            cycle.step(pressure_pa, cycle.chunk)
+            if warnings:
+                raise validation.InputError(
+                    f"the hop went unstable on {terrain!r} at "
+                    f"{units.pa_to_kpa(pressure_pa):g} kPa, jump {len(cycle.jumps)}: MuJoCo: "
+                    f"{warnings[0]}"
+                )
+    if len(cycle.jumps) < jumps:
+        raise RuntimeError(f"{len(cycle.jumps)} of {jumps} cycles within {limit - t_start:g} s")
+    return HopResult(
+        terrain=terrain,
+        seed=int(seed),
+        pressure_pa=float(pressure_pa),
+        jumps=tuple(cycle.jumps),
+        start_m=begin,
+        end_m=cycle.robot.centroid(),
+        end_time_s=float(data.time - t_start),
+        refill_time_s=refill_time_s(pressure_pa, snap, params),
+        stuck_from=cycle.stuck_from(),
+    )
