@@ -55,6 +55,7 @@ SLIT_WIDTH_M = 0.1e-3  # ASSUMPTION: kerf of the horizontal branch's cut
 SHIPPED_REFINEMENT = 1.0  # shell maxh = t_i / refinement (one P2 element through the shell)
 CHECK_REFINEMENT = 0.75
 BULK_RATIO = materials.DEFAULT_BULK_RATIO
+RIKS_MAXIT = 10  # Newton iterations before a Riks step is retried shorter (solver choice)
 # Seed 000 §2.2 / §3.1 numbers this file is compared with (also in jumper_seed)
 SEED_SNAP_PRESSURE_PA = 28.0e3
 SEED_V1_M3 = 1.7e-6
@@ -345,7 +346,7 @@ def trace(
         x_pred.data = prev + ds * tangent
         m.gf.vec.data = x_pred
         try:
-            its = m.newton_riks(x_pred, tangent, weights, m.held_scalars)
+            its = m.newton_riks(x_pred, tangent, weights, m.held_scalars, maxit=RIKS_MAXIT)
             new_t.data = m.gf.vec - prev
             if wdot(new_t, tangent) <= 0.0:
                 raise solver.ConvergenceError("the step turned the path back")
@@ -366,7 +367,7 @@ def trace(
         bar.update(w_now, f"p {p_now / 1e3:.2f} kPa")
         if its <= 4:
             ds = min(ds_max, 1.5 * ds)
-        elif its > 8:
+        elif its > 6:
             ds *= 0.7
         p_max = max(p_max, p_now)
         if p_now < 0.9 * p_max:
