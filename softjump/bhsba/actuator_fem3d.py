@@ -38,7 +38,7 @@ from softjump.fem3d.progress import Progress
 GENERATOR = "softjump.bhsba.actuator_fem3d"
 NAME = "sba_fem3d"
 MATERIAL = materials.Yeoh(0.019e6, 0.0009e6, -4.75e-6 * 1e6)  # Ecoflex-50, seed 002 §5 (Pa)
-SHIPPED_REFINEMENT = 2  # elements per mm (maxh = 1 mm / refinement)
+SHIPPED_REFINEMENT = 1.5  # elements per mm (maxh = 1 mm / refinement)
 CHECK_REFINEMENT = 1
 # 4 kPa steps toward the swimmer's 160 kPa; the sweep stops at the first failure (the chambers
 # balloon near 20 kPa in this reading, softjump/fem/README.md "3D FEM")
