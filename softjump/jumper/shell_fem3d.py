@@ -32,6 +32,7 @@ body, as the 2D model's one z support). Without incision the same code makes a 9
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 from typing import Any
 
@@ -289,6 +290,7 @@ def trace(
     max_steps: int = 120,
     progress: bool = True,
     m: solver.Model | None = None,
+    stop_after_limit: bool = False,
 ) -> tuple[list[PathPoint], solver.Model]:
     """The p-V path until p is back at p_c after the snap (Riks in deflection and pressure).
 
@@ -370,6 +372,8 @@ def trace(
         elif its > 6:
             ds *= 0.7
         p_max = max(p_max, p_now)
+        if stop_after_limit and p_now < 0.97 * p_max:
+            break
         if p_now < 0.9 * p_max:
             passed = True
         if passed and p_now >= p_max:
@@ -440,23 +444,51 @@ class Result:
 
 
 def compute(refinement: float = SHIPPED_REFINEMENT, incision: bool = True, progress: bool = True):
-    """Trace the path, read the snap; CalibrationError if the path does not come back to p_c."""
-    path, m = trace(refinement, incision, progress=progress)
-    values = snap(path)
-    missing = [k for k in REQUIRED if not math.isfinite(values.get(k, math.nan))]
-    if missing:
+    """The path through the pressure maximum, then the inverted branch (`post_snap_branch`).
+
+    U_s (Eq. 1, the area between the path and p = p_c from the limit point to the post-snap
+    state) is p_c (V_2 - V_1) - (E_2 - E_1), exact on any continuous equilibrium path between
+    the two states (int p dV = dE along it), so the folded middle of the path is not traced.
+    Monostable at zero pressure: the inverted branch, followed down in deflection, ends (its
+    pressure minimum, or where Newton stops finding it) above p = 0.
+    """
+    path, m = trace(refinement, incision, progress=progress, stop_after_limit=True)
+    factor = 2.0 if incision else 4.0
+    v0 = m.volume() - path[-1].volume_change_m3 / factor
+    i1 = int(np.argmax([q.pressure_pa for q in path]))
+    lim = path[i1]
+    p_c = lim.pressure_pa
+    branch, post = post_snap_branch(m, p_c, factor, v0, progress)
+    values = {
+        "snap_pressure_pa": p_c,
+        "snap_volume_change_m3": lim.volume_change_m3,
+        "theta_1_rad": lim.theta_f_rad,
+        "theta_1_b_rad": lim.theta_b_rad,
+        "branch_opening_at_snap_m": lim.branch_opening_m,
+        "slit_width_at_snap_m": lim.slit_closure_m,
+        "initial_cavity_volume_m3": factor * v0,
+        "pressure_scale": jumper_shell.PRESSURE_SCALE,
+    }
+    p_branch = [q.pressure_pa for q in branch]
+    values["min_pressure_inverted_branch_pa"] = float(min(p_branch))
+    values["monostable_at_zero_pressure"] = float(min(p_branch) > 0.0)
+    if post is None:
         raise files.CalibrationError(
-            f"3D jumper path (refinement {refinement}) ended before the snap was read: "
-            f"{missing} missing (last pressure {path[-1].pressure_pa:.1f} Pa)"
+            f"3D jumper (refinement {refinement}): the inverted branch did not reach p_c "
+            f"= {p_c:.1f} Pa (pressures {[round(p) for p in p_branch]})"
         )
-    p_c, v1 = values["snap_pressure_pa"], values["snap_volume_change_m3"]
-    values["initial_cavity_volume_m3"] = 0.0  # placeholder, replaced below
-    values["air_energy_quasi_static_j"] = SEED_QUASI_STATIC_C * p_c * v1
+    values["post_snap_volume_change_m3"] = post.volume_change_m3
+    values["snap_energy_j"] = p_c * (post.volume_change_m3 - lim.volume_change_m3) - (
+        post.energy_j - lim.energy_j
+    )
+    values["theta_2_rad"] = post.theta_f_rad
+    values["theta_2_b_rad"] = post.theta_b_rad
+    values["branch_opening_after_snap_m"] = post.branch_opening_m
+    values["slit_width_after_snap_m"] = post.slit_closure_m
+    values["air_energy_quasi_static_j"] = SEED_QUASI_STATIC_C * p_c * lim.volume_change_m3
     values["energy_ratio_air_to_snap"] = (
         values["air_energy_quasi_static_j"] / values["snap_energy_j"]
     )
-    values["pressure_scale"] = jumper_shell.PRESSURE_SCALE
-    values.pop("initial_cavity_volume_m3")
     curves = {
         "pv": {
             "deflection_m": [q.deflection_m for q in path],
@@ -464,7 +496,14 @@ def compute(refinement: float = SHIPPED_REFINEMENT, incision: bool = True, progr
             "volume_change_m3": [q.volume_change_m3 for q in path],
             "theta_f_rad": [q.theta_f_rad for q in path],
             "theta_b_rad": [q.theta_b_rad for q in path],
-        }
+        },
+        "inverted_branch": {
+            "deflection_m": [q.deflection_m for q in branch],
+            "pressure_pa": p_branch,
+            "volume_change_m3": [q.volume_change_m3 for q in branch],
+            "theta_f_rad": [q.theta_f_rad for q in branch],
+            "theta_b_rad": [q.theta_b_rad for q in branch],
+        },
     }
     return Result(values, curves, m.n_dof, m.newton_iterations, m.wall_time_s)
 
@@ -490,3 +529,119 @@ def write(result: Result | None = None, refinement: float = SHIPPED_REFINEMENT, 
         ),
         path=path,
     )
+
+
+def set_inverted_guess(m: solver.Model) -> None:
+    """Displacements that invert the spherical shell about its rim plane (a starting guess).
+
+    A point at radius rho and polar angle phi about the sphere's centre c goes to the mirrored
+    centre c' (about the plane of the rim's mid-surface) at radius 2 r_i - rho, polar angle
+    pi - phi: the mid-surface maps isometrically, the thickness keeps its orientation, and the
+    rim's mid-surface stays put. Blended to zero over the last 0.15 rad before the rim, where
+    the shell meets the film; zero outside the shell.
+    """
+    ng = m.ng
+    b = jumper_body.BODY
+    R, th, ti, tf = (
+        b.shell_radius_m,
+        b.shell_polar_angle_rad,
+        b.shell_thickness_m,
+        b.film_thickness_m,
+    )
+    zc = tf - (R + ti / 2) * math.cos(th)
+    z_rim = zc + R * math.cos(th)
+    zc2 = 2.0 * z_rim - zc
+    rho = ng.sqrt(ng.x * ng.x + ng.y * ng.y + (ng.z - zc) * (ng.z - zc))
+    phi = ng.atan2(ng.sqrt(ng.x * ng.x + ng.y * ng.y), ng.z - zc)
+    blend_width = 0.15
+    f = ng.IfPos(th - blend_width - phi, 1.0, ng.IfPos(th - phi, (th - phi) / blend_width, 0.0))
+    inside = ng.IfPos(rho - (R - ti), ng.IfPos(R + ti - rho, 1.0, 0.0), 0.0)
+    scale = (2.0 * R - rho) / rho
+    new = ng.CoefficientFunction((ng.x * scale, ng.y * scale, zc2 - (ng.z - zc) * scale))
+    here = ng.CoefficientFunction((ng.x, ng.y, ng.z))
+    m.displacement().Set(f * inside * (new - here))
+
+
+def post_snap_branch(
+    m: solver.Model,
+    p_c: float,
+    factor: float,
+    v0: float,
+    progress: bool = True,
+    step_m: float = 0.25e-3,
+) -> tuple[list[PathPoint], PathPoint | None]:
+    """The inverted branch under deflection control: up to p_c (the post-snap state) and down
+    toward zero pressure. Returns (branch points by deflection, the state at p_c or None)."""
+    set_inverted_guess(m)
+    m.gf.vec[m.dofs_lam] = 0.0
+    w = m.mean_displacement()
+    bar = Progress(1, "jumper post-snap branch", progress)
+    m.solve("displacement", w, held_scalars=m.held_scalars, maxit=40)
+
+    def point(delta):
+        tf_, tb_ = bar_angles(m)
+        bo, sc = _openings(m)
+        return PathPoint(
+            delta,
+            m.pressure(),
+            factor * (m.volume() - v0),
+            factor * m.stored_energy(),
+            tf_,
+            tb_,
+            bo,
+            sc,
+        )
+
+    pts = [point(w)]
+    saved = m.gf.vec.CreateVector()
+    start = m.gf.vec.CreateVector()
+    start.data = m.gf.vec
+    # up (deeper) until p >= p_c
+    step = step_m if pts[0].pressure_pa < p_c else -step_m
+    delta = w
+    for _ in range(40):
+        saved.data = m.gf.vec
+        try:
+            m.solve("displacement", delta + step, held_scalars=m.held_scalars)
+        except solver.ConvergenceError:
+            m.gf.vec.data = saved
+            step *= 0.5
+            if abs(step) < step_m / 16:
+                break
+            continue
+        delta += step
+        pts.append(point(delta))
+        bar.update(0.5, f"p {m.pressure() / 1e3:.2f} kPa")
+        if (step > 0) == (pts[-1].pressure_pa >= p_c):
+            break
+    # down (shallower) from the start toward zero pressure or the branch's end
+    m.gf.vec.data = start
+    delta, step = w, -step_m
+    for _ in range(60):
+        saved.data = m.gf.vec
+        try:
+            m.solve("displacement", delta + step, held_scalars=m.held_scalars)
+        except solver.ConvergenceError:
+            m.gf.vec.data = saved
+            step *= 0.5
+            if abs(step) < step_m / 16:
+                break
+            continue
+        delta += step
+        pts.append(point(delta))
+        bar.update(0.8, f"p {m.pressure() / 1e3:.2f} kPa")
+        if pts[-1].pressure_pa < 0.0 or pts[-1].pressure_pa > p_c:
+            break
+    bar.close()
+    pts.sort(key=lambda q: q.deflection_m)
+    at_pc = None
+    for a, b in itertools.pairwise(pts):
+        if (a.pressure_pa - p_c) * (b.pressure_pa - p_c) <= 0.0 and a.pressure_pa != b.pressure_pa:
+            wgt = (p_c - a.pressure_pa) / (b.pressure_pa - a.pressure_pa)
+            vals = {
+                k: getattr(a, k) + wgt * (getattr(b, k) - getattr(a, k))
+                for k in PathPoint.__dataclass_fields__
+            }
+            at_pc = PathPoint(**vals)
+            break
+    return pts, at_pc
