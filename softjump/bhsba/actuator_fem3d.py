@@ -38,12 +38,12 @@ from softjump.fem3d.progress import Progress
 GENERATOR = "softjump.bhsba.actuator_fem3d"
 NAME = "sba_fem3d"
 MATERIAL = materials.Yeoh(0.019e6, 0.0009e6, -4.75e-6 * 1e6)  # Ecoflex-50, seed 002 §5 (Pa)
-SHIPPED_REFINEMENT = 1.5  # elements per mm (maxh = 1 mm / refinement)
-CHECK_REFINEMENT = 1
+SHIPPED_REFINEMENT = 1.0  # elements per mm (maxh = 1 mm / refinement)
+CHECK_REFINEMENT = 0.75
 # 4 kPa steps toward the swimmer's 160 kPa; the sweep stops at the first failure (the chambers
 # balloon near 20 kPa in this reading, softjump/fem/README.md "3D FEM")
 FREE_PRESSURES_PA = tuple(np.arange(0.0, 160.0e3 + 1.0, 4.0e3))
-MAP_PRESSURES_PA = (4.0e3, 8.0e3, 12.0e3, 16.0e3)
+MAP_PRESSURES_PA = (4.0e3, 8.0e3, 12.0e3)
 MAP_ANGLES_RAD = tuple(math.radians(a) for a in (-60.0, -30.0, 0.0, 30.0, 60.0))
 SEED_PRESSURES_PA = (80.0e3, 90.0e3, 160.0e3)  # H-SBA swing, gripper, swimmer (seed 002)
 REQUIRED = ("free_angle_at_8kpa_rad", "free_angle_at_16kpa_rad", "blocked_torque_at_8kpa_nm")

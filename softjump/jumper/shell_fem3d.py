@@ -382,6 +382,60 @@ def trace(
     return path, m
 
 
+def trace_to_limit(
+    refinement: float = SHIPPED_REFINEMENT,
+    incision: bool = True,
+    first_step_m3: float = 0.15e-6,
+    min_step_m3: float = 0.005e-6,
+    progress: bool = True,
+) -> tuple[list[PathPoint], solver.Model]:
+    """Volume control (regular at the pressure maximum) until p has fallen 3 % below it."""
+    m = model(refinement, incision)
+    factor = 2.0 if incision else 4.0
+    v0 = m.volume()
+    bar = Progress(1.0, "jumper shell (3D)" + (" cut" if incision else "") + " to p_c", progress)
+
+    def point():
+        tf_, tb_ = bar_angles(m)
+        bo, sc = _openings(m)
+        return PathPoint(
+            m.mean_displacement(),
+            m.pressure(),
+            factor * (m.volume() - v0),
+            factor * m.stored_energy(),
+            tf_,
+            tb_,
+            bo,
+            sc,
+        )
+
+    path = [point()]
+    dv, p_max = first_step_m3, 0.0
+    saved = m.gf.vec.CreateVector()
+    while dv >= min_step_m3:
+        saved.data = m.gf.vec
+        target = v0 + (path[-1].volume_change_m3 + dv) / factor
+        try:
+            st = m.solve("syringe", target, held_scalars=m.held_scalars)
+        except solver.ConvergenceError:
+            m.gf.vec.data = saved
+            dv *= 0.5
+            continue
+        path.append(point())
+        p_max = max(p_max, st.pressure_pa)
+        bar.update(
+            min(p_max / max(SEED_SNAP_PRESSURE_PA, 1.0), 1.0), f"p {st.pressure_pa / 1e3:.2f} kPa"
+        )
+        if st.pressure_pa < 0.97 * p_max:
+            break
+        if st.iterations > 5 or (
+            len(path) > 2 and st.pressure_pa > 0.9 * p_max and path[-2].pressure_pa > 0.9 * p_max
+        ):
+            dv = max(min_step_m3, 0.6 * dv)
+    bar.close()
+    return path, m
+
+
 def snap(path: list[PathPoint]) -> dict[str, float]:
     """p_c, V_1, V_2, U_s (Eq. 1 on the path, and by energies), angles, monostability."""
     p = np.array([q.pressure_pa for q in path])
@@ -444,7 +498,7 @@ class Result:
 
 
 def compute(refinement: float = SHIPPED_REFINEMENT, incision: bool = True, progress: bool = True):
-    """The path through the pressure maximum, then the inverted branch (`post_snap_branch`).
+    """The path through the pressure maximum (volume control), then the inverted branch.
 
     U_s (Eq. 1, the area between the path and p = p_c from the limit point to the post-snap
     state) is p_c (V_2 - V_1) - (E_2 - E_1), exact on any continuous equilibrium path between
@@ -452,7 +506,7 @@ def compute(refinement: float = SHIPPED_REFINEMENT, incision: bool = True, progr
     Monostable at zero pressure: the inverted branch, followed down in deflection, ends (its
     pressure minimum, or where Newton stops finding it) above p = 0.
     """
-    path, m = trace(refinement, incision, progress=progress, stop_after_limit=True)
+    path, m = trace_to_limit(refinement, incision, progress=progress)
     factor = 2.0 if incision else 4.0
     v0 = m.volume() - path[-1].volume_change_m3 / factor
     i1 = int(np.argmax([q.pressure_pa for q in path]))
@@ -537,8 +591,8 @@ def set_inverted_guess(m: solver.Model) -> None:
     A point at radius rho and polar angle phi about the sphere's centre c goes to the mirrored
     centre c' (about the plane of the rim's mid-surface) at radius 2 r_i - rho, polar angle
     pi - phi: the mid-surface maps isometrically, the thickness keeps its orientation, and the
-    rim's mid-surface stays put. Blended to zero over the last 0.15 rad before the rim, where
-    the shell meets the film; zero outside the shell.
+    rim's mid-surface stays put. Blended (smoothstep) to zero over the last 0.5 rad before the
+    rim, where the shell meets the film (no element inverted); zero outside the shell.
     """
     ng = m.ng
     b = jumper_body.BODY
@@ -553,8 +607,9 @@ def set_inverted_guess(m: solver.Model) -> None:
     zc2 = 2.0 * z_rim - zc
     rho = ng.sqrt(ng.x * ng.x + ng.y * ng.y + (ng.z - zc) * (ng.z - zc))
     phi = ng.atan2(ng.sqrt(ng.x * ng.x + ng.y * ng.y), ng.z - zc)
-    blend_width = 0.15
-    f = ng.IfPos(th - blend_width - phi, 1.0, ng.IfPos(th - phi, (th - phi) / blend_width, 0.0))
+    blend_width = 0.5  # rad: narrower blends (0.15, 0.3) invert elements near the rim
+    t = ng.IfPos(th - blend_width - phi, 1.0, ng.IfPos(th - phi, (th - phi) / blend_width, 0.0))
+    f = t * t * (3.0 - 2.0 * t)  # smoothstep
     inside = ng.IfPos(rho - (R - ti), ng.IfPos(R + ti - rho, 1.0, 0.0), 0.0)
     scale = (2.0 * R - rho) / rho
     new = ng.CoefficientFunction((ng.x * scale, ng.y * scale, zc2 - (ng.z - zc) * scale))
