@@ -162,11 +162,16 @@ def held_torque(refinement: float, squeeze: bool, bar: Progress | None = None):
         m = model(refinement)
         held = (_SX, _SY, _D)
         eps = float(sba_analytic.spine_strain(theta)) if squeeze else 0.0
-        steps = 3
-        for j in range(1, steps + 1):
-            m.set_scalar(_SY, -math.tan(theta / n * j / steps))
-            m.set_scalar(_D, m.half_length * (1.0 - eps * j / steps))
-            m.newton("pressure", held)
+        steps = 6
+        try:
+            for j in range(1, steps + 1):
+                m.set_scalar(_SY, -math.tan(theta / n * j / steps))
+                m.set_scalar(_D, m.half_length * (1.0 - eps * j / steps))
+                m.newton("pressure", held)
+        except solver.ConvergenceError:  # held there, the unpressurised actuator buckles
+            if bar is not None:
+                bar.step(f"held {math.degrees(theta):.0f} deg failed")
+            continue
         out[i, 0] = torque_nm(m)
         for k, p in enumerate(MAP_PRESSURES_PA):
             try:
@@ -220,6 +225,8 @@ def compute(refinement: float = SHIPPED_REFINEMENT, progress: bool = True) -> Re
     values = {k: v for k, v in values.items() if math.isfinite(v)}
     grid_a, grid_p = np.meshgrid(MAP_ANGLES_RAD, (0.0,) + MAP_PRESSURES_PA, indexing="ij")
     ok = np.isfinite(plain) & np.isfinite(squeezed)
+    if not ok.any():
+        raise files.CalibrationError("3D SBA: no point of the held map converged")
     curves = {
         "free_bending": {"pressure_pa": ps.tolist(), "angle_rad": th.tolist()},
         "torque_map": {

@@ -321,6 +321,7 @@ class Model:
         res = self.gf.vec.CreateVector()
         res1 = self.gf.vec.CreateVector()
         dv = self.gf.vec.CreateVector()
+        backup = self.gf.vec.CreateVector()
         da = self.gf.vec.CreateVector()
         db = self.gf.vec.CreateVector()
         tol = (rtol**2) * self.energy_scale
@@ -352,8 +353,19 @@ class Model:
             err = abs(ng.InnerProduct(da, res))
             if not math.isfinite(err):
                 break
-            self.gf.vec.data += da
-            self.gf.vec[self.dofs_lam] = p + dp
+            # damping: halve a step whose residual is not finite or grows 100x (a far guess)
+            r0 = res.Norm()
+            backup.data = self.gf.vec
+            for _ in range(6):
+                self.gf.vec.data += da
+                self.gf.vec[self.dofs_lam] = p + dp
+                a.Apply(self.gf.vec, res1)
+                r1 = res1.Norm()
+                if math.isfinite(r1) and r1 < 100.0 * r0:
+                    break
+                self.gf.vec.data = backup
+                da.data *= 0.5
+                dp *= 0.5
             self.newton_iterations += 1
             if err < tol and abs(gap) < 1e-9 * self.length_scale:
                 self.wall_time_s += time.perf_counter() - t0
