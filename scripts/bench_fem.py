@@ -69,8 +69,8 @@ elif job == "jumper":
     out = {"unknowns": r.n_dof, "newton_iterations": r.newton_iterations, **r.values}
 elif job == "wedge":
     from softjump.jumper import shell_fem3d as mod
-    path, m = mod.trace(mod.SHIPPED_REFINEMENT, incision=False, progress=False)
-    out = {"unknowns": m.n_dof, "newton_iterations": m.newton_iterations, **mod.snap(path)}
+    r = mod.compute(mod.SHIPPED_REFINEMENT, incision=False, progress=False)
+    out = {"unknowns": r.n_dof, "newton_iterations": r.newton_iterations, **r.values}
 else:
     from softjump.bhsba import actuator_fem3d as mod
     r = mod.compute(mod.SHIPPED_REFINEMENT, progress=False)

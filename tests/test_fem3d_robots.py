@@ -104,13 +104,16 @@ def test_sba_small_pressure_bend_is_mesh_converged_and_softer_than_the_solid_bea
 
 @pytest.mark.slow
 def test_jumper_wedge_follows_the_axisymmetric_path():
-    """The uncut body on a 90 deg wedge (two symmetry planes) against the 2D axisymmetric
-    solver's shipped path (shell.json, refinement 3): p_c within 3 %, V_1 within 5 %."""
-    path, _ = shell_fem3d.trace(shell_fem3d.CHECK_REFINEMENT, incision=False, progress=False)
-    snap = shell_fem3d.snap(path)
+    """The uncut body on a 90 deg wedge (two symmetry planes), coarse mesh, against the 2D
+    axisymmetric solver's shipped path (shell.json, refinement 3): p_c within 3 %, V_1 within
+    5 %, theta_1 within 3 deg; the initial cavity volume within 0.5 % (closed form 2.3487 mL,
+    softjump/fem/README.md audit check 1)."""
+    res = shell_fem3d.compute(shell_fem3d.CHECK_REFINEMENT, incision=False, progress=False)
+    snap = res.values
     two_d = files.load("jumper", "shell").values
     assert math.isclose(snap["snap_pressure_pa"], two_d["snap_pressure_pa"], rel_tol=0.03)
     assert math.isclose(snap["snap_volume_change_m3"], two_d["snap_volume_change_m3"], rel_tol=0.05)
+    assert math.isclose(snap["initial_cavity_volume_m3"], 2.3487e-6, rel_tol=5e-3)
     np.testing.assert_allclose(snap["theta_1_rad"], two_d["theta_1_rad"], atol=math.radians(3))
 
 

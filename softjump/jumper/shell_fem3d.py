@@ -44,14 +44,11 @@ from softjump.fem3d.progress import Progress
 
 GENERATOR = "softjump.jumper.shell_fem3d"
 NAME = "shell_fem3d"
-REQUIRED = (
-    "snap_pressure_pa",
-    "snap_volume_change_m3",
-    "post_snap_volume_change_m3",
-    "snap_energy_j",
-    "theta_1_rad",
-    "theta_2_rad",
-)
+# What this branch computes (softjump/fem/README.md "Jumper in 3D"): the path to and through
+# the pressure maximum. The post-snap state (V_2, U_s, theta_2, monostability) is NOT computed
+# by default: continuation through the folded middle of the path stalled, and Newton from an
+# inverted-shell guess did not converge (`post_snap_branch`, `compute(post_snap=True)`).
+REQUIRED = ("snap_pressure_pa", "snap_volume_change_m3", "theta_1_rad")
 SLIT_WIDTH_M = 0.1e-3  # ASSUMPTION: kerf of the horizontal branch's cut
 SHIPPED_REFINEMENT = 1.0  # shell maxh = t_i / refinement (one P2 element through the shell)
 CHECK_REFINEMENT = 0.75
@@ -497,14 +494,19 @@ class Result:
     wall_time_s: float
 
 
-def compute(refinement: float = SHIPPED_REFINEMENT, incision: bool = True, progress: bool = True):
-    """The path through the pressure maximum (volume control), then the inverted branch.
+def compute(
+    refinement: float = SHIPPED_REFINEMENT,
+    incision: bool = True,
+    progress: bool = True,
+    post_snap: bool = False,
+):
+    """The path through the pressure maximum (volume control); with `post_snap`, the inverted
+    branch too (does not converge yet, see REQUIRED).
 
     U_s (Eq. 1, the area between the path and p = p_c from the limit point to the post-snap
-    state) is p_c (V_2 - V_1) - (E_2 - E_1), exact on any continuous equilibrium path between
-    the two states (int p dV = dE along it), so the folded middle of the path is not traced.
-    Monostable at zero pressure: the inverted branch, followed down in deflection, ends (its
-    pressure minimum, or where Newton stops finding it) above p = 0.
+    state) would be p_c (V_2 - V_1) - (E_2 - E_1), exact on any continuous equilibrium path
+    between the two states (int p dV = dE along it). Monostable at zero pressure: the inverted
+    branch, followed down in deflection, ends above p = 0.
     """
     path, m = trace_to_limit(refinement, incision, progress=progress)
     factor = 2.0 if incision else 4.0
@@ -512,7 +514,6 @@ def compute(refinement: float = SHIPPED_REFINEMENT, incision: bool = True, progr
     i1 = int(np.argmax([q.pressure_pa for q in path]))
     lim = path[i1]
     p_c = lim.pressure_pa
-    branch, post = post_snap_branch(m, p_c, factor, v0, progress)
     values = {
         "snap_pressure_pa": p_c,
         "snap_volume_change_m3": lim.volume_change_m3,
@@ -522,27 +523,24 @@ def compute(refinement: float = SHIPPED_REFINEMENT, incision: bool = True, progr
         "slit_width_at_snap_m": lim.slit_closure_m,
         "initial_cavity_volume_m3": factor * v0,
         "pressure_scale": jumper_shell.PRESSURE_SCALE,
+        "air_energy_quasi_static_j": SEED_QUASI_STATIC_C * p_c * lim.volume_change_m3,
     }
-    p_branch = [q.pressure_pa for q in branch]
-    values["min_pressure_inverted_branch_pa"] = float(min(p_branch))
-    values["monostable_at_zero_pressure"] = float(min(p_branch) > 0.0)
-    if post is None:
-        raise files.CalibrationError(
-            f"3D jumper (refinement {refinement}): the inverted branch did not reach p_c "
-            f"= {p_c:.1f} Pa (pressures {[round(p) for p in p_branch]})"
+    branch, post = [], None
+    if post_snap:
+        branch, post = post_snap_branch(m, p_c, factor, v0, progress)
+    if post is not None:
+        p_branch = [q.pressure_pa for q in branch]
+        values["min_pressure_inverted_branch_pa"] = float(min(p_branch))
+        values["monostable_at_zero_pressure"] = float(min(p_branch) > 0.0)
+        values["post_snap_volume_change_m3"] = post.volume_change_m3
+        values["snap_energy_j"] = p_c * (post.volume_change_m3 - lim.volume_change_m3) - (
+            post.energy_j - lim.energy_j
         )
-    values["post_snap_volume_change_m3"] = post.volume_change_m3
-    values["snap_energy_j"] = p_c * (post.volume_change_m3 - lim.volume_change_m3) - (
-        post.energy_j - lim.energy_j
-    )
-    values["theta_2_rad"] = post.theta_f_rad
-    values["theta_2_b_rad"] = post.theta_b_rad
-    values["branch_opening_after_snap_m"] = post.branch_opening_m
-    values["slit_width_after_snap_m"] = post.slit_closure_m
-    values["air_energy_quasi_static_j"] = SEED_QUASI_STATIC_C * p_c * lim.volume_change_m3
-    values["energy_ratio_air_to_snap"] = (
-        values["air_energy_quasi_static_j"] / values["snap_energy_j"]
-    )
+        values["theta_2_rad"] = post.theta_f_rad
+        values["theta_2_b_rad"] = post.theta_b_rad
+        values["energy_ratio_air_to_snap"] = (
+            values["air_energy_quasi_static_j"] / values["snap_energy_j"]
+        )
     curves = {
         "pv": {
             "deflection_m": [q.deflection_m for q in path],
@@ -550,15 +548,14 @@ def compute(refinement: float = SHIPPED_REFINEMENT, incision: bool = True, progr
             "volume_change_m3": [q.volume_change_m3 for q in path],
             "theta_f_rad": [q.theta_f_rad for q in path],
             "theta_b_rad": [q.theta_b_rad for q in path],
-        },
-        "inverted_branch": {
-            "deflection_m": [q.deflection_m for q in branch],
-            "pressure_pa": p_branch,
-            "volume_change_m3": [q.volume_change_m3 for q in branch],
-            "theta_f_rad": [q.theta_f_rad for q in branch],
-            "theta_b_rad": [q.theta_b_rad for q in branch],
-        },
+        }
     }
+    if branch:
+        curves["inverted_branch"] = {
+            "deflection_m": [q.deflection_m for q in branch],
+            "pressure_pa": [q.pressure_pa for q in branch],
+            "volume_change_m3": [q.volume_change_m3 for q in branch],
+        }
     return Result(values, curves, m.n_dof, m.newton_iterations, m.wall_time_s)
 
 
@@ -579,7 +576,9 @@ def write(result: Result | None = None, refinement: float = SHIPPED_REFINEMENT, 
             "model symmetric about the vertical branch; seed 000 §2.2 geometry, neo-Hookean "
             "2.0 / 0.5 MPa times the 2D calibration's pressure scale 1.968. Incision: a "
             "through-cut that stays closed (contact with the mirror faces), cavity sealed on "
-            "the quasi-static path. Energies by Eq. 1 on the traced path."
+            "the quasi-static path. Path to and through the pressure maximum only: the "
+            "post-snap state (V_2, U_s, theta_2, monostability) is not computed in this "
+            "version (softjump/fem/README.md)."
         ),
         path=path,
     )
