@@ -125,12 +125,14 @@ def model(refinement: float) -> solver.Model:
 
 
 def bend_angle_rad(m: solver.Model) -> float:
-    """Actuator bend theta = N atan(s_y), positive toward the pressurised face's convex side."""
+    """Actuator bend theta = -N atan(s_y) (rad). Sign convention of this file: face A's
+    pressure bends the actuator to negative theta, and the map's angles use the same axis."""
     return -half_pitches() * math.atan(m.scalar(_SY))
 
 
 def torque_nm(m: solver.Model) -> float:
-    """T = dPi / d theta per actuator (N m) at a held tilt: positive drives +theta."""
+    """T = dPi / d theta per actuator (N m) at a held tilt, the moment holding it there
+    (same axis as `bend_angle_rad`: negative where face A's pressure drives the bend)."""
     s = m.scalar(_SY)
     return 2.0 * m.reaction("pressure", _SY) * (1.0 + s * s)
 
