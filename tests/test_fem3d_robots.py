@@ -129,3 +129,18 @@ def test_mixed_material_energy_is_the_decoupled_form_at_equilibrium():
     d = J ** (-2 / 3) * i1 - 3
     exact = 0.16e6 * d + 0.02e6 * d * d + 0.5 * mat.bulk_modulus_pa * (J - 1) ** 2
     assert math.isclose(w, exact, rel_tol=1e-10)
+
+
+def test_softjump_and_the_3d_modules_import_without_ngsolve():
+    """`import softjump`, the CLI and the 3D calibration modules never import ngsolve (lazy)."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, softjump, softjump.cli, softjump.calibration.run\n"
+        "from softjump.fourchamber import unit_fem3d\n"
+        "from softjump.jumper import shell_fem3d\n"
+        "from softjump.bhsba import actuator_fem3d\n"
+        "assert 'ngsolve' not in sys.modules and 'netgen' not in sys.modules\n"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True)
