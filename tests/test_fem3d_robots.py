@@ -5,6 +5,7 @@ from __future__ import annotations
 import io
 import math
 
+import numpy as np
 import pytest
 
 from softjump import jsonio, paths
@@ -107,6 +108,21 @@ def test_sba_small_pressure_bend_is_mesh_converged_and_softer_than_the_solid_bea
     assert abs(bends[1]) > theta_solid
 
 
+@pytest.mark.slow
+def test_jumper_wedge_follows_the_axisymmetric_path():
+    """The uncut body on a 90 deg wedge (two symmetry planes), coarse mesh, against the 2D
+    axisymmetric solver's shipped path (shell.json, refinement 3): p_c within 3 %, V_1 within
+    5 %, theta_1 within 3 deg; the initial cavity volume within 0.5 % (closed form 2.3487 mL,
+    softjump/fem/README.md audit check 1)."""
+    res = shell_fem3d.compute(shell_fem3d.CHECK_REFINEMENT, incision=False, progress=False)
+    snap = res.values
+    two_d = files.load("jumper", "shell").values
+    assert math.isclose(snap["snap_pressure_pa"], two_d["snap_pressure_pa"], rel_tol=0.03)
+    assert math.isclose(snap["snap_volume_change_m3"], two_d["snap_volume_change_m3"], rel_tol=0.05)
+    assert math.isclose(snap["initial_cavity_volume_m3"], 2.3487e-6, rel_tol=5e-3)
+    np.testing.assert_allclose(snap["theta_1_rad"], two_d["theta_1_rad"], atol=math.radians(3))
+
+
 def test_mixed_material_energy_is_the_decoupled_form_at_equilibrium():
     """W(F, q) at q = kappa (J - 1) equals the decoupled energy with kappa/2 (J - 1)^2."""
     mat = materials.Yeoh(0.16e6, 0.02e6, bulk_ratio=50.0)
@@ -119,3 +135,18 @@ def test_mixed_material_energy_is_the_decoupled_form_at_equilibrium():
     d = J ** (-2 / 3) * i1 - 3
     exact = 0.16e6 * d + 0.02e6 * d * d + 0.5 * mat.bulk_modulus_pa * (J - 1) ** 2
     assert math.isclose(w, exact, rel_tol=1e-10)
+
+
+def test_softjump_and_the_3d_modules_import_without_ngsolve():
+    """`import softjump`, the CLI and the 3D calibration modules never import ngsolve (lazy)."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, softjump, softjump.cli, softjump.calibration.run\n"
+        "from softjump.fourchamber import unit_fem3d\n"
+        "from softjump.jumper import shell_fem3d\n"
+        "from softjump.bhsba import actuator_fem3d\n"
+        "assert 'ngsolve' not in sys.modules and 'netgen' not in sys.modules\n"
+    )
+    subprocess.run([sys.executable, "-c", code], check=True)

@@ -40,12 +40,12 @@ REQUIRES = "ngsolve"  # softjump.calibration.run skips this file without the fem
 GENERATOR = "softjump.bhsba.actuator_fem3d"
 NAME = "sba_fem3d"
 MATERIAL = materials.Yeoh(0.019e6, 0.0009e6, -4.75e-6 * 1e6)  # Ecoflex-50, seed 002 §5 (Pa)
-SHIPPED_REFINEMENT = 2  # elements per mm (maxh = 1 mm / refinement)
-CHECK_REFINEMENT = 1
+SHIPPED_REFINEMENT = 1.0  # elements per mm (maxh = 1 mm / refinement)
+CHECK_REFINEMENT = 0.75
 # 4 kPa steps toward the swimmer's 160 kPa; the sweep stops at the first failure (the chambers
 # balloon near 20 kPa in this reading, softjump/fem/README.md "3D FEM")
 FREE_PRESSURES_PA = tuple(np.arange(0.0, 160.0e3 + 1.0, 4.0e3))
-MAP_PRESSURES_PA = (4.0e3, 8.0e3, 12.0e3, 16.0e3)
+MAP_PRESSURES_PA = (4.0e3, 8.0e3, 12.0e3)
 MAP_ANGLES_RAD = tuple(math.radians(a) for a in (-60.0, -30.0, 0.0, 30.0, 60.0))
 SEED_PRESSURES_PA = (80.0e3, 90.0e3, 160.0e3)  # H-SBA swing, gripper, swimmer (seed 002)
 REQUIRED = ("free_angle_at_8kpa_rad", "free_angle_at_16kpa_rad", "blocked_torque_at_8kpa_nm")
@@ -127,12 +127,14 @@ def model(refinement: float) -> solver.Model:
 
 
 def bend_angle_rad(m: solver.Model) -> float:
-    """Actuator bend theta = N atan(s_y), positive toward the pressurised face's convex side."""
+    """Actuator bend theta = -N atan(s_y) (rad). Sign convention of this file: face A's
+    pressure bends the actuator to negative theta, and the map's angles use the same axis."""
     return -half_pitches() * math.atan(m.scalar(_SY))
 
 
 def torque_nm(m: solver.Model) -> float:
-    """T = dPi / d theta per actuator (N m) at a held tilt: positive drives +theta."""
+    """T = dPi / d theta per actuator (N m) at a held tilt, the moment holding it there
+    (same axis as `bend_angle_rad`: negative where face A's pressure drives the bend)."""
     s = m.scalar(_SY)
     return 2.0 * m.reaction("pressure", _SY) * (1.0 + s * s)
 
@@ -164,11 +166,16 @@ def held_torque(refinement: float, squeeze: bool, bar: Progress | None = None):
         m = model(refinement)
         held = (_SX, _SY, _D)
         eps = float(actuator_analytic.spine_strain(theta)) if squeeze else 0.0
-        steps = 3
-        for j in range(1, steps + 1):
-            m.set_scalar(_SY, -math.tan(theta / n * j / steps))
-            m.set_scalar(_D, m.half_length * (1.0 - eps * j / steps))
-            m.newton("pressure", held)
+        steps = 6
+        try:
+            for j in range(1, steps + 1):
+                m.set_scalar(_SY, -math.tan(theta / n * j / steps))
+                m.set_scalar(_D, m.half_length * (1.0 - eps * j / steps))
+                m.newton("pressure", held)
+        except solver.ConvergenceError:  # held there, the unpressurised actuator buckles
+            if bar is not None:
+                bar.step(f"held {math.degrees(theta):.0f} deg failed")
+            continue
         out[i, 0] = torque_nm(m)
         for k, p in enumerate(MAP_PRESSURES_PA):
             try:
@@ -222,6 +229,8 @@ def compute(refinement: float = SHIPPED_REFINEMENT, progress: bool = True) -> Re
     values = {k: v for k, v in values.items() if math.isfinite(v)}
     grid_a, grid_p = np.meshgrid(MAP_ANGLES_RAD, (0.0,) + MAP_PRESSURES_PA, indexing="ij")
     ok = np.isfinite(plain) & np.isfinite(squeezed)
+    if not ok.any():
+        raise files.CalibrationError("3D SBA: no point of the held map converged")
     curves = {
         "free_bending": {"pressure_pa": ps.tolist(), "angle_rad": th.tolist()},
         "torque_map": {

@@ -32,6 +32,7 @@ body, as the 2D model's one z support). Without incision the same code makes a 9
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 from typing import Any
 
@@ -46,18 +47,16 @@ from softjump.jumper import shell_calibration
 REQUIRES = "ngsolve"  # softjump.calibration.run skips this file without the fem3d extra
 GENERATOR = "softjump.jumper.shell_fem3d"
 NAME = "shell_fem3d"
-REQUIRED = (
-    "snap_pressure_pa",
-    "snap_volume_change_m3",
-    "post_snap_volume_change_m3",
-    "snap_energy_j",
-    "theta_1_rad",
-    "theta_2_rad",
-)
+# What this branch computes (softjump/fem/README.md "Jumper in 3D"): the path to and through
+# the pressure maximum. The post-snap state (V_2, U_s, theta_2, monostability) is NOT computed
+# by default: continuation through the folded middle of the path stalled, and Newton from an
+# inverted-shell guess did not converge (`post_snap_branch`, `compute(post_snap=True)`).
+REQUIRED = ("snap_pressure_pa", "snap_volume_change_m3", "theta_1_rad")
 SLIT_WIDTH_M = 0.1e-3  # ASSUMPTION: kerf of the horizontal branch's cut
 SHIPPED_REFINEMENT = 1.0  # shell maxh = t_i / refinement (one P2 element through the shell)
 CHECK_REFINEMENT = 0.75
 BULK_RATIO = materials.DEFAULT_BULK_RATIO
+RIKS_MAXIT = 10  # Newton iterations before a Riks step is retried shorter (solver choice)
 # Seed 000 §2.2 / §3.1 numbers this file is compared with (also in shell_seed)
 SEED_SNAP_PRESSURE_PA = 28.0e3
 SEED_V1_M3 = 1.7e-6
@@ -291,6 +290,7 @@ def trace(
     max_steps: int = 120,
     progress: bool = True,
     m: solver.Model | None = None,
+    stop_after_limit: bool = False,
 ) -> tuple[list[PathPoint], solver.Model]:
     """The p-V path until p is back at p_c after the snap (Riks in deflection and pressure).
 
@@ -348,7 +348,7 @@ def trace(
         x_pred.data = prev + ds * tangent
         m.gf.vec.data = x_pred
         try:
-            its = m.newton_riks(x_pred, tangent, weights, m.held_scalars)
+            its = m.newton_riks(x_pred, tangent, weights, m.held_scalars, maxit=RIKS_MAXIT)
             new_t.data = m.gf.vec - prev
             if wdot(new_t, tangent) <= 0.0:
                 raise solver.ConvergenceError("the step turned the path back")
@@ -369,13 +369,69 @@ def trace(
         bar.update(w_now, f"p {p_now / 1e3:.2f} kPa")
         if its <= 4:
             ds = min(ds_max, 1.5 * ds)
-        elif its > 8:
+        elif its > 6:
             ds *= 0.7
         p_max = max(p_max, p_now)
+        if stop_after_limit and p_now < 0.97 * p_max:
+            break
         if p_now < 0.9 * p_max:
             passed = True
         if passed and p_now >= p_max:
             break
+    bar.close()
+    return path, m
+
+
+def trace_to_limit(
+    refinement: float = SHIPPED_REFINEMENT,
+    incision: bool = True,
+    first_step_m3: float = 0.15e-6,
+    min_step_m3: float = 0.005e-6,
+    progress: bool = True,
+) -> tuple[list[PathPoint], solver.Model]:
+    """Volume control (regular at the pressure maximum) until p has fallen 3 % below it."""
+    m = model(refinement, incision)
+    factor = 2.0 if incision else 4.0
+    v0 = m.volume()
+    bar = Progress(1.0, "jumper shell (3D)" + (" cut" if incision else "") + " to p_c", progress)
+
+    def point():
+        tf_, tb_ = bar_angles(m)
+        bo, sc = _openings(m)
+        return PathPoint(
+            m.mean_displacement(),
+            m.pressure(),
+            factor * (m.volume() - v0),
+            factor * m.stored_energy(),
+            tf_,
+            tb_,
+            bo,
+            sc,
+        )
+
+    path = [point()]
+    dv, p_max = first_step_m3, 0.0
+    saved = m.gf.vec.CreateVector()
+    while dv >= min_step_m3:
+        saved.data = m.gf.vec
+        target = v0 + (path[-1].volume_change_m3 + dv) / factor
+        try:
+            st = m.solve("syringe", target, held_scalars=m.held_scalars)
+        except solver.ConvergenceError:
+            m.gf.vec.data = saved
+            dv *= 0.5
+            continue
+        path.append(point())
+        p_max = max(p_max, st.pressure_pa)
+        bar.update(
+            min(p_max / max(SEED_SNAP_PRESSURE_PA, 1.0), 1.0), f"p {st.pressure_pa / 1e3:.2f} kPa"
+        )
+        if st.pressure_pa < 0.97 * p_max:
+            break
+        if st.iterations > 5 or (
+            len(path) > 2 and st.pressure_pa > 0.9 * p_max and path[-2].pressure_pa > 0.9 * p_max
+        ):
+            dv = max(min_step_m3, 0.6 * dv)
     bar.close()
     return path, m
 
@@ -441,24 +497,53 @@ class Result:
     wall_time_s: float
 
 
-def compute(refinement: float = SHIPPED_REFINEMENT, incision: bool = True, progress: bool = True):
-    """Trace the path, read the snap; CalibrationError if the path does not come back to p_c."""
-    path, m = trace(refinement, incision, progress=progress)
-    values = snap(path)
-    missing = [k for k in REQUIRED if not math.isfinite(values.get(k, math.nan))]
-    if missing:
-        raise files.CalibrationError(
-            f"3D jumper path (refinement {refinement}) ended before the snap was read: "
-            f"{missing} missing (last pressure {path[-1].pressure_pa:.1f} Pa)"
+def compute(
+    refinement: float = SHIPPED_REFINEMENT,
+    incision: bool = True,
+    progress: bool = True,
+    post_snap: bool = False,
+):
+    """The path through the pressure maximum (volume control); with `post_snap`, the inverted
+    branch too (does not converge yet, see REQUIRED).
+
+    U_s (Eq. 1, the area between the path and p = p_c from the limit point to the post-snap
+    state) would be p_c (V_2 - V_1) - (E_2 - E_1), exact on any continuous equilibrium path
+    between the two states (int p dV = dE along it). Monostable at zero pressure: the inverted
+    branch, followed down in deflection, ends above p = 0.
+    """
+    path, m = trace_to_limit(refinement, incision, progress=progress)
+    factor = 2.0 if incision else 4.0
+    v0 = m.volume() - path[-1].volume_change_m3 / factor
+    i1 = int(np.argmax([q.pressure_pa for q in path]))
+    lim = path[i1]
+    p_c = lim.pressure_pa
+    values = {
+        "snap_pressure_pa": p_c,
+        "snap_volume_change_m3": lim.volume_change_m3,
+        "theta_1_rad": lim.theta_f_rad,
+        "theta_1_b_rad": lim.theta_b_rad,
+        "branch_opening_at_snap_m": lim.branch_opening_m,
+        "slit_width_at_snap_m": lim.slit_closure_m,
+        "initial_cavity_volume_m3": factor * v0,
+        "pressure_scale": shell_calibration.PRESSURE_SCALE,
+        "air_energy_quasi_static_j": SEED_QUASI_STATIC_C * p_c * lim.volume_change_m3,
+    }
+    branch, post = [], None
+    if post_snap:
+        branch, post = post_snap_branch(m, p_c, factor, v0, progress)
+    if post is not None:
+        p_branch = [q.pressure_pa for q in branch]
+        values["min_pressure_inverted_branch_pa"] = float(min(p_branch))
+        values["monostable_at_zero_pressure"] = float(min(p_branch) > 0.0)
+        values["post_snap_volume_change_m3"] = post.volume_change_m3
+        values["snap_energy_j"] = p_c * (post.volume_change_m3 - lim.volume_change_m3) - (
+            post.energy_j - lim.energy_j
         )
-    p_c, v1 = values["snap_pressure_pa"], values["snap_volume_change_m3"]
-    values["initial_cavity_volume_m3"] = 0.0  # placeholder, replaced below
-    values["air_energy_quasi_static_j"] = SEED_QUASI_STATIC_C * p_c * v1
-    values["energy_ratio_air_to_snap"] = (
-        values["air_energy_quasi_static_j"] / values["snap_energy_j"]
-    )
-    values["pressure_scale"] = shell_calibration.PRESSURE_SCALE
-    values.pop("initial_cavity_volume_m3")
+        values["theta_2_rad"] = post.theta_f_rad
+        values["theta_2_b_rad"] = post.theta_b_rad
+        values["energy_ratio_air_to_snap"] = (
+            values["air_energy_quasi_static_j"] / values["snap_energy_j"]
+        )
     curves = {
         "pv": {
             "deflection_m": [q.deflection_m for q in path],
@@ -468,6 +553,12 @@ def compute(refinement: float = SHIPPED_REFINEMENT, incision: bool = True, progr
             "theta_b_rad": [q.theta_b_rad for q in path],
         }
     }
+    if branch:
+        curves["inverted_branch"] = {
+            "deflection_m": [q.deflection_m for q in branch],
+            "pressure_pa": [q.pressure_pa for q in branch],
+            "volume_change_m3": [q.volume_change_m3 for q in branch],
+        }
     return Result(values, curves, m.n_dof, m.newton_iterations, m.wall_time_s)
 
 
@@ -488,7 +579,126 @@ def write(result: Result | None = None, refinement: float = SHIPPED_REFINEMENT, 
             "model symmetric about the vertical branch; seed 000 §2.2 geometry, neo-Hookean "
             "2.0 / 0.5 MPa times the 2D calibration's pressure scale 1.968. Incision: a "
             "through-cut that stays closed (contact with the mirror faces), cavity sealed on "
-            "the quasi-static path. Energies by Eq. 1 on the traced path."
+            "the quasi-static path. Path to and through the pressure maximum only: the "
+            "post-snap state (V_2, U_s, theta_2, monostability) is not computed in this "
+            "version (softjump/fem/README.md)."
         ),
         path=path,
     )
+
+
+def set_inverted_guess(m: solver.Model) -> None:
+    """Displacements that invert the spherical shell about its rim plane (a starting guess).
+
+    A point at radius rho and polar angle phi about the sphere's centre c goes to the mirrored
+    centre c' (about the plane of the rim's mid-surface) at radius 2 r_i - rho, polar angle
+    pi - phi: the mid-surface maps isometrically, the thickness keeps its orientation, and the
+    rim's mid-surface stays put. Blended (smoothstep) to zero over the last 0.5 rad before the
+    rim, where the shell meets the film (no element inverted); zero outside the shell.
+    """
+    ng = m.ng
+    b = jumper_body.BODY
+    R, th, ti, tf = (
+        b.shell_radius_m,
+        b.shell_polar_angle_rad,
+        b.shell_thickness_m,
+        b.film_thickness_m,
+    )
+    zc = tf - (R + ti / 2) * math.cos(th)
+    z_rim = zc + R * math.cos(th)
+    zc2 = 2.0 * z_rim - zc
+    rho = ng.sqrt(ng.x * ng.x + ng.y * ng.y + (ng.z - zc) * (ng.z - zc))
+    phi = ng.atan2(ng.sqrt(ng.x * ng.x + ng.y * ng.y), ng.z - zc)
+    blend_width = 0.5  # rad: narrower blends (0.15, 0.3) invert elements near the rim
+    t = ng.IfPos(th - blend_width - phi, 1.0, ng.IfPos(th - phi, (th - phi) / blend_width, 0.0))
+    f = t * t * (3.0 - 2.0 * t)  # smoothstep
+    inside = ng.IfPos(rho - (R - ti), ng.IfPos(R + ti - rho, 1.0, 0.0), 0.0)
+    scale = (2.0 * R - rho) / rho
+    new = ng.CoefficientFunction((ng.x * scale, ng.y * scale, zc2 - (ng.z - zc) * scale))
+    here = ng.CoefficientFunction((ng.x, ng.y, ng.z))
+    m.displacement().Set(f * inside * (new - here))
+
+
+def post_snap_branch(
+    m: solver.Model,
+    p_c: float,
+    factor: float,
+    v0: float,
+    progress: bool = True,
+    step_m: float = 0.25e-3,
+) -> tuple[list[PathPoint], PathPoint | None]:
+    """The inverted branch under deflection control: up to p_c (the post-snap state) and down
+    toward zero pressure. Returns (branch points by deflection, the state at p_c or None)."""
+    set_inverted_guess(m)
+    m.gf.vec[m.dofs_lam] = 0.0
+    w = m.mean_displacement()
+    bar = Progress(1, "jumper post-snap branch", progress)
+    m.solve("displacement", w, held_scalars=m.held_scalars, maxit=40)
+
+    def point(delta):
+        tf_, tb_ = bar_angles(m)
+        bo, sc = _openings(m)
+        return PathPoint(
+            delta,
+            m.pressure(),
+            factor * (m.volume() - v0),
+            factor * m.stored_energy(),
+            tf_,
+            tb_,
+            bo,
+            sc,
+        )
+
+    pts = [point(w)]
+    saved = m.gf.vec.CreateVector()
+    start = m.gf.vec.CreateVector()
+    start.data = m.gf.vec
+    # up (deeper) until p >= p_c
+    step = step_m if pts[0].pressure_pa < p_c else -step_m
+    delta = w
+    for _ in range(40):
+        saved.data = m.gf.vec
+        try:
+            m.solve("displacement", delta + step, held_scalars=m.held_scalars)
+        except solver.ConvergenceError:
+            m.gf.vec.data = saved
+            step *= 0.5
+            if abs(step) < step_m / 16:
+                break
+            continue
+        delta += step
+        pts.append(point(delta))
+        bar.update(0.5, f"p {m.pressure() / 1e3:.2f} kPa")
+        if (step > 0) == (pts[-1].pressure_pa >= p_c):
+            break
+    # down (shallower) from the start toward zero pressure or the branch's end
+    m.gf.vec.data = start
+    delta, step = w, -step_m
+    for _ in range(60):
+        saved.data = m.gf.vec
+        try:
+            m.solve("displacement", delta + step, held_scalars=m.held_scalars)
+        except solver.ConvergenceError:
+            m.gf.vec.data = saved
+            step *= 0.5
+            if abs(step) < step_m / 16:
+                break
+            continue
+        delta += step
+        pts.append(point(delta))
+        bar.update(0.8, f"p {m.pressure() / 1e3:.2f} kPa")
+        if pts[-1].pressure_pa < 0.0 or pts[-1].pressure_pa > p_c:
+            break
+    bar.close()
+    pts.sort(key=lambda q: q.deflection_m)
+    at_pc = None
+    for a, b in itertools.pairwise(pts):
+        if (a.pressure_pa - p_c) * (b.pressure_pa - p_c) <= 0.0 and a.pressure_pa != b.pressure_pa:
+            wgt = (p_c - a.pressure_pa) / (b.pressure_pa - a.pressure_pa)
+            vals = {
+                k: getattr(a, k) + wgt * (getattr(b, k) - getattr(a, k))
+                for k in PathPoint.__dataclass_fields__
+            }
+            at_pc = PathPoint(**vals)
+            break
+    return pts, at_pc
