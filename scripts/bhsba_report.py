@@ -102,7 +102,7 @@ def table_section() -> None:
 
 def pads_section() -> None:
     print("## pads' frictions, 20 kPa 3.2 Hz, 3-run (grip / slide / floor)")
-    saved = (crawler_model.FOOT_GRIP_FRICTION, crawler_model.FOOT_SLIDE_FRICTION, crawler_model.HEEL_FRICTION)
+    saved = crawler_model.HEEL_FRICTION
     try:
         for grip, slide, floor in (
             (0.8, 0.2, 0.2),
@@ -111,15 +111,17 @@ def pads_section() -> None:
             (0.8, 0.3, 0.2),
             (0.8, 0.1, 0.1),
         ):
-            crawler_model.FOOT_GRIP_FRICTION, crawler_model.FOOT_SLIDE_FRICTION, crawler_model.HEEL_FRICTION = (
-                grip,
-                slide,
-                floor,
-            )
-            row = [_ensemble(THREE, variant=v) for v in ("sba", "h-sba")]
+            crawler_model.HEEL_FRICTION = floor
+            row = [
+                _ensemble(
+                    THREE,
+                    params=BhsbaParams(variant=v, foot_grip_friction=grip, foot_slide_friction=slide),
+                )
+                for v in ("sba", "h-sba")
+            ]
             print(f"{grip} / {slide} ({floor}): SBA {row[0]}; H-SBA {row[1]}")
     finally:
-        crawler_model.FOOT_GRIP_FRICTION, crawler_model.FOOT_SLIDE_FRICTION, crawler_model.HEEL_FRICTION = saved
+        crawler_model.HEEL_FRICTION = saved
     print("## slope (20 kPa, 3.2 Hz, 3-run)")
     for slope in (5.0, 10.0):
         for variant in ("bh-sba", "sba", "h-sba"):

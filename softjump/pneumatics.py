@@ -93,11 +93,13 @@ def isothermal_fill_step(
     target_pa: np.ndarray,
     volume_m3: np.ndarray,
     new_volume_m3: np.ndarray,
-    max_flow_m3_per_s: float,
+    max_flow_m3_per_s: float | np.ndarray,
     dt_s: float,
     atmospheric_pressure_pa: float = ATMOSPHERIC_PRESSURE_PA,
 ) -> np.ndarray:
     """Gauge pressure of a gas volume after dt_s, fed through a flow limit (isothermal, ideal gas).
+
+    `max_flow_m3_per_s` may be one limit or one per volume (an orifice's, set by its drop).
 
     The air held, as a standard-air volume N = (p + p0) V / p0, changes only by the line's flow q
     (standard m^3/s): N' = N + q dt, so a volume changing from V to V' (a chamber that bends or
@@ -106,7 +108,8 @@ def isothermal_fill_step(
     With V' = V this is dp/dt = clip(., +-p0 Q / V), the constant-volume flow limit.
     """
     validation.positive("dt_s", dt_s, "s")
-    if not max_flow_m3_per_s > 0.0:
+    limit = np.asarray(max_flow_m3_per_s, dtype=float)
+    if not np.all(limit > 0.0):
         raise validation.InputError(f"max_flow_m3_per_s must be > 0, got {max_flow_m3_per_s!r}")
     p0 = atmospheric_pressure_pa
     volume = np.asarray(volume_m3, dtype=float)
@@ -117,7 +120,7 @@ def isothermal_fill_step(
         )
     held = (np.asarray(pressure_pa, dtype=float) + p0) * volume / p0
     wanted = (np.asarray(target_pa, dtype=float) + p0) * new_volume / p0
-    if math.isinf(max_flow_m3_per_s):
+    if np.all(np.isinf(limit)):
         return np.broadcast_to(np.asarray(target_pa, dtype=float), held.shape).copy()
-    flow = np.clip((wanted - held) / dt_s, -max_flow_m3_per_s, max_flow_m3_per_s)
+    flow = np.clip((wanted - held) / dt_s, -limit, limit)
     return (held + flow * dt_s) * p0 / new_volume - p0

@@ -19,6 +19,7 @@ from softjump.bhsba import policies, swimmer_model
 from softjump.bhsba.crawl import DirectionalFeet
 from softjump.bhsba.gripper_model import GRIPPER_LIFT_RANGE_M
 from softjump.bhsba.params import (
+    CRAWLER_PRETENSION_M,
     GRIPPER_PRETENSION_M,
     SEED_PRETENSION_M,
     VARIANTS,
@@ -99,7 +100,7 @@ def swing(
 @SUITE.add("benchmarking")
 def crawl(
     time_limit=_CRAWL_TIME_LIMIT, random=None, environment_kwargs=None, variant="bh-sba",
-    pretension_m=SEED_PRETENSION_M, slope_rad=0.0,
+    pretension_m=CRAWLER_PRETENSION_M, slope_rad=0.0,
 ):
     """Crawl forward (+x) on a floor tilted by slope_rad; `variant` sba, h-sba or bh-sba."""
     p = _params("crawl", variant, pretension_m)
@@ -154,7 +155,7 @@ class Physics(mujoco.Physics):
     def configure_feet(self, slope_rad: float) -> None:
         """The crawler's directional pads (`crawl.DirectionalFeet`), gripping up the floor."""
         along = np.array([math.cos(slope_rad), 0.0, math.sin(slope_rad)])
-        pads = DirectionalFeet(self.model.ptr, along=along)
+        pads = DirectionalFeet(self.model.ptr, along=along, params=self._joints["spine_hinge"])
         self._driver.before_physics_step = pads.update
 
     def set_command(self, command_pa: np.ndarray) -> None:

@@ -44,7 +44,7 @@ def test_directional_pads_hold_on_an_incline_up_to_their_friction_angle():
     tan = 0.75 mu_slide and slides at 1.3 mu_slide; facing uphill (downhill is backward) it
     holds at 0.85 mu_grip and slides at 1.15 mu_grip. Holding: < 0.5 mm in 0.3 s (MuJoCo's soft
     contacts creep ~1 mm/s); sliding: > 3 mm."""
-    slide, grip = crawler_model.FOOT_SLIDE_FRICTION, crawler_model.FOOT_GRIP_FRICTION
+    slide, grip = BhsbaParams().foot_slide_friction, BhsbaParams().foot_grip_friction
     assert abs(_slide_on_incline(-math.atan(0.75 * slide))) < 5e-4  # faces downhill, holds
     assert _slide_on_incline(-math.atan(1.3 * slide)) > 3e-3  # slides forward, downhill
     assert abs(_slide_on_incline(math.atan(0.85 * grip))) < 5e-4  # faces uphill, grips
@@ -92,9 +92,8 @@ def test_weight_loaded_arch_matches_the_closed_form(monkeypatch):
     lowers it 0.39 deg at 6 mm with the shipped map; measured 54.47 against 54.38 deg)."""
     from scipy import optimize
 
-    for name in ("HEEL_FRICTION", "FOOT_SLIDE_FRICTION", "FOOT_GRIP_FRICTION"):
-        monkeypatch.setattr(crawler_model, name, 0.01)
-    p = BhsbaParams(pretension_m=6e-3)
+    monkeypatch.setattr(crawler_model, "HEEL_FRICTION", 0.01)  # the floor's
+    p = BhsbaParams(pretension_m=6e-3, foot_grip_friction=0.01, foot_slide_friction=0.01)
     rest = analytic.rest_angle_rad(p)
 
     def net(theta):
@@ -106,7 +105,7 @@ def test_weight_loaded_arch_matches_the_closed_form(monkeypatch):
     m = model.compile_model("crawler", p)
     d = mujoco.MjData(m)
     phi = 0.5 * rest  # stand arched at the unloaded rest angle, feet on the floor
-    hinge_z = 0.5 * p.length_m * math.sin(phi) + crawler_model.LEG_LENGTH_M * math.cos(phi)
+    hinge_z = 0.5 * p.length_m * math.sin(phi) + p.crawler_leg_length_m * math.cos(phi)
     d.qpos[:8] = [
         0,
         0,

@@ -16,9 +16,9 @@ from softjump.bhsba import analytic, crawler_model, model
 from softjump.bhsba.driver import SpineDriver
 from softjump.bhsba.experiment import alternating_command, check_pressure, require_cycles
 from softjump.bhsba.params import (
+    CRAWLER_PRETENSION_M,
     SEED_FREQUENCY_HZ,
     SEED_PRESSURE_PA,
-    SEED_PRETENSION_M,
     BhsbaParams,
 )
 from softjump.constants import GRAVITY_M_PER_S2
@@ -43,13 +43,15 @@ class DirectionalFeet:
         along: np.ndarray | None = None,
         grip: float | None = None,
         slide: float | None = None,
+        params: BhsbaParams | None = None,
     ):
         self.ids = np.array([m.geom(name).id for name in legs])
         self.pad_ids = [int(g) for g in self.ids]
         self.floor = int(m.geom("floor").id)
         self.along = np.array([1.0, 0.0, 0.0]) if along is None else np.asarray(along, float)
-        self.grip = crawler_model.FOOT_GRIP_FRICTION if grip is None else grip
-        self.slide = crawler_model.FOOT_SLIDE_FRICTION if slide is None else slide
+        p = params or BhsbaParams()  # the pads' frictions: FITTED (`softjump fit bhsba`)
+        self.grip = p.foot_grip_friction if grip is None else grip
+        self.slide = p.foot_slide_friction if slide is None else slide
         self._force = np.zeros(6)
         self._every = max(round(self.UPDATE_INTERVAL_S / m.opt.timestep), 1)
         self._calls = 0
@@ -127,7 +129,7 @@ class CrawlResult:
 
 def crawl(
     variant: str = "bh-sba",
-    pretension_m: float = SEED_PRETENSION_M,
+    pretension_m: float = CRAWLER_PRETENSION_M,
     pressure_pa: float = SEED_PRESSURE_PA,
     frequency_hz: float = SEED_FREQUENCY_HZ,
     slope_rad: float = 0.0,
@@ -171,7 +173,9 @@ def crawl(
     along = np.array([math.cos(slope_rad), 0.0, math.sin(slope_rad)])
     if pad_direction not in (1, -1):
         raise validation.InputError(f"pad_direction must be 1 or -1, got {pad_direction!r}")
-    pads = DirectionalFeet(m, along=pad_direction * along) if feet == "directional" else None
+    pads = (
+        DirectionalFeet(m, along=pad_direction * along, params=p) if feet == "directional" else None
+    )
     dt = m.opt.timestep
     if pads is not None:
         driver.before_physics_step = pads.update
@@ -246,7 +250,7 @@ def _servo_target_rad(time_s: float, amplitude_rad: float, frequency_hz: float) 
 def anchored_gait_speed_m_per_s(
     amplitude_rad: float,
     frequency_hz: float,
-    leg_length_m: float = crawler_model.LEG_LENGTH_M,
+    leg_length_m: float | None = None,
     foot_radius_m: float = crawler_model.CRAWLER_LEG_RADIUS_M,
 ) -> float:
     """Quasi-static speed of the crawler whose feet anchor in turn (closed form).
@@ -256,6 +260,8 @@ def anchored_gait_speed_m_per_s(
     the feet spread, front feet while they close: the body advances by the change of the
     feet's span, 4 l sin(A / 2) + 2 r A, once per gait period.
     """
+    if leg_length_m is None:
+        leg_length_m = BhsbaParams().crawler_leg_length_m
     return frequency_hz * (
         4.0 * leg_length_m * math.sin(0.5 * amplitude_rad) + 2.0 * foot_radius_m * amplitude_rad
     )
@@ -274,7 +280,7 @@ def crawler_weight_torque_nm(p: BhsbaParams, theta_rad: float | np.ndarray) -> n
     spine = p.spine_mass_kg if p.has_spine else 0.0
     m_body = 0.5 * (p.n_actuators * p.actuator_mass_kg + spine)
     m_legs = 2.0 * crawler_model.crawler_leg_mass_kg(p)
-    l, quarter = crawler_model.LEG_LENGTH_M, 0.25 * p.length_m
+    l, quarter = p.crawler_leg_length_m, 0.25 * p.length_m
     du_dphi = m_body * (quarter * np.cos(phi) - l * np.sin(phi)) - m_legs * 0.5 * l * np.sin(phi)
     return GRAVITY_M_PER_S2 * du_dphi  # 2 g (...) d/dphi, times dphi/dtheta = 1/2
 

@@ -29,15 +29,14 @@ from softjump.mjcf import significant_all as sig_all
 # Crawler, ASSUMPTIONS (the seed's legs, Fig. 4 of the main paper, are not in the supplement).
 CRAWLER_MASS_KG = 45.0e-3  # seed 002 Movie S4: 45 g
 CRAWLER_WIDTH_M = 60.0e-3  # seed 002 Movie S4: 6 cm wide (feet at the outer edge)
-LEG_LENGTH_M = 25.0e-3  # ASSUMPTION: feet below the belly in both rest states
 CRAWLER_LEG_RADIUS_M = 2.0e-3  # ASSUMPTION: leg capsule radius (rounded tip)
 LEG_RAKE_RAD = math.radians(20.0)  # ASSUMPTION: legs raked backward (feet="rigid" only)
 # Directional feet (default), ASSUMPTION: each leg ends in a pad that grips when loaded backward
 # and slides when dragged forward (the ratchet a raked leg or a scaled pad makes), as a Coulomb
 # friction coefficient chosen by the direction of the pad's tangential load
-# (`crawl.DirectionalFeet`). Values: the ratchet option's silicone toe and smooth heel.
-FOOT_GRIP_FRICTION = 0.8  # ASSUMPTION: silicone pad, loaded backward
-FOOT_SLIDE_FRICTION = 0.2  # ASSUMPTION: smooth PLA, dragged forward (= the floor's value)
+# (`crawl.DirectionalFeet`). The leg length and the pads' two frictions are FITTED
+# (`BhsbaParams.crawler_leg_length_m`, `foot_grip_friction`, `foot_slide_friction`; their
+# unfitted values, the ratchet option's silicone toe and smooth heel, in `params.UNFITTED`).
 FEET = ("directional", "rigid", "ratchet")
 CRAWLER_LEGS = ("rear_leg_left", "rear_leg_right", "front_leg_left", "front_leg_right")
 # Ratchet (pawl) feet, ASSUMPTIONS: a stated mechanism standing in for the seed's legs.
@@ -103,8 +102,8 @@ def crawler_spec(
     """The crawler: the actuator as the body, bending in the sagittal plane, four legs.
 
     `feet="directional"` (default): legs normal to the links, their tips carrying the slide
-    friction `FOOT_SLIDE_FRICTION`; `crawl.DirectionalFeet` raises a tip to
-    `FOOT_GRIP_FRICTION` while its load points backward (anchoring pads, README "Crawler").
+    friction `p.foot_slide_friction`; `crawl.DirectionalFeet` raises a tip to
+    `p.foot_grip_friction` while its load points backward (anchoring pads, README "Crawler").
     `feet="rigid"`: rigid legs raked back by `leg_rake_rad` (tips behind the hips), one
     friction everywhere; by fore-aft symmetry unraked rigid legs cannot travel.
     `feet="ratchet"` (evaluated, not adopted: README): legs normal to the links, each ending in
@@ -119,7 +118,8 @@ def crawler_spec(
     ratchet = feet == "ratchet"
     leg_m = crawler_leg_mass_kg(p) - (TOE_MASS_KG if ratchet else 0.0)
     half_w = 0.5 * CRAWLER_WIDTH_M - 2.0e-3
-    z0 = LEG_LENGTH_M * math.cos(leg_rake_rad) + 0.002
+    leg_l = p.crawler_leg_length_m
+    z0 = leg_l * math.cos(leg_rake_rad) + 0.002
     if ratchet:
         z0 += TOE_LENGTH_M * math.cos(TOE_ANGLE_RAD) + TOE_RADIUS_M - 0.002
     theta0 = home_angle(p)
@@ -131,8 +131,8 @@ def crawler_spec(
 
     def legs(body: mujoco.MjsBody, link: str, sign: float) -> None:
         x = sign * 0.5 * p.length_m
-        tip_x = x - LEG_LENGTH_M * math.sin(leg_rake_rad)
-        tip_z = -LEG_LENGTH_M * math.cos(leg_rake_rad)
+        tip_x = x - leg_l * math.sin(leg_rake_rad)
+        tip_z = -leg_l * math.cos(leg_rake_rad)
         for side, y in (("left", half_w), ("right", -half_w)):
             leg = body.add_geom(
                 name=f"{link}_leg_{side}",
@@ -147,7 +147,7 @@ def crawler_spec(
                 leg.friction = geom_friction(HEEL_FRICTION)
                 _add_ratchet_foot(body, p, f"{link}_{side}", sig_all((tip_x, y, tip_z)))
             elif feet == "directional":
-                leg.friction = geom_friction(FOOT_SLIDE_FRICTION)
+                leg.friction = geom_friction(p.foot_slide_friction)
         body.add_geom(
             name=f"{link}_bar",
             default=cls.visual,

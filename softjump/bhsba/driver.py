@@ -18,7 +18,7 @@ import mujoco
 import numpy as np
 
 from softjump import pneumatics, validation
-from softjump.bhsba.params import BhsbaParams
+from softjump.bhsba.params import ORIFICE_REFERENCE_DROP_PA, BhsbaParams
 
 
 class _ScalarTorque:
@@ -155,6 +155,7 @@ class SpineDriver:
         p0 = self.params[0]
         self.supply_params = p0.supply()
         self.flow_m3_per_s = p0.supply_flow_m3_per_s
+        self.orifice = p0.supply_model == "orifice"
         self.atmospheric_pressure_pa = p0.atmospheric_pressure_pa
         # Each face's air: tube + chambers; the chambers' volume follows the bend
         # (`BhsbaParams.face_volume_change_m3`, the map's virtual work).
@@ -196,12 +197,16 @@ class SpineDriver:
             target = command
         else:
             target = command + (self.pressure_pa - command) * math.exp(-dt_s / tau)
+        flow = self.flow_m3_per_s
+        if self.orifice and not math.isinf(flow):  # Q sqrt(dp / 30 kPa), dp across the valve
+            drop = np.abs(np.asarray(command, dtype=float) - self.pressure_pa)
+            flow = flow * np.sqrt(np.maximum(drop, 1.0) / ORIFICE_REFERENCE_DROP_PA)
         self.pressure_pa = pneumatics.isothermal_fill_step(
             self.pressure_pa,
             target,
             old,
             volume,
-            self.flow_m3_per_s,
+            flow,
             dt_s,
             self.atmospheric_pressure_pa,
         )

@@ -20,15 +20,38 @@ import math
 import numpy as np
 
 from softjump import calibration, pneumatics, validation
-from softjump.bhsba import actuator_analytic
+from softjump.bhsba import actuator_analytic, fitted
 from softjump.constants import ATMOSPHERIC_PRESSURE_PA
 
 VARIANTS = ("sba", "h-sba", "bh-sba")
+SUPPLY_MODELS = ("limit", "orifice")
+ORIFICE_REFERENCE_DROP_PA = 30.0e3  # seed 002 Fig. S7 caption: ~3 L/min at 30 kPa
 # The seed's operating point, one place for every default that uses it.
 SEED_PRETENSION_M = 6.0e-3  # Delta x_I, seed 002 Fig. S6 caption (6 mm); issue 5's example
 SEED_PRESSURE_PA = 20.0e3  # seed 002 Movie S1 / S2 / S4: the BH-SBA's 20 kPa
 SEED_FREQUENCY_HZ = 3.2  # seed 002 Movie S1 / S4: 3.2 Hz average actuation frequency
 SWIM_FREQUENCY_HZ = 2.0  # ASSUMPTION: Table S2's swimmer timing is lost
+# The stated assumptions the fit starts from (`softjump fit bhsba`, models/bhsba/README.md "Fit"):
+# every robot runs on the fitted values of models/bhsba/calibration/fit.json by default, on these
+# without it or through `unfitted_params()`. The spine coupling's unfitted value is sba.json's.
+UNFITTED = {
+    "tube_length_m": 1.0,  # ASSUMPTION: one 1 m bench run, valve manifold to actuator
+    "supply_flow_m3_per_s": 3.0e-3 / 60.0,  # seed 002 Fig. S7 caption: ~3 L/min (standard)
+    "loss_factor_ratio": 0.2,  # ASSUMPTION: tan(delta) of Ecoflex near 3 Hz (Kelvin-Voigt)
+    "crawler_leg_length_m": 25.0e-3,  # ASSUMPTION: feet below the belly in both rest states
+    "foot_grip_friction_ratio": 0.8,  # ASSUMPTION: silicone pad, loaded backward
+    "foot_slide_friction_ratio": 0.2,  # ASSUMPTION: smooth PLA dragged forward (= the floor's)
+    "crawler_pretension_m": SEED_PRETENSION_M,  # Movie S4 states none: Fig. S6's 6 mm
+}
+
+
+def _fit(key: str) -> float:
+    """The fitted value of `key` (fit.json), else its stated assumption (`UNFITTED`)."""
+    return float(fitted.values().get(key, UNFITTED[key]))
+
+
+# Movie S4's crawler pretension (not stated by the seed): FITTED.
+CRAWLER_PRETENSION_M = _fit("crawler_pretension_m")
 REQUIRED = (
     "bending_stiffness_n_m2",
     "axial_stiffness_n",
@@ -263,20 +286,29 @@ class BhsbaParams:
     n_actuators: int = 2  # seed 002 S-2 (factor 2), Fig. S1A: two pneumatic actuators
     # Masses and damping, ASSUMPTIONS.
     spine_mass_kg: float = 4.0e-3  # ASSUMPTION: two PLA links, pin, spring (Fig. S1C)
-    loss_factor: float = 0.2  # ASSUMPTION: tan(delta) of Ecoflex near 3 Hz (Kelvin-Voigt)
+    loss_factor: float = _fit("loss_factor_ratio")  # FITTED (UNFITTED: 0.2, Ecoflex near 3 Hz)
     loss_reference_hz: float = SEED_FREQUENCY_HZ  # the frequency tan(delta) is quoted at
     stop_timeconst_s: float = 2.0e-3  # ASSUMPTION: MuJoCo limit solref, critically damped stop
     # Pneumatic supply: first-order line with a flow limit on the air mass (isothermal).
     supply_time_constant_s: float = 5.0e-3  # ASSUMPTION: solenoid valve and line lag
-    supply_flow_m3_per_s: float = 3.0e-3 / 60.0  # seed 002 Fig. S7 caption: ~3 L/min (standard)
+    # FITTED within Fig. S7's "~3 L/min" (standard air; UNFITTED: 3 L/min).
+    supply_flow_m3_per_s: float = _fit("supply_flow_m3_per_s")
+    # "limit": the line passes at most Q whatever the pressure drop (the shipped model);
+    # "orifice": a turbulent restriction passing Q at Fig. S7's 30 kPa drop, Q sqrt(dp / 30 kPa)
+    # (the caption's flow at its pressure; README "Fit", the better supply model tried).
+    supply_model: str = "limit"
     tube_inner_diameter_m: float = 4.0e-3  # ASSUMPTION: 6 x 4 mm push-in PU tube (catalogue)
-    tube_length_m: float = 1.0  # ASSUMPTION: one 1 m bench run, valve manifold to actuator
+    tube_length_m: float = _fit("tube_length_m")  # FITTED (UNFITTED: a 1 m bench run)
+    # The crawler's legs and pads (Movie S4; the legs are in the main paper, not the seed): FITTED.
+    crawler_leg_length_m: float = _fit("crawler_leg_length_m")  # hip to tip, normal to the link
+    foot_grip_friction: float = _fit("foot_grip_friction_ratio")  # pad loaded backward
+    foot_slide_friction: float = _fit("foot_slide_friction_ratio")  # pad dragged forward
     atmospheric_pressure_pa: float = ATMOSPHERIC_PRESSURE_PA  # standard atmosphere
     # Numerics.
     timestep_s: float = 1.0e-4  # halving it changes the swing time < 1 % (tests)
     # Which actuator calibration to load: "sba" (shipped, analytic) or "sba_fem" (README).
     actuator_calibration: str = "sba"
-    # The analytic map's spine coupling beta; None: the file's (fitted, 0.14). Sensitivity only.
+    # The analytic map's spine coupling beta; None: fit.json's (FITTED), else sba.json's (0.14).
     spine_coupling: float | None = None
 
     def __post_init__(self) -> None:
@@ -296,6 +328,21 @@ class BhsbaParams:
                 )
             # Build the map now, so a FEM file (which has no beta) is refused here.
             _actuator_on_spine_of(self.actuator_calibration, self.length_m, self.spine_coupling)
+        validation.positive("tube_length_m", self.tube_length_m, "m")
+        if self.supply_model not in SUPPLY_MODELS:
+            raise validation.InputError(
+                f"unknown supply model {self.supply_model!r}; known: {SUPPLY_MODELS}"
+            )
+        if not self.supply_flow_m3_per_s > 0.0:  # inf: an instantaneous supply (`swing`)
+            raise validation.InputError(
+                f"supply_flow_m3_per_s must be > 0 m^3/s, got {self.supply_flow_m3_per_s!r}"
+            )
+        validation.non_negative("loss_factor", self.loss_factor, "")
+        validation.positive("crawler_leg_length_m", self.crawler_leg_length_m, "m")
+        validation.positive("foot_slide_friction", self.foot_slide_friction, "")
+        validation.in_range(
+            "foot_grip_friction", self.foot_grip_friction, self.foot_slide_friction, 10.0, ""
+        )
         if self.has_spring and not 0.0 <= self.pretension_m < self.anchor_distance_m:
             raise validation.InputError(
                 f"pretension must be in [0, L_1 = {self.anchor_distance_m * 1e3:g} mm) so the "
@@ -312,15 +359,24 @@ class BhsbaParams:
         return self.variant == "bh-sba"
 
     @property
+    def _coupling(self) -> float | None:
+        """beta to build the map with: the override, else the fitted one (analytic map only)."""
+        if self.spine_coupling is not None:
+            return self.spine_coupling
+        if self.actuator_calibration == "sba":
+            return fitted.values().get("spine_coupling_fraction")
+        return None
+
+    @property
     def actuator(self) -> SbaActuator:
         """The calibrated actuator, its spine-held map at this spine's length."""
-        return _actuator_on_spine_of(self.actuator_calibration, self.length_m, self.spine_coupling)
+        return _actuator_on_spine_of(self.actuator_calibration, self.length_m, self._coupling)
 
     @property
     def effective_spine_coupling(self) -> float | None:
-        """beta in use: the override, else the analytic file's (None for a FEM map)."""
-        if self.spine_coupling is not None:
-            return self.spine_coupling
+        """beta in use: the override, else the fitted, else the analytic file's (None: FEM)."""
+        if self._coupling is not None:
+            return self._coupling
         cal = calibration.load("bhsba", self.actuator_calibration, required=REQUIRED)
         return cal.inputs.get("spine_coupling")
 
@@ -401,6 +457,27 @@ class BhsbaParams:
         return dataclasses.replace(
             self, length_m=length_m, anchor_distance_m=self.anchor_distance_m * ratio
         )
+
+
+def file_spine_coupling() -> float:
+    """beta recorded in the shipped analytic `sba.json` (the unfitted value)."""
+    return float(calibration.load("bhsba", "sba", required=REQUIRED).inputs["spine_coupling"])
+
+
+def unfitted_params(**changes) -> BhsbaParams:
+    """BhsbaParams on the stated assumptions (`UNFITTED`, sba.json's beta), ignoring fit.json."""
+    base = {
+        "tube_length_m": UNFITTED["tube_length_m"],
+        "supply_flow_m3_per_s": UNFITTED["supply_flow_m3_per_s"],
+        "loss_factor": UNFITTED["loss_factor_ratio"],
+        "crawler_leg_length_m": UNFITTED["crawler_leg_length_m"],
+        "foot_grip_friction": UNFITTED["foot_grip_friction_ratio"],
+        "foot_slide_friction": UNFITTED["foot_slide_friction_ratio"],
+    }
+    base.update(changes)
+    if base.get("variant", "bh-sba") != "sba" and base.get("actuator_calibration", "sba") == "sba":
+        base.setdefault("spine_coupling", file_spine_coupling())
+    return BhsbaParams(**base)
 
 
 GRIPPER_PRETENSION_M = 2.0e-3  # ASSUMPTION: pneumatic mode, low enough for 90 kPa to snap it

@@ -27,7 +27,7 @@ from softjump.mjcf import significant_all as sig_all
 
 _SPINE_BAR_M = 3.0e-3  # ASSUMPTION: PLA spine bar half-width (visual, inertia)
 _GAP_M = 1.0e-3  # ASSUMPTION: clearance between spine and actuators
-_SELF_CONTACT_RAD = math.pi - 0.2  # ASSUMPTION: SBA: the two halves touch beyond this bend
+SELF_CONTACT_RAD = math.pi - 0.2  # ASSUMPTION: SBA: the two halves touch beyond this bend
 CONTACT_TIMECONST_S = 2.0e-3  # ASSUMPTION: every contact's solref (robot, floor, plate, object)
 FOOT_FRICTION = 0.5  # ASSUMPTION: PLA / rubber foot on a bench (rigid feet; belly)
 
@@ -78,7 +78,7 @@ def add_defaults(
     hinge = spec.add_default("spine_hinge", main)
     hinge.joint.type = mujoco.mjtJoint.mjJNT_HINGE
     hinge.joint.axis = axis
-    rng = p.stop_angle_rad if p.has_spine else _SELF_CONTACT_RAD
+    rng = p.stop_angle_rad if p.has_spine else SELF_CONTACT_RAD
     hinge.joint.range = sig_all((-rng, rng))
     hinge.joint.solref_limit = [sig(p.stop_timeconst_s), 1.0]
     if p.has_spine:

@@ -14,6 +14,7 @@ from softjump.bhsba import grip as grip_lib
 from softjump.bhsba import swim as swim_lib
 from softjump.bhsba import swing as swing_lib
 from softjump.bhsba.params import (
+    CRAWLER_PRETENSION_M,
     GRIPPER_PRETENSION_M,
     SEED_FREQUENCY_HZ,
     SEED_PRETENSION_M,
@@ -155,9 +156,10 @@ def _refuse_flags_the_variant_lacks(args) -> None:
         )
 
 
-def _params(args) -> BhsbaParams:
+def _params(args, default_pretension_m: float = SEED_PRETENSION_M) -> BhsbaParams:
     _refuse_flags_the_variant_lacks(args)
-    pretension_mm = units.m_to_mm(SEED_PRETENSION_M) if args.pretension is None else args.pretension
+    default_mm = units.m_to_mm(default_pretension_m)
+    pretension_mm = default_mm if args.pretension is None else args.pretension
     pretension_m = units.mm_to_m(validation.finite("--pretension", pretension_mm, "mm"))
     return BhsbaParams(
         variant=args.variant, pretension_m=pretension_m, spine_coupling=args.spine_coupling
@@ -204,7 +206,7 @@ def _block(args) -> dict[str, Any]:
 
 
 def _crawl(args) -> dict[str, Any]:
-    p = _params(args)
+    p = _params(args, CRAWLER_PRETENSION_M)  # Movie S4's pretension: FITTED
     pressure_pa = _pressure_pa(args, p)
     # The model takes |slope| <= 0.5 rad (28.6 deg); say so in degrees here.
     slope_rad = units.deg_to_rad(validation.in_range("--slope", args.slope, -28.6, 28.6, "deg"))
