@@ -10,6 +10,7 @@ import pytest
 
 from softjump import calibration, validation
 from softjump.bhsba import actuator_analytic, analytic, experiment, grip
+from softjump.bhsba import fit as bhsba_fit
 from softjump.bhsba.params import BhsbaParams, SbaActuator, gripper_params
 
 DEG = math.pi / 180.0
@@ -229,38 +230,18 @@ def test_spine_coupling_override_regenerates_the_analytic_map_only():
     )
 
 
-def _coupling_window() -> tuple[float, float]:
-    """The spine couplings beta that meet seed 002's spine statements quasi-statically (closed
-    form: T_p is linear in beta). Lower bound: Fig. S7 caption, the 8 mm BH-SBA swings at 30 kPa
-    (the face beats S-2's dU/dtheta all along the climb from its rest state). Upper bound: Movie
-    S2, the H-SBA reaches the 60 deg stop at 80 kPa (the face beats the actuators' elasticity
-    from straight to the stop)."""
-    unsqueezed = dict(actuator_analytic.INPUTS, spine_coupling=0.0)
-    area, length = actuator_analytic.chamber_area_m2(), unsqueezed["length_m"]
-    bh = _p(8.0)
-    climb = np.linspace(-analytic.rest_angle_rad(bh), -1e-4, 4001)
-    need = analytic.joint_torque_nm(bh, climb) / (bh.n_actuators * area * 30e3)
-    squeeze = -length * actuator_analytic.spine_strain_rate(climb)
-    low = float(np.max((need - actuator_analytic.spine_lever_m(climb, unsqueezed)) / squeeze))
-    hs = BhsbaParams(variant="h-sba")
-    bend = np.linspace(1e-4, hs.stop_angle_rad, 4001)
-    need = analytic.actuator_torque_nm(hs, bend) / (hs.n_actuators * area * 80e3)
-    squeeze = length * actuator_analytic.spine_strain_rate(bend)
-    high = float(np.min((actuator_analytic.spine_lever_m(bend, unsqueezed) - need) / squeeze))
-    return low, high
-
-
 def test_spine_coupling_is_the_middle_of_the_seed_window():
     """The one fitted input of sba.json (models/bhsba/README.md "Spine coupling"): the window
     that Fig. S7 (8 mm at 30 kPa) and Movie S2 (H-SBA at 80 kPa) leave is 0.119-0.160; the shipped
     beta is its middle (rounded to 0.01). Movie S2's BH-SBA at 20 kPa (6 mm) needs only
     beta >= 0.109, inside it, so it is a check, not a second fit."""
-    low, high = _coupling_window()
+    low, high = bhsba_fit.coupling_window()
     assert 0.10 < low < high < 0.2
     beta = actuator_analytic.INPUTS["spine_coupling"]
     assert beta == pytest.approx(0.5 * (low + high), abs=0.005)
-    assert analytic.snap_pressure_pa(_p(6.0)) < 20e3
-    assert analytic.snap_pressure_pa(_p(8.0)) < 30e3
+    unfitted = {"spine_coupling": beta}  # the map's own beta, not the joint fit's
+    assert analytic.snap_pressure_pa(_p(6.0, **unfitted)) < 20e3
+    assert analytic.snap_pressure_pa(_p(8.0, **unfitted)) < 30e3
 
 
 def test_bad_inputs_say_why():

@@ -170,9 +170,11 @@ class BhsbaFit:
     fitted_name = fitted.NAME
     solver_version = SOLVER_VERSION
     # Fit settings (softjump.fit.engine): the crawl speeds are chaotic in the unknowns (a
-    # crawler's gait bifurcates), so a coarse global stage, one short least-squares run and a
-    # wide finite-difference step (5 % of each range) keep the fit affordable and robust.
-    global_points = 10
+    # crawler's gait bifurcates) and fall off a cliff where the standing BH-SBA stops snapping
+    # (pretension ~5 mm), which a local search cannot cross: a global stage of 3 points per
+    # unknown, one short least-squares run from the best and a wide finite-difference step
+    # (5 % of each range) keep the fit affordable (~6 min on 2 shared cores) and robust.
+    global_points = 24
     starts = 1
     diff_step = 0.05
     max_nfev = 4
