@@ -66,8 +66,11 @@ def test_the_shipped_fit_is_the_default_and_unfitted_params_ignore_it():
     assert q.tube_length_m == UNFITTED["tube_length_m"]
     assert q.loss_factor == UNFITTED["loss_factor_ratio"]
     assert q.effective_spine_coupling == file_spine_coupling()
-    # The fitted file's parameters reproduce the fit's own params() (one source of truth).
-    assert bhsba_fit.params(values) == p
+    # The fit's own params() at the fitted values are the robot's defaults (one source of
+    # truth; it names beta explicitly, the default reads it from fit.json).
+    assert bhsba_fit.params(values) == dataclasses.replace(
+        p, spine_coupling=values["spine_coupling_fraction"]
+    )
 
 
 def test_bad_supply_and_pad_values_are_refused_naming_them():

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from softjump import cli, constants, pneumatics, validation
-from softjump.bhsba import analytic, model, swing
+from softjump.bhsba import analytic, fitted, model, swing
 from softjump.bhsba import driver as spine_driver
 from softjump.bhsba.params import BhsbaParams
 from softjump.tasks import bhsba as bhsba_tasks
@@ -195,26 +195,13 @@ def test_face_volume_is_the_work_conjugate_of_the_pressure_torque(calibration_na
 
 
 # Seed 002 Movie S2: BH-SBA 0.13 s at 20 kPa, SBA 0.16 s at 38 kPa, H-SBA 0.27 s at 80 kPa.
-# Tolerance +-30 %. Measured with the shipped analytic map (sba.json, sba-analytic-v4, spine
-# coupling 0.14) and the air-mass supply (3 L/min, 1 m of 4 mm tube; README "Swing"): SBA
-# 0.122 s, H-SBA 0.280 s. The BH-SBA (6 mm) snaps at 20 kPa (quasi-static 19.1 kPa) but takes
-# 0.173 s, +33 %: a strict xfail (0.130 s at 30 kPa). It sits near the band's edge: beta from
-# 0.145, inside the fitted window, gives 0.169 s and would pass (README "Spine coupling"); if
-# a change makes it pass, the README's account of the miss must change with it.
+# Tolerance +-30 %. Measured with the shipped fit (models/bhsba/calibration/fit.json: beta
+# 0.150, 1.27 m of tube, 3.4 L/min, loss factor 0.104; README "Fit"): BH-SBA 0.153 s, SBA
+# 0.121 s, H-SBA 0.294 s. Unfitted (`unfitted_params`) the BH-SBA took 0.173 s, +33 %.
 _SEED_SWINGS = [("bh-sba", 20e3, 0.13), ("sba", 38e3, 0.16), ("h-sba", 80e3, 0.27)]
-_BH_SBA_20KPA = "snaps at 20 kPa but slowly: 0.173 s against 0.13 (quasi-static snap 19.1 kPa)"
 
 
-@pytest.mark.parametrize(
-    "variant, pressure_pa, seed_s",
-    [
-        pytest.param(
-            *_SEED_SWINGS[0],
-            marks=pytest.mark.xfail(strict=True, raises=AssertionError, reason=_BH_SBA_20KPA),
-        ),
-        *_SEED_SWINGS[1:],
-    ],
-)
+@pytest.mark.parametrize("variant, pressure_pa, seed_s", _SEED_SWINGS)
 def test_seed_swing_times(variant, pressure_pa, seed_s):
     result = swing.swing(variant=variant, pretension_m=6e-3, pressure_pa=pressure_pa)
     assert result.swing_time_s is not None
@@ -266,8 +253,14 @@ def test_flow_limited_swing_times_grow_with_the_supplied_air():
         assert slower > 1.2 * base[variant]
 
 
+# Movie S2's ordering. The fitted BH-SBA takes 0.153 s at 20 kPa, the SBA 0.121 s at 38 kPa:
+# the free SBA bends 60 deg at 8.3 kPa quasi-statically (the seed: it needs 38 kPa), so at
+# 38 kPa it starts from its self-contact range and swings with the fill, with no threshold to
+# wait for. No declared unknown reaches the free SBA's stiffness (README "Fit"). Strict xfail.
 @pytest.mark.xfail(
-    strict=True, raises=AssertionError, reason="BH-SBA 0.173 s at 20 kPa, SBA 0.122 s (H-SBA 0.280 s)"
+    strict=True,
+    raises=AssertionError,
+    reason="BH-SBA 0.153 s at 20 kPa, SBA 0.121 s: the free SBA bends 60 deg at 8.3 kPa, not 38",
 )
 def test_bh_sba_is_the_fastest_swing():
     times = {
@@ -298,14 +291,15 @@ def test_cli_swing_json_and_errors(capsys):
 
 
 def test_above_the_fitted_window_the_h_sba_misses_its_stop(capsys):
-    """The window's upper bound in MuJoCo (README "Spine coupling"): with the shipped beta the
-    H-SBA reaches its 60 deg stop at Movie S2's 80 kPa; with beta = 0.2, above the window's
+    """The window's upper bound in MuJoCo (README "Spine coupling"): with the fitted beta
+    (fit.json, inside the window) the H-SBA reaches its 60 deg stop at Movie S2's 80 kPa; with beta = 0.2, above the window's
     0.160, the squeeze holds it short of the stop (quasi-static 54.5 deg). Through the CLI's
     sensitivity flag, which reports the beta it used."""
     argv = ["bhsba", "swing", "--variant", "h-sba", "--pressure", "80", "--json"]
     assert cli.main(argv) == 0
     shipped = json.loads(capsys.readouterr().out)
-    assert shipped["reached_target"] and shipped["spine_coupling"] == pytest.approx(0.14)
+    beta = fitted.values()["spine_coupling_fraction"]
+    assert shipped["reached_target"] and shipped["spine_coupling"] == pytest.approx(beta)
     assert cli.main([*argv, "--spine-coupling", "0.2"]) == 0
     above = json.loads(capsys.readouterr().out)
     assert not above["reached_target"] and above["spine_coupling"] == pytest.approx(0.2)

@@ -171,10 +171,10 @@ class BhsbaFit:
     solver_version = SOLVER_VERSION
     # Fit settings (softjump.fit.engine): the crawl speeds are chaotic in the unknowns (a
     # crawler's gait bifurcates) and fall off a cliff where the standing BH-SBA stops snapping
-    # (pretension ~5 mm), which a local search cannot cross: a global stage of 3 points per
+    # (pretension ~5 mm), which a local search cannot cross: a global stage of 5 points per
     # unknown, one short least-squares run from the best and a wide finite-difference step
     # (5 % of each range) keep the fit affordable (~6 min on 2 shared cores) and robust.
-    global_points = 24
+    global_points = 40
     starts = 1
     diff_step = 0.05
     max_nfev = 4
@@ -300,10 +300,77 @@ class BhsbaFit:
 
     def findings(self) -> list[str]:
         """What the validation page says beside the table: the misses, and the predictions."""
-        return list(FINDINGS)
+        values = fitted.values() or {u.name: u.default for u in self.unknowns}
+        sba = params(values, "sba")
+        a = sba.actuator
+        free_60_pa = math.radians(60.0) * a.bending_stiffness_n_m2 / a.length_m
+        free_60_pa /= float(a.free_torque_nm(a.max_pressure_pa)) / a.max_pressure_pa
+        bh = params(values, pretension_m=values["crawler_pretension_m"])
+        snap_standing = crawl.crawler_snap_pressure_pa(bh)
+        p = self.predictions(values)
+        ms = 1e3
+        return [
+            *FINDINGS,
+            (
+                f"The free SBA bends 60 deg at {free_60_pa / 1e3:.1f} kPa quasi-statically (seed "
+                "Movie S2: it needs 38 kPa): S-2's homogenised section (E = 35 kPa) is too compliant "
+                "against its own pressure torque without the spine, so at 38 kPa it is held near its "
+                "self-contact range and its swing starts with the fill, not at a threshold. No "
+                "declared unknown moves it (the free actuator has no spine coupling); a free "
+                "bending curve measured or computed on the lost Table S1 section would."
+            ),
+            (
+                f"Movie S4's crawler pretension is fitted at "
+                f"{values['crawler_pretension_m'] * 1e3:.2f} mm: standing on its feet the BH-SBA "
+                f"crawler snaps quasi-statically at {snap_standing / 1e3:.1f} kPa (the body's "
+                "weight adds to S-2's barrier); the 6 mm of Fig. S6 would need 24.7 kPa."
+            ),
+            "Predictions of withheld results (fitted model): Table S4 / Movie S3, 40 kPa step, "
+            "time before / after the planar state: "
+            + ", ".join(
+                f"{dx:g} mm {p[f'table_s4_{dx:g}_before_s'] * ms:.1f} / "
+                f"{p[f'table_s4_{dx:g}_after_s'] * ms:.1f} ms"
+                for dx in (7.2, 8.0, 8.4)
+            )
+            + "; Fig. S7 (30 kPa, fitted supply), switch to the stop: "
+            + ", ".join(
+                f"BH-SBA {dx:g} mm " + _ms(p[f"fig_s7_bh_{dx:g}_s"]) for dx in (3.1, 6.0, 7.0, 8.0)
+            )
+            + f", SBA {_ms(p['fig_s7_sba_s'])}, H-SBA {_ms(p['fig_s7_h_sba_s'])}"
+            + f" (peaks at {math.degrees(p['fig_s7_h_sba_peak_rad']):.1f} deg)"
+            + "; Movie S6 (30 kPa, 2.63 Hz) BH-SBA crawler at the fitted pretension "
+            + f"{p['movie_s6_speed_m_per_s'] * ms:.1f} mm/s.",
+        ]
+
+    def predictions(self, values: dict[str, float]) -> dict[str, float]:
+        """The seed's [withheld] BH-SBA results as the fitted model predicts them (no record)."""
+        out = {}
+        for dx in (7.2, 8.0, 8.4):
+            r = self.swing(values, "bh-sba", 40e3, dx * 1e-3, instantaneous=True)
+            out[f"table_s4_{dx:g}_before_s"] = _or_nan(r.time_before_snap_s)
+            out[f"table_s4_{dx:g}_after_s"] = _or_nan(r.time_after_snap_s)
+        for dx in (3.1, 6.0, 7.0, 8.0):
+            out[f"fig_s7_bh_{dx:g}_s"] = _or_nan(
+                self.swing(values, "bh-sba", 30e3, dx * 1e-3).swing_time_s
+            )
+        out["fig_s7_sba_s"] = _or_nan(self.swing(values, "sba", 30e3).swing_time_s)
+        h = self.swing(values, "h-sba", 30e3)
+        out["fig_s7_h_sba_s"] = _or_nan(h.swing_time_s)
+        out["fig_s7_h_sba_peak_rad"] = h.peak_angle_rad
+        out["movie_s6_speed_m_per_s"] = self.crawl(values, "bh-sba", 30e3, 2.63).mean_m_per_s
+        return out
 
 
+# The misses that do not depend on the fitted values (the validation page's findings).
 FINDINGS: tuple[str, ...] = ()
+
+
+def _or_nan(x: float | None) -> float:
+    return math.nan if x is None else float(x)
+
+
+def _ms(x: float) -> str:
+    return "does not reach it" if math.isnan(x) else f"{x * 1e3:.0f} ms"
 
 
 def _planar_indentation_m(p: BhsbaParams) -> float:
