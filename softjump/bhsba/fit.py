@@ -362,7 +362,30 @@ class BhsbaFit:
 
 
 # The misses that do not depend on the fitted values (the validation page's findings).
-FINDINGS: tuple[str, ...] = ()
+FINDINGS: tuple[str, ...] = (
+    (
+        "The 1-sigma column is not an uncertainty: the crawl speeds are chaotic in the unknowns "
+        "(the gaits bifurcate, and the standing BH-SBA stops snapping near 5 mm pretension), so "
+        "the least-squares stage does not move the best of the 40 global points and the "
+        "finite-difference Jacobian there is noise. The fitted values are that point "
+        "(models/bhsba/README.md 'Fit')."
+    ),
+    (
+        "Movie S4's BH-SBA crawler reaches half of 174.4 mm/s at every fitted point (the seed's "
+        "54.5 mm per cycle is 0.78 body lengths: a hop, Movie S5's lift-off, more than an "
+        "anchored step). Tried inside the bounds: legs up to 35 mm, pretensions down to 3.1 mm "
+        "(the fitted 3.71 mm already unloads the standing snap to 15 kPa), pads, supply. Missing: "
+        "legs or feet that store and return the snap's energy (our rigid links end in point feet). "
+        "Its order over the SBA holds on the fit's single runs but not over starts: the SBA's "
+        "343 deg stroke ends at its self-contact range and its gait is chaotic (87 +- 21 mm/s)."
+    ),
+    (
+        "A supply per Fig. S7's caption was tried (`BhsbaParams(supply_model='orifice')`, a "
+        "turbulent restriction passing 3 L/min at a 30 kPa drop): it slows the fill near the "
+        "supply pressure, which delays the 20 kPa BH-SBA (it waits for ~19 kPa) more than the SBA, "
+        "so Movie S2's ordering moves the wrong way; not adopted."
+    ),
+)
 
 
 def _or_nan(x: float | None) -> float:
