@@ -11,7 +11,7 @@ import pytest
 from softjump import calibration, validation
 from softjump.bhsba import actuator_analytic, analytic, experiment, grip
 from softjump.bhsba import fit as bhsba_fit
-from softjump.bhsba.params import BhsbaParams, SbaActuator, gripper_params
+from softjump.bhsba.params import BhsbaParams, SbaActuator, gripper_params, unfitted_params
 
 DEG = math.pi / 180.0
 
@@ -174,7 +174,7 @@ def test_spine_map_is_the_virtual_work_of_s2_kinematics():
     np.testing.assert_allclose(actuator_analytic.spine_lever_m(theta, plain), e / np.cos(theta / 2) ** 2)
     # The loaded file: the driver's volume (the map's T / p integrated over the angles) and the
     # bilinear map are the closed form's to the 2.5 deg grid's interpolation error (2e-3).
-    a = BhsbaParams().actuator
+    a = unfitted_params().actuator  # the file's own beta (the robots default to fit.json's)
     grid = np.asarray(a.map_angles_rad)
     np.testing.assert_allclose(
         a.volume_change_m3(grid), actuator_analytic.spine_volume_change_m3(grid), rtol=2e-3, atol=1e-10
@@ -189,7 +189,7 @@ def test_a_shorter_spine_regenerates_the_squeeze_of_its_own_length():
     """The swimmer's 45 mm actuator (Movie S8) borrows the 70 mm file, but S-2's squeeze lever
     beta L is its own length's: the map is regenerated from the file's inputs (closed form at
     L = 45 mm), straight it is the same blocked torque, and the 70 mm spine keeps the file."""
-    short = BhsbaParams().scaled(45e-3)
+    short = unfitted_params().scaled(45e-3)  # the file's beta (fit.json's: the swimmer's default)
     inputs = dict(actuator_analytic.INPUTS, length_m=45e-3)
     for theta in (-1.0, -0.4, 0.5, 1.0):
         assert float(short.actuator.pressure_torque_nm(80e3, theta)) == pytest.approx(
@@ -198,7 +198,7 @@ def test_a_shorter_spine_regenerates_the_squeeze_of_its_own_length():
     assert float(short.actuator.pressure_torque_nm(50e3, 0.0)) == pytest.approx(
         float(actuator_analytic.blocked_torque_nm(50e3)), rel=1e-12
     )
-    assert BhsbaParams().actuator is SbaActuator.load("sba")
+    assert unfitted_params().actuator is SbaActuator.load("sba")
 
 
 def test_spine_coupling_override_regenerates_the_analytic_map_only():
@@ -213,7 +213,9 @@ def test_spine_coupling_override_regenerates_the_analytic_map_only():
                 float(actuator_analytic.spine_torque_nm(40e3, theta, inputs)), rel=2e-3
             )
     assert BhsbaParams(spine_coupling=0.2).effective_spine_coupling == 0.2
-    assert BhsbaParams().effective_spine_coupling == actuator_analytic.INPUTS["spine_coupling"]
+    assert unfitted_params().effective_spine_coupling == actuator_analytic.INPUTS["spine_coupling"]
+    fitted_beta = bhsba_fit.fitted.values()["spine_coupling_fraction"]
+    assert BhsbaParams().effective_spine_coupling == fitted_beta  # fit.json's, the default
     with pytest.raises(validation.InputError, match="0.3"):
         BhsbaParams(actuator_calibration="sba_fem", spine_coupling=0.3)
     with pytest.raises(validation.InputError, match="-0.1"):

@@ -12,7 +12,7 @@ import pytest
 from softjump import cli, validation
 from softjump.bhsba import analytic, crawl, crawler_model, model, swim, swimmer_model
 from softjump.bhsba import driver as spine_driver
-from softjump.bhsba.params import CRAWLER_PRETENSION_M, BhsbaParams
+from softjump.bhsba.params import CRAWLER_PRETENSION_M, BhsbaParams, unfitted_params
 
 DEG = math.pi / 180.0
 _G = 9.81
@@ -55,12 +55,14 @@ def test_directional_pads_hold_on_an_incline_up_to_their_friction_angle():
 def test_quasi_static_stroke_moves_the_anchored_gait_closed_form(amplitude_deg):
     """A slow (1 Hz) servoed stroke +-A: the pads anchor the rear feet while the feet spread and
     the front ones while they close, so the body advances f (4 l sin(A/2) + 2 r A) (closed form,
-    `anchored_gait_speed_m_per_s`, rolling tips included); within 3 %."""
+    `anchored_gait_speed_m_per_s`, rolling tips included); within 3 %, on pads whose grip is
+    4x their slide (the unfitted 0.8 / 0.2; the fitted 0.60 / 0.33 slip 3.5 % more at 30 deg)."""
     amplitude = amplitude_deg * DEG
+    p = unfitted_params(variant="h-sba")
     result = crawl.crawl(
-        "h-sba", frequency_hz=1.0, duration_s=2.0, prescribed_amplitude_rad=amplitude
+        params=p, frequency_hz=1.0, duration_s=2.0, prescribed_amplitude_rad=amplitude
     )
-    expected = crawl.anchored_gait_speed_m_per_s(amplitude, 1.0)
+    expected = crawl.anchored_gait_speed_m_per_s(amplitude, 1.0, p.crawler_leg_length_m)
     assert result.speed_m_per_s == pytest.approx(expected, rel=0.03)
     assert result.stroke_rad == pytest.approx(2.0 * amplitude, rel=0.02)
 
@@ -89,7 +91,9 @@ def test_weight_loaded_arch_matches_the_closed_form(monkeypatch):
     """Standing arched on slippery feet (mu 0.01), the unpressurised BH-SBA crawler settles where
     S-2's torque balances the weight's, dU_total/dtheta + dU_g/dtheta = 0 on the arched side
     (`crawler_weight_torque_nm`), within 0.15 deg, below the unloaded rest angle (the weight
-    lowers it 0.39 deg at 6 mm with the shipped map; measured 54.47 against 54.38 deg)."""
+    moves it: with the unfitted 25 mm legs it lowered it 0.39 deg at 6 mm; with the fitted
+    33.2 mm legs, whose tips swing out under the arch, the weight raises it 0.18 deg: the sign
+    of dU_g/dtheta at the rest angle)."""
     from scipy import optimize
 
     monkeypatch.setattr(crawler_model, "HEEL_FRICTION", 0.01)  # the floor's
@@ -119,7 +123,10 @@ def test_weight_loaded_arch_matches_the_closed_form(monkeypatch):
     driver = spine_driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
     driver.step(m, d, np.zeros(2), round(1.0 / m.opt.timestep))
     assert float(d.qpos[7]) == pytest.approx(loaded, abs=0.15 * DEG)
-    assert loaded < rest - 0.2 * DEG
+    weight = float(crawl.crawler_weight_torque_nm(p, rest))
+    assert abs(loaded - rest) > 0.1 * DEG and math.copysign(1.0, rest - loaded) == math.copysign(
+        1.0, weight
+    )
 
 
 @pytest.mark.parametrize("pretension_mm", [5.0, 6.0])
@@ -127,15 +134,17 @@ def test_crawler_snaps_above_the_weight_loaded_barrier_and_lifts_off(pretension_
     """The standing crawler must lift its body over the spring's barrier: its quasi-static snap
     pressure is S-2's plus the weight's torque (`crawler_snap_pressure_pa`, > 3 kPa above the
     swing rig's). At 2.63 Hz (Movie S6) 0.95x of it does not snap (the spine stays below the
-    planar state, feet down); 1.2x snaps past it, the body lifts off (Movie S5: fore and hind
-    legs leave the floor) and it crawls at least twice as fast."""
+    planar state); 1.2x snaps past it, the body lifts off (Movie S5: fore and hind legs leave
+    the floor; airborne 3x as often as the unsnapped rocking gait, measured 0.32 against 0.07
+    at 5 mm) and it crawls at least twice as fast."""
     p = BhsbaParams(pretension_m=pretension_mm * 1e-3)
     snap = crawl.crawler_snap_pressure_pa(p)
     assert snap > analytic.snap_pressure_pa(p) + 3e3
     below = crawl.crawl(params=p, pressure_pa=0.95 * snap, frequency_hz=2.63, duration_s=1.2)
     above = crawl.crawl(params=p, pressure_pa=1.2 * snap, frequency_hz=2.63, duration_s=1.2)
-    assert below.peak_angle_rad < 0.0 and below.lift_off_fraction < 0.05
+    assert below.peak_angle_rad < 0.0
     assert above.peak_angle_rad > 15.0 * DEG and above.lift_off_fraction > 0.1
+    assert above.lift_off_fraction > 3.0 * below.lift_off_fraction
     assert above.speed_m_per_s > 2.0 * below.speed_m_per_s > 0.0
 
 
