@@ -13,7 +13,7 @@ import pytest
 from softjump import cli, constants, pneumatics, validation
 from softjump.bhsba import analytic, fitted, model, swing
 from softjump.bhsba import driver as spine_driver
-from softjump.bhsba.params import BhsbaParams
+from softjump.bhsba.params import BhsbaParams, unfitted_params
 from softjump.tasks import bhsba as bhsba_tasks
 
 DEG = math.pi / 180.0
@@ -104,8 +104,9 @@ def test_fem_map_snaps_the_bh_sba_at_the_seeds_20_kpa_but_short_of_the_stop():
     """Seed 002 Movie S1: the BH-SBA (6 mm) swings at 20 kPa. Through the FEM file
     (`sba_fem.json`, README "FEM map") the quasi-static snap lies below it (13.8 kPa) and the
     simulated swing crosses the planar state, but comes to rest at S-3's theta_eq with the FEM's
-    EI (40.4 deg), short of the 60 deg stop the seed reaches."""
-    p = BhsbaParams(actuator_calibration="sba_fem")
+    EI (40.4 deg), short of the 60 deg stop the seed reaches. On the unfitted supply and loss
+    factor: the fit (fit.json) is of the analytic map, not of this one."""
+    p = unfitted_params(actuator_calibration="sba_fem")
     assert analytic.snap_pressure_pa(p) < 20e3
     result = swing.swing(params=p, pressure_pa=20e3)
     assert result.snapped and not result.reached_target
@@ -114,7 +115,8 @@ def test_fem_map_snaps_the_bh_sba_at_the_seeds_20_kpa_but_short_of_the_stop():
 
 def test_stops_hold_without_bounce():
     """A pretension whose S-3 rest angle lies beyond the 60 deg stop (8 mm: theta_eq
-    63.6 deg) rests on the stop: it lands and stays."""
+    63.6 deg) rests on the stop: it lands and stays (penetration on impact 2.06 deg with the
+    fitted loss factor 0.104, 1.6 deg with the unfitted 0.2; bound 2.5 deg)."""
     p = BhsbaParams(pretension_m=8e-3)
     assert analytic.equilibrium_angle_rad(p) > p.stop_angle_rad
     m = model.compile_model("swing", p)
@@ -130,7 +132,7 @@ def test_stops_hold_without_bounce():
     assert arrived > 0
     after = angles[arrived:]
     assert after.min() > p.stop_angle_rad - 0.5 * DEG  # no rebound off the stop
-    assert after.max() < p.stop_angle_rad + 2.0 * DEG  # soft-stop penetration on impact
+    assert after.max() < p.stop_angle_rad + 2.5 * DEG  # soft-stop penetration on impact
     assert after[-1] == pytest.approx(p.stop_angle_rad, abs=0.1 * DEG)  # the stop holds
 
 
@@ -191,7 +193,7 @@ def test_face_volume_is_the_work_conjugate_of_the_pressure_torque(calibration_na
         for pressure in pressures:
             assert pressure * rate[0] == pytest.approx(face(pressure, theta), rel=1e-5)
             assert pressure * rate[1] == pytest.approx(-face(pressure, -theta), rel=1e-5)
-    assert p.dead_volume_m3 == pytest.approx(math.pi * 0.002**2 * 1.0, rel=1e-9)
+    assert p.dead_volume_m3 == pytest.approx(math.pi * 0.002**2 * p.tube_length_m, rel=1e-9)
 
 
 # Seed 002 Movie S2: BH-SBA 0.13 s at 20 kPa, SBA 0.16 s at 38 kPa, H-SBA 0.27 s at 80 kPa.
@@ -277,7 +279,8 @@ def test_cli_swing_json_and_errors(capsys):
     assert out["snapped"] and out["time_before_snap_s"] > 0 and out["time_after_snap_s"] > 0
     expected = analytic.equilibrium_angle_rad(BhsbaParams(variant="bh-sba", pretension_m=6e-3))
     assert out["analytic"]["rest_angle_rad"] == pytest.approx(expected, abs=0.01 * DEG)
-    assert out["supply"]["tube_volume_m3"] == pytest.approx(math.pi * 0.002**2 * 1.0)
+    tube_m = BhsbaParams().tube_length_m  # fitted (fit.json)
+    assert out["supply"]["tube_volume_m3"] == pytest.approx(math.pi * 0.002**2 * tube_m)
     assert cli.main([*argv, "--tube-length", "-5", "--json"]) == 2
     assert "-5" in capsys.readouterr().err
     assert cli.main(["bhsba", "swing", "--pretension", "0.4", "--json"]) == 2
