@@ -14,7 +14,13 @@ from collections.abc import Callable
 from typing import Any, NamedTuple
 
 from softjump import jsonio, validation
-from softjump.bhsba.params import SEED_FREQUENCY_HZ, SEED_PRESSURE_PA, SEED_PRETENSION_M, VARIANTS
+from softjump.bhsba.params import (
+    CRAWLER_PRETENSION_M,
+    SEED_FREQUENCY_HZ,
+    SEED_PRESSURE_PA,
+    SEED_PRETENSION_M,
+    VARIANTS,
+)
 
 
 class Param(NamedTuple):
@@ -197,6 +203,8 @@ EXPERIMENTS: dict[tuple[str, str], Experiment] = {
         "softjump bhsba crawl",
         {
             **_BHSBA_COMMON,
+            # Movie S4's crawler pretension: FITTED (the command's default, params.py).
+            "pretension_m": Param("m", CRAWLER_PRETENSION_M, None, "pretension", "mm"),
             "frequency_hz": Param("Hz", SEED_FREQUENCY_HZ, (0.1, 20.0), "frequency", "Hz"),
             "slope_rad": Param("rad", 0.0, (-0.5, 0.5), "slope", "deg"),
         },

@@ -174,7 +174,6 @@ def test_cli_fit_json_and_check(tmp_path, registered, capsys):
     "argv, message",
     [
         (["fit", "nosuchrobot"], "unknown robot 'nosuchrobot'"),
-        (["fit", "bhsba"], "no fit problem for robot 'bhsba'"),
         (["fit", "projectile", "--params", "mass_kg"], "unknown parameter 'mass_kg'"),
         (["validate", "nosuchrobot"], "unknown robot 'nosuchrobot'"),
     ],
@@ -183,6 +182,14 @@ def test_cli_bad_names_exit_2(registered, capsys, argv, message):
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert message in err and len(err.strip().splitlines()) == 1
+
+
+def test_cli_fit_of_a_robot_without_a_problem_exits_2(monkeypatch, capsys):
+    """A robot that declares no fit problem (every robot has one today: one is removed here)."""
+    monkeypatch.delitem(robots.FIT_PROBLEMS, "bhsba")
+    assert main(["fit", "bhsba"]) == 2
+    err = capsys.readouterr().err
+    assert "no fit problem for robot 'bhsba'" in err and len(err.strip().splitlines()) == 1
 
 
 def test_cli_bad_data_exits_2_naming_file_id_and_field(tmp_path, registered, capsys):
