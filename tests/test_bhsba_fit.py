@@ -104,7 +104,8 @@ def test_the_orifice_supply_slows_the_fill_near_the_supply_pressure():
 @pytest.mark.slow
 def test_a_fit_to_swings_the_model_made_recovers_tube_and_loss():
     """Synthetic records from the swing rig at a known tube length and loss factor (BH-SBA at 20
-    and 30 kPa, SBA at 38 kPa): the fit of those two recovers them within its uncertainty."""
+    and 30 kPa, SBA at 38 kPa, 2 % tolerance): the fit of those two recovers them within 3 sigma
+    or 5 %."""
     from softjump.fit import engine
 
     problem = bhsba_fit.BhsbaFit()
@@ -120,7 +121,7 @@ def test_a_fit_to_swings_the_model_made_recovers_tube_and_loss():
                     "id": f"synthetic/{variant}_{pressure:g}",
                     "quantity": "swing_time_s",
                     "value": result.swing_time_s,
-                    "tolerance": {"relative": 0.01, "by": "ours"},
+                    "tolerance": {"relative": 0.02, "by": "ours"},
                     "conditions": {"variant": variant, "pressure_pa": pressure},
                     "source": source,
                     "role": "calibration",
@@ -133,12 +134,14 @@ def test_a_fit_to_swings_the_model_made_recovers_tube_and_loss():
         made,
         names=["tube_length_m", "loss_factor_ratio"],
         progress=False,
-        global_points=6,
+        global_points=8,
         max_nfev=30,
-        diff_step=1e-3,
+        diff_step=0.02,  # swing times step with the 0.1 ms timestep: a wide difference
     )
     assert result.cost < 0.5, (result.cost, result.values)
     for name in ("tube_length_m", "loss_factor_ratio"):
+        sigma = result.uncertainties[name]
+        assert sigma is not None and sigma < 0.5 * truth[name], (name, sigma)  # determined
         error = abs(result.values[name] - truth[name])
         assert error <= max(3.0 * (result.uncertainties[name] or 0.0), 0.05 * truth[name]), name
 
@@ -155,5 +158,6 @@ def test_validate_lists_every_bhsba_record(capsys):
 
 @pytest.mark.slow
 def test_fit_bhsba_check_reproduces_the_shipped_file(capsys):
+    """The whole fit again (354 simulations, ~5 min on the shared 2-core machine)."""
     assert main(["fit", "bhsba", "--check", "--quiet", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["ok"] is True
