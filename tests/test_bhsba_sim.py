@@ -13,6 +13,7 @@ import pytest
 from softjump import cli, constants, pneumatics, validation
 from softjump.bhsba import analytic, fitted, model, swing
 from softjump.bhsba import driver as spine_driver
+from softjump.bhsba import fit as bhsba_fit
 from softjump.bhsba.params import BhsbaParams, unfitted_params
 from softjump.tasks import bhsba as bhsba_tasks
 
@@ -394,16 +395,12 @@ def test_pneumatic_grasp_lifts_the_egg_only_when_pressurised():
     from softjump import suite
 
     env = suite.load("bhsba", "grasp", task_kwargs={"random": 0})
-    policy = bhsba_tasks.POLICIES["grasp"](env)
-    time_step = env.reset()
-    start = env.physics.object_height()
-    while not time_step.last():
-        time_step = env.step(policy(time_step))
+    assert bhsba_fit.scripted_grasp_lift_m(env) > 0.03
     assert np.all(env.physics.spine_angles() > 0.0)  # snapped past the planar state
-    assert env.physics.object_height() - start > 0.03
     env.reset()
+    start = env.physics.object_height()
     for _ in range(600):
-        time_step = env.step(env.task.action_map.to_normalised([0.0, 0.0, 0.0, 0.0, 0.05]))
+        env.step(env.task.action_map.to_normalised([0.0, 0.0, 0.0, 0.0, 0.05]))
     assert abs(env.physics.object_height() - start) < 0.005
 
 

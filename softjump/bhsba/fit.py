@@ -402,16 +402,21 @@ def _planar_indentation_m(p: BhsbaParams) -> float:
     return optimize.brentq(lambda x: float(analytic.indentation_force_n(p, x)), 0.0, reach)
 
 
-def _grasp_lifts(values: dict[str, float]) -> bool:
-    """Movie S9's pneumatic grasp (90 kPa, the task's scripted policy) lifts the ball > 30 mm."""
-    from softjump import suite
+def scripted_grasp_lift_m(env) -> float:
+    """One episode of the `bhsba/grasp` task's scripted policy on `env`: the object's rise (m)."""
     from softjump.tasks import bhsba as bhsba_tasks
 
-    del values  # the gripper task runs on the robot's defaults: the shipped fit
-    env = suite.load("bhsba", "grasp", task_kwargs={"random": 0})
     policy = bhsba_tasks.POLICIES["grasp"](env)
     time_step = env.reset()
     start = env.physics.object_height()
     while not time_step.last():
         time_step = env.step(policy(time_step))
-    return bool(env.physics.object_height() - start > 0.03)
+    return float(env.physics.object_height() - start)
+
+
+def _grasp_lifts(values: dict[str, float]) -> bool:
+    """Movie S9's pneumatic grasp (90 kPa, the task's scripted policy) lifts the ball > 30 mm."""
+    from softjump import suite
+
+    del values  # the gripper task runs on the robot's defaults: the shipped fit
+    return scripted_grasp_lift_m(suite.load("bhsba", "grasp", task_kwargs={"random": 0})) > 0.03

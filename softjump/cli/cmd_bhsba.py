@@ -119,7 +119,8 @@ def _common(parser: argparse.ArgumentParser, pressure_kpa: float | None) -> None
     parser.add_argument("--variant", choices=VARIANTS, default="bh-sba", help="actuator variant")
     parser.add_argument(
         "--pretension", type=float, default=None, metavar="MM",
-        help=f"spring Delta x_I, mm (bh-sba only; default {units.m_to_mm(SEED_PRETENSION_M):g})",
+        help=f"spring Delta x_I, mm (bh-sba only; default {units.m_to_mm(SEED_PRETENSION_M):g}, "
+        f"crawl: the fitted {units.m_to_mm(CRAWLER_PRETENSION_M):.2f})",
     )
     parser.add_argument(
         "--pressure", type=float, default=pressure_kpa, metavar="KPA",
