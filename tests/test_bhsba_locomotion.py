@@ -198,7 +198,8 @@ def test_the_fitted_bh_sba_crawler_snaps_standing_and_outruns_the_h_sba():
 # Measured with the shipped fit: BH-SBA 79.8 +- 1.3 mm/s (2 runs), SBA 87.3 +- 20.7 (5 runs),
 # H-SBA 41.7. The fit keeps the order on its single runs (81.8 > 58.7 > 45.4), the SBA's
 # chaotic gait (343 deg stroke to its self-contact range: the free SBA is too compliant, as in
-# the swing) breaks it over starts; 174.4 is beyond every fitted point. Strict xfail.
+# the swing) breaks it over starts. 174.4 needs legs and pads under which the H-SBA crawls
+# 107-129 mm/s (seed 37.1): the joint fit keeps the H-SBA (README "Fit"). Strict xfail.
 @pytest.mark.xfail(
     strict=True,
     raises=AssertionError,

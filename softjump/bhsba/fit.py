@@ -371,13 +371,15 @@ FINDINGS: tuple[str, ...] = (
         "(models/bhsba/README.md 'Fit')."
     ),
     (
-        "Movie S4's BH-SBA crawler reaches half of 174.4 mm/s at every fitted point (the seed's "
-        "54.5 mm per cycle is 0.78 body lengths: a hop, Movie S5's lift-off, more than an "
-        "anchored step). Tried inside the bounds: legs up to 35 mm, pretensions down to 3.1 mm "
-        "(the fitted 3.71 mm already unloads the standing snap to 15 kPa), pads, supply. Missing: "
-        "legs or feet that store and return the snap's energy (our rigid links end in point feet). "
-        "Its order over the SBA holds on the fit's single runs but not over starts: the SBA's "
-        "343 deg stroke ends at its self-contact range and its gait is chaotic (87 +- 21 mm/s)."
+        "Movie S4's BH-SBA crawler reaches half of 174.4 mm/s: the fast BH-SBA and the slow "
+        "H-SBA (37.1 mm/s) conflict under one set of legs, pads and supply. Alone, the BH-SBA "
+        "reaches 165-196 mm/s inside the bounds (35 mm legs, 4-5 mm pretension), but there the "
+        "H-SBA crawls 107-129 mm/s; the joint fit keeps the H-SBA within its tolerance and the "
+        "BH-SBA at half its speed. Missing: the seed's 54.5 mm per cycle is 0.78 body lengths, "
+        "a hop (Movie S5's lift-off); legs or feet that store and return the snap's energy "
+        "would favour the snapping BH-SBA (our rigid links end in point feet). Its order over "
+        "the SBA holds on the fit's single runs but not over starts: the SBA's 343 deg stroke "
+        "ends at its self-contact range and its gait is chaotic (87 +- 21 mm/s)."
     ),
     (
         "A supply per Fig. S7's caption was tried (`BhsbaParams(supply_model='orifice')`, a "
