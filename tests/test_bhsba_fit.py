@@ -96,7 +96,9 @@ def test_the_orifice_supply_slows_the_fill_near_the_supply_pressure():
     waits for the fill to approach 20 kPa, is slower than under the flat limit Q."""
     base = unfitted_params(pretension_m=6e-3)
     limit = swing.swing(params=base, pressure_pa=20e3)
-    orifice = swing.swing(params=dataclasses.replace(base, supply_model="orifice"), pressure_pa=20e3)
+    orifice = swing.swing(
+        params=dataclasses.replace(base, supply_model="orifice"), pressure_pa=20e3
+    )
     assert limit.swing_time_s is not None and orifice.swing_time_s is not None
     assert orifice.swing_time_s > 1.1 * limit.swing_time_s
 
@@ -158,6 +160,6 @@ def test_validate_lists_every_bhsba_record(capsys):
 
 @pytest.mark.slow
 def test_fit_bhsba_check_reproduces_the_shipped_file(capsys):
-    """The whole fit again (354 simulations, ~5 min on the shared 2-core machine)."""
+    """The whole fit again (354 simulations: 183 s at low load, ~5 min on the shared cores)."""
     assert main(["fit", "bhsba", "--check", "--quiet", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["ok"] is True

@@ -173,7 +173,7 @@ class BhsbaFit:
     # crawler's gait bifurcates) and fall off a cliff where the standing BH-SBA stops snapping
     # (pretension ~5 mm), which a local search cannot cross: a global stage of 5 points per
     # unknown, one short least-squares run from the best and a wide finite-difference step
-    # (5 % of each range) keep the fit affordable (~6 min on 2 shared cores) and robust.
+    # (5 % of each range) keep the fit affordable (3-5 min on 2 shared cores) and robust.
     global_points = 40
     starts = 1
     diff_step = 0.05
