@@ -368,7 +368,10 @@ FINDINGS: tuple[str, ...] = (
         "(the gaits bifurcate, and the standing BH-SBA stops snapping near 5 mm pretension), so "
         "the least-squares stage does not move the best of the 40 global points and the "
         "finite-difference Jacobian there is noise. The fitted values are that point "
-        "(models/bhsba/README.md 'Fit')."
+        "(models/bhsba/README.md 'Fit'). Fitted on the tests' start ensembles instead, the "
+        "crawler order holds over starts (87.9 > 57.2 > 41.4 mm/s) but the BH-SBA swing "
+        "(+30.3 %), the SBA crawler (-31 %) and SBA / H-SBA (1.38) leave their bands: not "
+        "adopted."
     ),
     (
         "Movie S4's BH-SBA crawler reaches half of 174.4 mm/s: the fast BH-SBA and the slow "
