@@ -11,6 +11,7 @@ import pytest
 
 from softjump.cli import main
 from softjump.jumper import SnapModel, hop, simulate_jump, terrain
+from softjump.jumper import snap as snap_lib
 from softjump.jumper.bottle import Bottle
 from softjump.jumper.design import design_bottle_into
 from softjump.jumper.params import DEFAULT_PARAMS
@@ -33,23 +34,39 @@ def test_refill_time_is_the_line_lag_to_p_c():
     assert expected == pytest.approx(6.12e-3, abs=0.01e-3)
 
 
-def test_each_of_five_jumps_is_a_snap_of_the_same_cycle(flat_run):
+@pytest.fixture(scope="module")
+def stones_run() -> hop.HopResult:
+    return hop.hop(_P, 5, "stones", 0)  # the done-when's `softjump jumper hop --terrain stones`
+
+
+@pytest.mark.parametrize("run_name", ["flat_run", "stones_run"])
+def test_each_of_five_jumps_is_a_snap_of_the_same_cycle(request, run_name):
+    run = request.getfixturevalue(run_name)
     snap = SnapModel.load()
-    assert len(flat_run.jumps) == 5
+    assert len(run.jumps) == 5
     # Eq. 4: every snap's budget is the preset's, U_t = U_s + 0.12 p_i V_1.
     u_t = snap.snap_energy_j + 0.12 * _P * snap.snap_volume_change_m3
-    for jump in flat_run.jumps:
+    # The chamber is compared with p_c every CHECK_S; over one check the first-order line
+    # (tau = 5 ms) rises at most (p_i - p_c)(1 - exp(-CHECK_S / tau)) past it.
+    tau = DEFAULT_PARAMS.pulse_time_constant_s
+    overshoot = (_P - snap.snap_pressure_pa) * (1.0 - math.exp(-snap_lib.CHECK_S / tau))
+    for jump in run.jumps:
         assert jump.supply_pressure_pa == _P
         assert jump.total_energy_j == pytest.approx(u_t, rel=1e-12)
-    # The first snap comes one refill after the supply opens (checked every CHECK_S = 0.1 ms).
-    first = flat_run.jumps[0]
-    assert first.snap_time_s - first.command_time_s == pytest.approx(
-        flat_run.refill_time_s, abs=2 * 1e-4
-    )
+        # The shell had returned: the bar was back at theta_1 (within RETURN_TOL_RAD) ...
+        assert abs(jump.snap_bar_angle_rad - snap.theta_1_rad) < hop.RETURN_TOL_RAD
+        # ... and the snap fired when the refilled chamber reached p_c, not before or late.
+        low = snap.snap_pressure_pa * (1.0 - snap_lib.SNAP_RTOL)
+        assert low <= jump.snap_chamber_pa <= snap.snap_pressure_pa + overshoot
+        # Each fill starts vented (below VENTED_FRACTION p_c) and takes the closed-form refill
+        # -tau ln(1 - p_c/p_i) to p_c: the next snap of the same cycle (2 checks of slack).
+        assert jump.snap_time_s - jump.command_time_s == pytest.approx(
+            run.refill_time_s, abs=2 * snap_lib.CHECK_S
+        )
     # Between snaps: the vent, the shell's return (SHELL_RETURN_S) and a refill at least.
-    intervals = flat_run.snap_intervals_s()
+    intervals = run.snap_intervals_s()
     assert intervals.shape == (4,)
-    assert np.all(intervals >= hop.SHELL_RETURN_S + flat_run.refill_time_s)
+    assert np.all(intervals >= hop.SHELL_RETURN_S + run.refill_time_s)
 
 
 def test_first_jump_on_flat_is_the_single_jump(flat_run):
@@ -72,8 +89,8 @@ def test_flat_progress_and_the_upside_down_landing_is_reported_stuck(flat_run):
     assert not any(j.jumped for j in flat_run.jumps[1:])  # a snap on its back lifts < 5 mm
 
 
-def test_stones_progress():
-    run = hop.hop(_P, 2, "stones", 0)
+def test_stones_progress(stones_run):
+    run = stones_run
     # Stones of 4-12 mm (ASSUMPTION) do not stop it: the first jump still makes >= 80 % of
     # the flat jump's range.
     assert run.distance_m >= 0.8 * simulate_jump(_P).landing_range_m

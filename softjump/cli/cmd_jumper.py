@@ -171,6 +171,8 @@ def _hop(args: argparse.Namespace) -> dict:
             "snap_time_s": row["snap_time_s"],
             "time_since_last_snap_s": None if k == 0 else float(intervals[k - 1]),
             "supply_pressure_pa": row["supply_pressure_pa"],
+            "snap_chamber_pressure_pa": row["snap_chamber_pressure_pa"],
+            "snap_bar_angle_rad": row["snap_bar_angle_rad"],
             "start_x_m": float(row["start_m"][0]),
             "start_z_m": float(row["start_m"][2]),
             "jumped": row["jumped"],

@@ -64,6 +64,8 @@ class Jump:
     command_time_s: float  # the supply opened toward the preset pressure
     snap_time_s: float
     supply_pressure_pa: float  # the latch budget's pressure: the preset of this snap
+    snap_chamber_pa: float  # the chamber's pressure when the shell snapped (p_c, reached)
+    snap_bar_angle_rad: float  # the bar's angle at the snap: theta_1 if the shell had returned
     total_energy_j: float  # U_t of this snap
     start_m: np.ndarray  # C at the snap
     jumped: bool
@@ -85,6 +87,8 @@ class Jump:
             "jump": self.index + 1,  # 1-based, as `jump_1` in the CLI
             "snap_time_s": self.snap_time_s,
             "supply_pressure_pa": self.supply_pressure_pa,
+            "snap_chamber_pressure_pa": self.snap_chamber_pa,
+            "snap_bar_angle_rad": self.snap_bar_angle_rad,
             "total_energy_j": self.total_energy_j,
             "start_m": self.start_m,
             "jumped": self.jumped,
@@ -306,6 +310,8 @@ class Cycle:
                 command_time_s=self._fill_start,
                 snap_time_s=float(self.latch.snap_time_s),
                 supply_pressure_pa=float(budget.pressure_pa),
+                snap_chamber_pa=float(self.latch.snap_chamber_pa),
+                snap_bar_angle_rad=float(self.latch.snap_bar_angle_rad),
                 total_energy_j=float(budget.total_energy_j),
                 start_m=f["start"],
                 jumped=f["landing"] is not None and f["apex"] - f["start"][2] >= MIN_RISE_M,

@@ -34,6 +34,8 @@ class Latch:
     mode: str = "preset"  # "preset" (pulse system) or "quasi_static" (syringe)
     budget: EnergyBudget | None = None  # set when the shell snaps
     snap_time_s: float | None = None  # data.time of the snap
+    snap_chamber_pa: float | None = None  # chamber pressure (the line's activation) at the snap
+    snap_bar_angle_rad: float | None = None  # the bar's angle at the snap (latched: theta_1)
 
     @property
     def snapped(self) -> bool:
@@ -43,7 +45,7 @@ class Latch:
         """Re-arm: the energy sits in the shell, the spring is unloaded, the bar latched."""
         model_lib.reset_latch(model, data)
         self.budget = None
-        self.snap_time_s = None
+        self.snap_time_s = self.snap_chamber_pa = self.snap_bar_angle_rad = None
 
     def fire_if_ready(self, model: mujoco.MjModel, data: mujoco.MjData) -> bool:
         """Snap now if the chamber has reached p_c; True if it snapped on this call."""
@@ -54,6 +56,8 @@ class Latch:
         else:  # U_a from the supply's preset pressure (seed 000 §3.2), never below p_c
             supply_pa = max(float(data.ctrl[0]), self.snap.snap_pressure_pa)
             budget = self.snap.energy("preset", supply_pa, self.params)
+        self.snap_chamber_pa = float(data.act[0])
+        self.snap_bar_angle_rad = float(data.qpos[model.joint("bar_hinge").qposadr[0]])
         model_lib.release_latch(model, data, budget.total_energy_j, self.snap)
         self.budget = budget
         self.snap_time_s = float(data.time)
