@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import contextlib
 import os
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -146,6 +146,113 @@ def _check_written_video(path: Path, frames: int, target: Path) -> None:
         )
 
 
+class _Mp4:
+    """Frames appended to an imageio writer, counted (the check after the write)."""
+
+    def __init__(self, writer):
+        self.writer, self.frames = writer, 0
+
+    def append(self, image: np.ndarray) -> None:
+        self.writer.append_data(image)
+        self.frames += 1
+
+
+@contextlib.contextmanager
+def _mp4_writer(target: Path, fps: float) -> Iterator[_Mp4]:
+    """An H.264 mp4 writer into a temporary beside `target`, renamed onto it only once the
+    file decodes to every frame appended (no partial file on error or Ctrl-C)."""
+    import imageio
+
+    with contextlib.ExitStack() as stack:
+        tmp = stack.enter_context(jsonio.atomic_path(target))
+        writer = imageio.get_writer(
+            tmp,
+            format="FFMPEG",
+            mode="I",
+            fps=fps,
+            codec="libx264",
+            pixelformat="yuv420p",
+            macro_block_size=2,
+            ffmpeg_log_level="error",
+        )
+        # imageio's own __exit__ skips close() on an exception, leaving ffmpeg to write the
+        # temporary after atomic_path removed it: close it on every exit, before that removal.
+        stack.callback(writer.close)
+        mp4 = _Mp4(writer)
+        yield mp4
+        writer.close()  # flush ffmpeg, then check what it wrote before the rename
+        _check_written_video(tmp, mp4.frames, target)
+
+
+def _frame(renderer, data, cam) -> np.ndarray:
+    """One rendered image of `data` from `cam`, without shadows (llvmpipe: 4x faster)."""
+    import mujoco
+
+    renderer.update_scene(data, cam)
+    renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+    return renderer.render()
+
+
+def record_simulation(
+    run: Callable[[Callable[[Any, Any], None]], Any],
+    out_path: str | os.PathLike,
+    *,
+    width: int = 640,
+    height: int = 480,
+    fps: float = 30,
+    camera: str = "tracking",
+    slowdown: float = 1.0,
+) -> tuple[dict[str, Any], Any]:
+    """Film a simulation that is not a task episode (e.g. `softjump.jumper.hop.hop`).
+
+    Args:
+        run: called as `run(on_step)`; it simulates, calling `on_step(model, data)` (raw
+            mujoco objects) after each stretch of steps it takes; frames are taken whenever
+            data.time has passed the next multiple of 1 / (fps * slowdown) s, so the stretches
+            must be shorter than that.
+        out_path: the .mp4 to write (atomically).
+        width, height, fps, camera, slowdown: as `record_video`.
+
+    Returns:
+        (the video's figures, whatever `run` returned).
+    """
+    target = episode.check_suffix(out_path, ".mp4", "video output")
+    fps = episode.check_fps(fps)
+    slowdown = in_range("slowdown", slowdown, 1.0, 100.0, "")
+    sample_hz = episode.check_fps(fps * slowdown)
+    width = _check_image_side("width", width)
+    height = _check_image_side("height", height)
+    view: dict[str, Any] = {}
+    with _mp4_writer(target, fps) as mp4, contextlib.ExitStack() as stack:
+
+        def on_step(model, data) -> None:
+            if "renderer" not in view:
+                view["camera"] = _camera(model, data, camera)
+                view["renderer"] = stack.enter_context(_renderer(model, width, height))
+                view["t0"] = float(data.time)
+            if data.time - view["t0"] < mp4.frames / sample_hz:
+                return
+            mp4.append(_frame(view["renderer"], data, view["camera"]))
+            body = episode.robot_body(model)
+            view.setdefault("path", []).append(data.xpos[body].copy())
+
+        result = run(on_step)
+        if not mp4.frames:
+            raise InputError("the simulation took no step: nothing to film")
+    return {
+        "path": str(target),
+        "width_px": width,
+        "height_px": height,
+        "camera": camera,
+        "frame_rate_hz": float(fps),
+        "slowdown": slowdown,
+        "frames": mp4.frames,
+        "duration_s": mp4.frames / fps,
+        "sample_rate_hz": sample_hz,
+        "robot_trajectory_m": np.array(view["path"]),
+    }, result
+
+
 def record_video(
     domain: str,
     task: str,
@@ -180,9 +287,6 @@ def record_video(
         frames, duration_s, path, frame size, episode figures and the robot body's position
         in each frame (`robot_trajectory_m`, frames x 3).
     """
-    import imageio
-    import mujoco
-
     target = episode.check_suffix(out_path, ".mp4", "video output")
     duration_s = episode.check_duration_s(duration_s)
     fps = episode.check_fps(fps)
@@ -196,21 +300,7 @@ def record_video(
     policy = episode.scripted_policy(domain, task, env)
     clip_s = episode.episode_duration_s(env, duration_s)
 
-    with contextlib.ExitStack() as stack:
-        tmp = stack.enter_context(jsonio.atomic_path(target))
-        writer = imageio.get_writer(
-            tmp,
-            format="FFMPEG",
-            mode="I",
-            fps=fps,
-            codec="libx264",
-            pixelformat="yuv420p",
-            macro_block_size=2,
-            ffmpeg_log_level="error",
-        )
-        # imageio's own __exit__ skips close() on an exception, leaving ffmpeg to write the
-        # temporary after atomic_path removed it: close it on every exit, before that removal.
-        stack.callback(writer.close)
+    with _mp4_writer(target, fps) as mp4, contextlib.ExitStack() as stack:
         view = {}
 
         def on_frame(physics, time_step, t_s):
@@ -218,14 +308,9 @@ def record_video(
             if "renderer" not in view:  # after the reset: a task may rebuild its model there
                 view["camera"] = _camera(model, data, camera)
                 view["renderer"] = stack.enter_context(_renderer(model, width, height))
-            renderer = view["renderer"]
-            renderer.update_scene(data, view["camera"])
-            renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
-            writer.append_data(renderer.render())
+            mp4.append(_frame(view["renderer"], data, view["camera"]))
 
         result = episode.run_episode(env, policy, clip_s, fps * slowdown, on_frame)
-        writer.close()  # flush ffmpeg, then check what it wrote before the rename
-        _check_written_video(tmp, result["frames"], target)
     # run_episode's rate and duration are the sampling's, in simulated time; the file's differ
     # by the slowdown.
     sample_rate_hz, clip_s = result.pop("frame_rate_hz"), result.pop("duration_s")

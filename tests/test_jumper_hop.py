@@ -212,3 +212,30 @@ def test_the_shell_return_does_not_kick_the_robot():
     rest, start = run.jumps[0].rest_m, run.jumps[1].start_m
     assert abs(start[2] - rest[2]) < hop.MIN_RISE_M
     assert np.hypot(*(start[:2] - rest[:2])) < hop.MIN_RISE_M
+
+
+def test_hop_video_films_the_run_it_reports(tmp_path, capsys):
+    # `softjump jumper hop --video`: frames every 1/fps s of simulated time from the first
+    # chunk to the end of the run, decodable, and the robot in the last frame where the run
+    # says it ended (at rest: within 1 mm).
+    import imageio
+
+    out = tmp_path / "hop.mp4"
+    argv = ["jumper", "hop", "--jumps", "1", "--video", str(out), "--width", "64"]
+    assert main([*argv, "--height", "48", "--fps", "20", "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    video = result["video"]
+    end_s = hop.hop(_P, 1).end_time_s  # the same run without the camera
+    expected = math.floor((end_s - snap_lib.CHECK_S) * 20.0) + 1
+    assert abs(video["frames"] - expected) <= 1
+    with imageio.get_reader(out, format="FFMPEG") as reader:
+        assert reader.count_frames() == video["frames"]
+    last = np.array(video["robot_trajectory_m"][-1])
+    assert last[0] == pytest.approx(result["distance_made_good_m"], abs=1e-3)
+
+
+def test_hop_video_bad_input_exits_2_before_simulating(tmp_path, capsys):
+    out = tmp_path / "hop.avi"
+    assert main(["jumper", "hop", "--jumps", "1", "--video", str(out)]) == 2
+    assert "'" + str(out) + "'" in capsys.readouterr().err
+    assert not out.exists()

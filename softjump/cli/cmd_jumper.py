@@ -135,6 +135,18 @@ def _add_hop(verbs: argparse._SubParsersAction) -> None:
     hop_parser.add_argument(
         "--seed", default="0", metavar="S", help="terrain draw, an integer in [0, 2**32)"
     )
+    hop_parser.add_argument(
+        "--video", metavar="F.mp4", help="also film the run headless (tracking camera) to F.mp4"
+    )
+    hop_parser.add_argument("--width", type=int, default=480, help="video width in px (even)")
+    hop_parser.add_argument("--height", type=int, default=360, help="video height in px (even)")
+    hop_parser.add_argument("--fps", type=float, default=30.0, help="video frames per second")
+    hop_parser.add_argument(
+        "--slowdown", type=float, default=1.0, help="video slow motion factor (1 = real time)"
+    )
+    hop_parser.add_argument(
+        "--camera", default="tracking", help="'tracking' (follows the robot) or a camera name"
+    )
     add_json_flag(hop_parser)
     hop_parser.set_defaults(func=_hop)
 
@@ -161,7 +173,24 @@ def _hop(args: argparse.Namespace) -> dict:
     seed = _integer("--seed", args.seed)
     if not 0 <= seed < 2**32:
         raise validation.InputError(f"--seed must be in [0, 2**32), got {seed!r}")
-    result = hop.hop(units.kpa_to_pa(pressure_kpa), jumps, args.terrain, seed, snap=snap)
+    pressure_pa = units.kpa_to_pa(pressure_kpa)
+    video = None
+    if args.video is None:
+        result = hop.hop(pressure_pa, jumps, args.terrain, seed, snap=snap)
+    else:
+        from softjump import render
+
+        video, result = render.record_simulation(
+            lambda on_step: hop.hop(
+                pressure_pa, jumps, args.terrain, seed, snap=snap, on_step=on_step
+            ),
+            args.video,
+            width=args.width,
+            height=args.height,
+            fps=args.fps,
+            camera=args.camera,
+            slowdown=args.slowdown,
+        )
     out = result.summary()
     rows = out.pop("jumps")
     intervals = out.pop("time_between_snaps_s")
@@ -183,6 +212,8 @@ def _hop(args: argparse.Namespace) -> dict:
             "rest_tilt_rad": row["rest_tilt_rad"],
             "attitude": row["attitude"],
         }
+    if video is not None:
+        out["video"] = video
     return out
 
 

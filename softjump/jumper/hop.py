@@ -23,6 +23,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+from collections.abc import Callable
 
 import mujoco
 import numpy as np
@@ -357,8 +358,12 @@ def hop(
     *,
     params: JumperParams = DEFAULT_PARAMS,
     snap: SnapModel | None = None,
+    on_step: Callable[[mujoco.MjModel, mujoco.MjData], None] | None = None,
 ) -> HopResult:
-    """`jumps` snaps of the semi-open cycle at preset `pressure_pa` (Pa) on `terrain`."""
+    """`jumps` snaps of the semi-open cycle at preset `pressure_pa` (Pa) on `terrain`.
+
+    `on_step(model, data)`, if given, is called after every 0.1 ms chunk (a video's frames).
+    """
     snap = snap or SnapModel.load()
     check_inputs(pressure_pa, jumps, terrain, seed, snap, params)
     snap.require_matches(params)
@@ -372,6 +377,8 @@ def hop(
     with mujoco_warnings.captured() as warnings:
         while len(cycle.jumps) < jumps and data.time < limit:
             cycle.step(pressure_pa, cycle.chunk)
+            if on_step is not None:
+                on_step(model, data)
             if warnings:
                 raise validation.InputError(
                     f"the hop went unstable on {terrain!r} at "
