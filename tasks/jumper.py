@@ -1,4 +1,4 @@
-"""Directional jumper domain: jump onto a pillar top, or out of a deep bottle (seed 000)."""
+"""Directional jumper domain: onto a pillar, out of and into a bottle, hop, escape sand (seed 000)."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ from dm_control.suite import base
 from dm_control.utils import containers, rewards
 
 from softjump import actions, validation
-from softjump.jumper import JumperParams, SnapModel, policies
+from softjump.jumper import JumperParams, SnapModel, episodes, policies
 from softjump.jumper import bottle as bottle_lib
 from softjump.jumper import hop as hop_lib
 from softjump.jumper import model as model_lib
@@ -24,21 +24,6 @@ SUITE = containers.TaggedTasks()
 
 _CONTROL_TIMESTEP = 0.002  # s
 _TIME_LIMIT = 1.5  # s
-# A fixed pillar (the distance_m / height_m kwargs) may lie anywhere in these ranges (m); the
-# seed's 50, 70, 80 mm and 50, 90, 130 mm pillars (seed 000 §3.3) are inside.
-_PILLAR_DISTANCE_RANGE = (0.04, 0.09)  # m
-_PILLAR_HEIGHT_RANGE = (0.04, 0.14)  # m
-# The per-episode draw covers the box the fitted jumper's design lands on, verified cell by cell
-# (models/jumper/README.md "Reach": l_p 60-80 mm by h_p 60-120 mm; lower pillars are overshot
-# even at p_c, nearer taller ones slide off; the seed's (70, 90) mm is inside).
-_DRAW_DISTANCE_RANGE = (0.06, 0.08)  # m
-_DRAW_HEIGHT_RANGE = (0.06, 0.12)  # m
-# m from the bottle axis, on the floor: the starts from which some preset pressure of the
-# fitted jumper threads the neck (78 kPa from -46.4 mm to 198 kPa from -43.3 mm, escape_table).
-_BOTTLE_START_RANGE = (-0.046, -0.0435)
-# m on the floor outside, behind the bottle: the into design's start (design_bottle_into:
-# 53.25 kPa from -222.5 mm; tests/test_jumper_hop.py checks it) +- 1 mm.
-_ENTER_START_RANGE = (-0.2235, -0.2215)
 _TARGETS = {
     "pillar": "pillar",
     "bottle": "bottle_escape",
@@ -48,9 +33,7 @@ _TARGETS = {
 }
 _HOP_TARGETS = ("hop", "escape_sand")  # continuous jumping: the action is the next preset
 _HOP_TIME_LIMIT = 2.0  # s: a 40 kPa cycle on flat lasts 0.45 s (models/jumper/README.md)
-_SAND_TIME_LIMIT = 1.0  # s: the 40 kPa cycle breaks out at its second snap (0.26 s), lands by 0.6
-_GOAL_RANGE = (0.1, 0.3)  # m ahead of the start, ASSUMPTION: one or two jumps at 30-60 kPa
-_START_JITTER = 0.001  # m: the robot's start along x, +- (randomised initial state)
+_SAND_TIME_LIMIT = 1.0  # s: the policy's 150 kPa cycle is out at its 2nd snap, at rest by 0.7 s
 _FREE_MARGIN = 0.02  # m: the escape reward rises over this beyond the sand layer's edge
 _REST_SPEED = 0.01  # m/s: at rest below this
 _REST_MARGIN = 0.1  # m/s
@@ -70,31 +53,12 @@ def get_model_and_assets(scene: str = "pillar") -> tuple[str, dict[str, bytes]]:
     return xml, model_lib.assets()
 
 
-def draw_pillar(random: np.random.RandomState) -> model_lib.Pillar:
-    """A pillar uniform over the box the design reaches (README "Reach")."""
-    distance_m = float(random.uniform(*_DRAW_DISTANCE_RANGE))
-    height_m = float(random.uniform(*_DRAW_HEIGHT_RANGE))
-    return model_lib.Pillar(distance_m, height_m)
-
-
-def fixed_pillar(distance_m, height_m) -> model_lib.Pillar | None:
-    """The pillar the `distance_m` / `height_m` kwargs fix (m), inside the task's ranges."""
-    if distance_m is None and height_m is None:
-        return None
-    default = model_lib.DEFAULT_PILLAR
-    distance = default.distance_m if distance_m is None else distance_m
-    height = default.height_m if height_m is None else height_m
-    distance = validation.in_range("distance_m", distance, *_PILLAR_DISTANCE_RANGE, "m")
-    height = validation.in_range("height_m", height, *_PILLAR_HEIGHT_RANGE, "m")
-    return model_lib.Pillar(distance, height)
-
-
 @SUITE.add("benchmarking")
 def pillar(
     time_limit=_TIME_LIMIT, random=None, environment_kwargs=None, distance_m=None, height_m=None
 ):
     """Jump onto the top of a pillar drawn per episode (or fixed by distance_m, height_m, in m)."""
-    fixed = fixed_pillar(distance_m, height_m)
+    fixed = episodes.fixed_pillar(distance_m, height_m)
     physics = Physics.from_xml_string(*get_model_and_assets("pillar"))
     task = Jumper(target="pillar", random=random, fixed_pillar=fixed)
     return _environment(physics, task, time_limit, environment_kwargs)
@@ -225,7 +189,7 @@ class Jumper(base.Task):
         self._fixed_pillar = fixed_pillar
         self.pillar = fixed_pillar or model_lib.DEFAULT_PILLAR
         self.bottle = bottle_lib.Bottle()
-        self.goal_m = 0.5 * sum(_GOAL_RANGE)  # the hop task draws it per episode
+        self.goal_m = 0.5 * sum(episodes.GOAL_RANGE)  # the hop task draws it per episode
         name = "jumper/" + _TARGETS[target]
         self.action_map = actions.ActionMap(
             name, ("supply_pressure_pa",), [0.0], [params.max_pressure_pa]
@@ -242,16 +206,13 @@ class Jumper(base.Task):
     def initialize_episode(self, physics):
         physics.reset(keyframe_id=0)
         if self._target == "pillar":
-            self.pillar = self._fixed_pillar or draw_pillar(self.random)
-            _place_pillar(physics, self.pillar)
-        elif self._target in _HOP_TARGETS:
+            self.pillar = self._fixed_pillar or episodes.draw_pillar(self.random)
+            episodes.place_pillar(physics, self.pillar)
+        else:
             if self._target == "hop":
                 terrain_lib.redraw_stones(physics.model.ptr, self.random)
-                self.goal_m = float(self.random.uniform(*_GOAL_RANGE))
-            physics.named.data.qpos["root"][0] = self.random.uniform(-1, 1) * _START_JITTER
-        else:
-            starts = _BOTTLE_START_RANGE if self._target == "bottle" else _ENTER_START_RANGE
-            physics.named.data.qpos["root"][0] = self.random.uniform(*starts)
+                self.goal_m = float(self.random.uniform(*episodes.GOAL_RANGE))
+            physics.named.data.qpos["root"][0] = episodes.start_x_m(self._target, self.random)
         snap_lib.settle(physics.model.ptr, physics.data.ptr, physics.latch)
         self._latch = physics.latch
         if self._target in _HOP_TARGETS:
@@ -331,18 +292,6 @@ class Jumper(base.Task):
 
     def get_reward(self, physics):
         return float(np.prod(list(self.reward_terms(physics).values())))
-
-
-def _place_pillar(physics, pillar: model_lib.Pillar) -> None:
-    """Resize and move the pillar geom in place (size, position and bounding volumes)."""
-    model = physics.model
-    gid = model.name2id("pillar", "geom")
-    half = np.array([0.5 * pillar.width_m, 0.5 * pillar.width_m, 0.5 * pillar.height_m])
-    model.geom_size[gid] = half
-    model.geom_pos[gid] = [pillar.distance_m + half[0], 0.0, half[2]]
-    model.geom_rbound[gid] = float(np.linalg.norm(half))
-    model.geom_aabb[gid] = np.r_[np.zeros(3), half]
-    physics.forward()
 
 
 POLICIES = {

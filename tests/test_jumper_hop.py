@@ -10,12 +10,11 @@ import numpy as np
 import pytest
 
 from softjump.cli import main
-from softjump.jumper import SnapModel, hop, simulate_jump, terrain
+from softjump.jumper import SnapModel, episodes, hop, simulate_jump, terrain
 from softjump.jumper import snap as snap_lib
 from softjump.jumper.bottle import Bottle
 from softjump.jumper.design import design_bottle_into
 from softjump.jumper.params import DEFAULT_PARAMS
-from softjump.tasks import jumper as jumper_tasks
 
 _P = hop.DEFAULT_PRESSURE_PA
 
@@ -134,7 +133,7 @@ def test_the_into_design_comes_to_rest_inside_the_bottle():
     # The descent clears the rim: the apex is above the 130 mm depth (seed 000 §3.4).
     assert design.jump.apex_height_m > bottle.depth_m
     # The bottle_enter task draws its start within 1 mm of the design's.
-    low, high = jumper_tasks._ENTER_START_RANGE
+    low, high = episodes.ENTER_START_RANGE
     assert 0.5 * (low + high) == pytest.approx(design.start_x_m, abs=1e-4)
     assert high - low == pytest.approx(2e-3)
 

@@ -8,7 +8,7 @@ import pytest
 
 from softjump import suite
 from softjump.actions import ActionError
-from softjump.jumper import SnapModel, model, simulate_jump
+from softjump.jumper import SnapModel, episodes, model, simulate_jump
 from softjump.validation import InputError
 
 _POLICIES = suite.policies("jumper")
@@ -75,9 +75,8 @@ def test_pillar_draws_stay_in_the_reachable_region():
     design lands the robot on the box's corners and on the first drawn pillars."""
     from softjump.jumper import design_pillar
 
-    tasks = suite.domain_module("jumper")
     random = np.random.RandomState(0)
-    pillars = [tasks.draw_pillar(random) for _ in range(2000)]
+    pillars = [episodes.draw_pillar(random) for _ in range(2000)]
     for pillar in pillars:
         assert 0.06 <= pillar.distance_m <= 0.08 and 0.06 <= pillar.height_m <= 0.12
     corners = [(0.06, 0.06), (0.06, 0.12), (0.08, 0.06), (0.08, 0.12)]
