@@ -31,16 +31,22 @@ def register(subparsers) -> None:
     swing = sub.add_parser("swing", help="swing from -theta to +theta (seed Movie S2)")
     _common(swing, pressure_kpa=20.0)
     swing.add_argument(
-        "--start", choices=("rest", "held"), default=None,
+        "--start",
+        choices=("rest", "held"),
+        default=None,
         help="rest: bistable rest state, other face vented (BH-SBA default); held: other face "
         "pressurised until the switch (SBA, H-SBA)",
     )
     swing.add_argument(
-        "--instantaneous", action="store_true",
+        "--instantaneous",
+        action="store_true",
         help="pressure step instead of the flow-limited supply (the seed's FEM, Table S4)",
     )
     swing.add_argument(
-        "--tube-length", type=float, default=None, metavar="MM",
+        "--tube-length",
+        type=float,
+        default=None,
+        metavar="MM",
         help="supply tube (4 mm bore) per face, mm (ASSUMPTION: 1000)",
     )
     swing.set_defaults(func=_swing)
@@ -50,7 +56,10 @@ def register(subparsers) -> None:
     )
     _common(block, pressure_kpa=20.0)
     block.add_argument(
-        "--angle", type=float, default=units.rad_to_deg(swing_lib.BLOCK_ANGLE_RAD), metavar="DEG",
+        "--angle",
+        type=float,
+        default=units.rad_to_deg(swing_lib.BLOCK_ANGLE_RAD),
+        metavar="DEG",
         help="joint angle where the tip meets the plate, deg (seed Fig. S6: ~28)",
     )
     block.set_defaults(func=_block)
@@ -62,15 +71,21 @@ def register(subparsers) -> None:
     )
     crawl.add_argument("--slope", type=float, default=0.0, metavar="DEG", help="floor tilt, deg")
     crawl.add_argument(
-        "--duration", type=float, default=2.0, metavar="S",
+        "--duration",
+        type=float,
+        default=2.0,
+        metavar="S",
         help="simulated s (2, as the README's speeds)",
     )
     crawl.add_argument(
-        "--feet", choices=crawler_model.FEET, default="directional",
+        "--feet",
+        choices=crawler_model.FEET,
+        default="directional",
         help="directional pads (default), raked rigid legs, or pawl toes (README Crawler)",
     )
     crawl.add_argument(
-        "--ensemble", action="store_true",
+        "--ensemble",
+        action="store_true",
         help="also run the start perturbed by +-1e-6..1e-4 rad: mean and spread (chaotic gaits)",
     )
     crawl.set_defaults(func=_crawl)
@@ -78,7 +93,10 @@ def register(subparsers) -> None:
     swim = sub.add_parser("swim", help="fish-like swimmer in water (seed Movie S8)")
     _common(swim, pressure_kpa=None)
     swim.add_argument(
-        "--frequency", type=float, default=swim_lib.SWIM_FREQUENCY_HZ, metavar="HZ",
+        "--frequency",
+        type=float,
+        default=swim_lib.SWIM_FREQUENCY_HZ,
+        metavar="HZ",
         help="tail beat, Hz (ASSUMPTION: the seed's is lost)",
     )
     swim.add_argument("--duration", type=float, default=3.0, metavar="S", help="simulated s")
@@ -93,7 +111,8 @@ def register(subparsers) -> None:
         "--snap-pressure", type=float, metavar="KPA", help="quasi-static snap pressure, kPa"
     )
     design.add_argument(
-        "--crawler", action="store_true",
+        "--crawler",
+        action="store_true",
         help="with --snap-pressure: the standing crawler's snap (its weight added)",
     )
     _spine_coupling_flag(design)
@@ -107,7 +126,10 @@ def register(subparsers) -> None:
         "--stretch", type=float, required=True, metavar="MM", help="spring pulled by the motor, mm"
     )
     payload.add_argument(
-        "--pretension", type=float, default=GRIPPER_PRETENSION_M * 1e3, metavar="MM",
+        "--pretension",
+        type=float,
+        default=GRIPPER_PRETENSION_M * 1e3,
+        metavar="MM",
         help="gripper spring pretension Delta x_I before the motor pulls, mm (ASSUMPTION: 2)",
     )
     output.add_json_flag(payload)
@@ -117,13 +139,23 @@ def register(subparsers) -> None:
 def _common(parser: argparse.ArgumentParser, pressure_kpa: float | None) -> None:
     parser.add_argument("--variant", choices=VARIANTS, default="bh-sba", help="actuator variant")
     parser.add_argument(
-        "--pretension", type=float, default=None, metavar="MM",
+        "--pretension",
+        type=float,
+        default=None,
+        metavar="MM",
         help=f"spring Delta x_I, mm (bh-sba only; default {units.m_to_mm(SEED_PRETENSION_M):g})",
     )
     parser.add_argument(
-        "--pressure", type=float, default=pressure_kpa, metavar="KPA",
-        help="supply, kPa" + ("" if pressure_kpa is not None else
-                              " (default: the seed's 160, capped at the calibration's range)"),
+        "--pressure",
+        type=float,
+        default=pressure_kpa,
+        metavar="KPA",
+        help="supply, kPa"
+        + (
+            ""
+            if pressure_kpa is not None
+            else " (default: the seed's 160, capped at the calibration's range)"
+        ),
     )
     _spine_coupling_flag(parser)
     output.add_json_flag(parser)
@@ -131,7 +163,10 @@ def _common(parser: argparse.ArgumentParser, pressure_kpa: float | None) -> None
 
 def _spine_coupling_flag(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
-        "--spine-coupling", type=float, default=None, metavar="BETA",
+        "--spine-coupling",
+        type=float,
+        default=None,
+        metavar="BETA",
         help="share of S-2's squeeze the chambers take, 0-1 (default: sba.json's fitted 0.14; "
         "for sensitivity studies)",
     )
@@ -182,8 +217,6 @@ def _angle_rad(flag: str, value_deg: float, low_deg: float, top_rad: float) -> f
     return min(units.deg_to_rad(angle_deg), top_rad)
 
 
-
-
 def _swing(args) -> dict[str, Any]:
     p = _params(args)
     if args.tube_length is not None:
@@ -209,8 +242,12 @@ def _crawl(args) -> dict[str, Any]:
     # The model takes |slope| <= 0.5 rad (28.6 deg); say so in degrees here.
     slope_rad = units.deg_to_rad(validation.in_range("--slope", args.slope, -28.6, 28.6, "deg"))
     kwargs = {
-        "params": p, "pressure_pa": pressure_pa, "frequency_hz": args.frequency,
-        "slope_rad": slope_rad, "duration_s": args.duration, "feet": args.feet,
+        "params": p,
+        "pressure_pa": pressure_pa,
+        "frequency_hz": args.frequency,
+        "slope_rad": slope_rad,
+        "duration_s": args.duration,
+        "feet": args.feet,
     }
     result = crawl_lib.crawl(**kwargs)
     out = dict(result.__dict__)
@@ -223,7 +260,9 @@ def _crawl(args) -> dict[str, Any]:
         speed = ens.mean_m_per_s
     out["climbs"] = (speed > 0.0) if slope_rad > 0.0 else None
     # The standing crawler's quasi-static snap (S-2 plus the weight; BH-SBA only).
-    out["crawler_snap_pressure_pa"] = crawl_lib.crawler_snap_pressure_pa(p) if p.has_spring else None
+    out["crawler_snap_pressure_pa"] = (
+        crawl_lib.crawler_snap_pressure_pa(p) if p.has_spring else None
+    )
     return out
 
 
@@ -257,7 +296,9 @@ def _design(args) -> dict[str, Any]:
 
 def _failed_check(d: bhsba_design.PretensionDesign) -> str:
     """Why a design's MuJoCo check failed, in the edge's units."""
-    head = f"the design (--pretension {units.m_to_mm(d.pretension_m):.3f} mm) fails its MuJoCo check: "
+    head = (
+        f"the design (--pretension {units.m_to_mm(d.pretension_m):.3f} mm) fails its MuJoCo check: "
+    )
     if abs(d.simulated_rest_angle_rad - d.rest_angle_rad) >= bhsba_design.REST_TOLERANCE_RAD:
         return head + (
             f"the rig settles at {units.rad_to_deg(d.simulated_rest_angle_rad):.1f} deg, not S-3's "

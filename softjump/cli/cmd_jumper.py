@@ -7,6 +7,7 @@ from __future__ import annotations
 import argparse
 
 from softjump import units, validation
+from softjump.cli.cmd_media import add_video_flags, video_options
 from softjump.cli.output import add_json_flag
 
 _TRAJECTORY_STRIDE = 10  # samples of 0.1 ms: the JSON trajectory of C every 1 ms
@@ -138,15 +139,7 @@ def _add_hop(verbs: argparse._SubParsersAction) -> None:
     hop_parser.add_argument(
         "--video", metavar="F.mp4", help="also film the run headless (tracking camera) to F.mp4"
     )
-    hop_parser.add_argument("--width", type=int, default=480, help="video width in px (even)")
-    hop_parser.add_argument("--height", type=int, default=360, help="video height in px (even)")
-    hop_parser.add_argument("--fps", type=float, default=30.0, help="video frames per second")
-    hop_parser.add_argument(
-        "--slowdown", type=float, default=1.0, help="video slow motion factor (1 = real time)"
-    )
-    hop_parser.add_argument(
-        "--camera", default="tracking", help="'tracking' (follows the robot) or a camera name"
-    )
+    add_video_flags(hop_parser, width=480, height=360)
     add_json_flag(hop_parser)
     hop_parser.set_defaults(func=_hop)
 
@@ -185,11 +178,7 @@ def _hop(args: argparse.Namespace) -> dict:
                 pressure_pa, jumps, args.terrain, seed, snap=snap, on_step=on_step
             ),
             args.video,
-            width=args.width,
-            height=args.height,
-            fps=args.fps,
-            camera=args.camera,
-            slowdown=args.slowdown,
+            **video_options(args),
         )
     out = result.summary()
     rows = out.pop("jumps")

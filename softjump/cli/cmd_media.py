@@ -15,17 +15,7 @@ def register(subparsers) -> None:
         "video", help="render a task episode headless to an mp4 (tracking camera)"
     )
     _episode_arguments(video, ".mp4")
-    video.add_argument("--width", type=int, default=640, help="frame width in px (even)")
-    video.add_argument("--height", type=int, default=480, help="frame height in px (even)")
-    video.add_argument("--fps", type=float, default=30.0, help="frames per second of video")
-    video.add_argument(
-        "--slowdown", type=float, default=1.0, help="slow motion factor (1 = real time)"
-    )
-    video.add_argument(
-        "--camera",
-        default="tracking",
-        help="'tracking' (follows the robot, default) or a camera name of the model",
-    )
+    add_video_flags(video)
     output.add_json_flag(video)
     video.set_defaults(func=_video)
 
@@ -40,6 +30,26 @@ def register(subparsers) -> None:
     replay = subparsers.add_parser("replay", help="open a rerun .rrd in the rerun viewer")
     replay.add_argument("file", metavar="FILE.rrd", help="recording written by softjump record")
     replay.set_defaults(func=_replay)
+
+
+def add_video_flags(parser: argparse.ArgumentParser, width: int = 640, height: int = 480) -> None:
+    """--width, --height, --fps, --slowdown, --camera: how `render` films (shared by commands)."""
+    parser.add_argument("--width", type=int, default=width, help="frame width in px (even)")
+    parser.add_argument("--height", type=int, default=height, help="frame height in px (even)")
+    parser.add_argument("--fps", type=float, default=30.0, help="frames per second of video")
+    parser.add_argument(
+        "--slowdown", type=float, default=1.0, help="slow motion factor (1 = real time)"
+    )
+    parser.add_argument(
+        "--camera",
+        default="tracking",
+        help="'tracking' (follows the robot, default) or a camera name of the model",
+    )
+
+
+def video_options(args: argparse.Namespace) -> dict[str, Any]:
+    """The keyword arguments of `render`'s recorders that `add_video_flags` parsed."""
+    return {k: getattr(args, k) for k in ("width", "height", "fps", "camera", "slowdown")}
 
 
 def _episode_arguments(parser: argparse.ArgumentParser, suffix: str) -> None:
@@ -65,11 +75,7 @@ def _video(args: argparse.Namespace) -> dict[str, Any]:
         args.out,
         seed=args.seed,
         duration_s=args.duration,
-        width=args.width,
-        height=args.height,
-        fps=args.fps,
-        camera=args.camera,
-        slowdown=args.slowdown,
+        **video_options(args),
     )
 
 
