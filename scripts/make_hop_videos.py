@@ -21,14 +21,18 @@ import imageio.v2 as imageio
 import numpy as np
 
 from softjump import jsonio, paths, render
-from softjump.jumper import hop
+from softjump.jumper import hop, policies
 
 DOCS = paths.models_dir().parent / "docs"  # run from a source checkout
 _SIZE_PX = (480, 360)
 _SLOWDOWN = 2.0
 RUNS = {
-    "jumper_hop_stones": dict(pressure_pa=hop.DEFAULT_PRESSURE_PA, jumps=5, terrain="stones"),
-    "jumper_escape_sand": dict(pressure_pa=150.0e3, jumps=2, terrain="buried"),
+    "jumper_hop_stones": {"pressure_pa": hop.DEFAULT_PRESSURE_PA, "jumps": 5, "terrain": "stones"},
+    "jumper_escape_sand": {
+        "pressure_pa": policies.ESCAPE_PRESSURE_PA,
+        "jumps": 2,
+        "terrain": "buried",
+    },
 }
 
 

@@ -71,9 +71,9 @@ def hop(env):
 # The first snap under the clods never flies (C rises 4 mm at 40-150 kPa); the second, at
 # 150 kPa, rises 93 mm and rests upright 77 mm out, clear of the layer; at 40 and 60 kPa it
 # tips over inside it (models/jumper/README.md, "Continuous jumping").
-_ESCAPE_PRESSURE_PA = 150.0e3
+ESCAPE_PRESSURE_PA = 150.0e3
 
 
 def escape_sand(env):
     """150 kPa, snap after snap (the cycle re-arms), until the robot is out of the layer."""
-    return lambda time_step: env.task.action_map.to_normalised([_ESCAPE_PRESSURE_PA])
+    return lambda time_step: env.task.action_map.to_normalised([ESCAPE_PRESSURE_PA])
