@@ -47,14 +47,27 @@ def launch(pressure_pa: float, hinge_dx_m: float = 0.0, com_dz_m: float = 0.0, f
     frame_geom, bar_geom = model.geom("frame_collision").id, model.geom("bar_collision").id
     frame_off = bar_off = None
     hinge = model.joint("bar_hinge").qposadr[0]
+    frame = model.body("frame").id
+    peak = (0.0, 0.0)  # (angular momentum about y, N m s; time after the snap, s)
+    push_angles = []  # (|F| in N, direction from the ground in rad) of the ground's force on the bar
+    force = np.zeros(6)
     while data.time - t_snap < _READ_S:
         mujoco.mj_step(model, data)
         geoms = data.contact.geom[: data.ncon]
         if frame_off is None and not np.isin(frame_geom, geoms).any():
             frame_off = data.time - t_snap
-        if bar_off is None and not np.isin(bar_geom, geoms).any():
-            bar_off = (data.time - t_snap, float(data.qpos[hinge]))
-    frame = model.body("frame").id
+        if bar_off is None:
+            if not np.isin(bar_geom, geoms).any():
+                bar_off = (data.time - t_snap, float(data.qpos[hinge]))
+            mujoco.mj_subtreeVel(model, data)
+            if data.subtree_angmom[frame][1] > peak[0]:
+                peak = (float(data.subtree_angmom[frame][1]), data.time - t_snap)
+            total = np.zeros(3)
+            for k in np.flatnonzero(np.any(geoms == bar_geom, axis=1)):
+                mujoco.mj_contactForce(model, data, int(k), force)
+                total += data.contact.frame[k].reshape(3, 3).T @ force[:3]
+            if total[2] > 0:
+                push_angles.append((np.linalg.norm(total), math.atan2(total[2], total[0])))
     mujoco.mj_subtreeVel(model, data)
     v = data.subtree_linvel[frame].copy()
     momentum = float(np.linalg.norm(v)) * float(model.body_subtreemass[frame])
@@ -67,9 +80,18 @@ def launch(pressure_pa: float, hinge_dx_m: float = 0.0, com_dz_m: float = 0.0, f
         "flight_s": flight,
         "turn_rad": spin * flight,
         "arm_m": arm,
+        "momentum": momentum,
         "frame_off_s": frame_off,
         "bar_off": bar_off,
+        "peak_angmom": peak,
+        # the force's direction where it is largest, and at the last contact
+        "push_angles_rad": (max(push_angles)[1], push_angles[-1][1]),
     }
+
+
+def data_l(r: dict) -> float:
+    """Angular momentum about y at the reading (N m s): the arm times the momentum."""
+    return r["arm_m"] * r["momentum"]
 
 
 def _row(label: str, r: dict) -> str:
@@ -89,7 +111,12 @@ def main(argv: list[str] | None = None) -> int:
     t_bar, theta_bar = base["bar_off"]
     print(
         f"frame collision off the ground {1e3 * base['frame_off_s']:.2f} ms after the snap; "
-        f"bar off at {1e3 * t_bar:.2f} ms, bar angle {math.degrees(theta_bar):.1f} deg"
+        f"bar off at {1e3 * t_bar:.2f} ms, bar angle {math.degrees(theta_bar):.1f} deg; "
+        f"angular momentum about y peaks at {base['peak_angmom'][0]:.3g} N m s "
+        f"({1e3 * base['peak_angmom'][1]:.2f} ms), ends at {data_l(base):.3g}; the ground's "
+        f"force on the bar points {math.degrees(base['push_angles_rad'][0]):.1f} deg from the "
+        f"ground where largest and "
+        f"{math.degrees(base['push_angles_rad'][1]):.1f} deg at the last contact"
     )
     print(
         "| case | launch angle (deg) | spin about y (rad/s) | arm of the push (mm) | "
