@@ -10,6 +10,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from softjump.bhsba import actuator_fem, actuator_fem3d
+from softjump.fourchamber import fit as fourchamber_fit
 from softjump.fourchamber import unit_fem, unit_fem3d
 from softjump.jumper import fit as jumper_fit
 from softjump.jumper import shell_calibration, shell_fem3d
@@ -32,7 +33,10 @@ CALIBRATIONS = (
 
 # `softjump fit ROBOT` / `softjump validate`: robot -> factory of its softjump.fit.FitProblem
 # (its unknowns and a model of each record in models/<robot>/data/).
-FIT_PROBLEMS: dict[str, Callable[[], FitProblem]] = {"jumper": jumper_fit.JumperFit}
+FIT_PROBLEMS: dict[str, Callable[[], FitProblem]] = {
+    "jumper": jumper_fit.JumperFit,
+    "fourchamber": fourchamber_fit.FourChamberFit,
+}
 
 
 def fit_problem(robot: str) -> FitProblem:

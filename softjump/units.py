@@ -56,6 +56,7 @@ _DISPLAY = {
     "_n_s": ("mN s", 1.0e3),  # impulse
     "_nm": ("N·mm", 1.0e3),
     "_nms_per_rad": ("N·mm·s/rad", 1.0e3),  # torsional damping
+    "_nm_per_rad": ("N·mm/rad", 1.0e3),  # torsional stiffness
     "_n_per_m": ("N/mm", 1.0e-3),
     "_hz": ("Hz", 1.0),
     "_bl_per_s": ("BL/s", 1.0),  # body lengths per second (bhsba crawler, swimmer)

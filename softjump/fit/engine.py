@@ -136,7 +136,8 @@ def fit(
     diff_step: float | None = None,
     max_nfev: int | None = None,
 ) -> FitResult:
-    """Fit `names` (all unknowns if None; the others at default) to the calibration records.
+    """Fit `names` to the calibration records (None: the problem's `default_fitted` if it has
+    one, else all unknowns; the others at default).
 
     Each setting left None is the problem's attribute of that name if it has one, else:
     Args:
@@ -147,6 +148,9 @@ def fit(
         max_nfev: residual evaluations per local run, Jacobian ones not counted (100).
     """
     t0 = time.perf_counter()
+    if names is None:  # the problem's default set (`default_fitted`), else every unknown
+        names = getattr(problem, "default_fitted", None)
+        names = None if names is None else list(names)
     unknowns = select_unknowns(problem, names)
     if not unknowns:
         raise InputError("no parameter to fit (--params names none)")

@@ -1,10 +1,12 @@
 """What a robot declares to be fitted: its unknowns and a model of each record (`FitProblem`).
 
-The registry is `softjump.robots.FIT_PROBLEMS` (robot name -> factory; `robots.fit_problem`). A problem may also
-define `check_conditions(record)` (RecordError for conditions its model does not cover),
-`findings() -> list[str]` (for the validation page), `simulation_count() -> int` (cumulative
-simulations, if one predict call is not one simulation per record) and the fit settings it
-wants by default (`global_points`, `starts`, `diff_step`, `max_nfev`: `softjump.fit.engine.fit`).
+The registry is `softjump.robots.FIT_PROBLEMS` (robot name -> factory; `robots.fit_problem`).
+A problem may also define `check_conditions(record)` (RecordError for conditions its model does
+not cover), `findings() -> list[str]` (for the validation page), `default_fitted` (the unknowns
+a plain `softjump fit ROBOT` fits, default all: declared unknowns no record can tell apart stay
+held), `simulation_count() -> int` (cumulative simulations, if one predict call is not one
+simulation per record) and the fit settings it wants by default (`global_points`, `starts`,
+`diff_step`, `max_nfev`: `softjump.fit.engine.fit`).
 """
 
 from __future__ import annotations

@@ -66,7 +66,9 @@ class Gait:
             else np.zeros(LINES)
         )
         front_anchored = step in (1, 2)
-        vacuum = [self.vacuum_pa, 0.0] if front_anchored else [0.0, self.vacuum_pa]
+        # A vented cup keeps `vented_cup_residual_fraction` of the vacuum (partial release).
+        vented = self.params.vented_cup_residual_fraction * self.vacuum_pa
+        vacuum = [self.vacuum_pa, vented] if front_anchored else [vented, self.vacuum_pa]
         return np.concatenate([lines, vacuum])
 
 

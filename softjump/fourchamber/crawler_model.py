@@ -26,7 +26,7 @@ import mujoco
 import numpy as np
 
 from softjump import mjcf, validation
-from softjump.fourchamber import analytic, finger_model
+from softjump.fourchamber import analytic, finger_model, fitted
 from softjump.fourchamber.finger import ROBOT, FingerMechanics
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 from softjump.mjcf import significant as _r
@@ -35,6 +35,24 @@ from softjump.mjcf import significant_all as _rv
 ROBOT_FILE = "crawler.xml"
 SCENE_FILE = "crawler_scene.xml"
 SIDES = ("front", "rear")
+# The crawler's declared unknowns at their assumptions (models/fourchamber/README.md "Crawler
+# parameters"); the shipped defaults are the fitted file's (`fitted.values()`, `softjump fit
+# fourchamber`), these are `crawler_params(fitted=False)`. Keys: the fit's unknown names.
+UNFITTED = {
+    # ASSUMPTION: the seed's characterised maximum (§4.2); the seed gives no arch pressure.
+    "arch_pressure_pa": DEFAULT.max_pressure_pa,
+    # ASSUMPTION: silicone cup on a rigid floor, the finger model's silicone friction.
+    "friction_ratio": finger_model.FINGER_FRICTION[0],
+    # ASSUMPTION: a vented cup lets go completely (no vacuum left in it).
+    "vented_cup_residual_fraction": 0.0,
+    # ASSUMPTION: the bellows are free to pitch (the cup lies flat while the tip tilts).
+    "bellows_pitch_stiffness_nm_per_rad": 1.0e-4,
+}
+_FIELD_OF_KEY = {"friction_ratio": "friction"}  # fit key -> CrawlerParams field where they differ
+
+
+def _default(key: str) -> float:
+    return float(fitted.values().get(key, UNFITTED[key]))
 LINES = 4
 # Line i (0-based) feeds this chamber (0-based) of the rear actuator (module docstring).
 REAR_CHAMBER_OF_LINE = (1, 0, 3, 2)
@@ -63,7 +81,8 @@ class CrawlerParams:
     cup_mass_kg: float = 0.002
     # ASSUMPTION: the cup's rubber bellows: free to pitch (the cup lies flat on the floor while
     # the actuator tip tilts by theta_t), stiff-ish in roll, rigid in yaw (it carries the turn).
-    bellows_pitch_stiffness_nm_per_rad: float = 1.0e-4
+    # Fitted default (`_default`), the assumption in UNFITTED.
+    bellows_pitch_stiffness_nm_per_rad: float = _default("bellows_pitch_stiffness_nm_per_rad")
     bellows_roll_stiffness_nm_per_rad: float = 0.02
     bellows_damping_nm_s_per_rad: float = 2.0e-4
     # ASSUMPTION: a small diaphragm vacuum pump, -40 kPa gauge at the cup.
@@ -71,8 +90,11 @@ class CrawlerParams:
     # ASSUMPTION: the vacuum line responds like the seed's pressure line (seed 001 §4.3,
     # 195 ms to setpoint, read as 95 % settling of a first-order lag).
     vacuum_response_time_s: float = DEFAULT.response_time_s
-    # ASSUMPTION: silicone cup on a rigid floor, the finger model's silicone friction.
-    friction: float = finger_model.FINGER_FRICTION[0]
+    # Cup-floor friction (UNFITTED: the finger's silicone friction 1.0; fitted default).
+    friction: float = _default("friction_ratio")
+    # Partial release: the vacuum fraction a vented cup keeps (suction still pressing it on the
+    # floor while it slides). UNFITTED: 0, a vented cup lets go; fitted default.
+    vented_cup_residual_fraction: float = _default("vented_cup_residual_fraction")
     # ASSUMPTION (numerical): cup contact time constant, stiff enough that the pressed cup sinks
     # < 0.5 mm under full vacuum, and >= 2 time steps.
     cup_contact_timeconst_s: float = 0.002
@@ -80,8 +102,9 @@ class CrawlerParams:
     # 0.4 s for each pressure step (2, 4), > 2x the 195 ms line response.
     cycle_s: float = 1.0
     switch_fraction: float = 0.1
-    # ASSUMPTION: the arch pressure; the seed's actuator is characterised up to 100 kPa (§4.2).
-    arch_pressure_pa: float = DEFAULT.max_pressure_pa
+    # The gait's arch pressure (seed 001 §5.2 states none): FITTED to the seed's 1.2 mm step
+    # (`softjump fit fourchamber`); UNFITTED the actuator's 100 kPa maximum.
+    arch_pressure_pa: float = _default("arch_pressure_pa")
     # Steering share s of the side pair (module docstring). 1: the seed's step 6 literally,
     # only chambers 1 and 4 (or 2 and 3) in step 2. A gait choice, not a physical constant.
     steer_fraction: float = 1.0
@@ -110,6 +133,9 @@ class CrawlerParams:
             validation.positive(name, getattr(self, name))
         validation.in_range("switch_fraction", self.switch_fraction, 0.0, 0.25)
         validation.in_range("steer_fraction", self.steer_fraction, 0.0, 1.0)
+        validation.in_range(
+            "vented_cup_residual_fraction", self.vented_cup_residual_fraction, 0.0, 1.0
+        )
         if self.cup_inner_radius_m > self.cup_outer_radius_m:
             raise validation.InputError(
                 f"cup_inner_radius_m must be <= cup_outer_radius_m, got {self.cup_inner_radius_m!r}"
@@ -127,6 +153,19 @@ class CrawlerParams:
 
 
 DEFAULT_CRAWLER = CrawlerParams()
+
+
+def crawler_params(fitted: bool = True, **changes) -> CrawlerParams:
+    """The crawler's parameters: fitted defaults, or (`fitted=False`) the assumptions UNFITTED."""
+    base = {} if fitted else {_FIELD_OF_KEY.get(k, k): v for k, v in UNFITTED.items()}
+    return CrawlerParams(**{**base, **changes})
+
+
+def with_values(values: dict[str, float], params: CrawlerParams = DEFAULT_CRAWLER) -> CrawlerParams:
+    """`params` with the crawler unknowns in `values` (fit keys) set."""
+    return dataclasses.replace(
+        params, **{_FIELD_OF_KEY.get(k, k): float(v) for k, v in values.items() if k in UNFITTED}
+    )
 
 
 def _mat_quat(columns: np.ndarray) -> list[float]:

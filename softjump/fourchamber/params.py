@@ -12,6 +12,7 @@ from __future__ import annotations
 import dataclasses
 
 from softjump import pneumatics
+from softjump.fourchamber import fitted
 from softjump.fourchamber.unit_analytic import DEFAULT_SECTION as _S
 from softjump.fourchamber.unit_analytic import PneuNetSection
 
@@ -26,7 +27,9 @@ class ActuatorParams:
     influence_k: float = _S.influence_k  # seed 001 §4.2
     outer_width_m: float = _S.outer_width_m  # ASSUMPTION (Table 2 lost)
     constraint_thickness_m: float = _S.constraint_thickness_m  # seed 001 §4.1 (1 mm casting)
-    wall_thickness_m: float = _S.wall_thickness_m  # ASSUMPTION
+    # ASSUMPTION 1.5 mm (PneuNetSection); a declared unknown of `softjump fit fourchamber`
+    # (held there by default): the fitted file's value when it has one.
+    wall_thickness_m: float = fitted.values().get("wall_thickness_m", _S.wall_thickness_m)
     end_wall_thickness_m: float = _S.end_wall_thickness_m  # ASSUMPTION
     gap_m: float = _S.gap_m  # ASSUMPTION
     max_pressure_pa: float = _S.max_pressure_pa  # seed 001 §2.2/§4.2: range tested, 0-100 kPa

@@ -1,0 +1,34 @@
+"""The four-chamber robots' fitted parameters: `models/fourchamber/calibration/fit.json`.
+
+Written by `softjump fit fourchamber` (softjump/fourchamber/fit.py): the crawler gait's arch
+pressure from seed 001 §5.2's step, and the declared unknowns it holds at their assumptions
+(the actuator's wall thickness, the cups' friction, release and bellows compliance). The robots
+read their defaults from here (`CrawlerParams`, `ActuatorParams`); without the file, or with
+`fitted=False` (`crawler_model.crawler_params`), they run on the assumptions (`UNFITTED`).
+"""
+
+from __future__ import annotations
+
+import functools
+
+from softjump import calibration, paths
+
+ROBOT = "fourchamber"
+NAME = "fit"
+ACTUATOR_KEYS = ("wall_thickness_m",)
+CRAWLER_KEYS = (
+    "arch_pressure_pa",
+    "friction_ratio",
+    "vented_cup_residual_fraction",
+    "bellows_pitch_stiffness_nm_per_rad",
+)
+KEYS = (*ACTUATOR_KEYS, *CRAWLER_KEYS)
+
+
+@functools.lru_cache(maxsize=1)
+def values() -> dict[str, float]:
+    """The fitted values by key, {} if no fit file is shipped; CalibrationError if corrupt."""
+    if not paths.calibration_file(ROBOT, NAME).exists():
+        return {}
+    cal = calibration.load(ROBOT, NAME, required=KEYS)
+    return {key: cal.value(key) for key in KEYS}
