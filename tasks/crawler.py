@@ -35,6 +35,10 @@ _TARGET_HEADING_RANGE = (_HEADING_TOLERANCE, math.pi / 3.0)
 # Scripted crawl_to policy (a controller, not physics).
 _AIM_DEADBAND = math.radians(10.0)  # rad: forward cycles inside it
 _STEER_FRACTION = 0.9  # side-pair share of its steering cycles (turns ~11-20 deg each)
+# The scripted policies arch at the actuator's full 100 kPa (a controller choice): the seed's
+# own gait pressure, fitted to its 1.2 mm step (~22 kPa, `_PARAMS.arch_pressure_pa`), barely
+# turns the robot (models/fourchamber/README.md "Fit").
+_POLICY_ARCH_PRESSURE_PA = _ACTUATOR.max_pressure_pa
 _AIM_AT_HEADING = 0.05  # m: nearer than this, aim at the target heading, not the bearing
 # `crawl` starts from the home pose turned and shifted a little, drawn per episode: heading in
 # +- this (rad), hub position in +- _START_OFFSET (m) in x and y.
@@ -241,8 +245,9 @@ class Crawler(base.Task):
 @functools.lru_cache(maxsize=1)
 def _crawl_speed() -> float:
     """Forward speed for full `crawl` reward (m/s): the analytic model's step per cycle at the
-    gait's arch pressure (crawler_gait.predicted_step_length_m), the unloaded actuator's ideal."""
-    return gait_lib.predicted_step_length_m(_PARAMS.arch_pressure_pa)[0] / _PARAMS.cycle_s
+    scripted policies' arch pressure (crawler_gait.predicted_step_length_m), the unloaded
+    actuator's ideal."""
+    return gait_lib.predicted_step_length_m(_POLICY_ARCH_PRESSURE_PA)[0] / _PARAMS.cycle_s
 
 
 def _wrap(angle_rad: float) -> float:
@@ -250,8 +255,8 @@ def _wrap(angle_rad: float) -> float:
 
 
 def _crawl_policy(env):
-    """The seed's gait (steps 1-5) at the default arch pressure."""
-    gait = gait_lib.Gait(params=_PARAMS)
+    """The seed's gait (steps 1-5) at the policies' arch pressure (100 kPa)."""
+    gait = gait_lib.Gait(params=_PARAMS, arch_pressure_pa=_POLICY_ARCH_PRESSURE_PA)
     return lambda time_step: env.task.action_map.to_normalised(gait.action(env.physics.data.time))
 
 
@@ -260,10 +265,15 @@ def _crawl_to_policy(env):
     _AIM_DEADBAND, else a forward cycle; inside the target radius, hold with both cups on.
     Far away it aims at the bearing to the target, near it at the target heading."""
     gaits = {
-        side: gait_lib.Gait(params=_PARAMS, steer=side, steer_fraction=_STEER_FRACTION)
+        side: gait_lib.Gait(
+            params=_PARAMS,
+            arch_pressure_pa=_POLICY_ARCH_PRESSURE_PA,
+            steer=side,
+            steer_fraction=_STEER_FRACTION,
+        )
         for side in crawler_lib.STEER_CHOICES
     }
-    gaits[None] = gait_lib.Gait(params=_PARAMS)
+    gaits[None] = gait_lib.Gait(params=_PARAMS, arch_pressure_pa=_POLICY_ARCH_PRESSURE_PA)
     hold = np.array([0.0] * crawler_lib.LINES + [_PARAMS.max_vacuum_pa] * 2)
     state = {"cycle": -1, "mode": None}
 

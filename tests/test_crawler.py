@@ -20,6 +20,10 @@ from softjump.fourchamber.params import DEFAULT as ACTUATOR
 from softjump.validation import InputError
 
 PARAMS = crawler.DEFAULT_CRAWLER
+# The tests below that measure the robot arch it at the actuator's full 100 kPa (the tasks'
+# scripted policies do too); the default gait's pressure is fitted to the seed's 1.2 mm step
+# (~22 kPa, tests/test_fourchamber_fit.py).
+FULL_PA = ACTUATOR.max_pressure_pa
 
 
 def test_gait_follows_the_seed_sequence():
@@ -79,7 +83,7 @@ def test_cup_pull_off_force_is_vacuum_times_area():
 
 def test_step_length_equals_the_analytic_arch_when_the_body_is_light():
     """With the weight cut tenfold the gait's step is the closed form of the analytic bend, 5 %."""
-    result = crawler_gait.run_gait(3, gravity_scale=0.1)
+    result = crawler_gait.run_gait(3, gravity_scale=0.1, arch_pressure_pa=FULL_PA)
     np.testing.assert_allclose(result.mean_step_length_m, result.predicted_step_length_m, rtol=0.05)
 
 
@@ -111,7 +115,7 @@ def test_full_weight_step_is_the_closed_form_of_the_simulated_bend():
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, m.key("home").id)
     drive = crawler_drive.CrawlerDrive(m)
-    gait = crawler_gait.Gait()
+    gait = crawler_gait.Gait(arch_pressure_pa=FULL_PA)
     dt = PARAMS.control_timestep_s
     n_sub = round(dt / m.opt.timestep)
     bends = {"arched": [], "straight": []}
@@ -136,12 +140,12 @@ def test_full_weight_step_is_the_closed_form_of_the_simulated_bend():
         straight
     )
     np.testing.assert_allclose(step_sim, closed_form, rtol=0.05)
-    predicted, _ = crawler_gait.predicted_step_length_m(PARAMS.arch_pressure_pa)
+    predicted, _ = crawler_gait.predicted_step_length_m(FULL_PA)
     assert 0.5 * predicted < step_sim < predicted
 
 
 def test_crawler_moves_forward_without_turning():
-    result = crawler_gait.run_gait(4)
+    result = crawler_gait.run_gait(4, arch_pressure_pa=FULL_PA)
     assert result.mean_step_length_m > 0.01  # m per cycle, ~1/3 of the analytic 37 mm
     assert abs(math.degrees(result.mean_heading_change_rad)) < 0.5
 
@@ -149,15 +153,15 @@ def test_crawler_moves_forward_without_turning():
 def test_without_suction_the_inchworm_gets_nowhere():
     """Vented cups slide alike (symmetric body, equal friction): the arch pulls both feet in and
     the extension pushes both out, so the net step is ~0; suction is what rectifies it."""
-    result = crawler_gait.run_gait(2, vacuum_pa=0.0)
+    result = crawler_gait.run_gait(2, vacuum_pa=0.0, arch_pressure_pa=FULL_PA)
     assert abs(result.mean_step_length_m) < 1.0e-3
 
 
 def test_crawler_turns_left_and_right_symmetrically():
     """Chambers 1+4 turn left (+), 2+3 right (-); mirror images within 5 %; each cycle turns
     less than the rigid-anchor bound 2 theta_t (cups that never slip, a fully straightened body)."""
-    left = crawler_gait.run_gait(3, steer="left")
-    right = crawler_gait.run_gait(3, steer="right")
+    left = crawler_gait.run_gait(3, steer="left", arch_pressure_pa=FULL_PA)
+    right = crawler_gait.run_gait(3, steer="right", arch_pressure_pa=FULL_PA)
     assert math.degrees(left.mean_heading_change_rad) > 5.0
     np.testing.assert_allclose(
         -right.mean_heading_change_rad, left.mean_heading_change_rad, rtol=0.05
