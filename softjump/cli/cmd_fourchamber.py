@@ -61,7 +61,7 @@ def register(subparsers) -> None:
         type=float,
         default=None,
         metavar="KPA",
-        help="chamber pressure of step 2 (kPa, default 100)",
+        help="chamber pressure of step 2 (kPa; default the fitted gait's, ~22; 100 is the max)",
     )
     gait.add_argument(
         "--steer-fraction",

@@ -10,11 +10,11 @@ Which unknown the step fits. The seed prints one crawler number, 1.2 mm per cycl
 is the same number over the ~1 s cycle), so one crawler unknown can be fitted. At the assumed
 100 kPa our crawler steps 27.6 mm: the suckers hold and the arch's full stroke goes into the
 step. Three readings of the 23-fold shorter step were simulated (README "Why 1.2 mm"): a lower
-arch pressure (smooth: 1.2 mm at ~23 kPa), a vented cup that keeps part of its vacuum (the
-step collapses from 5 mm to 0.2 mm between 16 and 18 % residual, no steady 1.2 mm), and more
-cup friction (erratic steps, 11-30 mm at mu 2-3). Only the arch pressure meets the record
-within bounds and smoothly, so `default_fitted` is the arch pressure; the others are declared,
-bounded and held at their assumptions (`softjump fit fourchamber --params ...` fits them).
+arch pressure (smooth: 1.2 mm at ~22 kPa), a vented cup that keeps part of its vacuum (1.2 mm
+only on a cliff: 2.1 mm at 17.5 % residual, 0.15 mm at 18 %), and more cup friction or a
+stiffer bellows (11-21 mm at mu 2, 23 mm at 1e-2 N m/rad: neither reaches it in bounds). The
+arch pressure meets the record smoothly, so `default_fitted` is the arch pressure; the others
+are declared, bounded and held at their assumptions (`softjump fit fourchamber --params ...`).
 
 The wall thickness is held too: the two FEM bends (66 / 50 deg) are met within the seed's 5 %
 at the assumed 1.5 mm, and their least-squares optimum (1.504 mm) is inside its own 1-sigma;
@@ -262,10 +262,10 @@ class FourChamberFit:
                 f"{math.degrees(bend):.1f} deg against {math.degrees(full.angle_rad):.1f} deg at "
                 f"100 kPa. At 100 kPa our crawler steps {step_max.mean_step_length_m * 1e3:.1f} mm "
                 f"({step_max.mean_step_length_m / 1.2e-3:.0f} times the seed's). The "
-                "record cannot tell this reading from cups that slip: a vented cup keeping "
-                "16-18 % of its vacuum also shortens the step, but not to a steady 1.2 mm "
-                "(models/fourchamber/README.md, 'Why 1.2 mm'). The arch's bend in Fig. 19b "
-                "would settle it."
+                "record alone cannot tell this reading from cups that hold on: a vented cup "
+                "keeping ~18 % of its vacuum also gives 1.2 mm at 100 kPa, but on a cliff "
+                "(2.1 mm at 17.5 %, 0.15 mm at 18 %; models/fourchamber/README.md, 'Why "
+                "1.2 mm'). The arch's bend in Fig. 19b (lost) would settle it."
             ),
             (
                 "Steering (Fig. 19d): at the fitted gait pressure a steering cycle turns the "
