@@ -53,6 +53,8 @@ _FIELD_OF_KEY = {"friction_ratio": "friction"}  # fit key -> CrawlerParams field
 
 def _default(key: str) -> float:
     return float(fitted.values().get(key, UNFITTED[key]))
+
+
 LINES = 4
 # Line i (0-based) feeds this chamber (0-based) of the rear actuator (module docstring).
 REAR_CHAMBER_OF_LINE = (1, 0, 3, 2)

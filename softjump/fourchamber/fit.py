@@ -17,10 +17,10 @@ arch pressure meets the record smoothly, so `default_fitted` is the arch pressur
 are declared, bounded and held at their assumptions (`softjump fit fourchamber --params ...`).
 
 The wall thickness is held too: the two FEM bends (66 / 50 deg) are met within the seed's 5 %
-at the assumed 1.5 mm, and their least-squares optimum (1.504 mm) is inside its own 1-sigma;
-moving it would regenerate unit.json and every generated model for nothing. A refit of it is
-loaded by `ActuatorParams` (the finger recomputes its balance), but the crawler's MJCF keeps
-the default section (its masses only).
+at the assumed 1.5 mm, and their least-squares optimum (1.504 mm) is inside its linearised
+1-sigma (~0.03 mm); moving it would regenerate unit.json and every generated model for
+nothing. A refit of it is loaded by `ActuatorParams` (the finger recomputes its balance),
+but the crawler's MJCF keeps the default section (its masses only).
 """
 
 from __future__ import annotations
@@ -35,8 +35,8 @@ from softjump.fit.problem import Unknown
 from softjump.fourchamber import analytic, fitted
 from softjump.fourchamber import crawler_model as crawler
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
-from softjump.records import RecordError
 from softjump.fourchamber.unit_analytic import DEFAULT_SECTION
+from softjump.records import RecordError
 
 SOLVER_VERSION = "fourchamber-fit-v1"
 # The first cycle starts from the straight pose; the mean is over cycles 2-4. The step is
@@ -102,8 +102,10 @@ def unknowns() -> tuple[Unknown, ...]:
 def actuator(values: dict[str, float]) -> ActuatorParams:
     """ActuatorParams with the fitted wall thickness (the default if `values` lacks it)."""
     wall = float(values.get("wall_thickness_m", DEFAULT.wall_thickness_m))
-    return DEFAULT if wall == DEFAULT.wall_thickness_m else (
-        dataclasses.replace(DEFAULT, wall_thickness_m=wall)
+    return (
+        DEFAULT
+        if wall == DEFAULT.wall_thickness_m
+        else (dataclasses.replace(DEFAULT, wall_thickness_m=wall))
     )
 
 
