@@ -1,7 +1,8 @@
 """Cost of `softjump fit`: wall time and simulations of the fit of every robot with a problem.
 
-Fits each robot in `softjump.robots.FIT_PROBLEMS` to its own calibration records (nothing is
-written) and, with `--synthetic`, the closed-form projectile of `softjump.fit.synthetic`.
+Fits each robot in `softjump.robots.FIT_PROBLEMS` (jumper, fourchamber, ...) to its own
+calibration records with its default settings and unknowns (nothing is written) and, with
+`--synthetic`, the closed-form projectile of `softjump.fit.synthetic`.
 Wall times vary 10-40 % between runs on the shared machines; the simulation counts do not.
 """
 
