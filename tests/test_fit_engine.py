@@ -277,6 +277,17 @@ def test_parameters_only_the_product_of_which_matters_warn():
 
 
 @pytest.mark.slow
+def test_a_problems_default_fitted_set_is_what_a_plain_fit_fits():
+    """`default_fitted` (softjump.fit.problem): names=None fits those; named ones still win."""
+    problem = synthetic.ProjectileProblem()
+    problem.default_fitted = ("launch_speed_m_per_s",)
+    records = synthetic.synthetic_records(angle_rad=0.6)
+    result = engine.fit(problem, records, progress=False)
+    assert result.fitted == ("launch_speed_m_per_s",) and result.values["launch_angle_rad"] == 0.6
+    both = engine.fit(problem, records, names=list(TRUE), progress=False)
+    assert both.fitted == tuple(TRUE)
+
+
 def test_the_committed_validation_page_is_current():
     """docs/validation.md is what `softjump validate --out docs/validation.md` writes now."""
     page = validate.default_page()
