@@ -288,6 +288,7 @@ def test_a_problems_default_fitted_set_is_what_a_plain_fit_fits():
     assert both.fitted == tuple(TRUE)
 
 
+@pytest.mark.slow  # every robot's records, simulations included (~80 s on 2 loaded cores)
 def test_the_committed_validation_page_is_current():
     """docs/validation.md is what `softjump validate --out docs/validation.md` writes now."""
     page = validate.default_page()
