@@ -17,6 +17,7 @@ import mujoco
 from softjump import jsonio, suite
 from softjump.fourchamber import crawler_drive, crawler_gait
 from softjump.fourchamber import crawler_model as crawler
+from softjump.fourchamber.params import DEFAULT as ACTUATOR
 
 
 def _rate(fn, steps: int) -> float:
@@ -25,13 +26,17 @@ def _rate(fn, steps: int) -> float:
     return steps / (time.perf_counter() - start)
 
 
+FULL_PA = ACTUATOR.max_pressure_pa  # 100 kPa
+
+
 def bench(steps: int) -> dict[str, float]:
     params = crawler.DEFAULT_CRAWLER
     m = crawler.compile_scene(params)
     d = mujoco.MjData(m)
     n_sub = round(params.control_timestep_s / m.opt.timestep)
     dt = params.control_timestep_s
-    gait = crawler_gait.Gait(params=params)
+    # At 100 kPa, as the README's figures were measured (the default gait is the fitted one).
+    gait = crawler_gait.Gait(params=params, arch_pressure_pa=FULL_PA)
     controls = []
 
     def through(n):
@@ -63,7 +68,7 @@ def bench(steps: int) -> dict[str, float]:
 def bench_task(steps: int) -> float:
     env = suite.load("crawler", "crawl")
     env.reset()
-    gait = crawler_gait.Gait()
+    gait = crawler_gait.Gait(arch_pressure_pa=FULL_PA)
     n_control = max(steps // env._n_sub_steps, 1)
     start = time.perf_counter()
     for _ in range(n_control):
