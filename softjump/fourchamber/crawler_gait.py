@@ -32,15 +32,26 @@ from softjump.fourchamber.params import DEFAULT, ActuatorParams
 
 @dataclasses.dataclass(frozen=True)
 class Gait:
-    """The seed's crawling sequence as a function of time: action = (4 lines, 2 vacuums)."""
+    """The seed's crawling sequence as a function of time: action = (4 lines, 2 vacuums).
+
+    `arch_pressure_pa`, `steer_fraction` and `vacuum_pa` left None are `params`' (its arch
+    pressure is the fitted one by default, `crawler_model.crawler_params`).
+    """
 
     params: CrawlerParams = DEFAULT_CRAWLER
-    arch_pressure_pa: float = DEFAULT_CRAWLER.arch_pressure_pa
+    arch_pressure_pa: float | None = None
     steer: str | None = None
-    steer_fraction: float = DEFAULT_CRAWLER.steer_fraction
-    vacuum_pa: float = DEFAULT_CRAWLER.max_vacuum_pa
+    steer_fraction: float | None = None
+    vacuum_pa: float | None = None
 
     def __post_init__(self) -> None:
+        for name, value in (
+            ("arch_pressure_pa", self.params.arch_pressure_pa),
+            ("steer_fraction", self.params.steer_fraction),
+            ("vacuum_pa", self.params.max_vacuum_pa),
+        ):
+            if getattr(self, name) is None:
+                object.__setattr__(self, name, value)
         line_pressures_pa(self.arch_pressure_pa, self.steer, self.steer_fraction)
         validation.pressure_pa(self.vacuum_pa, self.params.max_vacuum_pa, name="vacuum")
 
