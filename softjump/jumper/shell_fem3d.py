@@ -32,7 +32,6 @@ body, as the 2D model's one z support). Without incision the same code makes a 9
 from __future__ import annotations
 
 import dataclasses
-import itertools
 import math
 from typing import Any
 
@@ -51,12 +50,20 @@ NAME = "shell_fem3d"
 # the pressure maximum. The post-snap state (V_2, U_s, theta_2, monostability) is NOT computed
 # by default: continuation through the folded middle of the path stalled, and Newton from an
 # inverted-shell guess did not converge (`post_snap_branch`, `compute(post_snap=True)`).
-REQUIRED = ("snap_pressure_pa", "snap_volume_change_m3", "theta_1_rad")
+REQUIRED = (
+    "snap_pressure_pa",
+    "snap_volume_change_m3",
+    "theta_1_rad",
+    "post_snap_volume_change_m3",
+    "snap_energy_j",
+    "theta_2_rad",
+)
 SLIT_WIDTH_M = 0.1e-3  # ASSUMPTION: kerf of the horizontal branch's cut
 SHIPPED_REFINEMENT = 1.0  # shell maxh = t_i / refinement (one P2 element through the shell)
 CHECK_REFINEMENT = 0.75
 BULK_RATIO = materials.DEFAULT_BULK_RATIO
-RIKS_MAXIT = 10  # Newton iterations before a Riks step is retried shorter (solver choice)
+LIMIT_STEP_M3 = 0.04e-6  # volume step near p_c (solver choice; p_c by a parabola through 3)
+UNLOAD_FRACTIONS = (0.75, 0.5, 0.25, 0.1, 0.0)  # of p_c: the snapped body's unloading steps
 # Seed 000 §2.2 / §3.1 numbers this file is compared with (also in shell_seed)
 SEED_SNAP_PRESSURE_PA = 28.0e3
 SEED_V1_M3 = 1.7e-6
@@ -86,10 +93,11 @@ def inputs(refinement: int = SHIPPED_REFINEMENT, incision: bool = True) -> dict[
 def _maxh(refinement: float) -> tuple[float, float, float]:
     """(global, shell, film) maximum element sizes, m."""
     b = jumper_body.BODY
+    film = refinement - 0.5 if refinement >= 1.5 else min(refinement, 1.0)
     return (
         2.0e-3 / refinement,
         b.shell_thickness_m / refinement,
-        b.film_thickness_m / max(1.0, refinement - 0.5),
+        b.film_thickness_m / film,
     )
 
 
@@ -175,7 +183,7 @@ def shape(incision: bool = True, refinement: float = SHIPPED_REFINEMENT):
         if f.name in ("film_top", "film_bottom"):
             f.maxh = hfilm
         if f.name in ("slit_minus", "slit_plus", "slot_end"):
-            f.maxh = min(hshell, 4.0 * SLIT_WIDTH_M)
+            f.maxh = min(hshell, 4.0 * SLIT_WIDTH_M / min(refinement, 1.0))
     return body, gmax
 
 
@@ -280,139 +288,38 @@ def _openings(m: solver.Model) -> tuple[float, float]:
     return float(opening), float(xp / ap - xm / ap)
 
 
-def trace(
-    refinement: float = SHIPPED_REFINEMENT,
-    incision: bool = True,
-    max_deflection_m: float = 8.0e-3,
-    first_step_m: float = 0.2e-3,
-    first_step_arc: float = 1.0,
-    max_step_arc: float = 3.0,
-    max_steps: int = 120,
-    progress: bool = True,
-    m: solver.Model | None = None,
-    stop_after_limit: bool = False,
-) -> tuple[list[PathPoint], solver.Model]:
-    """The p-V path until p is back at p_c after the snap (Riks in deflection and pressure).
-
-    The first step prescribes the mean deflection; then each step is a Riks step of arc
-    length ds on the whole state (`solver.Model.newton_riks`; displacements / 1 mm, pressure
-    / 10 kPa), with a secant predictor, ds grown after easy steps and halved on failure.
-    """
-    m = m or model(refinement, incision)
-    factor = 2.0 if incision else 4.0  # half body / quarter wedge -> whole body
-    v0 = m.volume()
-    bar = Progress(max_deflection_m, "jumper shell (3D)" + (" cut" if incision else ""), progress)
-
-    def point(delta):
-        tf, tb = bar_angles(m)
-        bo, sc = _openings(m)
-        return PathPoint(
-            delta,
-            m.pressure(),
-            factor * (m.volume() - v0),
-            factor * m.stored_energy(),
-            tf,
-            tb,
-            bo,
-            sc,
-        )
-
-    path = [point(0.0)]
-    m.solve("displacement", first_step_m, held_scalars=m.held_scalars)
-    path.append(point(first_step_m))
-    # Riks on the whole state (displacements / 1 mm, pressure / 10 kPa; ASSUMPTION: solver
-    # choice), secant predictor; a step that turns the path back (secants at > 90 deg) is
-    # refused and retried shorter.
-    weights = m.arclength_weights(1.0e-3, 1.0e4)
-    prev = m.gf.vec.CreateVector()
-    prev.data = m.gf.vec
-    older = m.gf.vec.CreateVector()
-    older[:] = 0.0  # the unloaded state
-    tangent = m.gf.vec.CreateVector()
-    new_t = m.gf.vec.CreateVector()
-    x_pred = m.gf.vec.CreateVector()
-
-    def wnorm(v) -> float:
-        a = v.FV().NumPy()
-        return float(np.sqrt(np.sum(a * a * weights.FV().NumPy())))
-
-    def wdot(a, b) -> float:
-        return float(np.sum(a.FV().NumPy() * b.FV().NumPy() * weights.FV().NumPy()))
-
-    ds0 = wnorm(prev)  # the first (displacement-controlled) step's length
-    ds, ds_max = first_step_arc * ds0, max_step_arc * ds0
-    p_max, passed, n_steps = m.pressure(), False, 0
-    while path[-1].deflection_m < max_deflection_m and n_steps < max_steps:
-        tangent.data = prev - older
-        tangent.data *= 1.0 / wnorm(tangent)
-        x_pred.data = prev + ds * tangent
-        m.gf.vec.data = x_pred
-        try:
-            its = m.newton_riks(x_pred, tangent, weights, m.held_scalars, maxit=RIKS_MAXIT)
-            new_t.data = m.gf.vec - prev
-            if wdot(new_t, tangent) <= 0.0:
-                raise solver.ConvergenceError("the step turned the path back")
-        except solver.ConvergenceError:
-            m.gf.vec.data = prev
-            ds *= 0.5
-            if ds < first_step_arc * ds0 / 64.0:
-                raise solver.ConvergenceError(
-                    f"jumper path stalled at deflection {path[-1].deflection_m * 1e3:.3f} mm, "
-                    f"pressure {path[-1].pressure_pa:.1f} Pa"
-                ) from None
-            continue
-        n_steps += 1
-        older.data = prev
-        prev.data = m.gf.vec
-        w_now, p_now = m.mean_displacement(), m.pressure()
-        path.append(point(w_now))
-        bar.update(w_now, f"p {p_now / 1e3:.2f} kPa")
-        if its <= 4:
-            ds = min(ds_max, 1.5 * ds)
-        elif its > 6:
-            ds *= 0.7
-        p_max = max(p_max, p_now)
-        if stop_after_limit and p_now < 0.97 * p_max:
-            break
-        if p_now < 0.9 * p_max:
-            passed = True
-        if passed and p_now >= p_max:
-            break
-    bar.close()
-    return path, m
+def _point(m: solver.Model, factor: float, v0: float) -> PathPoint:
+    tf, tb = bar_angles(m)
+    bo, sc = _openings(m)
+    return PathPoint(
+        m.mean_displacement(),
+        m.pressure(),
+        factor * (m.volume() - v0),
+        factor * m.elastic_energy(),
+        tf,
+        tb,
+        bo,
+        sc,
+    )
 
 
 def trace_to_limit(
     refinement: float = SHIPPED_REFINEMENT,
     incision: bool = True,
     first_step_m3: float = 0.15e-6,
-    min_step_m3: float = 0.005e-6,
+    min_step_m3: float = LIMIT_STEP_M3,
     progress: bool = True,
 ) -> tuple[list[PathPoint], solver.Model]:
-    """Volume control (regular at the pressure maximum) until p has fallen 3 % below it."""
+    """Volume control (regular at the pressure maximum) until p has fallen 3 % below it;
+    steps shrink (by 0.6) to `min_step_m3` (whole-body volume) as p nears its maximum."""
     m = model(refinement, incision)
     factor = 2.0 if incision else 4.0
     v0 = m.volume()
     bar = Progress(1.0, "jumper shell (3D)" + (" cut" if incision else "") + " to p_c", progress)
-
-    def point():
-        tf_, tb_ = bar_angles(m)
-        bo, sc = _openings(m)
-        return PathPoint(
-            m.mean_displacement(),
-            m.pressure(),
-            factor * (m.volume() - v0),
-            factor * m.stored_energy(),
-            tf_,
-            tb_,
-            bo,
-            sc,
-        )
-
-    path = [point()]
+    path = [_point(m, factor, v0)]
     dv, p_max = first_step_m3, 0.0
     saved = m.gf.vec.CreateVector()
-    while dv >= min_step_m3:
+    while dv >= 0.99 * min_step_m3:
         saved.data = m.gf.vec
         target = v0 + (path[-1].volume_change_m3 + dv) / factor
         try:
@@ -421,7 +328,7 @@ def trace_to_limit(
             m.gf.vec.data = saved
             dv *= 0.5
             continue
-        path.append(point())
+        path.append(_point(m, factor, v0))
         p_max = max(p_max, st.pressure_pa)
         bar.update(
             min(p_max / max(SEED_SNAP_PRESSURE_PA, 1.0), 1.0), f"p {st.pressure_pa / 1e3:.2f} kPa"
@@ -436,56 +343,58 @@ def trace_to_limit(
     return path, m
 
 
-def snap(path: list[PathPoint]) -> dict[str, float]:
-    """p_c, V_1, V_2, U_s (Eq. 1 on the path, and by energies), angles, monostability."""
-    p = np.array([q.pressure_pa for q in path])
-    v = np.array([q.volume_change_m3 for q in path])
-    e = np.array([q.energy_j for q in path])
-    i1 = int(np.argmax(p[: _first_drop(p) + 1]))
-    p_c = float(p[i1])
-    after = np.arange(i1 + 1, len(p))
-    back = [i for i in after if p[i] >= p_c and p[i - 1] < p_c]
-    out = {
-        "snap_pressure_pa": p_c,
-        "snap_volume_change_m3": float(v[i1]),
-        "theta_1_rad": path[i1].theta_f_rad,
-        "theta_1_b_rad": path[i1].theta_b_rad,
-        "branch_opening_at_snap_m": path[i1].branch_opening_m,
-        "slit_width_at_snap_m": path[i1].slit_closure_m,
-        "min_pressure_after_snap_pa": float(p[i1:].min()),
-        "volume_limit_m3": float(v[i1:].max()) if len(v) > i1 else math.nan,
+def limit_point(path: list[PathPoint]) -> PathPoint:
+    """The pressure maximum: a parabola p(V) through the largest sampled pressure and its two
+    neighbours; the other fields interpolated with the same quadratic (Lagrange) weights."""
+    p = [q.pressure_pa for q in path]
+    i = int(np.argmax(p))
+    if i == 0 or i == len(path) - 1:
+        return path[i]
+    v = np.array([path[k].volume_change_m3 for k in (i - 1, i, i + 1)])
+    c2, c1, _ = np.polyfit(v, [p[k] for k in (i - 1, i, i + 1)], 2)
+    vs = float(-c1 / (2.0 * c2)) if c2 < 0.0 else float(v[1])
+    vs = min(max(vs, v[0]), v[2])
+    w = [
+        np.prod([(vs - v[b]) / (v[a] - v[b]) for b in range(3) if b != a]) for a in range(3)
+    ]
+    vals = {
+        f: float(sum(w[a] * getattr(path[k], f) for a, k in enumerate((i - 1, i, i + 1))))
+        for f in PathPoint.__dataclass_fields__
     }
-    out["monostable_at_zero_pressure"] = float(out["min_pressure_after_snap_pa"] > 0.0)
-    if back:
-        i2 = back[0]
-        w = (p_c - p[i2 - 1]) / (p[i2] - p[i2 - 1])
-        v2 = float(v[i2 - 1] + w * (v[i2] - v[i2 - 1]))
-        e2 = float(e[i2 - 1] + w * (e[i2] - e[i2 - 1]))
-        out["post_snap_volume_change_m3"] = v2
-        out["snap_energy_j"] = p_c * (v2 - float(v[i1])) - (e2 - float(e[i1]))
-        seg_p = np.concatenate([p[i1:i2], [p_c]])
-        seg_v = np.concatenate([v[i1:i2], [v2]])
-        out["snap_energy_trapezoid_j"] = float(np.trapezoid(p_c - seg_p, seg_v))
-
-        def at_v2(field: str) -> float:
-            a, b = getattr(path[i2 - 1], field), getattr(path[i2], field)
-            return float(a + w * (b - a))
-
-        out["theta_2_rad"] = at_v2("theta_f_rad")
-        out["theta_2_b_rad"] = at_v2("theta_b_rad")
-        out["branch_opening_after_snap_m"] = at_v2("branch_opening_m")
-    return out
+    vals["volume_change_m3"] = vs
+    return PathPoint(**vals)
 
 
-def _first_drop(p: np.ndarray) -> int:
-    """Index past the first pressure maximum (the whole path if p never falls by 1 %)."""
-    top = 0
-    for i in range(1, len(p)):
-        if p[i] > p[top]:
-            top = i
-        elif p[i] < 0.99 * p[top]:
-            return i
-    return len(p) - 1
+def snap_through(
+    m: solver.Model,
+    p_c: float,
+    factor: float,
+    v0: float,
+    unload_fractions=UNLOAD_FRACTIONS,
+    progress: bool = True,
+) -> tuple[PathPoint, list[PathPoint]]:
+    """From the traced path just past the pressure maximum: the snap at fixed p_c (descent,
+    `solver.Model.relax`) to the post-snap state, then the snapped body unloaded in pressure
+    steps p_c * `unload_fractions` (each again by descent from the previous state, so a state
+    that has lost its stability falls to the one it returns to). Returns (post, unloading)."""
+    bar = Progress(len(unload_fractions) + 1, "jumper snap and unload (3D)", progress)
+
+    def log(mm, step, c, moved):
+        bar.update(bar.done, f"p {mm.pressure() / 1e3:.1f} kPa, step {step}, moved {moved:.1e} m")
+
+    bar.done = 0
+    m.relax(p_c, m.held_scalars, progress=log)
+    post = _point(m, factor, v0)
+    bar.done = 1
+    out = []
+    for frac in unload_fractions:
+        c0 = 1.0e-2 * max(r.shear_modulus_pa for r in m.regions.values()) / m.length_scale**2
+        m.relax(frac * p_c, m.held_scalars, c0=c0, progress=log)
+        out.append(_point(m, factor, v0))
+        bar.done += 1
+        bar.update(bar.done, f"p {frac * p_c / 1e3:.1f} kPa")
+    bar.close()
+    return post, out
 
 
 @dataclasses.dataclass
@@ -501,21 +410,21 @@ def compute(
     refinement: float = SHIPPED_REFINEMENT,
     incision: bool = True,
     progress: bool = True,
-    post_snap: bool = False,
+    post_snap: bool = True,
 ):
-    """The path through the pressure maximum (volume control); with `post_snap`, the inverted
-    branch too (does not converge yet, see REQUIRED).
+    """The path through the pressure maximum (volume control), the snap at p_c and the
+    snapped body unloaded to p = 0.
 
     U_s (Eq. 1, the area between the path and p = p_c from the limit point to the post-snap
-    state) would be p_c (V_2 - V_1) - (E_2 - E_1), exact on any continuous equilibrium path
-    between the two states (int p dV = dE along it). Monostable at zero pressure: the inverted
-    branch, followed down in deflection, ends above p = 0.
+    state) is p_c (V_2 - V_1) - (E_2 - E_1), E the stored energy: exact for any continuous
+    equilibrium path between the two states (int p dV = dE along it), so the folded middle of
+    the path need not be traced. Monostable at zero pressure: the snapped body, unloaded to
+    p = 0, returns to the inward state (its volume change falls below half of V_1).
     """
     path, m = trace_to_limit(refinement, incision, progress=progress)
     factor = 2.0 if incision else 4.0
     v0 = m.volume() - path[-1].volume_change_m3 / factor
-    i1 = int(np.argmax([q.pressure_pa for q in path]))
-    lim = path[i1]
+    lim = limit_point(path)
     p_c = lim.pressure_pa
     values = {
         "snap_pressure_pa": p_c,
@@ -528,22 +437,6 @@ def compute(
         "pressure_scale": shell_calibration.PRESSURE_SCALE,
         "air_energy_quasi_static_j": SEED_QUASI_STATIC_C * p_c * lim.volume_change_m3,
     }
-    branch, post = [], None
-    if post_snap:
-        branch, post = post_snap_branch(m, p_c, factor, v0, progress)
-    if post is not None:
-        p_branch = [q.pressure_pa for q in branch]
-        values["min_pressure_inverted_branch_pa"] = float(min(p_branch))
-        values["monostable_at_zero_pressure"] = float(min(p_branch) > 0.0)
-        values["post_snap_volume_change_m3"] = post.volume_change_m3
-        values["snap_energy_j"] = p_c * (post.volume_change_m3 - lim.volume_change_m3) - (
-            post.energy_j - lim.energy_j
-        )
-        values["theta_2_rad"] = post.theta_f_rad
-        values["theta_2_b_rad"] = post.theta_b_rad
-        values["energy_ratio_air_to_snap"] = (
-            values["air_energy_quasi_static_j"] / values["snap_energy_j"]
-        )
     curves = {
         "pv": {
             "deflection_m": [q.deflection_m for q in path],
@@ -553,11 +446,35 @@ def compute(
             "theta_b_rad": [q.theta_b_rad for q in path],
         }
     }
-    if branch:
-        curves["inverted_branch"] = {
-            "deflection_m": [q.deflection_m for q in branch],
-            "pressure_pa": [q.pressure_pa for q in branch],
-            "volume_change_m3": [q.volume_change_m3 for q in branch],
+    if post_snap:
+        post, unload = snap_through(m, p_c, factor, v0, progress=progress)
+        values["post_snap_volume_change_m3"] = post.volume_change_m3
+        values["snap_energy_j"] = p_c * (post.volume_change_m3 - lim.volume_change_m3) - (
+            post.energy_j - lim.energy_j
+        )
+        values["theta_2_rad"] = post.theta_f_rad
+        values["theta_2_b_rad"] = post.theta_b_rad
+        values["branch_opening_after_snap_m"] = post.branch_opening_m
+        values["slit_width_after_snap_m"] = post.slit_closure_m
+        values["energy_ratio_air_to_snap"] = (
+            values["air_energy_quasi_static_j"] / values["snap_energy_j"]
+        )
+        zero = unload[-1]
+        values["volume_change_at_zero_pressure_m3"] = zero.volume_change_m3
+        values["theta_at_zero_pressure_rad"] = zero.theta_f_rad
+        values["monostable_at_zero_pressure"] = float(
+            zero.volume_change_m3 < 0.5 * lim.volume_change_m3
+        )
+        kept = [q for q in unload if q.volume_change_m3 >= 0.5 * lim.volume_change_m3]
+        values["lowest_pressure_snapped_state_held_pa"] = (
+            min(q.pressure_pa for q in kept) if kept else p_c
+        )
+        curves["unloading"] = {
+            "pressure_pa": [post.pressure_pa] + [q.pressure_pa for q in unload],
+            "volume_change_m3": [post.volume_change_m3] + [q.volume_change_m3 for q in unload],
+            "theta_f_rad": [post.theta_f_rad] + [q.theta_f_rad for q in unload],
+            "theta_b_rad": [post.theta_b_rad] + [q.theta_b_rad for q in unload],
+            "branch_opening_m": [post.branch_opening_m] + [q.branch_opening_m for q in unload],
         }
     return Result(values, curves, m.n_dof, m.newton_iterations, m.wall_time_s)
 
@@ -579,126 +496,9 @@ def write(result: Result | None = None, refinement: float = SHIPPED_REFINEMENT, 
             "model symmetric about the vertical branch; seed 000 §2.2 geometry, neo-Hookean "
             "2.0 / 0.5 MPa times the 2D calibration's pressure scale 1.968. Incision: a "
             "through-cut that stays closed (contact with the mirror faces), cavity sealed on "
-            "the quasi-static path. Path to and through the pressure maximum only: the "
-            "post-snap state (V_2, U_s, theta_2, monostability) is not computed in this "
-            "version (softjump/fem/README.md)."
+            "the quasi-static path. Path to the pressure maximum by volume control; the snap "
+            "at fixed p_c and the unloading to p = 0 by descent (pseudo-transient "
+            "continuation); U_s = p_c (V_2 - V_1) - (E_2 - E_1) (Eq. 1)."
         ),
         path=path,
     )
-
-
-def set_inverted_guess(m: solver.Model) -> None:
-    """Displacements that invert the spherical shell about its rim plane (a starting guess).
-
-    A point at radius rho and polar angle phi about the sphere's centre c goes to the mirrored
-    centre c' (about the plane of the rim's mid-surface) at radius 2 r_i - rho, polar angle
-    pi - phi: the mid-surface maps isometrically, the thickness keeps its orientation, and the
-    rim's mid-surface stays put. Blended (smoothstep) to zero over the last 0.5 rad before the
-    rim, where the shell meets the film (no element inverted); zero outside the shell.
-    """
-    ng = m.ng
-    b = jumper_body.BODY
-    R, th, ti, tf = (
-        b.shell_radius_m,
-        b.shell_polar_angle_rad,
-        b.shell_thickness_m,
-        b.film_thickness_m,
-    )
-    zc = tf - (R + ti / 2) * math.cos(th)
-    z_rim = zc + R * math.cos(th)
-    zc2 = 2.0 * z_rim - zc
-    rho = ng.sqrt(ng.x * ng.x + ng.y * ng.y + (ng.z - zc) * (ng.z - zc))
-    phi = ng.atan2(ng.sqrt(ng.x * ng.x + ng.y * ng.y), ng.z - zc)
-    blend_width = 0.5  # rad: narrower blends (0.15, 0.3) invert elements near the rim
-    t = ng.IfPos(th - blend_width - phi, 1.0, ng.IfPos(th - phi, (th - phi) / blend_width, 0.0))
-    f = t * t * (3.0 - 2.0 * t)  # smoothstep
-    inside = ng.IfPos(rho - (R - ti), ng.IfPos(R + ti - rho, 1.0, 0.0), 0.0)
-    scale = (2.0 * R - rho) / rho
-    new = ng.CoefficientFunction((ng.x * scale, ng.y * scale, zc2 - (ng.z - zc) * scale))
-    here = ng.CoefficientFunction((ng.x, ng.y, ng.z))
-    m.displacement().Set(f * inside * (new - here))
-
-
-def post_snap_branch(
-    m: solver.Model,
-    p_c: float,
-    factor: float,
-    v0: float,
-    progress: bool = True,
-    step_m: float = 0.25e-3,
-) -> tuple[list[PathPoint], PathPoint | None]:
-    """The inverted branch under deflection control: up to p_c (the post-snap state) and down
-    toward zero pressure. Returns (branch points by deflection, the state at p_c or None)."""
-    set_inverted_guess(m)
-    m.gf.vec[m.dofs_lam] = 0.0
-    w = m.mean_displacement()
-    bar = Progress(1, "jumper post-snap branch", progress)
-    m.solve("displacement", w, held_scalars=m.held_scalars, maxit=40)
-
-    def point(delta):
-        tf_, tb_ = bar_angles(m)
-        bo, sc = _openings(m)
-        return PathPoint(
-            delta,
-            m.pressure(),
-            factor * (m.volume() - v0),
-            factor * m.stored_energy(),
-            tf_,
-            tb_,
-            bo,
-            sc,
-        )
-
-    pts = [point(w)]
-    saved = m.gf.vec.CreateVector()
-    start = m.gf.vec.CreateVector()
-    start.data = m.gf.vec
-    # up (deeper) until p >= p_c
-    step = step_m if pts[0].pressure_pa < p_c else -step_m
-    delta = w
-    for _ in range(40):
-        saved.data = m.gf.vec
-        try:
-            m.solve("displacement", delta + step, held_scalars=m.held_scalars)
-        except solver.ConvergenceError:
-            m.gf.vec.data = saved
-            step *= 0.5
-            if abs(step) < step_m / 16:
-                break
-            continue
-        delta += step
-        pts.append(point(delta))
-        bar.update(0.5, f"p {m.pressure() / 1e3:.2f} kPa")
-        if (step > 0) == (pts[-1].pressure_pa >= p_c):
-            break
-    # down (shallower) from the start toward zero pressure or the branch's end
-    m.gf.vec.data = start
-    delta, step = w, -step_m
-    for _ in range(60):
-        saved.data = m.gf.vec
-        try:
-            m.solve("displacement", delta + step, held_scalars=m.held_scalars)
-        except solver.ConvergenceError:
-            m.gf.vec.data = saved
-            step *= 0.5
-            if abs(step) < step_m / 16:
-                break
-            continue
-        delta += step
-        pts.append(point(delta))
-        bar.update(0.8, f"p {m.pressure() / 1e3:.2f} kPa")
-        if pts[-1].pressure_pa < 0.0 or pts[-1].pressure_pa > p_c:
-            break
-    bar.close()
-    pts.sort(key=lambda q: q.deflection_m)
-    at_pc = None
-    for a, b in itertools.pairwise(pts):
-        if (a.pressure_pa - p_c) * (b.pressure_pa - p_c) <= 0.0 and a.pressure_pa != b.pressure_pa:
-            wgt = (p_c - a.pressure_pa) / (b.pressure_pa - a.pressure_pa)
-            vals = {
-                k: getattr(a, k) + wgt * (getattr(b, k) - getattr(a, k))
-                for k in PathPoint.__dataclass_fields__
-            }
-            at_pc = PathPoint(**vals)
-            break
-    return pts, at_pc
