@@ -4,7 +4,9 @@ whole p-V path on three meshes, and how the time grows with the number of unknow
 memory (each in its own process), and the 2D jumper path beside its 3D wedge counterpart.
 
     .venv/bin/python scripts/bench_fem.py [--levels 2 3 4] [--json]
-    .venv/bin/python scripts/bench_fem.py --fem3d [--only unit jumper sba wedge] [--json]
+    .venv/bin/python scripts/bench_fem.py --fem3d [--only unit jumper sba wedge] [--quick] [--json]
+
+--quick runs the 3D jobs at their `calibrate --check` meshes (CHECK_REFINEMENT) instead.
 
 Single process (numpy/scipy may use their own threads; set OMP_NUM_THREADS=1 for one core).
 """
@@ -56,41 +58,51 @@ def run(levels: list[int]) -> dict:
 _JOB = """
 import json, resource, sys, time
 job = sys.argv[1]
+level = lambda mod: mod.CHECK_REFINEMENT if sys.argv[2] == "quick" else mod.SHIPPED_REFINEMENT
 t0 = time.perf_counter()
 if job == "unit":
     from softjump.fourchamber import unit_fem3d as mod
-    r = mod.compute(mod.SHIPPED_REFINEMENT, progress=False)
+    r = mod.compute(level(mod), progress=False)
     out = {"unknowns": r.n_dof["dual"] + r.n_dof["single"], "unknowns_dual": r.n_dof["dual"],
            "unknowns_single": r.n_dof["single"], **r.values}
 elif job == "jumper":
     from softjump.jumper import shell_fem3d as mod
-    r = mod.compute(mod.SHIPPED_REFINEMENT, progress=False)
+    r = mod.compute(level(mod), progress=False)
     out = {"unknowns": r.n_dof, "newton_iterations": r.newton_iterations, **r.values}
 elif job == "wedge":
     from softjump.jumper import shell_fem3d as mod
-    r = mod.compute(mod.SHIPPED_REFINEMENT, incision=False, progress=False)
+    r = mod.compute(level(mod), incision=False, progress=False)
     out = {"unknowns": r.n_dof, "newton_iterations": r.newton_iterations, **r.values}
 else:
     from softjump.bhsba import actuator_fem3d as mod
-    r = mod.compute(mod.SHIPPED_REFINEMENT, progress=False)
+    r = mod.compute(level(mod), progress=False)
     out = {"unknowns": r.n_dof, **r.values}
+out["mesh_refinement"] = level(mod)
 out["wall_time_s"] = time.perf_counter() - t0
+out["cpu_time_s"] = resource.getrusage(resource.RUSAGE_SELF).ru_utime
 out["peak_memory_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 print(json.dumps(out))
 """
 
 
-def run_3d(jobs: list[str]) -> dict:
+def run_3d(jobs: list[str], quick: bool = False) -> dict:
     """Each 3D job in a subprocess; the 2D jumper path (shell.json) beside the 3D wedge."""
     out = {}
     for job in jobs:
         proc = subprocess.run(
-            [sys.executable, "-c", _JOB, job], capture_output=True, text=True, check=False
+            [sys.executable, "-c", _JOB, job, "quick" if quick else "shipped"],
+            capture_output=True,
+            text=True,
+            check=False,
         )
         if proc.returncode != 0:
             out[job] = {"error": proc.stderr.strip().splitlines()[-1]}
             continue
         out[job] = json.loads(proc.stdout.strip().splitlines()[-1])
+    if "wedge" in jobs or "jumper" in jobs:  # the 2D axisymmetric path, shipped mesh, timed
+        t0 = time.perf_counter()
+        out["jumper_2d"] = run([shell_calibration.SHIPPED_REFINEMENT])["meshes"][0]
+        out["jumper_2d"]["wall_time_s"] = time.perf_counter() - t0
     if "wedge" in out and "error" not in out["wedge"]:
         from softjump.calibration import files
 
@@ -116,21 +128,31 @@ def main() -> None:
     parser.add_argument(
         "--only", nargs="+", default=["unit", "jumper", "sba", "wedge"], help="3D jobs"
     )
+    parser.add_argument("--quick", action="store_true", help="3D jobs at their coarse meshes")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
     if args.fem3d:
-        result = run_3d(args.only)
+        result = run_3d(args.only, args.quick)
         if args.json:
             print(jsonio.dumps(result))
             return
-        print(f"{'3D job':>7} {'unknowns':>9} {'wall s':>8} {'peak MB':>8}")
+        print(
+            f"{'3D job':>7} {'mesh':>5} {'unknowns':>9} {'wall s':>8} {'CPU s':>8} {'peak MB':>8}"
+        )
         for job in args.only:
             r = result[job]
             if "error" in r:
                 print(f"{job:>7} failed: {r['error']}")
                 continue
             print(
-                f"{job:>7} {r['unknowns']:>9} {r['wall_time_s']:>8.1f} {r['peak_memory_mb']:>8.0f}"
+                f"{job:>7} {r['mesh_refinement']:>5g} {r['unknowns']:>9} {r['wall_time_s']:>8.1f} "
+                f"{r['cpu_time_s']:>8.1f} {r['peak_memory_mb']:>8.0f}"
+            )
+        if "jumper_2d" in result:
+            r = result["jumper_2d"]
+            print(
+                f"{'2D':>7} {r['mesh_refinement']:>5g} {r['unknowns']:>9} "
+                f"{r['wall_time_s']:>8.1f}  (axisymmetric jumper path, shell.json's mesh)"
             )
         for key, pair in result.get("wedge_vs_2d", {}).items():
             print(f"  {key:<28} 2D {pair['2d']:.5g}   3D wedge {pair['3d']}")

@@ -219,6 +219,64 @@ def _fitted_section(robot: str, fitted: dict | None) -> list[str]:
     return lines + [""]
 
 
+# Fitted parameters beside what the 3D FEM (softjump.fem3d, issue 14) computes for the same
+# quantity: (robot, fitted file, 3D file, keys; None = every value both files carry).
+FEM3D_COMPARISONS = (
+    (
+        "jumper",
+        "fit",
+        "shell_fem3d",
+        ("snap_volume_change_m3", "theta_1_rad", "theta_2_rad", "snap_energy_j"),
+    ),
+    ("fourchamber", "fit", "unit_fem3d", None),
+)
+
+
+def fem3d_section(robots: Sequence[str]) -> list[str]:
+    """'Fitted against the 3D FEM': each fitted value, its 1-sigma, the 3D FEM's value for the
+    same quantity and their ratio, for the robots listed whose fitted and 3D files exist."""
+    rows = []
+    for robot, fit_name, fem_name, keys in FEM3D_COMPARISONS:
+        if robot not in robots:
+            continue
+        try:
+            fit_file = paths.calibration_file(robot, fit_name)
+            fem_file = paths.calibration_file(robot, fem_name)
+        except ValueError:
+            continue
+        if not (fit_file.exists() and fem_file.exists()):
+            continue
+        fit = files.load(robot, fit_name).values
+        fem = files.load(robot, fem_name).values
+        shared = keys or sorted(k for k in set(fit) & set(fem) if not k.endswith("_sigma"))
+        for key in shared:
+            unit = (unit_suffix(key) or "_")[1:]
+            a, b, sigma = fit.get(key), fem.get(key), fit.get(f"{key}_sigma")
+            ratio = b / a if a and b is not None else None
+            label = units.display(key, 0.0)[0]
+            rows.append(
+                f"| {robot} | {label} | {_fmt(unit, a)} | {_fmt(unit, sigma)} "
+                f"| {_fmt(unit, b)} (`{fem_name}.json`) "
+                f"| {'-' if ratio is None else f'{ratio:.3g}'} |"
+            )
+    if not rows:
+        return []
+    return [
+        "## Fitted parameters against the 3D FEM",
+        "",
+        (
+            "Each fitted value (`models/<robot>/calibration/fit.json`) beside the 3D FEM's "
+            "value for the same quantity (`softjump.fem3d`, no parameter fitted to the "
+            "records; softjump/fem/README.md says what each 3D file assumes)."
+        ),
+        "",
+        "| robot | quantity | fitted | 1-sigma | 3D FEM | 3D / fitted |",
+        "| --- | --- | --- | --- | --- | --- |",
+        *rows,
+        "",
+    ]
+
+
 def render_page(
     robots: Sequence[str],
     records: dict[str, list[Record]] | None = None,
@@ -270,6 +328,7 @@ def render_page(
         if groups:
             lines += ["### Model against seed", ""]
             lines += [f"![{robot} {g}](validation/{robot}_{g}.png)" for g in groups] + [""]
+    lines += fem3d_section(robots)
     return "\n".join(lines).rstrip() + "\n"
 
 

@@ -20,6 +20,7 @@ from softjump.fem3d.progress import Progress
 from softjump.fourchamber import unit_fem3d
 from softjump.jumper import shell_fem3d
 
+WEDGE_REFINEMENT = 0.5  # 5948 unknowns, ~80 s on one core
 SHIPPED_3D = [
     (unit_fem3d, "fourchamber"),
     (shell_fem3d, "jumper"),
@@ -109,18 +110,28 @@ def test_sba_small_pressure_bend_is_mesh_converged_and_softer_than_the_solid_bea
 
 
 @pytest.mark.slow
-def test_jumper_wedge_follows_the_axisymmetric_path():
-    """The uncut body on a 90 deg wedge (two symmetry planes), coarse mesh, against the 2D
-    axisymmetric solver's shipped path (shell.json, refinement 3): p_c within 3 %, V_1 within
-    5 %, theta_1 within 3 deg; the initial cavity volume within 0.5 % (closed form 2.3487 mL,
-    softjump/fem/README.md audit check 1)."""
-    res = shell_fem3d.compute(shell_fem3d.CHECK_REFINEMENT, incision=False, progress=False)
+def test_jumper_wedge_follows_the_axisymmetric_path_through_the_snap():
+    """The uncut body on a 90 deg wedge (two symmetry planes), coarse mesh (5948 unknowns),
+    against the 2D axisymmetric solver's shipped path (shell.json, refinement 3): to the snap
+    p_c within 3 %, V_1 within 5 %, theta_1 within 3 deg, the initial cavity volume within
+    0.5 % (closed form 2.3487 mL, softjump/fem/README.md audit check 1); through it (the snap
+    at fixed p_c by descent, U_s by Eq. 1 from the two end states) V_2 and U_s within 5 %,
+    theta_2 within 3 deg; and, as the 2D inverted branch (it reaches -5.7 kPa), the snapped
+    body stays inverted when unloaded to p = 0 (bistable)."""
+    res = shell_fem3d.compute(WEDGE_REFINEMENT, incision=False, progress=False)
     snap = res.values
     two_d = files.load("jumper", "shell").values
     assert math.isclose(snap["snap_pressure_pa"], two_d["snap_pressure_pa"], rel_tol=0.03)
     assert math.isclose(snap["snap_volume_change_m3"], two_d["snap_volume_change_m3"], rel_tol=0.05)
     assert math.isclose(snap["initial_cavity_volume_m3"], 2.3487e-6, rel_tol=5e-3)
     np.testing.assert_allclose(snap["theta_1_rad"], two_d["theta_1_rad"], atol=math.radians(3))
+    assert math.isclose(
+        snap["post_snap_volume_change_m3"], two_d["post_snap_volume_change_m3"], rel_tol=0.05
+    )
+    assert math.isclose(snap["snap_energy_j"], two_d["snap_energy_j"], rel_tol=0.05)
+    np.testing.assert_allclose(snap["theta_2_rad"], two_d["theta_2_rad"], atol=math.radians(3))
+    assert snap["monostable_at_zero_pressure"] == 0.0
+    assert snap["volume_change_at_zero_pressure_m3"] > snap["snap_volume_change_m3"]
 
 
 def test_mixed_material_energy_is_the_decoupled_form_at_equilibrium():

@@ -397,14 +397,15 @@ class Model:
         pressure_pa: float,
         held_scalars=(),
         c0: float | None = None,
-        max_steps: int = 80,
+        max_steps: int = 150,
         tol_m: float | None = None,
         progress=None,
     ) -> State:
         """Equilibrium at a prescribed pressure reached by descent from the current state:
         pseudo-transient continuation (an implicit gradient flow). Each step minimises
         Pi(u) + c/2 int |u - u_n|^2 dX (Pi the potential at this pressure, u_n the last step),
-        c in Pa/m^2 shrinking by 3x after easy steps and growing 4x after a failed one, so
+        c in Pa/m^2 shrinking by 3x (1.5x) after steps of <= 4 (<= 6) Newton iterations, growing
+        2x after > 8 and 4x after a failed one, so
         the path passes limit points the way the body snaps at fixed pressure and ends at a
         stable equilibrium (a local minimum of Pi). Done when a step moves no point by more
         than `tol_m` (1e-6 of the body's size) and a last undamped Newton converges.
@@ -415,9 +416,7 @@ class Model:
             u_prev = ng.GridFunction(self.fes)
             self._damping = (c_par, u_prev)
             up = u_prev.components[0]
-            self.add_energy(
-                lambda mm: 0.5 * c_par * ng.InnerProduct(mm.u - up, mm.u - up), ng.dx
-            )
+            self.add_energy(lambda mm: 0.5 * c_par * ng.InnerProduct(mm.u - up, mm.u - up), ng.dx)
         c_par, u_prev = self._damping
         mu = max(m.shear_modulus_pa for m in self.regions.values())
         c = c0 if c0 is not None else mu / self.length_scale**2
@@ -436,9 +435,7 @@ class Model:
                 self.gf.vec.data = saved
                 c *= 4.0
                 continue
-            moved = float(
-                abs(self.gf.vec.FV().NumPy()[:n_u] - u_prev.vec.FV().NumPy()[:n_u]).max()
-            )
+            moved = float(abs(self.gf.vec.FV().NumPy()[:n_u] - u_prev.vec.FV().NumPy()[:n_u]).max())
             if progress is not None:
                 progress(self, step, c, moved)
             if moved < tol or c <= c_min:
@@ -452,6 +449,8 @@ class Model:
                     c_par.Set(c)
             if its <= 4:
                 c /= 3.0
+            elif its <= 6:
+                c /= 1.5
             elif its > 8:
                 c *= 2.0
         c_par.Set(0.0)

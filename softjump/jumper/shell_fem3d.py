@@ -59,8 +59,8 @@ REQUIRED = (
     "theta_2_rad",
 )
 SLIT_WIDTH_M = 0.1e-3  # ASSUMPTION: kerf of the horizontal branch's cut
-SHIPPED_REFINEMENT = 1.0  # shell maxh = t_i / refinement (one P2 element through the shell)
-CHECK_REFINEMENT = 0.75
+SHIPPED_REFINEMENT = 0.75  # shell maxh = t_i / refinement (one P2 element through the shell)
+CHECK_REFINEMENT = 0.5
 BULK_RATIO = materials.DEFAULT_BULK_RATIO
 LIMIT_STEP_M3 = 0.04e-6  # volume step near p_c (solver choice; p_c by a parabola through 3)
 UNLOAD_FRACTIONS = (0.75, 0.5, 0.25, 0.1, 0.0)  # of p_c: the snapped body's unloading steps
@@ -354,9 +354,7 @@ def limit_point(path: list[PathPoint]) -> PathPoint:
     c2, c1, _ = np.polyfit(v, [p[k] for k in (i - 1, i, i + 1)], 2)
     vs = float(-c1 / (2.0 * c2)) if c2 < 0.0 else float(v[1])
     vs = min(max(vs, v[0]), v[2])
-    w = [
-        np.prod([(vs - v[b]) / (v[a] - v[b]) for b in range(3) if b != a]) for a in range(3)
-    ]
+    w = [np.prod([(vs - v[b]) / (v[a] - v[b]) for b in range(3) if b != a]) for a in range(3)]
     vals = {
         f: float(sum(w[a] * getattr(path[k], f) for a, k in enumerate((i - 1, i, i + 1))))
         for f in PathPoint.__dataclass_fields__
