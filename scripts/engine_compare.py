@@ -3,7 +3,7 @@ scikit-fem, at similar unknowns, against Ogden's closed form (softjump/fem/READM
 "Engine comparison").
 
     .venv/bin/pip install --target /tmp/engines --no-deps scikit-fem   # pure Python
-    PYTHONPATH=/tmp/engines .venv/bin/python scripts/engine_compare.py [--n 3]
+    PYTHONPATH=/tmp/engines .venv/bin/python scripts/engine_compare.py [--n 2 --nr 2 --maxh 0.45e-3]
 
 Both: an octant of the sphere A = 1 mm, B = 2 mm (three symmetry planes), incompressible
 neo-Hookean mu = 1 MPa, kappa = 1000 mu, mixed P2 displacements / P1 pressure (Taylor-Hood).
@@ -11,8 +11,9 @@ NGSolve: curved (second-order) geometry, follower pressure, stretch read off the
 volume (`softjump.fem3d.benchmarks`). scikit-fem: the same formulation hand-written
 (residual and exact tangent below; scikit-fem's autodiff needs jax, not installed), on a
 structured cube-sphere octant of straight-sided tetrahedra; the inner face is displaced
-radially (u = (lambda - 1) X, displacement control) and the pressure is the x-reaction over
-the inner face divided by the deformed face's projected area (exact for the polyhedron).
+radially (u = (lambda - 1) X, displacement control) and the pressure is the virtual work of
+the inner face's reactions in d(lambda) over dV / d(lambda) = 3 lambda^2 V0 (exact for the
+scaled polyhedron).
 """
 
 from __future__ import annotations
@@ -123,10 +124,10 @@ def skfem_sphere(n: int, nr: int) -> dict:
         fixed |= (comp == c) & np.isclose(X[c], 0.0, atol=1e-12 * A)  # symmetry planes
     fixed |= inner
     free = np.concatenate([~fixed, np.ones(npp, dtype=bool)])
-    # projected area on the yz plane of the (straight-faced) inner octant
-    tri = mesh.p[:, mesh.facets[:, fac]]  # (3, 3 nodes, nf)
-    e1, e2 = tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]
-    proj0 = 0.5 * np.abs(e1[1] * e2[2] - e1[2] * e2[1]).sum()
+    # volume of the (straight-faced) octant cavity: cones from the origin over the facets
+    tri = mesh.p[:, mesh.facets[:, fac]]  # (3 coordinates, 3 nodes, nf)
+    cav0 = np.abs(np.einsum("in,in->n", tri[:, 0], np.cross(tri[:, 1].T, tri[:, 2].T).T)).sum()
+    cav0 /= 6.0
     rows = []
     iters = 0
     kpp = k_pp.assemble(bp)
@@ -153,8 +154,12 @@ def skfem_sphere(n: int, nr: int) -> dict:
                     break
         lam_prev = lam
         w = {"u": bu.interpolate(x[:nu]), "p": bp.interpolate(x[nu:])}
-        react = res_u.assemble(bu, **w)[inner & (comp == 0)].sum()
-        rows.append((lam, abs(react) / (lam**2 * proj0), closed_form(lam)))
+        # virtual work of the inner face's reactions in the scaling dw = X d(lambda):
+        # p dV = p 3 lambda^2 V0 d(lambda) (exact for the scaled polyhedron)
+        res = res_u.assemble(bu, **w)
+        idx = np.where(inner)[0]
+        work = float(res[idx] @ X[comp[idx], idx])
+        rows.append((lam, work / (3.0 * lam**2 * cav0), closed_form(lam)))
     return {
         "engine": "scikit-fem",
         "unknowns": nu + npp,
@@ -186,9 +191,9 @@ def ngsolve_sphere(maxh: float) -> dict:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--n", type=int, default=3, help="scikit-fem cells per patch side")
-    ap.add_argument("--nr", type=int, default=3, help="scikit-fem cells through the wall")
-    ap.add_argument("--maxh", type=float, default=0.3e-3, help="NGSolve maxh (m)")
+    ap.add_argument("--n", type=int, default=2, help="scikit-fem cells per patch side")
+    ap.add_argument("--nr", type=int, default=2, help="scikit-fem cells through the wall")
+    ap.add_argument("--maxh", type=float, default=0.45e-3, help="NGSolve maxh (m)")
     args = ap.parse_args()
     for res in (ngsolve_sphere(args.maxh), skfem_sphere(args.n, args.nr)):
         errs = ", ".join(f"{lam:.3f}: {100 * (p / e - 1):+.2f} %" for lam, p, e in res["rows"])

@@ -74,3 +74,29 @@ def test_volume_and_syringe_control_reproduce_pressure_control():
     st = model.solve("syringe", target + a * exact)
     assert math.isclose(st.volume_m3 + a * st.pressure_pa, target + a * exact, rel_tol=1e-5)
     assert math.isclose(st.volume_m3, target, rel_tol=2e-2)
+
+
+def _sphere_energy_j(lam_a: float) -> float:
+    """Closed-form stored energy of the incompressible neo-Hookean thick sphere at inner
+    stretch lam_a: int 4 pi R^2 mu/2 (2 l^2 + l^-4 - 3) dR, l = r/R, r^3 = R^3 + a^3 - A^3."""
+    r_ref = np.linspace(A, B, 2001)
+    lam = (1.0 + ((lam_a * A) ** 3 - A**3) / r_ref**3) ** (1.0 / 3.0)
+    w = 0.5 * MU * (2.0 * lam**2 + lam**-4 - 3.0)
+    return float(np.trapezoid(4.0 * math.pi * r_ref**2 * w, r_ref))
+
+
+def test_relaxation_reaches_the_pressure_state_and_its_energy():
+    """`Model.relax` (descent at a fixed pressure, from the unloaded body in one go) ends at
+    the closed-form pressure state (inner stretch from Ogden's p within 1 % at maxh 0.5 mm,
+    as pressure-controlled Newton, `test_thick_sphere_mesh_convergence`), and
+    `Model.elastic_energy` of the octant is 1/8 of the closed-form stored energy within 2 %."""
+    from scipy.optimize import brentq
+
+    model = bm.sphere_octant(A, B, 0.5e-3, MU)
+    v0 = model.volume()
+    p = 0.4 * MU
+    st = model.relax(p)
+    lam_fem = (st.volume_m3 / v0) ** (1.0 / 3.0)
+    lam_exact = brentq(lambda x: closed.thick_sphere_pressure(MU, A, B, x) - p, 1.0, 1.5)
+    assert math.isclose(lam_fem, lam_exact, rel_tol=1e-2)
+    assert math.isclose(8.0 * model.elastic_energy(), _sphere_energy_j(lam_fem), rel_tol=2e-2)
