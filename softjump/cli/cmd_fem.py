@@ -134,6 +134,8 @@ def _jumper_3d(args: argparse.Namespace) -> dict:
     )
     if args.curve:
         out["pv"] = result.curves["pv"]
+        if "unloading" in result.curves:
+            out["unloading"] = result.curves["unloading"]
     return out
 
 

@@ -22,8 +22,9 @@ centre, l_1 = l_2 = 4 mm; the body is symmetric about the vertical branch): half
 - "The incision keeps closed before snapping" (§2.2): the cavity stays sealed along the whole
   quasi-static path (the leak through the opening cut during the snap is the air ejection the
   seed's U_a, Eq. 4, accounts for separately).
-Control: the mean downward displacement of the shell's concave face (`solver` displacement
-control), which passes the pressure maximum and the volume limit of the folding path.
+Path: volume control to just past the pressure maximum (p_c, V_1, theta_1), then the snap at
+fixed p_c by descent (`solver.Model.relax`) to the post-snap state (V_2, theta_2; U_s by
+Eq. 1 from the two states' energies), then the snapped body unloaded to p = 0 (monostable?).
 Supports: multipliers on the tube foot's mean u_x, u_z and its mean rotation about y (a free
 body, as the 2D model's one z support). Without incision the same code makes a 90 deg wedge
 (two symmetry planes) for the comparison with the 2D axisymmetric path.
@@ -46,10 +47,6 @@ from softjump.jumper import shell_calibration
 REQUIRES = "ngsolve"  # softjump.calibration.run skips this file without the fem3d extra
 GENERATOR = "softjump.jumper.shell_fem3d"
 NAME = "shell_fem3d"
-# What this branch computes (softjump/fem/README.md "Jumper in 3D"): the path to and through
-# the pressure maximum. The post-snap state (V_2, U_s, theta_2, monostability) is NOT computed
-# by default: continuation through the folded middle of the path stalled, and Newton from an
-# inverted-shell guess did not converge (`post_snap_branch`, `compute(post_snap=True)`).
 REQUIRED = (
     "snap_pressure_pa",
     "snap_volume_change_m3",
