@@ -253,11 +253,13 @@ def fem3d_section(robots: Sequence[str]) -> list[str]:
             unit = (unit_suffix(key) or "_")[1:]
             a, b, sigma = fit.get(key), fem.get(key), fit.get(f"{key}_sigma")
             ratio = b / a if a and b is not None else None
+            n_sigma = (b - a) / sigma if sigma and a is not None and b is not None else None
             label = units.display(key, 0.0)[0]
             rows.append(
                 f"| {robot} | {label} | {_fmt(unit, a)} | {_fmt(unit, sigma)} "
                 f"| {_fmt(unit, b)} (`{fem_name}.json`) "
-                f"| {'-' if ratio is None else f'{ratio:.3g}'} |"
+                f"| {'-' if ratio is None else f'{ratio:.3g}'} "
+                f"| {'-' if n_sigma is None else f'{n_sigma:+.1f}'} |"
             )
     if not rows:
         return []
@@ -270,8 +272,8 @@ def fem3d_section(robots: Sequence[str]) -> list[str]:
             "records; softjump/fem/README.md says what each 3D file assumes)."
         ),
         "",
-        "| robot | quantity | fitted | 1-sigma | 3D FEM | 3D / fitted |",
-        "| --- | --- | --- | --- | --- | --- |",
+        "| robot | quantity | fitted | 1-sigma | 3D FEM | 3D / fitted | (3D - fitted) / sigma |",
+        "| --- | --- | --- | --- | --- | --- | --- |",
         *rows,
         "",
     ]
