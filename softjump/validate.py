@@ -249,6 +249,9 @@ def fem3d_section(robots: Sequence[str]) -> list[str]:
         fit = files.load(robot, fit_name).values
         fem = files.load(robot, fem_name).values
         shared = keys or sorted(k for k in set(fit) & set(fem) if not k.endswith("_sigma"))
+        if not shared:
+            names = ", ".join(sorted(k for k in fit if not k.endswith("_sigma")))
+            rows.append(f"| {robot} | none shared (fitted: {names}) | - | - | - | - | - |")
         for key in shared:
             unit = (unit_suffix(key) or "_")[1:]
             a, b, sigma = fit.get(key), fem.get(key), fit.get(f"{key}_sigma")
