@@ -404,11 +404,11 @@ class Model:
         """Equilibrium at a prescribed pressure reached by descent from the current state:
         pseudo-transient continuation (an implicit gradient flow). Each step minimises
         Pi(u) + c/2 int |u - u_n|^2 dX (Pi the potential at this pressure, u_n the last step),
-        c in Pa/m^2 shrinking by 3x (1.5x) after steps of <= 4 (<= 6) Newton iterations, growing
-        2x after > 8 and 4x after a failed one, so
-        the path passes limit points the way the body snaps at fixed pressure and ends at a
-        stable equilibrium (a local minimum of Pi). Done when a step moves no point by more
-        than `tol_m` (1e-6 of the body's size) and a last undamped Newton converges.
+        c in Pa/m^2 (default mu / L^2, L the body's size) shrinking by 3x (1.5x) after steps of
+        <= 4 (<= 6) Newton iterations, growing 2x after > 8 and 4x after a failed one. The path
+        passes limit points the way the body snaps at fixed pressure and ends at a stable
+        equilibrium (a local minimum of Pi, within the model's symmetry). Done when a step
+        moves no point by more than `tol_m` (1e-6 L) and a last undamped Newton converges.
         """
         ng = self.ng
         if getattr(self, "_damping", None) is None:
