@@ -14,7 +14,7 @@ import functools
 
 import numpy as np
 
-from softjump import units, validation
+from softjump import parallel, units, validation
 from softjump.jumper.analytic import SnapModel
 from softjump.jumper.bottle import Bottle
 from softjump.jumper.model import Pillar
@@ -124,36 +124,40 @@ def _design_pillar(
             pressure_pa, mode=mode, params=params, snap=snap, pillar=pillar, until="rest"
         )
 
-    quasi = verify("quasi_static", None)
-    if on_pillar_top(quasi, pillar, params):
-        return Design("pillar", "quasi_static", snap.snap_pressure_pa, True, quasi)
+    quasi_run = parallel.submit(lambda: verify("quasi_static", None))
 
     def miss(pressure_pa: float) -> float:
-        flat = simulate_jump(pressure_pa, params=params, snap=snap)
+        # The flight only up to its first sample past x_t: the same height at x_t as the whole
+        # flight's (C's x grows through a flight), for about half the physics.
+        flat = simulate_jump(pressure_pa, params=params, snap=snap, until="x", until_x_m=x_t)
         return _height_at(flat, x_t) - z_t
 
     grid = np.arange(snap.snap_pressure_pa, params.max_pressure_pa + 1.0, _GRID_STEP_PA)
     grid[-1] = min(grid[-1], params.max_pressure_pa)
-    low = high = None
-    previous = None
-    for pressure in grid:
-        if miss(pressure) >= 0.0:
-            low, high = previous, pressure
-            break
-        previous = pressure
+    low, high, misses = _first_reaching(miss, grid)
     if high is None:
         raise validation.InputError(
             f"pillar at distance {_mm(distance_m)}, height {_mm(height_m)} is out of reach: no "
             f"pressure up to {_kpa(params.max_pressure_pa)} lifts C through "
             f"({_mm(x_t)}, {_mm(z_t)})"
         )
+    # The serial search verified the quasi-static jump first; it runs beside the scan instead.
+    quasi = quasi_run.result()
+    if on_pillar_top(quasi, pillar, params):
+        return Design("pillar", "quasi_static", snap.snap_pressure_pa, True, quasi)
     if low is not None:
-        for _ in range(_BISECTION_STEPS):
-            mid = 0.5 * (low + high)
-            low, high = (mid, high) if miss(mid) < 0.0 else (low, mid)
+        # The jump through the target lies between low and high, where the scan's misses
+        # cross zero: guess its pressure, run the seven bisection midpoints that lead there and
+        # the verification at the bisection's answer side by side, keep what the signs confirm.
+        def verify_at(pressure_pa: float) -> JumpResult:
+            return verify("preset", min(pressure_pa, params.max_pressure_pa))
+
+        low, high, verified = _bisect(miss, low, high, misses, verify_at)
+    else:
+        verified = None
     for k in range(_VERIFY_TRIES):
         pressure = min(high + k * _VERIFY_STEP_PA, params.max_pressure_pa)
-        result = verify("preset", pressure)
+        result = verified if k == 0 and verified is not None else verify("preset", pressure)
         if on_pillar_top(result, pillar, params):
             return Design("pillar", "preset", pressure, True, result)
     rest = result.rest_point_m
@@ -163,6 +167,73 @@ def _design_pillar(
         f"target at {_kpa(high)} does not come to rest on the {_mm(pillar.width_m)} top in "
         f"simulation (it {where}); no pressure in the supported range lands there"
     )
+
+
+def _first_reaching(
+    miss, grid: np.ndarray
+) -> tuple[float | None, float | None, dict[float, float]]:
+    """(last grid pressure with miss < 0 before the first with miss >= 0, that one, the misses
+    computed): the serial scan's answer, its candidates run in batches of one per core."""
+    misses: dict[float, float] = {}
+    batch = parallel.default_workers()
+    for start in range(0, len(grid), batch):
+        chunk = [float(p) for p in grid[start : start + batch]]
+        misses.update(zip(chunk, parallel.map_ordered(miss, chunk)))
+        for i, pressure in enumerate(grid[: start + len(chunk)]):
+            if misses[float(pressure)] >= 0.0:
+                return (float(grid[i - 1]) if i else None), float(pressure), misses
+    return None, None, misses
+
+
+def _bisection_path(low: float, high: float, guess: float, steps: int) -> list[tuple[float, bool]]:
+    """The midpoints a bisection of [low, high] visits in `steps` if the root is at `guess`,
+    each with the sign it would then see (True: miss < 0, the root lies above)."""
+    path = []
+    for _ in range(steps):
+        mid = 0.5 * (low + high)
+        below = mid < guess
+        path.append((mid, below))
+        low, high = (mid, high) if below else (low, mid)
+    return path
+
+
+def _guess_root(misses: dict[float, float], low: float, high: float) -> float:
+    """Where the misses computed so far put the root in [low, high]: the parabola through the
+    bracket and its nearest finite neighbour (the miss bends with pressure), else the chord."""
+    known = sorted((p, m) for p, m in misses.items() if np.isfinite(m))
+    if not (np.isfinite(misses[low]) and misses[high] > misses[low]):
+        return 0.5 * (low + high)
+    chord = low + (high - low) * (-misses[low]) / (misses[high] - misses[low])
+    outside = [pm for pm in known if not low <= pm[0] <= high]
+    if not outside:
+        return chord
+    third = min(outside, key=lambda pm: min(abs(pm[0] - low), abs(pm[0] - high)))
+    ps, ms = zip(*sorted([(low, misses[low]), (high, misses[high]), third]), strict=True)
+    roots = [r.real for r in np.roots(np.polyfit(ps, ms, 2)) if abs(r.imag) < 1e-12]
+    inside = [r for r in roots if low <= r <= high]
+    return inside[0] if len(inside) == 1 else chord
+
+
+def _bisect(miss, low, high, misses, verify_at, steps=_BISECTION_STEPS):
+    """The serial bisection's (low, high) after `steps` halvings, and the verification at that
+    high if it was run (else None). The midpoints on the path to a guessed root (linear between
+    the bracket's misses) and the verification at its end run in parallel; the path is kept as
+    far as the real signs agree with it, and bisected on from there: the serial answer."""
+    if steps == 0:
+        return low, high, None
+    guess = _guess_root(misses, low, high)
+    path = _bisection_path(low, high, guess, steps)
+    end = high
+    for mid, below in path:
+        end = end if below else mid
+    jobs = [functools.partial(verify_at, end)] + [functools.partial(miss, m) for m, _ in path]
+    verified, *seen = parallel.map_ordered(lambda job: job(), jobs)
+    for k, ((mid, below), m) in enumerate(zip(path, seen, strict=True)):
+        misses[mid] = m
+        low, high = (mid, high) if m < 0.0 else (low, mid)
+        if (m < 0.0) != below:  # off the guessed path: bisect the rest afresh
+            return _bisect(miss, low, high, misses, verify_at, steps - k - 1)
+    return low, high, verified
 
 
 def escape_start_x(result: JumpResult, bottle: Bottle, p: JumperParams) -> float | None:
@@ -219,11 +290,11 @@ def design_bottle(
         ("preset", float(p))
         for p in np.arange(snap.snap_pressure_pa, params.max_pressure_pa + 1.0, _GRID_STEP_PA)
     ]
-    for mode, pressure in candidates:
-        flat = simulate_jump(pressure, mode=mode, params=params, snap=snap)
-        start = escape_start_x(flat, bottle, params)
-        if start is None:
-            continue
+
+    def flat(candidate):
+        return simulate_jump(candidate[1], mode=candidate[0], params=params, snap=snap)
+
+    for mode, pressure, start in _starts_in_order(flat, candidates, bottle, params):
         result = simulate_jump(
             pressure,
             mode=mode,
@@ -240,6 +311,18 @@ def design_bottle(
         f"no inflation up to {params.max_pressure_pa:g} Pa gets the jumper out of the bottle "
         f"(depth {bottle.depth_m:g} m, opening {bottle.opening_diameter_m:g} m)"
     )
+
+
+def _starts_in_order(flat, candidates, bottle: Bottle, p: JumperParams):
+    """(mode, pressure, start) of each candidate whose flat jump threads the neck, in order;
+    the flat jumps run in batches of one per core, a batch only when the last is used up."""
+    batch = parallel.default_workers()
+    for first in range(0, len(candidates), batch):
+        chunk = candidates[first : first + batch]
+        for (mode, pressure), result in zip(chunk, parallel.map_ordered(flat, chunk)):
+            start = escape_start_x(result, bottle, p)
+            if start is not None:
+                yield mode, pressure, start
 
 
 def _outer_radius_m(bottle: Bottle, z_m: float) -> float:

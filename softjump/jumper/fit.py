@@ -15,6 +15,7 @@ import math
 
 import numpy as np
 
+from softjump import parallel
 from softjump.fit.problem import Unknown
 from softjump.jumper import fitted
 from softjump.jumper.analytic import SnapModel
@@ -186,6 +187,11 @@ class JumperFit:
                 )
             return jumps[key]
 
+        # Every record's simulations first, side by side on the cores (softjump.parallel); the
+        # records below then read them from `jumps`.
+        wanted = list(dict.fromkeys(k for record in records for k in _jump_keys(record)))
+        done = parallel.map_ordered(lambda key: jump(*key[:4], **dict(key[4])), wanted)
+        jumps.update(zip(wanted, done, strict=True))
         out = {}
         for record in records:
             c, q = record.conditions, record.quantity
@@ -272,6 +278,24 @@ class JumperFit:
             except InputError:
                 out[f"pillar_{name}_pressure_pa"] = math.nan
         return out
+
+
+def _jump_keys(record) -> list[tuple]:
+    """The `predict` jump keys (pressure, mode, pillar, until, changes) a record reads."""
+    c, q = record.conditions, record.quantity
+    if q == "target_miss_m":
+        return [(c["pressure_pa"], "preset", None, "landing", ())]
+    if q == "rests_on_pillar_bool":
+        pillar = Pillar(c["pillar_distance_m"], c["pillar_height_m"])
+        return [(c["pressure_pa"], "preset", pillar, "rest", ())]
+    if q == "jumped_bool":
+        if c.get("incision") == "none":
+            no_ejection = (("ejection_coefficient_quasi_static", 0.0),)
+            return [(None, "quasi_static", None, "landing", no_ejection)]
+        return [(c["pressure_pa"], c.get("mode", "preset"), None, "landing", ())]
+    if q == "monotonic_bool":
+        return [(float(x), "preset", None, "landing", ()) for x in str(c["pressures_pa"]).split()]
+    return []
 
 
 def _fem_value(key: str) -> float:

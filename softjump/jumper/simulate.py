@@ -119,13 +119,18 @@ def simulate_jump(
     timestep_s: float | None = None,
     until: str = "landing",
     max_time_s: float = 1.5,
+    until_x_m: float | None = None,
 ) -> JumpResult:
     """Simulate one jump under a preset pressure (Pa) or quasi-static inflation.
 
+    `until="x"` ends the flight at its first sample with C beyond `until_x_m` (the result's
+    landing fields are then that sample's): all a search needs of a flight that passes a point.
     Raises BelowSnapPressure (an InputError) when a preset pressure is under p_c.
     """
-    if until not in ("landing", "rest"):
-        raise ValueError(f"until must be 'landing' or 'rest', got {until!r}")
+    if until not in ("landing", "rest", "x"):
+        raise ValueError(f"until must be 'landing', 'rest' or 'x', got {until!r}")
+    if (until == "x") != (until_x_m is not None):
+        raise ValueError("until_x_m goes with until='x' (and only with it)")
     if timestep_s is not None:
         validation.positive("timestep_s", timestep_s, "s")
     validation.positive("max_time_s", max_time_s, "s")
@@ -190,8 +195,11 @@ def simulate_jump(
                     takeoff_index = airborne_since
             elif landing_index is None and contacts[-1]:
                 landing_index = i
-                if until == "landing":
+                if until != "rest":
                     break
+            elif until == "x" and landing_index is None and points[-1][0] > until_x_m:
+                landing_index = i
+                break
             if landing_index is not None and until == "rest":
                 speed = float(np.linalg.norm(data.qvel[:3]))
                 if speed < _REST_SPEED_M_PER_S:

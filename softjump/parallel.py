@@ -1,0 +1,75 @@
+"""Independent simulations on local threads, results in input order (the sweep's local engine).
+
+MuJoCo releases the GIL inside `mj_step`, and every softjump run builds its own MjModel copy
+and MjData, so threads run the C physics of several runs at once. `map_ordered` is what the
+design searches and the fits use for batches of candidate runs: the results are the same list
+the serial loop would give, whatever the number of workers. Inside a worker (a sweep's run, a
+batch's item) it runs serially, so nested batches never oversubscribe the cores.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import os
+import threading
+from collections.abc import Callable, Iterable
+from typing import TypeVar
+
+T = TypeVar("T")
+R = TypeVar("R")
+
+_local = threading.local()
+
+
+def default_workers() -> int:
+    """Threads for a batch: the cores this process may use, 1 inside a worker."""
+    if getattr(_local, "worker", False):
+        return 1
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def _as_worker(fn: Callable[[T], R], item: T) -> R:
+    _local.worker = True
+    try:
+        return fn(item)
+    finally:
+        _local.worker = False
+
+
+def mark_worker() -> None:
+    """Declare the calling thread a worker of an outer pool (a sweep's thread)."""
+    _local.worker = True
+
+
+def map_ordered(fn: Callable[[T], R], items: Iterable[T], workers: int | None = None) -> list[R]:
+    """[fn(x) for x in items] on up to `workers` threads (default: `default_workers()`)."""
+    items = list(items)
+    n = min(len(items), workers or default_workers())
+    if n <= 1:
+        return [fn(x) for x in items]
+    with concurrent.futures.ThreadPoolExecutor(n, thread_name_prefix="softjump-batch") as pool:
+        return list(pool.map(lambda x: _as_worker(fn, x), items))
+
+
+def submit(fn: Callable[[], R]) -> concurrent.futures.Future:
+    """Run fn() on a thread of its own now (serially, already done, inside a worker)."""
+    future: concurrent.futures.Future = concurrent.futures.Future()
+    if default_workers() <= 1:
+        try:
+            future.set_result(fn())
+        except BaseException as err:  # noqa: BLE001 (handed to the caller by result())
+            future.set_exception(err)
+        return future
+
+    def run() -> None:
+        _local.worker = True
+        try:
+            future.set_result(fn())
+        except BaseException as err:  # noqa: BLE001
+            future.set_exception(err)
+
+    threading.Thread(target=run, name="softjump-background", daemon=True).start()
+    return future
