@@ -1,9 +1,11 @@
 """Steps per second of the BH-SBA rigs through softjump and through raw `mujoco.mj_step`.
 
-Same compiled model, same run: `softjump` is `SpineDriver.step` (supply + elastic torque each
-step, one Python call per step; the crawler's directional pads too), `raw` the bare `mj_step`
-loop (no actuator elasticity), and
-`dm_control` the crawl task's `env.step` (20 physics steps per control step). Ratios are the
+Same compiled model, same run: `softjump` is `SpineDriver.step` over the whole run (the supply
+every 1 ms, the torques held between as MuJoCo's joint spring, damper and constant torques),
+`raw` a bare `mj_step(m, d, k)` loop over the same 1 ms blocks that replays what the driver
+wrote (recorded once: the same physics), interleaved, best of three; `with_pads` the crawler
+with its directional pads deciding in Python every step (the per-step driver, as `crawl` runs
+it), and `dm_control` the crawl task's `env.step` (20 physics steps per control step). Ratios are the
 figures to compare between machines (../shared/NOTES.md).
 """
 
@@ -22,45 +24,74 @@ from softjump.bhsba import driver as spine_driver
 from softjump.bhsba.params import BhsbaParams
 
 
-def _rate(fn, steps: int) -> float:
-    start = time.perf_counter()
-    fn(steps)
-    return steps / (time.perf_counter() - start)
-
-
-def bench(kind: str, steps: int) -> dict[str, float]:
+def bench(kind: str, steps: int, repeats: int = 3) -> dict[str, float]:
     p = BhsbaParams()
     m = model.compile_model(kind, p)
     d = mujoco.MjData(m)
-    mujoco.mj_resetDataKeyframe(m, d, 0)
     joint = {"spine_hinge": p} if kind != "swimmer" else {"spine_hinge": swimmer_model.swimmer_params(p)}
     driver = spine_driver.SpineDriver(m, joint, {"spine_hinge": "spine_bend"})
-    if kind == "crawler":  # the directional pads re-decide their friction every step
-        driver.before_physics_step = crawl.DirectionalFeet(m).update
     command = np.array([20e3, 0.0])
+    fields = (m.jnt_stiffness, m.qpos_spring, m.dof_damping)
+    compiled = [f.copy() for f in fields]
 
-    def raw(n):
-        for _ in range(n):
-            mujoco.mj_step(m, d)
+    def start():
+        for field, value in zip(fields, compiled):
+            field[:] = value
+        mujoco.mj_resetDataKeyframe(m, d, 0)
+        driver.reset()
 
-    def through(n):
-        driver.step(m, d, command, n)
+    # What the driver hands MuJoCo at each supply step, recorded once; `raw` replays it with
+    # mj_step(m, d, k) over the same blocks: the same physics, no Python model.
+    start()
+    record, done = [], 0
+    block = round(driver.SUPPLY_INTERVAL_S / m.opt.timestep)
+    while done < steps:
+        k = min(block, steps - done)
+        driver.step(m, d, command, k)  # the hold is set at the block's start
+        record.append((k, d.ctrl.copy(), d.qfrc_applied.copy(), [f.copy() for f in fields]))
+        done += k
+    start()
+    # Replay the writes made at each block's start (the record holds them after the block).
 
-    raw_sps = _rate(raw, steps)
-    mujoco.mj_resetDataKeyframe(m, d, 0)
-    soft_sps = _rate(through, steps)
+    def raw():
+        for k, ctrl, applied, values in record:
+            d.ctrl[:] = ctrl
+            d.qfrc_applied[:] = applied
+            for field, value in zip(fields, values):
+                field[:] = value
+            mujoco.mj_step(m, d, k)
+
+    def through():
+        driver.step(m, d, command, steps)
+
+    raw_s, soft_s = [], []
+    for _ in range(repeats):  # interleaved, best of each: the machine's load varies
+        start()
+        raw_s.append(_elapsed(raw))
+        start()
+        soft_s.append(_elapsed(through))
+    raw_sps, soft_sps = steps / min(raw_s), steps / min(soft_s)
     out = {
         "raw_steps_per_s": raw_sps,
         "softjump_steps_per_s": soft_sps,
         "softjump_over_raw": soft_sps / raw_sps,
     }
-    if kind == "crawler":  # the pads' share of the cost
-        driver.before_physics_step = None
-        mujoco.mj_resetDataKeyframe(m, d, 0)
-        bare = _rate(through, steps)
-        out["softjump_without_pads_steps_per_s"] = bare
-        out["without_pads_over_raw"] = bare / raw_sps
+    if kind == "crawler":  # with the directional pads, which decide in Python every step
+        pads = crawl.DirectionalFeet(m)
+        driver.before_physics_step = pads.update
+        driver.per_step = True  # as crawl.crawl and the crawl task run it
+        start()
+        with_pads = steps / _elapsed(through)
+        driver.before_physics_step, driver.per_step = None, False
+        out["with_pads_per_step_steps_per_s"] = with_pads
+        out["with_pads_over_raw"] = with_pads / raw_sps
     return out
+
+
+def _elapsed(fn) -> float:
+    start = time.perf_counter()
+    fn()
+    return time.perf_counter() - start
 
 
 def bench_task(steps: int) -> float:

@@ -1,9 +1,11 @@
 """Steps per second of the gripper scene through softjump and through raw `mujoco.mj_step`.
 
 Same compiled model (the grasp scene with the tennis ball under the palm, fingers closing at
-100 kPa), same run: `raw` is a bare `mj_step` loop with the controls frozen, `softjump` the
-`GripperDrive` (three chamber supplies + superposition + motor controls) every 10 physics steps
-as in the task, and `dm_control` the `gripper/grasp` task's `env.step`. Ratios are the figures
+100 kPa), same run: `softjump` is the `GripperDrive` (three chamber supplies + superposition +
+motor controls) every 10 physics steps as in the task, `raw` a bare `mj_step` loop that replays
+the controls and hinge stiffnesses the drive wrote (recorded once), so both step the same
+physics; interleaved, best of three. `grasp_3_5_s` is the protocol's first 3.5 s alone (the
+lines still filling), and `dm_control` the `gripper/grasp` task's `env.step`. Ratios are the figures
 to compare between machines (../shared/NOTES.md).
 """
 
@@ -19,56 +21,95 @@ from softjump import jsonio, suite
 from softjump.fourchamber import gripper, gripper_model
 
 
-def _rate(fn, steps: int) -> float:
-    start = time.perf_counter()
-    fn(steps)
-    return steps / (time.perf_counter() - start)
-
-
-def bench(steps: int) -> dict[str, float]:
+def bench(steps: int, repeats: int = 3) -> dict[str, float]:
     spec, handles, mech = gripper_model.gripper_spec()
     m = spec.compile()
     d = mujoco.MjData(m)
     drive = gripper.GripperDrive(m, handles, mech)
     n_sub = round(gripper.CONTROL_DT_S / m.opt.timestep)
+    n_control = max(steps // n_sub, 1)
     command = gripper.grasp_pressures(gripper_model.OBJECTS["ball"], 100.0e3)
+    stiffness0 = m.jnt_stiffness.copy()
 
     def start():
+        m.jnt_stiffness[:] = stiffness0
         mujoco.mj_resetDataKeyframe(m, d, 0)
         drive.reset()
         gripper.place_object(m, d, "ball")
+
+    # What the drive writes each control step (controls, hinge stiffness), recorded once: the
+    # raw loop replays it, so both loops step the same physics (the fingers closing on the ball).
+    start()
+    record = []
+    for _ in range(n_control):
         drive.apply(d, command, gripper.CONTROL_DT_S)
+        record.append((d.ctrl.copy(), m.jnt_stiffness.copy()))
+        mujoco.mj_step(m, d, n_sub)
 
-    def raw(n):
-        for _ in range(n):
-            mujoco.mj_step(m, d)
+    def raw():
+        for ctrl, stiffness in record:
+            d.ctrl[:] = ctrl
+            m.jnt_stiffness[:] = stiffness
+            mujoco.mj_step(m, d, n_sub)
 
-    def through(n):
-        for _ in range(max(n // n_sub, 1)):
+    def through():
+        for _ in range(n_control):
             drive.apply(d, command, gripper.CONTROL_DT_S)
             mujoco.mj_step(m, d, n_sub)
 
-    start()
-    raw_sps = _rate(raw, steps)
-    start()
-    soft_sps = _rate(through, steps)
+    raw_s, soft_s = [], []
+    for _ in range(repeats):  # interleaved, best of each: the machine's load varies
+        start()
+        raw_s.append(_elapsed(raw))
+        start()
+        soft_s.append(_elapsed(through))
+    raw_sps = n_control * n_sub / min(raw_s)
+    soft_sps = n_control * n_sub / min(soft_s)
+    # The same protocol's first 3.5 s only (the grasp: close, lift, hold): lines still filling.
+    grasp_control = min(round(3.5 / gripper.CONTROL_DT_S), n_control)
+    grasp_raw, grasp_soft = [], []
+    for _ in range(repeats):
+        start()
+        grasp_raw.append(_elapsed(lambda: _replay(m, d, record[:grasp_control], n_sub)))
+        start()
+        grasp_soft.append(_elapsed(lambda: _drive(drive, d, m, command, grasp_control, n_sub)))
     env = suite.load("gripper", "grasp", task_kwargs={"random": 0, "objects": ("ball",)})
     env.reset()
     action = env.task.action_map.to_normalised(command)  # the task's [-1, 1] actions
-    n_control = max(steps // env._n_sub_steps, 1)
+    n_env = max(steps // env._n_sub_steps, 1)
     t0 = time.perf_counter()
-    for _ in range(n_control):
+    for _ in range(n_env):
         if env.step(action).last():
             env.reset()
-    task_sps = n_control * env._n_sub_steps / (time.perf_counter() - t0)
+    task_sps = n_env * env._n_sub_steps / (time.perf_counter() - t0)
     return {
         "nv": int(m.nv),
         "raw_steps_per_s": raw_sps,
         "softjump_steps_per_s": soft_sps,
         "dm_control_steps_per_s": task_sps,
         "softjump_over_raw": soft_sps / raw_sps,
+        "grasp_3_5_s_softjump_over_raw": min(grasp_raw) / min(grasp_soft),
         "dm_control_over_raw": task_sps / raw_sps,
     }
+
+
+def _elapsed(fn) -> float:
+    start = time.perf_counter()
+    fn()
+    return time.perf_counter() - start
+
+
+def _replay(m, d, record, n_sub):
+    for ctrl, stiffness in record:
+        d.ctrl[:] = ctrl
+        m.jnt_stiffness[:] = stiffness
+        mujoco.mj_step(m, d, n_sub)
+
+
+def _drive(drive, d, m, command, n_control, n_sub):
+    for _ in range(n_control):
+        drive.apply(d, command, gripper.CONTROL_DT_S)
+        mujoco.mj_step(m, d, n_sub)
 
 
 def main(argv: list[str] | None = None) -> int:

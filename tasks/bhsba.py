@@ -156,6 +156,7 @@ class Physics(mujoco.Physics):
         along = np.array([math.cos(slope_rad), 0.0, math.sin(slope_rad)])
         pads = DirectionalFeet(self.model.ptr, along=along)
         self._driver.before_physics_step = pads.update
+        self._driver.per_step = True  # as `crawl.crawl`: the pads run every step anyway
 
     def set_command(self, command_pa: np.ndarray) -> None:
         self._command = np.asarray(command_pa, dtype=float)

@@ -131,15 +131,11 @@ class Physics(mujoco.Physics):
 
     def finger_angles(self) -> np.ndarray:
         """Hinge angles of every finger unit (rad)."""
-        return np.array(
-            [self.named.data.qpos[j][0] for f in self._handles.fingers for j in f.joints]
-        )
+        return self.data.qpos[self._finger_qpos].copy()  # indices from configure()
 
     def finger_velocities(self) -> np.ndarray:
         """Hinge angular velocities (rad/s)."""
-        return np.array(
-            [self.named.data.qvel[j][0] for f in self._handles.fingers for j in f.joints]
-        )
+        return self.data.qvel[self._finger_dof].copy()
 
     def object_to_palm(self) -> np.ndarray:
         """Drawn object's position relative to the palm (m); zeros before an episode."""

@@ -167,7 +167,9 @@ def crawl(
     hinge = m.joint("spine_hinge")
     qadr, dadr = int(hinge.qposadr[0]), int(hinge.dofadr[0])
     d.qpos[qadr] += start_offset_rad
-    driver = SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    # Per step: the pads decide in Python before every step anyway, and the gait's sensitivity
+    # makes the held torques' O(dt) change visible (SBA ensemble 105 -> 110 mm/s, in its spread).
+    driver = SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"}, per_step=True)
     along = np.array([math.cos(slope_rad), 0.0, math.sin(slope_rad)])
     if pad_direction not in (1, -1):
         raise validation.InputError(f"pad_direction must be 1 or -1, got {pad_direction!r}")

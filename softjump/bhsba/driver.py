@@ -17,7 +17,7 @@ import math
 import mujoco
 import numpy as np
 
-from softjump import pneumatics, validation
+from softjump import validation
 from softjump.bhsba.params import BhsbaParams
 
 
@@ -140,8 +140,22 @@ class SpineDriver:
     """
 
     SUPPLY_INTERVAL_S = 1.0e-3  # s: 0.26 kPa steps of the 76 ms 20 kPa fill; 0.2 ms: < 0.6 %
+    PER_STEP = False  # the default mode of new drivers (True: the per-step reference)
 
-    def __init__(self, m: mujoco.MjModel, joints: dict[str, BhsbaParams], motors: dict[str, str]):
+    def __init__(
+        self,
+        m: mujoco.MjModel,
+        joints: dict[str, BhsbaParams],
+        motors: dict[str, str],
+        per_step: bool | None = None,
+    ):
+        """`per_step`: evaluate the elastic and pressure torques in Python before every physics
+        step (the reference). Otherwise (the default, at raw MuJoCo speed) they are linearised
+        about the joint angle at every supply step and held as MuJoCo's own joint spring,
+        damper and constant torques until the next: the hold's error is second order in the
+        ~1 ms swing of the angle (tests/test_bhsba_driver_hold.py bounds it). None: PER_STEP."""
+        self.per_step = self.PER_STEP if per_step is None else per_step
+        self.jnt = [int(m.joint(name).id) for name in joints]
         self.params = list(joints.values())
         self.dof = [int(m.joint(name).dofadr[0]) for name in joints]
         self.qpos = [int(m.joint(name).qposadr[0]) for name in joints]
@@ -161,8 +175,10 @@ class SpineDriver:
         self.base_volume_m3 = np.repeat(
             [p.dead_volume_m3 + p.chamber_volume_m3 for p in self.params], 2
         )
+        self._base_volume = [float(v) for v in self.base_volume_m3]
         self.pressure_pa = np.zeros(2 * len(self.params))
-        self._volume_m3: np.ndarray | None = None
+        self._volume_m3: list[float] | None = None
+        self._checked: tuple | None = None  # the last command that passed check_command
         self.max_pressure_pa = self.params[0].actuator.max_pressure_pa
         self._bend = [0.0] * len(self.params)
         self._theta = [0.0] * len(self.params)
@@ -181,33 +197,47 @@ class SpineDriver:
 
     def face_volumes_m3(self, d: mujoco.MjData) -> np.ndarray:
         """Air volume of every face at the joints' current angles (m^3)."""
-        change = []
-        for volume, adr in zip(self.face_volume, self.qpos, strict=True):
+        return np.asarray(self._face_volumes(d), dtype=float)
+
+    def _face_volumes(self, d: mujoco.MjData) -> list[float]:
+        out = []
+        base = self._base_volume
+        for i, (volume, adr) in enumerate(zip(self.face_volume, self.qpos, strict=True)):
             theta = float(d.qpos[adr])
-            change += [volume(theta), volume(-theta)]
-        return self.base_volume_m3 + np.asarray(change, dtype=float)
+            out += [base[2 * i] + volume(theta), base[2 * i + 1] + volume(-theta)]
+        return out
 
     def _supply_step(self, d: mujoco.MjData, command: np.ndarray, dt_s: float) -> None:
-        """Isothermal air mass in each face, fed toward the first-order lag's target."""
-        volume = self.face_volumes_m3(d)
+        """Isothermal air mass in each face, fed toward the first-order lag's target.
+
+        `pneumatics.isothermal_fill_step` written out on Python floats (the same operations in
+        the same order: the same numbers), as it runs every supply step."""
+        volume = self._face_volumes(d)
         old = volume if self._volume_m3 is None else self._volume_m3
         tau = self.supply_params.time_constant_s
-        if tau == 0.0:
-            target = command
-        else:
-            target = command + (self.pressure_pa - command) * math.exp(-dt_s / tau)
-        self.pressure_pa = pneumatics.isothermal_fill_step(
-            self.pressure_pa,
-            target,
-            old,
-            volume,
-            self.flow_m3_per_s,
-            dt_s,
-            self.atmospheric_pressure_pa,
-        )
+        decay = math.exp(-dt_s / tau) if tau != 0.0 else 0.0
+        p0, flow_max = self.atmospheric_pressure_pa, self.flow_m3_per_s
+        if not (min(old) > 0.0 and min(volume) > 0.0):
+            raise validation.InputError(
+                f"gas volumes must be > 0 m^3, got {old!r} -> {volume!r}"
+            )
+        felt = self.pressure_pa
+        for j, (u, v_old, v_new) in enumerate(zip(command.tolist(), old, volume, strict=True)):
+            p = float(felt[j])
+            target = u if tau == 0.0 else u + (p - u) * decay
+            if math.isinf(flow_max):
+                felt[j] = target
+                continue
+            held = (p + p0) * v_old / p0
+            wanted = (target + p0) * v_new / p0
+            flow = min(max((wanted - held) / dt_s, -flow_max), flow_max)
+            felt[j] = (held + flow * dt_s) * p0 / v_new - p0
         self._volume_m3 = volume
 
     def check_command(self, command_pa: np.ndarray) -> np.ndarray:
+        key = tuple(command_pa) if isinstance(command_pa, np.ndarray) else None
+        if key is not None and key == self._checked:  # the same command as the last step
+            return command_pa
         command = np.asarray(command_pa, dtype=float)
         if (
             np.any(~np.isfinite(command))
@@ -217,6 +247,7 @@ class SpineDriver:
             raise validation.InputError(
                 f"pressure commands must be in [0, {self.max_pressure_pa:g}] Pa, got {command!r}"
             )
+        self._checked = key
         return command
 
     def elastic_torque_nm(self, i: int, theta: float, omega: float) -> float:
@@ -245,10 +276,63 @@ class SpineDriver:
             d.ctrl[ctrl] = self._bend[i]
             d.qfrc_applied[dof] = -self.elastic_torque_nm(i, float(d.qpos[adr]), float(d.qvel[dof]))
 
+    def _hold(self, m: mujoco.MjModel, d: mujoco.MjData) -> None:
+        """Linearise every joint's torques about its angle now and hand them to MuJoCo until
+        the next supply step: pressure torque T_p(theta0) on the bend motor, -dU/dtheta(theta0)
+        in qfrc_applied, the joint spring K = d2U/dtheta2 - dT_p/dtheta about theta0 and the
+        Kelvin-Voigt damper tau_r d2U/dtheta2 as the joint's damping."""
+        felt = self.pressure_pa
+        for i, face in enumerate(self.face_torque):
+            dof, adr, ctrl = self.dof[i], self.qpos[i], self.ctrl[i]
+            # About the angle halfway through the hold at the present speed: the linear
+            # terms' error over the hold is then a quarter of what it is about its start.
+            theta = float(d.qpos[adr]) + 0.5 * self.SUPPLY_INTERVAL_S * float(d.qvel[dof])
+            p_pos, p_neg = float(felt[2 * i]), float(felt[2 * i + 1])
+            bend = face(p_pos, theta) - face(p_neg, -theta)
+            slope = 0.0
+            if face.angles:  # central difference over the bilinear map's cell (1e-4 rad)
+                h = 1.0e-4
+                up = face(p_pos, theta + h) - face(p_neg, -theta - h)
+                down = face(p_pos, theta - h) - face(p_neg, -theta + h)
+                slope = (up - down) / (2.0 * h)
+            torque, stiffness = self.torque[i].torque_and_stiffness(theta)
+            self._bend[i] = bend
+            d.ctrl[ctrl] = bend
+            d.qfrc_applied[dof] = -torque
+            m.jnt_stiffness[self.jnt[i]] = stiffness - slope
+            m.qpos_spring[adr] = theta
+            m.dof_damping[dof] = self.tau_r[i] * stiffness
+
+    def release(self, m: mujoco.MjModel) -> None:
+        """Zero the held joint springs and dampers (the model as compiled)."""
+        for jnt, adr, dof in zip(self.jnt, self.qpos, self.dof, strict=True):
+            m.jnt_stiffness[jnt] = 0.0
+            m.qpos_spring[adr] = 0.0
+            m.dof_damping[dof] = 0.0
+
     def step(self, m: mujoco.MjModel, d: mujoco.MjData, command_pa: np.ndarray, n: int = 1) -> None:
         """n physics steps under constant pressure commands."""
         command = self.check_command(command_pa)
         dt = m.opt.timestep
+        if not self.per_step:
+            hook = self.before_physics_step
+            done = 0
+            while done < n:
+                if self._until_supply_s <= 0.5 * dt:
+                    self._supply_step(d, command, self.SUPPLY_INTERVAL_S)
+                    self._until_supply_s += self.SUPPLY_INTERVAL_S
+                    self._hold(m, d)
+                # Steps to the next supply step, as the per-step countdown would count them.
+                k = min(n - done, max(1, math.ceil(self._until_supply_s / dt - 0.5)))
+                if hook is None:
+                    mujoco.mj_step(m, d, k)
+                else:
+                    for _ in range(k):
+                        hook(m, d)
+                        mujoco.mj_step(m, d)
+                self._until_supply_s -= k * dt
+                done += k
+            return
         for _ in range(n):
             if self._until_supply_s <= 0.5 * dt:
                 self._supply_step(d, command, self.SUPPLY_INTERVAL_S)

@@ -53,11 +53,13 @@ class GripperDrive:
             finger.FingerDrive(mjmodel, hand, mechanics, actuator, variable_stiffness)
             for hand in handles.fingers
         ]
+        self._held: np.ndarray | None = None  # the command all lines have settled at
 
     def reset(self) -> None:
         for supply, drive in zip(self.supplies, self.fingers, strict=True):
             supply.reset(0.0)
             drive.reset()
+        self._held = None
 
     def felt_pressures_pa(self) -> np.ndarray:
         return np.concatenate([s.felt_pressure_pa for s in self.supplies])
@@ -65,8 +67,13 @@ class GripperDrive:
     def apply(self, data: mujoco.MjData, command_pa, dt_s: float) -> np.ndarray:
         """Advance the lines by dt_s toward `command_pa` (12,) and set the finger controls."""
         command = np.asarray(command_pa, dtype=float).reshape(N_FINGERS, 4)
+        if self._held is not None and np.array_equal(command, self._held):
+            validation.positive("dt_s", dt_s, "s")
+            return self.felt_pressures_pa()  # every line settled at this command: nothing moves
         for supply, drive, cmd in zip(self.supplies, self.fingers, command, strict=True):
             drive.apply(self.mjmodel, data, supply.step(cmd, dt_s))
+        settled = all(supply.settled_on is not None for supply in self.supplies)
+        self._held = command.copy() if settled else None
         return self.felt_pressures_pa()
 
 

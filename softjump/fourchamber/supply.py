@@ -17,6 +17,12 @@ from softjump.fourchamber import analytic
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 
 
+# A line this close to its command is at it (1e-6 of the 100 kPa supply; not a physical
+# constant): it is set to the command, and from then on, while the command stays, the felt
+# pressures are a fixed point of `step`, which returns them without recomputing.
+SETTLED_PA = 0.1
+
+
 class ChamberSupply:
     """Four chamber lines of one actuator: `step(command_pa, dt_s)` returns the felt pressures."""
 
@@ -29,10 +35,12 @@ class ChamberSupply:
         self.felt_pressure_pa = np.zeros(4)
         self._single_pa = params.hysteresis_half_width_pa("single")
         self._dual_pa = params.hysteresis_half_width_pa("dual")
+        self.settled_on: np.ndarray | None = None  # the command the lines have settled at
 
     def reset(self, pressure_pa: float | np.ndarray = 0.0) -> None:
         self.line.reset(pressure_pa)
         self.felt_pressure_pa[:] = self.line.pressure_pa
+        self.settled_on = None
 
     @property
     def line_pressure_pa(self) -> np.ndarray:
@@ -52,7 +60,13 @@ class ChamberSupply:
         """Advance by dt_s toward `command_pa` (4 gauge pressures, Pa); return felt pressures."""
         command = analytic.check_pressures(command_pa, self.params.max_pressure_pa)
         validation.positive("dt_s", dt_s, "s")
+        if self.settled_on is not None and np.array_equal(command, self.settled_on):
+            return self.felt_pressure_pa.copy()
+        self.settled_on = None
         line = self.line.step(command, dt_s)  # hysteresis_pa = 0: the line pressure itself
+        if np.max(np.abs(line - command)) <= SETTLED_PA:
+            self.line.pressure_pa = line = command.copy()
+            self.settled_on = command.copy()
         if not self.hysteresis:
             self.felt_pressure_pa = np.array(line)
             return self.felt_pressure_pa.copy()

@@ -1,0 +1,61 @@
+"""The BH-SBA driver's held torques against its per-step reference (softjump/bhsba/driver.py).
+
+By default `SpineDriver` linearises the elastic, damping and pressure torques once per supply
+step (1 ms) about the angle halfway through it and hands them to MuJoCo as a joint spring,
+damper and constant torques; `per_step=True` evaluates them in Python before every physics
+step, as before. Measured (20 kPa BH-SBA swing): swing time 0.1728 vs 0.1729 s, peak speed
+-0.23 %, angle at the stop -0.26 %, energy input -0.13 %. The bounds below are a few times
+those, and well inside the seed comparisons' tolerances (swing times within 30 %).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from softjump.bhsba import driver, swing
+from softjump.bhsba.params import BhsbaParams
+
+
+def _report(monkeypatch, per_step: bool, variant: str, pressure_pa: float) -> dict:
+    monkeypatch.setattr(driver.SpineDriver, "PER_STEP", per_step)
+    return swing.swing_report(BhsbaParams(variant=variant), pressure_pa)
+
+
+@pytest.mark.parametrize("variant, pressure_pa", [("bh-sba", 20e3), ("bh-sba", 40e3), ("sba", 20e3)])
+def test_held_torques_swing_as_the_per_step_ones(monkeypatch, variant, pressure_pa):
+    ref = _report(monkeypatch, True, variant, pressure_pa)
+    held = _report(monkeypatch, False, variant, pressure_pa)
+    assert held["snapped"] == ref["snapped"] and held["reached_target"] == ref["reached_target"]
+    assert held["swing_time_s"] == pytest.approx(ref["swing_time_s"], rel=5e-3)
+    assert held["peak_angular_speed_rad_per_s"] == pytest.approx(
+        ref["peak_angular_speed_rad_per_s"], rel=1e-2
+    )
+    assert held["angle_swept_rad"] == pytest.approx(ref["angle_swept_rad"], rel=1e-2)
+    assert held["energy_input_j"] == pytest.approx(ref["energy_input_j"], rel=1e-2)
+
+
+def test_held_torques_are_the_per_step_ones_at_the_start_of_a_hold():
+    """Right after a supply step the held spring + constant torques equal the per-step
+    driver's torques at the hold's linearisation angle, for a joint at rest."""
+    import mujoco
+
+    from softjump.bhsba import model
+
+    p = BhsbaParams()
+    m = model.compile_model("swing", p)
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, 0)
+    held = driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    held.reset()
+    held.step(m, d, np.array([20e3, 0.0]), 1)
+    mujoco.mj_resetDataKeyframe(m, d, 0)
+    d.qvel[:] = 0.0
+    held._hold(m, d)  # at rest: linearised about the angle itself
+    ref = driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"}, per_step=True)
+    ref.pressure_pa[:] = held.pressure_pa
+    theta = float(d.qpos[0])
+    bend = ref.face_torque[0](held.pressure_pa[0], theta) - ref.face_torque[0](0.0, -theta)
+    assert d.ctrl[0] == pytest.approx(bend, rel=1e-12)
+    assert -d.qfrc_applied[0] == pytest.approx(ref.elastic_torque_nm(0, theta, 0.0), rel=1e-12)
+    assert m.qpos_spring[0] == theta
