@@ -2,7 +2,8 @@
 
 Same compiled model, same run, the same gait trajectory: `softjump` is `crawler_gait.run_gait`'s
 loop (`CrawlerDrive` every control step of 10 ms, then `mj_step(nstep=20)`); `raw` replays the
-controls it recorded through a bare `mj_step` loop (no pneumatics, no superposition); and
+controls it recorded through the same `mj_step(nstep=20)` blocks (no pneumatics, no
+superposition); interleaved, best of three; and
 `dm_control` is the `crawl` task's `env.step` with the scripted gait. Ratios are the figures to compare between machines (../shared/NOTES.md).
 """
 
@@ -38,19 +39,30 @@ def bench(steps: int) -> dict[str, float]:
         drive = crawler_drive.CrawlerDrive(m, params)
         for k in range(n // n_sub):
             drive.step(gait.action(k * dt), dt, d)
+            mujoco.mj_step(m, d, nstep=n_sub)
+
+    def record(n):
+        drive = crawler_drive.CrawlerDrive(m, params)
+        for k in range(n // n_sub):
+            drive.step(gait.action(k * dt), dt, d)
             controls.append(d.ctrl.copy())
             mujoco.mj_step(m, d, nstep=n_sub)
 
     def raw(n):
         for k in range(n // n_sub):
             d.ctrl[:] = controls[k]
-            for _ in range(n_sub):
-                mujoco.mj_step(m, d)
+            mujoco.mj_step(m, d, nstep=n_sub)
 
-    mujoco.mj_resetDataKeyframe(m, d, m.key("home").id)
-    soft_sps = _rate(through, steps)
-    mujoco.mj_resetDataKeyframe(m, d, m.key("home").id)
-    raw_sps = _rate(raw, steps)
+    home = m.key("home").id
+    mujoco.mj_resetDataKeyframe(m, d, home)
+    record(steps)
+    raw_s, soft_s = [], []
+    for _ in range(3):  # interleaved, best of each: the machine's load varies
+        mujoco.mj_resetDataKeyframe(m, d, home)
+        raw_s.append(steps / _rate(raw, steps))
+        mujoco.mj_resetDataKeyframe(m, d, home)
+        soft_s.append(steps / _rate(through, steps))
+    raw_sps, soft_sps = steps / min(raw_s), steps / min(soft_s)
     return {
         "nv": m.nv,
         "timestep_s": m.opt.timestep,

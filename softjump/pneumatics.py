@@ -54,6 +54,7 @@ class PneumaticSupply:
         self.params = params
         self.pressure_pa = np.zeros(n_chambers)
         self.felt_pressure_pa = np.zeros(n_chambers)
+        self._decay_dt_s, self._decay = math.nan, math.nan  # exp(-dt / tau) of the last dt
 
     def reset(self, pressure_pa: float | np.ndarray = 0.0) -> None:
         self.pressure_pa[:] = pressure_pa
@@ -61,8 +62,11 @@ class PneumaticSupply:
 
     def step(self, command_pa: np.ndarray | float, dt_s: float) -> np.ndarray:
         """Advance by dt_s toward `command_pa`; return the pressure the structure feels (Pa)."""
-        command = np.broadcast_to(np.asarray(command_pa, dtype=float), self.pressure_pa.shape)
-        if np.any(~np.isfinite(command)) or np.any(command < 0.0):
+        command = np.asarray(command_pa, dtype=float)
+        if command.shape != self.pressure_pa.shape:
+            command = np.broadcast_to(command, self.pressure_pa.shape)
+        # min >= 0 fails for a NaN as for a negative command, max for an infinite one.
+        if not (command.min() >= 0.0 and math.isfinite(command.max())):
             raise validation.InputError(
                 f"pressure commands must be finite and >= 0 Pa, got {command!r}"
             )
@@ -71,9 +75,12 @@ class PneumaticSupply:
             rate = (command - self.pressure_pa) / dt_s
         else:
             # Exact first-order step, then the flow cap on the resulting rate.
-            target = command + (self.pressure_pa - command) * math.exp(-dt_s / p.time_constant_s)
+            if dt_s != self._decay_dt_s:
+                self._decay_dt_s, self._decay = dt_s, math.exp(-dt_s / p.time_constant_s)
+            target = command + (self.pressure_pa - command) * self._decay
             rate = (target - self.pressure_pa) / dt_s
-        rate = np.clip(rate, -p.max_rate_pa_per_s, p.max_rate_pa_per_s)
+        if not math.isinf(p.max_rate_pa_per_s):  # clipping to +-inf changes no finite rate
+            rate = np.clip(rate, -p.max_rate_pa_per_s, p.max_rate_pa_per_s)
         self.pressure_pa = self.pressure_pa + rate * dt_s
         self.felt_pressure_pa = play_operator(
             self.felt_pressure_pa, self.pressure_pa, p.hysteresis_pa

@@ -116,13 +116,18 @@ class Physics(mujoco.Physics):
 
     def bend_angles(self) -> np.ndarray:
         """Every unit hinge angle of both actuators (rad)."""
-        names = [
-            f"{s}_bend_{a}_{i}"
-            for s in crawler_lib.SIDES
-            for a in "xy"
-            for i in range(_ACTUATOR.n_units)
-        ]
-        return np.array([self.named.data.qpos[n][0] for n in names])
+        adr = getattr(self, "_bend_qpos", None)
+        if adr is None:  # the joints' qpos addresses, looked up by name once
+            m = self.model.ptr
+            self._bend_qpos = adr = np.array(
+                [
+                    m.joint(f"{s}_bend_{a}_{i}").qposadr[0]
+                    for s in crawler_lib.SIDES
+                    for a in "xy"
+                    for i in range(_ACTUATOR.n_units)
+                ]
+            )
+        return self.data.qpos[adr].copy()
 
     def scalar_channels(self) -> dict[str, float]:
         """Channels for replays, SI-suffixed."""

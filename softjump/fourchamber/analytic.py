@@ -166,22 +166,29 @@ def _peel(pressures_pa: np.ndarray) -> list[Component]:
 
 def _peel_branches(residual: np.ndarray, first_only: bool = False) -> list[list[Component]]:
     """Every decomposition the peel can give when pairs tie (one list per tie order)."""
-    shared = np.minimum(residual, np.roll(residual, -1))
-    live = np.flatnonzero(shared > 0.0)
-    if live.size == 0:
-        return [
-            [Component((int(i) + 1,), float(residual[i])) for i in np.flatnonzero(residual > 0)]
-        ]
-    weakest = shared[live].min()
-    ties = [int(i) for i in live if shared[i] <= weakest * (1.0 + 1e-12)]
+    return _peel_list([float(x) for x in residual], first_only)
+
+
+def _peel_list(r: list[float], first_only: bool) -> list[list[Component]]:
+    # On Python floats: the drives peel every control step, and numpy's per-call cost on four
+    # elements is most of it. The same operations in the same order as the array form.
+    n = len(r)
+    shared = [min(r[i], r[(i + 1) % n]) for i in range(n)]
+    live = [i for i in range(n) if shared[i] > 0.0]
+    if not live:
+        return [[Component((i + 1,), r[i]) for i in range(n) if r[i] > 0]]
+    weakest = min(shared[i] for i in live)
+    ties = [i for i in live if shared[i] <= weakest * (1.0 + 1e-12)]
     branches = []
     for i in ties[:1] if first_only else ties:
-        j = (i + 1) % 4
-        rest = residual.copy()
-        rest[[i, j]] -= weakest
-        rest[rest < 1e-9 * weakest] = 0.0
-        for tail in _peel_branches(rest, first_only):
-            branches.append([Component((i + 1, j + 1), float(weakest)), *tail])
+        j = (i + 1) % n
+        rest = list(r)
+        rest[i] -= weakest
+        rest[j] -= weakest
+        floor = 1e-9 * weakest
+        rest = [0.0 if x < floor else x for x in rest]
+        for tail in _peel_list(rest, first_only):
+            branches.append([Component((i + 1, j + 1), weakest), *tail])
     return branches
 
 
@@ -199,16 +206,19 @@ def bend_of_checked(pressures_pa: np.ndarray, curves: UnitCurves) -> Bend:
     Where adjacent pairs tie (e.g. (p, p, p, 0)) the tie orders are averaged, so mirror-symmetric
     pressures give a mirror-symmetric bend.
     """
-    branches = _peel_branches(np.array(pressures_pa, dtype=float))
-    total = np.zeros(2)
+    branches = _peel_branches(pressures_pa)
+    tx = ty = 0.0
     for terms in branches:
         for term in terms:
             mode = "single" if len(term.chambers) == 1 else "dual"
             angle = curves.angle_rad(mode, term.pressure_pa)
-            total += angle * np.array([math.cos(term.direction_rad), math.sin(term.direction_rad)])
-    total /= len(branches)
-    angle = float(np.hypot(*total))
-    direction = float(math.atan2(total[1], total[0])) if angle > 1e-12 else 0.0
+            direction = term.direction_rad
+            tx += angle * math.cos(direction)
+            ty += angle * math.sin(direction)
+    tx /= len(branches)
+    ty /= len(branches)
+    angle = float(np.hypot(tx, ty))
+    direction = float(math.atan2(ty, tx)) if angle > 1e-12 else 0.0
     return Bend(direction_rad=_wrap(direction), angle_rad=angle)
 
 

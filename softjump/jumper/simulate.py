@@ -164,15 +164,21 @@ def simulate_jump(
     budget = latch.budget
     t0 = data.time
 
-    times, points, contacts, states = [], [], [], []
+    times, points, contacts = [], [], []
     takeoff_index = landing_index = airborne_since = None
     rest_point = None
     still_since = None
     # Counted in steps, not data.time: MuJoCo resets an unstable simulation to time 0. Its
     # warnings are captured, so instability ends in one error (no print, no MUJOCO_LOG.TXT).
+    aligned = False  # snapped, and data.time on a check: `advance` is then one mj_step call
+    airborne_state = None  # (qpos, qvel) at airborne_since, the take-off candidate
     with mujoco_warnings.captured() as warnings:
         for _ in range(math.ceil(max_time_s / (chunk * dt))):
-            snap_lib.advance(model, data, latch, chunk)
+            if aligned:
+                mujoco.mj_step(model, data, chunk)
+            else:
+                snap_lib.advance(model, data, latch, chunk)
+                aligned = latch.snapped and round(data.time / dt) % chunk == 0
             if warnings:  # MuJoCo warns on any bad qpos / qvel / qacc (and resets the state)
                 raise validation.InputError(
                     f"the jump's simulation went unstable at "
@@ -183,7 +189,6 @@ def simulate_jump(
             times.append(data.time - t0)
             points.append(data.site_xpos[site_id].copy())
             contacts.append(data.ncon > 0)
-            states.append((data.qpos.copy(), data.qvel.copy()))
             i = len(times) - 1
             if takeoff_index is None:
                 # The first contact-free run of at least _AIRBORNE_MIN_S is the flight.
@@ -191,6 +196,7 @@ def simulate_jump(
                     airborne_since = None
                 elif airborne_since is None:
                     airborne_since = i
+                    airborne_state = (data.qpos.copy(), data.qvel.copy())
                 elif times[-1] - times[airborne_since] >= _AIRBORNE_MIN_S:
                     takeoff_index = airborne_since
             elif landing_index is None and contacts[-1]:
@@ -217,9 +223,10 @@ def simulate_jump(
     jumped = takeoff_index is not None and landing_index is not None
     if takeoff_index is None:
         takeoff_index = landing_index = len(times) - 1
+        airborne_state = (data.qpos.copy(), data.qvel.copy())  # the last sample's state
     elif landing_index is None:
         landing_index = len(times) - 1
-    v, kinetic_j, tilt_rad = _takeoff_state(model, frame_id, *states[takeoff_index])
+    v, kinetic_j, tilt_rad = _takeoff_state(model, frame_id, *airborne_state)
     flight = centroid[takeoff_index : landing_index + 1]
     return JumpResult(
         energy=budget,
