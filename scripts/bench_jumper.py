@@ -2,13 +2,16 @@
 
 Prints steps per second for (1) one bare `mj_step(nstep=N)` call over the same jump (the
 baseline), (2) a Python loop of single `mj_step` calls, (3) `simulate_jump` (chunked stepping
-plus contact and trajectory sampling every 0.1 ms), (4) the dm_control `pillar` task, and the
-wall time of one `design pillar` (80 mm, 130 mm). Ratios, not absolute figures, compare.
+plus contact and trajectory sampling every 0.1 ms), (4) the dm_control `pillar` task
+(interleaved, best of three), and the wall time of one `design pillar` (80 mm, 130 mm) on 2
+threads and on 1 (`SOFTJUMP_THREADS`; best of two, uncached). Ratios, not absolute figures, compare.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
+import os
 import time
 
 import mujoco
@@ -57,20 +60,40 @@ def task_steps_per_s(n_control: int = 200) -> float:
     return n_control * env._n_sub_steps / elapsed
 
 
+def design_s(threads: int, repeats: int = 2) -> float:
+    """Best wall time of one `design pillar` (80, 130) mm on `threads` threads (uncached)."""
+    from softjump.jumper import design as design_lib
+
+    os.environ["SOFTJUMP_THREADS"] = str(threads)
+    best = math.inf
+    try:
+        for _ in range(repeats):
+            design_lib._design_pillar.cache_clear()
+            start = time.perf_counter()
+            design_pillar(0.08, 0.13)
+            best = min(best, time.perf_counter() - start)
+    finally:
+        del os.environ["SOFTJUMP_THREADS"]
+    return best
+
+
 def main(argv: list[str] | None = None) -> None:
     argparse.ArgumentParser(description=__doc__.splitlines()[0]).parse_args(argv)
-    sim, n_steps = simulate_steps_per_s()
-    raw = raw_steps_per_s(n_steps, python_loop=False)
-    loop = raw_steps_per_s(n_steps, python_loop=True)
-    task = task_steps_per_s()
-    start = time.perf_counter()
-    design_pillar(0.08, 0.13)
-    design_s = time.perf_counter() - start
+    sims, raws, loops = [], [], []
+    for _ in range(3):  # interleaved, best of each: the machine's load varies
+        sim, n_steps = simulate_steps_per_s()
+        sims.append(sim)
+        raws.append(raw_steps_per_s(n_steps, python_loop=False))
+        loops.append(raw_steps_per_s(n_steps, python_loop=True))
+    raw, loop, sim = max(raws), max(loops), max(sims)
+    task = max(task_steps_per_s() for _ in range(2))
+    serial, threaded = design_s(1), design_s(2)
+    print(f"load average          {os.getloadavg()[0]:10.2f}")
     print(f"raw mj_step(nstep)    {raw:10.0f} steps/s   1.00")
     print(f"python mj_step loop   {loop:10.0f} steps/s   {loop / raw:.2f}")
     print(f"simulate_jump         {sim:10.0f} steps/s   {sim / raw:.2f}")
     print(f"dm_control pillar     {task:10.0f} steps/s   {task / raw:.2f}")
-    print(f"design pillar 80/130  {design_s:10.2f} s")
+    print(f"design pillar 80/130  {threaded:10.2f} s on 2 threads, {serial:.2f} s on 1")
 
 
 if __name__ == "__main__":

@@ -22,9 +22,17 @@ _local = threading.local()
 
 
 def default_workers() -> int:
-    """Threads for a batch: the cores this process may use, 1 inside a worker."""
+    """Threads for a batch: $SOFTJUMP_THREADS if set, else the cores this process may use; 1
+    inside a worker."""
     if getattr(_local, "worker", False):
         return 1
+    if os.environ.get("SOFTJUMP_THREADS"):
+        from softjump.validation import InputError
+
+        value = os.environ["SOFTJUMP_THREADS"]
+        if not value.isdigit() or int(value) < 1:
+            raise InputError(f"SOFTJUMP_THREADS must be a whole number >= 1, got {value!r}")
+        return int(value)
     try:
         return max(1, len(os.sched_getaffinity(0)))
     except AttributeError:  # not on Linux

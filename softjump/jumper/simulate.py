@@ -125,10 +125,13 @@ def simulate_jump(
 
     `until="x"` ends the flight at its first sample with C beyond `until_x_m` (the result's
     landing fields are then that sample's): all a search needs of a flight that passes a point.
+    `until="apex"` ends it once C has fallen 2 D below its highest point, D bounding |C - COM|
+    (`_centroid_com_bound_m`): the COM flies a parabola, so C never gets that high again, and
+    the apex and the rise are the whole flight's.
     Raises BelowSnapPressure (an InputError) when a preset pressure is under p_c.
     """
-    if until not in ("landing", "rest", "x"):
-        raise ValueError(f"until must be 'landing', 'rest' or 'x', got {until!r}")
+    if until not in ("landing", "rest", "x", "apex"):
+        raise ValueError(f"until must be 'landing', 'rest', 'x' or 'apex', got {until!r}")
     if (until == "x") != (until_x_m is not None):
         raise ValueError("until_x_m goes with until='x' (and only with it)")
     if timestep_s is not None:
@@ -170,6 +173,8 @@ def simulate_jump(
     still_since = None
     # Counted in steps, not data.time: MuJoCo resets an unstable simulation to time 0. Its
     # warnings are captured, so instability ends in one error (no print, no MUJOCO_LOG.TXT).
+    fall_m = 2.0 * _centroid_com_bound_m(model) if until == "apex" else math.inf
+    top_m = -math.inf
     aligned = False  # snapped, and data.time on a check: `advance` is then one mj_step call
     airborne_state = None  # (qpos, qvel) at airborne_since, the take-off candidate
     with mujoco_warnings.captured() as warnings:
@@ -206,6 +211,11 @@ def simulate_jump(
             elif until == "x" and landing_index is None and points[-1][0] > until_x_m:
                 landing_index = i
                 break
+            elif until == "apex" and landing_index is None:
+                top_m = max(top_m, points[-1][2])
+                if points[-1][2] < top_m - fall_m:
+                    landing_index = i
+                    break
             if landing_index is not None and until == "rest":
                 speed = float(np.linalg.norm(data.qvel[:3]))
                 if speed < _REST_SPEED_M_PER_S:
@@ -247,6 +257,33 @@ def simulate_jump(
         rest_point_m=rest_point,
         timestep_s=dt,
     )
+
+
+def _centroid_com_bound_m(model: mujoco.MjModel) -> float:
+    """A bound on |C - COM| in any pose: C's distance from the frame's COM, plus each hinged
+    child's mass share times its COM's farthest reach from the frame's COM (hinge anchor
+    distance + COM-to-anchor distance). inf for any other tree (no early stop then)."""
+    frame = model.site_bodyid[model.site("centroid").id]
+    bodies = [b for b in range(1, model.nbody) if model.body_rootid[b] == frame]
+    total = float(sum(model.body_mass[b] for b in bodies))
+    bound = float(
+        np.linalg.norm(model.site_pos[model.site("centroid").id] - model.body_ipos[frame])
+    )
+    for b in bodies:
+        if b == frame:
+            continue
+        joints = [j for j in range(model.njnt) if model.jnt_bodyid[j] == b]
+        if model.body_parentid[b] != frame or len(joints) != 1:
+            return math.inf
+        if model.jnt_type[joints[0]] != mujoco.mjtJoint.mjJNT_HINGE:
+            return math.inf
+        anchor = np.zeros(3)
+        mujoco.mju_rotVecQuat(anchor, model.jnt_pos[joints[0]], model.body_quat[b])
+        anchor += model.body_pos[b]
+        reach = np.linalg.norm(anchor - model.body_ipos[frame])
+        reach += np.linalg.norm(model.body_ipos[b] - model.jnt_pos[joints[0]])
+        bound += float(model.body_mass[b]) / total * float(reach)
+    return bound
 
 
 def _takeoff_state(
