@@ -59,3 +59,15 @@ def test_held_torques_are_the_per_step_ones_at_the_start_of_a_hold():
     assert d.ctrl[0] == pytest.approx(bend, rel=1e-12)
     assert -d.qfrc_applied[0] == pytest.approx(ref.elastic_torque_nm(0, theta, 0.0), rel=1e-12)
     assert m.qpos_spring[0] == theta
+
+
+def test_face_torque_slope_is_the_maps_theta_derivative():
+    face = driver._FaceTorque(BhsbaParams())
+    assert face.angles  # the shipped map depends on the angle
+    h = 1e-7
+    for p in (5e3, 20e3, 40e3):
+        for theta in np.linspace(face.angles[0], face.angles[-1], 13)[1:-1] + 1e-4:
+            value, slope = face.value_and_slope(p, theta)
+            assert value == face(p, theta)
+            fd = (face(p, theta + h) - face(p, theta - h)) / (2 * h)
+            assert slope == pytest.approx(fd, rel=1e-5, abs=1e-9)

@@ -99,6 +99,22 @@ class _FaceTorque:
         f = (x - xs[k]) / (xs[k + 1] - xs[k])
         return ys[k] + f * (ys[k + 1] - ys[k])
 
+    def value_and_slope(self, pressure_pa: float, theta_rad: float) -> tuple[float, float]:
+        """(torque, d torque / d theta) at (p, theta): the bilinear map is linear in theta
+        inside a cell (slope 0 where theta is clamped to the table's ends)."""
+        value = self(pressure_pa, theta_rad)
+        if pressure_pa <= 0.0 or not self.angles:
+            return value, 0.0
+        if not self.angles[0] < theta_rad < self.angles[-1]:
+            return value, 0.0
+        j = min(max(bisect.bisect_right(self.angles, theta_rad) - 1, 0), len(self.angles) - 2)
+        span = self.angles[j + 1] - self.angles[j]
+        if self.slopes is not None and pressure_pa <= self.grid[-1]:
+            return value, pressure_pa * (self.slopes[j + 1] - self.slopes[j]) / span
+        lo = self._interp(self.grid, self.rows[j], pressure_pa)
+        hi = self._interp(self.grid, self.rows[j + 1], pressure_pa)
+        return value, (hi - lo) / span
+
     def __call__(self, pressure_pa: float, theta_rad: float) -> float:
         if pressure_pa <= 0.0:
             return 0.0
@@ -288,13 +304,9 @@ class SpineDriver:
             # terms' error over the hold is then a quarter of what it is about its start.
             theta = float(d.qpos[adr]) + 0.5 * self.SUPPLY_INTERVAL_S * float(d.qvel[dof])
             p_pos, p_neg = float(felt[2 * i]), float(felt[2 * i + 1])
-            bend = face(p_pos, theta) - face(p_neg, -theta)
-            slope = 0.0
-            if face.angles:  # central difference over the bilinear map's cell (1e-4 rad)
-                h = 1.0e-4
-                up = face(p_pos, theta + h) - face(p_neg, -theta - h)
-                down = face(p_pos, theta - h) - face(p_neg, -theta + h)
-                slope = (up - down) / (2.0 * h)
+            t_pos, s_pos = face.value_and_slope(p_pos, theta)
+            t_neg, s_neg = face.value_and_slope(p_neg, -theta)
+            bend, slope = t_pos - t_neg, s_pos + s_neg  # the neg face mirrored: T_pos(p, -theta)
             torque, stiffness = self.torque[i].torque_and_stiffness(theta)
             self._bend[i] = bend
             d.ctrl[ctrl] = bend
