@@ -15,7 +15,7 @@ import socket
 from collections.abc import Callable
 from typing import Any
 
-from softjump import experiments
+from softjump import experiments, parallel
 from softjump.validation import InputError
 
 Progress = Callable[[int], None]
@@ -37,8 +37,10 @@ def check_workers(workers: int) -> int:
 
 
 def _ignore_sigint() -> None:
-    """In a worker process: Ctrl-C is the parent's to handle (it keeps the finished rows)."""
+    """In a worker process: Ctrl-C is the parent's to handle (it keeps the finished rows); its
+    runs' own batches (a design's candidates) run serially: the sweep fills the cores."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    parallel.mark_worker()
 
 
 def run_local(
@@ -58,7 +60,12 @@ def run_local(
             workers, mp_context=multiprocessing.get_context("spawn"), initializer=_ignore_sigint
         )
     else:
-        pool = concurrent.futures.ThreadPoolExecutor(workers, thread_name_prefix="softjump-sweep")
+        pool = concurrent.futures.ThreadPoolExecutor(
+            workers,
+            thread_name_prefix="softjump-sweep",
+            # With several workers a run's own batches run serially: the sweep fills the cores.
+            initializer=parallel.mark_worker if workers > 1 else None,
+        )
     futures = {
         pool.submit(experiments.run_point, robot, experiment, i, p): i for i, p in enumerate(points)
     }
