@@ -3,7 +3,7 @@
 Same compiled model, same run: `softjump` is `SpineDriver.step` over the whole run (the supply
 every 1 ms, the torques held between as MuJoCo's joint spring, damper and constant torques),
 `raw` a bare `mj_step(m, d, k)` loop over the same 1 ms blocks that replays what the driver
-wrote (recorded once: the same physics), interleaved, best of three; `with_pads` the crawler
+wrote (recorded once: the same physics), interleaved, best of five; `with_pads` the crawler
 with its directional pads deciding in Python every step (the per-step driver, as `crawl` runs
 it), and `dm_control` the crawl task's `env.step` (20 physics steps per control step). Ratios are the
 figures to compare between machines (../shared/NOTES.md).
@@ -24,7 +24,7 @@ from softjump.bhsba import driver as spine_driver
 from softjump.bhsba.params import BhsbaParams
 
 
-def bench(kind: str, steps: int, repeats: int = 3) -> dict[str, float]:
+def bench(kind: str, steps: int, repeats: int = 5) -> dict[str, float]:
     p = BhsbaParams()
     m = model.compile_model(kind, p)
     d = mujoco.MjData(m)

@@ -195,6 +195,11 @@ class SpineDriver:
         self.pressure_pa = np.zeros(2 * len(self.params))
         self._volume_m3: list[float] | None = None
         self._checked: tuple | None = None  # the last command that passed check_command
+        self._held_on: mujoco.MjModel | None = None  # the model holding our springs, if any
+        self._compiled = [  # each joint's own (stiffness, spring reference, damping)
+            (float(m.jnt_stiffness[j]), float(m.qpos_spring[q]), float(m.dof_damping[v]))
+            for j, q, v in zip(self.jnt, self.qpos, self.dof, strict=True)
+        ]
         self.max_pressure_pa = self.params[0].actuator.max_pressure_pa
         self._bend = [0.0] * len(self.params)
         self._theta = [0.0] * len(self.params)
@@ -203,6 +208,8 @@ class SpineDriver:
         self.before_physics_step = None
 
     def reset(self, pressure_pa: np.ndarray | float = 0.0) -> None:
+        if self.per_step and self._held_on is not None:  # switched from holding: MuJoCo's
+            self.release(self._held_on)  # springs would count the torques twice
         self.pressure_pa[:] = pressure_pa
         self._volume_m3 = None  # taken at the next supply step, at the joints' angles then
         self._until_supply_s = 0.0
@@ -234,9 +241,7 @@ class SpineDriver:
         decay = math.exp(-dt_s / tau) if tau != 0.0 else 0.0
         p0, flow_max = self.atmospheric_pressure_pa, self.flow_m3_per_s
         if not (min(old) > 0.0 and min(volume) > 0.0):
-            raise validation.InputError(
-                f"gas volumes must be > 0 m^3, got {old!r} -> {volume!r}"
-            )
+            raise validation.InputError(f"gas volumes must be > 0 m^3, got {old!r} -> {volume!r}")
         felt = self.pressure_pa
         for j, (u, v_old, v_new) in enumerate(zip(command.tolist(), old, volume, strict=True)):
             p = float(felt[j])
@@ -311,16 +316,21 @@ class SpineDriver:
             self._bend[i] = bend
             d.ctrl[ctrl] = bend
             d.qfrc_applied[dof] = -torque
-            m.jnt_stiffness[self.jnt[i]] = stiffness - slope
-            m.qpos_spring[adr] = theta
-            m.dof_damping[dof] = self.tau_r[i] * stiffness
+            # Added to the joint's own spring and damper, if its MJCF has any.
+            k0, ref0, b0 = self._compiled[i]
+            k = stiffness - slope
+            m.jnt_stiffness[self.jnt[i]] = k0 + k
+            m.qpos_spring[adr] = (k0 * ref0 + k * theta) / (k0 + k) if k0 + k != 0.0 else theta
+            m.dof_damping[dof] = b0 + self.tau_r[i] * stiffness
+        self._held_on = m
 
     def release(self, m: mujoco.MjModel) -> None:
-        """Zero the held joint springs and dampers (the model as compiled)."""
-        for jnt, adr, dof in zip(self.jnt, self.qpos, self.dof, strict=True):
-            m.jnt_stiffness[jnt] = 0.0
-            m.qpos_spring[adr] = 0.0
-            m.dof_damping[dof] = 0.0
+        """Give the joints back their own springs and dampers (the model as compiled)."""
+        for (k0, ref0, b0), jnt, adr, dof in zip(
+            self._compiled, self.jnt, self.qpos, self.dof, strict=True
+        ):
+            m.jnt_stiffness[jnt], m.qpos_spring[adr], m.dof_damping[dof] = k0, ref0, b0
+        self._held_on = None
 
     def step(self, m: mujoco.MjModel, d: mujoco.MjData, command_pa: np.ndarray, n: int = 1) -> None:
         """n physics steps under constant pressure commands."""
