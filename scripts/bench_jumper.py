@@ -60,21 +60,24 @@ def task_steps_per_s(n_control: int = 200) -> float:
     return n_control * env._n_sub_steps / elapsed
 
 
-def design_s(threads: int, repeats: int = 2) -> float:
-    """Best wall time of one `design pillar` (80, 130) mm on `threads` threads (uncached)."""
+def design_s(threads: int, repeats: int = 2) -> tuple[float, float]:
+    """Best wall time of one `design pillar` (80, 130) mm on `threads` threads (uncached), and
+    the CPU time that run took (what a busy machine's share does not change)."""
     from softjump.jumper import design as design_lib
 
     os.environ["SOFTJUMP_THREADS"] = str(threads)
-    best = math.inf
+    best, cpu = math.inf, math.nan
     try:
         for _ in range(repeats):
             design_lib._design_pillar.cache_clear()
-            start = time.perf_counter()
+            start, start_cpu = time.perf_counter(), time.process_time()
             design_pillar(0.08, 0.13)
-            best = min(best, time.perf_counter() - start)
+            wall = time.perf_counter() - start
+            if wall < best:
+                best, cpu = wall, time.process_time() - start_cpu
     finally:
         del os.environ["SOFTJUMP_THREADS"]
-    return best
+    return best, cpu
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -93,7 +96,10 @@ def main(argv: list[str] | None = None) -> None:
     print(f"python mj_step loop   {loop:10.0f} steps/s   {loop / raw:.2f}")
     print(f"simulate_jump         {sim:10.0f} steps/s   {sim / raw:.2f}")
     print(f"dm_control pillar     {task:10.0f} steps/s   {task / raw:.2f}")
-    print(f"design pillar 80/130  {threaded:10.2f} s on 2 threads, {serial:.2f} s on 1")
+    print(
+        f"design pillar 80/130  {threaded[0]:10.2f} s on 2 threads ({threaded[1]:.2f} CPU s), "
+        f"{serial[0]:.2f} s on 1 ({serial[1]:.2f} CPU s)"
+    )
 
 
 if __name__ == "__main__":
