@@ -1,4 +1,4 @@
-"""The BH-SBA's joint driver: what MuJoCo cannot do natively, each physics step.
+"""The BH-SBA's joint driver: what MuJoCo cannot do natively, once per supply step (1 ms).
 
 `SpineDriver` writes the actuators' elastic torque dU_actuator/dtheta (seed 002 S-2's bending +
 stretching, nonlinear in theta), a Kelvin-Voigt damping torque tau_r * d2U/dtheta2 * omega
@@ -6,7 +6,9 @@ stretching, nonlinear in theta), a Kelvin-Voigt damping torque tau_r * d2U/dthet
 T_p(p, theta), with each face's pressure from its air mass (`softjump.pneumatics.
 isothermal_fill_step`: tube + chambers whose volume follows the bend by virtual work, fed
 through the supply's flow limit). The spring and the stops are MuJoCo's own (tendon, joint
-limit). The experiments that use it are `softjump.bhsba.swing`, `crawl`, `swim`.
+limit). Between supply steps the torques are held, linearised, as MuJoCo's joint spring and
+damper (`SpineDriver`; `per_step=True` evaluates them in Python every physics step instead).
+The experiments that use it are `softjump.bhsba.swing`, `crawl`, `swim`.
 """
 
 from __future__ import annotations
