@@ -198,6 +198,7 @@ class SpineDriver:
         self._volume_m3: list[float] | None = None
         self._checked: tuple | None = None  # the last command that passed check_command
         self._held_on: mujoco.MjModel | None = None  # the model holding our springs, if any
+        self._views_of: tuple | None = None  # (m, d, their arrays) for `_hold`
         self._compiled = [  # each joint's own (stiffness, spring reference, damping)
             (float(m.jnt_stiffness[j]), float(m.qpos_spring[q]), float(m.dof_damping[v]))
             for j, q, v in zip(self.jnt, self.qpos, self.dof, strict=True)
@@ -227,8 +228,9 @@ class SpineDriver:
     def _face_volumes(self, d: mujoco.MjData) -> list[float]:
         out = []
         base = self._base_volume
+        qpos = d.qpos
         for i, (volume, adr) in enumerate(zip(self.face_volume, self.qpos, strict=True)):
-            theta = float(d.qpos[adr])
+            theta = float(qpos[adr])
             out += [base[2 * i] + volume(theta), base[2 * i + 1] + volume(-theta)]
         return out
 
@@ -305,26 +307,36 @@ class SpineDriver:
         in qfrc_applied, the joint spring K = d2U/dtheta2 - dT_p/dtheta about theta0 and the
         Kelvin-Voigt damper tau_r d2U/dtheta2 as the joint's damping."""
         felt = self.pressure_pa
+        qpos, qvel, ctrls, applied, stiff, spring, damping = self._views(m, d)
         for i, face in enumerate(self.face_torque):
             dof, adr, ctrl = self.dof[i], self.qpos[i], self.ctrl[i]
             # About the angle halfway through the hold at the present speed: the linear
             # terms' error over the hold is then a quarter of what it is about its start.
-            theta = float(d.qpos[adr]) + 0.5 * self.SUPPLY_INTERVAL_S * float(d.qvel[dof])
+            theta = float(qpos[adr]) + 0.5 * self.SUPPLY_INTERVAL_S * float(qvel[dof])
             p_pos, p_neg = float(felt[2 * i]), float(felt[2 * i + 1])
             t_pos, s_pos = face.value_and_slope(p_pos, theta)
             t_neg, s_neg = face.value_and_slope(p_neg, -theta)
             bend, slope = t_pos - t_neg, s_pos + s_neg  # the neg face mirrored: T_pos(p, -theta)
             torque, stiffness = self.torque[i].torque_and_stiffness(theta)
             self._bend[i] = bend
-            d.ctrl[ctrl] = bend
-            d.qfrc_applied[dof] = -torque
+            ctrls[ctrl] = bend
+            applied[dof] = -torque
             # Added to the joint's own spring and damper, if its MJCF has any.
             k0, ref0, b0 = self._compiled[i]
             k = stiffness - slope
-            m.jnt_stiffness[self.jnt[i]] = k0 + k
-            m.qpos_spring[adr] = (k0 * ref0 + k * theta) / (k0 + k) if k0 + k != 0.0 else theta
-            m.dof_damping[dof] = b0 + self.tau_r[i] * stiffness
+            stiff[self.jnt[i]] = k0 + k
+            spring[adr] = (k0 * ref0 + k * theta) / (k0 + k) if k0 + k != 0.0 else theta
+            damping[dof] = b0 + self.tau_r[i] * stiffness
         self._held_on = m
+
+    def _views(self, m: mujoco.MjModel, d: mujoco.MjData) -> tuple:
+        """The arrays the hold reads and writes, fetched once per (model, data): each
+        attribute access builds a new numpy view, which costs more than the arithmetic."""
+        if self._views_of is None or self._views_of[0] is not m or self._views_of[1] is not d:
+            views = (d.qpos, d.qvel, d.ctrl, d.qfrc_applied)
+            views += (m.jnt_stiffness, m.qpos_spring, m.dof_damping)
+            self._views_of = (m, d, views)
+        return self._views_of[2]
 
     def release(self, m: mujoco.MjModel) -> None:
         """Give the joints back their own springs and dampers (the model as compiled)."""
