@@ -22,7 +22,9 @@ def _report(monkeypatch, per_step: bool, variant: str, pressure_pa: float) -> di
     return swing.swing_report(BhsbaParams(variant=variant), pressure_pa)
 
 
-@pytest.mark.parametrize("variant, pressure_pa", [("bh-sba", 20e3), ("bh-sba", 40e3), ("sba", 20e3)])
+@pytest.mark.parametrize(
+    "variant, pressure_pa", [("bh-sba", 20e3), ("bh-sba", 40e3), ("sba", 20e3)]
+)
 def test_held_torques_swing_as_the_per_step_ones(monkeypatch, variant, pressure_pa):
     ref = _report(monkeypatch, True, variant, pressure_pa)
     held = _report(monkeypatch, False, variant, pressure_pa)

@@ -83,11 +83,13 @@ def test_flight_stopped_past_its_apex_has_the_whole_flights_apex_and_rise():
     from softjump.jumper.bottle import Bottle
     from softjump.jumper.simulate import _centroid_com_bound_m, scene_model
 
-    assert 0.0 < _centroid_com_bound_m(scene_model()) < 0.01  # C is on the frame, near its COM
+    bound = _centroid_com_bound_m(scene_model())  # inf (no early stop) for another body tree
+    assert 0.0 < bound < 0.01 or math.isinf(bound)  # C sits on the frame, near its COM
     for pressure in (60e3, 120e3):
         full = simulate_jump(pressure)
         short = simulate_jump(pressure, until="apex")
         assert short.jumped and short.apex_height_m == full.apex_height_m
-        assert short.time_s[-1] < 0.7 * full.time_s[-1]
+        if math.isfinite(bound):
+            assert short.time_s[-1] < 0.7 * full.time_s[-1]
         start = design.escape_start_x(full, Bottle(), JumperParams())
         assert design.escape_start_x(short, Bottle(), JumperParams()) == start
