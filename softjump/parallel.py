@@ -81,3 +81,49 @@ def submit(fn: Callable[[], R]) -> concurrent.futures.Future:
 
     threading.Thread(target=run, name="softjump-background", daemon=True).start()
     return future
+
+
+def first_in_order(
+    fn: Callable[[T], R],
+    items: Iterable[T],
+    accept: Callable[[R], bool],
+    workers: int | None = None,
+) -> tuple[int | None, dict[int, R]]:
+    """(index of the first item whose fn(item) is accepted, or None; every result computed, by
+    index): the serial scan's answer, with up to `workers` items in flight at once (no batch
+    barrier). Items past the answer may have run too (their results are included); an error
+    is raised only where the serial scan would have met it."""
+    items = list(items)
+    results: dict[int, R] = {}
+    n = min(len(items), workers or default_workers())
+    if n <= 1:
+        for i, x in enumerate(items):
+            results[i] = fn(x)
+            if accept(results[i]):
+                return i, results
+        return None, results
+    pool = concurrent.futures.ThreadPoolExecutor(n, thread_name_prefix="softjump-scan")
+    pending: dict[concurrent.futures.Future, int] = {}
+    errors: dict[int, BaseException] = {}
+    submitted = checked = 0
+    try:
+        while checked < len(items):
+            while submitted < len(items) and len(pending) < n:
+                pending[pool.submit(_as_worker, fn, items[submitted])] = submitted
+                submitted += 1
+            done, _ = concurrent.futures.wait(pending, return_when="FIRST_COMPLETED")
+            for future in done:
+                i = pending.pop(future)
+                if future.exception() is not None:
+                    errors[i] = future.exception()
+                else:
+                    results[i] = future.result()
+            while checked in results or checked in errors:
+                if checked in errors:  # raised where the serial scan would have met it
+                    raise errors[checked]
+                if accept(results[checked]):
+                    return checked, results
+                checked += 1
+        return None, results
+    finally:
+        pool.shutdown(wait=False, cancel_futures=True)  # runs past the answer finish unread

@@ -93,3 +93,17 @@ def test_flight_stopped_past_its_apex_has_the_whole_flights_apex_and_rise():
             assert short.time_s[-1] < 0.7 * full.time_s[-1]
         start = design.escape_start_x(full, Bottle(), JumperParams())
         assert design.escape_start_x(short, Bottle(), JumperParams()) == start
+
+
+def test_first_in_order_is_the_serial_scan():
+    def slow_square(x):
+        if x == 9:
+            raise ValueError("nine")
+        return x * x
+
+    for workers in (1, 2, 3):
+        first, results = parallel.first_in_order(slow_square, range(12), lambda r: r > 20, workers)
+        assert first == 5 and all(results[i] == i * i for i in range(6))
+        with pytest.raises(ValueError):  # met before any accepted result
+            parallel.first_in_order(slow_square, range(12), lambda r: r > 100, workers)
+        assert parallel.first_in_order(slow_square, range(9), lambda r: r > 100, workers)[0] is None

@@ -173,28 +173,13 @@ def _first_reaching(
     miss, grid: np.ndarray
 ) -> tuple[float | None, float | None, dict[float, float]]:
     """(last grid pressure with miss < 0 before the first with miss >= 0, that one, the misses
-    computed): the serial scan's answer, its candidates run in batches of one per core."""
-    misses: dict[float, float] = {}
-    batch = parallel.default_workers()
-    for start in range(0, len(grid), batch):
-        chunk = [float(p) for p in grid[start : start + batch]]
-        misses.update(zip(chunk, parallel.map_ordered(miss, chunk)))
-        for i, pressure in enumerate(grid[: start + len(chunk)]):
-            if misses[float(pressure)] >= 0.0:
-                return (float(grid[i - 1]) if i else None), float(pressure), misses
-    return None, None, misses
-
-
-def _bisection_path(low: float, high: float, guess: float, steps: int) -> list[tuple[float, bool]]:
-    """The midpoints a bisection of [low, high] visits in `steps` if the root is at `guess`,
-    each with the sign it would then see (True: miss < 0, the root lies above)."""
-    path = []
-    for _ in range(steps):
-        mid = 0.5 * (low + high)
-        below = mid < guess
-        path.append((mid, below))
-        low, high = (mid, high) if below else (low, mid)
-    return path
+    computed): the serial scan's answer, one candidate per core in flight."""
+    pressures = [float(p) for p in grid]
+    first, results = parallel.first_in_order(miss, pressures, lambda m: m >= 0.0)
+    misses = {pressures[i]: m for i, m in results.items()}
+    if first is None:
+        return None, None, misses
+    return (pressures[first - 1] if first else None), pressures[first], misses
 
 
 def _guess_root(misses: dict[float, float], low: float, high: float) -> tuple[float, float]:
