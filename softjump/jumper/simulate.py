@@ -119,13 +119,21 @@ def simulate_jump(
     timestep_s: float | None = None,
     until: str = "landing",
     max_time_s: float = 1.5,
+    until_x_m: float | None = None,
 ) -> JumpResult:
     """Simulate one jump under a preset pressure (Pa) or quasi-static inflation.
 
+    `until="x"` ends the flight at its first sample with C beyond `until_x_m` (the result's
+    landing fields are then that sample's): all a search needs of a flight that passes a point.
+    `until="apex"` ends it once C has fallen 2 D below its highest point, D bounding |C - COM|
+    (`_centroid_com_bound_m`): the COM flies a parabola, so C never gets that high again, and
+    the apex and the rise are the whole flight's.
     Raises BelowSnapPressure (an InputError) when a preset pressure is under p_c.
     """
-    if until not in ("landing", "rest"):
-        raise ValueError(f"until must be 'landing' or 'rest', got {until!r}")
+    if until not in ("landing", "rest", "x", "apex"):
+        raise ValueError(f"until must be 'landing', 'rest', 'x' or 'apex', got {until!r}")
+    if (until == "x") != (until_x_m is not None):
+        raise ValueError("until_x_m goes with until='x' (and only with it)")
     if timestep_s is not None:
         validation.positive("timestep_s", timestep_s, "s")
     validation.positive("max_time_s", max_time_s, "s")
@@ -159,15 +167,23 @@ def simulate_jump(
     budget = latch.budget
     t0 = data.time
 
-    times, points, contacts, states = [], [], [], []
+    times, points, contacts = [], [], []
     takeoff_index = landing_index = airborne_since = None
     rest_point = None
     still_since = None
     # Counted in steps, not data.time: MuJoCo resets an unstable simulation to time 0. Its
     # warnings are captured, so instability ends in one error (no print, no MUJOCO_LOG.TXT).
+    fall_m = 2.0 * _centroid_com_bound_m(model) if until == "apex" else math.inf
+    top_m = -math.inf
+    aligned = False  # snapped, and data.time on a check: `advance` is then one mj_step call
+    airborne_state = None  # (qpos, qvel) at airborne_since, the take-off candidate
     with mujoco_warnings.captured() as warnings:
         for _ in range(math.ceil(max_time_s / (chunk * dt))):
-            snap_lib.advance(model, data, latch, chunk)
+            if aligned:
+                mujoco.mj_step(model, data, chunk)
+            else:
+                snap_lib.advance(model, data, latch, chunk)
+                aligned = latch.snapped and round(data.time / dt) % chunk == 0
             if warnings:  # MuJoCo warns on any bad qpos / qvel / qacc (and resets the state)
                 raise validation.InputError(
                     f"the jump's simulation went unstable at "
@@ -178,7 +194,6 @@ def simulate_jump(
             times.append(data.time - t0)
             points.append(data.site_xpos[site_id].copy())
             contacts.append(data.ncon > 0)
-            states.append((data.qpos.copy(), data.qvel.copy()))
             i = len(times) - 1
             if takeoff_index is None:
                 # The first contact-free run of at least _AIRBORNE_MIN_S is the flight.
@@ -186,11 +201,20 @@ def simulate_jump(
                     airborne_since = None
                 elif airborne_since is None:
                     airborne_since = i
+                    airborne_state = (data.qpos.copy(), data.qvel.copy())
                 elif times[-1] - times[airborne_since] >= _AIRBORNE_MIN_S:
                     takeoff_index = airborne_since
             elif landing_index is None and contacts[-1]:
                 landing_index = i
-                if until == "landing":
+                if until != "rest":
+                    break
+            elif until == "x" and landing_index is None and points[-1][0] > until_x_m:
+                landing_index = i
+                break
+            elif until == "apex" and landing_index is None:
+                top_m = max(top_m, points[-1][2])
+                if points[-1][2] < top_m - fall_m:
+                    landing_index = i
                     break
             if landing_index is not None and until == "rest":
                 speed = float(np.linalg.norm(data.qvel[:3]))
@@ -209,9 +233,10 @@ def simulate_jump(
     jumped = takeoff_index is not None and landing_index is not None
     if takeoff_index is None:
         takeoff_index = landing_index = len(times) - 1
+        airborne_state = (data.qpos.copy(), data.qvel.copy())  # the last sample's state
     elif landing_index is None:
         landing_index = len(times) - 1
-    v, kinetic_j, tilt_rad = _takeoff_state(model, frame_id, *states[takeoff_index])
+    v, kinetic_j, tilt_rad = _takeoff_state(model, frame_id, *airborne_state)
     flight = centroid[takeoff_index : landing_index + 1]
     return JumpResult(
         energy=budget,
@@ -232,6 +257,33 @@ def simulate_jump(
         rest_point_m=rest_point,
         timestep_s=dt,
     )
+
+
+def _centroid_com_bound_m(model: mujoco.MjModel) -> float:
+    """A bound on |C - COM| in any pose: C's distance from the frame's COM, plus each hinged
+    child's mass share times its COM's farthest reach from the frame's COM (hinge anchor
+    distance + COM-to-anchor distance). inf for any other tree (no early stop then)."""
+    frame = model.site_bodyid[model.site("centroid").id]
+    bodies = [b for b in range(1, model.nbody) if model.body_rootid[b] == frame]
+    total = float(sum(model.body_mass[b] for b in bodies))
+    bound = float(
+        np.linalg.norm(model.site_pos[model.site("centroid").id] - model.body_ipos[frame])
+    )
+    for b in bodies:
+        if b == frame:
+            continue
+        joints = [j for j in range(model.njnt) if model.jnt_bodyid[j] == b]
+        if model.body_parentid[b] != frame or len(joints) != 1:
+            return math.inf
+        if model.jnt_type[joints[0]] != mujoco.mjtJoint.mjJNT_HINGE:
+            return math.inf
+        anchor = np.zeros(3)
+        mujoco.mju_rotVecQuat(anchor, model.jnt_pos[joints[0]], model.body_quat[b])
+        anchor += model.body_pos[b]
+        reach = np.linalg.norm(anchor - model.body_ipos[frame])
+        reach += np.linalg.norm(model.body_ipos[b] - model.jnt_pos[joints[0]])
+        bound += float(model.body_mass[b]) / total * float(reach)
+    return bound
 
 
 def _takeoff_state(

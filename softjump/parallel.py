@@ -1,0 +1,129 @@
+"""Independent simulations on local threads, results in input order (the sweep's local engine).
+
+MuJoCo releases the GIL inside `mj_step`, and every softjump run builds its own MjModel copy
+and MjData, so threads run the C physics of several runs at once. `map_ordered` is what the
+design searches and the fits use for batches of candidate runs: the results are the same list
+the serial loop would give, whatever the number of workers. Inside a worker (a sweep's run, a
+batch's item) it runs serially, so nested batches never oversubscribe the cores.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import os
+import threading
+from collections.abc import Callable, Iterable
+from typing import TypeVar
+
+T = TypeVar("T")
+R = TypeVar("R")
+
+_local = threading.local()
+
+
+def default_workers() -> int:
+    """Threads for a batch: $SOFTJUMP_THREADS if set, else the cores this process may use; 1
+    inside a worker."""
+    if getattr(_local, "worker", False):
+        return 1
+    if os.environ.get("SOFTJUMP_THREADS"):
+        from softjump.validation import InputError
+
+        value = os.environ["SOFTJUMP_THREADS"]
+        if not value.isdigit() or int(value) < 1:
+            raise InputError(f"SOFTJUMP_THREADS must be a whole number >= 1, got {value!r}")
+        return int(value)
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def _as_worker(fn: Callable[[T], R], item: T) -> R:
+    _local.worker = True
+    try:
+        return fn(item)
+    finally:
+        _local.worker = False
+
+
+def mark_worker() -> None:
+    """Declare the calling thread a worker of an outer pool (a sweep's thread)."""
+    _local.worker = True
+
+
+def map_ordered(fn: Callable[[T], R], items: Iterable[T], workers: int | None = None) -> list[R]:
+    """[fn(x) for x in items] on up to `workers` threads (default: `default_workers()`)."""
+    items = list(items)
+    n = min(len(items), workers or default_workers())
+    if n <= 1:
+        return [fn(x) for x in items]
+    with concurrent.futures.ThreadPoolExecutor(n, thread_name_prefix="softjump-batch") as pool:
+        return list(pool.map(lambda x: _as_worker(fn, x), items))
+
+
+def submit(fn: Callable[[], R]) -> concurrent.futures.Future:
+    """Run fn() on a thread of its own now (serially, already done, inside a worker)."""
+    future: concurrent.futures.Future = concurrent.futures.Future()
+    if default_workers() <= 1:
+        try:
+            future.set_result(fn())
+        except BaseException as err:  # noqa: BLE001 (handed to the caller by result())
+            future.set_exception(err)
+        return future
+
+    def run() -> None:
+        _local.worker = True
+        try:
+            future.set_result(fn())
+        except BaseException as err:  # noqa: BLE001
+            future.set_exception(err)
+
+    threading.Thread(target=run, name="softjump-background", daemon=True).start()
+    return future
+
+
+def first_in_order(
+    fn: Callable[[T], R],
+    items: Iterable[T],
+    accept: Callable[[R], bool],
+    workers: int | None = None,
+) -> tuple[int | None, dict[int, R]]:
+    """(index of the first item whose fn(item) is accepted, or None; every result computed, by
+    index): the serial scan's answer, with up to `workers` items in flight at once (no batch
+    barrier). Items past the answer may have run too (their results are included); an error
+    is raised only where the serial scan would have met it."""
+    items = list(items)
+    results: dict[int, R] = {}
+    n = min(len(items), workers or default_workers())
+    if n <= 1:
+        for i, x in enumerate(items):
+            results[i] = fn(x)
+            if accept(results[i]):
+                return i, results
+        return None, results
+    pool = concurrent.futures.ThreadPoolExecutor(n, thread_name_prefix="softjump-scan")
+    pending: dict[concurrent.futures.Future, int] = {}
+    errors: dict[int, BaseException] = {}
+    submitted = checked = 0
+    try:
+        while checked < len(items):
+            while submitted < len(items) and len(pending) < n:
+                pending[pool.submit(_as_worker, fn, items[submitted])] = submitted
+                submitted += 1
+            done, _ = concurrent.futures.wait(pending, return_when="FIRST_COMPLETED")
+            for future in done:
+                i = pending.pop(future)
+                if future.exception() is not None:
+                    errors[i] = future.exception()
+                else:
+                    results[i] = future.result()
+            while checked in results or checked in errors:
+                if checked in errors:  # raised where the serial scan would have met it
+                    raise errors[checked]
+                if accept(results[checked]):
+                    return checked, results
+                checked += 1
+        return None, results
+    finally:
+        pool.shutdown(wait=False, cancel_futures=True)  # runs past the answer finish unread
