@@ -19,16 +19,46 @@ from softjump.cli import output
 from softjump.validation import InputError
 
 
-def build_parser() -> argparse.ArgumentParser:
+# Top-level command -> the cmd_* module that registers it, so that `softjump design ...` imports
+# only what it runs (the robot packages pull in scipy and trimesh: ~1.5 CPU s for all of them).
+# tests/test_cli_commands.py checks it against what the modules register.
+COMMAND_MODULES = {
+    "bhsba": "cmd_bhsba",
+    "calibrate": "cmd_fem",
+    "demo": "cmd_jumper",
+    "design": "cmd_jumper",
+    "fem": "cmd_fem",
+    "fit": "cmd_fit",
+    "fourchamber": "cmd_fourchamber",
+    "jump": "cmd_jumper",
+    "jumper": "cmd_jumper",
+    "record": "cmd_media",
+    "replay": "cmd_media",
+    "sweep": "cmd_sweep",
+    "validate": "cmd_fit",
+    "video": "cmd_media",
+}
+
+
+def command_modules() -> list[str]:
+    """Every `cmd_*` module of this package, by name."""
+    package = importlib.import_module("softjump.cli")
+    names = (info.name for info in pkgutil.iter_modules(package.__path__))
+    return sorted(name for name in names if name.startswith("cmd_"))
+
+
+def build_parser(argv: list[str] | None = None) -> argparse.ArgumentParser:
+    """The parser; with `argv` naming a known command, only that command's module is loaded
+    (help, a bad command or no argv load them all, so the usage lists every command)."""
     parser = argparse.ArgumentParser(
         prog="softjump", description="Pneumatic soft robots in MuJoCo."
     )
     parser.add_argument("--version", action="version", version=f"softjump {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
-    package = importlib.import_module("softjump.cli")
-    for info in sorted(pkgutil.iter_modules(package.__path__), key=lambda m: m.name):
-        if info.name.startswith("cmd_"):
-            importlib.import_module(f"softjump.cli.{info.name}").register(subparsers)
+    first = argv[0] if argv else None
+    modules = [COMMAND_MODULES[first]] if first in COMMAND_MODULES else command_modules()
+    for name in modules:
+        importlib.import_module(f"softjump.cli.{name}").register(subparsers)
     return parser
 
 
@@ -56,7 +86,8 @@ def main(argv: list[str] | None = None) -> int:
 
 def _run(argv: list[str] | None, command: list[str]) -> int:
     _check_mujoco_gl()
-    args = build_parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else list(argv)
+    args = build_parser(argv).parse_args(argv)
     command.append(args.command)
     result = args.func(args)
     if result is not None:
