@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING
 
 from softjump.bhsba import actuator_fem, actuator_fem3d
 from softjump.bhsba import fit as bhsba_fit
+from softjump.fourchamber import fit as fourchamber_fit
 from softjump.fourchamber import unit_fem, unit_fem3d
 from softjump.jumper import fit as jumper_fit
 from softjump.jumper import shell_calibration, shell_fem3d
@@ -36,6 +37,7 @@ CALIBRATIONS = (
 FIT_PROBLEMS: dict[str, Callable[[], FitProblem]] = {
     "jumper": jumper_fit.JumperFit,
     "bhsba": bhsba_fit.BhsbaFit,
+    "fourchamber": fourchamber_fit.FourChamberFit,
 }
 
 

@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 
 from softjump.cli import main
-from softjump.jumper import SnapModel, hop, simulate_jump, terrain
+from softjump.jumper import SnapModel, episodes, hop, simulate_jump, terrain
+from softjump.jumper import snap as snap_lib
 from softjump.jumper.bottle import Bottle
 from softjump.jumper.design import design_bottle_into
 from softjump.jumper.params import DEFAULT_PARAMS
-from softjump.tasks import jumper as jumper_tasks
 
 _P = hop.DEFAULT_PRESSURE_PA
 
@@ -33,23 +33,39 @@ def test_refill_time_is_the_line_lag_to_p_c():
     assert expected == pytest.approx(6.12e-3, abs=0.01e-3)
 
 
-def test_each_of_five_jumps_is_a_snap_of_the_same_cycle(flat_run):
+@pytest.fixture(scope="module")
+def stones_run() -> hop.HopResult:
+    return hop.hop(_P, 5, "stones", 0)  # the done-when's `softjump jumper hop --terrain stones`
+
+
+@pytest.mark.parametrize("run_name", ["flat_run", "stones_run"])
+def test_each_of_five_jumps_is_a_snap_of_the_same_cycle(request, run_name):
+    run = request.getfixturevalue(run_name)
     snap = SnapModel.load()
-    assert len(flat_run.jumps) == 5
+    assert len(run.jumps) == 5
     # Eq. 4: every snap's budget is the preset's, U_t = U_s + 0.12 p_i V_1.
     u_t = snap.snap_energy_j + 0.12 * _P * snap.snap_volume_change_m3
-    for jump in flat_run.jumps:
+    # The chamber is compared with p_c every CHECK_S; over one check the first-order line
+    # (tau = 5 ms) rises at most (p_i - p_c)(1 - exp(-CHECK_S / tau)) past it.
+    tau = DEFAULT_PARAMS.pulse_time_constant_s
+    overshoot = (_P - snap.snap_pressure_pa) * (1.0 - math.exp(-snap_lib.CHECK_S / tau))
+    for jump in run.jumps:
         assert jump.supply_pressure_pa == _P
         assert jump.total_energy_j == pytest.approx(u_t, rel=1e-12)
-    # The first snap comes one refill after the supply opens (checked every CHECK_S = 0.1 ms).
-    first = flat_run.jumps[0]
-    assert first.snap_time_s - first.command_time_s == pytest.approx(
-        flat_run.refill_time_s, abs=2 * 1e-4
-    )
+        # The shell had returned: the bar was back at theta_1 (within RETURN_TOL_RAD) ...
+        assert abs(jump.snap_bar_angle_rad - snap.theta_1_rad) < hop.RETURN_TOL_RAD
+        # ... and the snap fired when the refilled chamber reached p_c, not before or late.
+        low = snap.snap_pressure_pa * (1.0 - snap_lib.SNAP_RTOL)
+        assert low <= jump.snap_chamber_pa <= snap.snap_pressure_pa + overshoot
+        # Each fill starts vented (below VENTED_FRACTION p_c) and takes the closed-form refill
+        # -tau ln(1 - p_c/p_i) to p_c: the next snap of the same cycle (2 checks of slack).
+        assert jump.snap_time_s - jump.command_time_s == pytest.approx(
+            run.refill_time_s, abs=2 * snap_lib.CHECK_S
+        )
     # Between snaps: the vent, the shell's return (SHELL_RETURN_S) and a refill at least.
-    intervals = flat_run.snap_intervals_s()
+    intervals = run.snap_intervals_s()
     assert intervals.shape == (4,)
-    assert np.all(intervals >= hop.SHELL_RETURN_S + flat_run.refill_time_s)
+    assert np.all(intervals >= hop.SHELL_RETURN_S + run.refill_time_s)
 
 
 def test_first_jump_on_flat_is_the_single_jump(flat_run):
@@ -72,8 +88,8 @@ def test_flat_progress_and_the_upside_down_landing_is_reported_stuck(flat_run):
     assert not any(j.jumped for j in flat_run.jumps[1:])  # a snap on its back lifts < 5 mm
 
 
-def test_stones_progress():
-    run = hop.hop(_P, 2, "stones", 0)
+def test_stones_progress(stones_run):
+    run = stones_run
     # Stones of 4-12 mm (ASSUMPTION) do not stop it: the first jump still makes >= 80 % of
     # the flat jump's range.
     assert run.distance_m >= 0.8 * simulate_jump(_P).landing_range_m
@@ -117,7 +133,7 @@ def test_the_into_design_comes_to_rest_inside_the_bottle():
     # The descent clears the rim: the apex is above the 130 mm depth (seed 000 §3.4).
     assert design.jump.apex_height_m > bottle.depth_m
     # The bottle_enter task draws its start within 1 mm of the design's.
-    low, high = jumper_tasks._ENTER_START_RANGE
+    low, high = episodes.ENTER_START_RANGE
     assert 0.5 * (low + high) == pytest.approx(design.start_x_m, abs=1e-4)
     assert high - low == pytest.approx(2e-3)
 
@@ -195,3 +211,30 @@ def test_the_shell_return_does_not_kick_the_robot():
     rest, start = run.jumps[0].rest_m, run.jumps[1].start_m
     assert abs(start[2] - rest[2]) < hop.MIN_RISE_M
     assert np.hypot(*(start[:2] - rest[:2])) < hop.MIN_RISE_M
+
+
+def test_hop_video_films_the_run_it_reports(tmp_path, capsys):
+    # `softjump jumper hop --video`: frames every 1/fps s of simulated time from the first
+    # chunk to the end of the run, decodable, and the robot in the last frame where the run
+    # says it ended (at rest: within 1 mm).
+    import imageio
+
+    out = tmp_path / "hop.mp4"
+    argv = ["jumper", "hop", "--jumps", "1", "--video", str(out), "--width", "64"]
+    assert main([*argv, "--height", "48", "--fps", "20", "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    video = result["video"]
+    end_s = hop.hop(_P, 1).end_time_s  # the same run without the camera
+    expected = math.floor((end_s - snap_lib.CHECK_S) * 20.0) + 1
+    assert abs(video["frames"] - expected) <= 1
+    with imageio.get_reader(out, format="FFMPEG") as reader:
+        assert reader.count_frames() == video["frames"]
+    last = np.array(video["robot_trajectory_m"][-1])
+    assert last[0] == pytest.approx(result["distance_made_good_m"], abs=1e-3)
+
+
+def test_hop_video_bad_input_exits_2_before_simulating(tmp_path, capsys):
+    out = tmp_path / "hop.avi"
+    assert main(["jumper", "hop", "--jumps", "1", "--video", str(out)]) == 2
+    assert "'" + str(out) + "'" in capsys.readouterr().err
+    assert not out.exists()

@@ -7,6 +7,7 @@ from __future__ import annotations
 import argparse
 
 from softjump import units, validation
+from softjump.cli.cmd_media import add_video_flags, video_options
 from softjump.cli.output import add_json_flag
 
 _TRAJECTORY_STRIDE = 10  # samples of 0.1 ms: the JSON trajectory of C every 1 ms
@@ -135,6 +136,10 @@ def _add_hop(verbs: argparse._SubParsersAction) -> None:
     hop_parser.add_argument(
         "--seed", default="0", metavar="S", help="terrain draw, an integer in [0, 2**32)"
     )
+    hop_parser.add_argument(
+        "--video", metavar="F.mp4", help="also film the run headless (tracking camera) to F.mp4"
+    )
+    add_video_flags(hop_parser, width=480, height=360)
     add_json_flag(hop_parser)
     hop_parser.set_defaults(func=_hop)
 
@@ -161,7 +166,20 @@ def _hop(args: argparse.Namespace) -> dict:
     seed = _integer("--seed", args.seed)
     if not 0 <= seed < 2**32:
         raise validation.InputError(f"--seed must be in [0, 2**32), got {seed!r}")
-    result = hop.hop(units.kpa_to_pa(pressure_kpa), jumps, args.terrain, seed, snap=snap)
+    pressure_pa = units.kpa_to_pa(pressure_kpa)
+    video = None
+    if args.video is None:
+        result = hop.hop(pressure_pa, jumps, args.terrain, seed, snap=snap)
+    else:
+        from softjump import render
+
+        video, result = render.record_simulation(
+            lambda on_step: hop.hop(
+                pressure_pa, jumps, args.terrain, seed, snap=snap, on_step=on_step
+            ),
+            args.video,
+            **video_options(args),
+        )
     out = result.summary()
     rows = out.pop("jumps")
     intervals = out.pop("time_between_snaps_s")
@@ -171,6 +189,8 @@ def _hop(args: argparse.Namespace) -> dict:
             "snap_time_s": row["snap_time_s"],
             "time_since_last_snap_s": None if k == 0 else float(intervals[k - 1]),
             "supply_pressure_pa": row["supply_pressure_pa"],
+            "snap_chamber_pressure_pa": row["snap_chamber_pressure_pa"],
+            "snap_bar_angle_rad": row["snap_bar_angle_rad"],
             "start_x_m": float(row["start_m"][0]),
             "start_z_m": float(row["start_m"][2]),
             "jumped": row["jumped"],
@@ -181,6 +201,8 @@ def _hop(args: argparse.Namespace) -> dict:
             "rest_tilt_rad": row["rest_tilt_rad"],
             "attitude": row["attitude"],
         }
+    if video is not None:
+        out["video"] = video
     return out
 
 
