@@ -246,11 +246,12 @@ def fem3d_section(robots: Sequence[str]) -> list[str]:
             continue
         if not (fit_file.exists() and fem_file.exists()):
             continue
-        fit = files.load(robot, fit_name).values
-        fem = files.load(robot, fem_name).values
+        fit_cal = files.load(robot, fit_name)
+        fit, fem = fit_cal.values, files.load(robot, fem_name).values
         shared = keys or sorted(k for k in set(fit) & set(fem) if not k.endswith("_sigma"))
         if not shared:
-            names = ", ".join(sorted(k for k in fit if not k.endswith("_sigma")))
+            fitted = fit_cal.inputs.get("fitted") or [k for k in fit if not k.endswith("_sigma")]
+            names = ", ".join(sorted(fitted))
             rows.append(f"| {robot} | none shared (fitted: {names}) | - | - | - | - | - |")
         for key in shared:
             unit = (unit_suffix(key) or "_")[1:]
