@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import functools
 
-from softjump import calibration, paths
+from softjump import calibration
 
 NAME = "fit"
 KEYS = (
@@ -29,7 +29,4 @@ KEYS = (
 @functools.lru_cache(maxsize=1)
 def values() -> dict[str, float]:
     """The fitted values by key, {} if no fit file is shipped; CalibrationError if corrupt."""
-    if not paths.calibration_file("bhsba", NAME).exists():
-        return {}
-    cal = calibration.load("bhsba", NAME, required=KEYS)
-    return {key: cal.value(key) for key in KEYS}
+    return calibration.values_if_shipped("bhsba", NAME, KEYS)

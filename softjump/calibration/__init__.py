@@ -4,6 +4,13 @@
 came from a seed table or from `softjump.fem`.
 """
 
-from softjump.calibration.files import Calibration, CalibrationError, load, require_curves, write
+from softjump.calibration.files import (
+    Calibration,
+    CalibrationError,
+    load,
+    require_curves,
+    values_if_shipped,
+    write,
+)
 
-__all__ = ["Calibration", "CalibrationError", "load", "require_curves", "write"]
+__all__ = ["Calibration", "CalibrationError", "load", "require_curves", "values_if_shipped", "write"]

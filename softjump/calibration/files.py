@@ -279,3 +279,12 @@ def write(
     calibration = _from_dict(raw, file, ())  # validate before writing
     jsonio.write_json_atomic(file, raw, make_parents=True)
     return dataclasses.replace(calibration, path=file)
+
+
+def values_if_shipped(robot: str, name: str, keys: tuple[str, ...]) -> dict[str, float]:
+    """`keys` of `models/<robot>/calibration/<name>.json` by key; {} if the package ships no such
+    file (a robot's optional fit); CalibrationError if it is there but corrupt or incomplete."""
+    if not paths.calibration_file(robot, name).exists():
+        return {}
+    cal = load(robot, name, required=keys)
+    return {key: cal.value(key) for key in keys}

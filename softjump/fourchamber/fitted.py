@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import functools
 
-from softjump import calibration, paths
+from softjump import calibration
 
 ROBOT = "fourchamber"
 NAME = "fit"
@@ -28,7 +28,4 @@ KEYS = (*ACTUATOR_KEYS, *CRAWLER_KEYS)
 @functools.lru_cache(maxsize=1)
 def values() -> dict[str, float]:
     """The fitted values by key, {} if no fit file is shipped; CalibrationError if corrupt."""
-    if not paths.calibration_file(ROBOT, NAME).exists():
-        return {}
-    cal = calibration.load(ROBOT, NAME, required=KEYS)
-    return {key: cal.value(key) for key in KEYS}
+    return calibration.values_if_shipped(ROBOT, NAME, KEYS)

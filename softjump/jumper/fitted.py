@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import functools
 
-from softjump import calibration, paths
+from softjump import calibration
 
 NAME = "fit"
 SHELL_KEYS = ("snap_energy_j", "snap_volume_change_m3", "theta_1_rad", "theta_2_rad")
@@ -19,7 +19,4 @@ KEYS = (*SHELL_KEYS, "bar_damping_nms_per_rad")
 @functools.lru_cache(maxsize=1)
 def values() -> dict[str, float]:
     """The fitted values by key, {} if no fit file is shipped; CalibrationError if corrupt."""
-    if not paths.calibration_file("jumper", NAME).exists():
-        return {}
-    cal = calibration.load("jumper", NAME, required=KEYS)
-    return {key: cal.value(key) for key in KEYS}
+    return calibration.values_if_shipped("jumper", NAME, KEYS)
