@@ -66,6 +66,8 @@ def fitted_values(
     """The unknowns from the fitted file (defaults where it lacks one, or if it is missing)."""
     values = {u.name: u.default for u in problem.unknowns}
     file = _fit_file(problem, fit_path)
+    if fit_path is not None and not file.exists():
+        raise InputError(f"fit file {str(file)!r} does not exist")
     if file is None or not file.exists():
         return values, None
     calibration = files.load(problem.robot, problem.fitted_name, path=file)
@@ -409,11 +411,24 @@ def write_page(
     return write_page_text(out, render_page(robots, reports=reports), reports, plots)
 
 
-def write_page_text(out, text: str, reports: dict[str, dict], plots: bool = True) -> Path:
-    """Write rendered page `text` to `out` (default: `default_page()`) and the reports' plots."""
+def check_page_destination(out, plots: bool = True) -> Path:
+    """The page's path; InputError if its folder is missing or plots lack matplotlib."""
     out = Path(out) if out is not None else default_page()
     if not out.parent.is_dir():
         raise InputError(f"output folder {str(out.parent)!r} does not exist")
+    if plots:
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError as err:
+            raise InputError(
+                f"plots need matplotlib (pip install softjump[plots]), or pass --no-plots: {err}"
+            ) from None
+    return out
+
+
+def write_page_text(out, text: str, reports: dict[str, dict], plots: bool = True) -> Path:
+    """Write rendered page `text` to `out` (default: `default_page()`) and the reports' plots."""
+    out = check_page_destination(out, plots=False)
     if plots:
         for robot, rep in reports.items():
             write_plots(robot, rep["rows"], out.parent / "validation")

@@ -118,6 +118,12 @@ def load(
     except (json.JSONDecodeError, UnicodeDecodeError) as err:
         raise CalibrationError(f"calibration file {file} is not valid JSON: {err}") from None
     cal = _from_dict(raw, file, required)
+    # Another robot's file (or, at the shipped path, another file's content): a copy given by
+    # `path` may be renamed, but not moved to another robot.
+    if cal.robot != robot or (path is None and cal.name != name):
+        raise CalibrationError(
+            f"{file}: is {cal.robot!r}'s calibration {cal.name!r}, not {robot!r}'s {name!r}"
+        )
     require_curves(cal, required_curves or {})
     return cal
 

@@ -18,7 +18,6 @@ from softjump.calibration import CalibrationError
 from softjump.cli import output
 from softjump.validation import InputError
 
-
 # Top-level command -> the cmd_* module that registers it, so that `softjump design ...` imports
 # only what it runs (the robot packages pull in scipy and trimesh: ~1.5 CPU s for all of them).
 # tests/test_cli_commands.py checks it against what the modules register.

@@ -172,6 +172,8 @@ def _validate(args: argparse.Namespace) -> dict | None:
     robots = robots or _known_robots()
     if args.fit and len(robots) != 1:
         raise InputError(f"--fit needs exactly one ROBOT, got {robots}")
+    if args.out:  # before the (long) reports: a folder that is not there, plots without matplotlib
+        validate.check_page_destination(args.out, plots=not args.no_plots)
     reports = {r: validate.report(r, records.get(r), args.fit) for r in robots}
     if args.out:
         text = validate.render_page(robots, reports=reports)
