@@ -159,6 +159,7 @@ class SpineDriver:
 
     SUPPLY_INTERVAL_S = 1.0e-3  # s: 0.26 kPa steps of the 76 ms 20 kPa fill; 0.2 ms: < 0.6 %
     PER_STEP = False  # the default mode of new drivers (True: the per-step reference)
+    NATIVE = True  # per-step mode in C where it can be built (`native`); False: Python
 
     def __init__(
         self,
@@ -210,6 +211,10 @@ class SpineDriver:
         self._until_supply_s = 0.0
         # Optional hook f(m, d) run before every mj_step (the crawler's DirectionalFeet).
         self.before_physics_step = None
+        # Per-step mode: run `apply` and a DirectionalFeet hook in C (softjump.bhsba.native,
+        # bit-identical) where a kernel can be built; False keeps the Python reference.
+        self.native = self.NATIVE
+        self._kernel_for: tuple | None = None  # (m, d, hook's pads, kernel or None)
 
     def reset(self, pressure_pa: np.ndarray | float = 0.0) -> None:
         if self.per_step and self._held_on is not None:  # switched from holding: MuJoCo's
@@ -342,6 +347,16 @@ class SpineDriver:
             self._views_of = (m, d, views)
         return self._views_of[2]
 
+    def _native_kernel(self, m: mujoco.MjModel, d: mujoco.MjData):
+        hook = self.before_physics_step
+        owner = getattr(hook, "__self__", hook)
+        cached = self._kernel_for
+        if cached is None or cached[0] is not m or cached[1] is not d or cached[2] is not owner:
+            from softjump.bhsba import native
+
+            self._kernel_for = (m, d, owner, native.kernel(self, hook, m, d))
+        return self._kernel_for[3]
+
     def release(self, m: mujoco.MjModel) -> None:
         """Give the joints back their own springs and dampers (the model as compiled)."""
         for (k0, ref0, b0), jnt, adr, dof in zip(
@@ -372,6 +387,17 @@ class SpineDriver:
                         mujoco.mj_step(m, d)
                 self._until_supply_s -= k * dt
                 done += k
+            return
+        kernel = self._native_kernel(m, d) if self.native else None
+        if kernel is not None:
+            done = 0
+            while done < n:
+                if self._until_supply_s <= 0.5 * dt:
+                    self._supply_step(d, command, self.SUPPLY_INTERVAL_S)
+                    self._until_supply_s += self.SUPPLY_INTERVAL_S
+                    if not self._angle_dependent:
+                        self._update_bend()
+                done += kernel.run(n - done)  # to the next supply step: as the loop below
             return
         for _ in range(n):
             if self._until_supply_s <= 0.5 * dt:

@@ -1,0 +1,149 @@
+/* The BH-SBA per-step driver (SpineDriver(per_step=True).apply) and the crawler's directional
+ * pads (crawl.DirectionalFeet.update) before every mj_step, in C: the same operations in the
+ * same order as the Python reference (IEEE doubles, no FMA contraction), so the same numbers.
+ * Runs the physics steps between two supply steps; Python keeps the supply (softjump.bhsba.native). */
+#include <math.h>
+#include <mujoco/mujoco.h>
+
+typedef struct {
+  int njnt;
+  const int *dof, *qadr, *ctrl;
+  /* _ScalarTorque */
+  const int *n_act, *spine;
+  const double *ei, *ea_l, *length, *tau_r;
+  /* _FaceTorque, flat tables: joint i's angles at angles[angles_off[i]], n_angles[i] of them */
+  int angle_dependent;
+  const int *n_angles, *angles_off, *n_grid, *grid_off, *rows_off, *has_slopes, *slopes_off;
+  const double *angles, *grid, *rows, *slopes;
+  const double *pressure; /* felt, 2 per joint */
+  double *bend, *theta;
+  /* DirectionalFeet (npads 0: none) */
+  int npads;
+  const int *pad_geom, *pad_index; /* pad_index: per geom, -1 if not a pad */
+  int floor;
+  double ax, ay, az, grip, slide;
+  int every;
+  int *calls;
+  double *loads; /* npads scratch */
+  /* supply countdown */
+  double dt;
+  double *until;
+} Kernel;
+
+static int bisect_right(const double *a, int n, double x) {
+  int lo = 0, hi = n;
+  while (lo < hi) {
+    int mid = (lo + hi) / 2;
+    if (x < a[mid]) hi = mid; else lo = mid + 1;
+  }
+  return lo;
+}
+
+static double interp(const double *xs, const double *ys, int n, double x) {
+  if (x <= xs[0]) return ys[0];
+  if (x >= xs[n - 1]) return ys[n - 1];
+  int k = bisect_right(xs, n, x) - 1;
+  double f = (x - xs[k]) / (xs[k + 1] - xs[k]);
+  return ys[k] + f * (ys[k + 1] - ys[k]);
+}
+
+static double face(const Kernel *K, int i, double p, double theta) {
+  if (p <= 0.0) return 0.0;
+  int ng = K->n_grid[i];
+  const double *grid = K->grid + K->grid_off[i];
+  const double *rows = K->rows + K->rows_off[i];
+  int na = K->n_angles[i];
+  if (na == 0) return interp(grid, rows, ng, p);
+  const double *a = K->angles + K->angles_off[i];
+  /* min(max(theta, lo), hi) as Python's: the first argument kept on ties */
+  double th = theta < a[0] ? a[0] : theta;
+  th = th > a[na - 1] ? a[na - 1] : th;
+  int j = bisect_right(a, na, th) - 1;
+  if (j < 0) j = 0;
+  if (j > na - 2) j = na - 2;
+  double w = (th - a[j]) / (a[j + 1] - a[j]);
+  if (K->has_slopes[i] && p <= grid[ng - 1]) {
+    const double *s = K->slopes + K->slopes_off[i];
+    return p * (s[j] + w * (s[j + 1] - s[j]));
+  }
+  double lo = interp(grid, rows + j * ng, ng, p);
+  double hi = interp(grid, rows + (j + 1) * ng, ng, p);
+  return lo + w * (hi - lo);
+}
+
+static void torque_and_stiffness(const Kernel *K, int i, double theta, double *tq, double *st) {
+  double n = (double)K->n_act[i];
+  if (!K->spine[i]) {
+    double k = n * K->ei[i] / K->length[i];
+    *tq = k * theta;
+    *st = k;
+    return;
+  }
+  double t = tan(0.5 * theta);
+  double t2 = t * t;
+  double bend = K->ei[i] * 2.0 * t * (1.0 + t2) / K->length[i];
+  double dbend = K->ei[i] * (1.0 + 3.0 * t2) * (1.0 + t2) / K->length[i];
+  double a = fabs(theta), eps, deps, ddeps;
+  if (a < 1e-3) {
+    eps = a * a / 12.0; deps = a / 6.0; ddeps = 1.0 / 6.0;
+  } else {
+    double u = 0.5 * a;
+    double cot = 1.0 / tan(u);
+    double csc2 = 1.0 + cot * cot;
+    eps = 1.0 - u * cot;
+    deps = 0.5 * (u * csc2 - cot);
+    ddeps = 0.5 * csc2 * eps;
+  }
+  double stretch = K->ea_l[i] * eps * copysign(deps, theta);
+  double dstretch = K->ea_l[i] * (deps * deps + eps * ddeps);
+  *tq = n * (bend + stretch);
+  *st = n * (dbend + dstretch);
+}
+
+static void pads_update(const Kernel *K, const mjModel *m, mjData *d) {
+  int every = K->every;
+  *K->calls = (*K->calls + 1) % every;
+  if (*K->calls != 1 % every) return;
+  for (int p = 0; p < K->npads; p++) K->loads[p] = 0.0;
+  mjtNum force[6];
+  for (int j = 0; j < d->ncon; j++) {
+    int g1 = d->contact[j].geom[0], g2 = d->contact[j].geom[1], pad;
+    double sign;
+    if (g1 == K->floor && K->pad_index[g2] >= 0) { pad = K->pad_index[g2]; sign = 1.0; }
+    else if (g2 == K->floor && K->pad_index[g1] >= 0) { pad = K->pad_index[g1]; sign = -1.0; }
+    else continue;
+    mj_contactForce(m, d, j, force);
+    const mjtNum *fr = d->contact[j].frame;
+    K->loads[pad] += sign * (force[0] * (fr[0] * K->ax + fr[1] * K->ay + fr[2] * K->az)
+                             + force[1] * (fr[3] * K->ax + fr[4] * K->ay + fr[5] * K->az)
+                             + force[2] * (fr[6] * K->ax + fr[7] * K->ay + fr[8] * K->az));
+  }
+  for (int p = 0; p < K->npads; p++)
+    m->geom_friction[3 * K->pad_geom[p]] = K->loads[p] > 0.0 ? K->grip : K->slide;
+}
+
+/* Up to n steps; stops before a step at which the supply is due (*until <= dt / 2), except the
+ * first (the caller has just run it). Returns the steps done. */
+int softjump_perstep(const Kernel *K, mjModel *m, mjData *d, int n) {
+  int done = 0;
+  while (done < n) {
+    if (done > 0 && *K->until <= 0.5 * K->dt) break;
+    *K->until -= K->dt;
+    for (int i = 0; i < K->njnt; i++) {
+      double theta = d->qpos[K->qadr[i]];
+      K->theta[i] = theta;
+      if (K->angle_dependent)
+        K->bend[i] = face(K, i, K->pressure[2 * i], theta) - face(K, i, K->pressure[2 * i + 1], -theta);
+    }
+    for (int i = 0; i < K->njnt; i++) {
+      double tq, st, omega = d->qvel[K->dof[i]];
+      d->ctrl[K->ctrl[i]] = K->bend[i];
+      torque_and_stiffness(K, i, d->qpos[K->qadr[i]], &tq, &st);
+      d->qfrc_applied[K->dof[i]] = -(tq + K->tau_r[i] * st * omega);
+    }
+    if (K->npads) pads_update(K, m, d);
+    mj_step(m, d);
+    done++;
+  }
+  return done;
+}

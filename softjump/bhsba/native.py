@@ -1,0 +1,216 @@
+"""The BH-SBA per-step driver and the crawler's directional pads in C (`_native/perstep.c`).
+
+`SpineDriver(per_step=True)` evaluates the actuators' torques, and `crawl.DirectionalFeet` the
+pads' friction, before every 0.1 ms physics step: in Python that costs twice the physics. The C
+kernel does the same operations in the same order on IEEE doubles (compiled without FMA
+contraction), so a rollout is bit-identical to the Python reference
+(tests/test_bhsba_native.py); Python keeps the supply step (once per 1 ms). The kernel is
+compiled on first use with the system C compiler against the MuJoCo wheel's headers and
+library, into a cache folder; without a compiler, or with `SOFTJUMP_NATIVE=0`, `kernel()`
+returns None and the driver stays on the Python path.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import os
+import pathlib
+import shutil
+import subprocess
+import tempfile
+
+import mujoco
+import numpy as np
+
+_SOURCE = pathlib.Path(__file__).with_name("_native") / "perstep.c"
+_lib: ctypes.CDLL | None | bool = False  # False: not tried yet
+
+_I, _D = ctypes.POINTER(ctypes.c_int), ctypes.POINTER(ctypes.c_double)
+
+
+class _Kernel(ctypes.Structure):
+    _fields_ = [
+        ("njnt", ctypes.c_int),
+        ("dof", _I), ("qadr", _I), ("ctrl", _I),
+        ("n_act", _I), ("spine", _I),
+        ("ei", _D), ("ea_l", _D), ("length", _D), ("tau_r", _D),
+        ("angle_dependent", ctypes.c_int),
+        ("n_angles", _I), ("angles_off", _I), ("n_grid", _I), ("grid_off", _I),
+        ("rows_off", _I), ("has_slopes", _I), ("slopes_off", _I),
+        ("angles", _D), ("grid", _D), ("rows", _D), ("slopes", _D),
+        ("pressure", _D),
+        ("bend", _D), ("theta", _D),
+        ("npads", ctypes.c_int),
+        ("pad_geom", _I), ("pad_index", _I),
+        ("floor", ctypes.c_int),
+        ("ax", ctypes.c_double), ("ay", ctypes.c_double), ("az", ctypes.c_double),
+        ("grip", ctypes.c_double), ("slide", ctypes.c_double),
+        ("every", ctypes.c_int),
+        ("calls", _I),
+        ("loads", _D),
+        ("dt", ctypes.c_double),
+        ("until", _D),
+    ]  # fmt: skip
+
+
+def _cache_dir() -> pathlib.Path:
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return pathlib.Path(base) / "softjump"
+
+
+def library() -> ctypes.CDLL | None:
+    """The compiled kernel, built on first use; None where it cannot be (no C compiler)."""
+    global _lib
+    if _lib is not False:
+        return _lib
+    _lib = None
+    if os.environ.get("SOFTJUMP_NATIVE", "1") == "0":
+        return None
+    compiler = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
+    root = pathlib.Path(mujoco.__file__).parent
+    libs = sorted(root.glob("libmujoco.so*")) or sorted(root.glob("libmujoco*.dylib"))
+    if compiler is None or not libs or not (root / "include" / "mujoco" / "mujoco.h").exists():
+        return None
+    key = hashlib.sha256(
+        _SOURCE.read_bytes() + mujoco.__version__.encode() + str(libs[0]).encode()
+    ).hexdigest()[:16]
+    out = _cache_dir() / f"perstep-{key}.so"
+    if not out.exists():
+        try:
+            out.parent.mkdir(parents=True, exist_ok=True)
+            with tempfile.TemporaryDirectory(dir=out.parent) as tmp:
+                built = pathlib.Path(tmp) / out.name
+                subprocess.run(
+                    [compiler, "-O2", "-ffp-contract=off", "-fno-fast-math", "-shared", "-fPIC",
+                     "-I", str(root / "include"), str(_SOURCE), "-o", str(built),
+                     str(libs[0]), f"-Wl,-rpath,{root}", "-lm"],
+                    check=True, capture_output=True, timeout=120,
+                )  # fmt: skip
+                os.replace(built, out)  # atomic: a parallel build never loads half a file
+        except (OSError, subprocess.SubprocessError):
+            return None
+    try:
+        lib = ctypes.CDLL(str(out))
+    except OSError:
+        return None
+    lib.softjump_perstep.restype = ctypes.c_int
+    lib.softjump_perstep.argtypes = [ctypes.POINTER(_Kernel), ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int]
+    _lib = lib
+    return lib
+
+
+def _ints(values) -> np.ndarray:
+    return np.ascontiguousarray(values, dtype=np.intc)
+
+
+def _doubles(values) -> np.ndarray:
+    return np.ascontiguousarray(values, dtype=np.float64)
+
+
+class PerStepKernel:
+    """One driver's (and its pads') per-step work for one (model, data) pair."""
+
+    def __init__(self, lib: ctypes.CDLL, driver, pads, m: mujoco.MjModel, d: mujoco.MjData):
+        self._fn = lib.softjump_perstep
+        self.m, self.d, self.driver = m, d, driver
+        self._m_ptr, self._d_ptr = ctypes.c_void_p(m._address), ctypes.c_void_p(d._address)
+        keep = []  # the arrays the struct points into
+
+        def ip(values):
+            a = _ints(values)
+            keep.append(a)
+            return a.ctypes.data_as(_I)
+
+        def dp(values):
+            a = _doubles(values)
+            keep.append(a)
+            return a.ctypes.data_as(_D)
+
+        faces = driver.face_torque
+        n_angles, angles, angles_off = [], [], []
+        n_grid, grid, grid_off, rows, rows_off = [], [], [], [], []
+        has_slopes, slopes, slopes_off = [], [], []
+        for f in faces:
+            angles_off.append(len(angles)), n_angles.append(len(f.angles)), angles.extend(f.angles)
+            grid_off.append(len(grid)), n_grid.append(len(f.grid)), grid.extend(f.grid)
+            rows_off.append(len(rows))
+            for row in f.rows:
+                rows.extend(row)
+            slopes_off.append(len(slopes))
+            has_slopes.append(f.slopes is not None)
+            slopes.extend(f.slopes or [])
+        k = _Kernel()
+        k.njnt = len(faces)
+        k.dof, k.qadr, k.ctrl = ip(driver.dof), ip(driver.qpos), ip(driver.ctrl)
+        k.n_act = ip([t.n for t in driver.torque])
+        k.spine = ip([t.spine for t in driver.torque])
+        k.ei = dp([t.ei for t in driver.torque])
+        k.ea_l = dp([t.ea_l for t in driver.torque])
+        k.length = dp([t.length for t in driver.torque])
+        k.tau_r = dp(driver.tau_r)
+        k.angle_dependent = int(driver._angle_dependent)
+        k.n_angles, k.angles_off, k.angles = ip(n_angles), ip(angles_off), dp(angles or [0.0])
+        k.n_grid, k.grid_off, k.grid = ip(n_grid), ip(grid_off), dp(grid)
+        k.rows_off, k.rows = ip(rows_off), dp(rows)
+        k.has_slopes, k.slopes_off, k.slopes = ip(has_slopes), ip(slopes_off), dp(slopes or [0.0])
+        self.pressure = _doubles(np.zeros(2 * len(faces)))
+        self.bend = _doubles(np.zeros(len(faces)))
+        self.theta = _doubles(np.zeros(len(faces)))
+        self.calls = _ints([0])
+        self.until = _doubles([0.0])
+        keep += [self.pressure, self.bend, self.theta, self.calls, self.until]
+        k.pressure = self.pressure.ctypes.data_as(_D)
+        k.bend, k.theta = self.bend.ctypes.data_as(_D), self.theta.ctypes.data_as(_D)
+        k.calls, k.until = self.calls.ctypes.data_as(_I), self.until.ctypes.data_as(_D)
+        self.pads = pads
+        if pads is not None:
+            k.npads = len(pads.pad_ids)
+            k.pad_geom, k.pad_index = ip(pads.pad_ids), ip(pads._pad_index)
+            k.floor = pads.floor
+            k.ax, k.ay, k.az = pads._along
+            k.grip, k.slide, k.every = pads.grip, pads.slide, pads._every
+            k.loads = dp([0.0] * len(pads.pad_ids))
+        else:
+            k.npads = 0
+        k.dt = float(m.opt.timestep)
+        self._keep, self._k = keep, k
+        self._kp = ctypes.byref(k)
+
+    def run(self, n: int) -> int:
+        """Up to n physics steps, stopping before the next supply step; the driver's state
+        (countdown, bend torques, angles, the pads' call counter) goes in and comes back."""
+        drv, pads = self.driver, self.pads
+        self.pressure[:] = drv.pressure_pa
+        self.bend[:] = drv._bend
+        self.until[0] = drv._until_supply_s
+        if pads is not None:
+            self.calls[0] = pads._calls
+        done = self._fn(self._kp, self._m_ptr, self._d_ptr, n)
+        drv._until_supply_s = float(self.until[0])
+        drv._bend = self.bend.tolist()
+        drv._theta = self.theta.tolist()
+        if pads is not None:
+            pads._calls = int(self.calls[0])
+        return done
+
+
+def kernel(driver, hook, m: mujoco.MjModel, d: mujoco.MjData) -> PerStepKernel | None:
+    """A kernel for the driver with this hook (None or a `DirectionalFeet.update`), or None
+    where the hook is something else or no kernel can be built."""
+    pads = None
+    if hook is not None:
+        from softjump.bhsba.crawl import DirectionalFeet
+
+        pads = getattr(hook, "__self__", None)
+        if not isinstance(pads, DirectionalFeet) or getattr(hook, "__func__", None) is not (
+            DirectionalFeet.update
+        ):
+            return None
+    lib = library()
+    if lib is None:
+        return None
+    return PerStepKernel(lib, driver, pads, m, d)
+
+
+__all__ = ["PerStepKernel", "kernel", "library"]
