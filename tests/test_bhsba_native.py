@@ -1,0 +1,77 @@
+"""The per-step BH-SBA driver and the crawler's directional pads in C (softjump/bhsba/native.py)
+against the Python reference (`SpineDriver.native = False`): the same operations in the same
+order on doubles, so the tolerance is zero: every result bit for bit. Skipped where no C
+compiler can build the kernel (the driver then runs the Python path)."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from softjump import suite
+from softjump.bhsba import crawl, driver, model, native
+from softjump.bhsba.params import BhsbaParams
+
+pytestmark = pytest.mark.skipif(native.library() is None, reason="no C compiler for the kernel")
+
+
+@pytest.mark.parametrize(
+    "kwargs",
+    [
+        {"variant": "bh-sba", "duration_s": 1.0},
+        {"variant": "sba", "duration_s": 1.0, "slope_rad": 0.1},
+        {"variant": "h-sba", "duration_s": 1.0, "pad_direction": -1, "duty": 0.6},
+        {"variant": "bh-sba", "duration_s": 1.0, "feet": "ratchet"},
+    ],
+)
+def test_crawl_native_is_the_python_reference_bit_for_bit(monkeypatch, kwargs):
+    monkeypatch.setattr(driver.SpineDriver, "NATIVE", False)
+    ref = crawl.crawl(**kwargs)
+    monkeypatch.setattr(driver.SpineDriver, "NATIVE", True)
+    assert crawl.crawl(**kwargs) == ref
+
+
+def _rollout(use_native: bool, steps: tuple[int, ...]):
+    p = BhsbaParams()
+    m = model.compile_model("crawler", p)
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, 0)
+    drv = driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"}, per_step=True)
+    drv.native = use_native
+    pads = crawl.DirectionalFeet(m, params=p)
+    drv.before_physics_step = pads.update
+    out = []
+    for i, n in enumerate(steps):  # odd block lengths: the supply countdown crosses calls
+        drv.step(m, d, np.array([20e3, 0.0]) if i % 2 == 0 else np.array([0.0, 30e3]), n)
+        out.append(
+            (d.qpos.copy(), d.qvel.copy(), d.ctrl.copy(), d.qfrc_applied.copy(),
+             m.geom_friction[pads.ids, 0].copy(), drv.pressures_pa(), list(drv._bend),
+             drv._until_supply_s, pads._calls)
+        )  # fmt: skip
+    assert (drv._kernel_for is not None and drv._kernel_for[3] is not None) == use_native
+    return out
+
+
+def test_driver_state_native_is_the_python_reference_bit_for_bit():
+    steps = (1, 7, 13, 250, 3, 1999, 10, 11)
+    for a, b in zip(_rollout(True, steps), _rollout(False, steps), strict=True):
+        for x, y in zip(a, b, strict=True):
+            np.testing.assert_array_equal(np.asarray(x), np.asarray(y))
+
+
+def test_crawl_task_native_is_the_python_reference_bit_for_bit(monkeypatch):
+    def run(use_native):
+        monkeypatch.setattr(driver.SpineDriver, "NATIVE", use_native)
+        env = suite.load("bhsba", "crawl", task_kwargs={"random": 0})
+        ts = env.reset()
+        action = env.task.action_map.to_normalised([20e3, 0.0])
+        rows = []
+        for k in range(60):
+            ts = env.step(action if k < 30 else -action)
+            rows.append((ts.reward, *(np.asarray(v).copy() for v in ts.observation.values())))
+        return rows
+
+    for a, b in zip(run(True), run(False), strict=True):
+        for x, y in zip(a, b, strict=True):
+            np.testing.assert_array_equal(x, y)
