@@ -64,27 +64,40 @@ def bench(kind: str, steps: int, repeats: int = 5) -> dict[str, float]:
     def through():
         driver.step(m, d, command, steps)
 
-    raw_s, soft_s = [], []
+    compiled_friction = m.geom_friction.copy()
+    pads = crawl.DirectionalFeet(m) if kind == "crawler" else None  # sets the pads' friction
+    pads_friction = m.geom_friction.copy()
+    m.geom_friction[:] = compiled_friction
+
+    def with_pads():  # the directional pads deciding every step, the per-step driver (C kernel)
+        driver.before_physics_step, driver.per_step = pads.update, True
+        m.geom_friction[:] = pads_friction
+        pads._calls = 0
+        try:
+            driver.step(m, d, command, steps)
+        finally:
+            driver.before_physics_step, driver.per_step = None, False
+            driver.release(m)
+            m.geom_friction[:] = compiled_friction
+
+    raw_s, soft_s, pads_s = [], [], []
     for _ in range(repeats):  # interleaved, best of each: the machine's load varies
         start()
         raw_s.append(_elapsed(raw))
         start()
         soft_s.append(_elapsed(through))
+        if pads is not None:
+            start()
+            pads_s.append(_elapsed(with_pads))
     raw_sps, soft_sps = steps / min(raw_s), steps / min(soft_s)
     out = {
         "raw_steps_per_s": raw_sps,
         "softjump_steps_per_s": soft_sps,
         "softjump_over_raw": soft_sps / raw_sps,
     }
-    if kind == "crawler":  # with the directional pads, which decide in Python every step
-        pads = crawl.DirectionalFeet(m)
-        driver.before_physics_step = pads.update
-        driver.per_step = True  # as crawl.crawl and the crawl task run it
-        start()
-        with_pads = steps / _elapsed(through)
-        driver.before_physics_step, driver.per_step = None, False
-        out["with_pads_per_step_steps_per_s"] = with_pads
-        out["with_pads_over_raw"] = with_pads / raw_sps
+    if pads is not None:
+        out["with_pads_per_step_steps_per_s"] = steps / min(pads_s)
+        out["with_pads_over_raw"] = steps / min(pads_s) / raw_sps
     return out
 
 
