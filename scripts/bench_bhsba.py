@@ -28,7 +28,11 @@ def bench(kind: str, steps: int, repeats: int = 5) -> dict[str, float]:
     p = BhsbaParams()
     m = model.compile_model(kind, p)
     d = mujoco.MjData(m)
-    joint = {"spine_hinge": p} if kind != "swimmer" else {"spine_hinge": swimmer_model.swimmer_params(p)}
+    joint = (
+        {"spine_hinge": p}
+        if kind != "swimmer"
+        else {"spine_hinge": swimmer_model.swimmer_params(p)}
+    )
     driver = spine_driver.SpineDriver(m, joint, {"spine_hinge": "spine_bend"})
     command = np.array([20e3, 0.0])
     fields = (m.jnt_stiffness, m.qpos_spring, m.dof_damping)

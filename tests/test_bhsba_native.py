@@ -1,19 +1,28 @@
-"""The per-step BH-SBA driver and the crawler's directional pads in C (softjump/bhsba/native.py)
-against the Python reference (`SpineDriver.native = False`): the same operations in the same
-order on doubles, so the tolerance is zero: every result bit for bit. Skipped where no C
-compiler can build the kernel (the driver then runs the Python path)."""
+"""The BH-SBA driver in C (softjump/bhsba/native.py: the per-step mode with the crawler's
+directional pads, and the held mode's supply step and hold) against the Python reference
+(`SpineDriver.native = False`): the same operations in the same order on doubles, so the
+tolerance is zero: every result bit for bit. Skipped where there is no C
+compiler (the driver then runs the Python path); with one, the kernel must build."""
 
 from __future__ import annotations
+
+import shutil
 
 import mujoco
 import numpy as np
 import pytest
 
 from softjump import suite
-from softjump.bhsba import crawl, driver, model, native
+from softjump.bhsba import crawl, driver, model, native, swim, swing
 from softjump.bhsba.params import BhsbaParams
 
-pytestmark = pytest.mark.skipif(native.library() is None, reason="no C compiler for the kernel")
+pytestmark = pytest.mark.skipif(
+    not (shutil.which("cc") or shutil.which("gcc")), reason="no C compiler for the kernel"
+)
+
+
+def test_the_kernel_builds_where_there_is_a_compiler():
+    assert native.library() is not None
 
 
 @pytest.mark.parametrize(
@@ -32,30 +41,52 @@ def test_crawl_native_is_the_python_reference_bit_for_bit(monkeypatch, kwargs):
     assert crawl.crawl(**kwargs) == ref
 
 
-def _rollout(use_native: bool, steps: tuple[int, ...]):
+@pytest.mark.parametrize(
+    "variant, pressure_pa", [("bh-sba", 20e3), ("bh-sba", 40e3), ("sba", 20e3)]
+)
+def test_swing_held_native_is_the_python_reference_bit_for_bit(monkeypatch, variant, pressure_pa):
+    monkeypatch.setattr(driver.SpineDriver, "NATIVE", False)
+    ref = swing.swing_report(BhsbaParams(variant=variant), pressure_pa)
+    monkeypatch.setattr(driver.SpineDriver, "NATIVE", True)
+    assert swing.swing_report(BhsbaParams(variant=variant), pressure_pa) == ref
+
+
+def test_swim_held_native_is_the_python_reference_bit_for_bit(monkeypatch):
+    monkeypatch.setattr(driver.SpineDriver, "NATIVE", False)
+    ref = swim.swim(duration_s=1.0)
+    monkeypatch.setattr(driver.SpineDriver, "NATIVE", True)
+    assert swim.swim(duration_s=1.0) == ref
+
+
+def _rollout(use_native: bool, steps: tuple[int, ...], per_step: bool = True, pads: bool = True):
     p = BhsbaParams()
     m = model.compile_model("crawler", p)
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, 0)
-    drv = driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"}, per_step=True)
+    drv = driver.SpineDriver(
+        m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"}, per_step=per_step
+    )
     drv.native = use_native
-    pads = crawl.DirectionalFeet(m, params=p)
-    drv.before_physics_step = pads.update
+    feet = crawl.DirectionalFeet(m, params=p)
+    drv.before_physics_step = feet.update if pads else None
     out = []
     for i, n in enumerate(steps):  # odd block lengths: the supply countdown crosses calls
         drv.step(m, d, np.array([20e3, 0.0]) if i % 2 == 0 else np.array([0.0, 30e3]), n)
         out.append(
             (d.qpos.copy(), d.qvel.copy(), d.ctrl.copy(), d.qfrc_applied.copy(),
-             m.geom_friction[pads.ids, 0].copy(), drv.pressures_pa(), list(drv._bend),
-             drv._until_supply_s, pads._calls)
+             m.geom_friction[feet.ids, 0].copy(), drv.pressures_pa(), list(drv._bend),
+             drv._until_supply_s, feet._calls, m.jnt_stiffness.copy(), m.qpos_spring.copy(),
+             m.dof_damping.copy(), drv._volume_m3)
         )  # fmt: skip
     assert (drv._kernel_for is not None and drv._kernel_for[3] is not None) == use_native
     return out
 
 
-def test_driver_state_native_is_the_python_reference_bit_for_bit():
+@pytest.mark.parametrize("per_step, pads", [(True, True), (True, False), (False, False)])
+def test_driver_state_native_is_the_python_reference_bit_for_bit(per_step, pads):
     steps = (1, 7, 13, 250, 3, 1999, 10, 11)
-    for a, b in zip(_rollout(True, steps), _rollout(False, steps), strict=True):
+    native_run = _rollout(True, steps, per_step, pads)
+    for a, b in zip(native_run, _rollout(False, steps, per_step, pads), strict=True):
         for x, y in zip(a, b, strict=True):
             np.testing.assert_array_equal(np.asarray(x), np.asarray(y))
 

@@ -372,6 +372,10 @@ class SpineDriver:
         if not self.per_step:
             hook = self.before_physics_step
             done = 0
+            if hook is None and self.native:
+                kernel = self._native_kernel(m, d)
+                if kernel is not None:
+                    done = kernel.run_held(command, n)  # n, unless a gas volume fails below
             while done < n:
                 if self._until_supply_s <= 0.5 * dt:
                     self._supply_step(d, command, self.SUPPLY_INTERVAL_S)

@@ -23,6 +23,8 @@ import tempfile
 import mujoco
 import numpy as np
 
+from softjump.bhsba.params import ORIFICE_REFERENCE_DROP_PA
+
 _SOURCE = pathlib.Path(__file__).with_name("_native") / "perstep.c"
 _lib: ctypes.CDLL | None | bool = False  # False: not tried yet
 
@@ -51,6 +53,15 @@ class _Kernel(ctypes.Structure):
         ("loads", _D),
         ("dt", ctypes.c_double),
         ("until", _D),
+        ("supply_interval", ctypes.c_double),
+        ("command", _D), ("felt", _D), ("volume", _D), ("has_volume", _I),
+        ("base_volume", _D),
+        ("vol_kind", _I), ("vol_slope", _D), ("n_curve", _I), ("curve_off", _I),
+        ("curve_angles", _D), ("curve_rate", _D), ("curve_volume", _D),
+        ("tau", ctypes.c_double), ("flow_max", ctypes.c_double), ("p0", ctypes.c_double),
+        ("orifice_drop", ctypes.c_double),
+        ("orifice", ctypes.c_int),
+        ("jnt", _I), ("k0", _D), ("ref0", _D), ("b0", _D),
     ]  # fmt: skip
 
 
@@ -94,8 +105,9 @@ def library() -> ctypes.CDLL | None:
         lib = ctypes.CDLL(str(out))
     except OSError:
         return None
-    lib.softjump_perstep.restype = ctypes.c_int
-    lib.softjump_perstep.argtypes = [ctypes.POINTER(_Kernel), ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int]
+    for fn in (lib.softjump_perstep, lib.softjump_held):
+        fn.restype = ctypes.c_int
+        fn.argtypes = [ctypes.POINTER(_Kernel), ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int]
     _lib = lib
     return lib
 
@@ -112,7 +124,7 @@ class PerStepKernel:
     """One driver's (and its pads') per-step work for one (model, data) pair."""
 
     def __init__(self, lib: ctypes.CDLL, driver, pads, m: mujoco.MjModel, d: mujoco.MjData):
-        self._fn = lib.softjump_perstep
+        self._fn, self._held = lib.softjump_perstep, lib.softjump_held
         self.m, self.d, self.driver = m, d, driver
         self._m_ptr, self._d_ptr = ctypes.c_void_p(m._address), ctypes.c_void_p(d._address)
         keep = []  # the arrays the struct points into
@@ -174,6 +186,40 @@ class PerStepKernel:
         else:
             k.npads = 0
         k.dt = float(m.opt.timestep)
+        # The held mode's supply step and hold.
+        k.supply_interval = float(driver.SUPPLY_INTERVAL_S)
+        nf = 2 * len(faces)
+        self.command, self.felt, self.volume = (_doubles(np.zeros(nf)) for _ in range(3))
+        self.has_volume = _ints([0])
+        keep += [self.command, self.felt, self.volume, self.has_volume]
+        k.command, k.felt = self.command.ctypes.data_as(_D), self.felt.ctypes.data_as(_D)
+        k.volume, k.has_volume = self.volume.ctypes.data_as(_D), self.has_volume.ctypes.data_as(_I)
+        k.base_volume = dp(driver._base_volume)
+        kinds, vslope, n_curve, curve_off, ca, cr, cv = [], [], [], [], [], [], []
+        for fv in driver.face_volume:
+            kinds.append(0 if fv.curve is None else 1)
+            vslope.append(fv.slope)
+            curve_off.append(len(ca))
+            c = fv.curve
+            n_curve.append(0 if c is None else len(c.angles))
+            if c is not None:
+                ca.extend(c.angles), cr.extend(c.rate), cv.extend(c.volume)
+        k.vol_kind, k.vol_slope, k.n_curve, k.curve_off = (
+            ip(kinds),
+            dp(vslope),
+            ip(n_curve),
+            ip(curve_off),
+        )
+        k.curve_angles, k.curve_rate, k.curve_volume = (
+            dp(ca or [0.0]),
+            dp(cr or [0.0]),
+            dp(cv or [0.0]),
+        )
+        k.tau = float(driver.supply_params.time_constant_s)
+        k.flow_max, k.p0 = float(driver.flow_m3_per_s), float(driver.atmospheric_pressure_pa)
+        k.orifice_drop, k.orifice = float(ORIFICE_REFERENCE_DROP_PA), int(driver.orifice)
+        k.jnt = ip(driver.jnt)
+        k.k0, k.ref0, k.b0 = (dp([c[j] for c in driver._compiled]) for j in range(3))
         self._keep, self._k = keep, k
         self._kp = ctypes.byref(k)
 
@@ -193,6 +239,27 @@ class PerStepKernel:
         if pads is not None:
             pads._calls = int(self.calls[0])
         return done
+
+    def run_held(self, command: np.ndarray, n: int) -> int:
+        """Up to n physics steps of the held mode (no hook); fewer where a supply step meets a
+        non-positive gas volume, stopping before it (the caller's Python step then raises)."""
+        drv = self.driver
+        self.command[:] = command
+        self.felt[:] = drv.pressure_pa
+        if drv._volume_m3 is None:
+            self.has_volume[0] = 0
+        else:
+            self.has_volume[0] = 1
+            self.volume[:] = drv._volume_m3
+        self.bend[:] = drv._bend
+        self.until[0] = drv._until_supply_s
+        done = self._held(self._kp, self._m_ptr, self._d_ptr, n)
+        drv.pressure_pa[:] = self.felt
+        drv._volume_m3 = self.volume.tolist() if self.has_volume[0] else None
+        drv._until_supply_s = float(self.until[0])
+        drv._bend = self.bend.tolist()
+        drv._held_on = self.m
+        return done if done >= 0 else -1 - done
 
 
 def kernel(driver, hook, m: mujoco.MjModel, d: mujoco.MjData) -> PerStepKernel | None:
