@@ -204,6 +204,7 @@ class Jumper(base.Task):
         return self._latch is not None and self._latch.snapped
 
     def initialize_episode(self, physics):
+        self._terms_cache = None  # the episode's target is drawn below
         physics.reset(keyframe_id=0)
         if self._target == "pillar":
             self.pillar = self._fixed_pillar or episodes.draw_pillar(self.random)
@@ -245,8 +246,22 @@ class Jumper(base.Task):
             obs["pillar"] = np.array([self.pillar.distance_m, self.pillar.height_m])
         if self._target == "hop":
             obs["goal"] = np.array([self.goal_m])
-        obs.update({f"reward_{k}": np.array([v]) for k, v in self.reward_terms(physics).items()})
+        terms = self._cached_terms(physics)
+        obs.update({f"reward_{k}": np.array([v]) for k, v in terms.items()})
         return obs
+
+    def _cached_terms(self, physics) -> dict[str, float]:
+        """`reward_terms`, computed once per physics state: dm_control asks for the reward and
+        then the observation of the same step (keyed on the time and the state's bytes, and
+        dropped at each episode's start, so a changed state is never served stale)."""
+        d = physics.data
+        key = (d.time, d.qpos.tobytes(), d.qvel.tobytes(), d.act.tobytes())
+        cached = getattr(self, "_terms_cache", None)
+        if cached is not None and cached[0] == key:
+            return cached[1]
+        terms = self.reward_terms(physics)
+        self._terms_cache = (key, terms)
+        return terms
 
     def reward_terms(self, physics) -> dict[str, float]:
         c = physics.centroid_position()
@@ -291,7 +306,7 @@ class Jumper(base.Task):
         return {"on_target": float(outside), "at_rest": float(at_rest)}
 
     def get_reward(self, physics):
-        return float(np.prod(list(self.reward_terms(physics).values())))
+        return float(np.prod(list(self._cached_terms(physics).values())))
 
 
 POLICIES = {

@@ -23,6 +23,9 @@ SETTLE_S = 0.01  # s: latched, unpressurised settling on the support before infl
 # The chamber counts as at p_c within this fraction of it: the first-order line approaches a
 # preset p_i = p_c only asymptotically (1e-4 is reached after 9.2 time constants, 46 ms).
 SNAP_RTOL = 1.0e-4
+# `advance` steps the rest of a call in one mj_step(m, d, n) where every check left is a no-op
+# (snapped, or `Latch.cannot_fire`): the same steps. False: a check every CHECK_S (reference).
+FAST_FORWARD = True
 
 
 @dataclasses.dataclass
@@ -46,6 +49,16 @@ class Latch:
         model_lib.reset_latch(model, data)
         self.budget = None
         self.snap_time_s = self.snap_chamber_pa = self.snap_bar_angle_rad = None
+
+    def cannot_fire(self, model: mujoco.MjModel, data: mujoco.MjData) -> bool:
+        """True where no later check under the present command can snap the shell: the
+        line's activation (MuJoCo's exact first-order filter, a convex step toward the command
+        each step) and the command are both below the threshold, with a 1e-6 margin for
+        rounding (the commanded supply is held between calls: the tasks set it before each)."""
+        if self.snapped or int(model.actuator_dyntype[0]) != mujoco.mjtDyn.mjDYN_FILTEREXACT:
+            return False
+        below = self.snap.snap_pressure_pa * (1.0 - SNAP_RTOL) * (1.0 - 1.0e-6)
+        return float(data.act[0]) < below and float(data.ctrl[0]) < below
 
     def fire_if_ready(self, model: mujoco.MjModel, data: mujoco.MjData) -> bool:
         """Snap now if the chamber has reached p_c; True if it snapped on this call."""
@@ -80,6 +93,10 @@ def advance(model: mujoco.MjModel, data: mujoco.MjData, latch: Latch, nstep: int
     while done < nstep:
         if not latch.snapped:
             latch.fire_if_ready(model, data)
+        if FAST_FORWARD and (latch.snapped or latch.cannot_fire(model, data)):
+            # Every check left would be a no-op: step the rest in one call (the same steps).
+            mujoco.mj_step(model, data, nstep=nstep - done)
+            return
         phase = round(data.time / model.opt.timestep) % every
         n = min(every - phase, nstep - done)
         mujoco.mj_step(model, data, nstep=n)

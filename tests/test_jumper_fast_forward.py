@@ -1,0 +1,66 @@
+"""The jumper's fast paths against their references, bit for bit (zero tolerance).
+
+`snap.advance` steps the rest of a call in one `mj_step(m, d, n)` where every check left is a
+no-op (snapped, or the activation and the command both below p_c: `Latch.cannot_fire`);
+`snap.FAST_FORWARD = False` checks every 0.1 ms as before. The dm_control task computes its
+reward terms once per step (the reward and the observation share them)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from softjump import suite
+from softjump.jumper import simulate_jump, snap
+
+
+def _pillar_rollout(monkeypatch, fast: bool):
+    monkeypatch.setattr(snap, "FAST_FORWARD", fast)
+    env = suite.load("jumper", "pillar", task_kwargs={"random": 3})
+    ts = env.reset()
+    rows = [tuple(np.asarray(v).copy() for v in ts.observation.values())]
+    for k in range(70):  # rest, a fill below p_c, then the full supply: it snaps and flies
+        action = [-1.0] if k < 10 else [-0.7] if k < 25 else [1.0]
+        ts = env.step(action)
+        rows.append((ts.reward, *(np.asarray(v).copy() for v in ts.observation.values())))
+    assert env.task.snapped
+    return rows
+
+
+def test_pillar_task_fast_forward_is_the_reference_bit_for_bit(monkeypatch):
+    fast, ref = _pillar_rollout(monkeypatch, True), _pillar_rollout(monkeypatch, False)
+    for a, b in zip(fast, ref, strict=True):
+        for x, y in zip(a, b, strict=True):
+            np.testing.assert_array_equal(x, y)
+
+
+@pytest.mark.parametrize("pressure_pa", [40e3, 80e3])
+def test_simulate_jump_fast_forward_is_the_reference_bit_for_bit(monkeypatch, pressure_pa):
+    monkeypatch.setattr(snap, "FAST_FORWARD", True)
+    fast = simulate_jump(pressure_pa)
+    monkeypatch.setattr(snap, "FAST_FORWARD", False)
+    ref = simulate_jump(pressure_pa)
+    for field in dataclasses.fields(ref):
+        np.testing.assert_array_equal(
+            np.asarray(getattr(fast, field.name)), np.asarray(getattr(ref, field.name))
+        )
+
+
+def test_reward_terms_once_per_step_are_the_fresh_ones():
+    env = suite.load("jumper", "pillar", task_kwargs={"random": 1})
+    env.reset()
+    task, physics = env.task, env.physics
+    for k in range(30):
+        ts = env.step([1.0] if k > 5 else [-1.0])
+        fresh = task.reward_terms(physics)
+        assert ts.reward == float(np.prod(list(fresh.values())))
+        assert {k: float(ts.observation[f"reward_{k}"][0]) for k in fresh} == fresh
+    physics.data.qpos[0] += 0.05  # a state changed by hand is never served stale
+    physics.forward()
+    assert (
+        task.get_observation(physics)["reward_on_target"][0]
+        == (task.reward_terms(physics)["on_target"])
+    )
+    assert task.get_reward(physics) == float(np.prod(list(task.reward_terms(physics).values())))
