@@ -394,7 +394,7 @@ class SpineDriver:
             return
         kernel = self._native_kernel(m, d) if self.native else None
         if kernel is not None:
-            done = 0
+            done = kernel.run_all(command, n)  # n, unless a gas volume fails below
             while done < n:
                 if self._until_supply_s <= 0.5 * dt:
                     self._supply_step(d, command, self.SUPPLY_INTERVAL_S)

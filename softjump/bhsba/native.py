@@ -41,7 +41,6 @@ class _Kernel(ctypes.Structure):
         ("n_angles", _I), ("angles_off", _I), ("n_grid", _I), ("grid_off", _I),
         ("rows_off", _I), ("has_slopes", _I), ("slopes_off", _I),
         ("angles", _D), ("grid", _D), ("rows", _D), ("slopes", _D),
-        ("pressure", _D),
         ("bend", _D), ("theta", _D),
         ("npads", ctypes.c_int),
         ("pad_geom", _I), ("pad_index", _I),
@@ -105,7 +104,7 @@ def library() -> ctypes.CDLL | None:
         lib = ctypes.CDLL(str(out))
     except OSError:
         return None
-    for fn in (lib.softjump_perstep, lib.softjump_held):
+    for fn in (lib.softjump_held, lib.softjump_perstep_all):
         fn.restype = ctypes.c_int
         fn.argtypes = [ctypes.POINTER(_Kernel), ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int]
     _lib = lib
@@ -124,7 +123,7 @@ class PerStepKernel:
     """One driver's (and its pads') per-step work for one (model, data) pair."""
 
     def __init__(self, lib: ctypes.CDLL, driver, pads, m: mujoco.MjModel, d: mujoco.MjData):
-        self._fn, self._held = lib.softjump_perstep, lib.softjump_held
+        self._held, self._all = lib.softjump_held, lib.softjump_perstep_all
         self.m, self.d, self.driver = m, d, driver
         self._m_ptr, self._d_ptr = ctypes.c_void_p(m._address), ctypes.c_void_p(d._address)
         keep = []  # the arrays the struct points into
@@ -166,13 +165,11 @@ class PerStepKernel:
         k.n_grid, k.grid_off, k.grid = ip(n_grid), ip(grid_off), dp(grid)
         k.rows_off, k.rows = ip(rows_off), dp(rows)
         k.has_slopes, k.slopes_off, k.slopes = ip(has_slopes), ip(slopes_off), dp(slopes or [0.0])
-        self.pressure = _doubles(np.zeros(2 * len(faces)))
         self.bend = _doubles(np.zeros(len(faces)))
         self.theta = _doubles(np.zeros(len(faces)))
         self.calls = _ints([0])
         self.until = _doubles([0.0])
-        keep += [self.pressure, self.bend, self.theta, self.calls, self.until]
-        k.pressure = self.pressure.ctypes.data_as(_D)
+        keep += [self.bend, self.theta, self.calls, self.until]
         k.bend, k.theta = self.bend.ctypes.data_as(_D), self.theta.ctypes.data_as(_D)
         k.calls, k.until = self.calls.ctypes.data_as(_I), self.until.ctypes.data_as(_D)
         self.pads = pads
@@ -223,23 +220,6 @@ class PerStepKernel:
         self._keep, self._k = keep, k
         self._kp = ctypes.byref(k)
 
-    def run(self, n: int) -> int:
-        """Up to n physics steps, stopping before the next supply step; the driver's state
-        (countdown, bend torques, angles, the pads' call counter) goes in and comes back."""
-        drv, pads = self.driver, self.pads
-        self.pressure[:] = drv.pressure_pa
-        self.bend[:] = drv._bend
-        self.until[0] = drv._until_supply_s
-        if pads is not None:
-            self.calls[0] = pads._calls
-        done = self._fn(self._kp, self._m_ptr, self._d_ptr, n)
-        drv._until_supply_s = float(self.until[0])
-        drv._bend = self.bend.tolist()
-        drv._theta = self.theta.tolist()
-        if pads is not None:
-            pads._calls = int(self.calls[0])
-        return done
-
     def run_held(self, command: np.ndarray, n: int) -> int:
         """Up to n physics steps of the held mode (no hook); fewer where a supply step meets a
         non-positive gas volume, stopping before it (the caller's Python step then raises)."""
@@ -259,6 +239,32 @@ class PerStepKernel:
         drv._until_supply_s = float(self.until[0])
         drv._bend = self.bend.tolist()
         drv._held_on = self.m
+        return done if done >= 0 else -1 - done
+
+    def run_all(self, command: np.ndarray, n: int) -> int:
+        """Up to n physics steps of the per-step mode, its supply steps included; fewer where a
+        supply step meets a non-positive gas volume, stopping before it (Python then raises)."""
+        drv, pads = self.driver, self.pads
+        self.command[:] = command
+        self.felt[:] = drv.pressure_pa
+        if drv._volume_m3 is None:
+            self.has_volume[0] = 0
+        else:
+            self.has_volume[0] = 1
+            self.volume[:] = drv._volume_m3
+        self.bend[:] = drv._bend
+        self.theta[:] = drv._theta
+        self.until[0] = drv._until_supply_s
+        if pads is not None:
+            self.calls[0] = pads._calls
+        done = self._all(self._kp, self._m_ptr, self._d_ptr, n)
+        drv.pressure_pa[:] = self.felt
+        drv._volume_m3 = self.volume.tolist() if self.has_volume[0] else None
+        drv._until_supply_s = float(self.until[0])
+        drv._bend = self.bend.tolist()
+        drv._theta = self.theta.tolist()
+        if pads is not None:
+            pads._calls = int(self.calls[0])
         return done if done >= 0 else -1 - done
 
 

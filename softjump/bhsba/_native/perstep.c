@@ -15,7 +15,6 @@ typedef struct {
   int angle_dependent;
   const int *n_angles, *angles_off, *n_grid, *grid_off, *rows_off, *has_slopes, *slopes_off;
   const double *angles, *grid, *rows, *slopes;
-  const double *pressure; /* felt, 2 per joint */
   double *bend, *theta;
   /* DirectionalFeet (npads 0: none) */
   int npads;
@@ -44,6 +43,8 @@ typedef struct {
   const int *jnt;
   const double *k0, *ref0, *b0;
 } Kernel;
+
+int softjump_perstep(const Kernel *K, mjModel *m, mjData *d, int n);
 
 static int bisect_right(const double *a, int n, double x) {
   int lo = 0, hi = n;
@@ -148,7 +149,7 @@ int softjump_perstep(const Kernel *K, mjModel *m, mjData *d, int n) {
       double theta = d->qpos[K->qadr[i]];
       K->theta[i] = theta;
       if (K->angle_dependent)
-        K->bend[i] = face(K, i, K->pressure[2 * i], theta) - face(K, i, K->pressure[2 * i + 1], -theta);
+        K->bend[i] = face(K, i, K->felt[2 * i], theta) - face(K, i, K->felt[2 * i + 1], -theta);
     }
     for (int i = 0; i < K->njnt; i++) {
       double tq, st, omega = d->qvel[K->dof[i]];
@@ -286,6 +287,24 @@ int softjump_held(const Kernel *K, mjModel *m, mjData *d, int n) {
     for (int s = 0; s < k; s++) mj_step(m, d);  /* as the binding's mj_step(m, d, k) */
     *K->until -= k * dt;
     done += k;
+  }
+  return done;
+}
+
+/* SpineDriver.step's per-step mode over n steps, its supply steps included (the same order:
+ * the supply when due, then the countdown, the torques, the pads and mj_step). Returns n, or
+ * -1 - (steps done) before a supply step with a non-positive gas volume. */
+int softjump_perstep_all(const Kernel *K, mjModel *m, mjData *d, int n) {
+  int done = 0;
+  while (done < n) {
+    if (*K->until <= 0.5 * K->dt) {
+      if (supply_step(K, d, K->supply_interval) != 0) return -1 - done;
+      *K->until += K->supply_interval;
+      if (!K->angle_dependent)
+        for (int i = 0; i < K->njnt; i++)
+          K->bend[i] = face(K, i, K->felt[2 * i], K->theta[i]) - face(K, i, K->felt[2 * i + 1], -K->theta[i]);
+    }
+    done += softjump_perstep(K, m, d, 1);
   }
   return done;
 }
