@@ -111,15 +111,18 @@ def _elapsed(fn) -> float:
     return time.perf_counter() - start
 
 
-def bench_task(steps: int) -> float:
+def bench_task(steps: int, repeats: int = 3) -> float:
     env = suite.load("bhsba", "crawl", task_kwargs={"random": 0})
-    env.reset()
     action = env.task.action_map.to_normalised([20e3, 0.0])  # 20 kPa on the positive face
     n_control = max(steps // env._n_sub_steps, 1)
-    start = time.perf_counter()
-    for _ in range(n_control):
-        env.step(action)
-    return n_control * env._n_sub_steps / (time.perf_counter() - start)
+    best = 0.0
+    for _ in range(repeats):  # the same episode each time, best of them: the load varies
+        env.reset()
+        start = time.perf_counter()
+        for _ in range(n_control):
+            env.step(action)
+        best = max(best, n_control * env._n_sub_steps / (time.perf_counter() - start))
+    return best
 
 
 def main(argv=None) -> int:

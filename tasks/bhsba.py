@@ -188,11 +188,27 @@ class Physics(mujoco.Physics):
 
     def spine_angles(self) -> np.ndarray:
         """Spine joint angles (rad)."""
-        return np.array([self.named.data.qpos[name][0] for name in self._joints])
+        return self.data.qpos[self._spine_qpos()]  # fancy indexing: a copy
+
+    def _spine_qpos(self) -> list[int]:
+        """The spine joints' qpos addresses, looked up once (name lookups cost more than the
+        step's arithmetic)."""
+        cached = self.__dict__.get("_spine_qpos_cache")
+        if cached is None or cached[0] is not self.model.ptr:
+            m = self.model.ptr
+            cached = (m, [int(m.joint(name).qposadr[0]) for name in self._joints])
+            self.__dict__["_spine_qpos_cache"] = cached
+        return cached[1]
 
     def centroid_velocity(self) -> np.ndarray:
         """Velocity of the body's centroid site (m/s)."""
-        return self.named.data.sensordata["framelinvel_centroid"].copy()
+        cached = self.__dict__.get("_velocity_adr_cache")
+        if cached is None or cached[0] is not self.model.ptr:
+            sensor = self.model.ptr.sensor("framelinvel_centroid")
+            adr = int(sensor.adr[0])
+            cached = (self.model.ptr, slice(adr, adr + int(sensor.dim[0])))
+            self.__dict__["_velocity_adr_cache"] = cached
+        return self.data.sensordata[cached[1]].copy()
 
     def object_height(self) -> float:
         """Height of the grasped object's centre (m)."""
