@@ -3,7 +3,8 @@
 Prints steps per second for (1) one bare `mj_step(nstep=N)` call over the same jump (the
 baseline), (2) a Python loop of single `mj_step` calls, (3) `simulate_jump` (chunked stepping
 plus contact and trajectory sampling every 0.1 ms), (4) the dm_control `pillar` task
-(interleaved, best of three), and the wall time of one `design pillar` (80 mm, 130 mm) on 2
+(interleaved, best of three; against the jump's raw rate, a different trajectory), (5) the
+pillar task at 20 kPa, below p_c, against raw `mj_step` over that same trajectory, and the wall time of one `design pillar` (80 mm, 130 mm) on 2
 threads and on 1 (`SOFTJUMP_THREADS`; best of two, uncached). Ratios, not absolute figures, compare.
 """
 
@@ -60,6 +61,29 @@ def task_steps_per_s(n_control: int = 200) -> float:
     return n_control * env._n_sub_steps / elapsed
 
 
+def task_and_raw_below_snap(n_control: int = 100, pressure_pa: float = 20e3) -> tuple[float, float]:
+    """The pillar task at a supply below p_c (it never snaps) and raw `mj_step(m, d, n)` over
+    the same control steps of the same episode with the same control: the same trajectory."""
+    env = suite.load("jumper", "pillar", task_kwargs={"random": 0})
+    action = env.task.action_map.to_normalised([pressure_pa])
+    n_sub = env._n_sub_steps
+    env.reset()
+    start = time.perf_counter()
+    for _ in range(n_control):
+        env.step(action)
+    task = n_control * n_sub / (time.perf_counter() - start)
+    qpos = env.physics.data.qpos.copy()
+    env.reset()
+    m, d = env.physics.model.ptr, env.physics.data.ptr
+    start = time.perf_counter()
+    for _ in range(n_control):
+        d.ctrl[0] = pressure_pa
+        mujoco.mj_step(m, d, n_sub)
+    raw = n_control * n_sub / (time.perf_counter() - start)
+    assert (d.qpos == qpos).all(), "the task's trajectory differs from the raw replay"
+    return task, raw
+
+
 def design_s(threads: int, repeats: int = 2) -> tuple[float, float]:
     """Best wall time of one `design pillar` (80, 130) mm on `threads` threads (uncached), and
     the CPU time that run took (what a busy machine's share does not change)."""
@@ -90,12 +114,18 @@ def main(argv: list[str] | None = None) -> None:
         loops.append(raw_steps_per_s(n_steps, python_loop=True))
     raw, loop, sim = max(raws), max(loops), max(sims)
     task = max(task_steps_per_s() for _ in range(2))
+    below = [task_and_raw_below_snap() for _ in range(3)]  # interleaved, best of each
+    below_task, below_raw = max(b[0] for b in below), max(b[1] for b in below)
     serial, threaded = design_s(1), design_s(2)
     print(f"load average          {os.getloadavg()[0]:10.2f}")
     print(f"raw mj_step(nstep)    {raw:10.0f} steps/s   1.00")
     print(f"python mj_step loop   {loop:10.0f} steps/s   {loop / raw:.2f}")
     print(f"simulate_jump         {sim:10.0f} steps/s   {sim / raw:.2f}")
     print(f"dm_control pillar     {task:10.0f} steps/s   {task / raw:.2f}")
+    print(
+        f"pillar below p_c      {below_task:10.0f} steps/s   {below_task / below_raw:.2f}"
+        f" (raw over the task's own trajectory: {below_raw:.0f} steps/s)"
+    )
     print(
         f"design pillar 80/130  {threaded[0]:10.2f} s on 2 threads ({threaded[1]:.2f} CPU s), "
         f"{serial[0]:.2f} s on 1 ({serial[1]:.2f} CPU s)"
