@@ -106,3 +106,15 @@ def test_crawl_task_native_is_the_python_reference_bit_for_bit(monkeypatch):
     for a, b in zip(run(True), run(False), strict=True):
         for x, y in zip(a, b, strict=True):
             np.testing.assert_array_equal(x, y)
+
+
+def test_another_hook_keeps_the_python_path():
+    p = BhsbaParams()
+    m = model.compile_model("crawler", p)
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, 0)
+    drv = driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"}, per_step=True)
+    calls = []
+    drv.before_physics_step = lambda m_, d_: calls.append(d_.time)
+    drv.step(m, d, np.array([20e3, 0.0]), 25)
+    assert len(calls) == 25 and drv._kernel_for[3] is None
