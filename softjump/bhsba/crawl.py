@@ -71,7 +71,8 @@ class DirectionalFeet:
         """Tangential contact force on each pad along the crawl direction (N, + forward).
 
         Runs before every physics step, so it stays in plain Python over the few contacts
-        (numpy's per-call overhead on 4-element arrays costs more than the arithmetic).
+        (numpy's per-call overhead on 4-element arrays costs more than the arithmetic); the
+        driver's C kernel (softjump.bhsba.native) does the same in `pads_update`.
         """
         out = [0.0] * len(self.pad_ids)
         if d.ncon == 0:
@@ -169,8 +170,9 @@ def crawl(
     hinge = m.joint("spine_hinge")
     qadr, dadr = int(hinge.qposadr[0]), int(hinge.dofadr[0])
     d.qpos[qadr] += start_offset_rad
-    # Per step: the pads decide in Python before every step anyway, and the gait's sensitivity
-    # makes the held torques' O(dt) change visible (SBA ensemble 105 -> 110 mm/s, in its spread).
+    # Per step: the pads decide before every step anyway (in C with the torques where the
+    # kernel builds, softjump.bhsba.native), and the gait's sensitivity makes the held torques'
+    # O(dt) change visible (SBA ensemble 105 -> 110 mm/s, in its spread).
     driver = SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"}, per_step=True)
     along = np.array([math.cos(slope_rad), 0.0, math.sin(slope_rad)])
     if pad_direction not in (1, -1):

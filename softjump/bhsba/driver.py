@@ -168,8 +168,8 @@ class SpineDriver:
         motors: dict[str, str],
         per_step: bool | None = None,
     ):
-        """`per_step`: evaluate the elastic and pressure torques in Python before every physics
-        step (the reference). Otherwise (the default, at raw MuJoCo speed) they are linearised
+        """`per_step`: evaluate the elastic and pressure torques before every physics step (the
+        reference; in C where `native`, bit for bit the Python `apply`). Otherwise (the default, at raw MuJoCo speed) they are linearised
         about the joint angle at every supply step and held as MuJoCo's own joint spring,
         damper and constant torques until the next: the hold's error is second order in the
         ~1 ms swing of the angle (tests/test_bhsba_driver_hold.py bounds it). None: PER_STEP."""
