@@ -16,7 +16,6 @@ from softjump import pneumatics, validation
 from softjump.fourchamber import analytic
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 
-
 # A line this close to its command is at it (1e-6 of the 100 kPa supply; not a physical
 # constant): it is set to the command, and from then on, while the command stays, the felt
 # pressures are a fixed point of `step`, which returns them without recomputing.
