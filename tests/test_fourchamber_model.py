@@ -133,6 +133,22 @@ def test_finger_follows_whatever_calibration_it_loads(tmp_path):
     assert_allclose(sim.angle_rad, expected, rtol=3e-3)
 
 
+def test_the_finger_runs_on_the_shipped_3d_unit_file():
+    """`unit_fem3d.json` (issue 14, not the default: README "which should become the default")
+    is selectable: the finger loads it and bends by its curves, 56.3 deg at 100 kPa in two
+    chambers (the file's own value), below the default's 63.3 deg and the seed FEM's 66 deg."""
+    cal = calibration.load(
+        "fourchamber", "unit_fem3d", required=unit_analytic.REQUIRED,
+        required_curves=unit_analytic.REQUIRED_CURVES,
+    )  # fmt: skip
+    spec, handles, mech = finger_model.finger_spec(P, cal)
+    assert mech.source == "fem"
+    m = spec.compile()
+    sim = settle((m, mujoco.MjData(m), handles, mech), [100 * KPA, 100 * KPA, 0, 0])
+    assert_allclose(sim.angle_rad, cal.value("bend_angle_dual_100kpa_rad"), rtol=3e-3)
+    assert sim.angle_rad < math.radians(60.0)
+
+
 def test_non_monotonic_calibration_is_rejected(tmp_path):
     cal = _calibration_with(tmp_path, lambda p: 1.0 if p < 50e3 else 0.2)
     with pytest.raises(calibration.CalibrationError, match="rise strictly"):
