@@ -18,6 +18,9 @@ FILES = [
     ("fourchamber", "unit_fem"),
     ("bhsba", "sba"),
     ("bhsba", "sba_fem"),
+    ("jumper", "shell_fem3d"),
+    ("fourchamber", "unit_fem3d"),
+    ("bhsba", "sba_fem3d"),
 ]
 
 

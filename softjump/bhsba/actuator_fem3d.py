@@ -1,26 +1,6 @@
 """The BH-SBA's soft bending actuator in 3D (softjump.fem3d): pressure-angle map, chord squeeze.
-
-Writes `models/bhsba/calibration/sba_fem3d.json` (source "fem"; `softjump calibrate`). No robot
-loads it by default (softjump/fem/README.md, "3D FEM").
-
-Section: Table S1 as `softjump.calibration.actuator_analytic.INPUTS` reads it (models/bhsba/README.md):
-20 mm wide, 14 mm thick, 70 mm long; each face's 2 x 6 mm chambers (2 mm along the length,
-6 mm deep, 16 mm span between 2 mm side walls) under a 1 mm roof, the two faces' chambers
-interleaved along the length (offset by half the 8 mm pitch), 2 mm walls, 4 mm solid ends.
-Ecoflex-50 Yeoh C10 0.019, C20 0.0009, C30 -4.75e-6 MPa (seed 002 §5), mixed P2/P1.
-
-Model: the chambered length is periodic with pitch 8 mm, and the mid-planes of a face A chamber
-(z = 0) and of the next face B chamber (z = 4 mm) are mirror planes when the actuator bends
-uniformly. So one half pitch between them, half the width (x >= 0 mirror), represents the
-chambered 62 mm: z = 0 held in z, z = 4 mm held plane (z = d + s_y y, `constraints.plane_face`).
-With N = 62 / 4 = 15.5 half pitches (ASSUMPTION: the 4 mm solid ends neither bend nor stretch,
-a stiffening error of 2 x 4 / 70), the bend is theta = 2 N atan(s_y) / 2 = N alpha, and the
-torque about the actuator's axis T = dPi_actuator / d theta = dPi_half-pitch / d alpha (per
-actuator, both halves of the width). Face A's chamber is pressurised.
-- Free bending (nothing held): theta(p) for p up to the seed's 160 kPa or the first failure.
-- Held map: theta held and the centroid axis (y = 0) shortened by a prescribed strain; with the
-  spine's chord squeeze eps(theta) = 1 - theta / (2 tan(theta / 2)) (seed S-2, as
-  `actuator_analytic.spine_strain`) and without it (eps = 0): T(p, theta) at theta = -60 .. 60 deg.
+Writes `models/bhsba/calibration/sba_fem3d.json` (source "fem"; `softjump calibrate`); model and
+mesh: models/bhsba/README.md, "Calibration: sba_fem3d.json".
 """
 
 from __future__ import annotations
@@ -39,6 +19,8 @@ from softjump.fem3d.progress import Progress
 REQUIRES = "ngsolve"  # softjump.calibration.run skips this file without the fem3d extra
 GENERATOR = "softjump.bhsba.actuator_fem3d"
 NAME = "sba_fem3d"
+# The file's notes: a fixed pointer to its README section (prose there is not data).
+NOTES = "See models/bhsba/README.md, 'Calibration: sba_fem3d.json'"
 MATERIAL = materials.Yeoh(0.019e6, 0.0009e6, -4.75e-6 * 1e6)  # Ecoflex-50, seed 002 §5 (Pa)
 SHIPPED_REFINEMENT = 1.0  # elements per mm (maxh = 1 mm / refinement)
 CHECK_REFINEMENT = 0.75
@@ -255,12 +237,6 @@ def write(result: Result | None = None, refinement: float = SHIPPED_REFINEMENT, 
         inputs=inputs(refinement),
         values=result.values,
         curves=result.curves,
-        notes=(
-            "3D FEM (softjump.fem3d, NGSolve) of the soft bending actuator's periodic half "
-            "pitch (Table S1 section as actuator_analytic.INPUTS, Ecoflex-50 Yeoh, seed 002 §5); "
-            "free bend and the spine-held torque with / without S-2's chord squeeze. "
-            "first_failure_pressure_pa = -1: no failure up to 160 kPa; free_angle_at_X = -1: "
-            "not reached."
-        ),
+        notes=NOTES,
         path=path,
     )

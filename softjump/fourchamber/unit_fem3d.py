@@ -1,30 +1,6 @@
-"""The four-chamber PneuNet unit in 3D (softjump.fem3d): bends, moment-angle map, k.
-
-Writes `models/fourchamber/calibration/unit_fem3d.json` (source "fem"; `softjump calibrate`),
-the same keys and curves as `unit.json` / `unit_fem.json` (`unit_analytic.REQUIRED`; curves
-`single_chamber` / `dual_chamber` with `pressure_pa`, `unit_angle_rad`, `blocked_moment_nm`)
-plus the moment-angle relation under an external load (`moment_angle_dual_100kpa`,
-`moment_angle_dual_50kpa`): the map a finger needs to hold an object. No robot loads it by
-default (softjump/fem/README.md, "3D FEM").
-
-Model (seed 001 §2: a square prism, a cruciform constraint layer at the centroid splitting it
-into four chambers, gaps in the strain layer between adjacent chambers; Table 2 lost, so the
-dimensions are `SECTION`, each stated below and in models/fourchamber/README.md):
-- One half unit, z from the chamber's mid-plane (z = 0, a mirror plane: u_z = 0) to the
-  mid-gap plane (z = l/2). In a chain whose units bend alike (seed §3 assumption 4) the mid-gap
-  plane is a mirror plane too: that face (the constraint layer's cross, all that crosses the
-  gap) stays plane, frictionless, its plane z = d + s_x x + s_y y free (`constraints.plane_face`).
-  The unit angle is theta_u = 2 atan(|s|); n = 7 units bend the finger by 7 theta_u.
-- The end wall's gap face may reach its mirror image (the neighbour's end wall) but not cross
-  it: penalty contact across the gap (`constraints.mirror_contact`).
-- Rigid motion in the section's plane is removed by multipliers on the mid-plane face's mean
-  u_x, u_y and twist (no stiffness added). Two chambers (phi = 90 deg) use the x = 0 mirror
-  plane (half the section); one chamber (phi = 45 deg) the whole section.
-- The blocked moment holds s at zero; the moment-angle map holds s at set values: the moment
-  per unit is dPi_half / d alpha (alpha = atan s, the half unit's end rotation; the unit is two
-  mirrored halves, theta_u = 2 alpha), the reaction of the held s times (1 + s^2).
-- Yeoh C10 = 0.16 MPa, C20 = 0.02 MPa (seed 001 §2.2), mixed P2/P1, kappa = 1000 mu.
-Nothing is fitted: the bends at 100 kPa are compared with the seed FEM's 50 / 66 deg.
+"""The four-chamber PneuNet unit in 3D (softjump.fem3d): bends, moment-angle map, k. Writes
+`models/fourchamber/calibration/unit_fem3d.json` (source "fem"; `softjump calibrate`); model and
+mesh: models/fourchamber/README.md, "Calibration: unit_fem3d.json".
 """
 
 from __future__ import annotations
@@ -43,6 +19,8 @@ from softjump.fourchamber import unit_analytic
 REQUIRES = "ngsolve"  # softjump.calibration.run skips this file without the fem3d extra
 GENERATOR = "softjump.fourchamber.unit_fem3d"
 NAME = "unit_fem3d"
+# The file's notes: a fixed pointer to its README section (prose there is not data).
+NOTES = "See models/fourchamber/README.md, 'Calibration: unit_fem3d.json'"
 REQUIRED = unit_analytic.REQUIRED
 # Our reading of the lost Table 2 (ASSUMPTIONS, none sized to a result; models/fourchamber/
 # README.md "3D FEM reading"): the analytic section's 16 mm square and 1 mm cruciform (seed
@@ -300,13 +278,6 @@ def write(result: Result | None = None, refinement: float = SHIPPED_REFINEMENT, 
         inputs=inputs(refinement),
         values=result.values,
         curves=result.curves,
-        notes=(
-            "3D FEM of one PneuNet unit (softjump.fem3d, NGSolve): half unit between the "
-            "chamber's and the gap's mirror planes, Yeoh C10 0.16 / C20 0.02 MPa (seed 001 "
-            "§2.2), section softjump.fourchamber.unit_fem3d.SECTION (ASSUMPTIONS: 16 mm square, "
-            "1 mm cruciform continuous through the gaps, 1 mm walls, 1.5 mm gaps); nothing "
-            "fitted. influence_k: the seed's balance fitted to these FEM dual points. "
-            "Moment-angle curves: moment per unit (N m) against unit angle (rad), chambers 1+2."
-        ),
+        notes=NOTES,
         path=path,
     )

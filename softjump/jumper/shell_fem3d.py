@@ -1,33 +1,6 @@
 """The jumper's body in 3D with the T-incision (softjump.fem3d): p-V path, snap, U_s, angles.
-
-Writes `models/jumper/calibration/shell_fem3d.json` (source "fem"; `softjump calibrate`). No
-robot loads it by default (softjump/fem/README.md, "3D FEM").
-
-Body: seed 000 §2.2 as `softjump.jumper.body.BODY` reads it (the 2D module's
-axisymmetric body: tube, cap, film, inward spherical shell; sharp junction corners), revolved.
-Materials: neo-Hookean, mu = 2 MPa shell / tube / film, 0.5 MPa cap (seed 000 §2.1), times the
-2D calibration's fitted pressure scale `shell_calibration.PRESSURE_SCALE` (1.968; it stands for the
-unresolved junction stiffness, softjump/fem/README.md "Jumper shell"), so that the 3D path is
-comparable with the shipped `shell.json` (p_c 28.25 kPa). Mixed P2/P1, kappa = 1000 mu.
-
-T-incision (seed 000 §2.1-2.2: a through-thickness T, both branches meeting at the shell's
-centre, l_1 = l_2 = 4 mm; the body is symmetric about the vertical branch): half model y >= 0.
-- The vertical branch (l_1, along the meridian from the pole toward +x, in the symmetry plane
-  y = 0) is a slit whose two faces are mirror images: on that strip of the plane the symmetry
-  condition u_y = 0 is replaced by contact with the mirror, y + u_y >= 0 (penalty).
-- The horizontal branch (l_2, through the pole along y; l_2 / 2 in the half model) is cut out
-  of the shell as a thin slot of width `SLIT_WIDTH_M` (ASSUMPTION: 0.1 mm, the blade's kerf);
-  each face may reach the slot's mid-plane x = 0 but not cross it (contact with the mirror of
-  the other face, a closed-slit reading: exact while the slot's two sides move symmetrically).
-- "The incision keeps closed before snapping" (§2.2): the cavity stays sealed along the whole
-  quasi-static path (the leak through the opening cut during the snap is the air ejection the
-  seed's U_a, Eq. 4, accounts for separately).
-Path: volume control to just past the pressure maximum (p_c, V_1, theta_1), then the snap at
-fixed p_c by descent (`solver.Model.relax`) to the post-snap state (V_2, theta_2; U_s by
-Eq. 1 from the two states' energies), then the snapped body unloaded to p = 0 (monostable?).
-Supports: multipliers on the tube foot's mean u_x, u_z and its mean rotation about y (a free
-body, as the 2D model's one z support). Without incision the same code makes a 90 deg wedge
-(two symmetry planes) for the comparison with the 2D axisymmetric path.
+Writes `models/jumper/calibration/shell_fem3d.json` (source "fem"; `softjump calibrate`); model
+and mesh: models/jumper/README.md, "Calibration: shell_fem3d.json".
 """
 
 from __future__ import annotations
@@ -47,6 +20,8 @@ from softjump.jumper import shell_calibration
 REQUIRES = "ngsolve"  # softjump.calibration.run skips this file without the fem3d extra
 GENERATOR = "softjump.jumper.shell_fem3d"
 NAME = "shell_fem3d"
+# The file's notes: a fixed pointer to its README section (prose there is not data).
+NOTES = "See models/jumper/README.md, 'Calibration: shell_fem3d.json'"
 REQUIRED = (
     "snap_pressure_pa",
     "snap_volume_change_m3",
@@ -486,14 +461,6 @@ def write(result: Result | None = None, refinement: float = SHIPPED_REFINEMENT, 
         inputs=inputs(refinement),
         values=result.values,
         curves=result.curves,
-        notes=(
-            "3D FEM (softjump.fem3d, NGSolve) of the jumper body with the T-incision, half "
-            "model symmetric about the vertical branch; seed 000 §2.2 geometry, neo-Hookean "
-            "2.0 / 0.5 MPa times the 2D calibration's pressure scale 1.968. Incision: a "
-            "through-cut that stays closed (contact with the mirror faces), cavity sealed on "
-            "the quasi-static path. Path to the pressure maximum by volume control; the snap "
-            "at fixed p_c and the unloading to p = 0 by descent (pseudo-transient "
-            "continuation); U_s = p_c (V_2 - V_1) - (E_2 - E_1) (Eq. 1)."
-        ),
+        notes=NOTES,
         path=path,
     )
