@@ -106,8 +106,6 @@ def _bhsba_max_pressure_pa() -> tuple[float, float]:
     return (0.0, BhsbaParams().actuator.max_pressure_pa)
 
 
-
-
 def _swing(variant: str, pretension_m: float, pressure_pa: float) -> dict:
     """`softjump bhsba swing --variant V --pretension MM --pressure KPA --json`."""
     from softjump.bhsba import experiment, swing

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import sys
 from typing import Any
 
 import numpy as np
@@ -15,7 +16,11 @@ import scipy.sparse.linalg as spla
 
 from softjump.bhsba import actuator_analytic
 from softjump.calibration import files
-from softjump.fem import SOLVER_VERSION, beams, material
+from softjump.fem import (
+    SOLVER_VERSION,  # noqa: F401 (the generator interface: calibration.run reads it)
+    beams,
+    material,
+)
 from softjump.fem.material import DEFAULT_BULK_RATIO
 from softjump.fem.solver import ConvergenceError, Solver, State
 
@@ -346,7 +351,9 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
         "length_m": L,
         "section_width_m": g["section_width_m"],
         "section_thickness_m": g["section_thickness_m"],
-        "mass_per_length_kg_per_m": actuator_analytic.mass_per_length_kg_per_m(actuator_analytic.INPUTS),
+        "mass_per_length_kg_per_m": actuator_analytic.mass_per_length_kg_per_m(
+            actuator_analytic.INPUTS
+        ),
         "channel_volume_m3": sf.V0,
         "free_angle_at_20kpa_rad": float(np.interp(20.0e3, p_free, np.abs(ang_free))),
         "max_pressure_pa": end,
@@ -399,17 +406,10 @@ def write(
     result: Result | None = None, refinement: int = SHIPPED_REFINEMENT, path=None
 ) -> files.Calibration:
     result = result or compute(refinement)
-    return files.write(
-        actuator_analytic.ROBOT,
-        NAME,
-        source="fem",
-        generator=GENERATOR,
-        solver_version=SOLVER_VERSION,
-        inputs=inputs(refinement),
-        values=result.values,
-        curves=result.curves,
-        notes=NOTES + ("\nEnds: " + result.ended if result.ended else ""),  # where the FEM stopped
-        path=path,
+    ended = "\nEnds: " + result.ended if result.ended else ""  # where the FEM stopped
+    module = sys.modules[__name__]
+    return files.write_generated(
+        module, actuator_analytic.ROBOT, result, refinement, path, notes=NOTES + ended
     )
 
 

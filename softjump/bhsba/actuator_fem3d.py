@@ -7,13 +7,20 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import sys
 from typing import Any
 
 import numpy as np
 
 from softjump.bhsba import actuator_analytic
 from softjump.calibration import files
-from softjump.fem3d import SOLVER_VERSION, constraints, geometry, materials, solver
+from softjump.fem3d import (
+    SOLVER_VERSION,  # noqa: F401 (the generator interface: calibration.run reads it)
+    constraints,
+    geometry,
+    materials,
+    solver,
+)
 from softjump.fem3d.progress import Progress
 
 REQUIRES = "ngsolve"  # softjump.calibration.run skips this file without the fem3d extra
@@ -228,15 +235,4 @@ def compute(refinement: float = SHIPPED_REFINEMENT, progress: bool = True) -> Re
 def write(result: Result | None = None, refinement: float = SHIPPED_REFINEMENT, path=None):
     """Write sba_fem3d.json (atomically, via softjump.calibration.write)."""
     result = result or compute(refinement)
-    return files.write(
-        "bhsba",
-        NAME,
-        source="fem",
-        generator=GENERATOR,
-        solver_version=SOLVER_VERSION,
-        inputs=inputs(refinement),
-        values=result.values,
-        curves=result.curves,
-        notes=NOTES,
-        path=path,
-    )
+    return files.write_generated(sys.modules[__name__], "bhsba", result, refinement, path)

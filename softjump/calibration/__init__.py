@@ -13,4 +13,11 @@ from softjump.calibration.files import (
     write,
 )
 
-__all__ = ["Calibration", "CalibrationError", "load", "require_curves", "values_if_shipped", "write"]
+__all__ = [
+    "Calibration",
+    "CalibrationError",
+    "load",
+    "require_curves",
+    "values_if_shipped",
+    "write",
+]

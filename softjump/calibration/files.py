@@ -27,6 +27,7 @@ import json
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
+from types import ModuleType
 from typing import Any
 
 from softjump import jsonio, paths
@@ -294,3 +295,22 @@ def values_if_shipped(robot: str, name: str, keys: tuple[str, ...]) -> dict[str,
         return {}
     cal = load(robot, name, required=keys)
     return {key: cal.value(key) for key in keys}
+
+
+def write_generated(
+    generator: ModuleType, robot: str, result: Any, refinement: float, path=None, notes=None
+) -> Calibration:
+    """Write a FEM calibration generator's `result` (with `.values`, `.curves`) atomically: the
+    module's NAME, GENERATOR, SOLVER_VERSION, `inputs(refinement)` and NOTES (or `notes`)."""
+    return write(
+        robot,
+        generator.NAME,
+        source="fem",
+        generator=generator.GENERATOR,
+        solver_version=generator.SOLVER_VERSION,
+        inputs=generator.inputs(refinement),
+        values=result.values,
+        curves=result.curves,
+        notes=generator.NOTES if notes is None else notes,
+        path=path,
+    )

@@ -9,13 +9,18 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import sys
 from typing import Any
 
 import numpy as np
 from scipy import optimize
 
 from softjump.calibration import files
-from softjump.fem import SOLVER_VERSION, beams, material
+from softjump.fem import (
+    SOLVER_VERSION,  # noqa: F401 (the generator interface: calibration.run reads it)
+    beams,
+    material,
+)
 from softjump.fem.material import DEFAULT_BULK_RATIO
 from softjump.fem.solver import Solver
 from softjump.fourchamber import unit_analytic
@@ -296,15 +301,4 @@ def write(
 ) -> files.Calibration:
     """Write `models/fourchamber/calibration/unit_fem.json` (only once the result is complete)."""
     result = result or compute(refinement)
-    return files.write(
-        "fourchamber",
-        NAME,
-        source="fem",
-        generator=GENERATOR,
-        solver_version=SOLVER_VERSION,
-        inputs=inputs(refinement),
-        values=result.values,
-        curves=result.curves,
-        notes=NOTES,
-        path=path,
-    )
+    return files.write_generated(sys.modules[__name__], "fourchamber", result, refinement, path)

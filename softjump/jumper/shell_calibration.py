@@ -8,13 +8,17 @@ models/jumper/README.md, "Calibration: shell.json".
 from __future__ import annotations
 
 import dataclasses
+import sys
 from typing import Any
 
 import numpy as np
 
 from softjump.calibration import files
 from softjump.constants import ATMOSPHERIC_PRESSURE_PA
-from softjump.fem import SOLVER_VERSION, material
+from softjump.fem import (
+    SOLVER_VERSION,  # noqa: F401 (the generator interface: calibration.run reads it)
+    material,
+)
 from softjump.fem.material import DEFAULT_BULK_RATIO
 from softjump.jumper import shell_fem, shell_mesh, shell_seed
 from softjump.jumper.body import BODY, CAP_SHEAR_MODULUS_PA, SHELL_SHEAR_MODULUS_PA
@@ -179,15 +183,4 @@ def write(
 ) -> files.Calibration:
     """Compute (unless given) and atomically write models/jumper/calibration/shell.json."""
     result = result or compute(refinement)
-    return files.write(
-        "jumper",
-        NAME,
-        source="fem",
-        generator=GENERATOR,
-        solver_version=SOLVER_VERSION,
-        inputs=inputs(refinement),
-        values=result.values,
-        curves=result.curves,
-        notes=NOTES,
-        path=path,
-    )
+    return files.write_generated(sys.modules[__name__], "jumper", result, refinement, path)

@@ -7,12 +7,19 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import sys
 from typing import Any
 
 import numpy as np
 
 from softjump.calibration import files
-from softjump.fem3d import SOLVER_VERSION, constraints, geometry, materials, solver
+from softjump.fem3d import (
+    SOLVER_VERSION,  # noqa: F401 (the generator interface: calibration.run reads it)
+    constraints,
+    geometry,
+    materials,
+    solver,
+)
 from softjump.fem3d.progress import Progress
 from softjump.jumper import body as jumper_body
 from softjump.jumper import shell_calibration
@@ -452,15 +459,4 @@ def compute(
 def write(result: Result | None = None, refinement: float = SHIPPED_REFINEMENT, path=None):
     """Write shell_fem3d.json (atomically, via softjump.calibration.write)."""
     result = result or compute(refinement)
-    return files.write(
-        "jumper",
-        NAME,
-        source="fem",
-        generator=GENERATOR,
-        solver_version=SOLVER_VERSION,
-        inputs=inputs(refinement),
-        values=result.values,
-        curves=result.curves,
-        notes=NOTES,
-        path=path,
-    )
+    return files.write_generated(sys.modules[__name__], "jumper", result, refinement, path)
