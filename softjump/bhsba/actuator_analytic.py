@@ -60,6 +60,18 @@ INPUTS = {
     "map_max_angle_rad": 1.5707963267948966,  # torque_map range +-90 deg: the gripper's 85 deg stop
     "map_angle_points": 73,  # 2.5 deg steps
 }
+# The section's dimensions among INPUTS (m), as the FEM calibrations read them.
+SECTION_KEYS = (
+    "length_m",
+    "section_width_m",
+    "section_thickness_m",
+    "channel_gap_m",
+    "channel_depth_m",
+    "side_wall_m",
+    "chamber_wall_m",
+    "roof_m",
+    "end_wall_m",
+)
 
 
 def bending_stiffness_n_m2(inputs: dict = INPUTS) -> float:

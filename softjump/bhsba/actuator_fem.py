@@ -37,19 +37,7 @@ CHECK_REFINEMENT = 1
 YEOH_PA = (0.019e6, 0.0009e6, -4.75e-6 * 1e6)  # seed 002 section 5, Ecoflex-50, MPa -> Pa
 GEOMETRY = {
     k: actuator_analytic.INPUTS[k]
-    for k in (
-        "length_m",
-        "section_width_m",
-        "section_thickness_m",
-        "channel_gap_m",
-        "channel_depth_m",
-        "side_wall_m",
-        "chamber_wall_m",
-        "roof_m",
-        "end_wall_m",
-        "density_kg_per_m3",
-        "max_pressure_pa",
-    )
+    for k in (*actuator_analytic.SECTION_KEYS, "density_kg_per_m3", "max_pressure_pa")
 }
 # Map grids (numerics): the spine holds the actuators within the stops, +-60 deg (Table S1).
 MAP_ANGLES_RAD = tuple(np.radians(np.arange(-60.0, 61.0, 15.0)).tolist())

@@ -43,18 +43,7 @@ _D, _SX, _SY, _MY = range(4)
 
 def geometry_inputs() -> dict[str, float]:
     """The section dimensions used (m), from actuator_analytic.INPUTS."""
-    keys = (
-        "length_m",
-        "section_width_m",
-        "section_thickness_m",
-        "channel_gap_m",
-        "channel_depth_m",
-        "side_wall_m",
-        "chamber_wall_m",
-        "roof_m",
-        "end_wall_m",
-    )
-    return {k: actuator_analytic.INPUTS[k] for k in keys}
+    return {k: actuator_analytic.INPUTS[k] for k in actuator_analytic.SECTION_KEYS}
 
 
 def inputs(refinement: float = SHIPPED_REFINEMENT) -> dict[str, Any]:
