@@ -168,7 +168,7 @@ def test_shipped_jumper_file_answers_the_post_snap_questions():
     and below the rectangle p_c (V_2 - V_1) (the path lies below p_c between V_1 and V_2),
     theta_2 past the tube axis (> 90 deg) and theta_1 short of it, the monostability verdict
     consistent with the unloaded volume, and the validation page's 3D comparison shows it."""
-    from softjump import validate
+    from softjump import validate_page
 
     v = files.load("jumper", shell_fem3d.NAME, required=shell_fem3d.REQUIRED).values
     v1, v2, p_c = v["snap_volume_change_m3"], v["post_snap_volume_change_m3"], v["snap_pressure_pa"]
@@ -177,5 +177,5 @@ def test_shipped_jumper_file_answers_the_post_snap_questions():
     assert v["theta_1_rad"] < math.pi / 2 < v["theta_2_rad"]
     monostable = v["volume_change_at_zero_pressure_m3"] < 0.5 * v1
     assert v["monostable_at_zero_pressure"] == float(monostable)
-    page = "\n".join(validate.fem3d_section(["jumper"]))
+    page = "\n".join(validate_page.fem3d_section(["jumper"]))
     assert f"{v['snap_energy_j'] * 1e3:.4g} mJ (`shell_fem3d.json`)" in page

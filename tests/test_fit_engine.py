@@ -8,7 +8,7 @@ import json
 import numpy as np
 import pytest
 
-from softjump import robots, validate
+from softjump import robots, validate, validate_page
 from softjump.calibration import CalibrationError
 from softjump.cli import main
 from softjump.fit import engine, synthetic
@@ -217,16 +217,16 @@ def test_validate_lists_every_record_and_renders_the_page(tmp_path, registered, 
     assert all(r["pass"] for r in rows if r["id"] != "projectile/energy")  # checks predicted
     summary = validate.summary(rows)
     assert summary["check_total_count"] == 3 and summary["check_passed_count"] == 2
-    page = validate.render_page(["projectile"], {"projectile": records}, {"projectile": fit_path})
+    page = validate_page.render_page(["projectile"], {"projectile": records}, {"projectile": fit_path})
     for record in records:
         assert f"`{record.id}`" in page
     assert "Calibration 8/8 passed, check 2/3 passed" in page and "### Findings" in page
     assert "(validation/projectile_range_m.png)" in page
-    assert page == validate.render_page(
+    assert page == validate_page.render_page(
         ["projectile"], {"projectile": records}, {"projectile": fit_path}
     )
     pytest.importorskip("matplotlib")
-    out = validate.write_page(
+    out = validate_page.write_page(
         ["projectile"],
         tmp_path / "validation.md",
         {"projectile": records},
@@ -298,8 +298,8 @@ def test_a_problems_default_fitted_set_is_what_a_plain_fit_fits():
 @pytest.mark.slow  # every robot's records, simulations included (~80 s on 2 loaded cores)
 def test_the_committed_validation_page_is_current():
     """docs/validation.md is what `softjump validate --out docs/validation.md` writes now."""
-    page = validate.default_page()
-    assert page.read_text() == validate.render_page(list(robots.ROBOTS))
+    page = validate_page.default_page()
+    assert page.read_text() == validate_page.render_page(list(robots.ROBOTS))
 
 
 def test_conditions_outside_the_model_fail_the_fit_and_are_listed_by_validate():
@@ -329,7 +329,7 @@ def test_validate_names_a_stale_fit_and_takes_a_fit_file(tmp_path, registered, c
         parse_record({**records[0].to_dict(), "value": 4.0}, robot="projectile"),
         *records[1:],
     ]
-    page = validate.render_page(["projectile"], {"projectile": changed}, {"projectile": fit_file})
+    page = validate_page.render_page(["projectile"], {"projectile": changed}, {"projectile": fit_file})
     assert "**Stale**" in page and str(fit_file) in page
     assert main(["validate", "jumper", "bhsba", "--fit", str(fit_file)]) == 2
 

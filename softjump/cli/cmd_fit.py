@@ -156,7 +156,7 @@ def _fit_state(report: dict[str, Any]) -> dict[str, Any]:
 
 
 def _validate(args: argparse.Namespace) -> dict | None:
-    from softjump import validate
+    from softjump import validate, validate_page
     from softjump.records import load_records
 
     robots = [_check_robot(r) for r in args.robots]
@@ -173,12 +173,12 @@ def _validate(args: argparse.Namespace) -> dict | None:
     if args.fit and len(robots) != 1:
         raise InputError(f"--fit needs exactly one ROBOT, got {robots}")
     if args.out:  # before the (long) reports: a folder that is not there, plots without matplotlib
-        validate.check_page_destination(args.out, plots=not args.no_plots)
+        validate_page.check_page_destination(args.out, plots=not args.no_plots)
     reports = {r: validate.report(r, records.get(r), args.fit) for r in robots}
     if args.out:
-        text = validate.render_page(robots, reports=reports)
+        text = validate_page.render_page(robots, reports=reports)
         try:
-            page = validate.write_page_text(args.out, text, reports, plots=not args.no_plots)
+            page = validate_page.write_page_text(args.out, text, reports, plots=not args.no_plots)
         except ImportError as err:
             raise InputError(
                 f"plots need matplotlib (pip install softjump[plots]), or pass --no-plots: {err}"
