@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from softjump import replay, suite
+from softjump import geom_meshes, replay, suite
 from softjump.cli import main
 from softjump.validation import InputError
 
@@ -111,7 +111,7 @@ def test_geometry_round_trip_matches_mujoco_world_poses(recorded):
     _, data, physics = recorded
     model, mj_data = physics.model.ptr, physics.data.ptr
     mujoco.mj_forward(model, mj_data)
-    drawn = replay._drawn_geoms(model)
+    drawn = geom_meshes.drawn_geoms(model)
     assert len(data["meshes"]) == len(drawn) == model.ngeom
     static = data["static_transforms"]
     for geom in drawn:
@@ -143,7 +143,7 @@ def test_primitive_tessellation_has_mujoco_sizes():
     model = MEDIA.Physics.from_xml_string(MEDIA._XML).model.ptr
 
     def mesh(name):
-        return replay.geom_mesh(model, model.geom(name).id)[0].astype(float)
+        return geom_meshes.geom_mesh(model, model.geom(name).id)[0].astype(float)
 
     size = {name: model.geom(name).size for name in ("post", "ball", "marker", "sign_pole")}
     box = mesh("post")
@@ -166,7 +166,7 @@ def test_primitive_tessellation_has_mujoco_sizes():
 
 
 def test_quaternion_order():
-    assert_allclose(replay.wxyz_to_xyzw(np.array([0.1, 0.2, 0.3, 0.4])), [0.2, 0.3, 0.4, 0.1])
+    assert_allclose(geom_meshes.wxyz_to_xyzw(np.array([0.1, 0.2, 0.3, 0.4])), [0.2, 0.3, 0.4, 0.1])
 
 
 def test_neutral_action_without_a_scripted_policy(media, tmp_path):
