@@ -11,7 +11,7 @@ import pytest
 from softjump import robots, validate, validate_page
 from softjump.calibration import CalibrationError
 from softjump.cli import main
-from softjump.fit import engine, synthetic
+from softjump.fit import engine, fitfile, synthetic
 from softjump.fit.problem import Unknown
 from softjump.records import RecordError, parse_record, records_document
 
@@ -109,13 +109,13 @@ def test_write_and_check_round_trip(tmp_path, reseal_calibration):
     )
     path = tmp_path / "fit.json"
     result = engine.fit(problem, records, progress=False)
-    cal = engine.write_fit(result, problem, records, path=path)
+    cal = fitfile.write_fit(result, problem, records, path=path)
     assert (
         cal.source == "fit" and cal.values["launch_angle_rad"] == result.values["launch_angle_rad"]
     )
     assert cal.values["launch_angle_rad_sigma"] == result.uncertainties["launch_angle_rad"]
     assert cal.inputs["records_sha256"] == result.records_sha256
-    assert engine.check_fit(problem, records, path=path)["ok"] is True
+    assert fitfile.check_fit(problem, records, path=path)["ok"] is True
     changed = [
         *records[:-3],
         parse_record({**records[-3].to_dict(), "value": 1.0}, robot=synthetic.ROBOT),
@@ -126,15 +126,15 @@ def test_write_and_check_round_trip(tmp_path, reseal_calibration):
         match=r"stale, its inputs differ in \['record_ids', "
         r"'records_sha256'\]|stale, its inputs differ in \['records_sha256'\]",
     ):
-        engine.check_fit(problem, changed, path=path)
+        fitfile.check_fit(problem, changed, path=path)
     raw = json.loads(path.read_text())
     raw["values"]["launch_angle_rad"] = 0.7
     path.write_text(json.dumps(raw))  # a hand edit: refused by the file's content hash
     with pytest.raises(CalibrationError, match="values/launch_angle_rad does not match"):
-        engine.check_fit(problem, records, path=path)
+        fitfile.check_fit(problem, records, path=path)
     resealed = reseal_calibration(raw, path)  # hashes made to fit: the refit still disagrees
     with pytest.raises(CalibrationError, match="launch_angle_rad: shipped 0.7"):
-        engine.check_fit(problem, records, path=resealed)
+        fitfile.check_fit(problem, records, path=resealed)
 
 
 class _Interrupted(synthetic.ProjectileProblem):
@@ -208,7 +208,7 @@ def test_validate_lists_every_record_and_renders_the_page(tmp_path, registered, 
     problem, records = synthetic.ProjectileProblem(), synthetic.synthetic_records()
     records.append(_unsupported())
     fit_path = tmp_path / "fit.json"
-    engine.write_fit(engine.fit(problem, records, progress=False), problem, records, fit_path)
+    fitfile.write_fit(engine.fit(problem, records, progress=False), problem, records, fit_path)
     rows = validate.validate("projectile", records, fit_path=fit_path)
     assert [r["id"] for r in rows] == [r.id for r in records]
     by_id = {r["id"]: r for r in rows}
@@ -342,7 +342,7 @@ def test_write_fit_refuses_other_records_and_bench_help_runs(tmp_path):
     problem, records = synthetic.ProjectileProblem(), synthetic.synthetic_records()
     result = engine.fit(problem, records, progress=False)
     with pytest.raises(CalibrationError, match="fitted to other records"):
-        engine.write_fit(result, problem, records[2:], path=tmp_path / "fit.json")
+        fitfile.write_fit(result, problem, records[2:], path=tmp_path / "fit.json")
     assert not (tmp_path / "fit.json").exists()
     script = Path(__file__).resolve().parents[1] / "scripts" / "bench_fit.py"
     done = subprocess.run(

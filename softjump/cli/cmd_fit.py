@@ -82,7 +82,7 @@ def _records(robot: str, data: list[str]):
 
 
 def _fit(args: argparse.Namespace) -> dict | None:
-    from softjump.fit import engine
+    from softjump.fit import engine, fitfile
     from softjump.fit.problem import select_unknowns
     from softjump.robots import fit_problem
 
@@ -92,7 +92,7 @@ def _fit(args: argparse.Namespace) -> dict | None:
         raise InputError(f"--global-points must be >= 1, got {args.global_points!r}")
     records = _records(args.robot, args.data)
     if args.check:
-        return engine.check_fit(problem, records, path=args.out, progress=not args.quiet)
+        return fitfile.check_fit(problem, records, path=args.out, progress=not args.quiet)
     try:
         result = engine.fit(
             problem,
@@ -102,10 +102,10 @@ def _fit(args: argparse.Namespace) -> dict | None:
             global_points=args.global_points,
         )
     except KeyboardInterrupt:
-        target = args.out or engine.default_path(problem)
+        target = args.out or fitfile.default_path(problem)
         print(f"softjump fit: interrupted; {target} not written", file=sys.stderr)
         raise
-    calibration = engine.write_fit(result, problem, records, path=args.out)
+    calibration = fitfile.write_fit(result, problem, records, path=args.out)
     out = {"path": str(calibration.path), **result.to_dict()}
     if args.json:
         return out
