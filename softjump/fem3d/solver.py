@@ -15,31 +15,18 @@ quadratically; `ConvergenceError` (an InputError) names the control value where 
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import time
 from collections.abc import Callable
 
 from softjump.fem3d import cavity, materials, require
+from softjump.fem3d.continuation import ArcLengthSteps
+from softjump.fem3d.relaxation import Relaxation
+from softjump.fem3d.state import ConvergenceError, State
 from softjump.validation import InputError
 
 
-class ConvergenceError(InputError):
-    """Newton did not converge; carries the control and its value."""
-
-
-@dataclasses.dataclass
-class State:
-    """One converged equilibrium."""
-
-    pressure_pa: float
-    volume_m3: float
-    control: float
-    iterations: int
-    scalars: tuple[float, ...] = ()
-
-
-class Model:
+class Model(ArcLengthSteps, Relaxation):
     """A hyperelastic body meshed with NGSolve, its supports, cavity and extra energies.
 
     Args:
@@ -249,214 +236,6 @@ class Model:
                 break
         self.wall_time_s += time.perf_counter() - t0
         raise ConvergenceError(f"Newton ({control} control) did not converge in {it} iterations")
-
-    def newton_arclength(
-        self,
-        origin: tuple[float, float],
-        tangent: tuple[float, float],
-        ds: float,
-        scales: tuple[float, float],
-        held_scalars=(),
-        maxit: int = 25,
-        rtol: float = 1e-8,
-    ) -> int:
-        """Riks step in the (mean displacement w, pressure p) plane from `origin`.
-
-        The constraint t_w (w - w0) / w_s + t_p (p - p0) / p_s = ds (the normal plane through
-        the point ds along the unit tangent t) passes limit points in p and in w alike.
-        """
-        (w0, p0), (tw, tp), (ws, ps) = origin, tangent, scales
-
-        def dp_of(hu_a: float, hb: float, p: float) -> float:
-            rhs = ds - tw * (hu_a - w0) / ws - tp * (p - p0) / ps
-            return rhs / (tw * hb / ws + tp / ps)
-
-        return self._newton_bordered(held_scalars, maxit, rtol, dp_of)
-
-    def arclength_weights(self, length_m: float, pressure_pa: float):
-        """Diagonal weights of the Riks norm: 1/(n L^2) on the n displacement dofs (an RMS),
-        1/P^2 on the pressure, 0 on the pressure field q and the global scalars."""
-        w = self.gf.vec.CreateVector()
-        arr = w.FV().NumPy()
-        arr[:] = 0.0
-        n_u = self.fes.components[0].ndof
-        arr[:n_u] = 1.0 / (n_u * length_m**2)
-        arr[self.dofs_lam] = 1.0 / pressure_pa**2
-        return w
-
-    def newton_riks(self, x_pred, tangent, weights, held_scalars=(), maxit: int = 25, rtol=1e-8):
-        """Riks step on the whole state: the solution on the hyperplane through the predictor
-        x_pred normal to `tangent` in the weighted norm (robust where a projection of the path
-        onto a few variables has a cusp). Starts from the current state."""
-        ng = self.ng
-        wt = tangent.CreateVector()
-        wt.FV().NumPy()[:] = tangent.FV().NumPy() * weights.FV().NumPy()
-        lam = self.dofs_lam
-        diff = tangent.CreateVector()
-
-        def dp_of_state(da, db):
-            diff.data = self.gf.vec + da - x_pred
-            num = ng.InnerProduct(wt, diff)
-            den = ng.InnerProduct(wt, db) + wt[lam]
-            return -num / den
-
-        return self._newton_bordered(held_scalars, maxit, rtol, None, dp_of_state)
-
-    def _newton_bordered(
-        self, held_scalars, maxit: int, rtol: float, dp_of=None, dp_of_state=None
-    ) -> int:
-        """Displacement control: u, p with mean(w(u)) = delta, bordered on K (two solves).
-
-        R(u, p) = R_int(u) - p dV/du is linear in p, so dV/du = R(u, p) - R(u, p + 1) exactly.
-        Newton: du = a + dp b with K a = -R, K b = dV/du, and dp from h . (u + du) = delta.
-        K, the tangent at fixed pressure, is symmetric: NGSolve's sparse LDL^T factorises it;
-        it is singular only exactly at a pressure maximum, which the steps never hit.
-        """
-        ng = self.ng
-        a = self._form("pressure")
-        free = ng.BitArray(self.fes.FreeDofs())
-        free.Clear(self.dofs_lam)
-        for i in held_scalars:
-            free.Clear(self.dofs_scalars[i])
-        res = self.gf.vec.CreateVector()
-        res1 = self.gf.vec.CreateVector()
-        dv = self.gf.vec.CreateVector()
-        backup = self.gf.vec.CreateVector()
-        da = self.gf.vec.CreateVector()
-        db = self.gf.vec.CreateVector()
-        tol = (rtol**2) * self.energy_scale
-        target = self.delta.Get()
-        t0 = time.perf_counter()
-        p_scale = 1.0e3 * max(1.0, abs(self.pressure()))
-        for it in range(1, maxit + 1):
-            p = self.pressure()
-            a.AssembleLinearization(self.gf.vec)
-            a.Apply(self.gf.vec, res)
-            self.gf.vec[self.dofs_lam] = p + p_scale
-            a.Apply(self.gf.vec, res1)
-            self.gf.vec[self.dofs_lam] = p
-            dv.data = (1.0 / p_scale) * (res - res1)
-            inv = a.mat.Inverse(free, inverse="sparsecholesky")
-            da.data = -1.0 * (inv * res)
-            db.data = inv * dv
-            hb = ng.InnerProduct(self._h, db)
-            hu_a = ng.InnerProduct(self._h, self.gf.vec) + ng.InnerProduct(self._h, da)
-            if not math.isfinite(hb) or abs(hb) < 1e-300:
-                break
-            if dp_of_state is not None:
-                dp = dp_of_state(da, db)
-                gap = 0.0
-            else:
-                dp = (target - hu_a) / hb if dp_of is None else dp_of(hu_a, hb, p)
-                gap = 0.0 if dp_of is not None else target - hu_a
-            da.data += dp * db
-            err = abs(ng.InnerProduct(da, res))
-            if not math.isfinite(err):
-                break
-            # damping: halve a step whose residual is not finite or grows 100x (a far guess)
-            r0 = res.Norm()
-            backup.data = self.gf.vec
-            for _ in range(6):
-                self.gf.vec.data += da
-                self.gf.vec[self.dofs_lam] = p + dp
-                a.Apply(self.gf.vec, res1)
-                r1 = res1.Norm()
-                if math.isfinite(r1) and r1 < 100.0 * r0:
-                    break
-                self.gf.vec.data = backup
-                da.data *= 0.5
-                dp *= 0.5
-            self.newton_iterations += 1
-            if err < tol and abs(gap) < 1e-9 * self.length_scale:
-                self.wall_time_s += time.perf_counter() - t0
-                return it
-            if err > 1e6 * self.energy_scale:
-                break
-        self.wall_time_s += time.perf_counter() - t0
-        raise ConvergenceError(f"Newton (displacement control) did not converge in {it} iterations")
-
-    def elastic_energy(self) -> float:
-        """Stored energy of the current state (J): materials, contact and penalty terms, and
-        the multiplier terms (zero at equilibrium); without the pressure's potential."""
-        ng = self.ng
-        if "energy" not in self._forms:
-            a = ng.BilinearForm(self.fes, symmetric=True)
-            a += ng.Variation(self._internal())
-            self._forms["energy"] = a
-        damping = getattr(self, "_damping", None)
-        c = damping[0].Get() if damping else 0.0
-        if damping:
-            damping[0].Set(0.0)
-        e = float(self._forms["energy"].Energy(self.gf.vec))
-        if damping:
-            damping[0].Set(c)
-        return e
-
-    def relax(
-        self,
-        pressure_pa: float,
-        held_scalars=(),
-        c0: float | None = None,
-        max_steps: int = 150,
-        tol_m: float | None = None,
-        progress=None,
-    ) -> State:
-        """Equilibrium at a prescribed pressure reached by descent from the current state:
-        pseudo-transient continuation (an implicit gradient flow). Each step minimises
-        Pi(u) + c/2 int |u - u_n|^2 dX (Pi the potential at this pressure, u_n the last step),
-        c in Pa/m^2 (default mu / L^2, L the body's size) shrinking by 3x (1.5x) after steps of
-        <= 4 (<= 6) Newton iterations, growing 2x after > 8 and 4x after a failed one. The path
-        passes limit points the way the body snaps at fixed pressure and ends at a stable
-        equilibrium (a local minimum of Pi, within the model's symmetry). Done when a step
-        moves no point by more than `tol_m` (1e-6 L) and a last undamped Newton converges.
-        """
-        ng = self.ng
-        if getattr(self, "_damping", None) is None:
-            c_par = ng.Parameter(0.0)
-            u_prev = ng.GridFunction(self.fes)
-            self._damping = (c_par, u_prev)
-            up = u_prev.components[0]
-            self.add_energy(lambda mm: 0.5 * c_par * ng.InnerProduct(mm.u - up, mm.u - up), ng.dx)
-        c_par, u_prev = self._damping
-        mu = max(m.shear_modulus_pa for m in self.regions.values())
-        c = c0 if c0 is not None else mu / self.length_scale**2
-        c_min = 1.0e-8 * mu / self.length_scale**2
-        tol = tol_m if tol_m is not None else 1.0e-6 * self.length_scale
-        n_u = self.fes.components[0].ndof
-        self.gf.vec[self.dofs_lam] = pressure_pa
-        saved = self.gf.vec.CreateVector()
-        for step in range(max_steps):
-            u_prev.vec.data = self.gf.vec
-            saved.data = self.gf.vec
-            c_par.Set(c)
-            try:
-                its = self.newton("pressure", held_scalars, maxit=12)
-            except ConvergenceError:
-                self.gf.vec.data = saved
-                c *= 4.0
-                continue
-            moved = float(abs(self.gf.vec.FV().NumPy()[:n_u] - u_prev.vec.FV().NumPy()[:n_u]).max())
-            if progress is not None:
-                progress(self, step, c, moved)
-            if moved < tol or c <= c_min:
-                saved.data = self.gf.vec
-                c_par.Set(0.0)
-                try:
-                    its = self.newton("pressure", held_scalars, maxit=12)
-                    return self.state(pressure_pa, its)
-                except ConvergenceError:
-                    self.gf.vec.data = saved
-                    c_par.Set(c)
-            if its <= 4:
-                c /= 3.0
-            elif its <= 6:
-                c /= 1.5
-            elif its > 8:
-                c *= 2.0
-        c_par.Set(0.0)
-        raise ConvergenceError(
-            f"relaxation at {pressure_pa:.6g} Pa did not settle in {max_steps} steps"
-        )
 
     def reaction(self, control: str, scalar: int) -> float:
         """Residual of a held global scalar: the generalised force conjugate to it."""
