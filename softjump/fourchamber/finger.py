@@ -29,7 +29,7 @@ import mujoco
 import numpy as np
 
 from softjump import calibration as calibration_files
-from softjump.fourchamber import analytic, unit_analytic
+from softjump.fourchamber import analytic, unit_analytic, unit_moment_angle
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 
 ROBOT = "fourchamber"
@@ -47,6 +47,10 @@ class FingerMechanics:
     # `curves.pressure_pa`; used by `FingerDrive` (pressure-dependent hinge stiffness).
     secant_single_nm_per_rad: tuple[float, ...] = ()
     secant_dual_nm_per_rad: tuple[float, ...] = ()
+    # Where the tables come from: "secant" (blocked moment / free angle of the pressure curves)
+    # or "moment_angle" (the file's moment-angle curves, `unit_moment_angle`).
+    stiffness_source: str = "secant"
+    moment_angle: tuple[unit_moment_angle.MomentAngleCurve, ...] = ()
 
     def secant_stiffness_nm_per_rad(self, pressures_pa: np.ndarray) -> float:
         """Hinge stiffness for chamber pressures: each superposition term's secant K(p) =
@@ -108,6 +112,17 @@ class FingerMechanics:
             )  # fmt: skip
             ratio[~np.isfinite(ratio)] = ratio[np.isfinite(ratio)][0]  # p = 0: first point's
             secants.append(tuple(np.interp(curves.pressure_pa, p, ratio)))
+        source = "secant"
+        moment_angle = unit_moment_angle.curves_of(cal)
+        if moment_angle:  # a file with moment-angle curves: the hinges resist as they say
+            grid = np.asarray(curves.pressure_pa)
+            dual, single = unit_moment_angle.stiffness_table_nm_per_rad(
+                grid, secants[1], secants[0], moment_angle,
+                lambda p: curves.angle_rad("dual", p) / params.n_units,
+            )  # fmt: skip
+            secants = [tuple(single.tolist()), tuple(dual.tolist())]
+            stiffness = float(np.interp(params.max_pressure_pa, grid, dual))
+            source = "moment_angle"
         return cls(
             curves=curves,
             stiffness_nm_per_rad=stiffness,
@@ -117,6 +132,8 @@ class FingerMechanics:
             source=cal.source,
             secant_single_nm_per_rad=secants[0],
             secant_dual_nm_per_rad=secants[1],
+            stiffness_source=source,
+            moment_angle=moment_angle,
         )
 
 

@@ -36,16 +36,25 @@ class Finger:
         gravity: bool = False,
         supply: ChamberSupply | None = None,
         reset: bool = True,
+        tip_moment_nm=None,
     ) -> analytic.Bend:
         """Drive the chambers with `command_pa` for `seconds`; the bend at the end.
 
         Without `supply` the pressures act at once (static check); with one they follow it.
+        `tip_moment_nm` (3,) is an external couple on the tip body, N m, in the finger's base
+        frame (a pure moment: every unit carries it).
         """
         m, d = self.model, self.data
         m.opt.gravity[:] = (0.0, 0.0, -GRAVITY_M_PER_S2) if gravity else (0.0, 0.0, 0.0)
         if reset:
             mujoco.mj_resetData(m, d)
             self.drive.reset()
+        tip = m.body(self.handles.tip_body).id
+        d.xfrc_applied[tip] = 0.0
+        if tip_moment_nm is not None:
+            mujoco.mj_kinematics(m, d)
+            base = d.xmat[m.body(self.handles.base_body).id].reshape(3, 3)
+            d.xfrc_applied[tip, 3:] = base @ np.asarray(tip_moment_nm, dtype=float)
         n_sub = max(1, round(CONTROL_DT_S / m.opt.timestep))
         felt = analytic.check_pressures(command_pa, self.params.max_pressure_pa)
         for _ in range(max(1, round(seconds / CONTROL_DT_S))):
