@@ -10,6 +10,7 @@ from dm_control.suite import base
 from dm_control.utils import containers, rewards
 
 from softjump import actions, paths, validation
+from softjump.fourchamber import finger as finger_lib
 from softjump.fourchamber import gripper as gripper_lib
 from softjump.fourchamber import gripper_model
 from softjump.fourchamber.params import DEFAULT
@@ -29,8 +30,12 @@ _TASKS = {"grasp": "gripper/grasp", "screw": "gripper/screw_bulb"}
 _START_TURN = 0.1
 
 
-def get_model_and_assets(scene: str):
-    """The scene XML string (generated whole by `fourchamber.gripper_model`) and no assets."""
+def get_model_and_assets(scene: str, mechanics=None):
+    """The scene XML string (generated whole by `fourchamber.gripper_model`) and no assets.
+
+    With `mechanics` (a `FingerMechanics`) the scene is generated in memory on it."""
+    if mechanics is not None:
+        return gripper_model.scene_xml(scene, DEFAULT, mechanics), {}
     return paths.model_file("fourchamber", _SCENES[scene]).read_text(), {}
 
 
@@ -44,14 +49,15 @@ def _env(physics, task, time_limit, environment_kwargs):
 @SUITE.add("benchmarking")
 def grasp(
     time_limit=_GRASP_TIME_LIMIT, random=None, environment_kwargs=None, objects=None,
-    dynamics=True, hysteresis=True,
+    dynamics=True, hysteresis=True, unit=None,
 ):  # fmt: skip
     """Close on the object drawn for the episode (bulb, disk, glass, ball), lift and hold it.
 
     The arm lifts the palm on a fixed schedule (close 1 s, lift 50 mm, hold); the actions are
     the 12 chamber pressures, each in [-1, 1] for 0-100 kPa (`Gripper`). `dynamics` /
     `hysteresis` switch the pneumatics parts off;
-    `objects` (names) restricts the draw.
+    `objects` (names) restricts the draw; `unit` names the fingers' unit calibration
+    (`fourchamber` "unit_fem3d", ...; None: the default `unit.json`).
     """
     validation.task_kwargs(
         _TASKS["grasp"], time_limit, random, environment_kwargs, dynamics=dynamics,
@@ -69,31 +75,37 @@ def grasp(
         if not isinstance(name, str):
             raise validation.InputError(f"{_TASKS['grasp']}: objects: {name!r} is not a name")
         gripper_model.object_named(name)
-    physics = Physics.from_xml_string(*get_model_and_assets("grasp"))
-    physics.configure(scene="grasp", dynamics=dynamics, hysteresis=hysteresis)
+    mech = None if unit is None else finger_lib.mechanics_for(unit)
+    physics = Physics.from_xml_string(*get_model_and_assets("grasp", mech))
+    physics.configure(scene="grasp", dynamics=dynamics, hysteresis=hysteresis, mechanics=mech)
     return _env(physics, Gripper("grasp", names, random=random), time_limit, environment_kwargs)
 
 
 @SUITE.add("benchmarking")
 def screw_bulb(
     time_limit=_SCREW_TIME_LIMIT, random=None, environment_kwargs=None, dynamics=True,
-    hysteresis=True,
+    hysteresis=True, unit=None,
 ):  # fmt: skip
-    """Turn the bulb into its E27 socket (thread pitch 3.63 mm); reward for seated depth."""
+    """Turn the bulb into its E27 socket (thread pitch 3.63 mm); reward for seated depth.
+
+    `unit` names the fingers' unit calibration (None: the default `unit.json`)."""
     validation.task_kwargs(
         _TASKS["screw"], time_limit, random, environment_kwargs, dynamics=dynamics,
         hysteresis=hysteresis,
     )  # fmt: skip
-    physics = Physics.from_xml_string(*get_model_and_assets("screw"))
-    physics.configure(scene="screw", dynamics=dynamics, hysteresis=hysteresis)
+    mech = None if unit is None else finger_lib.mechanics_for(unit)
+    physics = Physics.from_xml_string(*get_model_and_assets("screw", mech))
+    physics.configure(scene="screw", dynamics=dynamics, hysteresis=hysteresis, mechanics=mech)
     return _env(physics, Gripper("screw", (), random=random), time_limit, environment_kwargs)
 
 
 class Physics(mujoco.Physics):
     """Gripper physics whose step runs the chamber lines (195 ms, hysteresis) into the fingers."""
 
-    def configure(self, scene: str, dynamics: bool = True, hysteresis: bool = True) -> None:
-        _, handles, mech = gripper_model.gripper_spec(scene=scene)
+    def configure(
+        self, scene: str, dynamics: bool = True, hysteresis: bool = True, mechanics=None
+    ) -> None:
+        _, handles, mech = gripper_model.gripper_spec(scene=scene, mechanics=mechanics)
         self._handles, self._scene = handles, scene
         self._drive = gripper_lib.GripperDrive(
             self.model.ptr, handles, mech, dynamics=dynamics, hysteresis=hysteresis

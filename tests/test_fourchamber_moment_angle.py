@@ -119,3 +119,50 @@ def test_tip_moment_is_cleared_between_runs(rig):
     rig.run([p, p, 0.0, 0.0], 0.5, tip_moment_nm=[0.01, 0.0, 0.0])
     bend = rig.run([p, p, 0.0, 0.0], 1.5)
     assert_allclose(bend.angle_rad, rig.mechanics.curves.angle_rad("dual", p), rtol=3e-3)
+
+
+def test_seed_records_on_the_3d_map_use_its_curves():
+    """`FourChamberFit(unit=...)` computes the records on that file's map (the README's table):
+    the 3D bends are the file's, outside the seed's 5 % (56.3 vs 66, 45.0 vs 50 deg)."""
+    from softjump import records, validate
+    from softjump.fourchamber.fit import FourChamberFit
+
+    cal = _load("unit_fem3d")
+    bends = [r for r in records.robot_records("fourchamber") if r.quantity == "bend_angle_rad"]
+    rows = validate.validate("fourchamber", bends, problem=FourChamberFit("unit_fem3d"))
+    by_id = {r["id"].split("/")[1]: r for r in rows}
+    dual, single = by_id["dual_chamber_bend_100kpa"], by_id["single_chamber_bend_100kpa"]
+    assert_allclose(dual["model_value"], cal.value("bend_angle_dual_100kpa_rad"), rtol=1e-9)
+    assert_allclose(single["model_value"], cal.value("bend_angle_single_100kpa_rad"), rtol=1e-9)
+    assert dual["pass"] is False and single["pass"] is False
+    default = validate.validate("fourchamber", bends, problem=FourChamberFit())
+    assert all(r["pass"] for r in default)
+
+
+def test_gripper_on_the_3d_map_holds_the_ball_not_the_glass():
+    """Seed grasps at 100 kPa on the 3D map (README table): the ball is lifted; the 100 g glass
+    is not, its squeeze (~0.64 N) below what friction needs, m g / mu = 0.98 N (mu 1.0)."""
+    from softjump.constants import GRAVITY_M_PER_S2
+    from softjump.fourchamber import finger, finger_model, gripper, gripper_model
+
+    mech = finger.mechanics_for("unit_fem3d")
+    spec, hands, _ = gripper_model.gripper_spec(mechanics=mech)
+    compiled = (spec.compile(), hands, mech)
+    assert gripper.run_grasp("ball", 100 * KPA, compiled=compiled).held
+    glass = gripper.run_grasp("glass", 100 * KPA, compiled=compiled)
+    # MuJoCo takes the larger friction of the two geoms (README)
+    mu = max(gripper_model.OBJECTS["glass"].friction, finger_model.FINGER_FRICTION[0])
+    assert not glass.held
+    assert 0.3 < glass.squeeze_n * mu < glass.mass_kg * GRAVITY_M_PER_S2
+
+
+def test_gripper_task_takes_a_unit_calibration():
+    from softjump import suite
+
+    env = suite.load("gripper", "grasp", task_kwargs={"random": 0, "unit": "unit_fem3d"})
+    m = env.physics.model.ptr
+    joint = env.physics.handles.fingers[0].joints[0]
+    mech = FingerMechanics.load(P, _load("unit_fem3d"))
+    assert_allclose(m.jnt_stiffness[m.joint(joint).id], mech.stiffness_nm_per_rad, rtol=1e-3)
+    with pytest.raises(calibration.CalibrationError, match="no_such_unit"):
+        suite.load("gripper", "grasp", task_kwargs={"unit": "no_such_unit"})

@@ -137,6 +137,20 @@ class FingerMechanics:
         )
 
 
+def unit_calibration(unit: str):
+    """The `fourchamber` unit calibration named `unit` ("unit", "unit_fem", "unit_fem3d")."""
+    if not isinstance(unit, str):
+        raise calibration_files.CalibrationError(f"unit must be a calibration name, got {unit!r}")
+    return calibration_files.load(
+        ROBOT, unit, required=unit_analytic.REQUIRED, required_curves=unit_analytic.REQUIRED_CURVES
+    )
+
+
+def mechanics_for(unit: str | None, params: ActuatorParams = DEFAULT) -> FingerMechanics:
+    """The finger mechanics of unit calibration `unit` (None: the default, `unit.json`)."""
+    return FingerMechanics.load(params, None if unit is None else unit_calibration(unit))
+
+
 @dataclasses.dataclass(frozen=True)
 class FingerHandles:
     """Names of one finger's MuJoCo elements (all prefixed)."""

@@ -74,14 +74,18 @@ def settled_bend(
 
 
 def hysteresis_loop(
-    mode: str, params: ActuatorParams = DEFAULT, step_pa: float = 20.0e3, dwell_s: float = 0.5
+    mode: str,
+    params: ActuatorParams = DEFAULT,
+    step_pa: float = 20.0e3,
+    dwell_s: float = 0.5,
+    calibration=None,
 ) -> dict[str, np.ndarray]:
     """Seed §4.3 protocol in simulation: 0 -> 100 -> 0 kPa in 20 kPa steps every 0.5 s.
 
     Returns pressures and the simulated bend angles on inflation and deflation, and the loop
     width (deflation - inflation) / max angle at each pressure.
     """
-    rig = Finger(params)
+    rig = Finger(params, calibration)
     supply = ChamberSupply(params)
     levels = np.arange(0.0, params.max_pressure_pa + 1.0, step_pa)
     chambers = [1, 1, 0, 0] if mode == "dual" else [1, 0, 0, 0]

@@ -32,7 +32,7 @@ import math
 import numpy as np
 
 from softjump.fit.problem import Unknown
-from softjump.fourchamber import analytic, fitted
+from softjump.fourchamber import analytic, finger, fitted
 from softjump.fourchamber import crawler_model as crawler
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 from softjump.fourchamber.unit_analytic import DEFAULT_SECTION
@@ -127,11 +127,12 @@ def _curves(wall_thickness_m: float) -> analytic.UnitCurves:
     return analytic.analytic_curves(actuator({"wall_thickness_m": wall_thickness_m}))
 
 
-@functools.lru_cache(maxsize=2)
-def _hysteresis(mode: str) -> dict:
+@functools.lru_cache(maxsize=4)
+def _hysteresis(mode: str, unit: str | None = None) -> dict:
     from softjump.fourchamber import finger_rig
 
-    return finger_rig.hysteresis_loop(mode)
+    cal = None if unit is None else finger.unit_calibration(unit)
+    return finger_rig.hysteresis_loop(mode, calibration=cal)
 
 
 class FourChamberFit:
@@ -164,9 +165,14 @@ class FourChamberFit:
         "turns_bool",
     )
 
-    def __init__(self):
+    def __init__(self, unit: str | None = None):
+        """`unit` names the finger's unit calibration ("unit_fem3d", ...) for the finger and
+        gripper records (None: the default `unit.json`); the crawler keeps the default."""
         self.unknowns = unknowns()
         self._gaits = 0
+        self.unit = unit
+        self._mechanics = None if unit is None else finger.mechanics_for(unit)
+        self._gripper = None
 
     def supports(self, record) -> bool:
         return record.quantity in self._QUANTITIES
@@ -187,7 +193,8 @@ class FourChamberFit:
     def predict(self, values: dict[str, float], records) -> dict[str, float]:
         """Model value of each record (SI), the gait simulated once per setting."""
         act = actuator(values)
-        curves = _curves(act.wall_thickness_m)
+        mech = self._mechanics
+        curves = _curves(act.wall_thickness_m) if mech is None else mech.curves
         params = crawler_params(values)
         gaits: dict = {}
 
@@ -218,20 +225,24 @@ class FourChamberFit:
 
                 out[record.id] = finger_rig.response_time_s(float(c["pressure_pa"]), act)
             elif q == "hysteresis_width_fraction":
-                loop = _hysteresis("single" if c["chambers"] == "1" else "dual")
+                loop = _hysteresis("single" if c["chambers"] == "1" else "dual", self.unit)
                 inner = (loop["pressure_pa"] > 0) & (loop["pressure_pa"] < DEFAULT.max_pressure_pa)
                 out[record.id] = float(np.mean(loop["width"][inner]))
             elif q == "deflation_above_inflation_bool":
-                loop = _hysteresis("single" if c["chambers"] == "1" else "dual")
+                loop = _hysteresis("single" if c["chambers"] == "1" else "dual", self.unit)
                 inner = slice(1, -1)
                 above = loop["deflation_angle_rad"][inner] > loop["inflation_angle_rad"][inner]
                 out[record.id] = float(bool(np.all(above)))
             elif q == "held_bool":
                 from softjump.fourchamber import gripper
 
-                out[record.id] = float(gripper.run_grasp(c["object"], c["pressure_pa"]).held)
+                if mech is not None and self._gripper is None:
+                    spec, hands, _ = gripper.gripper_spec(DEFAULT, mechanics=mech)
+                    self._gripper = (spec.compile(), hands, mech)
+                grasp = gripper.run_grasp(c["object"], c["pressure_pa"], compiled=self._gripper)
+                out[record.id] = float(grasp.held)
             elif q == "seated_bool":
-                out[record.id] = float(_screw_seated(float(c["time_limit_s"])))
+                out[record.id] = float(_screw_seated(float(c["time_limit_s"]), self.unit))
             elif q == "step_length_m":
                 out[record.id] = gait().mean_step_length_m
             elif q == "speed_m_per_s":
@@ -294,11 +305,12 @@ class FourChamberFit:
         ]
 
 
-def _screw_seated(time_limit_s: float) -> bool:
+def _screw_seated(time_limit_s: float, unit: str | None = None) -> bool:
     """The scripted twist gait (seed Fig. 18) seats the bulb within `time_limit_s`."""
     from softjump import suite
 
-    env = suite.load("gripper", "screw_bulb", task_kwargs={"random": 0, "time_limit": time_limit_s})
+    kwargs = {"random": 0, "time_limit": time_limit_s, **({"unit": unit} if unit else {})}
+    env = suite.load("gripper", "screw_bulb", task_kwargs=kwargs)
     policy = suite.policies("gripper")["screw_bulb"](env)
     ts = env.reset()
     while not ts.last():

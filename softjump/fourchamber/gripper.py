@@ -227,10 +227,12 @@ def payload_kg(
     params: GripperParams = DEFAULT_GRIPPER,
     tolerance_kg: float = 0.002,
     max_mass_kg: float = 2.0,
+    mechanics: finger.FingerMechanics | None = None,
 ) -> tuple[float, list[GraspResult]]:
-    """Largest mass of object `name` held through the protocol at `pressure_pa` (bisection)."""
+    """Largest mass of object `name` held through the protocol at `pressure_pa` (bisection);
+    `mechanics`: the fingers' (default: the shipped unit calibration's)."""
     object_named(name)
-    compiled = gripper_spec(actuator, params)
+    compiled = gripper_spec(actuator, params, mechanics)
     model_ = compiled[0].compile()
     trials = []
 

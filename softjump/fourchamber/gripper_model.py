@@ -327,9 +327,11 @@ def object_named(name: str) -> GraspObject:
     return OBJECTS[name]
 
 
-def scene_xml(scene: str, actuator: ActuatorParams = DEFAULT) -> str:
+def scene_xml(
+    scene: str, actuator: ActuatorParams = DEFAULT, mechanics: FingerMechanics | None = None
+) -> str:
     """The whole gripper scene XML ("grasp" or "screw"), generated from `gripper_spec`."""
-    spec, _, _ = gripper_spec(actuator, scene=scene)
+    spec, _, _ = gripper_spec(actuator, scene=scene, mechanics=mechanics)
     return mjcf.tidy_xml(spec.to_xml())
 
 
