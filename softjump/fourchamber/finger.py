@@ -15,6 +15,8 @@ Mechanics (seed 001 §3 assumption 4: every unit bends by the same central angle
   theta_u), so a free, weightless finger settles exactly there.
 - K is the dual-chamber secant at maximum pressure, K = p_max S_dual / theta_u,dual(p_max): the
   held-straight (blocked) moment at p_max is then the balance's p_max S_dual (seed §3.1).
+  A file with moment-angle curves (the 3D `unit_fem3d.json`) gives K(p) from them instead
+  (`unit_moment_angle`): the hinges resist an external moment as the curves say.
 
 The finger grows along its base frame's +z; phi is measured in that frame's x-y plane from +x
 (chamber 1 alone bends toward +x+y, chambers 1 and 2 toward +y).
