@@ -109,9 +109,17 @@ def test_mujoco_finger_under_a_tip_moment_deflects_as_the_file_says(rig, pressur
     m_ext = fraction * moment[0]
     expected = float(np.interp(m_ext, moment[::-1], angle[::-1]))
     p = pressure_kpa * KPA
+    curve = next(c for c in rig.mechanics.moment_angle if c.pressure_pa == p)
+    assert_allclose(curve.angle_rad_at(m_ext), expected, rtol=1e-12, atol=1e-15)
     bend = rig.run([p, p, 0.0, 0.0], 1.5, tip_moment_nm=[m_ext, 0.0, 0.0])
     assert abs(bend.angle_rad / P.n_units - expected) < ANGLE_TOL_OF_FREE * free
     assert_allclose(bend.direction_rad, np.pi / 2, atol=1e-6)
+
+
+def test_curve_refuses_a_moment_outside_it(rig):
+    curve = rig.mechanics.moment_angle[-1]
+    with pytest.raises(ValueError, match="outside the curve"):
+        curve.angle_rad_at(2.0 * curve.moment_nm[0])
 
 
 def test_tip_moment_is_cleared_between_runs(rig):
