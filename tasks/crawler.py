@@ -34,10 +34,13 @@ _HEADING_MARGIN = math.radians(45.0)  # rad
 _TARGET_HEADING_RANGE = (_HEADING_TOLERANCE, math.pi / 3.0)
 # Scripted crawl_to policy (a controller, not physics).
 _AIM_DEADBAND = math.radians(10.0)  # rad: forward cycles inside it
-_STEER_FRACTION = 0.9  # side-pair share of its steering cycles (turns ~11-20 deg each)
+# Side-pair share of its steering cycles: at 100 kPa, 19 deg and 20 mm forward per cycle (the
+# fitted released cup; s = 0.9 would turn 106 deg, past the deadband both ways).
+_STEER_FRACTION = 0.25
 # The scripted policies arch at the actuator's full 100 kPa (a controller choice): the seed's
-# own gait pressure, fitted to its 1.2 mm step (~22 kPa, `_PARAMS.arch_pressure_pa`), barely
-# turns the robot (models/fourchamber/README.md "Fit").
+# own gait pressure, fitted to its 1.2 mm step (~15 kPa, `_PARAMS.arch_pressure_pa`), steers
+# (15 deg per cycle) but steps 1.2 mm per cycle, too slow for 8-20 cm in 25 s
+# (models/fourchamber/README.md "Fit").
 _POLICY_ARCH_PRESSURE_PA = _ACTUATOR.max_pressure_pa
 _AIM_AT_HEADING = 0.05  # m: nearer than this, aim at the target heading, not the bearing
 # `crawl` starts from the home pose turned and shifted a little, drawn per episode: heading in

@@ -20,9 +20,12 @@ from softjump.fourchamber.params import DEFAULT as ACTUATOR
 from softjump.validation import InputError
 
 PARAMS = crawler.DEFAULT_CRAWLER
+# The released cup dragged flat with the held cup's friction (the assumption before the fit;
+# the fitted released cup skims the floor, models/fourchamber/README.md "Fit").
+DRAGGED = crawler.crawler_params(vented_cup_friction=PARAMS.friction)
 # The tests below that measure the robot arch it at the actuator's full 100 kPa (the tasks'
 # scripted policies do too); the default gait's pressure is fitted to the seed's 1.2 mm step
-# (~22 kPa, tests/test_fourchamber_fit.py).
+# (~15 kPa, tests/test_fourchamber_fit.py).
 FULL_PA = ACTUATOR.max_pressure_pa
 
 
@@ -82,20 +85,27 @@ def test_cup_pull_off_force_is_vacuum_times_area():
 
 
 def test_step_length_equals_the_analytic_arch_when_the_body_is_light():
-    """With the weight cut tenfold the gait's step is the closed form of the analytic bend, 5 %."""
-    result = crawler_gait.run_gait(3, gravity_scale=0.1, arch_pressure_pa=FULL_PA)
+    """With the weight cut tenfold the gait's step is the closed form of the analytic bend, 5 %
+    (the released cup dragged flat: its friction keeps it from sliding on by its momentum, which
+    the fitted skimming cup does, +7.5 % at g / 10)."""
+    result = crawler_gait.run_gait(3, gravity_scale=0.1, arch_pressure_pa=FULL_PA, params=DRAGGED)
     np.testing.assert_allclose(result.mean_step_length_m, result.predicted_step_length_m, rtol=0.05)
 
 
 def test_full_weight_step_matches_the_loaded_quasi_static_arch():
-    """At 1 g the sliding cup's friction (mu W/2 at the floor, below the hinges) and the weight
-    unbend the arch: the gait's step is the quasi-static chain's under those loads, within 12 %
-    (measured +4 % at 100 kPa, +11 % at 60 kPa; the chain ignores the cups' dynamics)."""
+    """At 1 g the sliding cup's friction (mu_v W/2 at the floor, below the hinges) and the weight
+    unbend the arch: the gait's step is the quasi-static chain's under those loads. Dragged flat
+    (mu_v 1): within 12 % (measured +4 % at 100 kPa, +11 % at 60 kPa; the chain ignores the cups'
+    dynamics), the arch unbent by > 15 %; the fitted skimming cup: within 5 % (-1 % at both)."""
     for pressure_pa in (60.0e3, 100.0e3):
-        result = crawler_gait.run_gait(3, arch_pressure_pa=pressure_pa)
+        result = crawler_gait.run_gait(3, arch_pressure_pa=pressure_pa, params=DRAGGED)
         assert result.mean_step_length_m < 0.85 * result.predicted_step_length_m
         np.testing.assert_allclose(
             result.mean_step_length_m, result.loaded_step_length_m, rtol=0.12
+        )
+        fitted = crawler_gait.run_gait(3, arch_pressure_pa=pressure_pa)
+        np.testing.assert_allclose(
+            fitted.mean_step_length_m, fitted.loaded_step_length_m, rtol=0.05
         )
 
 
@@ -158,16 +168,24 @@ def test_without_suction_the_inchworm_gets_nowhere():
 
 
 def test_crawler_turns_left_and_right_symmetrically():
-    """Chambers 1+4 turn left (+), 2+3 right (-); mirror images within 5 %; each cycle turns
-    less than the rigid-anchor bound 2 theta_t (cups that never slip, a fully straightened body)."""
-    left = crawler_gait.run_gait(3, steer="left", arch_pressure_pa=FULL_PA)
-    right = crawler_gait.run_gait(3, steer="right", arch_pressure_pa=FULL_PA)
-    assert math.degrees(left.mean_heading_change_rad) > 5.0
-    np.testing.assert_allclose(
-        -right.mean_heading_change_rad, left.mean_heading_change_rad, rtol=0.05
-    )
+    """Chambers 1+4 turn left (+), 2+3 right (-); mirror images within 5 %; with the released
+    cup dragged flat each cycle turns less than the rigid-anchor bound 2 theta_t (cups that
+    never slip, a fully straightened body). The fitted skimming cup turns the same way, more,
+    at the fitted gait's 15 kPa too (seed 001 §5.2 step 6; tests/test_fourchamber_fit.py)."""
     side_bend = analytic.bend_from_pressures([1e5, 0, 0, 1e5], ACTUATOR).angle_rad
-    assert max(left.heading_change_rad) < 2.0 * side_bend
+    turns = {}
+    for name, params in (("dragged", DRAGGED), ("fitted", PARAMS)):
+        left = crawler_gait.run_gait(3, steer="left", arch_pressure_pa=FULL_PA, params=params)
+        right = crawler_gait.run_gait(3, steer="right", arch_pressure_pa=FULL_PA, params=params)
+        assert math.degrees(left.mean_heading_change_rad) > 5.0
+        np.testing.assert_allclose(
+            -right.mean_heading_change_rad, left.mean_heading_change_rad, rtol=0.05
+        )
+        turns[name] = left.mean_heading_change_rad
+        if name == "dragged":
+            dragged_turns = left.heading_change_rad
+    assert max(dragged_turns) < 2.0 * side_bend
+    assert turns["fitted"] > turns["dragged"]
 
 
 def test_bad_input_is_named():

@@ -30,6 +30,8 @@ def test_seed_001_records_load_and_the_withheld_payload_is_not_one():
         "fourchamber/single_chamber_bend_100kpa",
         "fourchamber/dual_chamber_bend_100kpa",
         "fourchamber/crawler_step",
+        "fourchamber/crawler_turns_left",
+        "fourchamber/crawler_turns_right",
     }
     by_id = {r.id: r for r in recs}
     assert by_id["fourchamber/crawler_step"].value == pytest.approx(1.2e-3)  # seed 001 §5.2
@@ -49,10 +51,13 @@ def test_the_shipped_fit_is_the_default_and_inside_its_bounds():
     unfitted = crawler.crawler_params(fitted=False)
     assert unfitted.arch_pressure_pa == ACTUATOR.max_pressure_pa  # the old assumption
     assert unfitted.vented_cup_residual_fraction == 0.0
+    assert unfitted.vented_cup_friction == unfitted.friction  # dragged flat, the old assumption
+    assert crawler.DEFAULT_CRAWLER.vented_cup_friction == values["vented_cup_friction_ratio"]
 
 
 def test_each_calibration_record_is_met_within_its_tolerance_at_the_fit():
-    """The two FEM bends (seed 001 §2.2, 5 %) and the crawler's 1.2 mm step (§5.2, 10 %)."""
+    """The two FEM bends (seed 001 §2.2, 5 %), the crawler's 1.2 mm step (§5.2, 10 %) and its
+    turns both ways (Fig. 19d, > 1 deg per steering cycle)."""
     problem = fc_fit.FourChamberFit()
     used = engine.used_records(problem, _records())
     values = {u.name: u.default for u in problem.unknowns} | fitted.values()
@@ -71,6 +76,22 @@ def test_the_fitted_arch_is_what_shortens_the_step():
     assert fitted_gait.arch_pressure_pa == crawler.DEFAULT_CRAWLER.arch_pressure_pa
 
 
+def test_a_cup_slides_with_the_friction_of_the_vacuum_it_feels():
+    """The drive blends each cup's friction from the released cup's (no vacuum) to the held
+    cup's (full vacuum), linear in the felt vacuum, and writes it into the model's pads."""
+    from softjump.fourchamber import crawler_drive
+
+    params = crawler.crawler_params(vented_cup_friction=0.05, friction=1.0)
+    m = crawler.compile_scene(params)
+    drive = crawler_drive.CrawlerDrive(m, params)
+    vac = params.max_vacuum_pa
+    assert drive.cup_friction([0.0, vac]) == pytest.approx([0.05, 1.0])
+    assert drive.cup_friction([0.5 * vac, 2 * vac]) == pytest.approx([0.525, 1.0])
+    assert m.geom_friction[m.geom("floor").id, 0] == pytest.approx(0.05)  # the pair's max: cup's
+    with pytest.raises(Exception, match="vented_cup_friction"):
+        crawler.crawler_params(vented_cup_friction=-0.1)
+
+
 def test_a_partly_released_cup_keeps_part_of_the_vacuum():
     gait = crawler_gait.Gait(params=crawler.crawler_params(vented_cup_residual_fraction=0.25))
     front_anchored = gait.action(0.3)  # step 2: front held, rear vented
@@ -81,11 +102,15 @@ def test_a_partly_released_cup_keeps_part_of_the_vacuum():
 
 @pytest.mark.slow
 def test_a_fit_to_steps_the_crawler_made_recovers_its_arch_pressure():
-    """Synthetic record: the crawler's own mean step at 40 kPa (cycles 2-4), 10 % tolerance:
-    the fit of the arch pressure alone lands within its reported uncertainty (plus the step's
+    """Synthetic record: the crawler's own mean step at 40 kPa (cycles 2-4; the other unknowns
+    at the defaults the fit holds them at), 10 % tolerance: the fit of the arch pressure alone
+    lands within its reported uncertainty (plus the step's
     stick-slip noise, ~0.5 kPa) of 40 kPa."""
     truth = 40.0e3
-    step = crawler_gait.run_gait(fc_fit.GAIT_CYCLES, arch_pressure_pa=truth).mean_step_length_m
+    held = crawler.crawler_params(fitted=False)  # the unknowns the fit holds, at their defaults
+    step = crawler_gait.run_gait(
+        fc_fit.GAIT_CYCLES, arch_pressure_pa=truth, params=held
+    ).mean_step_length_m
     made = records.parse_record(
         {
             "id": "synthetic/step_40kpa",
@@ -99,7 +124,9 @@ def test_a_fit_to_steps_the_crawler_made_recovers_its_arch_pressure():
         robot="fourchamber",
     )
     problem = fc_fit.FourChamberFit()
-    result = engine.fit(problem, [made], progress=False, global_points=3, max_nfev=12)
+    result = engine.fit(
+        problem, [made], names=["arch_pressure_pa"], progress=False, global_points=3, max_nfev=12
+    )
     assert result.fitted == ("arch_pressure_pa",)
     assert result.cost < 0.05
     error = abs(result.values["arch_pressure_pa"] - truth)
@@ -124,6 +151,6 @@ def test_validate_lists_every_fourchamber_record(capsys):
             assert row["pass"] is True, row["id"]
     for obj in ("bulb", "disk", "glass", "ball"):  # seed §5.1: all four held
         assert by_id[f"fourchamber/grasp_{obj}"]["pass"] is True
-    # The finding the page states: the fitted gait's small arch does not steer.
-    assert by_id["fourchamber/crawler_turns_left"]["pass"] is False
+    # The fitted released cup (it skims the floor) lets the 1.2 mm gait steer both ways.
+    assert by_id["fourchamber/crawler_turns_left"]["pass"] is True
     assert by_id["fourchamber/von_mises_mean_active_dual"]["reason"]

@@ -9,7 +9,7 @@
   <worldbody>
     <light name="top" pos="0 0 1.5" dir="0 0 -1" directional="true"/>
     <geom name="floor" type="plane" size="2 2 0.05" material="grid" contype="1"
-          conaffinity="2" friction="1 0.005 0.0001"
+          conaffinity="2" friction="0.02688 0.005 0.0001"
           solref="0.002 1"/>
     <camera name="side" pos="0.1 -0.45 0.12" xyaxes="1 0 0 0 0.26 0.97"/>
   </worldbody>

@@ -64,6 +64,10 @@ class CrawlerDrive:
             side: [mjmodel.actuator(f"{side}_bend_{axis}").id for axis in "xy"] for side in SIDES
         }
         self._suction_ids = [mjmodel.actuator(f"{side}_suction").id for side in SIDES]
+        # Each cup's friction follows the vacuum it feels: the released cup's at none, the held
+        # cup's at full vacuum (CrawlerParams.vented_cup_friction).
+        self._model = mjmodel
+        self._pad_ids = [mjmodel.geom(f"{side}_cup_pad").id for side in SIDES]
 
     def reset(self) -> None:
         self.lines.reset(0.0)
@@ -102,7 +106,15 @@ class CrawlerDrive:
             data.ctrl[self._bend_ids[side]] = finger.chamber_controls(
                 pressures, self.mechanics, self.actuator
             )
-        data.ctrl[self._suction_ids] = self.vacuum.felt_pressure_pa
+        felt_vacuum = self.vacuum.felt_pressure_pa
+        data.ctrl[self._suction_ids] = felt_vacuum
+        self._model.geom_friction[self._pad_ids, 0] = self.cup_friction(felt_vacuum)
+
+    def cup_friction(self, felt_vacuum_pa) -> np.ndarray:
+        """Sliding friction of each cup on the floor at the vacuum it feels (Pa)."""
+        held = np.clip(np.asarray(felt_vacuum_pa, dtype=float) / self.params.max_vacuum_pa, 0, 1)
+        released = self.params.vented_cup_friction
+        return released + (self.params.friction - released) * held
 
 
 def line_pressures_pa(

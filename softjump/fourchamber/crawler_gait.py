@@ -286,7 +286,7 @@ def loaded_step_length_m(
     mjmodel = compile_scene(params)
     g = float(-mjmodel.opt.gravity[2]) * validation.non_negative("gravity_scale", gravity_scale)
     weight = float(mjmodel.body_subtreemass[mjmodel.body("hub").id]) * g
-    slide = params.friction * 0.5 * weight if friction else 0.0
+    slide = params.vented_cup_friction * 0.5 * weight if friction else 0.0  # the released cup
     reach = {}
     for name, pressure, pull in (("high", high, slide), ("low", low, -slide)):
         bend = analytic.bend_from_pressures([pressure, pressure, 0.0, 0.0], actuator).angle_rad

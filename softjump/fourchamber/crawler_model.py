@@ -45,10 +45,15 @@ UNFITTED = {
     "friction_ratio": finger_model.FINGER_FRICTION[0],
     # ASSUMPTION: a vented cup lets go completely (no vacuum left in it).
     "vented_cup_residual_fraction": 0.0,
+    # ASSUMPTION: a vented cup slides on its pad with the held cup's silicone friction (it stays
+    # flat on the floor under its share of the weight); low values read a released cup that
+    # lifts its pad and rides on its lip (README "Crawler", "the released cup").
+    "vented_cup_friction_ratio": finger_model.FINGER_FRICTION[0],
     # ASSUMPTION: the bellows are free to pitch (the cup lies flat while the tip tilts).
     "bellows_pitch_stiffness_nm_per_rad": 1.0e-4,
 }
-_FIELD_OF_KEY = {"friction_ratio": "friction"}  # fit key -> CrawlerParams field where they differ
+# fit key -> CrawlerParams field where they differ
+_FIELD_OF_KEY = {"friction_ratio": "friction", "vented_cup_friction_ratio": "vented_cup_friction"}
 
 
 def _default(key: str) -> float:
@@ -97,6 +102,10 @@ class CrawlerParams:
     # Partial release: the vacuum fraction a vented cup keeps (suction still pressing it on the
     # floor while it slides). UNFITTED: 0, a vented cup lets go; fitted default.
     vented_cup_residual_fraction: float = _default("vented_cup_residual_fraction")
+    # Friction of a released cup on the floor (UNFITTED: the held cup's; fitted default). The
+    # drive blends each cup's friction from this value (vented) to `friction` (full vacuum) by
+    # the vacuum it feels (`crawler_drive.CrawlerDrive`).
+    vented_cup_friction: float = _default("vented_cup_friction_ratio")
     # ASSUMPTION (numerical): cup contact time constant, stiff enough that the pressed cup sinks
     # < 0.5 mm under full vacuum, and >= 2 time steps.
     cup_contact_timeconst_s: float = 0.002
@@ -133,6 +142,8 @@ class CrawlerParams:
             "cup_contact_timeconst_s",
         ):
             validation.positive(name, getattr(self, name))
+        validation.positive("friction", self.friction)
+        validation.positive("vented_cup_friction", self.vented_cup_friction)
         validation.in_range("switch_fraction", self.switch_fraction, 0.0, 0.25)
         validation.in_range("steer_fraction", self.steer_fraction, 0.0, 1.0)
         validation.in_range(
@@ -359,9 +370,12 @@ def robot_xml(params: CrawlerParams = DEFAULT_CRAWLER) -> str:
 
 def scene_xml(params: CrawlerParams = DEFAULT_CRAWLER, extra_worldbody: str = "") -> str:
     """The crawler on a floor (`models/fourchamber/crawler_scene.xml` when no extras)."""
+    # MuJoCo takes the larger friction of a pair: the floor carries the lowest a cup can have,
+    # so each cup's own (set by the drive) is the one its contacts use.
+    floor_friction = _r(min(params.friction, params.vented_cup_friction))
     floor = f"""    <light name="top" pos="0 0 1.5" dir="0 0 -1" directional="true"/>
     <geom name="floor" type="plane" size="2 2 0.05" material="grid" contype="{FLOOR_CONTYPE}"
-          conaffinity="{FLOOR_CONAFFINITY}" friction="{mjcf.friction_xml(_r(params.friction))}"
+          conaffinity="{FLOOR_CONAFFINITY}" friction="{mjcf.friction_xml(floor_friction)}"
           solref="{_r(params.cup_contact_timeconst_s)} 1"/>
     <camera name="side" pos="0.1 -0.45 0.12" xyaxes="1 0 0 0 0.26 0.97"/>
 """

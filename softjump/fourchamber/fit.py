@@ -6,15 +6,20 @@ the gripper and the crawler; its one lost dimension that the records reach is th
 state: the gait's arch pressure, the cups' friction, how completely a vented cup lets go, and
 the bellows' pitch compliance.
 
-Which unknown the step fits. The seed prints one crawler number, 1.2 mm per cycle (the speed
-is the same number over the ~1 s cycle), so one crawler unknown can be fitted. At the assumed
-100 kPa our crawler steps 27.6 mm: the suckers hold and the arch's full stroke goes into the
-step. Three readings of the 23-fold shorter step were simulated (README "Why 1.2 mm"): a lower
-arch pressure (smooth: 1.2 mm at ~22 kPa), a vented cup that keeps part of its vacuum (1.2 mm
-only on a cliff: 2.1 mm at 17.5 % residual, 0.15 mm at 18 %), and more cup friction or a
-stiffer bellows (11-21 mm at mu 2, 23 mm at 1e-2 N m/rad: neither reaches it in bounds). The
-arch pressure meets the record smoothly, so `default_fitted` is the arch pressure; the others
-are declared, bounded and held at their assumptions (`softjump fit fourchamber --params ...`).
+Which unknowns the crawler records fit. The seed prints one crawler number, 1.2 mm per cycle
+(the speed is the same number over the ~1 s cycle), and says that inflating chambers 1+4 (2+3)
+turns the robot left (right). At the assumed 100 kPa our crawler steps 27.6 mm: the suckers
+hold and the arch's full stroke goes into the step. Three readings of the 23-fold shorter step
+were simulated (README "Why 1.2 mm"): a lower arch pressure (smooth: 1.2 mm at ~22 kPa with a
+released cup dragged flat), a vented cup that keeps part of its vacuum (1.2 mm only on a cliff:
+2.1 mm at 17.5 % residual, 0.15 mm at 18 %), and more cup friction or a stiffer bellows (11-21
+mm at mu 2, 23 mm at 1e-2 N m/rad: neither reaches it in bounds). The arch pressure meets the
+step smoothly; but with a released cup dragged flat under its share of the weight, no arch
+that steps 1.2 mm steers (0.08 deg per cycle at 22 kPa). A released cup that lifts and skims
+the floor on its lip (its sliding resistance a few % of its weight share) both steps 1.2 mm and
+steers, so `default_fitted` is the arch pressure and the released cup's friction, fitted to the
+step and the two steering statements; the others are declared, bounded and held at their
+assumptions (`softjump fit fourchamber --params ...`).
 
 The wall thickness is held too: the two FEM bends (66 / 50 deg) are met within the seed's 5 %
 at the assumed 1.5 mm, and their least-squares optimum (1.504 mm) is inside its linearised
@@ -87,6 +92,17 @@ def unknowns() -> tuple[Unknown, ...]:
             why_unknown="how completely the seed's 'vent the rear sucker' releases it",
         ),
         Unknown(
+            "vented_cup_friction_ratio",
+            low=0.02,
+            high=1.0,
+            default=u["vented_cup_friction_ratio"],
+            scale="log",
+            why_bounds="a released cup's sliding resistance over its share of the weight: 1 "
+            "(its pad flat on the floor, the held cup's silicone) down to 0.02 (the cup lifts "
+            "and only its lip skims the floor)",
+            why_unknown="the seed vents the sucker (§5.2) but does not say how it then drags",
+        ),
+        Unknown(
             "bellows_pitch_stiffness_nm_per_rad",
             low=1.0e-5,
             high=1.0e-2,
@@ -141,10 +157,11 @@ class FourChamberFit:
     robot = fitted.ROBOT
     fitted_name = fitted.NAME
     solver_version = SOLVER_VERSION
-    default_fitted = ("arch_pressure_pa",)
-    # The step is smooth in the arch pressure (README "Why 1.2 mm"): a small global stage and
-    # one least-squares run; each evaluation is one 4-cycle gait (~0.7 s).
-    global_points = 4
+    default_fitted = ("arch_pressure_pa", "vented_cup_friction_ratio")
+    # The step is smooth in the arch pressure (README "Why 1.2 mm"); the steering statements
+    # are met below a released-cup friction (a cliff, not a slope): a global stage that samples
+    # both, then one least-squares run; each evaluation is three 4-cycle gaits (~2 s).
+    global_points = 8
     starts = 1
     max_nfev = 30
     # Finite differences over ~2 kPa of arch pressure: across the step's stick-slip noise
@@ -268,6 +285,9 @@ class FourChamberFit:
         at_max = crawler.with_values({**values, "arch_pressure_pa": DEFAULT.max_pressure_pa})
         step_max = crawler_gait.run_gait(GAIT_CYCLES, params=at_max, actuator=act)
         turn_max = crawler_gait.run_gait(GAIT_CYCLES, "left", params=at_max, actuator=act)
+        turn_fit = crawler_gait.run_gait(
+            GAIT_CYCLES, "left", params=crawler.with_values(values), actuator=act
+        )
         return [
             (
                 f"Crawler step: the seed's 1.2 mm per cycle is met at an arch pressure of "
@@ -275,22 +295,24 @@ class FourChamberFit:
                 f"{math.degrees(bend):.1f} deg against {math.degrees(full.angle_rad):.1f} deg at "
                 f"100 kPa. At 100 kPa our crawler steps {step_max.mean_step_length_m * 1e3:.1f} mm "
                 f"({step_max.mean_step_length_m / 1.2e-3:.0f} times the seed's). The "
-                "record alone cannot tell this reading from cups that hold on: a vented cup "
+                "step alone cannot tell this reading from cups that hold on: a vented cup "
                 "keeping ~18 % of its vacuum also gives 1.2 mm at 100 kPa, but on a cliff "
                 "(2.1 mm at 17.5 %, 0.15 mm at 18 %; models/fourchamber/README.md, 'Why "
-                "1.2 mm'). The arch's bend in Fig. 19b (lost) would settle it."
+                "1.2 mm'), and it does not steer. The arch's bend in Fig. 19b (lost) would "
+                "settle it."
             ),
             (
-                "Steering (Fig. 19d): at the fitted gait pressure a steering cycle turns the "
-                "heading by less than 1 deg (crawler_turns_* rows): our model's turn needs the "
-                "bend to overcome the dragged cup's friction both ways, which the 1.2 mm gait's "
-                "small arch does not, with any cup friction in its bounds (0.3-2: the 1.2 mm "
-                "pressure is then 17-45 kPa, its turn < 0.3 deg; README 'Fit'); at 100 kPa it "
-                "turns "
-                f"{math.degrees(turn_max.mean_heading_change_rad):.0f} deg per cycle. Missing: "
-                "the pressure the seed steered at (not stated), or a sucker that lifts off the "
-                "floor when vented (ours keeps dragging with mu W/2): either would let one "
-                "robot both step 1.2 mm and turn."
+                "Steering (Fig. 19d): with a released cup dragged flat on the floor (friction "
+                "1, the assumption before the fit) no arch that steps 1.2 mm steers (0.08 deg "
+                "per cycle at 22 kPa, with any cup friction in 0.3-2: < 0.3 deg): the side "
+                "bend must overcome the dragged cup's friction both ways. A released cup that "
+                "lifts and skims the floor on its lip does both: fitted jointly, its sliding "
+                f"resistance is {values['vented_cup_friction_ratio']:.3g} of its weight share "
+                "(bounded above by the steering statements, about 0.1 at 15-18 kPa; not "
+                "identifiable below: README 'Fit') and the steering cycles turn "
+                f"{math.degrees(turn_fit.mean_heading_change_rad):.1f} deg per cycle; at 100 "
+                f"kPa {math.degrees(turn_max.mean_heading_change_rad):.0f} deg. Fig. 19's "
+                "lost frames (does the vented sucker lift?) would test the reading."
             ),
             (
                 "Wall stresses (Fig. 5) are not computed: the moment balance has no stress "

@@ -1,8 +1,9 @@
 """The four-chamber robots' fitted parameters: `models/fourchamber/calibration/fit.json`.
 
 Written by `softjump fit fourchamber` (softjump/fourchamber/fit.py): the crawler gait's arch
-pressure from seed 001 §5.2's step, and the declared unknowns it holds at their assumptions
-(the actuator's wall thickness, the cups' friction, release and bellows compliance). The robots
+pressure and the released cup's friction from seed 001 §5.2's step and steering statements,
+and the declared unknowns it holds at their assumptions (the actuator's wall thickness, the
+cups' friction, release and bellows compliance). The robots
 read their defaults from here (`CrawlerParams`, `ActuatorParams`); without the file, or with
 `fitted=False` (`crawler_model.crawler_params`), they run on the assumptions (`UNFITTED`).
 """
@@ -20,6 +21,7 @@ CRAWLER_KEYS = (
     "arch_pressure_pa",
     "friction_ratio",
     "vented_cup_residual_fraction",
+    "vented_cup_friction_ratio",
     "bellows_pitch_stiffness_nm_per_rad",
 )
 KEYS = (*ACTUATOR_KEYS, *CRAWLER_KEYS)
