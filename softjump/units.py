@@ -73,6 +73,15 @@ def display(key: str, value: float) -> tuple[str, float, str]:
     return key, value, ""
 
 
+def table_cell(unit: str, value: float | None) -> str:
+    """A value in the SI unit `unit` (a key's suffix without its underscore: "pa", "m") as a
+    table cell in display units, 4 significant digits; "-" for None or a non-finite value."""
+    if value is None or not math.isfinite(value):
+        return "-"
+    _, shown, shown_unit = display(f"x_{unit}", value)
+    return f"{shown:.4g} {shown_unit}".rstrip()
+
+
 # Display unit of a CLI flag -> (display value -> SI, SI -> display value): the same
 # conversions the flags use, so a sweep given in kPa runs exactly what `--pressure` runs.
 _FLAG_UNITS = {

@@ -6,7 +6,6 @@ Deterministic: a test compares the rendered page with the committed one.
 
 from __future__ import annotations
 
-import math
 import re
 from collections.abc import Sequence
 from pathlib import Path
@@ -31,13 +30,6 @@ a record passes when |model - seed| <= its tolerance.
 def default_page() -> Path:
     """`docs/validation.md` beside `models/` (a checkout; the wheel has no docs)."""
     return paths.models_dir().parent / "docs" / "validation.md"
-
-
-def _fmt(unit: str, value: float | None) -> str:
-    if value is None or not math.isfinite(value):
-        return "-"
-    _, shown, shown_unit = units.display(f"x_{unit}", value)
-    return f"{shown:.4g} {shown_unit}".rstrip()
 
 
 def _conditions(conditions: dict[str, Any]) -> str:
@@ -90,9 +82,9 @@ def _fitted_section(robot: str, fitted: dict | None) -> list[str]:
         sigma = cal.values.get(f"{u.name}_sigma") if cal is not None else None
         label, _, _ = units.display(u.name, 0.0)
         unit = (unit_suffix(u.name) or "_")[1:]
-        bounds = f"{_fmt(unit, u.low)} to {_fmt(unit, u.high)} ({u.scale})"
+        bounds = f"{units.table_cell(unit, u.low)} to {units.table_cell(unit, u.high)} ({u.scale})"
         lines.append(
-            f"| {label} | {_fmt(unit, fitted['values'][u.name])} | {_fmt(unit, sigma)} "
+            f"| {label} | {units.table_cell(unit, fitted['values'][u.name])} | {units.table_cell(unit, sigma)} "
             f"| {bounds} | {u.why_unknown} |"
         )
     return lines + [""]
@@ -139,8 +131,8 @@ def fem3d_section(robots: Sequence[str]) -> list[str]:
             n_sigma = (b - a) / sigma if sigma and a is not None and b is not None else None
             label = units.display(key, 0.0)[0]
             rows.append(
-                f"| {robot} | {label} | {_fmt(unit, a)} | {_fmt(unit, sigma)} "
-                f"| {_fmt(unit, b)} (`{fem_name}.json`) "
+                f"| {robot} | {label} | {units.table_cell(unit, a)} | {units.table_cell(unit, sigma)} "
+                f"| {units.table_cell(unit, b)} (`{fem_name}.json`) "
                 f"| {'-' if ratio is None else f'{ratio:.3g}'} "
                 f"| {'-' if n_sigma is None else f'{n_sigma:+.1f}'} |"
             )
@@ -199,9 +191,9 @@ def render_page(
             verdict = {True: "yes", False: "**no**", None: "-"}[row["pass"]]
             lines.append(
                 f"| `{row['id']}` | {row['role']} | {_conditions(row['conditions'])} "
-                f"| {_fmt(row['unit'], row['seed_value'])} | {_fmt(row['unit'], row['model_value'])} "
+                f"| {units.table_cell(row['unit'], row['seed_value'])} | {units.table_cell(row['unit'], row['model_value'])} "
                 f"| {'-' if err is None else f'{100 * err:+.1f} %'} "
-                f"| {_fmt(row['unit'], row['tolerance'])} ({row['tolerance_by']}) | {verdict} |"
+                f"| {units.table_cell(row['unit'], row['tolerance'])} ({row['tolerance_by']}) | {verdict} |"
             )
         missing = [r for r in rep["rows"] if r["reason"]]
         if missing:

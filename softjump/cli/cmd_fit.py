@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 from typing import Any
 
@@ -113,13 +112,6 @@ def _fit(args: argparse.Namespace) -> dict | None:
     return None
 
 
-def _cell(unit: str, value: float | None) -> str:
-    if value is None or not math.isfinite(value):
-        return "-"
-    _, shown, shown_unit = units.display(f"x_{unit}", value)
-    return f"{shown:.4g} {shown_unit}".rstrip()
-
-
 def _print_fit(out: dict[str, Any]) -> None:
     print(f"fitted {out['robot']}: {out['path']}")
     print(
@@ -144,8 +136,8 @@ def _print_rows(rows: list[dict[str, Any]]) -> None:
         err = "-" if r["relative_error"] is None else f"{100 * r['relative_error']:+.1f}%"
         verdict = {True: "yes", False: "NO", None: "-"}[r["pass"]]
         print(
-            f"  {r['id']:<40} {r['role']:<11} {_cell(r['unit'], r['seed_value']):>12} "
-            f"{_cell(r['unit'], r['model_value']):>12} {err:>8}  {verdict}"
+            f"  {r['id']:<40} {r['role']:<11} {units.table_cell(r['unit'], r['seed_value']):>12} "
+            f"{units.table_cell(r['unit'], r['model_value']):>12} {err:>8}  {verdict}"
         )
 
 
