@@ -17,8 +17,9 @@ import re
 
 import numpy as np
 
+from softjump import units
+
 CURVE_PATTERN = re.compile(r"^moment_angle_dual_(\d+(?:\.\d+)?)kpa$")
-_PA_PER_KPA = 1.0e3  # the curve names carry kPa (the file's convention); SI inside
 
 
 @dataclasses.dataclass(frozen=True)
@@ -54,7 +55,7 @@ def curves_of(calibration) -> tuple[MomentAngleCurve, ...]:
         angle, moment = angle[order], moment[order]
         if len(angle) < 2 or np.any(np.diff(moment) >= 0.0):
             raise ValueError(f"curve {name!r}: the moment must fall as the angle rises")
-        p = float(match.group(1)) * _PA_PER_KPA
+        p = units.kpa_to_pa(float(match.group(1)))  # the curve names carry kPa
         out.append(MomentAngleCurve(p, tuple(angle.tolist()), tuple(moment.tolist())))
     return tuple(sorted(out, key=lambda c: c.pressure_pa))
 
