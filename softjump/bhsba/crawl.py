@@ -12,7 +12,7 @@ import mujoco
 import numpy as np
 
 from softjump import validation
-from softjump.bhsba import analytic, crawler_model, model
+from softjump.bhsba import analytic, compliant_legs, crawler_model, model
 from softjump.bhsba.driver import SpineDriver
 from softjump.bhsba.experiment import alternating_command, check_pressure, require_cycles
 from softjump.bhsba.params import (
@@ -142,6 +142,7 @@ def crawl(
     prescribed_amplitude_rad: float | None = None,
     pad_direction: int = 1,
     duty: float = 1.0,
+    leg_compliance: compliant_legs.LegCompliance | None = None,
 ) -> CrawlResult:
     """Run the crawler on a floor tilted by `slope_rad` (uphill along +x) under the gait.
 
@@ -151,7 +152,8 @@ def crawl(
     probe of the feet: the quasi-static closed form is `anchored_gait_speed_m_per_s`).
     `pad_direction=-1` makes the directional pads grip forward instead: the crawler's mirror
     image (a symmetry check). `duty`: share of each half period a face is pressurised
-    (`alternating_command`).
+    (`alternating_command`). `leg_compliance`: the spring of `feet="hinged"` / `"sprung"` legs
+    (`compliant_legs`).
     """
     p = params or BhsbaParams(variant=variant, pretension_m=pretension_m)
     check_pressure(pressure_pa, p)
@@ -164,7 +166,10 @@ def crawl(
         validation.in_range("amplitude", prescribed_amplitude_rad, 0.0, p.stop_angle_rad, "rad")
     if p.has_spring:
         analytic.require_bistable(p)
-    m = model.compile_model("crawler", p, slope_rad, leg_rake_rad=leg_rake_rad, feet=feet)
+    design = {"leg_compliance": leg_compliance} if leg_compliance is not None else {}
+    m = model.compile_model(
+        "crawler", p, slope_rad, leg_rake_rad=leg_rake_rad, feet=feet, **design
+    )
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, 0)
     hinge = m.joint("spine_hinge")
@@ -178,7 +183,9 @@ def crawl(
     if pad_direction not in (1, -1):
         raise validation.InputError(f"pad_direction must be 1 or -1, got {pad_direction!r}")
     pads = (
-        DirectionalFeet(m, along=pad_direction * along, params=p) if feet == "directional" else None
+        DirectionalFeet(m, along=pad_direction * along, params=p)
+        if feet in crawler_model.PADDED_FEET
+        else None
     )
     dt = m.opt.timestep
     if pads is not None:

@@ -7,6 +7,7 @@ import math
 import mujoco
 
 from softjump import mjcf, validation
+from softjump.bhsba import compliant_legs
 from softjump.bhsba.params import BhsbaParams
 from softjump.bhsba.rig_parts import (
     CONTACT_TIMECONST_S,
@@ -37,7 +38,10 @@ LEG_RAKE_RAD = math.radians(20.0)  # ASSUMPTION: legs raked backward (feet="rigi
 # (`crawl.DirectionalFeet`). The leg length and the pads' two frictions are FITTED
 # (`BhsbaParams.crawler_leg_length_m`, `foot_grip_friction`, `foot_slide_friction`; their
 # unfitted values, the ratchet option's silicone toe and smooth heel, in `params.UNFITTED`).
-FEET = ("directional", "rigid", "ratchet")
+FEET = ("directional", "rigid", "ratchet", *compliant_legs.KINDS)
+# Feet that carry the directional pads (`crawl.DirectionalFeet`): the default and the compliant
+# legs (`compliant_legs`, issue 13), whose pad geoms keep the legs' names.
+PADDED_FEET = ("directional", *compliant_legs.KINDS)
 CRAWLER_LEGS = ("rear_leg_left", "rear_leg_right", "front_leg_left", "front_leg_right")
 # Ratchet (pawl) feet, ASSUMPTIONS: a stated mechanism standing in for the seed's legs.
 TOE_LENGTH_M = 6.0e-3  # pawl toe, hinge to tip
@@ -97,7 +101,10 @@ def _add_ratchet_foot(link: mujoco.MjsBody, p: BhsbaParams, name: str, pos: list
 
 
 def crawler_spec(
-    p: BhsbaParams | None = None, leg_rake_rad: float | None = None, feet: str = "directional"
+    p: BhsbaParams | None = None,
+    leg_rake_rad: float | None = None,
+    feet: str = "directional",
+    leg_compliance: compliant_legs.LegCompliance | None = None,
 ) -> mujoco.MjSpec:
     """The crawler: the actuator as the body, bending in the sagittal plane, four legs.
 
@@ -109,10 +116,19 @@ def crawler_spec(
     `feet="ratchet"` (evaluated, not adopted: README): legs normal to the links, each ending in
     a pawl toe (`_add_ratchet_foot`) that jams on its stop when pushed back (alpha < atan mu)
     and folds onto a smooth heel when dragged forward.
+    `feet="hinged"` / `"sprung"`: directional pads on compliant legs (`compliant_legs`; the
+    spring and damper from `leg_compliance`, default `compliant_legs.default_compliance`).
     """
     p = p or BhsbaParams()
     if feet not in FEET:
         raise validation.InputError(f"feet must be one of {FEET}, got {feet!r}")
+    compliant = feet in compliant_legs.KINDS
+    if compliant:
+        leg_compliance = leg_compliance or compliant_legs.default_compliance(feet)
+        if leg_compliance.kind != feet:
+            raise validation.InputError(
+                f"feet {feet!r} need a {feet!r} leg compliance, got {leg_compliance.kind!r}"
+            )
     if leg_rake_rad is None:
         leg_rake_rad = LEG_RAKE_RAD if feet == "rigid" else 0.0
     ratchet = feet == "ratchet"
@@ -134,6 +150,20 @@ def crawler_spec(
         tip_x = x - leg_l * math.sin(leg_rake_rad)
         tip_z = -leg_l * math.cos(leg_rake_rad)
         for side, y in (("left", half_w), ("right", -half_w)):
+            if compliant:
+                compliant_legs.add_leg(
+                    body,
+                    cls,
+                    f"{link}_leg_{side}",
+                    (x, y, 0.0),
+                    leg_l,
+                    CRAWLER_LEG_RADIUS_M,
+                    leg_m,
+                    geom_friction(p.foot_slide_friction),
+                    leg_compliance,
+                    CRAWLER_MASS_KG,
+                )
+                continue
             leg = body.add_geom(
                 name=f"{link}_leg_{side}",
                 default=cls.main,
@@ -182,13 +212,16 @@ def crawler_spec(
     add_sensor(spec, "framepos", "site", "centroid")
     add_sensor(spec, "framelinvel", "site", "centroid")
     add_sensor(spec, "jointpos", "joint", "spine_hinge")
-    toes = [0.0, 0.0] if ratchet else []
+    toes = [0.0, 0.0] if (ratchet or compliant) else []
     spec.add_key(name="home", qpos=[0, 0, height, *quat_rear, *toes, sig(theta0), *toes])
     return spec
 
 
 def crawler_xml(
-    p: BhsbaParams | None = None, leg_rake_rad: float | None = None, feet: str = "directional"
+    p: BhsbaParams | None = None,
+    leg_rake_rad: float | None = None,
+    feet: str = "directional",
+    leg_compliance: compliant_legs.LegCompliance | None = None,
 ) -> str:
     """`models/bhsba/crawler.xml` for parameters `p` (options as `crawler_spec`)."""
-    return mjcf.tidy_xml(crawler_spec(p, leg_rake_rad, feet).to_xml())
+    return mjcf.tidy_xml(crawler_spec(p, leg_rake_rad, feet, leg_compliance).to_xml())
