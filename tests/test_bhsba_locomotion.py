@@ -10,7 +10,15 @@ import numpy as np
 import pytest
 
 from softjump import cli, validation
-from softjump.bhsba import analytic, crawl, crawler_model, model, swim, swimmer_model
+from softjump.bhsba import (
+    analytic,
+    compliant_legs,
+    crawl,
+    crawler_model,
+    model,
+    swim,
+    swimmer_model,
+)
 from softjump.bhsba import driver as spine_driver
 from softjump.bhsba.params import CRAWLER_PRETENSION_M, BhsbaParams, unfitted_params
 
@@ -161,15 +169,15 @@ def _soft_ensemble(variant):
 def test_sba_crawl_speed_matches_the_seed_over_perturbations():
     """The SBA crawler at 20 kPa, 3.2 Hz against Movie S4's 83.3 mm/s, within 30 %, on the
     ensemble over start perturbations of 1e-6..1e-4 rad (its gait is sensitive to them: assert
-    on the mean, and bound the spread). Measured with the shipped fit: 87.3 +- 20.7 mm/s
-    (unfitted 105.2 +- 13.5); its 343 deg stroke ends at the self-contact range, where the gait
-    is chaotic (README "Fit")."""
+    on the mean, and bound the spread). Measured with the shipped fit: 90.1 +- 0.3 mm/s, stroke
+    140 deg on the free SBA's FEM section (README "Swing ordering"; on the analytic section it
+    was 87.3 +- 20.7, a chaotic 343 deg stroke to the self-contact range)."""
     ens = _soft_ensemble("sba")
     assert ens.mean_m_per_s == pytest.approx(_SEED_SOFT_CRAWL["sba"], rel=0.3)
     assert ens.std_m_per_s < 0.3 * ens.mean_m_per_s
 
 
-# Measured with the shipped fit (README "Fit"): H-SBA 41.7 +- 2.1 mm/s, SBA / H-SBA 2.09
+# Measured with the shipped fit (README "Fit"): H-SBA 38.6 +- 2.5 mm/s, SBA / H-SBA 2.33
 # (unfitted: 88.8 mm/s and 1.19, a strict xfail until the fit).
 def test_h_sba_crawls_slower_than_the_sba_as_in_the_seed():
     """Movie S4: H-SBA 37.1 mm/s within 30 %, and SBA / H-SBA = 2.25 within 30 %."""
@@ -184,9 +192,9 @@ def _bh_sba_crawl():
 
 
 def test_the_fitted_bh_sba_crawler_snaps_standing_and_outruns_the_h_sba():
-    """Movie S4's crawler at its fitted pretension (3.71 mm) snaps at 20 kPa standing on its
-    feet (quasi-static 15.0 kPa, weight included; the unfitted 6 mm needed 24.7) and lifts off
-    (Movie S5); it crawls faster than the H-SBA (measured 79.8 against 41.7 mm/s)."""
+    """Movie S4's crawler at its fitted pretension (3.73 mm) snaps at 20 kPa standing on its
+    feet (quasi-static 15.1 kPa, weight included; the unfitted 6 mm needed 24.7) and lifts off
+    (Movie S5); it crawls faster than the H-SBA (measured 73.9 against 38.6 mm/s)."""
     p = BhsbaParams(pretension_m=CRAWLER_PRETENSION_M)
     assert crawl.crawler_snap_pressure_pa(p) < 20e3
     ens = _bh_sba_crawl()
@@ -195,15 +203,16 @@ def test_the_fitted_bh_sba_crawler_snaps_standing_and_outruns_the_h_sba():
 
 
 # Seed 002 Movie S4 at 20 kPa, 3.2 Hz: 174.4 (BH-SBA) > 83.3 (SBA) > 37.1 mm/s (H-SBA).
-# Measured with the shipped fit: BH-SBA 79.8 +- 1.3 mm/s (2 runs), SBA 87.3 +- 20.7 (5 runs),
-# H-SBA 41.7. The fit keeps the order on its single runs (81.8 > 58.7 > 45.4), the SBA's
-# chaotic gait (343 deg stroke to its self-contact range: the free SBA is too compliant, as in
-# the swing) breaks it over starts. 174.4 needs legs and pads under which the H-SBA crawls
-# 107-129 mm/s (seed 37.1): the joint fit keeps the H-SBA (README "Fit"). Strict xfail.
+# Measured with the shipped fit: BH-SBA 73.9 +- 5.9 mm/s (2 runs), SBA 90.1 +- 0.3 (5 runs),
+# H-SBA 38.6 (single runs in the fit: 74.7 / 90.1 / 36.7). 174.4 needs legs and pads under
+# which the H-SBA crawls 107-129 mm/s (seed 37.1), and no compliant leg or foot separates the
+# two (README "Crawler", compliant legs): the H-SBA's 20 kPa stroke is the conflict. A fit
+# with 100 global points keeps the order (95.6 > 78.3 > 55.0) but takes the H-SBA out of its
+# band (+48 %, SBA / H-SBA 1.42): the joint fit keeps the bands (README "Fit"). Strict xfail.
 @pytest.mark.xfail(
     strict=True,
     raises=AssertionError,
-    reason="BH-SBA crawler 79.8 mm/s (seed 174.4), SBA 87.3 +- 20.7 (chaotic, 343 deg stroke)",
+    reason="BH-SBA crawler 73.9 mm/s (seed 174.4), below the SBA's 90.1 (the H-SBA's stroke)",
 )
 def test_bh_sba_crawler_is_the_fastest_at_the_seed_speed():
     """Within 30 % of 174.4 mm/s, and faster than the simulated SBA and H-SBA crawlers."""
@@ -223,6 +232,34 @@ def test_feet_options_build_and_unknown_feet_are_refused():
         crawler_model.crawler_xml(BhsbaParams(), feet="claws")
     with pytest.raises(validation.InputError, match="0.3"):
         crawl.crawl(start_offset_rad=0.3)
+
+
+def test_compliant_legs_build_stand_and_carry_the_pads():
+    """The evaluated compliant legs (README "Crawler"): one joint per leg, the directional pads
+    on the leg tips; standing, each sprung pad compresses by its share of the weight along the
+    leg, (W / 4) cos(theta / 2) / k (legs normal to links tilted by theta / 2; closed form,
+    2 %); a compliance of the other kind is refused."""
+    p = BhsbaParams()
+    for kind in compliant_legs.KINDS:
+        m = model.compile_model("crawler", p, feet=kind)
+        assert m.njnt == 6  # root, spine, four leg joints
+        crawl.DirectionalFeet(m, params=p)  # the pads are the legs' tips
+    c = compliant_legs.LegCompliance(kind="sprung", stiffness=100.0, damping_ratio=1.0)
+    m = model.compile_model("crawler", p, feet="sprung", leg_compliance=c)
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, 0)
+    driver = spine_driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
+    driver.step(m, d, np.zeros(2), round(0.5 / m.opt.timestep))
+    slides = [m.joint(f"{leg}_slide") for leg in crawler_model.CRAWLER_LEGS]
+    sag = np.array([d.qpos[j.qposadr[0]] for j in slides])
+    load = crawler_model.CRAWLER_MASS_KG - 4.0 * compliant_legs.FOOT_PAD_MASS_KG
+    half_bend = 0.5 * d.qpos[m.joint("spine_hinge").qposadr[0]]
+    expected = load * _G / 4.0 * math.cos(half_bend) / c.stiffness
+    np.testing.assert_allclose(sag, expected, rtol=0.02)
+    with pytest.raises(validation.InputError, match="'sprung'"):
+        crawler_model.crawler_xml(p, feet="hinged", leg_compliance=c)
+    r = crawl.crawl(feet="hinged", duration_s=0.7, frequency_hz=3.2)
+    assert math.isfinite(r.speed_m_per_s)
 
 
 def test_cli_crawl_json_on_a_slope(capsys):

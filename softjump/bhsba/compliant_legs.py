@@ -46,7 +46,9 @@ class LegCompliance:
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
-            raise validation.InputError(f"leg compliance kind must be one of {KINDS}, got {self.kind!r}")
+            raise validation.InputError(
+                f"leg compliance kind must be one of {KINDS}, got {self.kind!r}"
+            )
         validation.positive("leg stiffness", self.stiffness, "N m/rad or N/m")
         validation.in_range("leg damping ratio", self.damping_ratio, 0.0, 5.0, "")
         validation.positive("pad travel", self.travel_m, "m")

@@ -167,9 +167,7 @@ def crawl(
     if p.has_spring:
         analytic.require_bistable(p)
     design = {"leg_compliance": leg_compliance} if leg_compliance is not None else {}
-    m = model.compile_model(
-        "crawler", p, slope_rad, leg_rake_rad=leg_rake_rad, feet=feet, **design
-    )
+    m = model.compile_model("crawler", p, slope_rad, leg_rake_rad=leg_rake_rad, feet=feet, **design)
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, 0)
     hinge = m.joint("spine_hinge")

@@ -13,7 +13,8 @@ import math
 import numpy as np
 from scipy import optimize
 
-from softjump.bhsba import actuator_analytic, analytic, crawl, fitted, rig_parts, swing
+from softjump.bhsba import actuator_analytic, analytic, crawl, fitted, rig_parts, swing, swing_order
+from softjump.bhsba.fit_findings import FINDINGS
 from softjump.bhsba.params import (
     SEED_FREQUENCY_HZ,
     SEED_PRESSURE_PA,
@@ -301,29 +302,25 @@ class BhsbaFit:
     def findings(self) -> list[str]:
         """What the validation page says beside the table: the misses, and the predictions."""
         values = fitted.values() or {u.name: u.default for u in self.unknowns}
-        sba = params(values, "sba")
-        a = sba.actuator
-        free_60_pa = math.radians(60.0) * a.bending_stiffness_n_m2 / a.length_m
-        free_60_pa /= float(a.free_torque_nm(a.max_pressure_pa)) / a.max_pressure_pa
+        free_60_pa = swing_order.free_sba_60_pressure_pa(params(values, "sba"))
         bh = params(values, pretension_m=values["crawler_pretension_m"])
         snap_standing = crawl.crawler_snap_pressure_pa(bh)
+        snap_6mm = crawl.crawler_snap_pressure_pa(params(values, pretension_m=6.0e-3))
         p = self.predictions(values)
         ms = 1e3
         return [
             *FINDINGS,
             (
-                f"The free SBA bends 60 deg at {free_60_pa / 1e3:.1f} kPa quasi-statically (seed "
-                "Movie S2: it needs 38 kPa): S-2's homogenised section (E = 35 kPa) is too compliant "
-                "against its own pressure torque without the spine, so at 38 kPa it is held near its "
-                "self-contact range and its swing starts with the fill, not at a threshold. No "
-                "declared unknown moves it (the free actuator has no spine coupling); a free "
-                "bending curve measured or computed on the lost Table S1 section would."
+                f"The free SBA bends 60 deg at {free_60_pa / 1e3:.1f} kPa quasi-statically on its "
+                "FEM section (seed Movie S2: it needs 38 kPa; on S-2's homogenised E = 35 kPa it "
+                "bent 60 deg at 8.3 kPa and swung first, from its self-contact range)."
             ),
             (
                 f"Movie S4's crawler pretension is fitted at "
                 f"{values['crawler_pretension_m'] * 1e3:.2f} mm: standing on its feet the BH-SBA "
                 f"crawler snaps quasi-statically at {snap_standing / 1e3:.1f} kPa (the body's "
-                "weight adds to S-2's barrier); the 6 mm of Fig. S6 would need 24.7 kPa."
+                f"weight adds to S-2's barrier); the 6 mm of Fig. S6 would need "
+                f"{snap_6mm / 1e3:.1f} kPa."
             ),
             "Predictions of withheld results (fitted model): Table S4 / Movie S3, 40 kPa step, "
             "time before / after the planar state: "
@@ -359,38 +356,6 @@ class BhsbaFit:
         out["fig_s7_h_sba_peak_rad"] = h.peak_angle_rad
         out["movie_s6_speed_m_per_s"] = self.crawl(values, "bh-sba", 30e3, 2.63).mean_m_per_s
         return out
-
-
-# The misses that do not depend on the fitted values (the validation page's findings).
-FINDINGS: tuple[str, ...] = (
-    (
-        "The 1-sigma column is not an uncertainty: the crawl speeds are chaotic in the unknowns "
-        "(the gaits bifurcate, and the standing BH-SBA stops snapping near 5 mm pretension), so "
-        "the least-squares stage does not move the best of the 40 global points and the "
-        "finite-difference Jacobian there is noise. The fitted values are that point "
-        "(models/bhsba/README.md 'Fit'). Fitted on the tests' start ensembles instead, the "
-        "crawler order holds over starts (87.9 > 57.2 > 41.4 mm/s) but the BH-SBA swing "
-        "(+30.3 %), the SBA crawler (-31 %) and SBA / H-SBA (1.38) leave their bands: not "
-        "adopted."
-    ),
-    (
-        "Movie S4's BH-SBA crawler reaches half of 174.4 mm/s: the fast BH-SBA and the slow "
-        "H-SBA (37.1 mm/s) conflict under one set of legs, pads and supply. Alone, the BH-SBA "
-        "reaches 165-196 mm/s inside the bounds (35 mm legs, 4-5 mm pretension), but there the "
-        "H-SBA crawls 107-129 mm/s; the joint fit keeps the H-SBA within its tolerance and the "
-        "BH-SBA at half its speed. Missing: the seed's 54.5 mm per cycle is 0.78 body lengths, "
-        "a hop (Movie S5's lift-off); legs or feet that store and return the snap's energy "
-        "would favour the snapping BH-SBA (our rigid links end in point feet). Its order over "
-        "the SBA holds on the fit's single runs but not over starts: the SBA's 343 deg stroke "
-        "ends at its self-contact range and its gait is chaotic (87 +- 21 mm/s)."
-    ),
-    (
-        "A supply per Fig. S7's caption was tried (`BhsbaParams(supply_model='orifice')`, a "
-        "turbulent restriction passing 3 L/min at a 30 kPa drop): it slows the fill near the "
-        "supply pressure, which delays the 20 kPa BH-SBA (it waits for ~19 kPa) more than the SBA, "
-        "so Movie S2's ordering moves the wrong way; not adopted."
-    ),
-)
 
 
 def _or_nan(x: float | None) -> float:

@@ -31,6 +31,10 @@ SEED_PRETENSION_M = 6.0e-3  # Delta x_I, seed 002 Fig. S6 caption (6 mm); issue 
 SEED_PRESSURE_PA = 20.0e3  # seed 002 Movie S1 / S2 / S4: the BH-SBA's 20 kPa
 SEED_FREQUENCY_HZ = 3.2  # seed 002 Movie S1 / S4: 3.2 Hz average actuation frequency
 SWIM_FREQUENCY_HZ = 2.0  # ASSUMPTION: Table S2's swimmer timing is lost
+# The free SBA (no spine) bends on the FEM of its section (seed 002 section 5's Yeoh Ecoflex-50;
+# `sba_fem.json`, 60 deg at 29 kPa), the spine variants on S-2's homogenised E = 35 kPa (Table
+# S1), which no one section can reconcile with Movie S2 (`swing_order`, README "Swing ordering").
+FREE_ACTUATOR_CALIBRATION = "sba_fem"
 # The stated assumptions the fit starts from (`softjump fit bhsba`, models/bhsba/README.md "Fit"):
 # every robot runs on the fitted values of models/bhsba/calibration/fit.json by default, on these
 # without it or through `unfitted_params()`. The spine coupling's unfitted value is sba.json's.
@@ -242,6 +246,18 @@ def _load_actuator(name: str) -> SbaActuator:
     )
 
 
+def _free_actuator(name: str, length_m: float) -> SbaActuator:
+    """The free SBA's calibration `name` (a FEM file's free bending curve and EI), refused at a
+    length other than the one it was computed at."""
+    a = _load_actuator(name)
+    if not math.isclose(a.length_m, length_m, rel_tol=1e-9):
+        raise validation.InputError(
+            f"free actuator calibration {name!r} is of a {a.length_m * 1e3:g} mm actuator, got "
+            f"{length_m * 1e3:g} mm (set free_actuator_calibration=None)"
+        )
+    return a
+
+
 @functools.lru_cache(maxsize=16)
 def _actuator_on_spine_of(
     name: str, length_m: float, spine_coupling: float | None = None
@@ -308,6 +324,9 @@ class BhsbaParams:
     timestep_s: float = 1.0e-4  # halving it changes the swing time < 1 % (tests)
     # Which actuator calibration to load: "sba" (shipped, analytic) or "sba_fem" (README).
     actuator_calibration: str = "sba"
+    # The free SBA's own calibration (no spine): the FEM of the section (README "Swing
+    # ordering"); None: `actuator_calibration`. The spine variants never read it.
+    free_actuator_calibration: str | None = FREE_ACTUATOR_CALIBRATION
     # The analytic map's spine coupling beta; None: fit.json's (FITTED), else sba.json's (0.14).
     spine_coupling: float | None = None
 
@@ -369,7 +388,10 @@ class BhsbaParams:
 
     @property
     def actuator(self) -> SbaActuator:
-        """The calibrated actuator, its spine-held map at this spine's length."""
+        """The calibrated actuator, its spine-held map at this spine's length (the free SBA:
+        `free_actuator_calibration` where set)."""
+        if not self.has_spine and self.free_actuator_calibration is not None:
+            return _free_actuator(self.free_actuator_calibration, self.length_m)
         return _actuator_on_spine_of(self.actuator_calibration, self.length_m, self._coupling)
 
     @property
@@ -452,10 +474,16 @@ class BhsbaParams:
         )
 
     def scaled(self, length_m: float) -> BhsbaParams:
-        """The same design at another length, L_1 / L kept (used for the 45 mm swimmer)."""
+        """The same design at another length, L_1 / L kept (used for the 45 mm swimmer).
+
+        The free SBA's FEM calibration is of the 70 mm actuator only: at another length the
+        free SBA uses `actuator_calibration` (the analytic map rebuilt at that length)."""
         ratio = length_m / self.length_m
         return dataclasses.replace(
-            self, length_m=length_m, anchor_distance_m=self.anchor_distance_m * ratio
+            self,
+            length_m=length_m,
+            anchor_distance_m=self.anchor_distance_m * ratio,
+            free_actuator_calibration=None,
         )
 
 

@@ -67,6 +67,7 @@ def window(
     hs = dataclasses.replace(base, variant="h-sba")
     n, sigma = bh.n_actuators, stiffness_scale
     ei, length = base.bending_stiffness_n_m2, base.length_m
+
     # The rest state at this stiffness (S-3 with the scaled actuator, capped at the stop).
     def torque_bh(t):
         return sigma * analytic.actuator_torque_nm(bh, t) + analytic.spring_torque_nm(bh, t)
@@ -109,3 +110,13 @@ def window(
 def shipped_lever_m3() -> float:
     """The shipped section's a = A_c e per actuator (m^3): 16 x 6 mm^2 at 3 mm."""
     return actuator_analytic.torque_per_pressure_nm_per_pa()
+
+
+def free_sba_60_pressure_pa(p: BhsbaParams | None = None) -> float:
+    """Pressure at which the model's free SBA bends 60 deg quasi-statically (Pa): on its FEM
+    free bending curve where it has one, else T_b L / EI (linear)."""
+    a = (p or BhsbaParams(variant="sba")).actuator
+    if a.free_pressure_pa:
+        return float(np.interp(SWING_ANGLE_RAD, a.free_angle_rad, a.free_pressure_pa))
+    slope = a.straight_torque_nm() / a.max_pressure_pa
+    return SWING_ANGLE_RAD * a.bending_stiffness_n_m2 / (a.length_m * slope)

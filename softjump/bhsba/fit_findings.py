@@ -1,0 +1,49 @@
+"""What the BH-SBA fit leaves open, in the validation page's words (`fit.BhsbaFit.findings`).
+
+The texts that do not depend on the fitted values; models/bhsba/README.md "Fit" and
+"Swing ordering" carry the figures behind them.
+"""
+
+from __future__ import annotations
+
+FINDINGS: tuple[str, ...] = (
+    (
+        "The 1-sigma column is not an uncertainty: the crawl speeds are chaotic in the unknowns "
+        "(the gaits bifurcate, and the standing BH-SBA stops snapping near 5 mm pretension), so "
+        "the finite-difference Jacobian at the fitted point is dominated by them (several 1-sigma "
+        "exceed their bounds). With 100 global points instead of 40 the fit keeps both orderings "
+        "(crawlers 95.6 > 78.3 > 55.0 mm/s) but the H-SBA crawler leaves its band (+48 %, "
+        "SBA / H-SBA 1.42): not adopted (models/bhsba/README.md 'Fit')."
+    ),
+    (
+        "Movie S2's three swings cannot be met by one section of S-2's homogenised model: for "
+        "any chamber face A_c, offset e and squeeze share beta, and any stiffness up to the one "
+        "that keeps Fig. S7's 60 deg lock at 7.2 mm, the BH-SBA's snap at 20 kPa (6 mm) and the "
+        "H-SBA's 60 deg at 80 kPa need a bend lever 4.2x what the SBA's 60 deg at 38 kPa allows, "
+        "so that free SBA would bend 60 deg by 9.1 kPa (softjump.bhsba.swing_order). Missing "
+        "from S-2: the actuator held on the spine is softer against its lever than the free one "
+        "(attachment slip or compliance of the actuators on the links, or a section that "
+        "stiffens as it inflates). The model therefore bends the free SBA on the FEM of its "
+        "section with the seed's Yeoh Ecoflex-50 (sba_fem.json) and keeps S-2's E = 35 kPa on "
+        "the spine: the swing ordering holds."
+    ),
+    (
+        "Movie S4's BH-SBA crawler reaches under half of 174.4 mm/s, and the SBA crawler "
+        "(now on its FEM section, a 140 deg stroke, no longer chaotic) outruns it: the fast "
+        "BH-SBA and the slow H-SBA (37.1 mm/s) conflict under one set of legs, pads and supply. "
+        "Alone, the BH-SBA reaches 165-196 mm/s inside the bounds (35 mm legs, 4-5 mm "
+        "pretension), but there the H-SBA crawls 107-129 mm/s. Compliant legs and feet that "
+        "store and return the snap's energy were built and screened (hinged legs 2e-3-0.2 "
+        "N m/rad, sprung pads 25-1000 N/m, damping ratio 0.05-1): BH-SBA / H-SBA stays 1.0-2.1 "
+        "wherever the BH-SBA snaps (seed 4.7). What sets it is the H-SBA's stroke at 20 kPa "
+        "(one face bends it 36.6 deg quasi-statically, 92-103 deg peak to peak in the gait), "
+        "which no foot changes; the seed's ratio needs an H-SBA amplitude near 12 deg at 20 kPa "
+        "that still reaches 60 deg at 80 kPa, a threshold our linear face does not have."
+    ),
+    (
+        "A supply per Fig. S7's caption was tried (`BhsbaParams(supply_model='orifice')`, a "
+        "turbulent restriction passing 3 L/min at a 30 kPa drop): it slows the fill near the "
+        "supply pressure, which delays the 20 kPa BH-SBA (it waits for ~19 kPa) more than the SBA, "
+        "so Movie S2's ordering moves the wrong way; not adopted."
+    ),
+)
