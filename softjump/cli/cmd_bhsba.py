@@ -82,7 +82,8 @@ def register(subparsers) -> None:
         "--feet",
         choices=crawler_model.FEET,
         default="directional",
-        help="directional pads (default), raked rigid legs, or pawl toes (README Crawler)",
+        help="directional pads (default), raked rigid legs, pawl toes, or pads on compliant "
+        "legs at their default spring (hinged, sprung; README Crawler)",
     )
     crawl.add_argument(
         "--ensemble",
