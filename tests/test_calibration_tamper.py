@@ -21,7 +21,7 @@ from softjump.jumper import SnapModel
 CLI = {
     "jumper": ["jump", "--pressure", "40", "--json"],
     "fourchamber": ["fourchamber", "pressures", "--direction", "30", "--angle", "45", "--json"],
-    "bhsba": ["bhsba", "swing", "--variant", "sba", "--json"],
+    "bhsba": ["bhsba", "swing", "--variant", "h-sba", "--json"],  # the spine loads sba.json
 }
 FILE = {"jumper": "shell", "fourchamber": "unit", "bhsba": "sba"}
 
@@ -32,7 +32,8 @@ def _load(robot):
         return SnapModel.load()
     if robot == "fourchamber":
         return fourchamber_finger.FingerMechanics.load()
-    return bhsba_params.BhsbaParams(variant="sba").actuator
+    # The spine variants load sba.json (the free SBA bends on sba_fem.json, README "Swing ordering").
+    return bhsba_params.BhsbaParams(variant="h-sba").actuator
 
 
 def _negate(column):
