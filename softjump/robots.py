@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING
 from softjump.bhsba import actuator_fem, actuator_fem3d
 from softjump.bhsba import fit as bhsba_fit
 from softjump.fourchamber import fit as fourchamber_fit
-from softjump.fourchamber import unit_fem, unit_fem3d
+from softjump.fourchamber import unit_fem, unit_fem3d, unit_stress_fem3d
 from softjump.jumper import fit as jumper_fit
 from softjump.jumper import shell_calibration, shell_fem3d
 from softjump.validation import InputError
@@ -28,6 +28,7 @@ CALIBRATIONS = (
     (unit_fem, "fourchamber", "unit_fem"),  # the robot loads unit.json (analytic)
     # 3D FEM (softjump.fem3d on NGSolve, extra softjump[fem3d]); no robot loads them by default
     (unit_fem3d, "fourchamber", "unit_fem3d"),
+    (unit_stress_fem3d, "fourchamber", "unit_stress_fem3d"),  # Fig. 5 stresses: fit.py reads it
     (shell_fem3d, "jumper", "shell_fem3d"),
     (actuator_fem3d, "bhsba", "sba_fem3d"),
 )

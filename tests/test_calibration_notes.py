@@ -20,6 +20,7 @@ FILES = [
     ("bhsba", "sba_fem"),
     ("jumper", "shell_fem3d"),
     ("fourchamber", "unit_fem3d"),
+    ("fourchamber", "unit_stress_fem3d"),
     ("bhsba", "sba_fem3d"),
 ]
 

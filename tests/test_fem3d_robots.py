@@ -17,12 +17,13 @@ ngsolve = pytest.importorskip("ngsolve")
 from softjump.bhsba import actuator_fem3d
 from softjump.fem3d import materials
 from softjump.fem3d.progress import Progress
-from softjump.fourchamber import unit_fem3d
+from softjump.fourchamber import unit_fem3d, unit_stress_fem3d
 from softjump.jumper import shell_fem3d
 
 WEDGE_REFINEMENT = 0.5  # 5948 unknowns, ~80 s on one core
 SHIPPED_3D = [
     (unit_fem3d, "fourchamber"),
+    (unit_stress_fem3d, "fourchamber"),
     (shell_fem3d, "jumper"),
     (actuator_fem3d, "bhsba"),
 ]
@@ -53,6 +54,7 @@ def test_3d_calibrations_are_registered():
     }
     assert names == {
         ("fourchamber", "unit_fem3d"),
+        ("fourchamber", "unit_stress_fem3d"),
         ("jumper", "shell_fem3d"),
         ("bhsba", "sba_fem3d"),
     }
@@ -155,7 +157,8 @@ def test_softjump_and_the_3d_modules_import_without_ngsolve():
 
     code = (
         "import sys, softjump, softjump.cli, softjump.calibration.run\n"
-        "from softjump.fourchamber import unit_fem3d\n"
+        "from softjump.fourchamber import unit_fem3d, unit_stress_fem3d, fit\n"
+        "from softjump.fem3d import stress\n"
         "from softjump.jumper import shell_fem3d\n"
         "from softjump.bhsba import actuator_fem3d\n"
         "assert 'ngsolve' not in sys.modules and 'netgen' not in sys.modules\n"

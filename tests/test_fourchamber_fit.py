@@ -153,4 +153,9 @@ def test_validate_lists_every_fourchamber_record(capsys):
         assert by_id[f"fourchamber/grasp_{obj}"]["pass"] is True
     # The fitted released cup (it skims the floor) lets the 1.2 mm gait steer both ways.
     assert by_id["fourchamber/crawler_turns_left"]["pass"] is True
-    assert by_id["fourchamber/von_mises_mean_active_dual"]["reason"]
+    # Fig. 5's stresses come from the 3D FEM file (unit_stress_fem3d.json): computed, with errors
+    stress = [row for row in rows if row["quantity"] == "von_mises_stress_pa"]
+    assert len(stress) == 5
+    for row in stress:
+        assert row["reason"] is None and row["model_value"] > 0.0, row["id"]
+        assert row["relative_error"] is not None

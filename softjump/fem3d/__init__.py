@@ -3,8 +3,9 @@
 Modules, one job each: `geometry` (OCC solids, symmetry-plane cuts, meshing), `materials`
 (Yeoh / neo-Hookean energies, mixed u-p volumetric term), `cavity` (follower pressure as the
 potential -p V and the cavity volume), `solver` (Newton, pressure / volume / syringe /
-displacement control, continuation), `progress` (stderr progress bar), `benchmarks` (closed
-forms reused from `softjump.fem.benchmarks` and the 3D benchmark models).
+displacement control, continuation), `progress` (stderr progress bar), `stress` (Cauchy and
+von Mises stress, surface statistics), `benchmarks` (closed forms reused from
+`softjump.fem.benchmarks` and the 3D benchmark models).
 
 NGSolve is imported lazily, inside these modules: `import softjump` and the robots, which load
 committed calibration files, never need it. `require()` raises an InputError naming the extra.

@@ -26,6 +26,9 @@ at the assumed 1.5 mm, and their least-squares optimum (1.504 mm) is inside its 
 1-sigma (~0.03 mm); moving it would regenerate unit.json and every generated model for
 nothing. A refit of it is loaded by `ActuatorParams` (the finger recomputes its balance),
 but the crawler's MJCF keeps the default section (its masses only).
+
+Fig. 5's five wall stresses are not this model's: `wall_stress` reads them from the 3D FEM file
+unit_stress_fem3d.json (a prediction; no fitted value enters).
 """
 
 from __future__ import annotations
@@ -37,7 +40,7 @@ import math
 import numpy as np
 
 from softjump.fit.problem import Unknown
-from softjump.fourchamber import analytic, finger, fitted
+from softjump.fourchamber import analytic, finger, fitted, wall_stress
 from softjump.fourchamber import crawler_model as crawler
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 from softjump.fourchamber.unit_analytic import DEFAULT_SECTION
@@ -180,6 +183,7 @@ class FourChamberFit:
         "speed_m_per_s",
         "cycle_s",
         "turns_bool",
+        wall_stress.QUANTITY,  # the 3D FEM file's, a prediction (wall_stress)
     )
 
     def __init__(self, unit: str | None = None):
@@ -195,6 +199,8 @@ class FourChamberFit:
         return record.quantity in self._QUANTITIES
 
     def check_conditions(self, record) -> None:
+        if record.quantity == wall_stress.QUANTITY:
+            wall_stress.check(record)
         for key in ("pressure_pa", "p1_pa", "p2_pa", "p3_pa", "p4_pa"):
             p = record.conditions.get(key)
             if p is not None and not 0.0 <= float(p) <= DEFAULT.max_pressure_pa:
@@ -270,6 +276,8 @@ class FourChamberFit:
                 sign = 1.0 if c["steer"] == "left" else -1.0
                 turn = sign * gait(c["steer"]).mean_heading_change_rad
                 out[record.id] = float(turn > float(c["min_turn_per_cycle_rad"]))
+            elif q == wall_stress.QUANTITY:
+                out[record.id] = wall_stress.predict(record)
         return out
 
     def findings(self) -> list[str]:
@@ -314,11 +322,7 @@ class FourChamberFit:
                 f"kPa {math.degrees(turn_max.mean_heading_change_rad):.0f} deg. Fig. 19's "
                 "lost frames (does the vented sucker lift?) would test the reading."
             ),
-            (
-                "Wall stresses (Fig. 5) are not computed: the moment balance has no stress "
-                "field (calibration/unit_fem.json reports our FEM's: 150 / 5 kPa active / "
-                "passive against the seed's ~169 / ~34 kPa)."
-            ),
+            wall_stress.finding(),
             (
                 "Withheld, predicted (no record): the gripper's payload at 100 kPa "
                 "(`softjump fourchamber payload OBJECT`; README table) and the four-chamber "
