@@ -14,7 +14,7 @@ import time
 
 import pytest
 
-from softjump import experiments, sweep
+from softjump import experiments, parallel, sweep
 from softjump.cli import main
 from softjump.jumper import simulate_jump
 from softjump.sweep import table
@@ -38,6 +38,20 @@ def test_processes_give_the_same_table(four_jumps):
         "jumper", "jump", [f"pressure={PRESSURES_KPA}"], workers=2, backend="processes"
     )
     assert rows.rows == four_jumps
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_a_runs_own_batches_are_serial_on_local_threads(monkeypatch, workers):
+    # `--workers 1` runs everything on one core (README "Benchmarks": the 1-vs-2 ratio).
+    seen = []
+
+    def run_point(robot, experiment, index, si_params):
+        seen.append(parallel.default_workers())
+        return {"index": index, "error": None}
+
+    monkeypatch.setattr(experiments, "run_point", run_point)
+    sweep.run("jumper", "jump", ["pressure=40,60"], workers=workers)
+    assert seen == [1, 1]
 
 
 def test_rows_are_simulate_jump_called_directly(four_jumps):

@@ -63,8 +63,9 @@ def run_local(
         pool = concurrent.futures.ThreadPoolExecutor(
             workers,
             thread_name_prefix="softjump-sweep",
-            # With several workers a run's own batches run serially: the sweep fills the cores.
-            initializer=parallel.mark_worker if workers > 1 else None,
+            # A run's own batches (a design's candidates) run serially: with several workers
+            # the sweep fills the cores, and with one it runs everything on one core.
+            initializer=parallel.mark_worker,
         )
     futures = {
         pool.submit(experiments.run_point, robot, experiment, i, p): i for i, p in enumerate(points)
