@@ -5,28 +5,23 @@ pads' friction, before every 0.1 ms physics step: in Python that costs twice the
 kernel does the same operations in the same order on IEEE doubles (compiled without FMA
 contraction), so a rollout is bit-identical to the Python reference
 (tests/test_bhsba_native.py); Python keeps the supply step (once per 1 ms). The kernel is
-compiled on first use with the system C compiler against the MuJoCo wheel's headers and
-library, into a cache folder; without a compiler, or with `SOFTJUMP_NATIVE=0`, `kernel()`
-returns None and the driver stays on the Python path.
+compiled on first use (`softjump.native.build`: the system C compiler, the MuJoCo wheel's
+headers and library, a cache folder); without a compiler, or with `SOFTJUMP_NATIVE=0`,
+`kernel()` returns None and the driver stays on the Python path.
 """
 
 from __future__ import annotations
 
 import ctypes
-import hashlib
-import os
 import pathlib
-import shutil
-import subprocess
-import tempfile
 
 import mujoco
 import numpy as np
 
+from softjump import native
 from softjump.bhsba.params import ORIFICE_REFERENCE_DROP_PA
 
 _SOURCE = pathlib.Path(__file__).with_name("_native") / "perstep.c"
-_lib: ctypes.CDLL | None | bool = False  # False: not tried yet
 
 _I, _D = ctypes.POINTER(ctypes.c_int), ctypes.POINTER(ctypes.c_double)
 
@@ -64,59 +59,17 @@ class _Kernel(ctypes.Structure):
     ]  # fmt: skip
 
 
-def _cache_dir() -> pathlib.Path:
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return pathlib.Path(base) / "softjump"
-
-
 def library() -> ctypes.CDLL | None:
     """The compiled kernel, built on first use; None where it cannot be (no C compiler)."""
-    global _lib
-    if _lib is not False:
-        return _lib
-    _lib = None
-    if os.environ.get("SOFTJUMP_NATIVE", "1") == "0":
-        return None
-    compiler = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
-    root = pathlib.Path(mujoco.__file__).parent
-    libs = sorted(root.glob("libmujoco.so*")) or sorted(root.glob("libmujoco*.dylib"))
-    if compiler is None or not libs or not (root / "include" / "mujoco" / "mujoco.h").exists():
-        return None
-    key = hashlib.sha256(
-        _SOURCE.read_bytes() + mujoco.__version__.encode() + str(libs[0]).encode()
-    ).hexdigest()[:16]
-    out = _cache_dir() / f"perstep-{key}.so"
-    if not out.exists():
-        try:
-            out.parent.mkdir(parents=True, exist_ok=True)
-            with tempfile.TemporaryDirectory(dir=out.parent) as tmp:
-                built = pathlib.Path(tmp) / out.name
-                subprocess.run(
-                    [compiler, "-O2", "-ffp-contract=off", "-fno-fast-math", "-shared", "-fPIC",
-                     "-I", str(root / "include"), str(_SOURCE), "-o", str(built),
-                     str(libs[0]), f"-Wl,-rpath,{root}", "-lm"],
-                    check=True, capture_output=True, timeout=120,
-                )  # fmt: skip
-                os.replace(built, out)  # atomic: a parallel build never loads half a file
-        except (OSError, subprocess.SubprocessError):
-            return None
-    try:
-        lib = ctypes.CDLL(str(out))
-    except OSError:
-        return None
-    for fn in (lib.softjump_held, lib.softjump_perstep_all):
-        fn.restype = ctypes.c_int
-        fn.argtypes = [ctypes.POINTER(_Kernel), ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int]
-    _lib = lib
+    lib = native.build(_SOURCE)
+    if lib is not None and lib.softjump_held.argtypes is None:
+        for fn in (lib.softjump_held, lib.softjump_perstep_all):
+            fn.restype = ctypes.c_int
+            fn.argtypes = [ctypes.POINTER(_Kernel), ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int]
     return lib
 
 
-def _ints(values) -> np.ndarray:
-    return np.ascontiguousarray(values, dtype=np.intc)
-
-
-def _doubles(values) -> np.ndarray:
-    return np.ascontiguousarray(values, dtype=np.float64)
+_ints, _doubles = native.ints, native.doubles
 
 
 class PerStepKernel:

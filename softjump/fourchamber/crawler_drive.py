@@ -8,6 +8,7 @@ front chambers 1-4, rear chambers 2, 1, 4, 3. Step 2 of the seed's gait inflates
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import mujoco
 import numpy as np
@@ -34,8 +35,11 @@ class CrawlerDrive:
 
     Pressure lines follow the seed's dynamics (195 ms response, dual-chamber hysteresis of
     seed 001 §4.3: the lines feed chamber pairs); vacuum lines a first-order lag. Both switchable
-    off (`dynamics=False`, `hysteresis=False`).
+    off (`dynamics=False`, `hysteresis=False`). `native` (default `NATIVE`): the step in C where
+    the kernel builds (`softjump.fourchamber.native`), bit for bit this Python reference.
     """
+
+    NATIVE = True
 
     def __init__(
         self,
@@ -64,6 +68,9 @@ class CrawlerDrive:
             side: [mjmodel.actuator(f"{side}_bend_{axis}").id for axis in "xy"] for side in SIDES
         }
         self._suction_ids = [mjmodel.actuator(f"{side}_suction").id for side in SIDES]
+        self.mjmodel = mjmodel
+        self.native = self.NATIVE
+        self._kernel_for: tuple | None = None  # (data, kernel or None)
 
     def reset(self) -> None:
         self.lines.reset(0.0)
@@ -94,6 +101,8 @@ class CrawlerDrive:
 
     def step(self, action, dt_s: float, data: mujoco.MjData) -> None:
         """Advance the lines by dt_s toward `action` and write the controls into `data`."""
+        if self.native and self._native_step(action, dt_s, data):
+            return
         values = self.check_action(action)
         self.lines.step(values[:LINES], dt_s)
         self.vacuum.step(values[LINES:], dt_s)
@@ -103,6 +112,21 @@ class CrawlerDrive:
                 pressures, self.mechanics, self.actuator
             )
         data.ctrl[self._suction_ids] = self.vacuum.felt_pressure_pa
+
+    def _native_step(self, action, dt_s: float, data: mujoco.MjData) -> bool:
+        """`step` in C; False where there is no kernel or an input is out of range (nothing
+        changed: the Python path runs and raises)."""
+        if self._kernel_for is None or self._kernel_for[0] is not data:
+            from softjump.fourchamber import native
+
+            self._kernel_for = (data, native.crawler_kernel(self, self.mjmodel, data))
+        kernel = self._kernel_for[1]
+        values = np.asarray(action, dtype=float).ravel()
+        if kernel is None or values.shape != (len(ACTION_NAMES),):
+            return False
+        if not (math.isfinite(dt_s) and dt_s > 0.0):
+            return False
+        return kernel.step(values, float(dt_s))
 
 
 def line_pressures_pa(

@@ -235,8 +235,20 @@ def hinge_angles_for_bend(bend: analytic.Bend, n_units: int) -> np.ndarray:
             jac = np.column_stack(
                 [(tip_axis(q + eps * e, n_units)[:2] - axis) / eps for e in np.eye(2)]
             )
-        q = q - np.linalg.solve(jac, residual)
+        q = q - solve_2x2(jac, residual)
     return q
+
+
+def solve_2x2(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """x with a x = b: LU with partial pivoting, the operations of LAPACK's dgesv (OpenBLAS)
+    written out, so numpy's `linalg.solve` on this machine and the C drive give the same bits."""
+    a00, a01, a10, a11 = float(a[0, 0]), float(a[0, 1]), float(a[1, 0]), float(a[1, 1])
+    b0, b1 = float(b[0]), float(b[1])
+    if abs(a10) > abs(a00):  # the pivot: the first largest |a_i0|
+        a00, a01, a10, a11, b0, b1 = a10, a11, a00, a01, b1, b0
+    low = a10 * (1.0 / a00)
+    x1 = (b1 - low * b0) / (a11 - low * a01)
+    return np.array([(b0 - a01 * x1) / a00, x1])
 
 
 def bend_of(model: mujoco.MjModel, data: mujoco.MjData, handles: FingerHandles) -> analytic.Bend:

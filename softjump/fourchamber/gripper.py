@@ -33,7 +33,13 @@ from softjump.fourchamber.supply import ChamberSupply
 
 
 class GripperDrive:
-    """Maps 12 chamber pressure commands (3 fingers x 4, Pa) to the fingers each control step."""
+    """Maps 12 chamber pressure commands (3 fingers x 4, Pa) to the fingers each control step.
+
+    `native` (default `NATIVE`): the step in C where the kernel builds
+    (`softjump.fourchamber.native`), bit for bit this Python reference (`native = False`).
+    """
+
+    NATIVE = True
 
     def __init__(
         self,
@@ -54,27 +60,47 @@ class GripperDrive:
             for hand in handles.fingers
         ]
         self._held: np.ndarray | None = None  # the command all lines have settled at
+        self._felt: np.ndarray | None = None  # felt_pressures_pa, while nothing moves
+        self.native = self.NATIVE
+        self._kernel_for: tuple | None = None  # (model, data, kernel or None)
 
     def reset(self) -> None:
         for supply, drive in zip(self.supplies, self.fingers, strict=True):
             supply.reset(0.0)
             drive.reset()
         self._held = None
+        self._felt = None
 
     def felt_pressures_pa(self) -> np.ndarray:
-        return np.concatenate([s.felt_pressure_pa for s in self.supplies])
+        if self._felt is None:  # kept while the lines are settled
+            self._felt = np.concatenate([s.felt_pressure_pa for s in self.supplies])
+        return self._felt.copy()
 
     def apply(self, data: mujoco.MjData, command_pa, dt_s: float) -> np.ndarray:
         """Advance the lines by dt_s toward `command_pa` (12,) and set the finger controls."""
         command = np.asarray(command_pa, dtype=float).reshape(N_FINGERS, 4)
-        if self._held is not None and np.array_equal(command, self._held):
+        if self._held is not None and (command == self._held).all():
             validation.positive("dt_s", dt_s, "s")
             return self.felt_pressures_pa()  # every line settled at this command: nothing moves
-        for supply, drive, cmd in zip(self.supplies, self.fingers, command, strict=True):
-            drive.apply(self.mjmodel, data, supply.step(cmd, dt_s))
+        self._felt = None
+        if not (self.native and self._native_apply(data, command, dt_s)):
+            for supply, drive, cmd in zip(self.supplies, self.fingers, command, strict=True):
+                drive.apply(self.mjmodel, data, supply.step(cmd, dt_s))
         settled = all(supply.settled_on is not None for supply in self.supplies)
         self._held = command.copy() if settled else None
         return self.felt_pressures_pa()
+
+    def _native_apply(self, data: mujoco.MjData, command: np.ndarray, dt_s: float) -> bool:
+        """The supplies' and fingers' step in C; False where there is no kernel or a command
+        is out of range (nothing changed: the Python path runs and raises)."""
+        if self._kernel_for is None or self._kernel_for[1] is not data:
+            from softjump.fourchamber import native
+
+            self._kernel_for = (self.mjmodel, data, native.gripper_kernel(self, self.mjmodel, data))
+        kernel = self._kernel_for[2]
+        if kernel is None or not (math.isfinite(dt_s) and dt_s > 0.0):
+            return False
+        return kernel.apply(command, float(dt_s))
 
 
 def place_object(
