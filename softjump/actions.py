@@ -43,6 +43,7 @@ class ActionMap:
         if not np.all(self.high > self.low):
             raise ValueError(f"{self.task}: every range must have high > low")
         self.last_clipped = np.zeros(n, dtype=bool)
+        self._span = self.high - self.low
 
     def spec(self) -> specs.BoundedArray:
         """The task's action spec: [-1, 1] per element, named by the elements' names."""
@@ -53,22 +54,24 @@ class ActionMap:
 
     def to_physical(self, action) -> np.ndarray:
         """Check, clip and map a normalised action to SI values (records the clip)."""
-        a = np.asarray(action, dtype=float) if _numeric(action) else None
+        try:
+            a = np.asarray(action, dtype=float)
+        except (TypeError, ValueError):
+            a = None
         n = len(self.names)
         if a is None or a.shape != (n,):
             got = f"shape {a.shape}" if a is not None else f"{action!r}"
             raise ActionError(
                 f"{self.task}: action must be {n} numbers ({', '.join(self.names)}), got {got}"
             )
-        bad = np.flatnonzero(~np.isfinite(a))
-        if bad.size:
-            i = int(bad[0])
+        if not np.isfinite(a).all():
+            i = int(np.flatnonzero(~np.isfinite(a))[0])
             raise ActionError(
                 f"{self.task}: action element {i} ({self.names[i]}) must be finite, got {float(a[i])!r}"
             )
-        clipped = np.clip(a, LOW, HIGH)
+        clipped = np.minimum(np.maximum(a, LOW), HIGH)  # np.clip's values, without its wrapper
         self.last_clipped = clipped != a
-        return self.low + (clipped - LOW) * (self.high - self.low) / (HIGH - LOW)
+        return self.low + (clipped - LOW) * self._span / (HIGH - LOW)
 
     def rest(self) -> np.ndarray:
         """The action that commands zero on every line (within its range): doing nothing."""
@@ -78,11 +81,3 @@ class ActionMap:
         """The normalised action that commands `physical` (SI; clipped to the ranges)."""
         p = np.clip(np.asarray(physical, dtype=float), self.low, self.high)
         return LOW + (p - self.low) * (HIGH - LOW) / (self.high - self.low)
-
-
-def _numeric(action) -> bool:
-    try:
-        np.asarray(action, dtype=float)
-    except (TypeError, ValueError):
-        return False
-    return True

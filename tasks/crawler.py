@@ -92,9 +92,18 @@ class Physics(mujoco.Physics):
 
     drive: drive_lib.CrawlerDrive | None = None
 
+    def _ids(self) -> tuple[int, int, list[int]]:
+        """(centroid site, hub body, cup centre sites), looked up by name once."""
+        ids = getattr(self, "_id_cache", None)
+        if ids is None:
+            m = self.model.ptr
+            cups = [m.site(f"{side}_cup_center").id for side in crawler_lib.SIDES]
+            ids = self._id_cache = (m.site("centroid").id, m.body("hub").id, cups)
+        return ids
+
     def hub_position(self) -> np.ndarray:
         """Position of the central joint (m)."""
-        return self.named.data.site_xpos["centroid"].copy()
+        return self.data.ptr.site_xpos[self._ids()[0]].copy()
 
     def hub_velocity(self) -> np.ndarray:
         """Linear velocity of the central joint (m/s)."""
@@ -102,13 +111,11 @@ class Physics(mujoco.Physics):
 
     def heading(self) -> float:
         """Yaw of the central joint's forward axis (rad, + = left of +x)."""
-        return gait_lib.hub_heading_rad(self.data.ptr, self.model.name2id("hub", "body"))
+        return gait_lib.hub_heading_rad(self.data.ptr, self._ids()[1])
 
     def cup_heights(self) -> np.ndarray:
         """Heights of the front and rear cup faces above the floor (m)."""
-        return np.array(
-            [self.named.data.site_xpos[f"{side}_cup_center"][2] for side in crawler_lib.SIDES]
-        )
+        return self.data.ptr.site_xpos[self._ids()[2], 2]
 
     def line_pressures(self) -> np.ndarray:
         """Pressures the chambers feel on lines 1-4 (Pa)."""
@@ -199,6 +206,7 @@ class Crawler(base.Task):
             physics.data.qpos[3:7] = [math.cos(0.5 * yaw), 0.0, 0.0, math.sin(0.5 * yaw)]
             physics.forward()
         self.last_action_clipped = np.zeros_like(self.last_action_clipped)
+        self._terms_cache = None
         super().initialize_episode(physics)
 
     def before_step(self, action, physics):
@@ -223,8 +231,21 @@ class Crawler(base.Task):
                 [cos * offset[0] + sin * offset[1], -sin * offset[0] + cos * offset[1]]
             )
             obs["heading_error"] = np.array([_wrap(self.target_heading - heading)])
-        obs.update({f"reward_{k}": np.array([v]) for k, v in self.reward_terms(physics).items()})
+        obs.update({f"reward_{k}": np.array([v]) for k, v in self._cached_terms(physics).items()})
         return obs
+
+    def _cached_terms(self, physics) -> dict[str, float]:
+        """`reward_terms`, computed once per physics state: dm_control asks for the reward and
+        then the observation of the same step (keyed on the time and the state's bytes, and
+        dropped at each episode's start, so a changed state is never served stale)."""
+        d = physics.data.ptr
+        key = (d.time, d.qpos.tobytes(), d.qvel.tobytes())
+        cached = getattr(self, "_terms_cache", None)
+        if cached is not None and cached[0] == key:
+            return cached[1]
+        terms = self.reward_terms(physics)
+        self._terms_cache = (key, terms)
+        return terms
 
     def reward_terms(self, physics) -> dict[str, float]:
         if not self._target:
@@ -244,7 +265,7 @@ class Crawler(base.Task):
         return {"near_target": float(near), "facing": float(facing)}
 
     def get_reward(self, physics):
-        return float(np.prod(list(self.reward_terms(physics).values())))
+        return float(np.prod(list(self._cached_terms(physics).values())))
 
 
 @functools.lru_cache(maxsize=1)

@@ -106,6 +106,14 @@ class Physics(mujoco.Physics):
         self._finger_dof = np.array([j.dofadr[0] for j in joints])
         self.lift_offset_m = 0.0
         self.object_name = ""
+        self._palm = m.body(handles.palm_body).id
+        self._body_ids: dict[str, int] = {}  # the objects' body ids, looked up once by name
+
+    def _object_id(self) -> int:
+        bid = self._body_ids.get(self.object_name)
+        if bid is None:
+            bid = self._body_ids[self.object_name] = self.model.ptr.body(self.object_name).id
+        return bid
 
     @property
     def handles(self) -> gripper_model.GripperHandles:
@@ -141,8 +149,8 @@ class Physics(mujoco.Physics):
         """Drawn object's position relative to the palm (m); zeros before an episode."""
         if not self.object_name:
             return np.zeros(3)
-        d = self.named.data
-        return (d.xpos[self.object_name] - d.xpos[self._handles.palm_body]).copy()
+        xpos = self.data.ptr.xpos
+        return xpos[self._object_id()] - xpos[self._palm]
 
     def object_lift(self) -> float:
         """Height the drawn object has risen above its resting height on the table (m)."""
@@ -150,7 +158,7 @@ class Physics(mujoco.Physics):
             return 0.0
         obj = gripper_model.OBJECTS[self.object_name]
         rest = 0.5 * obj.height_m if obj.kind != "disk" else obj.radius_m
-        return float(self.named.data.xpos[self.object_name][2] - rest)
+        return float(self.data.ptr.xpos[self._object_id(), 2] - rest)
 
     def bulb_turn(self) -> float:
         """Bulb rotation about the socket axis (rad, negative = screwing in)."""
@@ -220,6 +228,7 @@ class Gripper(base.Task):
             d.qpos[m.joint(physics.handles.screw_hinge).qposadr[0]] = turn
             d.qpos[m.joint(physics.handles.screw_slide).qposadr[0]] = turn * pitch / (2 * np.pi)
         self.last_action_clipped = np.zeros_like(self.last_action_clipped)
+        self._term_cache = None
         mujoco_lib.mj_forward(m, d)
         super().initialize_episode(physics)
 
@@ -238,11 +247,23 @@ class Gripper(base.Task):
         }
         if self._kind == "grasp":
             obs["object_to_palm"] = physics.object_to_palm()
-            obs["lift_reward"] = np.array([self._lift_term(physics)])
+            obs["lift_reward"] = np.array([self._term(physics)])
         else:
             obs["bulb"] = np.array([physics.bulb_turn(), physics.seated_depth()])
-            obs["depth_reward"] = np.array([self._depth_term(physics)])
+            obs["depth_reward"] = np.array([self._term(physics)])
         return obs
+
+    def _term(self, physics) -> float:
+        """The reward term, computed once per physics state: dm_control asks for the reward and
+        then the observation of the same step (keyed on the time and the state's bytes)."""
+        d = physics.data.ptr
+        key = (d.time, d.qpos.tobytes(), self.object_name)
+        cached = getattr(self, "_term_cache", None)
+        if cached is not None and cached[0] == key:
+            return cached[1]
+        term = self._lift_term(physics) if self._kind == "grasp" else self._depth_term(physics)
+        self._term_cache = (key, term)
+        return term
 
     def _lift_term(self, physics) -> float:
         return float(rewards.tolerance(
@@ -257,7 +278,7 @@ class Gripper(base.Task):
         ))  # fmt: skip
 
     def get_reward(self, physics):
-        return self._lift_term(physics) if self._kind == "grasp" else self._depth_term(physics)
+        return self._term(physics)
 
 
 def _grasp_policy(env):
