@@ -4,7 +4,8 @@ Same compiled model, same run, the same gait trajectory: `softjump` is `crawler_
 loop (`CrawlerDrive` every control step of 10 ms, then `mj_step(nstep=20)`); `raw` replays the
 controls it recorded through the same `mj_step(nstep=20)` blocks (no pneumatics, no
 superposition); interleaved, best of three; and
-`dm_control` is the `crawl` task's `env.step` with the scripted gait. Ratios are the figures to compare between machines (../shared/NOTES.md).
+`dm_control` is the `crawl` task's `env.step` with the scripted gait over one 10 s episode
+against raw `mj_step` over that episode's own trajectory (`task_against_raw.py`). Ratios are the figures to compare between machines (../shared/NOTES.md).
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ import sys
 import time
 
 import mujoco
+import task_against_raw
 
 from softjump import jsonio, suite
 from softjump.fourchamber import crawler_drive, crawler_gait
@@ -30,7 +32,7 @@ def _rate(fn, steps: int) -> float:
 FULL_PA = ACTUATOR.max_pressure_pa  # 100 kPa
 
 
-def bench(steps: int) -> dict[str, float]:
+def bench(steps: int, repeats: int = 3) -> dict[str, float]:
     params = crawler.DEFAULT_CRAWLER
     m = crawler.compile_scene(params)
     d = mujoco.MjData(m)
@@ -62,7 +64,7 @@ def bench(steps: int) -> dict[str, float]:
     mujoco.mj_resetDataKeyframe(m, d, home)
     record(steps)
     raw_s, soft_s = [], []
-    for _ in range(3):  # interleaved, best of each: the machine's load varies
+    for _ in range(repeats):  # interleaved, best of each: the machine's load varies
         mujoco.mj_resetDataKeyframe(m, d, home)
         raw_s.append(steps / _rate(raw, steps))
         mujoco.mj_resetDataKeyframe(m, d, home)
@@ -77,25 +79,36 @@ def bench(steps: int) -> dict[str, float]:
     }
 
 
-def bench_task(steps: int) -> float:
-    env = suite.load("crawler", "crawl")
-    env.reset()
+def bench_task(steps: int, repeats: int = 3) -> dict[str, float]:
+    """The `crawl` task's `env.step` with the scripted gait at 100 kPa against raw over the
+    episode's own trajectory (`task_against_raw.py`)."""
     gait = crawler_gait.Gait(arch_pressure_pa=FULL_PA)
-    n_control = max(steps // env._n_sub_steps, 1)
-    start = time.perf_counter()
-    for _ in range(n_control):
-        env.step(env.task.action_map.to_normalised(gait.action(env.physics.data.time)))
-    return n_control * env._n_sub_steps / (time.perf_counter() - start)
+
+    def policy(env):
+        return lambda time_step: env.task.action_map.to_normalised(
+            gait.action(env.physics.data.time)
+        )
+
+    def crawl_env():
+        return suite.load("crawler", "crawl", task_kwargs={"random": 0})
+
+    n_sub = round(crawler.DEFAULT_CRAWLER.control_timestep_s / crawl_env().physics.timestep())
+    n_control = min(
+        max(steps // n_sub, 1), round(10.0 / crawler.DEFAULT_CRAWLER.control_timestep_s)
+    )
+    return task_against_raw.task_over_raw(crawl_env, policy, n_control, repeats)
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=20000, help="physics steps per measurement")
+    parser.add_argument("--repeats", type=int, default=3, help="best of this many (3)")
     args = parser.parse_args(argv)
-    out = bench(args.steps)
-    task_sps = bench_task(args.steps)
-    out["dm_control_task_steps_per_s"] = task_sps
-    out["dm_control_over_raw"] = task_sps / out["raw_steps_per_s"]
+    out = bench(args.steps, args.repeats)
+    task = bench_task(args.steps, args.repeats)
+    out["dm_control_task_steps_per_s"] = task["task_steps_per_s"]
+    out["dm_control_raw_steps_per_s"] = task["raw_steps_per_s"]
+    out["dm_control_over_raw"] = task["task_over_raw"]
     print(jsonio.dumps(out, indent=2))
     return 0
 

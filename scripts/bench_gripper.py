@@ -5,7 +5,8 @@ Same compiled model (the grasp scene with the tennis ball under the palm, finger
 motor controls) every 10 physics steps as in the task, `raw` a bare `mj_step` loop that replays
 the controls and hinge stiffnesses the drive wrote (recorded once), so both step the same
 physics; interleaved, best of three. `grasp_3_5_s` is the protocol's first 3.5 s alone (the
-lines still filling), and `dm_control` the `gripper/grasp` task's `env.step`. Ratios are the figures
+lines still filling), and `dm_control` the `gripper/grasp` task's `env.step` over one 5 s
+episode against raw `mj_step` over that episode's own trajectory (`task_against_raw.py`). Ratios are the figures
 to compare between machines (../shared/NOTES.md).
 """
 
@@ -16,6 +17,7 @@ import sys
 import time
 
 import mujoco
+import task_against_raw
 
 from softjump import jsonio, suite
 from softjump.fourchamber import gripper, gripper_model
@@ -73,23 +75,26 @@ def bench(steps: int, repeats: int = 3) -> dict[str, float]:
         grasp_raw.append(_elapsed(lambda: _replay(m, d, record[:grasp_control], n_sub)))
         start()
         grasp_soft.append(_elapsed(lambda: _drive(drive, d, m, command, grasp_control, n_sub)))
-    env = suite.load("gripper", "grasp", task_kwargs={"random": 0, "objects": ("ball",)})
-    env.reset()
-    action = env.task.action_map.to_normalised(command)  # the task's [-1, 1] actions
-    n_env = max(steps // env._n_sub_steps, 1)
-    t0 = time.perf_counter()
-    for _ in range(n_env):
-        if env.step(action).last():
-            env.reset()
-    task_sps = n_env * env._n_sub_steps / (time.perf_counter() - t0)
+
+    def grasp_env():
+        return suite.load("gripper", "grasp", task_kwargs={"random": 0, "objects": ("ball",)})
+
+    def policy(env):
+        action = env.task.action_map.to_normalised(command)  # the task's [-1, 1] actions
+        return lambda time_step: action
+
+    # One 5 s episode (the task's time limit) against raw over its own trajectory.
+    n_env = min(max(steps // n_sub, 1), round(5.0 / gripper.CONTROL_DT_S))
+    task = task_against_raw.task_over_raw(grasp_env, policy, n_env, repeats, ("jnt_stiffness",))
     return {
         "nv": int(m.nv),
         "raw_steps_per_s": raw_sps,
         "softjump_steps_per_s": soft_sps,
-        "dm_control_steps_per_s": task_sps,
+        "dm_control_steps_per_s": task["task_steps_per_s"],
+        "dm_control_raw_steps_per_s": task["raw_steps_per_s"],
         "softjump_over_raw": soft_sps / raw_sps,
         "grasp_3_5_s_softjump_over_raw": min(grasp_raw) / min(grasp_soft),
-        "dm_control_over_raw": task_sps / raw_sps,
+        "dm_control_over_raw": task["task_over_raw"],
     }
 
 
@@ -115,9 +120,10 @@ def _drive(drive, d, m, command, n_control, n_sub):
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=20000, help="physics steps per measurement")
+    parser.add_argument("--repeats", type=int, default=3, help="best of this many (3)")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     args = parser.parse_args(argv)
-    result = bench(args.steps)
+    result = bench(args.steps, args.repeats)
     if args.json:
         print(jsonio.dumps(result))
     else:
