@@ -85,15 +85,18 @@ def task_and_raw_below_snap(n_control: int = 100, pressure_pa: float = 20e3) -> 
 
 
 def design_s(threads: int, repeats: int = 2) -> tuple[float, float]:
-    """Best wall time of one `design pillar` (80, 130) mm on `threads` threads (uncached), and
-    the CPU time that run took (what a busy machine's share does not change)."""
+    """Best wall time of one `design pillar` (80, 130) mm on `threads` threads (uncached: the
+    design and the scenes' shared latched phase, `jumper.presnap`), and the CPU time that run
+    took (what a busy machine's share does not change)."""
     from softjump.jumper import design as design_lib
+    from softjump.jumper import presnap
 
     os.environ["SOFTJUMP_THREADS"] = str(threads)
     best, cpu = math.inf, math.nan
     try:
         for _ in range(repeats):
             design_lib._design_pillar.cache_clear()
+            presnap._shared.clear()
             start, start_cpu = time.perf_counter(), time.process_time()
             design_pillar(0.08, 0.13)
             wall = time.perf_counter() - start

@@ -2,8 +2,10 @@
 
 `snap.advance` steps the rest of a call in one `mj_step(m, d, n)` where every check left is a
 no-op (snapped, or the activation and the command both below p_c: `Latch.cannot_fire`);
-`snap.FAST_FORWARD = False` checks every 0.1 ms as before. The dm_control task computes its
-reward terms once per step (the reward and the observation share them)."""
+`snap.FAST_FORWARD = False` checks every 0.1 ms as before. `simulate_jump` restores the latched
+phase (settling, inflation) from the scene's shared trajectory (`presnap`);
+`simulate.PRESNAP = False` steps it. The dm_control task computes its reward terms once per
+step (the reward and the observation share them)."""
 
 from __future__ import annotations
 
@@ -13,7 +15,8 @@ import numpy as np
 import pytest
 
 from softjump import suite
-from softjump.jumper import simulate_jump, snap
+from softjump.jumper import SnapModel, presnap, simulate, simulate_jump, snap
+from softjump.jumper.model import Pillar
 
 
 def _pillar_rollout(monkeypatch, fast: bool):
@@ -46,6 +49,40 @@ def test_simulate_jump_fast_forward_is_the_reference_bit_for_bit(monkeypatch, pr
         np.testing.assert_array_equal(
             np.asarray(getattr(fast, field.name)), np.asarray(getattr(ref, field.name))
         )
+
+
+def _fields_equal(a, b) -> None:
+    for field in dataclasses.fields(b):
+        x, y = getattr(a, field.name), getattr(b, field.name)
+        if x is None or y is None:
+            assert x is y, field.name
+        else:
+            np.testing.assert_array_equal(np.asarray(x), np.asarray(y), err_msg=field.name)
+
+
+PC_PA = SnapModel.load().snap_pressure_pa
+
+
+@pytest.mark.parametrize(
+    "kwargs",
+    [
+        {"pressure_pa": PC_PA},  # the longest fill (46 ms): the 1e-4 band of p_c
+        {"pressure_pa": 39e3, "until": "x", "until_x_m": 0.05},
+        {"pressure_pa": 160e3},
+        {"mode": "quasi_static"},
+        {"pressure_pa": 50e3, "start_x_m": 0.01},
+        {"pressure_pa": 39e3, "pillar": Pillar(0.08, 0.13), "until": "rest"},
+    ],
+)
+def test_simulate_jump_presnap_is_the_reference_bit_for_bit(monkeypatch, kwargs):
+    # The latched phase restored from the scene's shared trajectory (softjump.jumper.presnap)
+    # against stepping it; twice, so the second run restores from the trajectory the first built.
+    monkeypatch.setattr(simulate, "PRESNAP", False)
+    ref = simulate_jump(**kwargs)
+    monkeypatch.setattr(simulate, "PRESNAP", True)
+    presnap._shared.clear()
+    for _ in range(2):
+        _fields_equal(simulate_jump(**kwargs), ref)
 
 
 def test_reward_terms_once_per_step_are_the_fresh_ones():

@@ -15,6 +15,7 @@ import numpy as np
 from softjump import mujoco_warnings, units, validation
 from softjump.jumper import bottle as bottle_lib
 from softjump.jumper import model as model_lib
+from softjump.jumper import presnap
 from softjump.jumper import snap as snap_lib
 from softjump.jumper.analytic import EnergyBudget, SnapModel
 from softjump.jumper.params import DEFAULT_PARAMS, JumperParams
@@ -24,6 +25,9 @@ _AIRBORNE_MIN_S = 0.003  # a contact-free interval at least this long counts as 
 _REST_SPEED_M_PER_S = 0.005  # below this for _REST_HOLD_S the robot is at rest
 _REST_HOLD_S = 0.05
 _SAMPLE_S = snap_lib.CHECK_S  # resolution of contact and trajectory sampling (s)
+# Restore the latched phase (settling, inflation) from the scene's shared trajectory
+# (`presnap`) instead of stepping it: the same numbers. False: step it (the reference).
+PRESNAP = True
 
 
 @dataclasses.dataclass(frozen=True)
@@ -96,15 +100,17 @@ def scene_model(
     The robot is built for `snap` (latch angle, spring reference): the shipped calibration
     unless another is given.
     """
+    return _compiled(_scene_xml(pillar, bottle), params, snap or SnapModel.load()).__copy__()
+
+
+def _scene_xml(pillar: model_lib.Pillar | None, bottle: bottle_lib.Bottle | None) -> str:
     if pillar is not None and bottle is not None:
         raise ValueError("a scene has a pillar or a bottle, not both")
     if pillar is not None:
-        xml = model_lib.pillar_scene_xml(pillar)
-    elif bottle is not None:
-        xml = model_lib.bottle_scene_xml()
-    else:
-        xml = model_lib.scene_xml()
-    return _compiled(xml, params, snap or SnapModel.load()).__copy__()
+        return model_lib.pillar_scene_xml(pillar)
+    if bottle is not None:
+        return model_lib.bottle_scene_xml()
+    return model_lib.scene_xml()
 
 
 def simulate_jump(
@@ -146,7 +152,15 @@ def simulate_jump(
     mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
     data.qpos[0] = start_x_m
     latch = snap_lib.Latch(snap, params, mode)
-    snap_lib.settle(model, data, latch)
+    pre = None
+    if PRESNAP and presnap.usable(model):
+        key = (_scene_xml(pillar, bottle), params, snap, model.opt.timestep, float(start_x_m))
+        pre = presnap.shared(key, model, start_x_m, snap, params)
+        latch.reset(model, data)  # the model's latched spring; the state comes from `pre`
+        pre.restore(model, data, 0)
+        mujoco.mj_forward(model, data)
+    else:
+        snap_lib.settle(model, data, latch)
     dt = model.opt.timestep
     chunk = snap_lib.check_steps(model)
 
@@ -158,7 +172,17 @@ def simulate_jump(
     else:  # the pulse system's line fills toward the preset pressure
         data.ctrl[0] = budget.pressure_pa
     latch.fire_if_ready(model, data)
-    for _ in range(math.ceil(_INFLATE_MAX_S / (chunk * dt))):
+    checks = math.ceil(_INFLATE_MAX_S / (chunk * dt))
+    found = None
+    if pre is not None and not latch.snapped:
+        threshold = snap.snap_pressure_pa * (1.0 - snap_lib.SNAP_RTOL)  # as fire_if_ready's
+        found = pre.snap_check(float(data.ctrl[0]), threshold, checks)
+    if found is not None:  # the state at the snap check, with this line's activation
+        command = float(data.ctrl[0])
+        pre.restore(model, data, found[0])
+        data.ctrl[0], data.act[0] = command, found[1]
+        latch.fire_if_ready(model, data)
+    for _ in range(checks):
         if latch.snapped:
             break
         snap_lib.advance(model, data, latch, chunk)  # snaps, if at all, at the chunk's end
