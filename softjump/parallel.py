@@ -62,8 +62,11 @@ def map_ordered(fn: Callable[[T], R], items: Iterable[T], workers: int | None = 
         return list(pool.map(lambda x: _as_worker(fn, x), items))
 
 
-def submit(fn: Callable[[], R]) -> concurrent.futures.Future:
-    """Run fn() on a thread of its own now (serially, already done, inside a worker)."""
+def submit(fn: Callable[[], R], background: bool = False) -> concurrent.futures.Future:
+    """Run fn() on a thread of its own now (serially, already done, inside a worker).
+
+    `background`: the thread runs at a lower scheduling priority (nice + `BACKGROUND_NICE`,
+    Linux), so the caller's batches keep the cores and it fills what they leave idle."""
     future: concurrent.futures.Future = concurrent.futures.Future()
     if default_workers() <= 1:
         try:
@@ -74,6 +77,8 @@ def submit(fn: Callable[[], R]) -> concurrent.futures.Future:
 
     def run() -> None:
         _local.worker = True
+        if background:
+            _lower_priority()
         try:
             future.set_result(fn())
         except BaseException as err:  # noqa: BLE001
@@ -81,6 +86,19 @@ def submit(fn: Callable[[], R]) -> concurrent.futures.Future:
 
     threading.Thread(target=run, name="softjump-background", daemon=True).start()
     return future
+
+
+BACKGROUND_NICE = 10
+
+
+def _lower_priority() -> None:
+    """Raise the calling thread's nice value (on Linux a thread is its own task); nothing
+    where the platform has no per-thread priority."""
+    try:
+        tid = threading.get_native_id()
+        os.setpriority(os.PRIO_PROCESS, tid, os.getpriority(os.PRIO_PROCESS, tid) + BACKGROUND_NICE)
+    except (AttributeError, OSError):
+        pass
 
 
 def first_in_order(

@@ -124,7 +124,9 @@ def _design_pillar(
             pressure_pa, mode=mode, params=params, snap=snap, pillar=pillar, until="rest"
         )
 
-    quasi_run = parallel.submit(lambda: verify("quasi_static", None))
+    # The quasi-static verification at low priority beside the search: the scan and the
+    # bisection keep the cores, it fills what they leave idle (the search's last round).
+    quasi_run = parallel.submit(lambda: verify("quasi_static", None), background=True)
 
     def miss(pressure_pa: float) -> float:
         # The flight only up to its first sample past x_t: the same height at x_t as the whole
@@ -141,20 +143,27 @@ def _design_pillar(
             f"pressure up to {_kpa(params.max_pressure_pa)} lifts C through "
             f"({_mm(x_t)}, {_mm(z_t)})"
         )
-    # The serial search verified the quasi-static jump first; it runs beside the scan instead.
+    # The serial search verified the quasi-static jump first: where it is done, its answer is
+    # taken now; else the preset search goes on beside it and it is taken at the end.
+    if quasi_run.done() and on_pillar_top(quasi_run.result(), pillar, params):
+        return Design("pillar", "quasi_static", snap.snap_pressure_pa, True, quasi_run.result())
+
+    # The jump through the target lies between low and high, where the scan's misses cross
+    # zero: guess its pressure, run the seven bisection midpoints that lead there and the
+    # verification at the bisection's answer side by side, keep what the signs confirm.
+    def verify_at(pressure_pa: float) -> JumpResult:
+        return verify("preset", min(pressure_pa, params.max_pressure_pa))
+
+    verified = None
+    try:
+        if low is not None:
+            low, high, verified = _bisect(miss, low, high, misses, verify_at)
+    except Exception:  # the quasi-static answer first, as in the serial search
+        if not on_pillar_top(quasi_run.result(), pillar, params):
+            raise
     quasi = quasi_run.result()
     if on_pillar_top(quasi, pillar, params):
         return Design("pillar", "quasi_static", snap.snap_pressure_pa, True, quasi)
-    if low is not None:
-        # The jump through the target lies between low and high, where the scan's misses
-        # cross zero: guess its pressure, run the seven bisection midpoints that lead there and
-        # the verification at the bisection's answer side by side, keep what the signs confirm.
-        def verify_at(pressure_pa: float) -> JumpResult:
-            return verify("preset", min(pressure_pa, params.max_pressure_pa))
-
-        low, high, verified = _bisect(miss, low, high, misses, verify_at)
-    else:
-        verified = None
     for k in range(_VERIFY_TRIES):
         pressure = min(high + k * _VERIFY_STEP_PA, params.max_pressure_pa)
         result = verified if k == 0 and verified is not None else verify("preset", pressure)
