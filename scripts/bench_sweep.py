@@ -49,9 +49,13 @@ def bench(robot: str, experiment: str, params: list[str], runs: int, repeats: in
 
     sweep.run(robot, experiment, [params[0].split(":")[0]], workers=1)  # compile, cache: 1 run
     one = _best_wall_s(robot, experiment, params, repeats, workers=1)
+    one_cores = list(_CORES)
     two = _best_wall_s(robot, experiment, params, repeats, workers=2)
     print(f"{robot} {experiment}, {runs} runs ({' '.join(params)}); load {os.getloadavg()[0]:.2f}")
+    two_cores = list(_CORES)
+    _CORES[:] = one_cores  # each line prints its own measurement's cores
     _line("  local, 1 worker", runs, one)
+    _CORES[:] = two_cores
     _line("  local, 2 workers", runs, two, f"ratio 2/1 workers {one / two:.2f}")
     spawned = _best_wall_s(robot, experiment, params, repeats, workers=2, backend="processes")
     _line("  processes, 2 workers", runs, spawned, f"ratio to 1 thread {one / spawned:.2f}")
