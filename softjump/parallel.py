@@ -84,7 +84,9 @@ def submit(fn: Callable[[], R], background: bool = False) -> concurrent.futures.
         except BaseException as err:  # noqa: BLE001
             future.set_exception(err)
 
-    threading.Thread(target=run, name="softjump-background", daemon=True).start()
+    # Not a daemon: the interpreter waits for it at exit (a daemon thread still inside
+    # mj_step while the interpreter finalises crashes it).
+    threading.Thread(target=run, name="softjump-background").start()
     return future
 
 

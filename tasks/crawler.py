@@ -225,7 +225,7 @@ class Crawler(base.Task):
         obs["line_pressures"] = physics.line_pressures()
         obs["vacuums"] = physics.vacuums()
         if self._target:
-            offset = self.target_point - physics.hub_position()[:2]
+            offset = self.target_point - obs["hub_position"][:2]
             cos, sin = math.cos(heading), math.sin(heading)
             obs["target_in_hub_frame"] = np.array(
                 [cos * offset[0] + sin * offset[1], -sin * offset[0] + cos * offset[1]]
