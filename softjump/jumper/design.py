@@ -19,10 +19,10 @@ from softjump.jumper.analytic import SnapModel
 from softjump.jumper.bottle import Bottle
 from softjump.jumper.model import Pillar
 from softjump.jumper.params import DEFAULT_PARAMS, JumperParams
+from softjump.jumper.search import _BISECTION_STEPS, _bisect, _first_reaching  # noqa: F401
 from softjump.jumper.simulate import JumpResult, simulate_jump
 
 _GRID_STEP_PA = 5.0e3  # coarse pressure scan (Pa)
-_BISECTION_STEPS = 7  # brings the bracket to ~40 Pa
 _VERIFY_STEP_PA = 1.0e3  # nudge upward when the verified landing fails (Pa)
 _VERIFY_TRIES = 6
 _MIN_DISTANCE_M, _MAX_DISTANCE_M = 0.0, 0.5
@@ -176,86 +176,6 @@ def _design_pillar(
         f"target at {_kpa(high)} does not come to rest on the {_mm(pillar.width_m)} top in "
         f"simulation (it {where}); no pressure in the supported range lands there"
     )
-
-
-def _first_reaching(
-    miss, grid: np.ndarray
-) -> tuple[float | None, float | None, dict[float, float]]:
-    """(last grid pressure with miss < 0 before the first with miss >= 0, that one, the misses
-    computed): the serial scan's answer, one candidate per core in flight."""
-    pressures = [float(p) for p in grid]
-    first, results = parallel.first_in_order(miss, pressures, lambda m: m >= 0.0)
-    misses = {pressures[i]: m for i, m in results.items()}
-    if first is None:
-        return None, None, misses
-    return (pressures[first - 1] if first else None), pressures[first], misses
-
-
-def _guess_root(misses: dict[float, float], low: float, high: float) -> tuple[float, float]:
-    """Where the misses computed so far put the root in [low, high], and how far that guess
-    may be off: the parabola through the bracket and its nearest finite neighbour (the miss
-    bends with pressure), off by about its distance from the chord; else the chord or the
-    middle, off by up to the bracket."""
-    if not (np.isfinite(misses[low]) and misses[high] > misses[low]):
-        return 0.5 * (low + high), high - low
-    chord = low + (high - low) * (-misses[low]) / (misses[high] - misses[low])
-    outside = [(p, m) for p, m in misses.items() if np.isfinite(m) and not low <= p <= high]
-    if not outside:
-        return chord, high - low
-    third = min(outside, key=lambda pm: min(abs(pm[0] - low), abs(pm[0] - high)))
-    ps, ms = zip(*sorted([(low, misses[low]), (high, misses[high]), third]), strict=True)
-    roots = [r.real for r in np.roots(np.polyfit(ps, ms, 2)) if abs(r.imag) < 1e-12]
-    inside = [r for r in roots if low <= r <= high]
-    if len(inside) != 1:
-        return chord, high - low
-    return inside[0], abs(inside[0] - chord)
-
-
-def _bisection_path(low: float, high: float, guess: float, steps: int) -> list[tuple[float, bool]]:
-    """The midpoints a bisection of [low, high] visits in `steps` if the root is at `guess`,
-    each with the sign it would then see (True: miss < 0, the root lies above)."""
-    path = []
-    for _ in range(steps):
-        mid = 0.5 * (low + high)
-        below = mid < guess
-        path.append((mid, below))
-        low, high = (mid, high) if below else (low, mid)
-    return path
-
-
-def _bisect(miss, low, high, misses, verify_at, steps=_BISECTION_STEPS):
-    """The serial bisection's (low, high) after `steps` halvings, and the verification at that
-    high if it was run (else None). The midpoints on the path to a guessed root run in
-    parallel, up to the first that lies within twice the guess's error of it (its sign is in
-    doubt), or all of them and the verification at the path's end if none does; the path is
-    kept as far as the real signs agree with it, and bisected on from there with a new guess
-    (each round adds misses next to the root): the serial answer, in a few rounds."""
-    if steps == 0:
-        return low, high, None
-    guess, error = _guess_root(misses, low, high)
-    path = _bisection_path(low, high, guess, steps)
-    doubt = [k for k, (mid, _) in enumerate(path) if abs(mid - guess) <= 2.0 * error]
-    # Verify at the path's end too when no sign is in doubt, or only the last one's (a good
-    # bet then: the misses around the root are known; a lost bet costs one verification).
-    speculate = not doubt or doubt[0] == steps - 1
-    if doubt:
-        path = path[: doubt[0] + 1]
-    jobs = []
-    if speculate:
-        end = high
-        for mid, below in path:
-            end = end if below else mid
-        jobs = [functools.partial(verify_at, end)]
-    jobs += [functools.partial(miss, m) for m, _ in path]
-    results = parallel.map_ordered(lambda job: job(), jobs)
-    verified = results[0] if speculate else None
-    seen = results[len(jobs) - len(path) :]
-    for k, ((mid, below), m) in enumerate(zip(path, seen, strict=True)):
-        misses[mid] = m
-        low, high = (mid, high) if m < 0.0 else (low, mid)
-        if (m < 0.0) != below or (not speculate and k == len(path) - 1):
-            return _bisect(miss, low, high, misses, verify_at, steps - k - 1)
-    return low, high, verified
 
 
 def escape_start_x(result: JumpResult, bottle: Bottle, p: JumperParams) -> float | None:
