@@ -189,13 +189,13 @@ class _Robot:
 
     def __init__(self, model: mujoco.MjModel, data: mujoco.MjData):
         self.model, self.data = model, data
-        self.geoms = np.array([model.geom("frame_collision").id, model.geom("bar_collision").id])
+        self.geoms = (model.geom("frame_collision").id, model.geom("bar_collision").id)
         self.site = model.site("centroid").id
         self.frame = model.body("frame").id
 
     def in_contact(self) -> bool:
-        n = self.data.ncon
-        return n > 0 and bool(np.isin(self.data.contact.geom[:n], self.geoms).any())
+        n, geom = self.data.ncon, self.data.contact.geom  # np.isin's answer at a third of its cost
+        return n > 0 and bool(((geom[:n] == self.geoms[0]) | (geom[:n] == self.geoms[1])).any())
 
     def centroid(self) -> np.ndarray:
         return self.data.site_xpos[self.site].copy()
