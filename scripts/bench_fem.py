@@ -4,7 +4,7 @@ whole p-V path on three meshes, and how the time grows with the number of unknow
 memory (each in its own process), and the 2D jumper path beside its 3D wedge counterpart.
 
     .venv/bin/python scripts/bench_fem.py [--levels 2 3 4] [--json]
-    .venv/bin/python scripts/bench_fem.py --fem3d [--only unit jumper sba wedge] [--quick] [--json]
+    .venv/bin/python scripts/bench_fem.py --fem3d [--only unit stress jumper sba wedge] [--quick] [--json]
 
 --quick runs the 3D jobs at their `calibrate --check` meshes (CHECK_REFINEMENT) instead.
 
@@ -69,6 +69,11 @@ elif job == "jumper":
     from softjump.jumper import shell_fem3d as mod
     r = mod.compute(level(mod), progress=False)
     out = {"unknowns": r.n_dof, "newton_iterations": r.newton_iterations, **r.values}
+elif job == "stress":
+    from softjump.fourchamber import unit_stress_fem3d as mod
+    r = mod.compute(level(mod), progress=False)
+    out = {"unknowns": r.n_dof["dual"] + r.n_dof["single"], "unknowns_dual": r.n_dof["dual"],
+           "unknowns_single": r.n_dof["single"], **r.values}
 elif job == "wedge":
     from softjump.jumper import shell_fem3d as mod
     r = mod.compute(level(mod), incision=False, progress=False)
@@ -95,8 +100,9 @@ def run_3d(jobs: list[str], quick: bool = False) -> dict:
             text=True,
             check=False,
         )
-        if proc.returncode != 0:
-            out[job] = {"error": proc.stderr.strip().splitlines()[-1]}
+        if proc.returncode != 0:  # the job's last stderr line, or its exit status (killed: none)
+            lines = proc.stderr.strip().splitlines()
+            out[job] = {"error": lines[-1] if lines else f"exit status {proc.returncode}"}
             continue
         out[job] = json.loads(proc.stdout.strip().splitlines()[-1])
     if "wedge" in jobs or "jumper" in jobs:  # the 2D axisymmetric path, shipped mesh, timed
@@ -126,7 +132,11 @@ def main() -> None:
     parser.add_argument("--levels", type=int, nargs="+", default=[2, 3, 4])
     parser.add_argument("--fem3d", action="store_true", help="the 3D calibrations instead")
     parser.add_argument(
-        "--only", nargs="+", default=["unit", "jumper", "sba", "wedge"], help="3D jobs"
+        "--only",
+        nargs="+",
+        choices=["unit", "stress", "jumper", "sba", "wedge"],
+        default=["unit", "stress", "jumper", "sba", "wedge"],
+        help="3D jobs",
     )
     parser.add_argument("--quick", action="store_true", help="3D jobs at their coarse meshes")
     parser.add_argument("--json", action="store_true")
