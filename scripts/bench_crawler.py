@@ -2,8 +2,8 @@
 
 Same compiled model, same run, the same gait trajectory: `softjump` is `crawler_gait.run_gait`'s
 loop (`CrawlerDrive` every control step of 10 ms, then `mj_step(nstep=20)`); `raw` replays the
-controls it recorded through the same `mj_step(nstep=20)` blocks (no pneumatics, no
-superposition); interleaved, best of three; and
+controls and the cups' friction (which the drive sets from the felt vacuum) it recorded through
+the same `mj_step(nstep=20)` blocks (no pneumatics, no superposition); interleaved, best of three; and
 `dm_control` is the `crawl` task's `env.step` with the scripted gait over one 10 s episode
 against raw `mj_step` over that episode's own trajectory (`task_against_raw.py`). Ratios are the figures to compare between machines (../shared/NOTES.md).
 """
@@ -41,6 +41,7 @@ def bench(steps: int, repeats: int = 3) -> dict[str, float]:
     # At 100 kPa, as the README's figures were measured (the default gait is the fitted one).
     gait = crawler_gait.Gait(params=params, arch_pressure_pa=FULL_PA)
     controls = []
+    pads = [m.geom(f"{side}_cup_pad").id for side in crawler.SIDES]
 
     def through(n):
         drive = crawler_drive.CrawlerDrive(m, params)
@@ -52,12 +53,12 @@ def bench(steps: int, repeats: int = 3) -> dict[str, float]:
         drive = crawler_drive.CrawlerDrive(m, params)
         for k in range(n // n_sub):
             drive.step(gait.action(k * dt), dt, d)
-            controls.append(d.ctrl.copy())
+            controls.append((d.ctrl.copy(), m.geom_friction[pads, 0].copy()))
             mujoco.mj_step(m, d, nstep=n_sub)
 
     def raw(n):
         for k in range(n // n_sub):
-            d.ctrl[:] = controls[k]
+            d.ctrl[:], m.geom_friction[pads, 0] = controls[k]
             mujoco.mj_step(m, d, nstep=n_sub)
 
     home = m.key("home").id
@@ -96,7 +97,9 @@ def bench_task(steps: int, repeats: int = 3) -> dict[str, float]:
     n_control = min(
         max(steps // n_sub, 1), round(10.0 / crawler.DEFAULT_CRAWLER.control_timestep_s)
     )
-    return task_against_raw.task_over_raw(crawl_env, policy, n_control, repeats)
+    return task_against_raw.task_over_raw(
+        crawl_env, policy, n_control, repeats, lagged_fields=("geom_friction",)
+    )
 
 
 def main(argv=None) -> int:

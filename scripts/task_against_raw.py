@@ -5,6 +5,11 @@ the same episode) is timed through `env.step`, and raw `mj_step(m, d, n_sub)` fr
 initial state replays the controls (and the model fields a drive writes, such as the hinge
 stiffness) that the episode's steps used, recorded once; the two are interleaved, best of
 `repeats`, and the replay is checked to end in the episode's state (the same physics).
+
+dm_control's legacy step (`Physics.legacy_step`) finds the contacts of a control step's first
+substep at the end of the step before, so a field that shapes contacts (`lagged_fields`, e.g.
+the crawler's cup friction) acts there with its previous value: the replay steps that substep
+alone with the previous value, then the rest with the new one.
 """
 
 from __future__ import annotations
@@ -21,6 +26,7 @@ def task_over_raw(
     n_control: int,
     repeats: int = 3,
     model_fields: tuple[str, ...] = (),
+    lagged_fields: tuple[str, ...] = (),
 ) -> dict[str, float]:
     """{task, raw steps/s, their ratio} over `n_control` control steps of one episode."""
 
@@ -33,7 +39,13 @@ def task_over_raw(
     for _ in range(n_control):
         actions.append(policy(time_step))
         time_step = env.step(actions[-1])
-        record.append((d.ctrl.copy(), [getattr(m, f).copy() for f in model_fields]))
+        record.append(
+            (
+                d.ctrl.copy(),
+                [getattr(m, f).copy() for f in model_fields],
+                [getattr(m, f).copy() for f in lagged_fields],
+            )
+        )
     n_sub = env._n_sub_steps
     task_s, raw_s = [], []
     for _ in range(repeats):
@@ -42,17 +54,27 @@ def task_over_raw(
         m, d = env.physics.model.ptr, env.physics.data.ptr
         start = mujoco.MjData(m)
         mujoco.mj_copyData(start, m, d)
+        previous = [getattr(m, f).copy() for f in lagged_fields]  # as reset left them
         t0 = time.perf_counter()
         for action in actions:
             env.step(action)
         task_s.append(time.perf_counter() - t0)
         end_qpos = d.qpos.copy()
         t0 = time.perf_counter()
-        for ctrl, fields in record:
+        for ctrl, fields, lagged in record:
             start.ctrl[:] = ctrl
             for name, value in zip(model_fields, fields):
                 getattr(m, name)[:] = value
-            mujoco.mj_step(m, start, n_sub)
+            if lagged_fields:
+                for name, value in zip(lagged_fields, previous):
+                    getattr(m, name)[:] = value
+                mujoco.mj_step(m, start, 1)
+                for name, value in zip(lagged_fields, lagged):
+                    getattr(m, name)[:] = value
+                mujoco.mj_step(m, start, n_sub - 1)
+                previous = lagged
+            else:
+                mujoco.mj_step(m, start, n_sub)
         raw_s.append(time.perf_counter() - t0)
         assert (start.qpos == end_qpos).all(), "the raw replay left the task's trajectory"
     steps = n_control * n_sub
