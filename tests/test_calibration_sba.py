@@ -196,11 +196,11 @@ def test_a_non_positive_calibration_value_is_refused(
     import json
 
     from softjump import paths
-    from softjump.bhsba import params
+    from softjump.bhsba import sba_actuator
 
     raw = json.loads(paths.calibration_file("bhsba", "sba").read_text())
     raw["values"][key] = 0.0
     bad = reseal_calibration(raw, tmp_path / "sba.json")
     monkeypatch.setattr(paths, "calibration_file", lambda robot, name: bad)
     with pytest.raises(calibration.CalibrationError, match=f"{key} = 0.0 must be > 0"):
-        params._load_actuator.__wrapped__("sba")
+        sba_actuator.load_actuator.__wrapped__("sba")

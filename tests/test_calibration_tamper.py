@@ -13,6 +13,7 @@ import pytest
 
 from softjump import calibration, paths
 from softjump.bhsba import params as bhsba_params
+from softjump.bhsba import sba_actuator
 from softjump.cli import main
 from softjump.fourchamber import finger as fourchamber_finger
 from softjump.jumper import SnapModel
@@ -98,11 +99,11 @@ def copy_of(tmp_path, monkeypatch):
         return copy
 
     monkeypatch.setattr(paths, "calibration_file", calibration_file)
-    bhsba_params._load_actuator.cache_clear()  # loads are cached by name
-    bhsba_params._actuator_on_spine_of.cache_clear()
+    sba_actuator.load_actuator.cache_clear()  # loads are cached by name
+    sba_actuator.actuator_on_spine_of.cache_clear()
     yield make
-    bhsba_params._load_actuator.cache_clear()
-    bhsba_params._actuator_on_spine_of.cache_clear()
+    sba_actuator.load_actuator.cache_clear()
+    sba_actuator.actuator_on_spine_of.cache_clear()
 
 
 def _edit(path, change):
