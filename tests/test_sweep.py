@@ -173,7 +173,12 @@ def test_a_failed_write_leaves_no_file(tmp_path, cli_under_file_limit):
 
 
 def _sweep_process(argv: list[str], cwd) -> subprocess.Popen:
-    code = "import sys; from softjump.cli import main; sys.exit(main(sys.argv[1:]))"
+    # A child of a shell's background job inherits SIGINT ignored, and softjump keeps an ignored
+    # signal ignored (tests/test_cli_signals.py): the child restores the default action first.
+    code = (
+        "import signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); "
+        "from softjump.cli import main; sys.exit(main(sys.argv[1:]))"
+    )
     return subprocess.Popen(
         [sys.executable, "-c", code, *argv],
         cwd=cwd,
