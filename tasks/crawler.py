@@ -12,7 +12,7 @@ from dm_control.rl import control
 from dm_control.suite import base
 from dm_control.utils import containers, rewards
 
-from softjump import actions, validation
+from softjump import actions, state_cache, validation
 from softjump.fourchamber import crawler_drive as drive_lib
 from softjump.fourchamber import crawler_gait as gait_lib
 from softjump.fourchamber import crawler_model as crawler_lib
@@ -209,7 +209,7 @@ class Crawler(base.Task):
             physics.data.qpos[3:7] = [math.cos(0.5 * yaw), 0.0, 0.0, math.sin(0.5 * yaw)]
             physics.forward()
         self.last_action_clipped = np.zeros_like(self.last_action_clipped)
-        self._terms_cache = None
+        state_cache.clear(self)
         super().initialize_episode(physics)
 
     def before_step(self, action, physics):
@@ -238,17 +238,8 @@ class Crawler(base.Task):
         return obs
 
     def _cached_terms(self, physics) -> dict[str, float]:
-        """`reward_terms`, computed once per physics state: dm_control asks for the reward and
-        then the observation of the same step (keyed on the time and the state's bytes, and
-        dropped at each episode's start, so a changed state is never served stale)."""
-        d = physics.data.ptr
-        key = (d.time, d.qpos.tobytes(), d.qvel.tobytes())
-        cached = getattr(self, "_terms_cache", None)
-        if cached is not None and cached[0] == key:
-            return cached[1]
-        terms = self.reward_terms(physics)
-        self._terms_cache = (key, terms)
-        return terms
+        """`reward_terms`, once per physics state (the reward and the observation share it)."""
+        return state_cache.once_per_state(self, physics, self.reward_terms)
 
     def reward_terms(self, physics) -> dict[str, float]:
         if not self._target:

@@ -11,7 +11,7 @@ from dm_control.rl import control
 from dm_control.suite import base
 from dm_control.utils import containers, rewards
 
-from softjump import actions, validation
+from softjump import actions, state_cache, validation
 from softjump.jumper import JumperParams, SnapModel, episodes, policies
 from softjump.jumper import bottle as bottle_lib
 from softjump.jumper import hop as hop_lib
@@ -204,7 +204,7 @@ class Jumper(base.Task):
         return self._latch is not None and self._latch.snapped
 
     def initialize_episode(self, physics):
-        self._terms_cache = None  # the episode's target is drawn below
+        state_cache.clear(self)  # the episode's target is drawn below
         physics.reset(keyframe_id=0)
         if self._target == "pillar":
             self.pillar = self._fixed_pillar or episodes.draw_pillar(self.random)
@@ -251,17 +251,8 @@ class Jumper(base.Task):
         return obs
 
     def _cached_terms(self, physics) -> dict[str, float]:
-        """`reward_terms`, computed once per physics state: dm_control asks for the reward and
-        then the observation of the same step (keyed on the time and the state's bytes, and
-        dropped at each episode's start, so a changed state is never served stale)."""
-        d = physics.data
-        key = (d.time, d.qpos.tobytes(), d.qvel.tobytes(), d.act.tobytes())
-        cached = getattr(self, "_terms_cache", None)
-        if cached is not None and cached[0] == key:
-            return cached[1]
-        terms = self.reward_terms(physics)
-        self._terms_cache = (key, terms)
-        return terms
+        """`reward_terms`, once per physics state (the reward and the observation share it)."""
+        return state_cache.once_per_state(self, physics, self.reward_terms)
 
     def reward_terms(self, physics) -> dict[str, float]:
         c = physics.centroid_position()
