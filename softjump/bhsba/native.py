@@ -173,9 +173,9 @@ class PerStepKernel:
         self._keep, self._k = keep, k
         self._kp = ctypes.byref(k)
 
-    def run_held(self, command: np.ndarray, n: int) -> int:
-        """Up to n physics steps of the held mode (no hook); fewer where a supply step meets a
-        non-positive gas volume, stopping before it (the caller's Python step then raises)."""
+    def _supply_in(self, command: np.ndarray) -> None:
+        """The driver's supply state (felt pressures, gas volumes, bends, next supply step) and
+        the command into the kernel's arrays."""
         drv = self.driver
         self.command[:] = command
         self.felt[:] = drv.pressure_pa
@@ -186,11 +186,22 @@ class PerStepKernel:
             self.volume[:] = drv._volume_m3
         self.bend[:] = drv._bend
         self.until[0] = drv._until_supply_s
-        done = self._held(self._kp, self._m_ptr, self._d_ptr, n)
+
+    def _supply_out(self) -> None:
+        """The kernel's supply state back into the driver (the Python path's types)."""
+        drv = self.driver
         drv.pressure_pa[:] = self.felt
         drv._volume_m3 = self.volume.tolist() if self.has_volume[0] else None
         drv._until_supply_s = float(self.until[0])
         drv._bend = self.bend.tolist()
+
+    def run_held(self, command: np.ndarray, n: int) -> int:
+        """Up to n physics steps of the held mode (no hook); fewer where a supply step meets a
+        non-positive gas volume, stopping before it (the caller's Python step then raises)."""
+        drv = self.driver
+        self._supply_in(command)
+        done = self._held(self._kp, self._m_ptr, self._d_ptr, n)
+        self._supply_out()
         drv._held_on = self.m
         return done if done >= 0 else -1 - done
 
@@ -198,23 +209,12 @@ class PerStepKernel:
         """Up to n physics steps of the per-step mode, its supply steps included; fewer where a
         supply step meets a non-positive gas volume, stopping before it (Python then raises)."""
         drv, pads = self.driver, self.pads
-        self.command[:] = command
-        self.felt[:] = drv.pressure_pa
-        if drv._volume_m3 is None:
-            self.has_volume[0] = 0
-        else:
-            self.has_volume[0] = 1
-            self.volume[:] = drv._volume_m3
-        self.bend[:] = drv._bend
+        self._supply_in(command)
         self.theta[:] = drv._theta
-        self.until[0] = drv._until_supply_s
         if pads is not None:
             self.calls[0] = pads._calls
         done = self._all(self._kp, self._m_ptr, self._d_ptr, n)
-        drv.pressure_pa[:] = self.felt
-        drv._volume_m3 = self.volume.tolist() if self.has_volume[0] else None
-        drv._until_supply_s = float(self.until[0])
-        drv._bend = self.bend.tolist()
+        self._supply_out()
         drv._theta = self.theta.tolist()
         if pads is not None:
             pads._calls = int(self.calls[0])
