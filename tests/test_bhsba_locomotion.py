@@ -208,7 +208,11 @@ def test_the_fitted_bh_sba_crawler_snaps_standing_and_outruns_the_h_sba():
 # which the H-SBA crawls 107-129 mm/s (seed 37.1), and no compliant leg or foot separates the
 # two (README "Crawler", compliant legs): the H-SBA's 20 kPa stroke is the conflict. A fit
 # with 100 global points keeps the order (95.6 > 78.3 > 55.0) but takes the H-SBA out of its
-# band (+48 %, SBA / H-SBA 1.42): the joint fit keeps the bands (README "Fit"). Strict xfail.
+# band (+48 %, SBA / H-SBA 1.42): the joint fit keeps the bands (README "Fit"). Hinge friction
+# (README "Hinge friction"): the seed's snaps allow the pin <= 1.0 mN m, too little to slow the
+# H-SBA; as a fitted unknown it takes ~0.5 mN m and each fit trades another band for the order.
+# The order alone is reachable inside the bounds (88.2 > 77.6 > 43.3) where the fit does not go.
+# Strict xfail.
 @pytest.mark.xfail(
     strict=True,
     raises=AssertionError,

@@ -42,6 +42,23 @@ FINDINGS: tuple[str, ...] = (
         "that still reaches 60 deg at 80 kPa, a threshold our linear face does not have."
     ),
     (
+        "Coulomb friction in the spine's hinge (BhsbaParams.spine_friction_torque_nm, MuJoCo "
+        "frictionloss) was tried as that threshold: before the planar state the BH-SBA's face "
+        "climbs against it too, so Fig. S7's 8 mm at 30 kPa and Movie S2's 6 mm at 20 kPa allow "
+        "at most 1.0 mN m (softjump.bhsba.hinge_friction), which leaves the H-SBA a 34.6 deg bend "
+        "at 20 kPa (the stroke law asks 12.2 deg; stalling it there needs 9.0 mN m); simulated, "
+        "friction stops the BH-SBA's snap from 1.5 mN m while the H-SBA crawls on to 6 mN m. A "
+        "threshold in the face fails the same way (the 6 mm snap needs 0.947 of the linear "
+        "face's 20 kPa torque: H-SBA 35.4 deg, 36.3 mm/s). As a ninth fitted unknown the "
+        "friction takes 0.44-0.52 mN m and the fits (cost 2.03-2.29) put the BH-SBA first "
+        "(93-101 mm/s) but another band out (H-SBA swing -30.7 % or H-SBA crawler +31 %): not "
+        "adopted. The ordering alone is reachable with the eight declared unknowns in their "
+        "bounds (BH-SBA 88.2 > SBA 77.6 > H-SBA 43.3 mm/s, every other band kept) at a point the "
+        "fit does not reach (models/bhsba/README.md 'Hinge friction'). Missing: the shared pin "
+        "and face cannot tell the two spine variants apart; the crawler's contact must (feet "
+        "that anchor under the snap and slip under the H-SBA's slow stroke)."
+    ),
+    (
         "A supply per Fig. S7's caption was tried (`BhsbaParams(supply_model='orifice')`, a "
         "turbulent restriction passing 3 L/min at a 30 kPa drop): it slows the fill near the "
         "supply pressure, which delays the 20 kPa BH-SBA (it waits for ~19 kPa) more than the SBA, "

@@ -79,6 +79,11 @@ class BhsbaParams:
     loss_factor: float = _fit("loss_factor_ratio")  # FITTED (UNFITTED: 0.2, Ecoflex near 3 Hz)
     loss_reference_hz: float = SEED_FREQUENCY_HZ  # the frequency tan(delta) is quoted at
     stop_timeconst_s: float = 2.0e-3  # ASSUMPTION: MuJoCo limit solref, critically damped stop
+    # Coulomb friction torque of the spine's pin joint and the linkages' sliding contacts
+    # (Fig. S1C), spine variants only (MuJoCo `frictionloss`). Seed 002 S-2 assumes "free
+    # rotation of the center joint": 0. Evaluated as the H-SBA crawler's missing threshold and
+    # not adopted: the seed's snap statements leave at most ~1 mN m (README "Hinge friction").
+    spine_friction_torque_nm: float = 0.0
     # Pneumatic supply: first-order line with a flow limit on the air mass (isothermal).
     supply_time_constant_s: float = 5.0e-3  # ASSUMPTION: solenoid valve and line lag
     # FITTED within Fig. S7's "~3 L/min" (standard air; UNFITTED: 3 L/min).
@@ -112,6 +117,12 @@ class BhsbaParams:
         validation.non_negative("spring_stiffness_n_per_m", self.spring_stiffness_n_per_m, "N/m")
         validation.in_range("stop_angle_rad", self.stop_angle_rad, 1e-3, math.pi - 1e-3, "rad")
         validation.finite("pretension_m", self.pretension_m, "m")
+        validation.non_negative("spine_friction_torque_nm", self.spine_friction_torque_nm, "N m")
+        if self.spine_friction_torque_nm > 0.0 and not self.has_spine:
+            raise validation.InputError(
+                f"a spine friction ({self.spine_friction_torque_nm!r} N m) needs a spine: the "
+                "free SBA has no pin joint"
+            )
         if self.spine_coupling is not None:
             validation.in_range("spine coupling", self.spine_coupling, 0.0, 1.0, "")
             if not self.has_spine:
