@@ -21,14 +21,8 @@ DEG = math.pi / 180.0
 def test_hinge_friction_reaches_the_spine_joint_only():
     rig = model.compile_model("swing", BhsbaParams(variant="h-sba", spine_friction_torque_nm=2e-3))
     assert rig.dof_frictionloss[rig.joint("spine_hinge").dofadr[0]] == pytest.approx(2e-3)
-    shipped = BhsbaParams(variant="h-sba")  # the fitted friction (fit.json)
-    rig = model.compile_model("swing", shipped)
-    fitted = rig.dof_frictionloss[rig.joint("spine_hinge").dofadr[0]]
-    assert fitted == pytest.approx(shipped.hinge_friction_nm, rel=1e-3)
-    assert 0.0 < fitted <= hinge_friction.bound().friction_nm  # inside what the snaps allow
-    assert BhsbaParams(variant="sba").hinge_friction_nm == 0.0
-    free = model.compile_model("swing", BhsbaParams(variant="sba"))
-    assert free.dof_frictionloss[free.joint("spine_hinge").dofadr[0]] == 0.0
+    shipped = model.compile_model("swing", BhsbaParams(variant="h-sba"))
+    assert shipped.dof_frictionloss[shipped.joint("spine_hinge").dofadr[0]] == 0.0
     with pytest.raises(InputError, match="needs a spine"):
         BhsbaParams(variant="sba", spine_friction_torque_nm=1e-3)
     with pytest.raises(InputError):

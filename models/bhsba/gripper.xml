@@ -15,10 +15,10 @@
         <geom group="3"/>
       </default>
       <default class="spine_hinge">
-        <joint solreflimit="0.002" solimplimit="0.95 0.99" solreffriction="0.002" solimpfriction="0.95 0.99" range="-1.484 1.484" frictionloss="0.0002095" axis="0 1 0"/>
+        <joint solreflimit="0.002" solimplimit="0.95 0.99" range="-1.484 1.484" axis="0 1 0"/>
       </default>
       <default class="bend">
-        <general ctrlrange="-0.281 0.281"/>
+        <general ctrlrange="-0.2744 0.2744"/>
       </default>
       <default class="lift">
         <general ctrlrange="0 0.1" input="pos" biastype="affine" gainprm="500" biasprm="0 -500"/>

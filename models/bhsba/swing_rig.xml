@@ -15,10 +15,10 @@
         <geom group="3"/>
       </default>
       <default class="spine_hinge">
-        <joint solreflimit="0.002" solimplimit="0.95 0.99" solreffriction="0.002" solimpfriction="0.95 0.99" range="-1.047 1.047" frictionloss="0.0002095"/>
+        <joint solreflimit="0.002" solimplimit="0.95 0.99" range="-1.047 1.047"/>
       </default>
       <default class="bend">
-        <general ctrlrange="-0.281 0.281"/>
+        <general ctrlrange="-0.2744 0.2744"/>
       </default>
     </default>
   </default>

@@ -71,16 +71,6 @@ def unknowns() -> tuple[Unknown, ...]:
             "the seed, and the lost Table S1 section cannot settle it",
         ),
         Unknown(
-            "spine_friction_torque_nm",
-            low=0.0,
-            high=6.0e-3,
-            default=UNFITTED["spine_friction_torque_nm"],
-            why_bounds="mu r N of the PLA pin (mu <= 0.5, r 1.5 mm) under at most the 6 mm "
-            "spring's 7.7 N: 0-6 mN m",
-            why_unknown="S-2 assumes free rotation; the printed pin and sliding linkages "
-            "(Fig. S1C) have friction the seed does not give",
-        ),
-        Unknown(
             "tube_length_m",
             low=0.3,
             high=3.0,
@@ -163,8 +153,6 @@ def params(values: dict[str, float], variant: str = "bh-sba", **changes) -> Bhsb
     }
     if variant != "sba":
         kw["spine_coupling"] = float(values.get("spine_coupling_fraction", file_spine_coupling()))
-        friction = values.get("spine_friction_torque_nm", UNFITTED["spine_friction_torque_nm"])
-        kw["spine_friction_torque_nm"] = float(friction)
     kw.update(changes)
     return BhsbaParams(**kw)
 
@@ -172,7 +160,7 @@ def params(values: dict[str, float], variant: str = "bh-sba", **changes) -> Bhsb
 def _key(values: dict[str, float], variant: str, names: tuple[str, ...], *extra) -> tuple:
     used = list(names)
     if variant != "sba":
-        used += ["spine_coupling_fraction", "spine_friction_torque_nm"]
+        used.append("spine_coupling_fraction")
     return (variant, *extra, *(round(float(values.get(n, math.nan)), 12) for n in used))
 
 
@@ -189,7 +177,7 @@ class BhsbaFit:
     # (5 % of each range) keep the fit affordable (3-5 min on 2 shared cores) and robust.
     global_points = 40
     starts = 1
-    diff_step = 0.07
+    diff_step = 0.05
     max_nfev = 4
     _QUANTITIES = (
         "swing_time_s",

@@ -2,7 +2,7 @@
 
 The fit (softjump/bhsba/fit.py) sets, jointly for every rig (one spine, one supply): the spine
 coupling beta, the supply line (tube length, flow limit), the actuators' loss factor, the
-crawler's legs and pads, Movie S4's pretension and the spine pin's friction, from seed 002's printed numbers
+crawler's legs and pads and Movie S4's pretension, from seed 002's printed numbers
 (`models/bhsba/data/seed002.json`). Without a fit file the robots run on the stated
 assumptions (`params.UNFITTED`); `params.unfitted_params()` selects them with a fit file too.
 """
@@ -23,7 +23,6 @@ KEYS = (
     "foot_grip_friction_ratio",
     "foot_slide_friction_ratio",
     "crawler_pretension_m",
-    "spine_friction_torque_nm",
 )
 
 

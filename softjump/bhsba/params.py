@@ -50,7 +50,6 @@ UNFITTED = {
     "foot_grip_friction_ratio": 0.8,  # ASSUMPTION: silicone pad, loaded backward
     "foot_slide_friction_ratio": 0.2,  # ASSUMPTION: smooth PLA dragged forward (= the floor's)
     "crawler_pretension_m": SEED_PRETENSION_M,  # Movie S4 states none: Fig. S6's 6 mm
-    "spine_friction_torque_nm": 0.0,  # seed 002 S-2: "free rotation of the center joint"
 }
 
 
@@ -81,10 +80,10 @@ class BhsbaParams:
     loss_reference_hz: float = SEED_FREQUENCY_HZ  # the frequency tan(delta) is quoted at
     stop_timeconst_s: float = 2.0e-3  # ASSUMPTION: MuJoCo limit solref, critically damped stop
     # Coulomb friction torque of the spine's pin joint and the linkages' sliding contacts
-    # (Fig. S1C), spine variants only (MuJoCo `frictionloss`, `hinge_friction_nm`). None: the
-    # FITTED value (fit.json; UNFITTED 0, seed 002 S-2's "free rotation of the center joint");
-    # the seed's snaps allow at most ~1 mN m (README "Hinge friction").
-    spine_friction_torque_nm: float | None = None
+    # (Fig. S1C), spine variants only (MuJoCo `frictionloss`). Seed 002 S-2 assumes "free
+    # rotation of the center joint": 0. Evaluated as the H-SBA crawler's missing threshold and
+    # not adopted: the seed's snap statements leave at most ~1 mN m (README "Hinge friction").
+    spine_friction_torque_nm: float = 0.0
     # Pneumatic supply: first-order line with a flow limit on the air mass (isothermal).
     supply_time_constant_s: float = 5.0e-3  # ASSUMPTION: solenoid valve and line lag
     # FITTED within Fig. S7's "~3 L/min" (standard air; UNFITTED: 3 L/min).
@@ -118,13 +117,12 @@ class BhsbaParams:
         validation.non_negative("spring_stiffness_n_per_m", self.spring_stiffness_n_per_m, "N/m")
         validation.in_range("stop_angle_rad", self.stop_angle_rad, 1e-3, math.pi - 1e-3, "rad")
         validation.finite("pretension_m", self.pretension_m, "m")
-        if self.spine_friction_torque_nm is not None:
-            validation.non_negative("spine_friction", self.spine_friction_torque_nm, "N m")
-            if not self.has_spine:
-                raise validation.InputError(
-                    f"a spine friction ({self.spine_friction_torque_nm!r} N m) needs a spine: "
-                    "the free SBA has no pin joint"
-                )
+        validation.non_negative("spine_friction_torque_nm", self.spine_friction_torque_nm, "N m")
+        if self.spine_friction_torque_nm > 0.0 and not self.has_spine:
+            raise validation.InputError(
+                f"a spine friction ({self.spine_friction_torque_nm!r} N m) needs a spine: the "
+                "free SBA has no pin joint"
+            )
         if self.spine_coupling is not None:
             validation.in_range("spine coupling", self.spine_coupling, 0.0, 1.0, "")
             if not self.has_spine:
@@ -163,16 +161,6 @@ class BhsbaParams:
     @property
     def has_spring(self) -> bool:
         return self.variant == "bh-sba"
-
-    @property
-    def hinge_friction_nm(self) -> float:
-        """Coulomb friction torque of the spine's pin (N m): the override, else the fitted one;
-        0 without a spine (the free SBA has no pin)."""
-        if not self.has_spine:
-            return 0.0
-        if self.spine_friction_torque_nm is not None:
-            return self.spine_friction_torque_nm
-        return _fit("spine_friction_torque_nm")
 
     @property
     def _coupling(self) -> float | None:
@@ -302,8 +290,6 @@ def unfitted_params(**changes) -> BhsbaParams:
     base.update(changes)
     if base.get("variant", "bh-sba") != "sba" and base.get("actuator_calibration", "sba") == "sba":
         base.setdefault("spine_coupling", file_spine_coupling())
-    if base.get("variant", "bh-sba") != "sba":
-        base.setdefault("spine_friction_torque_nm", UNFITTED["spine_friction_torque_nm"])
     return BhsbaParams(**base)
 
 

@@ -83,8 +83,8 @@ def add_defaults(
     hinge.joint.solref_limit = [sig(p.stop_timeconst_s), 1.0]
     if p.has_spine:
         hinge.joint.solimp_limit[:3] = [0.95, 0.99, 0.001]
-    if p.hinge_friction_nm > 0.0:  # the spine pin's Coulomb friction (README "Hinge friction")
-        hinge.joint.frictionloss = sig(p.hinge_friction_nm)
+    if p.has_spine and p.spine_friction_torque_nm > 0.0:  # the pin's Coulomb friction
+        hinge.joint.frictionloss = sig(p.spine_friction_torque_nm)
         hinge.joint.solref_friction = [sig(p.stop_timeconst_s), 1.0]
         hinge.joint.solimp_friction[:3] = [0.95, 0.99, 0.001]
     torque = p.n_actuators * p.actuator.max_torque_nm()
