@@ -210,8 +210,8 @@ def test_the_fitted_bh_sba_crawler_snaps_standing_and_outruns_the_h_sba():
 # with 100 global points keeps the order (95.6 > 78.3 > 55.0) but takes the H-SBA out of its
 # band (+48 %, SBA / H-SBA 1.42): the joint fit keeps the bands (README "Fit"). Hinge friction
 # (README "Hinge friction"): the seed's snaps allow the pin <= 1.0 mN m, too little to slow the
-# H-SBA; as a fitted unknown it takes ~0.5 mN m and each fit trades another band for the order.
-# The order alone is reachable inside the bounds (88.2 > 77.6 > 43.3) where the fit does not go.
+# H-SBA. Fits with it as a ninth unknown put the BH-SBA first (87-101 mm/s) only at 18 mm legs,
+# where the standing BH-SBA rests on its actuators (the leg bound is too short; README).
 # Strict xfail.
 @pytest.mark.xfail(
     strict=True,
