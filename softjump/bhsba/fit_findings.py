@@ -54,7 +54,9 @@ FINDINGS: tuple[str, ...] = (
         "(87-101 mm/s), all at 17.8-18.8 mm legs, where the standing BH-SBA crawler rests on its "
         "actuators: the leg bound's 15 mm is too short for its own reason (feet below the belly "
         "need >= 26 mm at the 60 deg stop), so those fits were not adopted and the bound needs "
-        "correcting (models/bhsba/README.md 'Hinge friction'). Missing: the shared pin "
+        "correcting; with legs from 25 mm the fit keeps the ordering only with the H-SBA's "
+        "crawler and swing out of band (models/bhsba/README.md 'Hinge friction'). Missing: the "
+        "shared pin "
         "and face cannot tell the two spine variants apart; the crawler's contact must (feet "
         "that anchor under the snap and slip under the H-SBA's slow stroke)."
     ),
