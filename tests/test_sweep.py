@@ -237,6 +237,22 @@ def test_ray_gives_the_same_table(local_ray, four_jumps):
     assert result.rows == four_jumps
 
 
+def test_a_ray_task_runs_its_own_batches_serially(monkeypatch):
+    """A Ray task holds one CPU: the run inside it (a design's candidate batches) sees one
+    thread, as in a local sweep's worker, not every core of the node (oversubscription)."""
+    import concurrent.futures
+
+    from softjump import experiments, parallel
+    from softjump.sweep import backends
+
+    monkeypatch.setattr(experiments, "run_point", lambda *_: parallel.default_workers())
+    monkeypatch.delenv("SOFTJUMP_THREADS", raising=False)
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:  # a fresh thread, as a Ray worker's
+        outside = pool.submit(parallel.default_workers).result()
+        inside = pool.submit(backends._run_point_as_worker, "jumper", "jump", 0, {}).result()
+    assert (outside, inside) == (parallel.default_workers(), 1)
+
+
 def test_unknown_backend_is_named():
     with pytest.raises(sweep.InputError, match="'gpu'"):
         sweep.run("jumper", "jump", ["pressure=40"], backend="gpu")

@@ -109,6 +109,13 @@ def check_ray(address: str | None) -> None:
         _check_reachable(address)
 
 
+def _run_point_as_worker(robot: str, experiment: str, index: int, point: dict) -> dict:
+    """One sweep run inside a Ray task: the task holds one CPU, so the run's own batches (a
+    design's candidates) run serially, as in a local sweep's worker."""
+    parallel.mark_worker()
+    return experiments.run_point(robot, experiment, index, point)
+
+
 def run_ray(
     robot: str,
     experiment: str,
@@ -141,7 +148,7 @@ def run_ray(
             raise InputError(f"--ray {address!r}: cannot connect: {first}") from None
         started = True
     try:
-        task = ray.remote(num_cpus=1)(experiments.run_point)
+        task = ray.remote(num_cpus=1)(_run_point_as_worker)
         pending = {task.remote(robot, experiment, i, p): i for i, p in enumerate(points)}
         rows: list[dict | None] = [None] * len(points)
         try:
