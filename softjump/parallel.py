@@ -90,6 +90,25 @@ def submit(fn: Callable[[], R], background: bool = False) -> concurrent.futures.
     return future
 
 
+class Deferred:
+    """fn() on a thread of its own (as `submit`) once `start` is called, or at the latest when
+    its result is asked for: work whose answer is needed last, started where cores fall idle."""
+
+    def __init__(self, fn: Callable[[], R], background: bool = False):
+        self._fn, self._background = fn, background
+        self._future: concurrent.futures.Future | None = None
+        self._lock = threading.Lock()
+
+    def start(self) -> concurrent.futures.Future:
+        with self._lock:
+            if self._future is None:
+                self._future = submit(self._fn, self._background)
+            return self._future
+
+    def result(self):
+        return self.start().result()
+
+
 BACKGROUND_NICE = 10
 
 
@@ -103,6 +122,26 @@ def _lower_priority() -> None:
         pass
 
 
+class Cancelled(Exception):
+    """Raised inside a run that `first_in_order` no longer needs (see `check_cancelled`)."""
+
+
+def check_cancelled() -> None:
+    """Cancelled, if the calling thread runs a `first_in_order` item past the answer already
+    found. Long runs call it now and then, so a finished scan frees its cores at once."""
+    token = getattr(_local, "cancel", None)
+    if token is not None and token.is_set():
+        raise Cancelled
+
+
+def _cancellable(fn: Callable[[T], R], item: T, token: threading.Event) -> R:
+    _local.cancel = token
+    try:
+        return _as_worker(fn, item)
+    finally:
+        _local.cancel = None
+
+
 def first_in_order(
     fn: Callable[[T], R],
     items: Iterable[T],
@@ -111,8 +150,9 @@ def first_in_order(
 ) -> tuple[int | None, dict[int, R]]:
     """(index of the first item whose fn(item) is accepted, or None; every result computed, by
     index): the serial scan's answer, with up to `workers` items in flight at once (no batch
-    barrier). Items past the answer may have run too (their results are included); an error
-    is raised only where the serial scan would have met it."""
+    barrier). Items past the answer may have run too (their results are included); those
+    still running when it is found are cancelled (`check_cancelled`). An error is raised only
+    where the serial scan would have met it."""
     items = list(items)
     results: dict[int, R] = {}
     n = min(len(items), workers or default_workers())
@@ -123,13 +163,14 @@ def first_in_order(
                 return i, results
         return None, results
     pool = concurrent.futures.ThreadPoolExecutor(n, thread_name_prefix="softjump-scan")
+    token = threading.Event()
     pending: dict[concurrent.futures.Future, int] = {}
     errors: dict[int, BaseException] = {}
     submitted = checked = 0
     try:
         while checked < len(items):
             while submitted < len(items) and len(pending) < n:
-                pending[pool.submit(_as_worker, fn, items[submitted])] = submitted
+                pending[pool.submit(_cancellable, fn, items[submitted], token)] = submitted
                 submitted += 1
             done, _ = concurrent.futures.wait(pending, return_when="FIRST_COMPLETED")
             for future in done:
@@ -146,4 +187,5 @@ def first_in_order(
                 checked += 1
         return None, results
     finally:
-        pool.shutdown(wait=False, cancel_futures=True)  # runs past the answer finish unread
+        token.set()  # runs past the answer stop at their next check, unread
+        pool.shutdown(wait=False, cancel_futures=True)

@@ -107,3 +107,39 @@ def test_first_in_order_is_the_serial_scan():
         with pytest.raises(ValueError):  # met before any accepted result
             parallel.first_in_order(slow_square, range(12), lambda r: r > 100, workers)
         assert parallel.first_in_order(slow_square, range(9), lambda r: r > 100, workers)[0] is None
+
+
+def test_a_scan_cancels_the_runs_past_its_answer():
+    """Items still running when the answer is found stop at their next `check_cancelled` (the
+    cores go to what follows the scan), and the answer is the serial one."""
+    import threading
+    import time
+
+    stopped = threading.Event()
+
+    def run(item):
+        if item == 0:
+            time.sleep(0.05)
+            return item
+        for _ in range(5000):  # about 5 s unless cancelled
+            try:
+                parallel.check_cancelled()
+            except parallel.Cancelled:
+                stopped.set()
+                raise
+            time.sleep(0.001)
+        return item
+
+    first, results = parallel.first_in_order(run, range(4), lambda r: r == 0, workers=2)
+    assert (first, results) == (0, {0: 0})
+    assert stopped.wait(5.0)
+    parallel.check_cancelled()  # the caller's own thread is never cancelled
+
+
+def test_deferred_work_runs_once_when_started_or_asked_for():
+    calls = []
+    work = parallel.Deferred(lambda: calls.append(1) or len(calls), background=True)
+    assert calls == []
+    assert work.start() is work.start()
+    assert work.result() == 1 and calls == [1]
+    assert parallel.Deferred(lambda: 7).result() == 7

@@ -124,9 +124,10 @@ def _design_pillar(
             pressure_pa, mode=mode, params=params, snap=snap, pillar=pillar, until="rest"
         )
 
-    # The quasi-static verification at low priority beside the search: the scan and the
-    # bisection keep the cores, it fills what they leave idle (the search's last round).
-    quasi_run = parallel.submit(lambda: verify("quasi_static", None), background=True)
+    # The quasi-static verification at low priority, started with the bisection's verifying
+    # round: the scan and the bisection keep both cores, and it fills the one that the midpoints
+    # leave idle while the (longer) verification runs.
+    quasi_run = parallel.Deferred(lambda: verify("quasi_static", None), background=True)
 
     def miss(pressure_pa: float) -> float:
         # The flight only up to its first sample past x_t: the same height at x_t as the whole
@@ -143,11 +144,8 @@ def _design_pillar(
             f"pressure up to {_kpa(params.max_pressure_pa)} lifts C through "
             f"({_mm(x_t)}, {_mm(z_t)})"
         )
-    # The serial search verified the quasi-static jump first: where it is done, its answer is
-    # taken now; else the preset search goes on beside it and it is taken at the end.
-    if quasi_run.done() and on_pillar_top(quasi_run.result(), pillar, params):
-        return Design("pillar", "quasi_static", snap.snap_pressure_pa, True, quasi_run.result())
-
+    # The serial search verified the quasi-static jump first: its answer, if it lands, is
+    # taken at the end, whatever the preset search found beside it.
     # The jump through the target lies between low and high, where the scan's misses cross
     # zero: guess its pressure, run the seven bisection midpoints that lead there and the
     # verification at the bisection's answer side by side, keep what the signs confirm.
@@ -157,7 +155,7 @@ def _design_pillar(
     verified = None
     try:
         if low is not None:
-            low, high, verified = _bisect(miss, low, high, misses, verify_at)
+            low, high, verified = _bisect(miss, low, high, misses, verify_at, quasi_run.start)
     except Exception:  # the quasi-static answer first, as in the serial search
         if not on_pillar_top(quasi_run.result(), pillar, params):
             raise

@@ -62,9 +62,10 @@ def _bisection_path(low: float, high: float, guess: float, steps: int) -> list[t
     return path
 
 
-def _bisect(miss, low, high, misses, verify_at, steps=_BISECTION_STEPS):
+def _bisect(miss, low, high, misses, verify_at, on_verify=None, steps=_BISECTION_STEPS):
     """The serial bisection's (low, high) after `steps` halvings, and the verification at that
-    high if it was run (else None). The midpoints on the path to a guessed root run in
+    high if it was run (else None); `on_verify()` is called as a round with the verification
+    starts (where a core will fall idle before it ends). The midpoints on the path to a guessed root run in
     parallel, up to the first that lies within twice the guess's error of it (its sign is in
     doubt), or all of them and the verification at the path's end if none does; the path is
     kept as far as the real signs agree with it, and bisected on from there with a new guess
@@ -85,6 +86,8 @@ def _bisect(miss, low, high, misses, verify_at, steps=_BISECTION_STEPS):
         for mid, below in path:
             end = end if below else mid
         jobs = [functools.partial(verify_at, end)]
+        if on_verify is not None:
+            on_verify()
     jobs += [functools.partial(miss, m) for m, _ in path]
     results = parallel.map_ordered(lambda job: job(), jobs)
     verified = results[0] if speculate else None
@@ -93,5 +96,5 @@ def _bisect(miss, low, high, misses, verify_at, steps=_BISECTION_STEPS):
         misses[mid] = m
         low, high = (mid, high) if m < 0.0 else (low, mid)
         if (m < 0.0) != below or (not speculate and k == len(path) - 1):
-            return _bisect(miss, low, high, misses, verify_at, steps - k - 1)
+            return _bisect(miss, low, high, misses, verify_at, on_verify, steps - k - 1)
     return low, high, verified

@@ -12,7 +12,7 @@ import math
 import mujoco
 import numpy as np
 
-from softjump import mujoco_warnings, units, validation
+from softjump import mujoco_warnings, parallel, units, validation
 from softjump.jumper import bottle as bottle_lib
 from softjump.jumper import model as model_lib
 from softjump.jumper import presnap
@@ -24,6 +24,7 @@ _INFLATE_MAX_S = 0.2  # the line reaches p_c within this at any supported pressu
 _AIRBORNE_MIN_S = 0.003  # a contact-free interval at least this long counts as flight (s)
 _REST_SPEED_M_PER_S = 0.005  # below this for _REST_HOLD_S the robot is at rest
 _REST_HOLD_S = 0.05
+_CANCEL_CHECK_SAMPLES = 50  # a cancelled scan's run stops within this many samples (5 ms)
 _SAMPLE_S = snap_lib.CHECK_S  # resolution of contact and trajectory sampling (s)
 # Restore the latched phase (settling, inflation) from the scene's shared trajectory
 # (`presnap`) instead of stepping it: the same numbers. False: step it (the reference).
@@ -215,6 +216,8 @@ def simulate_jump(
                     f"J from the {snap.source!r} shell calibration, timestep {dt:g} s): "
                     f"MuJoCo: {warnings[0]}"
                 )
+            if len(times) % _CANCEL_CHECK_SAMPLES == 0:
+                parallel.check_cancelled()  # a scan past its answer stops this run here
             times.append(data.time - t0)
             points.append(data.site_xpos[site_id].copy())
             contacts.append(data.ncon > 0)
