@@ -144,6 +144,7 @@ def _design_pillar(
             f"pressure up to {_kpa(params.max_pressure_pa)} lifts C through "
             f"({_mm(x_t)}, {_mm(z_t)})"
         )
+
     # The serial search verified the quasi-static jump first: its answer, if it lands, is
     # taken at the end, whatever the preset search found beside it.
     # The jump through the target lies between low and high, where the scan's misses cross
