@@ -357,7 +357,7 @@ def test_a_video_write_that_fails_midway_keeps_the_old_file(tmp_path, cli_under_
     out = tmp_path / "keep.mp4"
     out.write_bytes(b"previous video")
     argv = ["video", "jumper", "pillar", "--out", str(out), "--duration", "1"]
-    proc = cli_under_file_limit(argv, 16 * 1024)  # below the 1 s clip, above all else written
+    proc = cli_under_file_limit(argv, 4 * 1024)  # below the 1 s clip (12 kB), above all else
     assert proc.returncode == 2, proc.stderr
     assert "failed" in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
     assert out.read_bytes() == b"previous video"
