@@ -76,6 +76,18 @@ def test_fit_is_reproducible_bit_for_bit():
     assert a.n_simulations == b.n_simulations
 
 
+def test_the_fit_on_threads_is_the_serial_fit_bit_for_bit(monkeypatch):
+    """The global points and the Jacobians' points run side by side (softjump.parallel): the
+    values, sigmas, cost and simulation count of one thread, bit for bit."""
+    records = synthetic.synthetic_records(noise=0.02, rng=np.random.default_rng(0))
+    monkeypatch.setenv("SOFTJUMP_THREADS", "1")
+    serial = engine.fit(synthetic.ProjectileProblem(), records, progress=False)
+    monkeypatch.setenv("SOFTJUMP_THREADS", "3")
+    threaded = engine.fit(synthetic.ProjectileProblem(), records, progress=False)
+    assert (threaded.values, threaded.uncertainties) == (serial.values, serial.uncertainties)
+    assert (threaded.cost, threaded.n_simulations) == (serial.cost, serial.n_simulations)
+
+
 def test_a_parameter_on_its_bound_warns():
     problem = synthetic.ProjectileProblem(speed_high_m_per_s=5.0)  # the data want 7 m/s
     result = engine.fit(problem, synthetic.synthetic_records(), progress=False)
@@ -217,7 +229,9 @@ def test_validate_lists_every_record_and_renders_the_page(tmp_path, registered, 
     assert all(r["pass"] for r in rows if r["id"] != "projectile/energy")  # checks predicted
     summary = validate.summary(rows)
     assert summary["check_total_count"] == 3 and summary["check_passed_count"] == 2
-    page = validate_page.render_page(["projectile"], {"projectile": records}, {"projectile": fit_path})
+    page = validate_page.render_page(
+        ["projectile"], {"projectile": records}, {"projectile": fit_path}
+    )
     for record in records:
         assert f"`{record.id}`" in page
     assert "Calibration 8/8 passed, check 2/3 passed" in page and "### Findings" in page
@@ -329,7 +343,9 @@ def test_validate_names_a_stale_fit_and_takes_a_fit_file(tmp_path, registered, c
         parse_record({**records[0].to_dict(), "value": 4.0}, robot="projectile"),
         *records[1:],
     ]
-    page = validate_page.render_page(["projectile"], {"projectile": changed}, {"projectile": fit_file})
+    page = validate_page.render_page(
+        ["projectile"], {"projectile": changed}, {"projectile": fit_file}
+    )
     assert "**Stale**" in page and str(fit_file) in page
     assert main(["validate", "jumper", "bhsba", "--fit", str(fit_file)]) == 2
 

@@ -5,7 +5,9 @@ The residual of a record is `(model - value) / tolerance_abs`; `fit` minimises h
 of squares over the chosen unknowns in the unit box (log-scaled where `scale="log"`): first at
 a deterministic centred Latin hypercube of starts (the default point first), then
 `scipy.optimize.least_squares` ("trf", bounded) from the best few. Nothing is random but for a
-fixed-seed permutation, so the same machine gives the same fit bit for bit.
+fixed-seed permutation, so the same machine gives the same fit bit for bit. The global points
+and every finite-difference Jacobian's points are simulated side by side on the sweep's engine
+(`softjump.parallel`: threads, results in input order), so the fit is the serial one.
 """
 
 from __future__ import annotations
@@ -13,12 +15,14 @@ from __future__ import annotations
 import dataclasses
 import math
 import sys
+import threading
 import time
 from typing import Any
 
 import numpy as np
 from scipy.optimize import least_squares
 
+from softjump import parallel
 from softjump.fit.problem import FitProblem, check_record, select_unknowns
 from softjump.fit.stats import informed_by, jacobian, latin_hypercube, uncertainties
 from softjump.records import Record, records_sha256
@@ -94,7 +98,17 @@ class _Objective:
         self.progress, self.stage = progress, "global"
         self.base = {u.name: u.default for u in problem.unknowns}
         self.cache: dict[tuple[float, ...], dict[str, float]] = {}
-        self.n_simulations, self.best = 0, math.inf
+        self.best = math.inf
+        # Simulations so far: the problem's own count where one predict is not one per record.
+        self._counter = getattr(problem, "simulation_count", None)
+        self._count_at_start = self._counter() if self._counter else 0
+        self._predicts, self._lock = 0, threading.Lock()
+
+    @property
+    def n_simulations(self) -> int:
+        if self._counter:
+            return self._counter() - self._count_at_start
+        return self._predicts * len(self.records)
 
     def values(self, x) -> dict[str, float]:
         out = dict(self.base)
@@ -104,13 +118,12 @@ class _Objective:
     def model(self, x) -> dict[str, float]:
         key = tuple(float(v) for v in x)
         if key not in self.cache:
-            counter = getattr(self.problem, "simulation_count", None)
-            before = counter() if counter else 0
             out = self.problem.predict(self.values(key), self.records)
             missing = [r.id for r in self.records if r.id not in out]
             if missing:
                 raise ValueError(f"{self.problem.robot} predict gave no value for {missing}")
-            self.n_simulations += counter() - before if counter else len(self.records)
+            with self._lock:
+                self._predicts += 1
             self.cache[key] = {r.id: float(out[r.id]) for r in self.records}
         return self.cache[key]
 
@@ -231,11 +244,8 @@ def _minimise(objective, unknowns, n_global, starts, step, max_nfev):
     """(x, cost, Jacobian at x) of the best local run from the best global points."""
     default = np.array([u.to_unit(u.default) for u in unknowns])
     points = np.vstack([default, latin_hypercube(n_global - 1, len(unknowns))])
-    costs = []
-    for i, point in enumerate(points):
-        objective.stage = f"global {i + 1}/{len(points)}"
-        r = objective(point)
-        costs.append(0.5 * float(r @ r))
+    objective.stage = f"global ({len(points)} points)"
+    costs = [0.5 * float(r @ r) for r in parallel.map_ordered(objective, points)]
     order = sorted(range(len(points)), key=lambda i: (costs[i], i))[:starts]
     best = None
     for j, i in enumerate(order):
@@ -251,6 +261,7 @@ def _minimise(objective, unknowns, n_global, starts, step, max_nfev):
             ftol=1e-10,
             gtol=1e-10,
             max_nfev=max_nfev,
+            workers=_map,  # the Jacobian's points side by side, in order
         )
         x = np.clip(res.x, 0.0, 1.0)
         r = objective(x)
@@ -259,7 +270,12 @@ def _minimise(objective, unknowns, n_global, starts, step, max_nfev):
             best = (x, cost)
     x, cost = best
     objective.stage = "jacobian"
-    return x, cost, jacobian(objective, x, step)
+    return x, cost, jacobian(objective, x, step, _map)
+
+
+def _map(fn, items) -> list:
+    """map(fn, items) on the sweep engine's threads (serial inside a sweep's worker)."""
+    return parallel.map_ordered(fn, items)
 
 
 def residual_row(record: Record, model_value: float | None) -> dict[str, Any]:

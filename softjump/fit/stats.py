@@ -18,14 +18,19 @@ def latin_hypercube(n: int, k: int, seed: int = 0) -> np.ndarray:
     return np.column_stack([(rng.permutation(n) + 0.5) / n for _ in range(k)])
 
 
-def jacobian(objective, x: np.ndarray, step: float) -> np.ndarray:
-    """Central differences in the unit box, one-sided at a bound."""
-    columns = []
+def jacobian(objective, x: np.ndarray, step: float, map_fn=map) -> np.ndarray:
+    """Central differences in the unit box, one-sided at a bound; the 2 k points through
+    `map_fn` (map-like, results in order: a parallel one gives the same columns)."""
+    his, los = [], []
     for i in range(len(x)):
         hi, lo = x.copy(), x.copy()
         hi[i] = min(x[i] + step, 1.0)
         lo[i] = max(x[i] - step, 0.0)
-        columns.append((objective(hi) - objective(lo)) / (hi[i] - lo[i]))
+        his.append(hi)
+        los.append(lo)
+    values = list(map_fn(objective, his + los))
+    k = len(x)
+    columns = [(values[i] - values[k + i]) / (his[i][i] - los[i][i]) for i in range(k)]
     return np.column_stack(columns)
 
 
