@@ -17,8 +17,9 @@ is the cavity volume from the deformed boundary, which gives its load stiffness 
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse as sp
 
+from softjump.fem import element
+from softjump.fem.cavity import Cavity
 from softjump.fem.material import Material, iso_derivatives
 from softjump.fem.mesh import Mesh
 from softjump.validation import InputError
@@ -28,24 +29,6 @@ MIXED_BULK_RATIO = 50.0  # kappa/mu above which an element uses the mixed u-p fo
 # Active components of the 3x3 deformation gradient: F11, F12, F21, F22, F33.
 _I = np.array([0, 0, 1, 1, 2])
 _J = np.array([0, 1, 0, 1, 2])
-
-
-def _lagrange_1d(order: int, xi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Lagrange shape functions and derivatives on [-1, 1] at points xi (equispaced nodes)."""
-    pts = np.linspace(-1.0, 1.0, order + 1)
-    n = np.ones((len(xi), order + 1))
-    dn = np.zeros((len(xi), order + 1))
-    for a in range(order + 1):
-        others = [b for b in range(order + 1) if b != a]
-        for b in others:
-            n[:, a] *= (xi - pts[b]) / (pts[a] - pts[b])
-        for c in others:
-            term = np.ones(len(xi)) / (pts[a] - pts[c])
-            for b in others:
-                if b != c:
-                    term *= (xi - pts[b]) / (pts[a] - pts[b])
-            dn[:, a] += term
-    return n, dn
 
 
 class Model:
@@ -84,10 +67,10 @@ class Model:
         self._mixed = self._kappa > MIXED_BULK_RATIO * 2.0 * self._c10
         self.n_dof = 2 * mesh.n_nodes
         self._fixed = np.zeros(self.n_dof, dtype=bool)
-        self._cavity_edges: np.ndarray | None = None
+        self.cavity: Cavity | None = None
         if depth_m is not None and kind != "plane_strain":
             raise InputError("element depths apply to plane-strain models only")
-        self._depth = None if depth_m is None else np.asarray(depth_m, dtype=float)
+        depth = None if depth_m is None else np.asarray(depth_m, dtype=float)
         n_el = len(mesh.elements)
         self._pstress = (
             np.zeros(n_el, bool) if plane_stress is None else np.asarray(plane_stress, bool)
@@ -96,68 +79,9 @@ class Model:
             raise InputError("plane-stress elements need a plane (plane_strain kind) model")
         self._kappa = np.where(self._pstress, 0.0, self._kappa)
         self._mixed = self._mixed & ~self._pstress
-        self._setup_elements()
-
-    # ---- setup -------------------------------------------------------------------------
-    def _setup_elements(self) -> None:
-        k = self.mesh.order
-        g, w = np.polynomial.legendre.leggauss(k + 1)
-        n1, d1 = _lagrange_1d(k, g)
-        # Tensor-product shape functions at (xi_q, eta_r): index [q*nq + r, a*(k+1) + b].
-        nn = np.einsum("qa,rb->qrab", n1, n1).reshape(len(g) ** 2, -1)
-        dxi = np.einsum("qa,rb->qrab", d1, n1).reshape(len(g) ** 2, -1)
-        deta = np.einsum("qa,rb->qrab", n1, d1).reshape(len(g) ** 2, -1)
-        wq = np.outer(w, w).ravel()
-        X = self.mesh.nodes[self.mesh.elements]  # (E, nen, 2)
-        jac = np.stack(
-            [np.einsum("qa,eai->eqi", dxi, X), np.einsum("qa,eai->eqi", deta, X)], axis=-1
-        )  # (E, Q, i=x/y, j=xi/eta): dX_i/dxi_j
-        det = jac[..., 0, 0] * jac[..., 1, 1] - jac[..., 0, 1] * jac[..., 1, 0]
-        if np.any(det <= 0):
-            bad = np.unique(np.nonzero(det <= 0)[0])
-            raise InputError(f"mesh has inverted or degenerate elements {bad[:10].tolist()}")
-        inv = np.empty_like(jac)
-        inv[..., 0, 0] = jac[..., 1, 1] / det
-        inv[..., 1, 1] = jac[..., 0, 0] / det
-        inv[..., 0, 1] = -jac[..., 0, 1] / det
-        inv[..., 1, 0] = -jac[..., 1, 0] / det
-        # dN/dX_j = dN/dxi_m * dxi_m/dX_j, inv[m, j] = dxi_m/dX_j.
-        dN = np.stack([dxi, deta], axis=-1)  # (Q, a, m)
-        dNdX = np.einsum("qam,eqmj->eqaj", dN, inv)  # (E, Q, a, j)
-        E, Q, A = dNdX.shape[:3]
-        R = np.einsum("qa,ea->eq", nn, X[..., 0])
-        if self.kind == "axisymmetric":
-            if np.any(self.mesh.nodes[:, 0] < -1e-12):
-                raise InputError("axisymmetric mesh has nodes at r < 0")
-            weight = 2.0 * np.pi * R * det * wq
-        else:
-            weight = det * wq
-            if self._depth is not None:
-                weight = weight * self._depth[:, None]
-        # B maps element dofs (a, component) -> F components (F11, F12, F21, F22, F33).
-        B = np.zeros((E, Q, 5, A, 2))
-        B[:, :, 0, :, 0] = dNdX[..., 0]  # du_x/dX
-        B[:, :, 1, :, 0] = dNdX[..., 1]  # du_x/dY
-        B[:, :, 2, :, 1] = dNdX[..., 0]  # du_y/dX
-        B[:, :, 3, :, 1] = dNdX[..., 1]  # du_y/dY
-        if self.kind == "axisymmetric":
-            B[:, :, 4, :, 0] = nn[None] / R[..., None]  # u_r / R
-        self._B = B.reshape(E, Q, 5, 2 * A)
-        self._w = weight
-        self._vol = weight.sum(axis=1)
-        self._N = nn
-        dofs = np.stack([2 * self.mesh.elements, 2 * self.mesh.elements + 1], axis=-1)
-        self._edofs = dofs.reshape(E, 2 * A)
-        rows = np.repeat(self._edofs, 2 * A, axis=1).ravel()
-        cols = np.tile(self._edofs, (1, 2 * A)).ravel()
-        # Fixed COO -> CSR map so assembly is one bincount.
-        key = rows.astype(np.int64) * self.n_dof + cols
-        uniq, self._coo_to_csr = np.unique(key, return_inverse=True)
-        self._csr_rows = (uniq // self.n_dof).astype(np.int32)
-        self._csr_cols = (uniq % self.n_dof).astype(np.int32)
-        indptr = np.zeros(self.n_dof + 1, dtype=np.int64)
-        np.add.at(indptr, self._csr_rows + 1, 1)
-        self._indptr = np.cumsum(indptr)
+        el = element.build(mesh, kind, depth)
+        self._B, self._w, self._vol = el.B, el.weight, el.volume
+        self._edofs, self._pattern = el.dofs, el.pattern
 
     def fix(self, nodes: np.ndarray, components: tuple[int, ...] = (0, 1)) -> None:
         """Fix components (0 = r/x, 1 = z/y) of the given nodes at their reference position."""
@@ -174,68 +98,18 @@ class Model:
         self.fix(self.nodes_where(lambda x, y: np.abs(x) < tol), (0,))
 
     def set_cavity(self, chain, depth_m: float | None = None) -> None:
-        """Pressurised boundary: node chain(s) with the fluid on their left (counter-clockwise).
-
-        Several chains (a list) are several chambers at one pressure; V is their total volume.
-        `depth_m` (plane strain): the chambers' out-of-plane depth (default: per unit depth).
-        """
-        chains = chain if isinstance(chain, list) else [chain]
-        self._cavity_edges = np.concatenate([self.mesh.edges(np.asarray(c)) for c in chains])
-        self._cavity_depth = 1.0 if depth_m is None else float(depth_m)
-        k = self.mesh.order
-        g, w = np.polynomial.legendre.leggauss(k + 1)
-        self._en, self._edn = _lagrange_1d(k, g)
-        self._ew = w
-        ed = self._cavity_edges
-        self._cav_dofs = np.stack([2 * ed, 2 * ed + 1], axis=-1).reshape(len(ed), -1)
+        """Pressurise the boundary `chain` (a node chain or a list of them; see `Cavity`)."""
+        self.cavity = Cavity(self.mesh, chain, self.kind, depth_m)
 
     @property
     def free(self) -> np.ndarray:
         return ~self._fixed
 
-    # ---- cavity volume ----------------------------------------------------------------
     def volume(self, u: np.ndarray, derivatives: bool = False):
         """Cavity volume (m^3; m^2 per unit depth in plane strain), and dV/du, d2V/du2."""
-        if self._cavity_edges is None:
+        if self.cavity is None:
             raise InputError("model has no cavity (call set_cavity)")
-        x = self.mesh.nodes + u.reshape(-1, 2)
-        xe = x[self._cavity_edges]  # (n, k+1, 2)
-        N, dN, w = self._en, self._edn, self._ew
-        r = np.einsum("qa,ea->eq", N, xe[..., 0])
-        dz = np.einsum("qa,ea->eq", dN, xe[..., 1])
-        if self.kind == "axisymmetric":
-            vol = np.pi * np.einsum("eq,eq,q->", r**2, dz, w)
-        else:
-            vol = self._cavity_depth * np.einsum("eq,eq,q->", r, dz, w)
-        if not derivatives:
-            return vol
-        ne, nen = self._cavity_edges.shape
-        grad_e = np.zeros((ne, nen, 2))
-        hess_e = np.zeros((ne, nen, 2, nen, 2))
-        if self.kind == "axisymmetric":
-            grad_e[..., 0] = 2 * np.pi * np.einsum("eq,qa,eq,q->ea", r, N, dz, w)
-            grad_e[..., 1] = np.pi * np.einsum("eq,qa,q->ea", r**2, dN, w)
-            hess_e[:, :, 0, :, 0] = 2 * np.pi * np.einsum("qa,qb,eq,q->eab", N, N, dz, w)
-            hrz = 2 * np.pi * np.einsum("eq,qa,qb,q->eab", r, N, dN, w)
-        else:
-            c = self._cavity_depth
-            grad_e[..., 0] = c * np.einsum("qa,eq,q->ea", N, dz, w)
-            grad_e[..., 1] = c * np.einsum("eq,qa,q->ea", r, dN, w)
-            hrz = np.broadcast_to(c * np.einsum("qa,qb,q->ab", N, dN, w), (ne, nen, nen))
-        hess_e[:, :, 0, :, 1] = hrz
-        hess_e[:, :, 1, :, 0] = np.swapaxes(hrz, 1, 2)
-        d = self._cav_dofs
-        grad = np.zeros(self.n_dof)
-        np.add.at(grad, d.ravel(), grad_e.reshape(ne, -1).ravel())
-        m = d.shape[1]
-        hess = sp.coo_matrix(
-            (
-                hess_e.reshape(ne, m, m).ravel(),
-                (np.repeat(d, m, axis=1).ravel(), np.tile(d, (1, m)).ravel()),
-            ),
-            shape=(self.n_dof, self.n_dof),
-        ).tocsr()
-        return vol, grad, hess
+        return self.cavity.volume(u, derivatives)
 
     # ---- internal energy, forces, stiffness -------------------------------------------
     def _kinematics(self, u: np.ndarray):
@@ -368,9 +242,7 @@ class Model:
         )
         kv = np.where(self._mixed, self._kappa / self._vol, 0.0)
         BA += kv[:, None, None] * bvec[:, :, None] * bvec[:, None, :]
-        data = np.bincount(self._coo_to_csr, weights=BA.ravel(), minlength=len(self._csr_rows))
-        K = sp.csr_matrix((data, self._csr_cols, self._indptr), shape=(self.n_dof, self.n_dof))
-        return fint, K
+        return fint, self._pattern.csr(BA)
 
     def pressure_update(self, pe: np.ndarray, du: np.ndarray) -> np.ndarray:
         """New element pressures after a step du from the state of the last `internal` call."""

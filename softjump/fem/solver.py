@@ -88,7 +88,7 @@ class Solver:
         self.max_iterations = max_iterations
         self.iterations = 0
         self.factorizations = 0
-        self.has_cavity = model._cavity_edges is not None
+        self.has_cavity = model.cavity is not None
         u0 = np.zeros(model.n_dof)
         if self.has_cavity:
             self.V0, g, _ = model.volume(u0, derivatives=True)
