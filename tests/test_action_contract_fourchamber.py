@@ -16,7 +16,7 @@ from softjump.validation import InputError
 
 TASKS = [("crawler", "crawl"), ("crawler", "crawl_to"), ("gripper", "grasp"),
          ("gripper", "screw_bulb")]  # fmt: skip
-MAX_VACUUM_PA = 40.0e3  # crawler_model.DEFAULT_CRAWLER.max_vacuum_pa
+MAX_VACUUM_PA = 40.0e3  # crawler_params.DEFAULT_CRAWLER.max_vacuum_pa
 
 
 @pytest.fixture(scope="module", params=TASKS, ids=lambda t: "/".join(t))

@@ -16,6 +16,7 @@ from softjump.bhsba import model as bhsba_model
 from softjump.bhsba import rig_parts
 from softjump.fourchamber import crawler_model as crawler
 from softjump.fourchamber import finger_model, gripper_model
+from softjump.fourchamber.crawler_params import DEFAULT_CRAWLER
 from softjump.jumper import JumperParams
 from softjump.jumper import bottle as bottle_lib
 from softjump.jumper import model as jumper_model
@@ -65,7 +66,7 @@ def test_crawler_cups_meet_the_floor_at_their_2_ms():
     assert pads
     for pad in pads:
         solref, _, _ = _effective(m, pad, "floor")
-        assert solref[0] == pytest.approx(crawler.DEFAULT_CRAWLER.cup_contact_timeconst_s)
+        assert solref[0] == pytest.approx(DEFAULT_CRAWLER.cup_contact_timeconst_s)
 
 
 def test_gripper_tips_meet_every_object_with_their_own_compliance():

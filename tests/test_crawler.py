@@ -16,13 +16,14 @@ from softjump import suite
 from softjump.cli import main as cli_main
 from softjump.fourchamber import analytic, crawler_drive, crawler_gait
 from softjump.fourchamber import crawler_model as crawler
+from softjump.fourchamber.crawler_params import DEFAULT_CRAWLER, crawler_params
 from softjump.fourchamber.params import DEFAULT as ACTUATOR
 from softjump.validation import InputError
 
-PARAMS = crawler.DEFAULT_CRAWLER
+PARAMS = DEFAULT_CRAWLER
 # The released cup dragged flat with the held cup's friction (the assumption before the fit;
 # the fitted released cup skims the floor, models/fourchamber/README.md "Fit").
-DRAGGED = crawler.crawler_params(vented_cup_friction=PARAMS.friction)
+DRAGGED = crawler_params(vented_cup_friction=PARAMS.friction)
 # The tests below that measure the robot arch it at the actuator's full 100 kPa (the tasks'
 # scripted policies do too); the default gait's pressure is fitted to the seed's 1.2 mm step
 # (~15 kPa, tests/test_fourchamber_fit.py).

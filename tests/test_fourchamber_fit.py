@@ -15,6 +15,7 @@ from softjump.fit import engine
 from softjump.fourchamber import crawler_gait, fitted
 from softjump.fourchamber import crawler_model as crawler
 from softjump.fourchamber import fit as fc_fit
+from softjump.fourchamber.crawler_params import DEFAULT_CRAWLER, crawler_params
 from softjump.fourchamber.params import DEFAULT as ACTUATOR
 
 
@@ -46,13 +47,13 @@ def test_the_shipped_fit_is_the_default_and_inside_its_bounds():
         assert unknown.low <= values[unknown.name] <= unknown.high, unknown.name
     low, high = next(u for u in problem.unknowns if u.name == "arch_pressure_pa").low, 1e5
     assert low < values["arch_pressure_pa"] < high  # fitted, not on a bound
-    assert crawler.DEFAULT_CRAWLER.arch_pressure_pa == values["arch_pressure_pa"]
+    assert DEFAULT_CRAWLER.arch_pressure_pa == values["arch_pressure_pa"]
     assert ACTUATOR.wall_thickness_m == values["wall_thickness_m"]
-    unfitted = crawler.crawler_params(fitted=False)
+    unfitted = crawler_params(fitted=False)
     assert unfitted.arch_pressure_pa == ACTUATOR.max_pressure_pa  # the old assumption
     assert unfitted.vented_cup_residual_fraction == 0.0
     assert unfitted.vented_cup_friction == unfitted.friction  # dragged flat, the old assumption
-    assert crawler.DEFAULT_CRAWLER.vented_cup_friction == values["vented_cup_friction_ratio"]
+    assert DEFAULT_CRAWLER.vented_cup_friction == values["vented_cup_friction_ratio"]
 
 
 def test_each_calibration_record_is_met_within_its_tolerance_at_the_fit():
@@ -73,7 +74,7 @@ def test_the_fitted_arch_is_what_shortens_the_step():
     assert full.mean_step_length_m > 20 * 1.2e-3
     fitted_gait = crawler_gait.run_gait(3)
     assert fitted_gait.predicted_bend_rad < 0.3 * full.predicted_bend_rad
-    assert fitted_gait.arch_pressure_pa == crawler.DEFAULT_CRAWLER.arch_pressure_pa
+    assert fitted_gait.arch_pressure_pa == DEFAULT_CRAWLER.arch_pressure_pa
 
 
 def test_a_cup_slides_with_the_friction_of_the_vacuum_it_feels():
@@ -81,7 +82,7 @@ def test_a_cup_slides_with_the_friction_of_the_vacuum_it_feels():
     cup's (full vacuum), linear in the felt vacuum, and writes it into the model's pads."""
     from softjump.fourchamber import crawler_drive
 
-    params = crawler.crawler_params(vented_cup_friction=0.05, friction=1.0)
+    params = crawler_params(vented_cup_friction=0.05, friction=1.0)
     m = crawler.compile_scene(params)
     drive = crawler_drive.CrawlerDrive(m, params)
     vac = params.max_vacuum_pa
@@ -89,15 +90,15 @@ def test_a_cup_slides_with_the_friction_of_the_vacuum_it_feels():
     assert drive.cup_friction([0.5 * vac, 2 * vac]) == pytest.approx([0.525, 1.0])
     assert m.geom_friction[m.geom("floor").id, 0] == pytest.approx(0.05)  # the pair's max: cup's
     with pytest.raises(Exception, match="vented_cup_friction"):
-        crawler.crawler_params(vented_cup_friction=-0.1)
+        crawler_params(vented_cup_friction=-0.1)
 
 
 def test_a_partly_released_cup_keeps_part_of_the_vacuum():
-    gait = crawler_gait.Gait(params=crawler.crawler_params(vented_cup_residual_fraction=0.25))
+    gait = crawler_gait.Gait(params=crawler_params(vented_cup_residual_fraction=0.25))
     front_anchored = gait.action(0.3)  # step 2: front held, rear vented
     assert front_anchored[4:] == pytest.approx([gait.vacuum_pa, 0.25 * gait.vacuum_pa])
     with pytest.raises(Exception, match="vented_cup_residual_fraction"):
-        crawler.crawler_params(vented_cup_residual_fraction=1.5)
+        crawler_params(vented_cup_residual_fraction=1.5)
 
 
 @pytest.mark.slow
@@ -107,7 +108,7 @@ def test_a_fit_to_steps_the_crawler_made_recovers_its_arch_pressure():
     lands within its reported uncertainty (plus the step's
     stick-slip noise, ~0.5 kPa) of 40 kPa."""
     truth = 40.0e3
-    held = crawler.crawler_params(fitted=False)  # the unknowns the fit holds, at their defaults
+    held = crawler_params(fitted=False)  # the unknowns the fit holds, at their defaults
     step = crawler_gait.run_gait(
         fc_fit.GAIT_CYCLES, arch_pressure_pa=truth, params=held
     ).mean_step_length_m

@@ -15,6 +15,7 @@ import pytest
 from softjump import suite
 from softjump.fourchamber import crawler_drive, crawler_gait, finger, gripper, gripper_model, native
 from softjump.fourchamber import crawler_model as crawler
+from softjump.fourchamber.crawler_params import DEFAULT_CRAWLER
 from softjump.validation import InputError
 
 pytestmark = pytest.mark.skipif(
@@ -86,7 +87,7 @@ def test_a_bad_command_is_refused_as_in_python():
 
 @pytest.mark.parametrize("kwargs", [{}, {"hysteresis": False}, {"dynamics": False}])
 def test_crawler_drive_native_is_the_python_reference_bit_for_bit(kwargs):
-    params = crawler.DEFAULT_CRAWLER
+    params = DEFAULT_CRAWLER
     m = crawler.compile_scene(params)
     datas = [mujoco.MjData(m), mujoco.MjData(m)]
     drives = [crawler_drive.CrawlerDrive(m, params, **kwargs) for _ in datas]

@@ -15,14 +15,8 @@ import numpy as np
 
 from softjump import pneumatics, validation
 from softjump.fourchamber import finger
-from softjump.fourchamber.crawler_model import (
-    DEFAULT_CRAWLER,
-    LINES,
-    REAR_CHAMBER_OF_LINE,
-    SIDES,
-    STEER_CHOICES,
-    CrawlerParams,
-)
+from softjump.fourchamber.crawler_model import LINES, REAR_CHAMBER_OF_LINE, SIDES, STEER_CHOICES
+from softjump.fourchamber.crawler_params import DEFAULT_CRAWLER, CrawlerParams
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 
 # Action layout of the crawler: four line pressures (Pa), then front and rear vacuum (Pa).

@@ -26,7 +26,8 @@ import numpy as np
 from softjump import validation
 from softjump.fourchamber import analytic
 from softjump.fourchamber.crawler_drive import CrawlerDrive, line_pressures_pa
-from softjump.fourchamber.crawler_model import DEFAULT_CRAWLER, LINES, CrawlerParams, compile_scene
+from softjump.fourchamber.crawler_model import LINES, compile_scene
+from softjump.fourchamber.crawler_params import DEFAULT_CRAWLER, CrawlerParams
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 
 
@@ -35,7 +36,7 @@ class Gait:
     """The seed's crawling sequence as a function of time: action = (4 lines, 2 vacuums).
 
     `arch_pressure_pa`, `steer_fraction` and `vacuum_pa` left None are `params`' (its arch
-    pressure is the fitted one by default, `crawler_model.crawler_params`).
+    pressure is the fitted one by default, `crawler_params.crawler_params`).
     """
 
     params: CrawlerParams = DEFAULT_CRAWLER

@@ -41,7 +41,7 @@ import numpy as np
 
 from softjump.fit.problem import Unknown
 from softjump.fourchamber import analytic, finger, fitted, wall_stress
-from softjump.fourchamber import crawler_model as crawler
+from softjump.fourchamber import crawler_params as crawler
 from softjump.fourchamber.params import DEFAULT, ActuatorParams
 from softjump.fourchamber.unit_analytic import DEFAULT_SECTION
 from softjump.records import RecordError

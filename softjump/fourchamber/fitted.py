@@ -5,7 +5,7 @@ pressure and the released cup's friction from seed 001 §5.2's step and steering
 and the declared unknowns it holds at their assumptions (the actuator's wall thickness, the
 cups' friction, release and bellows compliance). The robots
 read their defaults from here (`CrawlerParams`, `ActuatorParams`); without the file, or with
-`fitted=False` (`crawler_model.crawler_params`), they run on the assumptions (`UNFITTED`).
+`fitted=False` (`crawler_params.crawler_params`), they run on the assumptions (`UNFITTED`).
 """
 
 from __future__ import annotations
