@@ -73,17 +73,8 @@ def sphere_model(
     inner_m: float, outer_m: float, mat: material.Material, n_arc: int, n_thick: int
 ) -> Model:
     """Hemisphere (r, z >= 0) of a spherical shell, axisymmetric, cavity on the inner face."""
-    if not 0 < inner_m < outer_m:
-        raise InputError(f"sphere needs 0 < inner < outer radius, got {inner_m!r}, {outer_m!r}")
-    b = mesh.MeshBuilder(2)
-    b.block(
-        "shell",
-        mesh.polar((0.0, 0.0), inner_m, outer_m, 0.0, math.pi / 2),
-        n_arc,
-        n_thick,
-        sides={"t0": "inner", "t1": "outer"},
-    )
-    m = Model(b.build(), mat, "axisymmetric")
+    msh = _quarter_annulus("sphere", "shell", inner_m, outer_m, n_arc, n_thick)
+    m = Model(msh, mat, "axisymmetric")
     m.fix_axis()
     m.fix(m.nodes_where(lambda x, y: np.abs(y) < 1e-12 * outer_m), (1,))
     return m
@@ -93,20 +84,28 @@ def cylinder_model(
     inner_m: float, outer_m: float, mat: material.Material, n_arc: int, n_thick: int
 ) -> Model:
     """Quarter of a thick tube in plane strain, cavity on the inner face."""
+    msh = _quarter_annulus("tube", "tube", inner_m, outer_m, n_arc, n_thick)
+    m = Model(msh, mat, "plane_strain")
+    m.fix(m.nodes_where(lambda x, y: np.abs(x) < 1e-12 * outer_m), (0,))
+    m.fix(m.nodes_where(lambda x, y: np.abs(y) < 1e-12 * outer_m), (1,))
+    return m
+
+
+def _quarter_annulus(
+    what: str, region: str, inner_m: float, outer_m: float, n_arc: int, n_thick: int
+) -> mesh.Mesh:
+    """Quarter annulus 0 <= angle <= pi/2 between the radii, sides `inner` and `outer`."""
     if not 0 < inner_m < outer_m:
-        raise InputError(f"tube needs 0 < inner < outer radius, got {inner_m!r}, {outer_m!r}")
+        raise InputError(f"{what} needs 0 < inner < outer radius, got {inner_m!r}, {outer_m!r}")
     b = mesh.MeshBuilder(2)
     b.block(
-        "tube",
+        region,
         mesh.polar((0.0, 0.0), inner_m, outer_m, 0.0, math.pi / 2),
         n_arc,
         n_thick,
         sides={"t0": "inner", "t1": "outer"},
     )
-    m = Model(b.build(), mat, "plane_strain")
-    m.fix(m.nodes_where(lambda x, y: np.abs(x) < 1e-12 * outer_m), (0,))
-    m.fix(m.nodes_where(lambda x, y: np.abs(y) < 1e-12 * outer_m), (1,))
-    return m
+    return b.build()
 
 
 def inflate(
