@@ -115,57 +115,53 @@ def _refinement_3d(args: argparse.Namespace, shipped: float, high: float = 4.0) 
     return value
 
 
+def _fem3d(args: argparse.Namespace, generator, extra) -> dict:
+    """A 3D generator's values at --refinement (or its shipped one), `extra(result)`, the
+    refinement, and with --curve its curves."""
+    level = _refinement_3d(args, generator.SHIPPED_REFINEMENT)
+    result = generator.compute(level)
+    out = {**result.values, **extra(result), "mesh_refinement": level}
+    if args.curve:
+        out.update(result.curves)
+    return out
+
+
 def _jumper_3d(args: argparse.Namespace) -> dict:
     from softjump.jumper import shell_fem3d
 
-    level = _refinement_3d(args, shell_fem3d.SHIPPED_REFINEMENT)
-    result = shell_fem3d.compute(level)
-    out = dict(result.values)
-    out.update(
-        {
+    return _fem3d(
+        args,
+        shell_fem3d,
+        lambda result: {
             "seed_snap_pressure_pa": shell_fem3d.SEED_SNAP_PRESSURE_PA,
             "seed_snap_volume_change_m3": shell_fem3d.SEED_V1_M3,
             "seed_post_snap_volume_change_m3": shell_fem3d.SEED_V2_M3,
             "n_dof": result.n_dof,
             "newton_iterations": result.newton_iterations,
             "wall_time_s": result.wall_time_s,
-            "mesh_refinement": level,
-        }
+        },
     )
-    if args.curve:
-        out["pv"] = result.curves["pv"]
-        if "unloading" in result.curves:
-            out["unloading"] = result.curves["unloading"]
-    return out
 
 
 def _unit(args: argparse.Namespace) -> dict:
     from softjump.fourchamber import unit_fem3d
 
-    level = _refinement_3d(args, unit_fem3d.SHIPPED_REFINEMENT)
-    result = unit_fem3d.compute(level)
-    out = dict(result.values)
-    out["seed_fem_bend_single_100kpa_rad"] = unit_fem3d.SEED_SINGLE_100KPA_RAD
-    out["seed_fem_bend_dual_100kpa_rad"] = unit_fem3d.SEED_DUAL_100KPA_RAD
-    out["n_dof_dual"] = result.n_dof["dual"]
-    out["n_dof_single"] = result.n_dof["single"]
-    out["mesh_refinement"] = level
-    if args.curve:
-        out.update(result.curves)
-    return out
+    return _fem3d(
+        args,
+        unit_fem3d,
+        lambda result: {
+            "seed_fem_bend_single_100kpa_rad": unit_fem3d.SEED_SINGLE_100KPA_RAD,
+            "seed_fem_bend_dual_100kpa_rad": unit_fem3d.SEED_DUAL_100KPA_RAD,
+            "n_dof_dual": result.n_dof["dual"],
+            "n_dof_single": result.n_dof["single"],
+        },
+    )
 
 
 def _sba(args: argparse.Namespace) -> dict:
     from softjump.bhsba import actuator_fem3d
 
-    level = _refinement_3d(args, actuator_fem3d.SHIPPED_REFINEMENT)
-    result = actuator_fem3d.compute(level)
-    out = dict(result.values)
-    out["n_dof"] = result.n_dof
-    out["mesh_refinement"] = level
-    if args.curve:
-        out.update(result.curves)
-    return out
+    return _fem3d(args, actuator_fem3d, lambda result: {"n_dof": result.n_dof})
 
 
 def _jumper(args: argparse.Namespace) -> dict:
