@@ -213,6 +213,39 @@ def values(section: PneuNetSection = DEFAULT_SECTION) -> dict[str, float]:
     }
 
 
+def fem_bend_values(
+    section: PneuNetSection,
+    influence_k: float,
+    pressure_pa: np.ndarray,
+    single_rad: np.ndarray,
+    dual_rad: np.ndarray,
+) -> dict[str, float]:
+    """The FEM files' shared values: k, n x the FEM's unit bends at 100 kPa (interpolated on
+    its curves), and n x the balance's bends with that k."""
+    fitted = dataclasses.replace(section, influence_k=influence_k)
+    n, p = section.n_units, REFERENCE_PRESSURE_PA
+    return {
+        "influence_k": influence_k,
+        "n_units": float(n),
+        "bend_angle_single_100kpa_rad": n * float(np.interp(p, pressure_pa, single_rad)),
+        "bend_angle_dual_100kpa_rad": n * float(np.interp(p, pressure_pa, dual_rad)),
+        "bend_angle_single_balance_100kpa_rad": n * unit_angle_rad(fitted, "single", p),
+        "bend_angle_dual_balance_100kpa_rad": n * unit_angle_rad(fitted, "dual", p),
+    }
+
+
+def chamber_curves(
+    pressure_pa: np.ndarray,
+    single: tuple[np.ndarray, np.ndarray],
+    dual: tuple[np.ndarray, np.ndarray],
+) -> dict[str, dict[str, list[float]]]:
+    """The `single_chamber` and `dual_chamber` tables (`CURVE_COLUMNS`) from (angle, moment)."""
+    return {
+        name: dict(zip(CURVE_COLUMNS, (pressure_pa.tolist(), angle.tolist(), moment.tolist())))
+        for name, (angle, moment) in (("single_chamber", single), ("dual_chamber", dual))
+    }
+
+
 def _contents(section: PneuNetSection) -> dict:
     section.check()
     return {

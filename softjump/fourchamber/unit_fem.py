@@ -242,18 +242,9 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
     # unit_fem.json").
     single = np.interp(pressures / math.sqrt(2.0), pressures, angles)
     single_moment = moments / math.sqrt(2.0)
-    fitted = dataclasses.replace(section, influence_k=k)
-    n = section.n_units
     s_dual = unit_analytic.driving_moment_per_pa(section, "dual")
     values = {
-        "influence_k": k,
-        "n_units": float(n),
-        "bend_angle_single_100kpa_rad": n * float(np.interp(p_ref, pressures, single)),
-        "bend_angle_dual_100kpa_rad": n * float(np.interp(p_ref, pressures, angles)),
-        "bend_angle_single_balance_100kpa_rad": n
-        * unit_analytic.unit_angle_rad(fitted, "single", p_ref),
-        "bend_angle_dual_balance_100kpa_rad": n
-        * unit_analytic.unit_angle_rad(fitted, "dual", p_ref),
+        **unit_analytic.fem_bend_values(section, k, pressures, single, angles),
         "driving_moment_single_m3": unit_analytic.driving_moment_per_pa(section, "single"),
         "driving_moment_dual_m3": s_dual,
         "blocked_efficiency_dual": float(moments[-1] / (pressures[-1] * s_dual)),
@@ -261,18 +252,7 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
         "passive_wall_stress_100kpa_pa": passive,
         "max_pressure_pa": section.max_pressure_pa,
     }
-    curves = {
-        "single_chamber": {
-            "pressure_pa": pressures.tolist(),
-            "unit_angle_rad": single.tolist(),
-            "blocked_moment_nm": single_moment.tolist(),
-        },
-        "dual_chamber": {
-            "pressure_pa": pressures.tolist(),
-            "unit_angle_rad": angles.tolist(),
-            "blocked_moment_nm": moments.tolist(),
-        },
-    }
+    curves = unit_analytic.chamber_curves(pressures, (single, single_moment), (angles, moments))
     return Result(values, curves)
 
 

@@ -224,22 +224,13 @@ def compute(refinement: float = SHIPPED_REFINEMENT, progress: bool = True) -> Re
     phi = math.degrees(math.atan2(m_single.scalar(_SY), m_single.scalar(_SX)))
     single_m, _, _ = pressure_curve(refinement, (1,), True, bar)
     bar.close()
-    n = SECTION.n_units
     k = implied_k(p[1:], dual_a[1:])
-    fitted = dataclasses.replace(SECTION, influence_k=k)
     p_ref = unit_analytic.REFERENCE_PRESSURE_PA
     s_dual = unit_analytic.driving_moment_per_pa(SECTION, "dual")
     k_free = ma_100[1]
     hinge = float(-(np.diff(ma_100[1])[-1]) / np.diff(ma_100[0])[-1]) if len(k_free) > 1 else 0.0
     values = {
-        "influence_k": k,
-        "n_units": float(n),
-        "bend_angle_single_100kpa_rad": n * float(np.interp(p_ref, p, single_a)),
-        "bend_angle_dual_100kpa_rad": n * float(np.interp(p_ref, p, dual_a)),
-        "bend_angle_single_balance_100kpa_rad": n
-        * unit_analytic.unit_angle_rad(fitted, "single", p_ref),
-        "bend_angle_dual_balance_100kpa_rad": n
-        * unit_analytic.unit_angle_rad(fitted, "dual", p_ref),
+        **unit_analytic.fem_bend_values(SECTION, k, p, single_a, dual_a),
         "single_bend_direction_rad": math.radians(abs(phi)),
         "driving_moment_single_m3": unit_analytic.driving_moment_per_pa(SECTION, "single"),
         "driving_moment_dual_m3": s_dual,
@@ -251,16 +242,7 @@ def compute(refinement: float = SHIPPED_REFINEMENT, progress: bool = True) -> Re
         "max_pressure_pa": SECTION.max_pressure_pa,
     }
     curves = {
-        "single_chamber": {
-            "pressure_pa": p.tolist(),
-            "unit_angle_rad": single_a.tolist(),
-            "blocked_moment_nm": single_m.tolist(),
-        },
-        "dual_chamber": {
-            "pressure_pa": p.tolist(),
-            "unit_angle_rad": dual_a.tolist(),
-            "blocked_moment_nm": dual_m.tolist(),
-        },
+        **unit_analytic.chamber_curves(p, (single_a, single_m), (dual_a, dual_m)),
         "moment_angle_dual_100kpa": {
             "unit_angle_rad": ma_100[0].tolist(),
             "moment_nm": ma_100[1].tolist(),
