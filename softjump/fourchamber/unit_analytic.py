@@ -213,6 +213,15 @@ def values(section: PneuNetSection = DEFAULT_SECTION) -> dict[str, float]:
     }
 
 
+def implied_k(
+    pressures_pa: np.ndarray, unit_angles_rad: np.ndarray, section: PneuNetSection
+) -> float:
+    """Least-squares k of the seed's balance p S = k M_res(theta_u) over FEM dual points."""
+    s_dual = driving_moment_per_pa(section, "dual")
+    m_res = np.array([resisting_moment_nm(section, "dual", a) for a in unit_angles_rad])
+    return float(np.sum(pressures_pa * s_dual * m_res) / np.sum(m_res**2))
+
+
 def fem_bend_values(
     section: PneuNetSection,
     influence_k: float,

@@ -180,19 +180,6 @@ def dual_curve(
     return angles, moments
 
 
-def implied_k(
-    pressures_pa: np.ndarray,
-    unit_angles_rad: np.ndarray,
-    section: unit_analytic.PneuNetSection = SECTION,
-) -> float:
-    """Least-squares k of the seed's balance p S = k M_res(theta_u) over the dual points."""
-    s_dual = unit_analytic.driving_moment_per_pa(section, "dual")
-    m_res = np.array(
-        [unit_analytic.resisting_moment_nm(section, "dual", a) for a in unit_angles_rad]
-    )
-    return float(np.sum(pressures_pa * s_dual * m_res) / np.sum(m_res**2))
-
-
 def wall_stress_pa(
     refinement: float,
     pressure_pa: float = unit_analytic.REFERENCE_PRESSURE_PA,
@@ -235,7 +222,7 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
         raise files.CalibrationError(
             f"FEM unit curve does not rise strictly with pressure: angles {angles.tolist()!r} rad"
         )
-    k = implied_k(pressures, angles, section)
+    k = unit_analytic.implied_k(pressures, angles, section)
     p_ref = unit_analytic.REFERENCE_PRESSURE_PA
     active, passive = wall_stress_pa(refinement, p_ref, section)
     # One chamber: the dual curve at p / sqrt(2) (models/fourchamber/README.md, "Calibration:

@@ -191,15 +191,6 @@ def moment_angle(
     return np.array(angles)[order], np.array(moments)[order]
 
 
-def implied_k(pressures_pa: np.ndarray, unit_angles_rad: np.ndarray) -> float:
-    """Least-squares k of the seed's balance p S = k M_res(theta_u) over the dual points."""
-    s_dual = unit_analytic.driving_moment_per_pa(SECTION, "dual")
-    m_res = np.array(
-        [unit_analytic.resisting_moment_nm(SECTION, "dual", a) for a in unit_angles_rad]
-    )
-    return float(np.sum(pressures_pa * s_dual * m_res) / np.sum(m_res**2))
-
-
 @dataclasses.dataclass
 class Result:
     values: dict[str, float]
@@ -224,7 +215,7 @@ def compute(refinement: float = SHIPPED_REFINEMENT, progress: bool = True) -> Re
     phi = math.degrees(math.atan2(m_single.scalar(_SY), m_single.scalar(_SX)))
     single_m, _, _ = pressure_curve(refinement, (1,), True, bar)
     bar.close()
-    k = implied_k(p[1:], dual_a[1:])
+    k = unit_analytic.implied_k(p[1:], dual_a[1:], SECTION)
     p_ref = unit_analytic.REFERENCE_PRESSURE_PA
     s_dual = unit_analytic.driving_moment_per_pa(SECTION, "dual")
     k_free = ma_100[1]
