@@ -1,7 +1,8 @@
 """The BH-SBA soft bending actuator's calibration from softjump.fem (`sba_fem.json`): a 2.5D
 longitudinal section gives the free bending curve, the spine-held torque map and the
-stiffnesses, beside the analytic `sba.json` the robots load (it ends at 60 kPa and is 2.4x
-stiffer than the seed's E). Model: models/bhsba/README.md, "Calibration: sba_fem.json".
+stiffnesses (it ends at 60 kPa and is 2.4x stiffer than the seed's E). The free 70 mm SBA loads
+it (`BhsbaParams.free_actuator_calibration`); the spine variants and the 45 mm swimmer load the
+analytic `sba.json`. Model: models/bhsba/README.md, "Calibration: sba_fem.json".
 """
 
 from __future__ import annotations
