@@ -180,19 +180,6 @@ def dual_curve(
     return angles, moments
 
 
-def implied_k(
-    pressures_pa: np.ndarray,
-    unit_angles_rad: np.ndarray,
-    section: unit_analytic.PneuNetSection = SECTION,
-) -> float:
-    """Least-squares k of the seed's balance p S = k M_res(theta_u) over the dual points."""
-    s_dual = unit_analytic.driving_moment_per_pa(section, "dual")
-    m_res = np.array(
-        [unit_analytic.resisting_moment_nm(section, "dual", a) for a in unit_angles_rad]
-    )
-    return float(np.sum(pressures_pa * s_dual * m_res) / np.sum(m_res**2))
-
-
 def wall_stress_pa(
     refinement: float,
     pressure_pa: float = unit_analytic.REFERENCE_PRESSURE_PA,
@@ -235,25 +222,16 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
         raise files.CalibrationError(
             f"FEM unit curve does not rise strictly with pressure: angles {angles.tolist()!r} rad"
         )
-    k = implied_k(pressures, angles, section)
+    k = unit_analytic.implied_k(pressures, angles, section)
     p_ref = unit_analytic.REFERENCE_PRESSURE_PA
     active, passive = wall_stress_pa(refinement, p_ref, section)
     # One chamber: the dual curve at p / sqrt(2) (models/fourchamber/README.md, "Calibration:
     # unit_fem.json").
     single = np.interp(pressures / math.sqrt(2.0), pressures, angles)
     single_moment = moments / math.sqrt(2.0)
-    fitted = dataclasses.replace(section, influence_k=k)
-    n = section.n_units
     s_dual = unit_analytic.driving_moment_per_pa(section, "dual")
     values = {
-        "influence_k": k,
-        "n_units": float(n),
-        "bend_angle_single_100kpa_rad": n * float(np.interp(p_ref, pressures, single)),
-        "bend_angle_dual_100kpa_rad": n * float(np.interp(p_ref, pressures, angles)),
-        "bend_angle_single_balance_100kpa_rad": n
-        * unit_analytic.unit_angle_rad(fitted, "single", p_ref),
-        "bend_angle_dual_balance_100kpa_rad": n
-        * unit_analytic.unit_angle_rad(fitted, "dual", p_ref),
+        **unit_analytic.fem_bend_values(section, k, pressures, single, angles),
         "driving_moment_single_m3": unit_analytic.driving_moment_per_pa(section, "single"),
         "driving_moment_dual_m3": s_dual,
         "blocked_efficiency_dual": float(moments[-1] / (pressures[-1] * s_dual)),
@@ -261,18 +239,7 @@ def compute(refinement: int = SHIPPED_REFINEMENT) -> Result:
         "passive_wall_stress_100kpa_pa": passive,
         "max_pressure_pa": section.max_pressure_pa,
     }
-    curves = {
-        "single_chamber": {
-            "pressure_pa": pressures.tolist(),
-            "unit_angle_rad": single.tolist(),
-            "blocked_moment_nm": single_moment.tolist(),
-        },
-        "dual_chamber": {
-            "pressure_pa": pressures.tolist(),
-            "unit_angle_rad": angles.tolist(),
-            "blocked_moment_nm": moments.tolist(),
-        },
-    }
+    curves = unit_analytic.chamber_curves(pressures, (single, single_moment), (angles, moments))
     return Result(values, curves)
 
 
