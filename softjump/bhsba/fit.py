@@ -101,10 +101,12 @@ def unknowns() -> tuple[Unknown, ...]:
         ),
         Unknown(
             "crawler_leg_length_m",
-            low=15.0e-3,
+            low=26.0e-3,
             high=35.0e-3,
             default=UNFITTED["crawler_leg_length_m"],
-            why_bounds="feet below the 14 mm belly in both rest states (>= 15 mm); at most half "
+            why_bounds="the feet alone carry the standing crawler in both rest states, the 60 deg "
+            "stop included (measured in MuJoCo: at the stop the actuators rest on the floor up "
+            "to 24.5 mm legs, clear it by 0.1 mm at 25 mm and by 1 mm from 26 mm); at most half "
             "the 70 mm body (Movie S4), beyond which the crawler would stand taller than half "
             "its length",
             why_unknown="the crawler's legs are in the main paper's figures, not the supplement",

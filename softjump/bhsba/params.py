@@ -46,7 +46,8 @@ UNFITTED = {
     "tube_length_m": 1.0,  # ASSUMPTION: one 1 m bench run, valve manifold to actuator
     "supply_flow_m3_per_s": 3.0e-3 / 60.0,  # seed 002 Fig. S7 caption: ~3 L/min (standard)
     "loss_factor_ratio": 0.2,  # ASSUMPTION: tan(delta) of Ecoflex near 3 Hz (Kelvin-Voigt)
-    "crawler_leg_length_m": 25.0e-3,  # ASSUMPTION: feet below the belly in both rest states
+    "crawler_leg_length_m": 26.0e-3,  # ASSUMPTION: the shortest legs whose feet alone carry the
+    # standing crawler in both rest states (measured in MuJoCo, README "Hinge friction")
     "foot_grip_friction_ratio": 0.8,  # ASSUMPTION: silicone pad, loaded backward
     "foot_slide_friction_ratio": 0.2,  # ASSUMPTION: smooth PLA dragged forward (= the floor's)
     "crawler_pretension_m": SEED_PRETENSION_M,  # Movie S4 states none: Fig. S6's 6 mm
