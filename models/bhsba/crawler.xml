@@ -18,7 +18,7 @@
         <joint solreflimit="0.002" solimplimit="0.95 0.99" range="-1.047 1.047" axis="0 1 0"/>
       </default>
       <default class="bend">
-        <general ctrlrange="-0.2744 0.2744"/>
+        <general ctrlrange="-0.2736 0.2736"/>
       </default>
     </default>
   </default>
@@ -30,15 +30,15 @@
   </asset>
 
   <worldbody>
-    <body name="rear_link" childclass="bhsba" pos="0 0 0.0434" quat="0.9716 0 0.2367 0">
+    <body name="rear_link" childclass="bhsba" pos="0 0 0.04419" quat="0.9716 0 0.2367 0">
       <joint name="root" class="main" type="free"/>
       <geom name="rear_spine" class="visual" size="0.0175 0.003 0.003" pos="-0.0175 0 0" type="box" mass="0.002" material="bhsba_spine"/>
       <geom name="rear_actuator_0" class="visual" size="0.0175 0.01 0.007" pos="-0.0175 -0.014 0" type="box" mass="0.008264" material="bhsba_actuator"/>
       <geom name="rear_actuator_0_collision" class="collision" size="0.0175 0.01 0.007" pos="-0.0175 -0.014 0" type="box" mass="0"/>
       <geom name="rear_actuator_1" class="visual" size="0.0175 0.01 0.007" pos="-0.0175 0.014 0" type="box" mass="0.008264" material="bhsba_actuator"/>
       <geom name="rear_actuator_1_collision" class="collision" size="0.0175 0.01 0.007" pos="-0.0175 0.014 0" type="box" mass="0"/>
-      <geom name="rear_leg_left" size="0.002 0.01667" pos="-0.035 0.028 -0.01667" type="capsule" friction="0.3352" mass="0.001986" material="bhsba_spine"/>
-      <geom name="rear_leg_right" size="0.002 0.01667" pos="-0.035 -0.028 -0.01667" type="capsule" friction="0.3352" mass="0.001986" material="bhsba_spine"/>
+      <geom name="rear_leg_left" size="0.002 0.01707" pos="-0.035 0.028 -0.01707" type="capsule" friction="0.3421" mass="0.001986" material="bhsba_spine"/>
+      <geom name="rear_leg_right" size="0.002 0.01707" pos="-0.035 -0.028 -0.01707" type="capsule" friction="0.3421" mass="0.001986" material="bhsba_spine"/>
       <geom name="rear_bar" class="visual" size="0.002 0.028" pos="-0.035 0 0" quat="0.7071 0.7071 0 0" type="capsule" mass="0" material="bhsba_spine"/>
       <site name="anchor_rear" size="0.001" pos="-0.01167 0 0" group="4"/>
       <site name="centroid" size="0.001" group="4"/>
@@ -50,8 +50,8 @@
         <geom name="front_actuator_0_collision" class="collision" size="0.0175 0.01 0.007" pos="0.0175 -0.014 0" type="box" mass="0"/>
         <geom name="front_actuator_1" class="visual" size="0.0175 0.01 0.007" pos="0.0175 0.014 0" type="box" mass="0.008264" material="bhsba_actuator"/>
         <geom name="front_actuator_1_collision" class="collision" size="0.0175 0.01 0.007" pos="0.0175 0.014 0" type="box" mass="0"/>
-        <geom name="front_leg_left" size="0.002 0.01667" pos="0.035 0.028 -0.01667" type="capsule" friction="0.3352" mass="0.001986" material="bhsba_spine"/>
-        <geom name="front_leg_right" size="0.002 0.01667" pos="0.035 -0.028 -0.01667" type="capsule" friction="0.3352" mass="0.001986" material="bhsba_spine"/>
+        <geom name="front_leg_left" size="0.002 0.01707" pos="0.035 0.028 -0.01707" type="capsule" friction="0.3421" mass="0.001986" material="bhsba_spine"/>
+        <geom name="front_leg_right" size="0.002 0.01707" pos="0.035 -0.028 -0.01707" type="capsule" friction="0.3421" mass="0.001986" material="bhsba_spine"/>
         <geom name="front_bar" class="visual" size="0.002 0.028" pos="0.035 0 0" quat="0.7071 0.7071 0 0" type="capsule" mass="0" material="bhsba_spine"/>
         <site name="anchor_front" size="0.001" pos="0.01167 0 0" group="4"/>
       </body>
@@ -76,6 +76,6 @@
   </sensor>
 
   <keyframe>
-    <key name="home" qpos="0 0 0.0434 0.9716 0 0.2367 0 -0.9558"/>
+    <key name="home" qpos="0 0 0.04419 0.9716 0 0.2367 0 -0.9558"/>
   </keyframe>
 </mujoco>

@@ -18,7 +18,7 @@
         <joint solreflimit="0.002" solimplimit="0.95 0.99" range="-1.484 1.484" axis="0 1 0"/>
       </default>
       <default class="bend">
-        <general ctrlrange="-0.2744 0.2744"/>
+        <general ctrlrange="-0.2736 0.2736"/>
       </default>
       <default class="lift">
         <general ctrlrange="0 0.1" input="pos" biastype="affine" gainprm="500" biasprm="0 -500"/>

@@ -18,7 +18,7 @@
         <joint solreflimit="0.002" solimplimit="0.95 0.99" range="-1.047 1.047"/>
       </default>
       <default class="bend">
-        <general ctrlrange="-0.2744 0.2744"/>
+        <general ctrlrange="-0.2736 0.2736"/>
       </default>
     </default>
   </default>
