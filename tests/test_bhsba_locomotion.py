@@ -169,16 +169,17 @@ def _soft_ensemble(variant):
 def test_sba_crawl_speed_matches_the_seed_over_perturbations():
     """The SBA crawler at 20 kPa, 3.2 Hz against Movie S4's 83.3 mm/s, within 30 %, on the
     ensemble over start perturbations of 1e-6..1e-4 rad (its gait is sensitive to them: assert
-    on the mean, and bound the spread). Measured with the shipped fit: 90.1 +- 0.3 mm/s, stroke
-    140 deg on the free SBA's FEM section (README "Swing ordering"; on the analytic section it
+    on the mean, and bound the spread). Measured with the shipped fit: 87.5 +- 0.6 mm/s, stroke
+    135 deg on the free SBA's FEM section (README "Swing ordering"; on the analytic section it
     was 87.3 +- 20.7, a chaotic 343 deg stroke to the self-contact range)."""
     ens = _soft_ensemble("sba")
     assert ens.mean_m_per_s == pytest.approx(_SEED_SOFT_CRAWL["sba"], rel=0.3)
     assert ens.std_m_per_s < 0.3 * ens.mean_m_per_s
 
 
-# Measured with the shipped fit (README "Fit"): H-SBA 38.6 +- 2.5 mm/s, SBA / H-SBA 2.33
-# (unfitted: 88.8 mm/s and 1.19, a strict xfail until the fit).
+# Measured with the shipped fit (README "Fit"): H-SBA 49.4 +- 1.3 mm/s (+33 %: fails since the
+# refit with the leg bound corrected to >= 26 mm; issue 13's fit: 38.6 +- 2.5), SBA / H-SBA
+# 1.77 (issue 13's fit 2.33; unfitted: 88.8 mm/s and 1.19, a strict xfail until the fit).
 def test_h_sba_crawls_slower_than_the_sba_as_in_the_seed():
     """Movie S4: H-SBA 37.1 mm/s within 30 %, and SBA / H-SBA = 2.25 within 30 %."""
     sba, h_sba = _soft_ensemble("sba").mean_m_per_s, _soft_ensemble("h-sba").mean_m_per_s
@@ -192,9 +193,9 @@ def _bh_sba_crawl():
 
 
 def test_the_fitted_bh_sba_crawler_snaps_standing_and_outruns_the_h_sba():
-    """Movie S4's crawler at its fitted pretension (3.73 mm) snaps at 20 kPa standing on its
-    feet (quasi-static 15.1 kPa, weight included; the unfitted 6 mm needed 24.7) and lifts off
-    (Movie S5); it crawls faster than the H-SBA (measured 73.9 against 38.6 mm/s)."""
+    """Movie S4's crawler at its fitted pretension (3.65 mm) snaps at 20 kPa standing on its
+    feet (quasi-static 14.8 kPa, weight included; the unfitted 6 mm needed 24.7) and lifts off
+    (Movie S5); it crawls faster than the H-SBA (measured 88.5 against 49.4 mm/s)."""
     p = BhsbaParams(pretension_m=CRAWLER_PRETENSION_M)
     assert crawl.crawler_snap_pressure_pa(p) < 20e3
     ens = _bh_sba_crawl()
@@ -203,20 +204,21 @@ def test_the_fitted_bh_sba_crawler_snaps_standing_and_outruns_the_h_sba():
 
 
 # Seed 002 Movie S4 at 20 kPa, 3.2 Hz: 174.4 (BH-SBA) > 83.3 (SBA) > 37.1 mm/s (H-SBA).
-# Measured with the shipped fit: BH-SBA 73.9 +- 5.9 mm/s (2 runs), SBA 90.1 +- 0.3 (5 runs),
-# H-SBA 38.6 (single runs in the fit: 74.7 / 90.1 / 36.7). 174.4 needs legs and pads under
+# Measured with the shipped fit: BH-SBA 88.5 +- 2.9 mm/s (2 runs), SBA 87.5 +- 0.6 (5 runs),
+# H-SBA 49.4 (single runs in the fit: 89.8 / 86.7 / 49.2): the ordering holds, the speed not. 174.4 needs legs and pads under
 # which the H-SBA crawls 107-129 mm/s (seed 37.1), and no compliant leg or foot separates the
 # two (README "Crawler", compliant legs): the H-SBA's 20 kPa stroke is the conflict. A fit
 # with 100 global points keeps the order (95.6 > 78.3 > 55.0) but takes the H-SBA out of its
 # band (+48 %, SBA / H-SBA 1.42): the joint fit keeps the bands (README "Fit"). Hinge friction
 # (README "Hinge friction"): the seed's snaps allow the pin <= 1.0 mN m, too little to slow the
 # H-SBA. Fits with it as a ninth unknown put the BH-SBA first (87-101 mm/s) only at 18 mm legs,
-# where the standing BH-SBA rests on its actuators (the leg bound is too short; README).
+# where the standing BH-SBA rests on its actuators (the leg bound was too short; corrected to
+# >= 26 mm and refitted, which gives the ordering above with the H-SBA out of band; README).
 # Strict xfail.
 @pytest.mark.xfail(
     strict=True,
     raises=AssertionError,
-    reason="BH-SBA crawler 73.9 mm/s (seed 174.4), below the SBA's 90.1 (the H-SBA's stroke)",
+    reason="BH-SBA crawler 88.5 mm/s, half the seed's 174.4 (the H-SBA's stroke)",
 )
 def test_bh_sba_crawler_is_the_fastest_at_the_seed_speed():
     """Within 30 % of 174.4 mm/s, and faster than the simulated SBA and H-SBA crawlers."""

@@ -199,8 +199,8 @@ def test_face_volume_is_the_work_conjugate_of_the_pressure_torque(calibration_na
 
 # Seed 002 Movie S2: BH-SBA 0.13 s at 20 kPa, SBA 0.16 s at 38 kPa, H-SBA 0.27 s at 80 kPa.
 # Tolerance +-30 %. Measured with the shipped fit (models/bhsba/calibration/fit.json: beta
-# 0.147, 1.19 m of tube, 3.42 L/min, loss factor 0.102; README "Fit"; the free SBA on its FEM
-# section): BH-SBA 0.148 s, SBA 0.157 s, H-SBA 0.277 s. Unfitted (`unfitted_params`) the
+# 0.145, 1.36 m of tube, 3.43 L/min, loss factor 0.117; README "Fit"; the free SBA on its FEM
+# section): BH-SBA 0.161 s, SBA 0.167 s, H-SBA 0.304 s. Unfitted (`unfitted_params`) the
 # BH-SBA took 0.173 s, +33 %.
 _SEED_SWINGS = [("bh-sba", 20e3, 0.13), ("sba", 38e3, 0.16), ("h-sba", 80e3, 0.27)]
 
@@ -260,7 +260,7 @@ def test_flow_limited_swing_times_grow_with_the_supplied_air():
 # Movie S2's ordering (issue 13). No single section of S-2's homogenised model meets Movie S2
 # (tests/test_bhsba_swing_order.py): the free SBA bends on the FEM of its section (sba_fem.json,
 # 60 deg at 29 kPa), the spine variants on S-2's E = 35 kPa (README "Swing ordering"). Measured
-# with the refitted values: BH-SBA 0.148 s at 20 kPa < SBA 0.157 s at 38 kPa < H-SBA 0.277 s.
+# with the refitted values: BH-SBA 0.161 s at 20 kPa < SBA 0.167 s at 38 kPa < H-SBA 0.304 s.
 def test_bh_sba_is_the_fastest_swing():
     times = {
         v: swing.swing(variant=v, pretension_m=6e-3, pressure_pa=s).swing_time_s

@@ -28,9 +28,10 @@ FINDINGS: tuple[str, ...] = (
         "the spine: the swing ordering holds."
     ),
     (
-        "Movie S4's BH-SBA crawler reaches under half of 174.4 mm/s, and the SBA crawler "
-        "(now on its FEM section, a 140 deg stroke, no longer chaotic) outruns it: the fast "
-        "BH-SBA and the slow H-SBA (37.1 mm/s) conflict under one set of legs, pads and supply. "
+        "Movie S4's BH-SBA crawler reaches under half of 174.4 mm/s, and the fit that puts it "
+        "ahead of the SBA crawler (on its FEM section, no longer chaotic) takes the H-SBA out of "
+        "its band (+33 %): the fast BH-SBA and the slow H-SBA (37.1 mm/s) conflict under one set "
+        "of legs, pads and supply. "
         "Alone, the BH-SBA reaches 165-196 mm/s inside the bounds (35 mm legs, 4-5 mm "
         "pretension), but there the H-SBA crawls 107-129 mm/s. Compliant legs and feet that "
         "store and return the snap's energy were built and screened (hinged legs 2e-3-0.2 "
@@ -52,13 +53,12 @@ FINDINGS: tuple[str, ...] = (
         "face's 20 kPa torque: H-SBA 35.4 deg, 36.3 mm/s). As a ninth fitted unknown the "
         "friction takes 0.21-0.52 mN m and the fits (cost 2.03-2.33) put the BH-SBA first "
         "(87-101 mm/s), all at 17.8-18.8 mm legs, where the standing BH-SBA crawler rests on its "
-        "actuators: the leg bound's 15 mm is too short for its own reason (feet below the belly "
-        "need >= 26 mm at the 60 deg stop), so those fits were not adopted and the bound needs "
-        "correcting; with legs from 25 mm the fit keeps the ordering only with the H-SBA's "
-        "crawler and swing out of band (models/bhsba/README.md 'Hinge friction'). Missing: the "
-        "shared pin "
-        "and face cannot tell the two spine variants apart; the crawler's contact must (feet "
-        "that anchor under the snap and slip under the H-SBA's slow stroke)."
+        "actuators, so those fits were not adopted; the leg bound's low end is now 26 mm (the "
+        "feet alone carry the standing crawler at the 60 deg stop, measured), and inside it the "
+        "fits keep the ordering only with the H-SBA's crawler out of band (models/bhsba/"
+        "README.md 'Hinge friction'). Missing: the shared pin and face cannot tell the two spine "
+        "variants apart; the crawler's contact must (feet that anchor under the snap and slip "
+        "under the H-SBA's slow stroke)."
     ),
     (
         "A supply per Fig. S7's caption was tried (`BhsbaParams(supply_model='orifice')`, a "
