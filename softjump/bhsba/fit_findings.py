@@ -30,7 +30,9 @@ FINDINGS: tuple[str, ...] = (
     (
         "Movie S4's BH-SBA crawler reaches under half of 174.4 mm/s, and the fit that puts it "
         "ahead of the SBA crawler (on its FEM section, no longer chaotic) takes the H-SBA out of "
-        "its band (+33 %): the fast BH-SBA and the slow H-SBA (37.1 mm/s) conflict under one set "
+        "its band (+33 %); it is ahead by 1 % (88.5 against 87.5 mm/s over the tests' start "
+        "ensembles, inside the BH-SBA's own spread of 2.9 mm/s), a marginal ordering. The fast "
+        "BH-SBA and the slow H-SBA (37.1 mm/s) conflict under one set "
         "of legs, pads and supply. "
         "Alone, the BH-SBA reaches 165-196 mm/s inside the bounds (35 mm legs, 4-5 mm "
         "pretension), but there the H-SBA crawls 107-129 mm/s. Compliant legs and feet that "
