@@ -3,18 +3,19 @@
 Same compiled model, same run: `softjump` is `SpineDriver.step` over the whole run (the supply
 every 1 ms, the torques held between as MuJoCo's joint spring, damper and constant torques),
 `raw` a bare `mj_step(m, d, k)` loop over the same 1 ms blocks that replays what the driver
-wrote (recorded once: the same physics), interleaved, best of five; `with_pads` the crawler
-with its directional pads deciding in Python every step (the per-step driver, as `crawl` runs
-it), and `dm_control` the crawl task's `env.step` (20 physics steps per control step). Ratios are the
-figures to compare between machines (../shared/NOTES.md).
+wrote (recorded once: the same physics); `with_pads` the crawler with its directional pads
+deciding every step (the per-step driver, as `crawl` runs it), and `dm_control` the crawl
+task's `env.step` (20 physics steps per control step, the pads on), both against the crawler's
+raw replay. All interleaved with raw and alternated, the median of five repeats' ratios
+(`interleave.py`). Ratios are the figures to compare between machines (../shared/NOTES.md).
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
-import time
 
+import interleave
 import mujoco
 import numpy as np
 
@@ -84,55 +85,51 @@ def bench(kind: str, steps: int, repeats: int = 5) -> dict[str, float]:
             driver.release(m)
             m.geom_friction[:] = compiled_friction
 
-    raw_s, soft_s, pads_s = [], [], []
-    for _ in range(repeats):  # interleaved, best of each: the machine's load varies
+    def timed(fn):
         start()
-        raw_s.append(_elapsed(raw))
-        start()
-        soft_s.append(_elapsed(through))
-        if pads is not None:
-            start()
-            pads_s.append(_elapsed(with_pads))
-    raw_sps, soft_sps = steps / min(raw_s), steps / min(soft_s)
+        return interleave.timed(fn)
+
+    paths = {"softjump": lambda: timed(through)}
+    counts = {"raw": steps, "softjump": steps}
+    if pads is not None:
+        paths["with_pads"] = lambda: timed(with_pads)
+        counts["with_pads"] = steps
+        paths["dm_control"], counts["dm_control"] = crawl_task(steps)
+    rows = interleave.interleaved(lambda: timed(raw), paths, counts, repeats)
     out = {
-        "raw_steps_per_s": raw_sps,
-        "softjump_steps_per_s": soft_sps,
-        "softjump_over_raw": soft_sps / raw_sps,
+        "raw_steps_per_s": rows["softjump"]["raw_steps_per_s"],
+        "softjump_steps_per_s": rows["softjump"]["steps_per_s"],
+        "softjump_over_raw": rows["softjump"]["over_raw"],
     }
     if pads is not None:
-        out["with_pads_per_step_steps_per_s"] = steps / min(pads_s)
-        out["with_pads_over_raw"] = steps / min(pads_s) / raw_sps
+        out["with_pads_per_step_steps_per_s"] = rows["with_pads"]["steps_per_s"]
+        out["with_pads_over_raw"] = rows["with_pads"]["over_raw"]
+        out["dm_control_task_steps_per_s"] = rows["dm_control"]["steps_per_s"]
+        out["dm_control_over_raw"] = rows["dm_control"]["over_raw"]
     return out
 
 
-def _elapsed(fn) -> float:
-    start = time.perf_counter()
-    fn()
-    return time.perf_counter() - start
-
-
-def bench_task(steps: int, repeats: int = 3) -> float:
+def crawl_task(steps: int):
+    """(timed run, its physics steps): the crawl task's `env.step` over one episode at 20 kPa
+    on the positive face (the same episode each time: reset with the same seed)."""
     env = suite.load("bhsba", "crawl", task_kwargs={"random": 0})
-    action = env.task.action_map.to_normalised([20e3, 0.0])  # 20 kPa on the positive face
+    action = env.task.action_map.to_normalised([20e3, 0.0])
     n_control = max(steps // env._n_sub_steps, 1)
-    best = 0.0
-    for _ in range(repeats):  # the same episode each time, best of them: the load varies
+
+    def run():
         env.reset()
-        start = time.perf_counter()
-        for _ in range(n_control):
-            env.step(action)
-        best = max(best, n_control * env._n_sub_steps / (time.perf_counter() - start))
-    return best
+        return interleave.timed(lambda: [env.step(action) for _ in range(n_control)])
+
+    return run, n_control * env._n_sub_steps
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=20000)
+    parser.add_argument("--repeats", type=int, default=5, help="interleaved repeats (5)")
     args = parser.parse_args(argv)
-    out = {kind: bench(kind, args.steps) for kind in ("swing", "crawler", "swimmer")}
-    task_sps = bench_task(args.steps)
-    out["crawler"]["dm_control_task_steps_per_s"] = task_sps
-    out["crawler"]["dm_control_over_raw"] = task_sps / out["crawler"]["raw_steps_per_s"]
+    kinds = ("swing", "crawler", "swimmer")
+    out = {kind: bench(kind, args.steps, args.repeats) for kind in kinds}
     print(jsonio.dumps(out, indent=2))
     return 0
 

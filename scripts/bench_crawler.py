@@ -3,7 +3,8 @@
 Same compiled model, same run, the same gait trajectory: `softjump` is `crawler_gait.run_gait`'s
 loop (`CrawlerDrive` every control step of 10 ms, then `mj_step(nstep=20)`); `raw` replays the
 controls and the cups' friction (which the drive sets from the felt vacuum) it recorded through
-the same `mj_step(nstep=20)` blocks (no pneumatics, no superposition); interleaved, best of three; and
+the same `mj_step(nstep=20)` blocks (no pneumatics, no superposition); interleaved and alternated,
+the median of five repeats' ratios (`interleave.py`); and
 `dm_control` is the `crawl` task's `env.step` with the scripted gait over one 10 s episode
 against raw `mj_step` over that episode's own trajectory (`task_against_raw.py`). Ratios are the figures to compare between machines (../shared/NOTES.md).
 """
@@ -12,8 +13,8 @@ from __future__ import annotations
 
 import argparse
 import sys
-import time
 
+import interleave
 import mujoco
 import task_against_raw
 
@@ -22,17 +23,10 @@ from softjump.fourchamber import crawler_drive, crawler_gait
 from softjump.fourchamber import crawler_model as crawler
 from softjump.fourchamber.params import DEFAULT as ACTUATOR
 
-
-def _rate(fn, steps: int) -> float:
-    start = time.perf_counter()
-    fn(steps)
-    return steps / (time.perf_counter() - start)
-
-
 FULL_PA = ACTUATOR.max_pressure_pa  # 100 kPa
 
 
-def bench(steps: int, repeats: int = 3) -> dict[str, float]:
+def bench(steps: int, repeats: int = 5) -> dict[str, float]:
     params = crawler.DEFAULT_CRAWLER
     m = crawler.compile_scene(params)
     d = mujoco.MjData(m)
@@ -64,23 +58,24 @@ def bench(steps: int, repeats: int = 3) -> dict[str, float]:
     home = m.key("home").id
     mujoco.mj_resetDataKeyframe(m, d, home)
     record(steps)
-    raw_s, soft_s = [], []
-    for _ in range(repeats):  # interleaved, best of each: the machine's load varies
+
+    def timed(fn):
         mujoco.mj_resetDataKeyframe(m, d, home)
-        raw_s.append(steps / _rate(raw, steps))
-        mujoco.mj_resetDataKeyframe(m, d, home)
-        soft_s.append(steps / _rate(through, steps))
-    raw_sps, soft_sps = steps / min(raw_s), steps / min(soft_s)
+        return interleave.timed(lambda: fn(steps))
+
+    row = interleave.interleaved(
+        lambda: timed(raw), {"gait": lambda: timed(through)}, steps, repeats
+    )["gait"]
     return {
         "nv": m.nv,
         "timestep_s": m.opt.timestep,
-        "raw_steps_per_s": raw_sps,
-        "softjump_steps_per_s": soft_sps,
-        "softjump_over_raw": soft_sps / raw_sps,
+        "raw_steps_per_s": row["raw_steps_per_s"],
+        "softjump_steps_per_s": row["steps_per_s"],
+        "softjump_over_raw": row["over_raw"],
     }
 
 
-def bench_task(steps: int, repeats: int = 3) -> dict[str, float]:
+def bench_task(steps: int, repeats: int = 5) -> dict[str, float]:
     """The `crawl` task's `env.step` with the scripted gait at 100 kPa against raw over the
     episode's own trajectory (`task_against_raw.py`)."""
     gait = crawler_gait.Gait(arch_pressure_pa=FULL_PA)
@@ -105,7 +100,9 @@ def bench_task(steps: int, repeats: int = 3) -> dict[str, float]:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=20000, help="physics steps per measurement")
-    parser.add_argument("--repeats", type=int, default=3, help="best of this many (3)")
+    parser.add_argument(
+        "--repeats", type=int, default=5, help="interleaved repeats, median ratio (5)"
+    )
     args = parser.parse_args(argv)
     out = bench(args.steps, args.repeats)
     task = bench_task(args.steps, args.repeats)

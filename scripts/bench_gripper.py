@@ -4,7 +4,7 @@ Same compiled model (the grasp scene with the tennis ball under the palm, finger
 100 kPa), same run: `softjump` is the `GripperDrive` (three chamber supplies + superposition +
 motor controls) every 10 physics steps as in the task, `raw` a bare `mj_step` loop that replays
 the controls and hinge stiffnesses the drive wrote (recorded once), so both step the same
-physics; interleaved, best of three. `grasp_3_5_s` is the protocol's first 3.5 s alone (the
+physics; interleaved and alternated, the median of five repeats' ratios (`interleave.py`). `grasp_3_5_s` is the protocol's first 3.5 s alone (the
 lines still filling), and `dm_control` the `gripper/grasp` task's `env.step` over one 5 s
 episode against raw `mj_step` over that episode's own trajectory (`task_against_raw.py`). Ratios are the figures
 to compare between machines (../shared/NOTES.md).
@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import argparse
 import sys
-import time
 
+import interleave
 import mujoco
 import task_against_raw
 
@@ -23,7 +23,7 @@ from softjump import jsonio, suite
 from softjump.fourchamber import gripper, gripper_model
 
 
-def bench(steps: int, repeats: int = 3) -> dict[str, float]:
+def bench(steps: int, repeats: int = 5) -> dict[str, float]:
     spec, handles, mech = gripper_model.gripper_spec()
     m = spec.compile()
     d = mujoco.MjData(m)
@@ -48,33 +48,23 @@ def bench(steps: int, repeats: int = 3) -> dict[str, float]:
         record.append((d.ctrl.copy(), m.jnt_stiffness.copy()))
         mujoco.mj_step(m, d, n_sub)
 
-    def raw():
-        for ctrl, stiffness in record:
-            d.ctrl[:] = ctrl
-            m.jnt_stiffness[:] = stiffness
-            mujoco.mj_step(m, d, n_sub)
-
-    def through():
-        for _ in range(n_control):
-            drive.apply(d, command, gripper.CONTROL_DT_S)
-            mujoco.mj_step(m, d, n_sub)
-
-    raw_s, soft_s = [], []
-    for _ in range(repeats):  # interleaved, best of each: the machine's load varies
+    def raw(record=record):
         start()
-        raw_s.append(_elapsed(raw))
+        return interleave.timed(lambda: _replay(m, d, record, n_sub))
+
+    def through(n=n_control):
         start()
-        soft_s.append(_elapsed(through))
-    raw_sps = n_control * n_sub / min(raw_s)
-    soft_sps = n_control * n_sub / min(soft_s)
+        return interleave.timed(lambda: _drive(drive, d, m, command, n, n_sub))
+
     # The same protocol's first 3.5 s only (the grasp: close, lift, hold): lines still filling.
     grasp_control = min(round(3.5 / gripper.CONTROL_DT_S), n_control)
-    grasp_raw, grasp_soft = [], []
-    for _ in range(repeats):
-        start()
-        grasp_raw.append(_elapsed(lambda: _replay(m, d, record[:grasp_control], n_sub)))
-        start()
-        grasp_soft.append(_elapsed(lambda: _drive(drive, d, m, command, grasp_control, n_sub)))
+    drive_rows = interleave.interleaved(raw, {"drive": through}, n_control * n_sub, repeats)
+    grasp_rows = interleave.interleaved(
+        lambda: raw(record[:grasp_control]),
+        {"grasp": lambda: through(grasp_control)},
+        grasp_control * n_sub,
+        repeats,
+    )
 
     def grasp_env():
         return suite.load("gripper", "grasp", task_kwargs={"random": 0, "objects": ("ball",)})
@@ -88,20 +78,14 @@ def bench(steps: int, repeats: int = 3) -> dict[str, float]:
     task = task_against_raw.task_over_raw(grasp_env, policy, n_env, repeats, ("jnt_stiffness",))
     return {
         "nv": int(m.nv),
-        "raw_steps_per_s": raw_sps,
-        "softjump_steps_per_s": soft_sps,
+        "raw_steps_per_s": drive_rows["drive"]["raw_steps_per_s"],
+        "softjump_steps_per_s": drive_rows["drive"]["steps_per_s"],
         "dm_control_steps_per_s": task["task_steps_per_s"],
         "dm_control_raw_steps_per_s": task["raw_steps_per_s"],
-        "softjump_over_raw": soft_sps / raw_sps,
-        "grasp_3_5_s_softjump_over_raw": min(grasp_raw) / min(grasp_soft),
+        "softjump_over_raw": drive_rows["drive"]["over_raw"],
+        "grasp_3_5_s_softjump_over_raw": grasp_rows["grasp"]["over_raw"],
         "dm_control_over_raw": task["task_over_raw"],
     }
-
-
-def _elapsed(fn) -> float:
-    start = time.perf_counter()
-    fn()
-    return time.perf_counter() - start
 
 
 def _replay(m, d, record, n_sub):
@@ -120,7 +104,9 @@ def _drive(drive, d, m, command, n_control, n_sub):
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=20000, help="physics steps per measurement")
-    parser.add_argument("--repeats", type=int, default=3, help="best of this many (3)")
+    parser.add_argument(
+        "--repeats", type=int, default=5, help="interleaved repeats, median ratio (5)"
+    )
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     args = parser.parse_args(argv)
     result = bench(args.steps, args.repeats)

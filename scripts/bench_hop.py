@@ -3,7 +3,7 @@
 For each terrain: steps per second of one `hop` run (5 snaps at the default 40 kPa: chunked
 stepping through `snap.advance`, robot-contact checks every 0.1 ms, the cycle's bookkeeping)
 and of one bare `mj_step(nstep=N)` call on the same compiled scene from the same snapped state;
-their ratio; and each terrain's CPU seconds per simulated second (sand's cost against flat's).
+their ratio, the median of three interleaved, alternated repeats' (`interleave.py`); and each terrain's CPU seconds per simulated second (sand's cost against flat's).
 Also the distance made good, whether it got stuck, and each jump's landing and attitude, the
 numbers in `models/jumper/README.md` ("Continuous jumping"). CPU time (process time) is used,
 not wall time, so a run on shared cores reads the same; ratios, not absolute figures, compare.
@@ -13,11 +13,12 @@ from __future__ import annotations
 
 import argparse
 import math
-import time
+
+import interleave
 
 
-def raw_steps_per_s(name: str, n_steps: int) -> float:
-    """Bare mj_step on the terrain's scene, from a 40 kPa snap (released latch) at home."""
+def raw_run(name: str, n_steps: int):
+    """A timed bare mj_step on the terrain's scene, from a 40 kPa snap (released latch) at home."""
     import mujoco
 
     from softjump.jumper import SnapModel, hop
@@ -28,25 +29,32 @@ def raw_steps_per_s(name: str, n_steps: int) -> float:
     model = hop.terrain_model(name, 0)
     model.opt.timestep = DEFAULT_PARAMS.timestep_s
     data = mujoco.MjData(model)
-    mujoco.mj_resetDataKeyframe(model, data, 0)
     budget = snap.energy("preset", hop.DEFAULT_PRESSURE_PA, DEFAULT_PARAMS)
-    model_lib.release_latch(model, data, budget.total_energy_j, snap)
-    start = time.process_time()
-    mujoco.mj_step(model, data, nstep=n_steps)
-    return n_steps / (time.process_time() - start)
+
+    def run() -> float:
+        mujoco.mj_resetDataKeyframe(model, data, 0)
+        model_lib.release_latch(model, data, budget.total_energy_j, snap)
+        return interleave.timed(lambda: mujoco.mj_step(model, data, nstep=n_steps))
+
+    return run
 
 
-def hop_run(name: str, jumps: int, seed: int) -> dict:
+def hop_run(name: str, jumps: int, seed: int):
+    """(timed `hop` run, its result, its physics steps, simulated seconds)."""
+    import interleave
+
     from softjump.jumper import hop, snap
     from softjump.jumper.params import DEFAULT_PARAMS
 
     hop.terrain_model(name, seed)  # compile once, outside the timing
-    start = time.process_time()
     result = hop.hop(hop.DEFAULT_PRESSURE_PA, jumps, name, seed)
-    cpu = time.process_time() - start
     simulated = result.end_time_s + snap.SETTLE_S
     steps = round(simulated / DEFAULT_PARAMS.timestep_s)
-    return {"result": result, "cpu_s": cpu, "simulated_s": simulated, "steps": steps}
+
+    def run() -> float:
+        return interleave.timed(lambda: hop.hop(hop.DEFAULT_PRESSURE_PA, jumps, name, seed))
+
+    return run, result, steps, simulated
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -64,14 +72,19 @@ def main(argv: list[str] | None = None) -> None:
         default=0,
         help="steps of the bare mj_step baseline (default: as many as the hop run took)",
     )
+    parser.add_argument(
+        "--repeats", type=int, default=3, help="interleaved repeats, median ratio (3)"
+    )
     args = parser.parse_args(argv)
     flat_cost = None
     for name in args.terrains.split(","):
-        run = hop_run(name, args.jumps, args.seed)
-        r = run["result"]
-        hop_rate = run["steps"] / run["cpu_s"]
-        raw_rate = raw_steps_per_s(name, args.raw_steps or run["steps"])
-        cost = run["cpu_s"] / run["simulated_s"]
+        run, r, steps, simulated = hop_run(name, args.jumps, args.seed)
+        raw_steps = args.raw_steps or steps
+        row = interleave.interleaved(
+            raw_run(name, raw_steps), {"hop": run}, {"raw": raw_steps, "hop": steps}, args.repeats
+        )["hop"]
+        hop_rate, raw_rate = row["steps_per_s"], row["raw_steps_per_s"]
+        cost = steps / hop_rate / simulated
         flat_cost = cost if name == "flat" else flat_cost
         relative = f" ({cost / flat_cost:.2f}x flat)" if flat_cost else ""
         stuck = "no" if r.stuck_from is None else f"from jump {r.stuck_from + 1}"
@@ -82,7 +95,7 @@ def main(argv: list[str] | None = None) -> None:
         )
         print(
             f"  hop {hop_rate:,.0f} steps/s, raw mj_step {raw_rate:,.0f} steps/s, ratio "
-            f"{hop_rate / raw_rate:.2f}; {cost:.2f} CPU s per simulated s{relative}"
+            f"{row['over_raw']:.2f}; {cost:.2f} CPU s per simulated s{relative}"
         )
         for j in r.jumps:
             landing = "-" if j.landing_m is None else f"{j.landing_m[0] * 1e3:.0f}"
