@@ -10,9 +10,9 @@ import numpy as np
 from dm_control import mujoco
 from dm_control.rl import control
 from dm_control.suite import base
-from dm_control.utils import containers, rewards
+from dm_control.utils import containers
 
-from softjump import actions, validation
+from softjump import actions, rewards, validation
 from softjump.bhsba import driver as spine_driver
 from softjump.bhsba import model as model_lib
 from softjump.bhsba import policies, swimmer_model
@@ -170,6 +170,10 @@ class Physics(mujoco.Physics):
         m, d = self.model.ptr, self.data.ptr
         self._driver.step(m, d, self._command, nstep)
 
+    def face_count(self) -> int:
+        """How many faces the supply drives (two per spine joint)."""
+        return len(self._command)
+
     def max_pressure_pa(self) -> float:
         """The supply's largest command, every face (Pa)."""
         return float(self._driver.max_pressure_pa)
@@ -276,7 +280,7 @@ class Bhsba(base.Task):
     def before_step(self, action, physics):
         command = self.action_map.to_physical(action)
         self.last_action_clipped = self.action_map.last_clipped.copy()
-        n = len(physics.channel_pressures())
+        n = physics.face_count()
         physics.set_command(command[:n])
         if self._kind == "grasp":
             physics.named.data.ctrl["lift"] = command[n]

@@ -10,9 +10,9 @@ import numpy as np
 from dm_control import mujoco
 from dm_control.rl import control
 from dm_control.suite import base
-from dm_control.utils import containers, rewards
+from dm_control.utils import containers
 
-from softjump import actions, state_cache, validation
+from softjump import actions, rewards, state_cache, validation
 from softjump.fourchamber import crawler_drive as drive_lib
 from softjump.fourchamber import crawler_gait as gait_lib
 from softjump.fourchamber import crawler_model as crawler_lib
@@ -259,7 +259,7 @@ class Crawler(base.Task):
         return {"near_target": float(near), "facing": float(facing)}
 
     def get_reward(self, physics):
-        return float(np.prod(list(self._cached_terms(physics).values())))
+        return float(math.prod(self._cached_terms(physics).values()))  # np.prod's product
 
 
 @functools.lru_cache(maxsize=1)

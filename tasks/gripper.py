@@ -7,9 +7,9 @@ import numpy as np
 from dm_control import mujoco
 from dm_control.rl import control
 from dm_control.suite import base
-from dm_control.utils import containers, rewards
+from dm_control.utils import containers
 
-from softjump import actions, paths, validation
+from softjump import actions, paths, rewards, validation
 from softjump.fourchamber import finger as finger_lib
 from softjump.fourchamber import gripper as gripper_lib
 from softjump.fourchamber import gripper_model

@@ -3,15 +3,16 @@
 from __future__ import annotations
 
 import collections
+import math
 
 import mujoco as mujoco_lib
 import numpy as np
 from dm_control import mujoco
 from dm_control.rl import control
 from dm_control.suite import base
-from dm_control.utils import containers, rewards
+from dm_control.utils import containers
 
-from softjump import actions, state_cache, validation
+from softjump import actions, rewards, state_cache, validation
 from softjump.jumper import JumperParams, SnapModel, episodes, policies
 from softjump.jumper import bottle as bottle_lib
 from softjump.jumper import hop as hop_lib
@@ -129,9 +130,19 @@ class Physics(mujoco.Physics):
         """Gauge pressure in the actuator's cavity (Pa): the supply actuator's activation."""
         return float(self.data.act[0])
 
+    def _ids(self) -> tuple[int, int, int]:
+        """(centroid site, bar hinge's qpos address, frame body), looked up by name once per
+        model (a named index costs more than the step's arithmetic)."""
+        cached = self.__dict__.get("_id_cache")
+        m = self.model.ptr
+        if cached is None or cached[0] is not m:
+            ids = (m.site("centroid").id, int(m.joint("bar_hinge").qposadr[0]), m.body("frame").id)
+            cached = self.__dict__["_id_cache"] = (m, ids)
+        return cached[1]
+
     def centroid_position(self) -> np.ndarray:
         """Position of the tube centroid C (m)."""
-        return self.named.data.site_xpos["centroid"].copy()
+        return self.data.ptr.site_xpos[self._ids()[0]].copy()
 
     def centroid_velocity(self) -> np.ndarray:
         """Linear velocity of the frame (m/s)."""
@@ -139,12 +150,12 @@ class Physics(mujoco.Physics):
 
     def bar_angle(self) -> float:
         """Angle between the active bar and the frame (rad)."""
-        return float(self.named.data.qpos["bar_hinge"][0])
+        return float(self.data.ptr.qpos[self._ids()[1]])
 
     def tilt(self) -> float:
         """Tilt of the tube axis from vertical, + toward the jump (rad)."""
-        axis = self.named.data.xmat["frame"].reshape(3, 3)[:, 2]
-        return float(np.arctan2(axis[0], axis[2]))
+        xmat = self.data.ptr.xmat[self._ids()[2]]  # row-major: the axis is column 2
+        return float(np.arctan2(xmat[2], xmat[8]))
 
     def spring_energy(self) -> float:
         """Energy in the bar's torsional spring (J)."""
@@ -297,7 +308,7 @@ class Jumper(base.Task):
         return {"on_target": float(outside), "at_rest": float(at_rest)}
 
     def get_reward(self, physics):
-        return float(np.prod(list(self._cached_terms(physics).values())))
+        return float(math.prod(self._cached_terms(physics).values()))  # np.prod's product
 
 
 POLICIES = {
