@@ -101,3 +101,34 @@ def test_reward_terms_once_per_step_are_the_fresh_ones():
         == (task.reward_terms(physics)["on_target"])
     )
     assert task.get_reward(physics) == float(np.prod(list(task.reward_terms(physics).values())))
+
+
+@pytest.mark.parametrize("terrain", ["flat", "stones"])
+def test_hop_fast_flight_is_the_reference_bit_for_bit(monkeypatch, terrain):
+    """`hop.FAST_FLIGHT` (a flight's chunks straight to MuJoCo) against `snap.advance`, and the
+    robot's contact and speed readings against np.isin and np.linalg.norm at every chunk."""
+    from softjump.jumper import hop
+
+    robots = {}
+
+    def check(model, data):
+        robot = robots.setdefault(id(data), hop._Robot(model, data))
+        geoms = data.contact.geom[: data.ncon]
+        assert robot.in_contact() == bool(np.isin(geoms, robot.geoms).any())
+        assert robot.speed() == float(np.linalg.norm(data.qvel[:3]))
+
+    fast = hop.hop(hop.DEFAULT_PRESSURE_PA, 3, terrain, 0, on_step=check)
+    monkeypatch.setattr(hop, "FAST_FLIGHT", False)
+    reference = hop.hop(hop.DEFAULT_PRESSURE_PA, 3, terrain, 0)
+    assert fast.jumps[0].jumped  # a flight to compare
+    assert _same(fast.summary(), reference.summary())
+
+
+def _same(a, b) -> bool:
+    if isinstance(a, dict):
+        return a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
+    if isinstance(a, (list, tuple)):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return np.array_equal(a, b)
+    return a == b

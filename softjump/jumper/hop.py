@@ -55,6 +55,9 @@ _AIRBORNE_MIN_S = 0.003  # no robot contact for this long counts as flight (simu
 _NO_FLIGHT_S = 0.2  # no flight within this of the snap: the snap did not lift the robot (s)
 _FLIGHT_MAX_S = 2.0  # a flight longer than this is not a hop (s)
 _INFLATE_MAX_S = 0.2  # the line reaches p_c within this at any supported pressure (s)
+# A flight's chunks step MuJoCo directly (snapped: what `snap.advance` does, one call); False
+# sends them through `snap.advance` (the reference, the same steps bit for bit).
+FAST_FLIGHT = True
 
 
 @dataclasses.dataclass(frozen=True)
@@ -194,8 +197,11 @@ class _Robot:
         self.frame = model.body("frame").id
 
     def in_contact(self) -> bool:
-        n, geom = self.data.ncon, self.data.contact.geom  # np.isin's answer at a third of its cost
-        return n > 0 and bool(((geom[:n] == self.geoms[0]) | (geom[:n] == self.geoms[1])).any())
+        n = self.data.ncon  # np.isin's answer, on a list: a few contacts cost less than numpy's
+        if n == 0:
+            return False
+        geoms = self.data.contact.geom[:n].ravel().tolist()
+        return self.geoms[0] in geoms or self.geoms[1] in geoms
 
     def centroid(self) -> np.ndarray:
         return self.data.site_xpos[self.site].copy()
@@ -205,7 +211,8 @@ class _Robot:
         return math.acos(max(-1.0, min(1.0, axis_z)))
 
     def speed(self) -> float:
-        return float(np.linalg.norm(self.data.qvel[:3]))
+        v = self.data.qvel[:3]  # np.linalg.norm's sqrt(v . v), without its wrapper
+        return math.sqrt(float(v.dot(v)))
 
 
 class Cycle:
@@ -235,10 +242,14 @@ class Cycle:
         self._flight: dict = {}
 
     def step(self, preset_pa: float, nstep: int) -> None:
-        done = 0
+        done, chunk, model, data = 0, self.chunk, self.model, self.data
         while done < nstep:
-            n = min(self.chunk, nstep - done)
-            self._chunk(preset_pa, n)
+            n = min(chunk, nstep - done)
+            if FAST_FLIGHT and self.phase == "fly":  # snapped: advance's one mj_step(m, d, n)
+                mujoco.mj_step(model, data, n)
+                self._fly()
+            else:
+                self._chunk(preset_pa, n)
             done += n
 
     def _chunk(self, preset_pa: float, n: int) -> None:
