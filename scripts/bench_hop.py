@@ -15,6 +15,7 @@ import argparse
 import math
 
 import interleave
+import replay_raw
 
 
 def raw_run(name: str, n_steps: int):
@@ -54,7 +55,14 @@ def hop_run(name: str, jumps: int, seed: int):
     def run() -> float:
         return interleave.timed(lambda: hop.hop(hop.DEFAULT_PRESSURE_PA, jumps, name, seed))
 
-    return run, result, steps, simulated
+    # Raw over the run's own trajectory: its mj_step calls after the settle (the first call),
+    # the controls, latch and spring as the run set them (scripts/replay_raw.py).
+    own_raw, own_steps = replay_raw.recorded(
+        lambda: hop.hop(hop.DEFAULT_PRESSURE_PA, jumps, name, seed),
+        ("jnt_stiffness", "eq_data"),
+        skip=1,
+    )
+    return run, result, steps, simulated, own_raw, own_steps
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -78,10 +86,13 @@ def main(argv: list[str] | None = None) -> None:
     args = parser.parse_args(argv)
     flat_cost = None
     for name in args.terrains.split(","):
-        run, r, steps, simulated = hop_run(name, args.jumps, args.seed)
+        run, r, steps, simulated, own_raw, own_steps = hop_run(name, args.jumps, args.seed)
         raw_steps = args.raw_steps or steps
         row = interleave.interleaved(
             raw_run(name, raw_steps), {"hop": run}, {"raw": raw_steps, "hop": steps}, args.repeats
+        )["hop"]
+        own = interleave.interleaved(
+            own_raw, {"hop": run}, {"raw": own_steps, "hop": steps}, args.repeats
         )["hop"]
         hop_rate, raw_rate = row["steps_per_s"], row["raw_steps_per_s"]
         cost = steps / hop_rate / simulated
@@ -95,7 +106,9 @@ def main(argv: list[str] | None = None) -> None:
         )
         print(
             f"  hop {hop_rate:,.0f} steps/s, raw mj_step {raw_rate:,.0f} steps/s, ratio "
-            f"{row['over_raw']:.2f}; {cost:.2f} CPU s per simulated s{relative}"
+            f"{row['over_raw']:.2f}; against raw over the hop's own trajectory "
+            f"{own['raw_steps_per_s']:,.0f} steps/s, ratio {own['over_raw']:.2f}; "
+            f"{cost:.2f} CPU s per simulated s{relative}"
         )
         for j in r.jumps:
             landing = "-" if j.landing_m is None else f"{j.landing_m[0] * 1e3:.0f}"

@@ -105,7 +105,8 @@ def test_reward_terms_once_per_step_are_the_fresh_ones():
 
 @pytest.mark.parametrize("terrain", ["flat", "stones"])
 def test_hop_fast_flight_is_the_reference_bit_for_bit(monkeypatch, terrain):
-    """`hop.FAST_FLIGHT` (a flight's chunks straight to MuJoCo) against `snap.advance`, and the
+    """`hop.FAST_FLIGHT` (a flight's chunks straight to MuJoCo, in one `Cycle.fly` call without
+    `on_step`) against `snap.advance` chunk by chunk, and the
     robot's contact and speed readings against np.isin and np.linalg.norm at every chunk."""
     from softjump.jumper import hop
 
@@ -118,6 +119,7 @@ def test_hop_fast_flight_is_the_reference_bit_for_bit(monkeypatch, terrain):
         assert robot.speed() == float(np.linalg.norm(data.qvel[:3]))
 
     fast = hop.hop(hop.DEFAULT_PRESSURE_PA, 3, terrain, 0, on_step=check)
+    assert _same(hop.hop(hop.DEFAULT_PRESSURE_PA, 3, terrain, 0).summary(), fast.summary())
     monkeypatch.setattr(hop, "FAST_FLIGHT", False)
     reference = hop.hop(hop.DEFAULT_PRESSURE_PA, 3, terrain, 0)
     assert fast.jumps[0].jumped  # a flight to compare

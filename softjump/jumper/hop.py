@@ -252,6 +252,14 @@ class Cycle:
                 self._chunk(preset_pa, n)
             done += n
 
+    def fly(self, limit_s: float, warnings: list) -> None:
+        """Whole chunks while the robot flies and lands, up to data.time `limit_s` or a MuJoCo
+        warning: `step(preset, chunk)` per chunk, as `hop` loops it, in one call."""
+        model, data, chunk = self.model, self.data, self.chunk
+        while self.phase == "fly" and data.time < limit_s and not warnings:
+            mujoco.mj_step(model, data, chunk)  # snapped: snap.advance's one call
+            self._fly()
+
     def _chunk(self, preset_pa: float, n: int) -> None:
         data, model = self.data, self.model
         if self.phase == "fill":
@@ -387,7 +395,10 @@ def hop(
     limit = t_start + jumps * per_jump
     with mujoco_warnings.captured() as warnings:
         while len(cycle.jumps) < jumps and data.time < limit:
-            cycle.step(pressure_pa, cycle.chunk)
+            if FAST_FLIGHT and on_step is None and cycle.phase == "fly":
+                cycle.fly(limit, warnings)  # the same chunks, the loop's checks in one call
+            else:
+                cycle.step(pressure_pa, cycle.chunk)
             if on_step is not None:
                 on_step(model, data)
             if warnings:
