@@ -3,7 +3,8 @@
 Prints steps per second for (1) one bare `mj_step(nstep=N)` call over the same jump (the
 baseline), (2) a Python loop of single `mj_step` calls, (3) `simulate_jump` (chunked stepping
 plus contact and trajectory sampling every 0.1 ms), (4) the dm_control `pillar` task
-(against the jump's raw rate, a different trajectory), (5) the pillar task at 20 kPa, below
+(against the jump's raw rate, a different trajectory; and against raw over its own trajectory,
+`replay_raw.py`), (5) the pillar task at 20 kPa, below
 p_c, against raw `mj_step` over that same trajectory: (1)-(4) and (5) with its raw each
 interleaved and alternated, the median of five repeats' ratios (`interleave.py`); and the wall time of one `design pillar` (80 mm, 130 mm) on 2
 threads and on 1 (`SOFTJUMP_THREADS`; best of two, uncached). Ratios, not absolute figures, compare.
@@ -18,6 +19,7 @@ import time
 
 import interleave
 import mujoco
+import replay_raw
 
 from softjump import suite
 from softjump.jumper import JumperParams, SnapModel, design_pillar, simulate_jump
@@ -53,15 +55,21 @@ def simulate_run():
 
 
 def task_run(n_control: int = 200):
-    """(timed pillar task episode at 80 kPa, its physics steps)."""
+    """(timed pillar task episode at 80 kPa, its physics steps, a timed raw replay of that
+    episode's own trajectory, its steps: `replay_raw.py`, the snap's spring and latch too)."""
     env = suite.load("jumper", "pillar", task_kwargs={"random": 0})
     action = [80e3]
 
+    def episode():
+        for _ in range(n_control):
+            env.step(action)
+
     def run() -> float:
         env.reset()
-        return interleave.timed(lambda: [env.step(action) for _ in range(n_control)])
+        return interleave.timed(episode)
 
-    return run, n_control * env._n_sub_steps
+    own_raw, own_steps = replay_raw.recorded(episode, ("jnt_stiffness",), prepare=env.reset)
+    return run, n_control * env._n_sub_steps, own_raw, own_steps
 
 
 def task_and_raw_below_snap(n_control: int = 100, pressure_pa: float = 20e3):
@@ -125,13 +133,16 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--repeats", type=int, default=5, help="interleaved repeats (5)")
     args = parser.parse_args(argv)
     sim, n_steps = simulate_run()
-    task, task_steps = task_run()
+    task, task_steps, own_raw, own_steps = task_run()
     rows = interleave.interleaved(
         raw_jump(n_steps, python_loop=False),
         {"loop": raw_jump(n_steps, python_loop=True), "simulate": sim, "task": task},
         {"raw": n_steps, "loop": n_steps, "simulate": n_steps, "task": task_steps},
         args.repeats,
     )
+    own = interleave.interleaved(
+        own_raw, {"task": task}, {"raw": own_steps, "task": task_steps}, args.repeats
+    )["task"]
     below_task, below_raw, below_steps = task_and_raw_below_snap()
     below = interleave.interleaved(below_raw, {"task": below_task}, below_steps, args.repeats)
     serial, threaded = design_s(1), design_s(2)
@@ -143,6 +154,10 @@ def main(argv: list[str] | None = None) -> None:
         ("dm_control pillar", "task"),
     ):
         print(f"{label:<21} {rows[key]['steps_per_s']:10.0f} steps/s   {rows[key]['over_raw']:.2f}")
+    print(
+        f"pillar, own raw       {own['steps_per_s']:10.0f} steps/s   {own['over_raw']:.2f}"
+        f" (raw over the task's own trajectory: {own['raw_steps_per_s']:.0f} steps/s)"
+    )
     print(
         f"pillar below p_c      {below['task']['steps_per_s']:10.0f} steps/s   "
         f"{below['task']['over_raw']:.2f}"

@@ -20,9 +20,15 @@ _STATE = mujoco.mjtState.mjSTATE_INTEGRATION
 
 
 def recorded(
-    run: Callable[[], object], model_fields: tuple[str, ...], skip: int = 0
+    run: Callable[[], object],
+    model_fields: tuple[str, ...],
+    skip: int = 0,
+    prepare: Callable[[], object] | None = None,
 ) -> tuple[Callable[[], float], int]:
-    """(timed raw replay returning CPU seconds, its physics steps) of one run of `run`."""
+    """(timed raw replay returning CPU seconds, its physics steps) of one run of `run`, after
+    `prepare()` (not recorded: an episode's reset)."""
+    if prepare is not None:
+        prepare()
     original, seen = mujoco.mj_step, [0]
     blocks: list[list] = []
     start: dict = {}
