@@ -123,7 +123,8 @@ class CrawlerDrive:
 
     def cup_friction(self, felt_vacuum_pa) -> np.ndarray:
         """Sliding friction of each cup on the floor at the vacuum it feels (Pa)."""
-        held = np.clip(np.asarray(felt_vacuum_pa, dtype=float) / self.params.max_vacuum_pa, 0, 1)
+        held = np.asarray(felt_vacuum_pa, dtype=float) / self.params.max_vacuum_pa
+        held = np.minimum(np.maximum(held, 0.0), 1.0)  # np.clip's values, without its wrapper
         released = self.params.vented_cup_friction
         return released + (self.params.friction - released) * held
 
