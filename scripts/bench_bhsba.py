@@ -6,7 +6,8 @@ every 1 ms, the torques held between as MuJoCo's joint spring, damper and consta
 wrote (recorded once: the same physics); `with_pads` the crawler with its directional pads
 deciding every step (the per-step driver, as `crawl` runs it), and `dm_control` the crawl
 task's `env.step` (20 physics steps per control step, the pads on), both against the crawler's
-raw replay. All interleaved with raw and alternated, the median of five repeats' ratios
+raw replay. Each between two raw runs (raw P raw, `interleave.py`), the median of seven repeats'
+ratios
 (`interleave.py`). Ratios are the figures to compare between machines (../shared/NOTES.md).
 """
 
@@ -25,7 +26,7 @@ from softjump.bhsba import driver as spine_driver
 from softjump.bhsba.params import BhsbaParams
 
 
-def bench(kind: str, steps: int, repeats: int = 5) -> dict[str, float]:
+def bench(kind: str, steps: int, repeats: int = 7) -> dict[str, float]:
     p = BhsbaParams()
     m = model.compile_model(kind, p)
     d = mujoco.MjData(m)
@@ -126,7 +127,9 @@ def crawl_task(steps: int):
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=20000)
-    parser.add_argument("--repeats", type=int, default=5, help="interleaved repeats (5)")
+    parser.add_argument(
+        "--repeats", type=int, default=7, help="interleaved repeats, median ratio (7)"
+    )
     args = parser.parse_args(argv)
     kinds = ("swing", "crawler", "swimmer")
     out = {kind: bench(kind, args.steps, args.repeats) for kind in kinds}

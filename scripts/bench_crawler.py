@@ -3,8 +3,8 @@
 Same compiled model, same run, the same gait trajectory: `softjump` is `crawler_gait.run_gait`'s
 loop (`CrawlerDrive` every control step of 10 ms, then `mj_step(nstep=20)`); `raw` replays the
 controls and the cups' friction (which the drive sets from the felt vacuum) it recorded through
-the same `mj_step(nstep=20)` blocks (no pneumatics, no superposition); interleaved and alternated,
-the median of five repeats' ratios (`interleave.py`); and
+the same `mj_step(nstep=20)` blocks (no pneumatics, no superposition); each between two
+raw runs (raw P raw, `interleave.py`), the median of five repeats' ratios; and
 `dm_control` is the `crawl` task's `env.step` with the scripted gait over one 10 s episode
 against raw `mj_step` over that episode's own trajectory (`task_against_raw.py`). Ratios are the figures to compare between machines (../shared/NOTES.md).
 """

@@ -4,7 +4,8 @@ Same compiled model (the grasp scene with the tennis ball under the palm, finger
 100 kPa), same run: `softjump` is the `GripperDrive` (three chamber supplies + superposition +
 motor controls) every 10 physics steps as in the task, `raw` a bare `mj_step` loop that replays
 the controls and hinge stiffnesses the drive wrote (recorded once), so both step the same
-physics; interleaved and alternated, the median of five repeats' ratios (`interleave.py`). `grasp_3_5_s` is the protocol's first 3.5 s alone (the
+physics; each between two raw runs (raw P raw, `interleave.py`), the median of five repeats'
+ratios. `grasp_3_5_s` is the protocol's first 3.5 s alone (the
 lines still filling), and `dm_control` the `gripper/grasp` task's `env.step` over one 5 s
 episode against raw `mj_step` over that episode's own trajectory (`task_against_raw.py`). Ratios are the figures
 to compare between machines (../shared/NOTES.md).

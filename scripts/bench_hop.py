@@ -3,7 +3,9 @@
 For each terrain: steps per second of one `hop` run (5 snaps at the default 40 kPa: chunked
 stepping through `snap.advance`, robot-contact checks every 0.1 ms, the cycle's bookkeeping)
 and of one bare `mj_step(nstep=N)` call on the same compiled scene from the same snapped state;
-their ratio, the median of three interleaved, alternated repeats' (`interleave.py`); and each terrain's CPU seconds per simulated second (sand's cost against flat's).
+their ratio; and raw `mj_step` over the hop's own trajectory (its calls and writes replayed,
+`replay_raw.py`) with that ratio: the three interleaved as raw hop raw snap-raw raw, the median
+of three repeats (`interleave.py`; the bare run's ratio is each repeat's two ratios divided); and each terrain's CPU seconds per simulated second (sand's cost against flat's).
 Also the distance made good, whether it got stuck, and each jump's landing and attitude, the
 numbers in `models/jumper/README.md` ("Continuous jumping"). CPU time (process time) is used,
 not wall time, so a run on shared cores reads the same; ratios, not absolute figures, compare.
@@ -13,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import statistics
 
 import interleave
 import replay_raw
@@ -88,13 +91,18 @@ def main(argv: list[str] | None = None) -> None:
     for name in args.terrains.split(","):
         run, r, steps, simulated, own_raw, own_steps = hop_run(name, args.jumps, args.seed)
         raw_steps = args.raw_steps or steps
-        row = interleave.interleaved(
-            raw_run(name, raw_steps), {"hop": run}, {"raw": raw_steps, "hop": steps}, args.repeats
-        )["hop"]
-        own = interleave.interleaved(
-            own_raw, {"hop": run}, {"raw": own_steps, "hop": steps}, args.repeats
-        )["hop"]
-        hop_rate, raw_rate = row["steps_per_s"], row["raw_steps_per_s"]
+        rows = interleave.interleaved(
+            own_raw,
+            {"hop": run, "snapped": raw_run(name, raw_steps)},
+            {"raw": own_steps, "hop": steps, "snapped": raw_steps},
+            args.repeats,
+        )
+        own, snapped = rows["hop"], rows["snapped"]
+        # Against the bare mj_step from a snap: the two ratios of each repeat divided.
+        over_snapped = statistics.median(
+            h / s for h, s in zip(own["ratios"], snapped["ratios"], strict=True)
+        )
+        hop_rate, raw_rate = own["steps_per_s"], snapped["steps_per_s"]
         cost = steps / hop_rate / simulated
         flat_cost = cost if name == "flat" else flat_cost
         relative = f" ({cost / flat_cost:.2f}x flat)" if flat_cost else ""
@@ -106,7 +114,7 @@ def main(argv: list[str] | None = None) -> None:
         )
         print(
             f"  hop {hop_rate:,.0f} steps/s, raw mj_step {raw_rate:,.0f} steps/s, ratio "
-            f"{row['over_raw']:.2f}; against raw over the hop's own trajectory "
+            f"{over_snapped:.2f}; against raw over the hop's own trajectory "
             f"{own['raw_steps_per_s']:,.0f} steps/s, ratio {own['over_raw']:.2f}; "
             f"{cost:.2f} CPU s per simulated s{relative}"
         )

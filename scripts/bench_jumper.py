@@ -6,7 +6,7 @@ plus contact and trajectory sampling every 0.1 ms), (4) the dm_control `pillar` 
 (against the jump's raw rate, a different trajectory; and against raw over its own trajectory,
 `replay_raw.py`), (5) the pillar task at 20 kPa, below
 p_c, against raw `mj_step` over that same trajectory: (1)-(4) and (5) with its raw each
-interleaved and alternated, the median of five repeats' ratios (`interleave.py`); and the wall time of one `design pillar` (80 mm, 130 mm) on 2
+each between two raw runs (raw P raw, `interleave.py`), the median of seven repeats' ratios; and the wall time of one `design pillar` (80 mm, 130 mm) on 2
 threads and on 1 (`SOFTJUMP_THREADS`; best of two, uncached). Ratios, not absolute figures, compare.
 """
 
@@ -130,7 +130,9 @@ def design_s(threads: int, repeats: int = 2) -> tuple[float, float]:
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=5, help="interleaved repeats (5)")
+    parser.add_argument(
+        "--repeats", type=int, default=7, help="interleaved repeats, median ratio (7)"
+    )
     args = parser.parse_args(argv)
     sim, n_steps = simulate_run()
     task, task_steps, own_raw, own_steps = task_run()

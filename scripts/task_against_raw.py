@@ -3,8 +3,8 @@
 Used by the bench scripts: one episode of the task (built anew with the same seed each time, so
 the same episode) is timed through `env.step`, and raw `mj_step(m, d, n_sub)` from the same
 initial state replays the controls (and the model fields a drive writes, such as the hinge
-stiffness) that the episode's steps used, recorded once; the two are interleaved and
-alternated, the median of the repeats' ratios kept (`interleave.py`), and every run is checked
+stiffness) that the episode's steps used, recorded once; the task runs between two raw
+runs (raw task raw), the median of the repeats' ratios kept (`interleave.py`), and every run is checked
 to end in the recorded episode's state (the same physics).
 
 dm_control's legacy step (`Physics.legacy_step`) finds the contacts of a control step's first
