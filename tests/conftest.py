@@ -54,3 +54,22 @@ def reseal_calibration():
         return path
 
     return reseal
+
+
+@pytest.fixture
+def scripted_episode():
+    """`run(domain, task, steps, seed)`: (reward, observation copies) of each control step of
+    the task's scripted policy from a seeded reset."""
+
+    def run(domain: str, task: str, steps: int, seed: int) -> list:
+        from softjump import suite
+
+        env = suite.load(domain, task, task_kwargs={"random": seed})
+        policy = suite.policies(domain)[task](env)
+        time_step, out = env.reset(), []
+        for _ in range(steps):
+            time_step = env.step(policy(time_step))
+            out.append((time_step.reward, {k: v.copy() for k, v in time_step.observation.items()}))
+        return out
+
+    return run

@@ -12,7 +12,6 @@ import mujoco
 import numpy as np
 import pytest
 
-from softjump import suite
 from softjump.fourchamber import crawler_drive, crawler_gait, finger, gripper, gripper_model, native
 from softjump.fourchamber import crawler_model as crawler
 from softjump.validation import InputError
@@ -115,23 +114,15 @@ def test_gait_native_is_the_python_reference_bit_for_bit(monkeypatch, kwargs):
     assert crawler_gait.run_gait(**kwargs) == ref
 
 
-def _episode(domain: str, task: str, steps: int) -> list:
-    env = suite.load(domain, task, task_kwargs={"random": 3})
-    policy = suite.policies(domain)[task](env)
-    time_step, out = env.reset(), []
-    for _ in range(steps):
-        time_step = env.step(policy(time_step))
-        out.append((time_step.reward, {k: v.copy() for k, v in time_step.observation.items()}))
-    return out
-
-
 @pytest.mark.parametrize("domain, task", [("gripper", "grasp"), ("crawler", "crawl")])
-def test_tasks_native_are_the_python_reference_bit_for_bit(monkeypatch, domain, task):
+def test_tasks_native_are_the_python_reference_bit_for_bit(
+    monkeypatch, scripted_episode, domain, task
+):
     for cls in (gripper.GripperDrive, crawler_drive.CrawlerDrive):
         monkeypatch.setattr(cls, "NATIVE", False)
-    ref = _episode(domain, task, 120)
+    ref = scripted_episode(domain, task, 120, 3)
     for cls in (gripper.GripperDrive, crawler_drive.CrawlerDrive):
         monkeypatch.setattr(cls, "NATIVE", True)
-    for (r0, o0), (r1, o1) in zip(ref, _episode(domain, task, 120), strict=True):
+    for (r0, o0), (r1, o1) in zip(ref, scripted_episode(domain, task, 120, 3), strict=True):
         assert r0 == r1
         assert o0.keys() == o1.keys() and all(np.array_equal(o0[k], o1[k]) for k in o0)

@@ -23,16 +23,6 @@ EPISODES = [
 ]
 
 
-def _episode(domain: str, task: str, steps: int) -> list:
-    env = suite.load(domain, task, task_kwargs={"random": 2})
-    policy = suite.policies(domain)[task](env)
-    time_step, out = env.reset(), []
-    for _ in range(steps):
-        time_step = env.step(policy(time_step))
-        out.append((time_step.reward, {k: v.copy() for k, v in time_step.observation.items()}))
-    return out
-
-
 def _dm_reference(monkeypatch, domain: str) -> None:
     """dm_control's tolerance and numpy's product back into the domain's task module."""
     module = suite.domain_module(domain)
@@ -45,10 +35,12 @@ def _dm_reference(monkeypatch, domain: str) -> None:
 
 
 @pytest.mark.parametrize(("domain", "task", "steps"), EPISODES)
-def test_episode_equals_the_dm_control_reference(monkeypatch, domain, task, steps):
-    fast = _episode(domain, task, steps)
+def test_episode_equals_the_dm_control_reference(
+    monkeypatch, scripted_episode, domain, task, steps
+):
+    fast = scripted_episode(domain, task, steps, 2)
     _dm_reference(monkeypatch, domain)
-    reference = _episode(domain, task, steps)
+    reference = scripted_episode(domain, task, steps, 2)
     assert any(r for r, _ in reference), "an episode that never scores tests nothing"
     for (r0, o0), (r1, o1) in zip(reference, fast, strict=True):
         assert r0 == r1
