@@ -65,7 +65,8 @@ def test_quasi_static_stroke_moves_the_anchored_gait_closed_form(amplitude_deg):
     """A slow (1 Hz) servoed stroke +-A: the pads anchor the rear feet while the feet spread and
     the front ones while they close, so the body advances f (4 l sin(A/2) + 2 r A) (closed form,
     `anchored_gait_speed_m_per_s`, rolling tips included); within 3 %, on pads whose grip is
-    4x their slide (the unfitted 0.8 / 0.2; the fitted 0.60 / 0.33 slip 3.5 % more at 30 deg)."""
+    4x their slide (the unfitted 0.8 / 0.2; the fitted 0.63 / 0.34 slip 3.7 % at 30 deg, 3.2 %
+    at 60 deg, against 0.8 % for the unfitted)."""
     amplitude = amplitude_deg * DEG
     p = unfitted_params(variant="h-sba")
     result = crawl.crawl(
