@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from softjump.bhsba import driver, swing
+from softjump.bhsba import driver, hinge_maps, swing
 from softjump.bhsba.params import BhsbaParams
 
 
@@ -66,7 +66,7 @@ def test_held_torques_are_the_per_step_ones_at_the_start_of_a_hold():
 
 
 def test_face_torque_slope_is_the_maps_theta_derivative():
-    face = driver._FaceTorque(BhsbaParams())
+    face = hinge_maps.FaceTorque(BhsbaParams())
     assert face.angles  # the shipped map depends on the angle
     h = 1e-7
     for p in (5e3, 20e3, 40e3):

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from softjump import cli, constants, pneumatics, validation
-from softjump.bhsba import analytic, fitted, model, swing
+from softjump.bhsba import analytic, fitted, hinge_maps, model, swing
 from softjump.bhsba import driver as spine_driver
 from softjump.bhsba import fit as bhsba_fit
 from softjump.bhsba.params import BhsbaParams, unfitted_params
@@ -66,7 +66,7 @@ def test_driver_elastic_torque_and_stiffness_are_s2s():
     central difference), for every variant, through the series branch near 0."""
     for variant in ("bh-sba", "sba", "h-sba"):
         p = BhsbaParams(variant=variant)
-        fast = spine_driver._ScalarTorque(p)
+        fast = hinge_maps.ScalarTorque(p)
         for theta in (-2.5, -1.0, -0.3, -2e-4, 0.0, 5e-4, 0.5, 1.047, 2.9):
             torque, stiffness = fast.torque_and_stiffness(theta)
             assert torque == pytest.approx(float(analytic.actuator_torque_nm(p, theta)), abs=1e-12)
@@ -85,7 +85,7 @@ def test_driver_reads_the_calibrated_map(calibration_name):
     rng = np.random.default_rng(1)
     for variant in ("bh-sba", "sba", "h-sba"):
         p = BhsbaParams(variant=variant, actuator_calibration=calibration_name)
-        face = spine_driver._FaceTorque(p)
+        face = hinge_maps.FaceTorque(p)
         top = p.actuator.max_pressure_pa
         for pressure, theta in zip(rng.uniform(0.0, top, 50), rng.uniform(-1.2, 1.2, 50)):
             assert face(pressure, theta) == pytest.approx(
@@ -177,7 +177,7 @@ def test_face_volume_is_the_work_conjugate_of_the_pressure_torque(calibration_na
     m = model.compile_model("swing", p)
     d = mujoco.MjData(m)
     driver = spine_driver.SpineDriver(m, {"spine_hinge": p}, {"spine_hinge": "spine_bend"})
-    face = spine_driver._FaceTorque(p)
+    face = hinge_maps.FaceTorque(p)
     top = p.actuator.max_pressure_pa
     pressures = (0.3 * top, top) if calibration_name == "sba" else (top,)
     h = 1e-6
