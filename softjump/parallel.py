@@ -109,6 +109,39 @@ class Deferred:
         return self.start().result()
 
 
+class OnceCache:
+    """Results by key, each computed once however many threads ask for it at the same time
+    (the others wait for the first): a shared cache whose computations may be counted."""
+
+    def __init__(self):
+        self._done: dict = {}
+        self._pending: dict = {}
+        self._lock = threading.Lock()
+
+    def get(self, key, compute: Callable[[], R]) -> R:
+        with self._lock:
+            if key in self._done:
+                return self._done[key]
+            future = self._pending.get(key)
+            owner = future is None
+            if owner:
+                future = self._pending[key] = concurrent.futures.Future()
+        if not owner:
+            return future.result()
+        try:
+            value = compute()
+        except BaseException as err:
+            with self._lock:
+                del self._pending[key]
+            future.set_exception(err)
+            raise
+        with self._lock:
+            self._done[key] = value
+            del self._pending[key]
+        future.set_result(value)
+        return value
+
+
 BACKGROUND_NICE = 10
 
 

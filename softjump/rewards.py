@@ -40,17 +40,21 @@ def tolerance(
         raise ValueError("Lower bound must be <= upper bound.")
     if margin < 0:
         raise ValueError("`margin` must be non-negative.")
+    if margin > 0:  # dm_control checks the sigmoid's settings for every x, inside too
+        if sigmoid == "gaussian":
+            scale = _gaussian_scale(value_at_margin)
+        elif sigmoid == "linear":
+            if not 0 <= value_at_margin < 1:
+                raise ValueError(f"`value_at_margin` must be in [0, 1), got {value_at_margin}")
+        else:
+            return float(dm_rewards.tolerance(x, bounds, margin, sigmoid, value_at_margin))
     if lower <= x <= upper:
         return 1.0
     if margin == 0:
         return 0.0
     distance = (lower - x if x < lower else x - upper) / margin
     if sigmoid == "linear":
-        if not 0 <= value_at_margin < 1:
-            raise ValueError(f"`value_at_margin` must be in [0, 1), got {value_at_margin}")
         scaled = distance * (1 - value_at_margin)
         return float(1 - scaled) if abs(scaled) < 1 else 0.0
-    if sigmoid == "gaussian":
-        scaled = distance * _gaussian_scale(value_at_margin)
-        return float(np.exp(-0.5 * scaled**2))  # numpy's power, as dm_control's (not x * x)
-    return float(dm_rewards.tolerance(x, bounds, margin, sigmoid, value_at_margin))
+    scaled = distance * scale
+    return float(np.exp(-0.5 * scaled**2))  # numpy's power, as dm_control's (not x * x)

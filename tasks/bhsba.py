@@ -172,7 +172,7 @@ class Physics(mujoco.Physics):
 
     def face_count(self) -> int:
         """How many faces the supply drives (two per spine joint)."""
-        return len(self._command)
+        return 2 * len(self._joints)
 
     def max_pressure_pa(self) -> float:
         """The supply's largest command, every face (Pa)."""

@@ -88,6 +88,48 @@ def test_the_fit_on_threads_is_the_serial_fit_bit_for_bit(monkeypatch):
     assert (threaded.cost, threaded.n_simulations) == (serial.cost, serial.n_simulations)
 
 
+def test_a_point_two_threads_ask_for_is_simulated_once(monkeypatch):
+    """The default point at the middle of the box is also a Latin-hypercube point (one unknown,
+    4 k + 4 points): on threads it is simulated once, as serially, so the simulation count (in
+    the fit file's notes) is the serial one."""
+    import time
+
+    from softjump.fit.problem import Unknown
+
+    class Slow(synthetic.ProjectileProblem):
+        def __init__(self):
+            super().__init__()
+            angle = Unknown("launch_angle_rad", 0.0, 1.0, 0.5, "linear", "x", "y")
+            self.unknowns = (self.unknowns[0], angle)
+
+        def predict(self, values, records):
+            time.sleep(0.02)  # both threads inside predict at once
+            return super().predict(values, records)
+
+    records = synthetic.synthetic_records(noise=0.02, rng=np.random.default_rng(0))
+    counts = {}
+    for threads in ("1", "4"):
+        monkeypatch.setenv("SOFTJUMP_THREADS", threads)
+        result = engine.fit(Slow(), records, names=["launch_angle_rad"], progress=False)
+        counts[threads] = (result.values["launch_angle_rad"], result.n_simulations)
+    assert counts["4"] == counts["1"]
+
+
+def test_once_cache_computes_each_key_once_for_concurrent_askers():
+    import threading
+
+    from softjump import parallel
+
+    cache, calls, start = parallel.OnceCache(), [], threading.Barrier(4)
+
+    def ask(_):
+        start.wait()
+        return cache.get("k", lambda: calls.append(1) or len(calls))
+
+    assert parallel.map_ordered(ask, range(4), workers=4) == [1, 1, 1, 1]
+    assert calls == [1]
+
+
 def test_a_parameter_on_its_bound_warns():
     problem = synthetic.ProjectileProblem(speed_high_m_per_s=5.0)  # the data want 7 m/s
     result = engine.fit(problem, synthetic.synthetic_records(), progress=False)

@@ -41,3 +41,12 @@ def test_rejects_what_dm_control_rejects():
         rewards.tolerance(2.0, (0.0, 1.0), margin=-1.0)
     with pytest.raises(ValueError):
         rewards.tolerance(2.0, (0.0, 1.0), margin=1.0, value_at_margin=1.0)
+
+
+@pytest.mark.parametrize("sigmoid", ["gaussian", "linear", "no_such_sigmoid"])
+def test_a_bad_setting_is_rejected_inside_the_bounds_too(sigmoid):
+    """dm_control evaluates the sigmoid for every x once margin > 0: a bad value_at_margin or
+    sigmoid raises even where x is inside the bounds (a misconfigured term shows at once)."""
+    for reference in (dm_rewards.tolerance, rewards.tolerance):
+        with pytest.raises(ValueError):
+            reference(0.5, (0.0, 1.0), margin=1.0, sigmoid=sigmoid, value_at_margin=1.5)

@@ -9,10 +9,12 @@ which the seed does not state. Every other value keeps its seed value or stated 
 from __future__ import annotations
 
 import math
+import threading
 
 import numpy as np
 from scipy import optimize
 
+from softjump import parallel
 from softjump.bhsba import actuator_analytic, analytic, crawl, fitted, rig_parts, swing, swing_order
 from softjump.bhsba.fit_findings import FINDINGS
 from softjump.bhsba.params import (
@@ -197,9 +199,10 @@ class BhsbaFit:
 
     def __init__(self):
         self.unknowns = unknowns()
-        self._swings: dict[tuple, swing.SwingResult] = {}
-        self._crawls: dict[tuple, crawl.CrawlEnsemble] = {}
-        self._runs = 0
+        # Shared between records and fit points, each run once even when threads ask together.
+        self._swings = parallel.OnceCache()
+        self._crawls = parallel.OnceCache()
+        self._runs, self._runs_lock = 0, threading.Lock()
 
     def supports(self, record) -> bool:
         return record.quantity in self._QUANTITIES
@@ -220,31 +223,39 @@ class BhsbaFit:
     # does not read).
     def swing(self, values, variant, pressure_pa, pretension_m=6.0e-3, instantaneous=False):
         key = _key(values, variant, _SUPPLY, pressure_pa, pretension_m, instantaneous)
-        if key not in self._swings:
-            self._runs += 1
+
+        def run() -> swing.SwingResult:
+            self._count(1)
             changes = {"pretension_m": pretension_m} if variant == "bh-sba" else {}
-            self._swings[key] = swing.swing(
+            return swing.swing(
                 params=params(values, variant, **changes),
                 pressure_pa=pressure_pa,
                 instantaneous=instantaneous,
             )
-        return self._swings[key]
+
+        return self._swings.get(key, run)
 
     def crawl(self, values, variant, pressure_pa=SEED_PRESSURE_PA, frequency_hz=SEED_FREQUENCY_HZ):
         pretension = values.get("crawler_pretension_m", UNFITTED["crawler_pretension_m"])
         extra = (pressure_pa, frequency_hz, round(pretension, 12) if variant == "bh-sba" else 0)
         key = _key(values, variant, (*_SUPPLY, *_CRAWLER), *extra)
-        if key not in self._crawls:
-            self._runs += len(CRAWL_OFFSETS_RAD)
+
+        def run() -> crawl.CrawlEnsemble:
+            self._count(len(CRAWL_OFFSETS_RAD))
             changes = {"pretension_m": pretension} if variant == "bh-sba" else {}
-            self._crawls[key] = crawl.crawl_ensemble(
+            return crawl.crawl_ensemble(
                 offsets_rad=CRAWL_OFFSETS_RAD,
                 params=params(values, variant, **changes),
                 pressure_pa=pressure_pa,
                 frequency_hz=frequency_hz,
                 duration_s=CRAWL_DURATION_S,
             )
-        return self._crawls[key]
+
+        return self._crawls.get(key, run)
+
+    def _count(self, runs: int) -> None:
+        with self._runs_lock:
+            self._runs += runs
 
     def predict(self, values: dict[str, float], records) -> dict[str, float]:
         """Model value of each record (its SI unit), sharing simulations between records."""

@@ -97,7 +97,7 @@ class _Objective:
         self.problem, self.unknowns, self.records = problem, unknowns, records
         self.progress, self.stage = progress, "global"
         self.base = {u.name: u.default for u in problem.unknowns}
-        self.cache: dict[tuple[float, ...], dict[str, float]] = {}
+        self.cache = parallel.OnceCache()  # a point asked by two threads is simulated once
         self.best = math.inf
         # Simulations so far: the problem's own count where one predict is not one per record.
         self._counter = getattr(problem, "simulation_count", None)
@@ -117,15 +117,17 @@ class _Objective:
 
     def model(self, x) -> dict[str, float]:
         key = tuple(float(v) for v in x)
-        if key not in self.cache:
+
+        def simulate() -> dict[str, float]:
             out = self.problem.predict(self.values(key), self.records)
             missing = [r.id for r in self.records if r.id not in out]
             if missing:
                 raise ValueError(f"{self.problem.robot} predict gave no value for {missing}")
             with self._lock:
                 self._predicts += 1
-            self.cache[key] = {r.id: float(out[r.id]) for r in self.records}
-        return self.cache[key]
+            return {r.id: float(out[r.id]) for r in self.records}
+
+        return self.cache.get(key, simulate)
 
     def __call__(self, x) -> np.ndarray:
         model = self.model(x)

@@ -36,6 +36,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
+import threading
 
 import numpy as np
 
@@ -190,7 +191,7 @@ class FourChamberFit:
         """`unit` names the finger's unit calibration ("unit_fem3d", ...) for the finger and
         gripper records (None: the default `unit.json`); the crawler keeps the default."""
         self.unknowns = unknowns()
-        self._gaits = 0
+        self._gaits, self._gaits_lock = 0, threading.Lock()  # predict runs on threads
         self.unit = unit
         self._mechanics = None if unit is None else finger.mechanics_for(unit)
         self._gripper = None
@@ -225,7 +226,8 @@ class FourChamberFit:
             if steer not in gaits:
                 from softjump.fourchamber import crawler_gait
 
-                self._gaits += 1
+                with self._gaits_lock:
+                    self._gaits += 1
                 gaits[steer] = crawler_gait.run_gait(
                     GAIT_CYCLES, steer=steer, params=params, actuator=act
                 )

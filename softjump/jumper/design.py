@@ -135,10 +135,24 @@ def _design_pillar(
         flat = simulate_jump(pressure_pa, params=params, snap=snap, until="x", until_x_m=x_t)
         return _height_at(flat, x_t) - z_t
 
+    def quasi_lands() -> Design | None:
+        """The serial search's first answer: the quasi-static jump, where it lands on the top."""
+        quasi = quasi_run.result()
+        if on_pillar_top(quasi, pillar, params):
+            return Design("pillar", "quasi_static", snap.snap_pressure_pa, True, quasi)
+        return None
+
     grid = np.arange(snap.snap_pressure_pa, params.max_pressure_pa + 1.0, _GRID_STEP_PA)
     grid[-1] = min(grid[-1], params.max_pressure_pa)
-    low, high, misses = _first_reaching(miss, grid)
+    try:
+        low, high, misses = _first_reaching(miss, grid)
+    except Exception:  # the quasi-static answer first, as in the serial search
+        if (design := quasi_lands()) is None:
+            raise
+        return design
     if high is None:
+        if (design := quasi_lands()) is not None:
+            return design
         raise validation.InputError(
             f"pillar at distance {_mm(distance_m)}, height {_mm(height_m)} is out of reach: no "
             f"pressure up to {_kpa(params.max_pressure_pa)} lifts C through "
@@ -155,14 +169,16 @@ def _design_pillar(
 
     verified = None
     try:
-        if low is not None:
+        if low is None:  # the first grid pressure reaches the target: no bisection
+            quasi_run.start()  # beside the verification at that pressure
+            verified = verify_at(high)
+        else:
             low, high, verified = _bisect(miss, low, high, misses, verify_at, quasi_run.start)
     except Exception:  # the quasi-static answer first, as in the serial search
-        if not on_pillar_top(quasi_run.result(), pillar, params):
+        if quasi_lands() is None:
             raise
-    quasi = quasi_run.result()
-    if on_pillar_top(quasi, pillar, params):
-        return Design("pillar", "quasi_static", snap.snap_pressure_pa, True, quasi)
+    if (design := quasi_lands()) is not None:
+        return design
     for k in range(_VERIFY_TRIES):
         pressure = min(high + k * _VERIFY_STEP_PA, params.max_pressure_pa)
         result = verified if k == 0 and verified is not None else verify("preset", pressure)
