@@ -143,3 +143,29 @@ def test_deferred_work_runs_once_when_started_or_asked_for():
     assert work.start() is work.start()
     assert work.result() == 1 and calls == [1]
     assert parallel.Deferred(lambda: 7).result() == 7
+
+
+@pytest.mark.parametrize("name", list(MISSES))
+def test_a_speculative_run_that_fails_off_the_serial_path_is_not_raised(name):
+    """Midpoints and verifications the serial search never visits may fail (an unstable
+    simulation): the parallel bisection gives the serial answer without raising them."""
+    base = MISSES[name]
+    grid = np.arange(28246.923307665085, 200e3 + 1.0, design._GRID_STEP_PA)
+    low, high, misses = design._first_reaching(base, grid)
+    if low is None:
+        return
+    visited = []
+    answer = _serial_bisect(lambda p: visited.append(p) or base(p), low, high)
+
+    def miss(p):
+        if p not in visited and p not in misses:
+            raise RuntimeError(f"off the serial path: {p}")
+        return base(p)
+
+    def verify_at(p):
+        if p != answer[1]:
+            raise RuntimeError(f"verified off the answer: {p}")
+        return p
+
+    got = design._bisect(miss, low, high, dict(misses), verify_at)
+    assert got[:2] == answer

@@ -24,7 +24,9 @@ def _first_reaching(
     computed): the serial scan's answer, one candidate per core in flight."""
     pressures = [float(p) for p in grid]
     first, results = parallel.first_in_order(miss, pressures, lambda m: m >= 0.0)
-    misses = {pressures[i]: m for i, m in results.items()}
+    # Only the serial scan's own misses (to the answer): the runs past it that finished before
+    # they were cancelled depend on timing, and the bisection's guess must not.
+    misses = {pressures[i]: m for i, m in results.items() if first is None or i <= first}
     if first is None:
         return None, None, misses
     return (pressures[first - 1] if first else None), pressures[first], misses
@@ -89,12 +91,27 @@ def _bisect(miss, low, high, misses, verify_at, on_verify=None, steps=_BISECTION
         if on_verify is not None:
             on_verify()
     jobs += [functools.partial(miss, m) for m, _ in path]
-    results = parallel.map_ordered(lambda job: job(), jobs)
-    verified = results[0] if speculate else None
+    results = parallel.map_ordered(_outcome, jobs)
     seen = results[len(jobs) - len(path) :]
-    for k, ((mid, below), m) in enumerate(zip(path, seen, strict=True)):
+    for k, ((mid, below), (m, error)) in enumerate(zip(path, seen, strict=True)):
+        if error is not None:  # a midpoint the serial bisection visits too
+            raise error
         misses[mid] = m
         low, high = (mid, high) if m < 0.0 else (low, mid)
         if (m < 0.0) != below or (not speculate and k == len(path) - 1):
             return _bisect(miss, low, high, misses, verify_at, on_verify, steps - k - 1)
+    if not speculate:
+        return low, high, None
+    verified, error = results[0]  # the path held: the serial search verifies here too
+    if error is not None:
+        raise error
     return low, high, verified
+
+
+def _outcome(job) -> tuple:
+    """(job(), None), or (None, the exception): a speculative run's error counts only where
+    the serial search would have met it."""
+    try:
+        return job(), None
+    except Exception as err:  # noqa: BLE001 (raised by the caller where the serial one would)
+        return None, err
