@@ -84,14 +84,14 @@ def add_leg(
     if c.kind == "hinged":
         leg = link.add_body(name=f"{name}_body", pos=sig_all((x, y, z)))
         inertia = mass_kg * length_m**2 / 3.0  # about the hip
-        damping = 2.0 * c.damping_ratio * math.sqrt(c.stiffness * inertia)
-        leg.add_joint(
-            name=f"{name}_hinge",
-            type=mujoco.mjtJoint.mjJNT_HINGE,
-            axis=[0, 1, 0],
-            range=sig_all((-HINGE_RANGE_RAD, HINGE_RANGE_RAD)),
-            stiffness=[sig(c.stiffness), 0.0, 0.0],
-            damping=[sig(damping), 0.0, 0.0],
+        _sprung_joint(
+            leg,
+            f"{name}_hinge",
+            mujoco.mjtJoint.mjJNT_HINGE,
+            [0, 1, 0],
+            (-HINGE_RANGE_RAD, HINGE_RANGE_RAD),
+            c,
+            inertia,
         )
         leg.add_geom(
             name=name,
@@ -115,16 +115,15 @@ def add_leg(
         material="bhsba_spine",
     )
     foot = link.add_body(name=f"{name}_body", pos=sig_all((x, y, z - length_m)))
-    m_eff = 0.25 * crawler_mass_kg
-    damping = 2.0 * c.damping_ratio * math.sqrt(c.stiffness * m_eff)
-    foot.add_joint(
-        name=f"{name}_slide",
-        type=mujoco.mjtJoint.mjJNT_SLIDE,
-        axis=[0, 0, 1],
-        range=sig_all((-0.5 * c.travel_m, c.travel_m)),
-        stiffness=[sig(c.stiffness), 0.0, 0.0],
-        damping=[sig(damping), 0.0, 0.0],
-    )
+    _sprung_joint(
+        foot,
+        f"{name}_slide",
+        mujoco.mjtJoint.mjJNT_SLIDE,
+        [0, 0, 1],
+        (-0.5 * c.travel_m, c.travel_m),
+        c,
+        0.25 * crawler_mass_kg,
+    )  # a quarter carried
     foot.add_geom(
         name=name,
         default=cls.main,
@@ -133,6 +132,20 @@ def add_leg(
         mass=sig(FOOT_PAD_MASS_KG),
         friction=friction,
         material="bhsba_spring",
+    )
+
+
+def _sprung_joint(body, name: str, kind, axis, range_, c: LegCompliance, inertia: float) -> None:
+    """A joint with the compliance's spring and a damper at its damping ratio about `inertia`
+    (kg m^2 for the hinge, kg for the slide): c = 2 zeta sqrt(k I)."""
+    damping = 2.0 * c.damping_ratio * math.sqrt(c.stiffness * inertia)
+    body.add_joint(
+        name=name,
+        type=kind,
+        axis=axis,
+        range=sig_all(range_),
+        stiffness=[sig(c.stiffness), 0.0, 0.0],
+        damping=[sig(damping), 0.0, 0.0],
     )
 
 
